@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.16)
+# C as well as C++: ParaView's package configuration looks for MPI C and HDF5.
+project(ISRViewer VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+option(ISR_BUILD_TESTING "Build the tests" ON)
+option(ISR_SANITIZE_ADDRESS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ISR_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+if(ISR_SANITIZE_ADDRESS AND ISR_SANITIZE_THREAD)
+  message(FATAL_ERROR "ISR_SANITIZE_ADDRESS and ISR_SANITIZE_THREAD exclude each other")
+endif()
+if(ISR_SANITIZE_ADDRESS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ISR_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+
+# VTK comes from Debian's ParaView 5.11 (never libvtk9-dev, which conflicts with paraview-dev).
+find_package(ParaView REQUIRED)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore
+  CommonDataModel
+  CommonExecutionModel
+  CommonSystem
+  CommonTransforms
+  FiltersCore
+  FiltersGeneral
+  FiltersGeometry
+  FiltersModeling
+  FiltersSources
+  IOGeometry
+  IOLegacy
+  IOPLY
+  IOXML
+  IOXMLParser)
+
+vtk_module_scan(
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/vtkISR/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/reader/vtk.module"
+  REQUEST_MODULES ISR::Core ISR::Reader
+  PROVIDES_MODULES isr_modules
+  ENABLE_TESTS OFF)
+
+vtk_module_build(
+  MODULES ${isr_modules}
+  INSTALL_HEADERS ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/isr"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/isr"
+  PACKAGE ISR
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION 1)
+
+add_subdirectory(tools)
+
+if(ISR_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(testing)
+endif()

@@ -1,0 +1,5 @@
+set(classes
+  vtkISRBinReader)
+
+vtk_module_add_module(ISR::Reader
+  CLASSES ${classes})

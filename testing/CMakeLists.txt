@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(isrCoreTests
+  TestBinFormat.cxx
+  TestCli.cxx
+  TestConvert.cxx
+  TestJson.cxx
+  TestScene.cxx
+  TestDemoScene.cxx)
+target_link_libraries(isrCoreTests PRIVATE
+  -Wl,--no-as-needed isrExpatFix
+  ISR::Core
+  ISR::Reader
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonTransforms
+  VTK::FiltersCore
+  VTK::FiltersGeneral
+  VTK::FiltersGeometry
+  VTK::FiltersSources
+  VTK::IOGeometry
+  VTK::IOXML
+  GTest::gtest_main)
+target_compile_definitions(isrCoreTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>")
+add_dependencies(isrCoreTests isr)
+gtest_discover_tests(isrCoreTests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,73 @@
+// The `isr` command line: exit codes, JSON output and messages, as a user meets them.
+#include "isrTestUtilities.h"
+
+#include "vtkISRJson.h"
+
+#include <gtest/gtest.h>
+
+using isrTest::RunIsr;
+using isrTest::ScratchDirectory;
+
+TEST(Cli, DemoThenVerifyThenInfo)
+{
+  ScratchDirectory dir;
+  const auto demo = RunIsr({ "demo", dir / "scene", "--timesteps", "2", "--seed", "3" });
+  ASSERT_EQ(demo.ExitCode, 0) << demo.Output;
+  const auto verify = RunIsr({ "verify", dir / "scene/scene.isr" });
+  EXPECT_EQ(verify.ExitCode, 0) << verify.Output;
+  EXPECT_NE(verify.Output.find("0 problems"), std::string::npos) << verify.Output;
+
+  const auto info = RunIsr({ "info", dir / "scene/scene.isr" });
+  ASSERT_EQ(info.ExitCode, 0) << info.Output;
+  vtkISRJson json;
+  std::string error;
+  ASSERT_TRUE(vtkISRJson::Parse(info.Output, json, error)) << error << "\n" << info.Output;
+  EXPECT_EQ(json.Find("format")->AsString(), "isr-scene");
+  EXPECT_EQ(json.Find("timesteps")->Find("count")->AsNumber(), 2);
+  EXPECT_TRUE(json.Find("cached_limits")->AsBool());
+
+  const auto bin = RunIsr({ "info", dir / "scene/full/lumen/lumen_0001.wss.bin" });
+  ASSERT_EQ(bin.ExitCode, 0) << bin.Output;
+  ASSERT_TRUE(vtkISRJson::Parse(bin.Output, json, error)) << error;
+  EXPECT_EQ(json.Find("kind")->AsString(), "attribute");
+  EXPECT_EQ(json.Find("attribute")->AsString(), "wss");
+}
+
+TEST(Cli, VerifyListsProblemsAndFails)
+{
+  ScratchDirectory dir;
+  ASSERT_EQ(RunIsr({ "demo", dir / "scene", "--timesteps", "1" }).ExitCode, 0);
+  const std::string broken = dir / "scene/clipped/stent/stent_0000.bin";
+  std::filesystem::resize_file(broken, 1000);
+  const auto verify = RunIsr({ "verify", dir / "scene/scene.isr" });
+  EXPECT_EQ(verify.ExitCode, 1);
+  EXPECT_NE(verify.Output.find(broken), std::string::npos) << verify.Output;
+  EXPECT_NE(verify.Output.find("1 problem"), std::string::npos) << verify.Output;
+}
+
+TEST(Cli, BadInputGivesAClearErrorAndNonZeroExit)
+{
+  ScratchDirectory dir;
+  const std::string garbage = dir / "garbage.bin";
+  isrTest::WriteBytes(garbage, std::vector<char>(300, 'x'));
+  const auto info = RunIsr({ "info", garbage });
+  EXPECT_EQ(info.ExitCode, 1);
+  EXPECT_NE(info.Output.find(garbage + ": magic"), std::string::npos) << info.Output;
+
+  const std::string badJson = dir / "bad.isr";
+  isrTest::WriteBytes(badJson, { '{', '"', 'a' });
+  const auto scene = RunIsr({ "verify", badJson });
+  EXPECT_EQ(scene.ExitCode, 1);
+  EXPECT_NE(scene.Output.find(badJson + ": invalid JSON"), std::string::npos) << scene.Output;
+
+  EXPECT_EQ(RunIsr({ "info", dir / "missing.isr" }).ExitCode, 1);
+  EXPECT_EQ(RunIsr({ "frobnicate" }).ExitCode, 2);
+  const auto option = RunIsr({ "demo", dir / "x", "--sise", "small" });
+  EXPECT_NE(option.ExitCode, 0);
+  EXPECT_NE(option.Output.find("unknown option --sise"), std::string::npos) << option.Output;
+  const auto value = RunIsr({ "demo", dir / "x", "--timesteps", "zero" });
+  EXPECT_NE(value.ExitCode, 0);
+  EXPECT_NE(value.Output.find("--timesteps"), std::string::npos) << value.Output;
+  EXPECT_NE(RunIsr({ "demo", dir / "x", "--size", "huge" }).ExitCode, 0);
+  EXPECT_NE(RunIsr({ "bench", "nosuchsuite" }).ExitCode, 0);
+}

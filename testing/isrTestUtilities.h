@@ -1,0 +1,149 @@
+/**
+ * @brief   Shared helpers of the C++ tests: scratch folders, crafted bad BIN files, running `isr`.
+ */
+#ifndef isrTestUtilities_h
+#define isrTestUtilities_h
+
+#include "vtkISRBinFormat.h"
+#include "vtkISRChecksum.h"
+#include "vtkISRMeshBuffer.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkObject.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace isrTest
+{
+/// A fresh folder under the build tree, removed when the object goes away.
+class ScratchDirectory
+{
+public:
+  ScratchDirectory()
+  {
+    const std::filesystem::path base = std::filesystem::path(ISR_BINARY_DIR) / "Testing" / "scratch";
+    std::filesystem::create_directories(base);
+    std::string pattern = (base / "t-XXXXXX").string();
+    if (!::mkdtemp(pattern.data()))
+      throw std::runtime_error("cannot create a scratch directory");
+    this->Path = pattern;
+  }
+  ~ScratchDirectory()
+  {
+    std::error_code ignored;
+    std::filesystem::remove_all(this->Path, ignored);
+  }
+  std::string operator/(const std::string& name) const { return this->Path + "/" + name; }
+  std::string Path;
+};
+
+inline std::vector<char> ReadBytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline void WriteBytes(const std::string& path, const std::vector<char>& bytes)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+/// Changes the header of a BIN file; with `rechecksum` the header checksum is made valid again,
+/// so the test reaches the field it breaks instead of stopping at the checksum.
+inline void PatchHeader(
+  const std::string& path, const std::function<void(vtkISRBinFormat::Header&)>& patch, bool rechecksum = true)
+{
+  std::vector<char> bytes = ReadBytes(path);
+  vtkISRBinFormat::Header header;
+  std::memcpy(&header, bytes.data(), sizeof(header));
+  patch(header);
+  if (rechecksum)
+    header.HeaderChecksum = vtkISRBinFormat::ComputeHeaderChecksum(header);
+  std::memcpy(bytes.data(), &header, sizeof(header));
+  WriteBytes(path, bytes);
+}
+
+/// A closed tetrahedron-like test mesh: a unit octahedron (6 vertices, 8 triangles).
+inline vtkISRMeshBuffer MakeOctahedron(double scale = 1.0)
+{
+  vtkISRMeshBuffer mesh;
+  const double p[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  for (const auto& v : p)
+    mesh.AddVertex(scale * v[0], scale * v[1], scale * v[2]);
+  const std::uint32_t t[8][3] = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 },
+    { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
+  for (const auto& tri : t)
+    mesh.AddTriangle(tri[0], tri[1], tri[2]);
+  mesh.ComputeNormals();
+  return mesh;
+}
+
+/// Collects the error messages a VTK object reports (and keeps them off the console).
+class ErrorObserver
+{
+public:
+  explicit ErrorObserver(vtkObject* object)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void* data)
+      {
+        if (data)
+          static_cast<ErrorObserver*>(self)->Messages += std::string(static_cast<const char*>(data)) + "\n";
+      });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
+  std::string Messages;
+
+private:
+  vtkNew<vtkCallbackCommand> Callback;
+};
+
+struct CommandResult
+{
+  int ExitCode = -1;
+  std::string Output; ///< stdout and stderr together
+};
+
+/// Runs the built `isr` tool with arguments (quoted for the shell).
+inline CommandResult RunIsr(const std::vector<std::string>& arguments)
+{
+  std::string command = "'" ISR_EXECUTABLE "'";
+  for (const auto& argument : arguments)
+  {
+    std::string quoted = "'";
+    for (const char c : argument)
+      quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    command += " " + quoted + "'";
+  }
+  command += " 2>&1";
+  CommandResult result;
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe)
+    return result;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0)
+    result.Output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.ExitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+}
+
+#endif

@@ -1,0 +1,56 @@
+// The `isr` command line tool: demo scenes, conversion, inspection, verification, benchmarks.
+#include "isrCommands.h"
+
+#include <cstring>
+#include <exception>
+#include <iostream>
+
+namespace
+{
+const char* Usage = R"(usage: isr COMMAND [ARGS]
+
+commands:
+  demo OUTDIR [--timesteps N] [--size small|medium|large] [--seed S] [--no-proxies]
+      write a synthetic stented coronary artery scene (OUTDIR/scene.isr)
+  convert INPUT... -o OUTDIR [--element NAME] [--variant NAME] [--proxy-fraction F]
+      convert .vtp .vtu .vtk .stl .ply .obj meshes and .pvd series into an ISR scene
+  info FILE
+      print a BIN header or a scene summary as JSON
+  verify SCENE
+      check every file of a scene; exit 1 with a list of problems
+  bench SUITE [--json] [--size small|medium|large]
+      run a benchmark suite (read)
+
+Run 'isr COMMAND --help' for the options of one command.
+)";
+}
+
+int main(int argc, char** argv)
+{
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
+  {
+    std::cout << Usage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try
+  {
+    if (command == "demo")
+      return isrDemo(argc - 2, argv + 2);
+    if (command == "convert")
+      return isrConvert(argc - 2, argv + 2);
+    if (command == "info")
+      return isrInfo(argc - 2, argv + 2);
+    if (command == "verify")
+      return isrVerify(argc - 2, argv + 2);
+    if (command == "bench")
+      return isrBench(argc - 2, argv + 2);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "isr " << command << ": " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "isr: unknown command '" << command << "'\n\n" << Usage;
+  return 2;
+}

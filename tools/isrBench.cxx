@@ -1,0 +1,96 @@
+#include "isrBench.h"
+
+#include "isrArguments.h"
+#include "isrCommands.h"
+
+#include "vtkISRJson.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <unistd.h>
+
+void isrBenchContext::Report(
+  const std::string& suite, const std::string& metric, double value, const std::string& unit) const
+{
+  if (this->Json)
+  {
+    vtkISRJson line = vtkISRJson::MakeObject();
+    line.Set("suite", suite);
+    line.Set("metric", metric);
+    line.Set("value", value);
+    line.Set("unit", unit);
+    std::cout << line.DumpCompact() << std::endl;
+  }
+  else
+  {
+    std::cout << std::left << std::setw(12) << suite << std::setw(28) << metric << std::right << std::setw(14)
+              << std::setprecision(4) << value << " " << unit << std::endl;
+  }
+}
+
+double isrMedianMs(int repeats, const std::function<void()>& run)
+{
+  run();
+  std::vector<double> times;
+  for (int i = 0; i < std::max(1, repeats); ++i)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    run();
+    times.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+int isrBench(int argc, char** argv)
+{
+  const isrArguments args(argc, argv, { "size", "repeats", "workdir" }, { "json", "keep", "help" });
+  static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead } };
+  if (args.Flag("help") || args.Positional.size() != 1 || !suites.count(args.Positional[0]))
+  {
+    std::cerr << "usage: isr bench SUITE [--json] [--size small|medium|large] [--repeats N] [--workdir DIR] "
+                 "[--keep]\n"
+                 "suites:";
+    for (const auto& suite : suites)
+      std::cerr << " " << suite.first;
+    std::cerr << "\n";
+    return args.Flag("help") ? 0 : 2;
+  }
+  isrBenchContext context;
+  context.Json = args.Flag("json");
+  context.Size = args.Get("size", "large");
+  context.Repeats = static_cast<int>(args.GetInteger("repeats", 5, 1, 1000));
+  namespace fs = std::filesystem;
+  const bool ownDirectory = !args.Has("workdir");
+  if (ownDirectory)
+  {
+    std::string pattern = (fs::temp_directory_path() / "isr-bench-XXXXXX").string();
+    if (!::mkdtemp(pattern.data()))
+      throw std::runtime_error("cannot create a scratch directory in " + fs::temp_directory_path().string());
+    context.WorkDirectory = pattern;
+  }
+  else
+  {
+    context.WorkDirectory = args.Get("workdir");
+    fs::create_directories(context.WorkDirectory);
+  }
+  int result = 1;
+  try
+  {
+    result = suites.at(args.Positional[0])(context);
+  }
+  catch (...)
+  {
+    if (ownDirectory && !args.Flag("keep"))
+      fs::remove_all(context.WorkDirectory);
+    throw;
+  }
+  if (ownDirectory && !args.Flag("keep"))
+    fs::remove_all(context.WorkDirectory);
+  return result;
+}

@@ -1,0 +1,32 @@
+/**
+ * @brief   The `isr bench` harness: suites print figures as JSON lines or a table.
+ *
+ * Absolute times on a shared machine are noisy, so every suite measures its subject and its
+ * baseline in the same process, on the same data, repeatedly, and reports medians and ratios.
+ */
+#ifndef isrBench_h
+#define isrBench_h
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+struct isrBenchContext
+{
+  bool Json = false;
+  std::string Size = "large";
+  int Repeats = 5;
+  std::string WorkDirectory; ///< scratch space, removed afterwards unless --keep
+
+  /// Prints one figure: {"suite":..,"metric":..,"value":..,"unit":..}.
+  void Report(
+    const std::string& suite, const std::string& metric, double value, const std::string& unit) const;
+};
+
+/// Median wall time in milliseconds of `repeats` runs of `run` (after one warm-up run).
+double isrMedianMs(int repeats, const std::function<void()>& run);
+
+int isrBenchRead(const isrBenchContext& context);
+
+#endif

@@ -1,0 +1,351 @@
+// `isr convert`: meshes VTK can read and .pvd series -> BIN files + a scene with cached limits.
+#include "isrArguments.h"
+#include "isrCommands.h"
+#include "isrMeshImport.h"
+#include "isrProgress.h"
+
+#include "vtkISRBinWriter.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneVerify.h"
+
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <mutex>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+/// One element's input: a file per time step (a single file for static inputs).
+struct ElementSource
+{
+  std::string Name;
+  std::vector<double> Times;
+  std::vector<std::string> Files;
+};
+
+std::string Lower(std::string s)
+{
+  std::transform(
+    s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::vector<ElementSource> CollectSources(
+  const std::vector<std::string>& inputs, const std::vector<std::string>& names)
+{
+  std::vector<ElementSource> sources;
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+  {
+    const std::string& input = inputs[i];
+    const std::string stem = isrMeshImport::SanitizeName(fs::path(input).stem().string());
+    if (Lower(fs::path(input).extension().string()) != ".pvd")
+    {
+      sources.push_back({ stem, { 0.0 }, { input } });
+      continue;
+    }
+    std::map<int, ElementSource> parts;
+    for (const auto& entry : isrMeshImport::ReadCollection(input))
+    {
+      ElementSource& part = parts[entry.Part];
+      part.Times.push_back(entry.Time);
+      part.Files.push_back(entry.File);
+    }
+    for (auto& [part, source] : parts)
+    {
+      source.Name = parts.size() == 1 ? stem : stem + "_" + std::to_string(part);
+      // ParaView sorts a collection by time: do the same, and refuse duplicates.
+      std::vector<std::size_t> order(source.Times.size());
+      for (std::size_t k = 0; k < order.size(); ++k)
+        order[k] = k;
+      std::stable_sort(order.begin(), order.end(),
+        [&](std::size_t a, std::size_t b) { return source.Times[a] < source.Times[b]; });
+      ElementSource sorted{ source.Name, {}, {} };
+      for (const std::size_t k : order)
+      {
+        if (!sorted.Times.empty() && sorted.Times.back() == source.Times[k])
+          throw std::runtime_error(input + ": two data sets of part " + std::to_string(part) + " at time " +
+                                   std::to_string(source.Times[k]));
+        sorted.Times.push_back(source.Times[k]);
+        sorted.Files.push_back(source.Files[k]);
+      }
+      sources.push_back(sorted);
+    }
+  }
+  if (!names.empty())
+  {
+    if (names.size() != sources.size())
+      throw std::runtime_error("--element: " + std::to_string(names.size()) + " names for " +
+                               std::to_string(sources.size()) + " elements in the inputs");
+    for (std::size_t i = 0; i < names.size(); ++i)
+      sources[i].Name = names[i];
+  }
+  return sources;
+}
+
+std::vector<double> CommonTimes(const std::vector<ElementSource>& sources)
+{
+  std::vector<double> times{ 0.0 };
+  for (const auto& source : sources)
+  {
+    if (source.Times.size() <= 1)
+      continue;
+    if (times.size() > 1 && times != source.Times)
+      throw std::runtime_error("element \"" + source.Name + "\" has other time steps than the other series");
+    times = source.Times;
+  }
+  return times;
+}
+
+struct RangeMap
+{
+  std::mutex Mutex;
+  std::map<std::string, std::pair<double, double>> Ranges;
+  std::map<std::string, std::vector<std::string>> Elements;
+
+  void Add(const std::string& element, const isrMeshImport::Attribute& attribute)
+  {
+    float low = std::numeric_limits<float>::infinity(), high = -low;
+    for (const float v : attribute.Values)
+    {
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    auto it = this->Ranges.find(attribute.Name);
+    if (it == this->Ranges.end())
+      this->Ranges[attribute.Name] = { low, high };
+    else
+      it->second = { std::min<double>(it->second.first, low), std::max<double>(it->second.second, high) };
+    auto& on = this->Elements[attribute.Name];
+    if (std::find(on.begin(), on.end(), element) == on.end())
+      on.push_back(element);
+  }
+};
+
+void WriteImported(const isrMeshImport::ImportedMesh& mesh, const std::string& path)
+{
+  vtkISRBinWriter::WriteMesh(path, mesh.Mesh.View());
+  for (const auto& attribute : mesh.Attributes)
+  {
+    vtkISRBinWriter::WriteAttribute(vtkISRScene::AttributePath(path, attribute.Name), attribute.Name,
+      attribute.Values.data(), attribute.Values.size());
+  }
+}
+
+/// A static input is shared by every time step: link its files instead of writing copies.
+void LinkOrCopy(const std::string& from, const std::string& to)
+{
+  std::error_code error;
+  fs::remove(to, error);
+  fs::create_hard_link(from, to, error);
+  if (error)
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+/// Merges the conversion into an existing scene of the output folder (another variant).
+vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh)
+{
+  vtkISRScene existing = vtkISRScene::Load(scenePath);
+  if (existing.Elements.size() != fresh.Elements.size())
+    throw std::runtime_error(scenePath + ": has " + std::to_string(existing.Elements.size()) +
+                             " elements, this conversion gives " + std::to_string(fresh.Elements.size()) +
+                             ": every variant needs the same elements (convert into another folder)");
+  for (const auto& element : fresh.Elements)
+    if (existing.FindElement(element.Name) < 0)
+      throw std::runtime_error(
+        scenePath + ": has no element \"" + element.Name + "\" (every variant needs the same elements)");
+  if (existing.TimeSteps.size() != fresh.TimeSteps.size())
+    throw std::runtime_error(scenePath + ": has " + std::to_string(existing.TimeSteps.size()) +
+                             " time steps, this conversion gives " + std::to_string(fresh.TimeSteps.size()));
+  for (std::size_t t = 0; t < fresh.TimeSteps.size(); ++t)
+    if (existing.TimeSteps[t].Time != fresh.TimeSteps[t].Time)
+      throw std::runtime_error(scenePath + ": time step " + std::to_string(t) + " has another time");
+  if (existing.MeshPattern != fresh.MeshPattern || existing.ProxyPattern != fresh.ProxyPattern)
+    throw std::runtime_error(
+      scenePath + ": uses other file patterns (or proxies differ) than isr convert writes");
+  if (existing.FindVariant(fresh.Variants[0]) < 0)
+    existing.Variants.push_back(fresh.Variants[0]);
+  for (const auto& attribute : fresh.Attributes)
+  {
+    const int a = existing.FindAttribute(attribute.Name);
+    if (a < 0)
+    {
+      existing.Attributes.push_back(attribute);
+      continue;
+    }
+    auto& old = existing.Attributes[a];
+    if (old.HasRange)
+      old.Range = { { std::min(old.Range[0], attribute.Range[0]),
+        std::max(old.Range[1], attribute.Range[1]) } };
+    for (const auto& e : attribute.Elements)
+      if (!old.Elements.empty() &&
+          std::find(old.Elements.begin(), old.Elements.end(), e) == old.Elements.end())
+        old.Elements.push_back(e);
+  }
+  return existing;
+}
+}
+
+int isrConvert(int argc, char** argv)
+{
+  const isrArguments args(
+    argc, argv, { "o", "output", "variant", "proxy-fraction", "threads", "name" }, { "help" }, { "element" });
+  std::vector<std::string> inputs;
+  std::string output = args.Get("output", args.Get("o"));
+  for (std::size_t i = 0; i < args.Positional.size(); ++i)
+  {
+    if (args.Positional[i] == "-o" && i + 1 < args.Positional.size())
+      output = args.Positional[++i];
+    else
+      inputs.push_back(args.Positional[i]);
+  }
+  if (args.Flag("help") || inputs.empty() || output.empty())
+  {
+    std::cerr << "usage: isr convert INPUT... -o OUTDIR [--element NAME]... [--variant NAME] "
+                 "[--proxy-fraction F] [--name TEXT] [--threads N]\n"
+                 "  INPUT: .vtp .vtu .vts .vtr .vti .vtk .stl .ply .obj, or a .pvd time series\n"
+                 "  Each input (each part of a .pvd) becomes one element; a single-file input is the\n"
+                 "  same at every time step of the series. Converting into a folder that already has\n"
+                 "  a scene.isr adds (or replaces) the variant.\n";
+    return args.Flag("help") ? 0 : 2;
+  }
+  const double fraction = args.GetNumber("proxy-fraction", 0.1, 0.0, 1.0);
+  const int threads = static_cast<int>(args.GetInteger("threads", 2, 1, 64));
+  std::vector<std::string> names;
+  for (const auto& list : args.GetAll("element"))
+  {
+    std::size_t start = 0;
+    while (start <= list.size())
+    {
+      const std::size_t comma = std::min(list.find(',', start), list.size());
+      names.push_back(list.substr(start, comma - start));
+      start = comma + 1;
+    }
+  }
+
+  const std::vector<ElementSource> sources = CollectSources(inputs, names);
+  const std::vector<double> times = CommonTimes(sources);
+
+  vtkISRScene scene;
+  scene.Name = args.Get("name", fs::path(output).filename().string());
+  scene.Variants = { args.Get("variant", "default") };
+  for (const auto& source : sources)
+    scene.Elements.push_back({ source.Name, { { 0.8, 0.8, 0.8 } }, 0.3, 30.0 });
+  for (std::size_t t = 0; t < times.size(); ++t)
+    scene.TimeSteps.push_back({ static_cast<std::int64_t>(t), times[t] });
+  scene.MeshPattern = "{variant}/{element}/{element}_{timestep:04}.bin";
+  if (fraction > 0.0)
+    scene.ProxyPattern = "{variant}/{element}/{element}_{timestep:04}.proxy.bin";
+  scene.Directory = output;
+  scene.Validate();
+
+  for (const auto& element : scene.Elements)
+    fs::create_directories(fs::path(output) / scene.Variants[0] / element.Name);
+
+  // One job per distinct input file; static inputs are written once and linked.
+  struct Job
+  {
+    int Element, TimeStep;
+  };
+  std::vector<Job> jobs;
+  for (int e = 0; e < static_cast<int>(sources.size()); ++e)
+  {
+    const int steps = sources[e].Files.size() == 1 ? 1 : static_cast<int>(times.size());
+    for (int t = 0; t < steps; ++t)
+      jobs.push_back({ e, t });
+  }
+  RangeMap ranges;
+  std::atomic<std::size_t> done{ 0 };
+  std::mutex errorMutex;
+  std::string firstError;
+  isrProgress progress("isr convert");
+  std::mutex progressMutex;
+  vtkISRSceneVerify::ParallelFor(jobs.size(), threads,
+    [&](std::size_t j)
+    {
+      const Job& job = jobs[j];
+      const ElementSource& source = sources[job.Element];
+      const std::string& input = source.Files[job.TimeStep];
+      try
+      {
+        vtkSmartPointer<vtkPolyData> surface = isrMeshImport::ReadSurface(input);
+        const isrMeshImport::ImportedMesh mesh = isrMeshImport::ToBuffers(surface, input);
+        const std::string meshPath = scene.MeshPath(0, job.Element, job.TimeStep);
+        WriteImported(mesh, meshPath);
+        for (const auto& attribute : mesh.Attributes)
+          ranges.Add(source.Name, attribute);
+        if (scene.HasProxies())
+          WriteImported(isrMeshImport::MakeProxy(surface, mesh, fraction, input),
+            scene.ProxyPath(0, job.Element, job.TimeStep));
+        if (source.Files.size() == 1)
+        {
+          for (int t = 1; t < static_cast<int>(times.size()); ++t)
+          {
+            for (const bool proxy : { false, true })
+            {
+              if (proxy && !scene.HasProxies())
+                continue;
+              const std::string from = proxy ? scene.ProxyPath(0, job.Element, 0) : meshPath;
+              const std::string to =
+                proxy ? scene.ProxyPath(0, job.Element, t) : scene.MeshPath(0, job.Element, t);
+              LinkOrCopy(from, to);
+              for (const auto& attribute : mesh.Attributes)
+                LinkOrCopy(vtkISRScene::AttributePath(from, attribute.Name),
+                  vtkISRScene::AttributePath(to, attribute.Name));
+            }
+          }
+        }
+      }
+      catch (const std::exception& e)
+      {
+        std::lock_guard<std::mutex> lock(errorMutex);
+        if (firstError.empty())
+          firstError = e.what();
+      }
+      const double fractionDone = static_cast<double>(++done) / jobs.size();
+      std::lock_guard<std::mutex> lock(progressMutex);
+      progress(fractionDone);
+    });
+  if (!firstError.empty())
+    throw std::runtime_error(firstError);
+
+  // An element carries an attribute only if every one of its time steps has it.
+  for (const auto& [name, range] : ranges.Ranges)
+  {
+    vtkISRScene::Attribute attribute;
+    attribute.Name = name;
+    attribute.HasRange = true;
+    attribute.Range = { { range.first, range.second } };
+    attribute.Elements = ranges.Elements[name];
+    if (attribute.Elements.size() == scene.Elements.size())
+      attribute.Elements.clear();
+    scene.Attributes.push_back(attribute);
+  }
+  for (const auto& attribute : scene.Attributes)
+    for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+      if (scene.ElementHasAttribute(e, scene.FindAttribute(attribute.Name)))
+        for (int t = 0; t < static_cast<int>(times.size()); ++t)
+          if (!fs::exists(vtkISRScene::AttributePath(scene.MeshPath(0, e, t), attribute.Name)))
+            throw std::runtime_error(sources[e].Files[std::min<std::size_t>(t, sources[e].Files.size() - 1)] +
+                                     ": has no point array \"" + attribute.Name +
+                                     "\" that other time steps of element \"" + scene.Elements[e].Name +
+                                     "\" have");
+
+  const std::string scenePath = (fs::path(output) / "scene.isr").string();
+  if (fs::exists(scenePath))
+  {
+    scene = MergeInto(scenePath, scene);
+  }
+  vtkISRSceneVerify::ReadLimits(scene, threads);
+  scene.Save(scenePath);
+  std::cout << scenePath << "\n";
+  return 0;
+}

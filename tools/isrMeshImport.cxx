@@ -1,0 +1,356 @@
+#include "isrMeshImport.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkGenericDataObjectReader.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkQuadricDecimation.h"
+#include "vtkSTLReader.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkTriangleFilter.h"
+#include "vtkXMLDataElement.h"
+#include "vtkXMLDataParser.h"
+#include "vtkXMLGenericDataObjectReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace
+{
+std::string Lowercase(std::string s)
+{
+  std::transform(
+    s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+/// Collects VTK error messages of one algorithm so they can be reported with the file name.
+class ErrorCatcher
+{
+public:
+  explicit ErrorCatcher(vtkObject* object)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void* data)
+      {
+        auto* catcher = static_cast<ErrorCatcher*>(self);
+        if (catcher->Message.empty() && data)
+          catcher->Message = static_cast<const char*>(data);
+      });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
+  std::string Message;
+
+private:
+  vtkNew<vtkCallbackCommand> Callback;
+};
+
+vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
+{
+  const std::string ext = Lowercase(std::filesystem::path(path).extension().string());
+  if (ext == ".vtp" || ext == ".vtu" || ext == ".vts" || ext == ".vtr" || ext == ".vti")
+  {
+    auto reader = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (ext == ".vtk")
+  {
+    auto reader = vtkSmartPointer<vtkGenericDataObjectReader>::New();
+    reader->SetFileName(path.c_str());
+    reader->ReadAllScalarsOn();
+    reader->ReadAllVectorsOn();
+    reader->ReadAllNormalsOn();
+    reader->ReadAllFieldsOn();
+    return reader;
+  }
+  if (ext == ".stl")
+  {
+    auto reader = vtkSmartPointer<vtkSTLReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (ext == ".ply")
+  {
+    auto reader = vtkSmartPointer<vtkPLYReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (ext == ".obj")
+  {
+    auto reader = vtkSmartPointer<vtkOBJReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  throw std::runtime_error(path + ": unsupported extension \"" + ext +
+                           "\" (supported: .vtp .vtu .vts .vtr .vti .vtk .stl .ply .obj, and .pvd series)");
+}
+
+template<typename Filter>
+void Run(Filter* filter, const std::string& path, const char* what)
+{
+  ErrorCatcher errors(filter);
+  filter->Update();
+  if (!errors.Message.empty())
+    throw std::runtime_error(path + ": " + what + ": " + errors.Message);
+}
+
+bool IsInternalArray(const char* name)
+{
+  if (!name)
+    return false;
+  const std::string n = name;
+  return n == "vtkGhostType" || n == "vtkValidPointMask" || n == "vtkOriginalPointIds" || n == "Normals";
+}
+}
+
+std::string isrMeshImport::SanitizeName(const std::string& name)
+{
+  std::string out;
+  for (const char c : name)
+  {
+    const bool bad = c == '/' || c == '\\' || c == '{' || c == '}' || c == '.' || c == ' ' ||
+                     static_cast<unsigned char>(c) < 0x20;
+    out += bad ? '_' : c;
+  }
+  if (out.size() > 63)
+    out.resize(63);
+  if (out.empty())
+    out = "attribute";
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> isrMeshImport::ReadSurface(const std::string& path)
+{
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error(path + ": no such file");
+  auto reader = MakeReader(path);
+  {
+    ErrorCatcher errors(reader);
+    reader->Update();
+    if (!errors.Message.empty())
+      throw std::runtime_error(path + ": cannot read: " + errors.Message);
+  }
+  vtkDataObject* data = reader->GetOutputDataObject(0);
+  auto* dataSet = vtkDataSet::SafeDownCast(data);
+  if (!dataSet)
+    throw std::runtime_error(path + ": not a single data set (multiblock data: convert each block)");
+  if (dataSet->GetNumberOfPoints() == 0)
+    throw std::runtime_error(path + ": the file holds no points");
+
+  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(dataSet);
+  if (!surface)
+  {
+    vtkNew<vtkDataSetSurfaceFilter> extract;
+    extract->SetInputData(dataSet);
+    Run(extract.Get(), path, "surface extraction");
+    surface = extract->GetOutput();
+  }
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surface);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  Run(triangulate.Get(), path, "triangulation");
+  vtkSmartPointer<vtkPolyData> triangles = triangulate->GetOutput();
+  if (triangles->GetNumberOfPolys() == 0)
+    throw std::runtime_error(path + ": no surface triangles (lines or points only)");
+
+  vtkDataArray* normals = triangles->GetPointData()->GetNormals();
+  if (normals && normals->GetNumberOfComponents() == 3)
+  {
+    return triangles;
+  }
+  vtkNew<vtkPolyDataNormals> computeNormals;
+  computeNormals->SetInputData(triangles);
+  computeNormals->SplittingOff();
+  computeNormals->ConsistencyOn();
+  computeNormals->ComputePointNormalsOn();
+  computeNormals->ComputeCellNormalsOff();
+  Run(computeNormals.Get(), path, "normal computation");
+  return computeNormals->GetOutput();
+}
+
+isrMeshImport::ImportedMesh isrMeshImport::ToBuffers(vtkPolyData* surface, const std::string& source)
+{
+  ImportedMesh out;
+  const vtkIdType n = surface->GetNumberOfPoints();
+  if (n > static_cast<vtkIdType>(vtkISRBinFormat::MaxVertexCount))
+    throw std::runtime_error(source + ": too many vertices for a BIN file");
+  out.Mesh.Positions.resize(3 * static_cast<std::size_t>(n));
+  out.Mesh.Normals.resize(3 * static_cast<std::size_t>(n));
+  vtkDataArray* normals = surface->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3], nrm[3] = { 0, 0, 1 };
+    surface->GetPoint(i, p);
+    if (normals)
+      normals->GetTuple(i, nrm);
+    const double length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    for (int c = 0; c < 3; ++c)
+    {
+      if (!std::isfinite(p[c]))
+        throw std::runtime_error(source + ": point " + std::to_string(i) + " has a non-finite coordinate");
+      out.Mesh.Positions[3 * i + c] = static_cast<float>(p[c]);
+      out.Mesh.Normals[3 * i + c] =
+        length > 0 && std::isfinite(length) ? static_cast<float>(nrm[c] / length) : (c == 2 ? 1.0f : 0.0f);
+    }
+  }
+  vtkCellArray* polys = surface->GetPolys();
+  out.Mesh.Indices.reserve(3 * static_cast<std::size_t>(polys->GetNumberOfCells()));
+  auto it = vtk::TakeSmartPointer(polys->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    if (size != 3)
+      continue; // the triangle filter leaves none, but never write a wrong topology
+    for (int k = 0; k < 3; ++k)
+      out.Mesh.Indices.push_back(static_cast<std::uint32_t>(ids[k]));
+  }
+
+  vtkPointData* pd = surface->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    if (!array || array == normals || IsInternalArray(array->GetName()))
+      continue;
+    const std::string base = SanitizeName(array->GetName() ? array->GetName() : "array_" + std::to_string(a));
+    const int components = array->GetNumberOfComponents();
+    auto add = [&](const std::string& name, auto value)
+    {
+      Attribute attribute;
+      attribute.Name = SanitizeName(name);
+      attribute.Values.resize(static_cast<std::size_t>(n));
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const double v = value(i);
+        if (!std::isfinite(v))
+          throw std::runtime_error(
+            source + ": point array \"" + base + "\" has a non-finite value at point " + std::to_string(i));
+        attribute.Values[static_cast<std::size_t>(i)] = static_cast<float>(v);
+      }
+      out.Attributes.push_back(std::move(attribute));
+    };
+    if (components == 1)
+    {
+      add(base, [&](vtkIdType i) { return array->GetComponent(i, 0); });
+      continue;
+    }
+    for (int c = 0; c < components; ++c)
+      add(base + "_" + std::to_string(c), [&](vtkIdType i) { return array->GetComponent(i, c); });
+    add(base + "_magnitude",
+      [&](vtkIdType i)
+      {
+        double sum = 0;
+        for (int c = 0; c < components; ++c)
+          sum += array->GetComponent(i, c) * array->GetComponent(i, c);
+        return std::sqrt(sum);
+      });
+  }
+  for (std::size_t i = 0; i < out.Attributes.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (out.Attributes[i].Name == out.Attributes[j].Name)
+        throw std::runtime_error(
+          source + ": two point arrays map to the attribute name \"" + out.Attributes[i].Name + "\"");
+  return out;
+}
+
+isrMeshImport::ImportedMesh isrMeshImport::MakeProxy(
+  vtkPolyData* surface, const ImportedMesh& full, double fraction, const std::string& source)
+{
+  // Tiny meshes are their own proxies: decimating them gains nothing and can collapse them.
+  if (surface->GetNumberOfPolys() < 200 || fraction >= 1.0)
+    return full;
+  vtkNew<vtkPolyData> geometry;
+  geometry->SetPoints(surface->GetPoints());
+  geometry->SetPolys(surface->GetPolys());
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputData(geometry);
+  decimate->SetTargetReduction(1.0 - fraction);
+  decimate->VolumePreservationOn();
+  Run(decimate.Get(), source, "decimation");
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(decimate->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOn();
+  Run(normals.Get(), source, "proxy normals");
+  vtkPolyData* reduced = normals->GetOutput();
+
+  vtkNew<vtkPolyData> noArrays;
+  noArrays->ShallowCopy(reduced);
+  ImportedMesh proxy = ToBuffers(noArrays, source + " (proxy)");
+  proxy.Attributes.clear();
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(surface);
+  locator->BuildLocator();
+  std::vector<vtkIdType> nearest(static_cast<std::size_t>(reduced->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < reduced->GetNumberOfPoints(); ++i)
+    nearest[static_cast<std::size_t>(i)] = locator->FindClosestPoint(reduced->GetPoint(i));
+  for (const Attribute& attribute : full.Attributes)
+  {
+    Attribute mapped{ attribute.Name, {} };
+    mapped.Values.reserve(nearest.size());
+    for (const vtkIdType id : nearest)
+      mapped.Values.push_back(attribute.Values[static_cast<std::size_t>(id)]);
+    proxy.Attributes.push_back(std::move(mapped));
+  }
+  return proxy;
+}
+
+std::vector<isrMeshImport::CollectionEntry> isrMeshImport::ReadCollection(const std::string& pvdPath)
+{
+  if (!std::filesystem::is_regular_file(pvdPath))
+    throw std::runtime_error(pvdPath + ": no such file");
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(pvdPath.c_str());
+  {
+    ErrorCatcher errors(parser);
+    if (!parser->Parse() || !errors.Message.empty())
+      throw std::runtime_error(
+        pvdPath + ": not a valid XML collection" + (errors.Message.empty() ? "" : ": " + errors.Message));
+  }
+  vtkXMLDataElement* root = parser->GetRootElement();
+  if (!root || std::string(root->GetName()) != "VTKFile" || !root->GetAttribute("type") ||
+      std::string(root->GetAttribute("type")) != "Collection")
+    throw std::runtime_error(pvdPath + ": not a VTKFile of type Collection");
+  vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
+  if (!collection)
+    throw std::runtime_error(pvdPath + ": no <Collection> element");
+  const std::filesystem::path folder = std::filesystem::path(pvdPath).parent_path();
+  std::vector<CollectionEntry> entries;
+  for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i)
+  {
+    vtkXMLDataElement* dataSet = collection->GetNestedElement(i);
+    if (std::string(dataSet->GetName()) != "DataSet")
+      continue;
+    const char* file = dataSet->GetAttribute("file");
+    if (!file)
+      throw std::runtime_error(pvdPath + ": DataSet " + std::to_string(i) + " has no file attribute");
+    CollectionEntry entry{ 0.0, 0, (folder / file).lexically_normal().string() };
+    double time = 0;
+    if (dataSet->GetScalarAttribute("timestep", time))
+      entry.Time = time;
+    int part = 0;
+    if (dataSet->GetScalarAttribute("part", part))
+      entry.Part = part;
+    if (!std::isfinite(entry.Time))
+      throw std::runtime_error(pvdPath + ": DataSet " + std::to_string(i) + " has a non-finite timestep");
+    entries.push_back(entry);
+  }
+  if (entries.empty())
+    throw std::runtime_error(pvdPath + ": the collection lists no data sets");
+  return entries;
+}

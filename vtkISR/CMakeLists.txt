@@ -1,0 +1,23 @@
+set(classes
+  vtkISRBinFile
+  vtkISRBinFormat
+  vtkISRBinWriter
+  vtkISRChecksum
+  vtkISRDemoScene
+  vtkISRJson
+  vtkISRMappedFile
+  vtkISRMeshBuffer
+  vtkISRScene
+  vtkISRSceneVerify
+  vtkISRZeroCopy)
+
+vtk_module_add_module(ISR::Core
+  CLASSES ${classes})
+
+# Not part of the module: a shim that every executable links first (see the file's comment).
+add_library(isrExpatFix SHARED isrExpatReparseFix.cxx)
+set_target_properties(isrExpatFix PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib"
+  CXX_VISIBILITY_PRESET default)
+target_link_libraries(isrExpatFix PRIVATE ${CMAKE_DL_LIBS})
+install(TARGETS isrExpatFix LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

@@ -1,0 +1,284 @@
+#include "vtkISRBinFile.h"
+#include "vtkISRChecksum.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace
+{
+[[noreturn]] void Fail(const std::string& path, const std::string& what)
+{
+  throw std::runtime_error(path + ": " + what);
+}
+
+std::string FormatCount(std::uint64_t n)
+{
+  return std::to_string(n);
+}
+}
+
+std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path)
+{
+  return Open(path, OpenOptions());
+}
+
+namespace
+{
+/// Index of the first value >= limit, or count when there is none. A branch-free OR of the
+/// comparisons first: it vectorises with baseline SSE2 (an unsigned maximum does not), so the
+/// common, valid case is one fast pass.
+std::uint64_t FindIndexOutOfRange(const std::uint32_t* indices, std::uint64_t count, std::uint32_t limit)
+{
+  std::uint32_t any = 0;
+  for (std::uint64_t i = 0; i < count; ++i)
+  {
+    any |= static_cast<std::uint32_t>(indices[i] >= limit);
+  }
+  if (!any)
+  {
+    return count;
+  }
+  for (std::uint64_t i = 0; i < count; ++i)
+  {
+    if (indices[i] >= limit)
+    {
+      return i;
+    }
+  }
+  return count;
+}
+
+struct Descriptor
+{
+  int Fd;
+  ~Descriptor() { ::close(this->Fd); }
+};
+}
+
+std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path, const OpenOptions& options)
+{
+  std::uint64_t size = 0;
+  const Descriptor file{ vtkISRMappedFile::OpenDescriptor(path, size) };
+  std::shared_ptr<vtkISRBinFile> result(new vtkISRBinFile);
+  if (size < vtkISRBinFormat::HeaderSize)
+  {
+    Fail(path, "file is " + FormatCount(size) + " bytes, shorter than the 256-byte header");
+  }
+  vtkISRMappedFile::ReadExactly(
+    file.Fd, path, reinterpret_cast<std::uint8_t*>(&result->Header), sizeof(result->Header), 0);
+  std::string error;
+  if (!vtkISRBinFormat::ValidateHeader(result->Header, size, error))
+  {
+    Fail(path, error);
+  }
+  result->File = vtkISRMappedFile::FromDescriptor(file.Fd, path, size, options.Mode);
+  if (!options.CheckIndices || !result->IsMesh())
+  {
+    return result;
+  }
+
+  const std::uint64_t count = result->Header.TriangleCount * 3;
+  const auto vertexCount = static_cast<std::uint32_t>(result->Header.VertexCount);
+  std::uint64_t bad = count;
+  if (result->File->IsMapped() && count > 0)
+  {
+    // Touching mapped pages costs a page-table update each, more than copying the same bytes
+    // into huge pages; the copy is made in cache-sized chunks and validated while hot.
+    const std::uint64_t bytes = result->Header.Arrays[vtkISRBinFormat::SlotIndices].Size;
+    result->OwnedIndices = vtkISRMappedFile::AllocateBuffer(bytes);
+    auto* target = reinterpret_cast<std::uint32_t*>(result->OwnedIndices.get());
+    const std::uint64_t chunk = 64 * 1024; // indices per chunk (256 KiB)
+    for (std::uint64_t first = 0; first < count && bad == count; first += chunk)
+    {
+      const std::uint64_t n = std::min(chunk, count - first);
+      vtkISRMappedFile::ReadExactly(file.Fd, path, reinterpret_cast<std::uint8_t*>(target + first), n * 4,
+        result->Header.Arrays[vtkISRBinFormat::SlotIndices].Offset + first * 4);
+      const std::uint64_t local = FindIndexOutOfRange(target + first, n, vertexCount);
+      if (local < n)
+      {
+        bad = first + local;
+      }
+    }
+  }
+  else
+  {
+    bad = FindIndexOutOfRange(result->GetIndices(), count, vertexCount);
+  }
+  if (bad < count)
+  {
+    Fail(path, "indices array: index " + FormatCount(result->GetIndices()[bad]) + " at position " +
+                 FormatCount(bad) + " (triangle " + FormatCount(bad / 3) +
+                 ") is not below the vertex count " + FormatCount(vertexCount));
+  }
+  return result;
+}
+
+vtkISRBinFormat::Header vtkISRBinFile::ReadHeader(const std::string& path)
+{
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+  {
+    Fail(path, std::string("cannot open: ") + std::strerror(errno));
+  }
+  struct stat info;
+  vtkISRBinFormat::Header header{};
+  const bool statOk = ::fstat(fd, &info) == 0;
+  ssize_t got = 0;
+  if (statOk && S_ISREG(info.st_mode))
+  {
+    got = ::pread(fd, &header, sizeof(header), 0);
+  }
+  ::close(fd);
+  if (!statOk || !S_ISREG(info.st_mode))
+  {
+    Fail(path, "not a regular file");
+  }
+  if (got != static_cast<ssize_t>(sizeof(header)))
+  {
+    Fail(path, "file is " + FormatCount(static_cast<std::uint64_t>(info.st_size)) +
+                 " bytes, shorter than the 256-byte header");
+  }
+  std::string error;
+  if (!vtkISRBinFormat::ValidateHeader(header, static_cast<std::uint64_t>(info.st_size), error))
+  {
+    Fail(path, error);
+  }
+  return header;
+}
+
+const std::uint8_t* vtkISRBinFile::SlotData(std::uint32_t slot) const
+{
+  if (this->Header.Arrays[slot].Size == 0)
+  {
+    return nullptr;
+  }
+  return this->File->GetData() + this->Header.Arrays[slot].Offset;
+}
+
+std::shared_ptr<const void> vtkISRBinFile::GetIndicesOwner() const
+{
+  if (this->OwnedIndices)
+  {
+    return this->OwnedIndices;
+  }
+  return this->File;
+}
+
+const std::uint32_t* vtkISRBinFile::GetIndices() const
+{
+  if (this->OwnedIndices)
+  {
+    return reinterpret_cast<const std::uint32_t*>(this->OwnedIndices.get());
+  }
+  return reinterpret_cast<const std::uint32_t*>(this->SlotData(vtkISRBinFormat::SlotIndices));
+}
+
+const float* vtkISRBinFile::GetPositions() const
+{
+  return reinterpret_cast<const float*>(this->SlotData(vtkISRBinFormat::SlotPositions));
+}
+
+const float* vtkISRBinFile::GetNormals() const
+{
+  return reinterpret_cast<const float*>(this->SlotData(vtkISRBinFormat::SlotNormals));
+}
+
+const float* vtkISRBinFile::GetValues() const
+{
+  return reinterpret_cast<const float*>(this->SlotData(vtkISRBinFormat::SlotValues));
+}
+
+std::uint64_t vtkISRBinFile::GetPayloadBytes() const
+{
+  std::uint64_t total = 0;
+  for (const auto& ref : this->Header.Arrays)
+  {
+    total += ref.Size;
+  }
+  return total;
+}
+
+std::uint32_t vtkISRBinFile::ComputePayloadChecksum() const
+{
+  std::uint32_t crc = 0;
+  for (std::uint32_t slot = 0; slot < vtkISRBinFormat::SlotCount; ++slot)
+  {
+    if (const std::uint8_t* data = this->SlotData(slot))
+    {
+      crc = vtkISRChecksum::Crc32c(data, this->Header.Arrays[slot].Size, crc);
+    }
+  }
+  return crc;
+}
+
+bool vtkISRBinFile::VerifyPayload(std::vector<std::string>& problems) const
+{
+  const std::size_t before = problems.size();
+  const std::string& path = this->GetPath();
+  if (this->Header.Flags & vtkISRBinFormat::FlagPayloadChecksum)
+  {
+    const std::uint32_t actual = this->ComputePayloadChecksum();
+    if (actual != this->Header.PayloadChecksum)
+    {
+      problems.push_back(path + ": payload checksum: mismatch (the arrays are corrupt)");
+    }
+  }
+  const std::uint64_t n = this->Header.VertexCount;
+  if (this->IsMesh())
+  {
+    const float* p = this->GetPositions();
+    const float* nrm = this->GetNormals();
+    const double* b = this->Header.Bounds;
+    // Bounds are stored as float64 of float32 data: compare with the float32 rounding allowed.
+    bool nonFinite = false, outside = false, badNormal = false;
+    for (std::uint64_t i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const float v = p[3 * i + c];
+        if (!std::isfinite(v))
+        {
+          nonFinite = true;
+        }
+        else if (v < b[2 * c] || v > b[2 * c + 1])
+        {
+          outside = true;
+        }
+        if (!std::isfinite(nrm[3 * i + c]))
+        {
+          badNormal = true;
+        }
+      }
+    }
+    if (nonFinite)
+      problems.push_back(path + ": positions array: non-finite coordinates");
+    if (outside)
+      problems.push_back(path + ": positions array: points outside the header's bounds");
+    if (badNormal)
+      problems.push_back(path + ": normals array: non-finite components");
+  }
+  else
+  {
+    const float* v = this->GetValues();
+    bool nonFinite = false, outside = false;
+    for (std::uint64_t i = 0; i < n; ++i)
+    {
+      if (!std::isfinite(v[i]))
+        nonFinite = true;
+      else if (v[i] < this->Header.ValueRange[0] || v[i] > this->Header.ValueRange[1])
+        outside = true;
+    }
+    if (nonFinite)
+      problems.push_back(path + ": values array: non-finite values");
+    if (outside)
+      problems.push_back(path + ": values array: values outside the header's range");
+  }
+  return problems.size() == before;
+}

@@ -1,0 +1,76 @@
+/**
+ * @class   vtkISRBinFile
+ * @brief   An opened, validated ISR BIN file whose arrays are used in place.
+ *
+ * Open() maps the file, validates the header against the file size (vtkISRBinFormat) and, for
+ * meshes, checks every index against the vertex count in one pass, so that nothing downstream
+ * (VTK filters, OpenGL) can read past the positions. Positions, normals and values are never
+ * copied or touched on open. Errors throw std::runtime_error with "PATH: field: problem".
+ */
+#ifndef vtkISRBinFile_h
+#define vtkISRBinFile_h
+
+#include "vtkISRBinFormat.h"
+#include "vtkISRCoreModule.h"
+#include "vtkISRMappedFile.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+class VTKISRCORE_EXPORT vtkISRBinFile
+{
+public:
+  struct OpenOptions
+  {
+    vtkISRMappedFile::Mode Mode = vtkISRMappedFile::Mode::Map;
+    bool CheckIndices = true;
+  };
+
+  static std::shared_ptr<vtkISRBinFile> Open(const std::string& path);
+  static std::shared_ptr<vtkISRBinFile> Open(const std::string& path, const OpenOptions& options);
+
+  /// Reads and validates only the header (256 bytes and the file size): no mapping.
+  static vtkISRBinFormat::Header ReadHeader(const std::string& path);
+
+  const vtkISRBinFormat::Header& GetHeader() const { return this->Header; }
+  const std::string& GetPath() const { return this->File->GetPath(); }
+  const std::shared_ptr<vtkISRMappedFile>& GetMapping() const { return this->File; }
+  /// Owner of the indices: the validated copy, or the mapping when they were not copied.
+  std::shared_ptr<const void> GetIndicesOwner() const;
+
+  bool IsMesh() const { return this->Header.Kind == vtkISRBinFormat::KindMesh; }
+  bool IsAttribute() const { return this->Header.Kind == vtkISRBinFormat::KindAttribute; }
+  std::uint64_t GetVertexCount() const { return this->Header.VertexCount; }
+  std::uint64_t GetTriangleCount() const { return this->Header.TriangleCount; }
+  std::string GetAttributeName() const { return vtkISRBinFormat::AttributeName(this->Header); }
+
+  const std::uint32_t* GetIndices() const;
+  const float* GetPositions() const;
+  const float* GetNormals() const;
+  const float* GetValues() const;
+
+  /// Bytes of all arrays (what a cache accounts for this file).
+  std::uint64_t GetPayloadBytes() const;
+
+  /**
+   * Full check for `isr verify`: payload checksum (when the file has one), finite positions,
+   * normals and values, positions inside the header's bounds, values inside the header's range.
+   * Appends one message per problem to `problems`; returns true when there is none.
+   */
+  bool VerifyPayload(std::vector<std::string>& problems) const;
+
+  /// CRC32C over the arrays in slot order, as stored in PayloadChecksum.
+  std::uint32_t ComputePayloadChecksum() const;
+
+private:
+  vtkISRBinFile() = default;
+  const std::uint8_t* SlotData(std::uint32_t slot) const;
+
+  std::shared_ptr<vtkISRMappedFile> File;
+  std::shared_ptr<std::uint8_t> OwnedIndices;
+  vtkISRBinFormat::Header Header{};
+};
+
+#endif

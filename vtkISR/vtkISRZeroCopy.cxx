@@ -1,0 +1,160 @@
+#include "vtkISRZeroCopy.h"
+
+#include "vtkCellArray.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTypeInt32Array.h"
+
+#include <mutex>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace
+{
+struct LentPointers
+{
+  std::mutex Mutex;
+  std::unordered_multimap<const void*, std::shared_ptr<const void>> Owners;
+};
+
+LentPointers& Registry()
+{
+  // Never destroyed: VTK arrays in static objects may be freed after main returns.
+  static LentPointers* registry = new LentPointers;
+  return *registry;
+}
+
+void Lend(const void* pointer, const std::shared_ptr<const void>& owner)
+{
+  LentPointers& registry = Registry();
+  std::lock_guard<std::mutex> lock(registry.Mutex);
+  registry.Owners.emplace(pointer, owner);
+}
+
+void GiveBack(void* pointer)
+{
+  std::shared_ptr<const void> owner;
+  {
+    LentPointers& registry = Registry();
+    std::lock_guard<std::mutex> lock(registry.Mutex);
+    auto it = registry.Owners.find(pointer);
+    if (it == registry.Owners.end())
+    {
+      return;
+    }
+    owner = std::move(it->second);
+    registry.Owners.erase(it);
+  }
+  // `owner` is released here, outside the lock: unmapping can take a while.
+}
+
+template<typename ArrayT, typename ValueT>
+void LendTo(ArrayT* array, const std::shared_ptr<const void>& owner, const ValueT* data, std::uint64_t count)
+{
+  if (count == 0)
+  {
+    return;
+  }
+  Lend(data, owner);
+  array->SetArray(const_cast<ValueT*>(data), static_cast<vtkIdType>(count), 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+  array->SetArrayFreeFunction(&GiveBack);
+}
+
+/// Triangle offsets 0, 3, 6, ... are the same for every mesh: share one growing table.
+std::shared_ptr<const std::vector<std::int32_t>> TriangleOffsets(std::uint64_t triangles)
+{
+  static std::mutex mutex;
+  static std::shared_ptr<const std::vector<std::int32_t>> table;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (!table || table->size() < triangles + 1)
+  {
+    auto grown = std::make_shared<std::vector<std::int32_t>>(std::max<std::uint64_t>(triangles + 1, 1024));
+    for (std::size_t i = 0; i < grown->size(); ++i)
+    {
+      (*grown)[i] = static_cast<std::int32_t>(3 * i);
+    }
+    table = std::move(grown);
+  }
+  return table;
+}
+}
+
+vtkSmartPointer<vtkFloatArray> vtkISRZeroCopy::WrapFloats(const std::shared_ptr<const void>& owner,
+  const float* data, std::uint64_t tuples, int components, const char* name)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetNumberOfComponents(components);
+  LendTo(array.Get(), owner, data, tuples * static_cast<std::uint64_t>(components));
+  array->SetName(name);
+  return array;
+}
+
+vtkSmartPointer<vtkTypeInt32Array> vtkISRZeroCopy::WrapInt32(
+  const std::shared_ptr<const void>& owner, const std::int32_t* data, std::uint64_t count)
+{
+  auto array = vtkSmartPointer<vtkTypeInt32Array>::New();
+  LendTo(array.Get(), owner, data, count);
+  return array;
+}
+
+vtkSmartPointer<vtkFloatArray> vtkISRZeroCopy::MakeAttributeArray(
+  const std::shared_ptr<vtkISRBinFile>& attribute)
+{
+  const std::string name = attribute->GetAttributeName();
+  return WrapFloats(
+    attribute->GetMapping(), attribute->GetValues(), attribute->GetVertexCount(), 1, name.c_str());
+}
+
+vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyData(
+  const std::shared_ptr<vtkISRBinFile>& mesh, const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes)
+{
+  if (!mesh->IsMesh())
+  {
+    throw std::runtime_error(mesh->GetPath() + ": kind: an attribute file where a mesh was expected");
+  }
+  const std::uint64_t vertices = mesh->GetVertexCount();
+  const std::uint64_t triangles = mesh->GetTriangleCount();
+  const auto& mapping = mesh->GetMapping();
+
+  auto positions = WrapFloats(mapping, mesh->GetPositions(), vertices, 3, "Points");
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(positions);
+
+  auto offsetsTable = TriangleOffsets(triangles);
+  auto offsets = WrapInt32(offsetsTable, offsetsTable->data(), triangles + 1);
+  auto connectivity = WrapInt32(
+    mesh->GetIndicesOwner(), reinterpret_cast<const std::int32_t*>(mesh->GetIndices()), triangles * 3);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
+
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->SetNormals(WrapFloats(mapping, mesh->GetNormals(), vertices, 3, "Normals"));
+
+  for (const auto& attribute : attributes)
+  {
+    if (!attribute->IsAttribute())
+    {
+      throw std::runtime_error(attribute->GetPath() + ": kind: a mesh file where an attribute was expected");
+    }
+    if (attribute->GetVertexCount() != vertices)
+    {
+      throw std::runtime_error(
+        attribute->GetPath() + ": vertex count: " + std::to_string(attribute->GetVertexCount()) +
+        " values for a mesh of " + std::to_string(vertices) + " vertices (" + mesh->GetPath() + ")");
+    }
+    output->GetPointData()->AddArray(MakeAttributeArray(attribute));
+  }
+  return output;
+}
+
+std::size_t vtkISRZeroCopy::GetLentCount()
+{
+  LentPointers& registry = Registry();
+  std::lock_guard<std::mutex> lock(registry.Mutex);
+  return registry.Owners.size();
+}

@@ -1,0 +1,52 @@
+/**
+ * @class   vtkISRZeroCopy
+ * @brief   Wraps arrays of a vtkISRBinFile as VTK arrays without copying, and builds polydata.
+ *
+ * VTK arrays accept foreign memory with a user-defined free function, but that function gets
+ * only the data pointer. A process-wide registry maps each lent pointer to the shared mapping it
+ * lives in; the free function drops that reference, so a mapping is unmapped exactly when the
+ * last VTK array using it is deleted, whoever holds the array (a filter, a cache, ParaView).
+ */
+#ifndef vtkISRZeroCopy_h
+#define vtkISRZeroCopy_h
+
+#include "vtkISRBinFile.h"
+#include "vtkISRCoreModule.h"
+
+#include "vtkSmartPointer.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+class vtkFloatArray;
+class vtkPolyData;
+class vtkTypeInt32Array;
+
+namespace vtkISRZeroCopy
+{
+/// A float array of `components` per tuple over memory owned by `owner`.
+VTKISRCORE_EXPORT vtkSmartPointer<vtkFloatArray> WrapFloats(const std::shared_ptr<const void>& owner,
+  const float* data, std::uint64_t tuples, int components, const char* name);
+
+/// An int32 array over memory owned by `owner` (BIN indices are validated below INT32_MAX).
+VTKISRCORE_EXPORT vtkSmartPointer<vtkTypeInt32Array> WrapInt32(
+  const std::shared_ptr<const void>& owner, const std::int32_t* data, std::uint64_t count);
+
+/**
+ * Render-ready polydata of a mesh file: points and `Normals` (active normals) in place,
+ * triangles as 32-bit cell array storage over the mapped indices, and one point array per
+ * attribute file (each must have the mesh's vertex count; throws naming the file otherwise).
+ */
+VTKISRCORE_EXPORT vtkSmartPointer<vtkPolyData> MakePolyData(const std::shared_ptr<vtkISRBinFile>& mesh,
+  const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes = {});
+
+/// Wraps one attribute file as a point array named after its attribute.
+VTKISRCORE_EXPORT vtkSmartPointer<vtkFloatArray> MakeAttributeArray(
+  const std::shared_ptr<vtkISRBinFile>& attribute);
+
+/// Number of pointers currently lent to VTK arrays (tests check that it returns to zero).
+VTKISRCORE_EXPORT std::size_t GetLentCount();
+}
+
+#endif
