@@ -1,5 +1,6 @@
 set(classes
-  vtkISRBinReader)
+  vtkISRBinReader
+  vtkISRSceneReader)
 
 vtk_module_add_module(ISR::Reader
   CLASSES ${classes})

@@ -78,7 +78,8 @@ std::vector<std::pair<std::string, std::string>> vtkISRBinReader::FindAttributeF
       continue;
     }
     const std::string middle = name.substr(prefix.size(), name.size() - prefix.size() - 4);
-    // `mesh.proxy.bin` and `mesh.proxy.wss.bin` belong to the proxy, not to this mesh.
+    // `mesh.proxy.wss.bin` belongs to the proxy (`mesh.proxy.bin`, itself skipped below because
+    // its header says mesh), not to this mesh.
     if (middle.find('.') != std::string::npos)
     {
       continue;

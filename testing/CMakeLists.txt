@@ -7,6 +7,7 @@ add_executable(isrCoreTests
   TestConvert.cxx
   TestJson.cxx
   TestScene.cxx
+  TestSceneReader.cxx
   TestDemoScene.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix
@@ -25,3 +26,10 @@ target_link_libraries(isrCoreTests PRIVATE
 target_compile_definitions(isrCoreTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>")
 add_dependencies(isrCoreTests isr)
 gtest_discover_tests(isrCoreTests DISCOVERY_TIMEOUT 60)
+
+# The cache and its IO threads: a small executable of its own, so that the ThreadSanitizer build
+# (./test.sh --tsan) builds and runs only what has threads.
+add_executable(isrCacheTests TestCache.cxx)
+target_link_libraries(isrCacheTests PRIVATE ISR::Core VTK::CommonCore GTest::gtest_main)
+target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="")
+gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)

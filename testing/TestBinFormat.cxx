@@ -166,6 +166,12 @@ struct Rejection
   const char* ExpectedField;
 };
 
+// Readable test names in ctest instead of the parameter's bytes.
+void PrintTo(const Rejection& rejection, std::ostream* os)
+{
+  *os << rejection.Name;
+}
+
 class BinRejection : public ::testing::TestWithParam<Rejection>
 {
 };

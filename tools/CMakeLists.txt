@@ -1,6 +1,7 @@
 add_executable(isr
   isr.cxx
   isrBench.cxx
+  isrBenchCache.cxx
   isrBenchRead.cxx
   isrConvert.cxx
   isrDemo.cxx

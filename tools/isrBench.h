@@ -15,7 +15,7 @@
 struct isrBenchContext
 {
   bool Json = false;
-  std::string Size = "large";
+  std::string Size; ///< demo scene size; empty: the suite's default
   int Repeats = 5;
   std::string WorkDirectory; ///< scratch space, removed afterwards unless --keep
 
@@ -28,5 +28,6 @@ struct isrBenchContext
 double isrMedianMs(int repeats, const std::function<void()>& run);
 
 int isrBenchRead(const isrBenchContext& context);
+int isrBenchCache(const isrBenchContext& context);
 
 #endif

@@ -80,7 +80,7 @@ int isrBenchRead(const isrBenchContext& context)
   vtkISRDemoScene::Options options;
   options.TimeSteps = 1;
   options.Proxies = false;
-  if (!vtkISRDemoScene::ParseSize(context.Size, options.MeshSize))
+  if (!vtkISRDemoScene::ParseSize(context.Size.empty() ? "large" : context.Size, options.MeshSize))
     throw std::runtime_error("--size: \"" + context.Size + "\" is not small, medium or large");
   const std::string scenePath = vtkISRDemoScene::Generate(context.WorkDirectory + "/scene", options);
   const vtkISRScene scene = vtkISRScene::Load(scenePath);

@@ -112,6 +112,8 @@ struct RangeMap
 
   void Add(const std::string& element, const isrMeshImport::Attribute& attribute)
   {
+    if (attribute.Values.empty())
+      return; // an empty mesh has no range to contribute
     float low = std::numeric_limits<float>::infinity(), high = -low;
     for (const float v : attribute.Values)
     {
@@ -151,7 +153,7 @@ void LinkOrCopy(const std::string& from, const std::string& to)
 }
 
 /// Merges the conversion into an existing scene of the output folder (another variant).
-vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh)
+vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh, bool checkAttributes)
 {
   vtkISRScene existing = vtkISRScene::Load(scenePath);
   if (existing.Elements.size() != fresh.Elements.size())
@@ -166,29 +168,42 @@ vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh)
     throw std::runtime_error(scenePath + ": has " + std::to_string(existing.TimeSteps.size()) +
                              " time steps, this conversion gives " + std::to_string(fresh.TimeSteps.size()));
   for (std::size_t t = 0; t < fresh.TimeSteps.size(); ++t)
-    if (existing.TimeSteps[t].Time != fresh.TimeSteps[t].Time)
-      throw std::runtime_error(scenePath + ": time step " + std::to_string(t) + " has another time");
+    if (existing.TimeSteps[t].Time != fresh.TimeSteps[t].Time ||
+        existing.TimeSteps[t].Index != fresh.TimeSteps[t].Index)
+      throw std::runtime_error(scenePath + ": time step " + std::to_string(t) + " has another time or index");
   if (existing.MeshPattern != fresh.MeshPattern || existing.ProxyPattern != fresh.ProxyPattern)
     throw std::runtime_error(
       scenePath + ": uses other file patterns (or proxies differ) than isr convert writes");
   if (existing.FindVariant(fresh.Variants[0]) < 0)
     existing.Variants.push_back(fresh.Variants[0]);
-  for (const auto& attribute : fresh.Attributes)
+  if (!checkAttributes)
+    return existing;
+  // Attributes belong to elements in every variant: the new variant must carry the same ones.
+  auto carriers = [](const vtkISRScene& scene, int a)
   {
+    std::vector<std::string> names;
+    for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+      if (scene.ElementHasAttribute(e, a))
+        names.push_back(scene.Elements[e].Name);
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  if (existing.Attributes.size() != fresh.Attributes.size())
+    throw std::runtime_error(scenePath + ": has " + std::to_string(existing.Attributes.size()) +
+                             " attributes, this conversion gives " + std::to_string(fresh.Attributes.size()) +
+                             ": every variant needs the same attributes");
+  for (int f = 0; f < static_cast<int>(fresh.Attributes.size()); ++f)
+  {
+    const auto& attribute = fresh.Attributes[f];
     const int a = existing.FindAttribute(attribute.Name);
-    if (a < 0)
-    {
-      existing.Attributes.push_back(attribute);
-      continue;
-    }
+    if (a < 0 || carriers(existing, a) != carriers(fresh, f))
+      throw std::runtime_error(
+        scenePath + ": attribute \"" + attribute.Name +
+        "\" is missing or on other elements there: every variant needs the same attributes");
     auto& old = existing.Attributes[a];
     if (old.HasRange)
       old.Range = { { std::min(old.Range[0], attribute.Range[0]),
         std::max(old.Range[1], attribute.Range[1]) } };
-    for (const auto& e : attribute.Elements)
-      if (!old.Elements.empty() &&
-          std::find(old.Elements.begin(), old.Elements.end(), e) == old.Elements.end())
-        old.Elements.push_back(e);
   }
   return existing;
 }
@@ -235,7 +250,10 @@ int isrConvert(int argc, char** argv)
   const std::vector<double> times = CommonTimes(sources);
 
   vtkISRScene scene;
-  scene.Name = args.Get("name", fs::path(output).filename().string());
+  const fs::path outputPath = fs::path(output).lexically_normal();
+  const std::string folderName =
+    outputPath.has_filename() ? outputPath.filename().string() : outputPath.parent_path().filename().string();
+  scene.Name = args.Get("name", folderName);
   scene.Variants = { args.Get("variant", "default") };
   for (const auto& source : sources)
     scene.Elements.push_back({ source.Name, { { 0.8, 0.8, 0.8 } }, 0.3, 30.0 });
@@ -247,6 +265,13 @@ int isrConvert(int argc, char** argv)
   scene.Directory = output;
   scene.Validate();
 
+  const std::string scenePath = (fs::path(output) / "scene.isr").string();
+  if (fs::exists(scenePath))
+  {
+    // Refuse an incompatible merge before writing any file (attributes are checked after).
+    vtkISRScene probe = scene;
+    MergeInto(scenePath, probe, /*checkAttributes=*/false);
+  }
   for (const auto& element : scene.Elements)
     fs::create_directories(fs::path(output) / scene.Variants[0] / element.Name);
 
@@ -339,10 +364,9 @@ int isrConvert(int argc, char** argv)
                                      "\" that other time steps of element \"" + scene.Elements[e].Name +
                                      "\" have");
 
-  const std::string scenePath = (fs::path(output) / "scene.isr").string();
   if (fs::exists(scenePath))
   {
-    scene = MergeInto(scenePath, scene);
+    scene = MergeInto(scenePath, scene, /*checkAttributes=*/true);
   }
   vtkISRSceneVerify::ReadLimits(scene, threads);
   scene.Save(scenePath);

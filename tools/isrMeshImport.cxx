@@ -129,6 +129,8 @@ std::string isrMeshImport::SanitizeName(const std::string& name)
     out.resize(63);
   if (out.empty())
     out = "attribute";
+  if (out == "proxy") // would collide with the proxy mesh's file name
+    out = "proxy_";
   return out;
 }
 

@@ -2,11 +2,13 @@ set(classes
   vtkISRBinFile
   vtkISRBinFormat
   vtkISRBinWriter
+  vtkISRCache
   vtkISRChecksum
   vtkISRDemoScene
   vtkISRJson
   vtkISRMappedFile
   vtkISRMeshBuffer
+  vtkISRPrefetchPlan
   vtkISRScene
   vtkISRSceneVerify
   vtkISRZeroCopy)

@@ -122,31 +122,16 @@ std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path, cons
 
 vtkISRBinFormat::Header vtkISRBinFile::ReadHeader(const std::string& path)
 {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0)
+  std::uint64_t size = 0;
+  const Descriptor file{ vtkISRMappedFile::OpenDescriptor(path, size) };
+  if (size < vtkISRBinFormat::HeaderSize)
   {
-    Fail(path, std::string("cannot open: ") + std::strerror(errno));
+    Fail(path, "file is " + FormatCount(size) + " bytes, shorter than the 256-byte header");
   }
-  struct stat info;
   vtkISRBinFormat::Header header{};
-  const bool statOk = ::fstat(fd, &info) == 0;
-  ssize_t got = 0;
-  if (statOk && S_ISREG(info.st_mode))
-  {
-    got = ::pread(fd, &header, sizeof(header), 0);
-  }
-  ::close(fd);
-  if (!statOk || !S_ISREG(info.st_mode))
-  {
-    Fail(path, "not a regular file");
-  }
-  if (got != static_cast<ssize_t>(sizeof(header)))
-  {
-    Fail(path, "file is " + FormatCount(static_cast<std::uint64_t>(info.st_size)) +
-                 " bytes, shorter than the 256-byte header");
-  }
+  vtkISRMappedFile::ReadExactly(file.Fd, path, reinterpret_cast<std::uint8_t*>(&header), sizeof(header), 0);
   std::string error;
-  if (!vtkISRBinFormat::ValidateHeader(header, static_cast<std::uint64_t>(info.st_size), error))
+  if (!vtkISRBinFormat::ValidateHeader(header, size, error))
   {
     Fail(path, error);
   }
@@ -236,7 +221,7 @@ bool vtkISRBinFile::VerifyPayload(std::vector<std::string>& problems) const
     const float* p = this->GetPositions();
     const float* nrm = this->GetNormals();
     const double* b = this->Header.Bounds;
-    // Bounds are stored as float64 of float32 data: compare with the float32 rounding allowed.
+    // The writer stores the exact float32 extremes as float64, so an exact comparison is right.
     bool nonFinite = false, outside = false, badNormal = false;
     for (std::uint64_t i = 0; i < n; ++i)
     {

@@ -154,9 +154,9 @@ bool ValidateHeader(const Header& header, std::uint64_t fileSize, std::string& e
       return false;
     }
     const std::string name = AttributeName(header);
-    if (name.empty())
+    if (name.empty() || name.size() >= AttributeNameSize)
     {
-      error = "attribute name: empty";
+      error = name.empty() ? "attribute name: empty" : "attribute name: not NUL-terminated within 64 bytes";
       return false;
     }
   }

@@ -108,6 +108,14 @@ vtkISRBinFormat::Header vtkISRBinWriter::MakeMeshHeader(const MeshView& mesh)
     throw std::runtime_error(
       "triangle count " + std::to_string(mesh.TriangleCount) + " exceeds the BIN limit");
   }
+  if (mesh.VertexCount > 0 && (!mesh.Positions || !mesh.Normals))
+  {
+    throw std::runtime_error("positions and normals are required");
+  }
+  if (mesh.TriangleCount > 0 && !mesh.Indices)
+  {
+    throw std::runtime_error("indices are required");
+  }
   Header header = MakeBaseHeader(KindMesh, mesh.VertexCount, mesh.TriangleCount);
   double* b = header.Bounds;
   if (mesh.VertexCount == 0)
@@ -130,7 +138,7 @@ vtkISRBinFormat::Header vtkISRBinWriter::MakeMeshHeader(const MeshView& mesh)
         {
           throw std::runtime_error("vertex " + std::to_string(i) + " has a non-finite coordinate");
         }
-        if (mesh.Normals && !std::isfinite(mesh.Normals[3 * i + c]))
+        if (!std::isfinite(mesh.Normals[3 * i + c]))
         {
           throw std::runtime_error("vertex " + std::to_string(i) + " has a non-finite normal");
         }

@@ -3,9 +3,9 @@
  * @brief   Small, strict JSON value, parser and writer for scene and colormap files.
  *
  * Scene files come from anywhere (colleagues, clusters), so the parser is written for hostile
- * input: nesting depth and document size are bounded, numbers must be finite, strings must be
- * valid UTF-8 escapes, and every error carries the line and column where parsing stopped.
- * Object members keep their file order so a rewritten scene file diffs cleanly.
+ * input: nesting depth and document size are bounded, numbers must be finite, \u escapes must
+ * form valid code points (raw bytes are passed through unchecked), and every error carries the line and
+ * column where parsing stopped. Object members keep their file order so a rewritten scene file diffs cleanly.
  *
  * Numbers are parsed and printed with std::from_chars/std::to_chars: locale independent and
  * shortest round-trip, so writing and reading a value gives the same double.

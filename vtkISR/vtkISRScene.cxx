@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace
 {
@@ -415,6 +416,7 @@ void vtkISRScene::Validate() const
     if (!std::isfinite(e.SpecularPower) || e.SpecularPower < 0 || e.SpecularPower > 1000)
       Fail("elements[" + std::to_string(i) + "].specular_power: must lie in [0, 1000]");
   }
+  std::unordered_set<std::int64_t> indices;
   for (std::size_t i = 0; i < this->TimeSteps.size(); ++i)
   {
     const TimeStep& t = this->TimeSteps[i];
@@ -424,12 +426,18 @@ void vtkISRScene::Validate() const
       Fail("timesteps[" + std::to_string(i) + "].time: times must increase strictly");
     if (t.Index < 0)
       Fail("timesteps[" + std::to_string(i) + "].index: negative");
+    if (!indices.insert(t.Index).second)
+      Fail("timesteps[" + std::to_string(i) + "].index: " + std::to_string(t.Index) + " appears twice");
   }
   for (std::size_t i = 0; i < this->Attributes.size(); ++i)
   {
     const Attribute& a = this->Attributes[i];
     const std::string actx = "attributes[" + std::to_string(i) + "]";
     CheckName(a.Name, actx + ".name");
+    // `mesh.<attribute>.bin`: a dot would make the name ambiguous, "proxy" would collide with
+    // the proxy mesh of the tools' patterns.
+    if (a.Name.find('.') != std::string::npos || a.Name == "proxy")
+      Fail(actx + ".name: \"" + a.Name + "\" cannot be an attribute name (no '.', not \"proxy\")");
     if (this->FindAttribute(a.Name) != static_cast<int>(i))
       Fail("attributes: \"" + a.Name + "\" appears twice");
     if (a.HasRange && (!std::isfinite(a.Range[0]) || !std::isfinite(a.Range[1]) || a.Range[0] > a.Range[1]))

@@ -10,7 +10,7 @@
  * Cached limits (bounds, vertex and triangle counts per variant, element and time step) make
  * opening a scene cost only the parse of this file (Molenaar 2016, section 3.2: moving the
  * collection of limits to pre-processing fixed the start-up time). Without them the headers are
- * read instead (vtkISRSceneLimits).
+ * read instead (vtkISRSceneVerify::ReadLimits).
  *
  * Every path is resolved relative to the scene's folder and must stay inside it unless
  * AllowOutsidePaths is set: a scene from a colleague cannot make the viewer read /etc.

@@ -157,6 +157,14 @@ vtkISRSceneVerify::Report vtkISRSceneVerify::Verify(const vtkISRScene& scene, in
 
 void vtkISRSceneVerify::ReadLimits(vtkISRScene& scene, int threads)
 {
+  std::vector<std::string> errors;
+  ReadLimits(scene, threads, errors);
+  if (!errors.empty())
+    throw std::runtime_error(errors.front());
+}
+
+void vtkISRSceneVerify::ReadLimits(vtkISRScene& scene, int threads, std::vector<std::string>& problems)
+{
   const std::size_t elements = scene.Elements.size(), steps = scene.TimeSteps.size();
   const std::size_t count = scene.Variants.size() * elements * steps;
   std::vector<vtkISRScene::Limits> limits(count);
@@ -185,7 +193,7 @@ void vtkISRSceneVerify::ReadLimits(vtkISRScene& scene, int threads)
   for (const auto& error : errors)
   {
     if (!error.empty())
-      throw std::runtime_error(error);
+      problems.push_back(error);
   }
   scene.ResetLimits();
   for (std::size_t i = 0; i < count; ++i)

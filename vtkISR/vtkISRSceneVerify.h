@@ -35,6 +35,9 @@ VTKISRCORE_EXPORT Report Verify(const vtkISRScene& scene, int threads = 2);
  * them in the scene. Throws std::runtime_error naming the first file that cannot be read.
  */
 VTKISRCORE_EXPORT void ReadLimits(vtkISRScene& scene, int threads = 2);
+/// As above, but collects one message per unreadable file in `errors` (their limits stay zero)
+/// instead of throwing: a scene with a few broken files still opens.
+VTKISRCORE_EXPORT void ReadLimits(vtkISRScene& scene, int threads, std::vector<std::string>& errors);
 
 /// Runs `task(i)` for i in [0, count) on `threads` threads (work stealing by an atomic counter).
 VTKISRCORE_EXPORT void ParallelFor(

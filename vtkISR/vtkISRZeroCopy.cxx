@@ -152,6 +152,74 @@ vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyData(
   return output;
 }
 
+vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyDataSubset(const std::shared_ptr<vtkISRBinFile>& mesh,
+  const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes, std::uint64_t first, std::uint64_t count)
+{
+  const std::uint64_t triangles = mesh->GetTriangleCount();
+  if (first > triangles || count > triangles - first)
+  {
+    throw std::runtime_error(mesh->GetPath() + ": triangle range " + std::to_string(first) + "+" +
+                             std::to_string(count) + " outside the mesh's " + std::to_string(triangles) +
+                             " triangles");
+  }
+  for (const auto& attribute : attributes)
+  {
+    if (attribute->GetVertexCount() != mesh->GetVertexCount())
+    {
+      throw std::runtime_error(attribute->GetPath() +
+                               ": vertex count: " + std::to_string(attribute->GetVertexCount()) +
+                               " values for a mesh of " + std::to_string(mesh->GetVertexCount()) +
+                               " vertices (" + mesh->GetPath() + ")");
+    }
+  }
+  const std::uint32_t* indices = mesh->GetIndices() + 3 * first;
+  std::vector<std::int32_t> remap(mesh->GetVertexCount(), -1);
+  std::vector<std::uint32_t> used;
+  auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * count));
+  for (std::uint64_t i = 0; i < 3 * count; ++i)
+  {
+    std::int32_t& id = remap[indices[i]];
+    if (id < 0)
+    {
+      id = static_cast<std::int32_t>(used.size());
+      used.push_back(indices[i]);
+    }
+    connectivity->SetValue(static_cast<vtkIdType>(i), id);
+  }
+  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(count + 1));
+  for (std::uint64_t i = 0; i <= count; ++i)
+    offsets->SetValue(static_cast<vtkIdType>(i), static_cast<std::int32_t>(3 * i));
+
+  auto gather = [&](const float* source, int components, const char* name)
+  {
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(used.size()));
+    array->SetName(name);
+    float* target = array->GetPointer(0);
+    for (std::size_t i = 0; i < used.size(); ++i)
+      for (int c = 0; c < components; ++c)
+        target[components * i + c] = source[static_cast<std::size_t>(components) * used[i] + c];
+    return array;
+  };
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(gather(mesh->GetPositions(), 3, "Points"));
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->SetNormals(gather(mesh->GetNormals(), 3, "Normals"));
+  for (const auto& attribute : attributes)
+  {
+    const std::string name = attribute->GetAttributeName();
+    output->GetPointData()->AddArray(gather(attribute->GetValues(), 1, name.c_str()));
+  }
+  return output;
+}
+
 std::size_t vtkISRZeroCopy::GetLentCount()
 {
   LentPointers& registry = Registry();

@@ -41,6 +41,14 @@ VTKISRCORE_EXPORT vtkSmartPointer<vtkTypeInt32Array> WrapInt32(
 VTKISRCORE_EXPORT vtkSmartPointer<vtkPolyData> MakePolyData(const std::shared_ptr<vtkISRBinFile>& mesh,
   const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes = {});
 
+/**
+ * Polydata of the triangles [first, first + count) of a mesh, with only the vertices they use
+ * (copied, compacted in first-use order) and the attributes' values of those vertices. What a
+ * piece of a split element gets; MakePolyData() remains the zero-copy path for whole meshes.
+ */
+VTKISRCORE_EXPORT vtkSmartPointer<vtkPolyData> MakePolyDataSubset(const std::shared_ptr<vtkISRBinFile>& mesh,
+  const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes, std::uint64_t first, std::uint64_t count);
+
 /// Wraps one attribute file as a point array named after its attribute.
 VTKISRCORE_EXPORT vtkSmartPointer<vtkFloatArray> MakeAttributeArray(
   const std::shared_ptr<vtkISRBinFile>& attribute);

@@ -1,0 +1,477 @@
+#include "vtkISRSceneReader.h"
+
+#include "vtkISRBinFile.h"
+#include "vtkISRCache.h"
+#include "vtkISRPrefetchPlan.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneVerify.h"
+#include "vtkISRZeroCopy.h"
+
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArraySelection.h"
+#include "vtkDataAssembly.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+
+vtkStandardNewMacro(vtkISRSceneReader);
+vtkInformationKeyRestrictedMacro(vtkISRSceneReader, SERIES_BOUNDS, DoubleVector, 6);
+
+namespace
+{
+/// What a block was built from: when it is unchanged, the block keeps its polydata object.
+struct BlockSource
+{
+  int Variant, Element, TimeStep;
+  bool Proxy;
+  std::vector<int> Attributes;
+  std::uint64_t First, Count;
+  bool operator==(const BlockSource& o) const
+  {
+    return Variant == o.Variant && Element == o.Element && TimeStep == o.TimeStep && Proxy == o.Proxy &&
+           Attributes == o.Attributes && First == o.First && Count == o.Count;
+  }
+};
+
+/// Bytes a cache entry set of one element at one step costs, from the limits.
+std::uint64_t StepBytes(const vtkISRScene& scene, int variant, const std::vector<int>& elements,
+  const std::vector<int>& attributes, int step)
+{
+  if (!scene.HasCachedLimits())
+    return 0;
+  std::uint64_t bytes = 0;
+  for (const int e : elements)
+  {
+    const auto& l = scene.GetLimits(variant, e, step);
+    bytes += 256 + 12 * l.Triangles + 24 * l.Vertices;
+    for (const int a : attributes)
+      if (scene.ElementHasAttribute(e, a))
+        bytes += 256 + 4 * l.Vertices;
+  }
+  return bytes;
+}
+}
+
+struct vtkISRSceneReader::Internals
+{
+  std::shared_ptr<vtkISRCache> Cache;
+  bool OwnCache = false;
+  int CacheThreads = 0;
+  double CacheThrottle = 0;
+  std::string LoadedFile;
+  std::vector<vtkISRCache::Pin> Pins;
+  std::map<int, std::pair<BlockSource, vtkSmartPointer<vtkPolyData>>> Blocks; // by element
+  int LastTimeStep = -1;
+
+  vtkISRCache::Request MeshRequest(const vtkISRScene& scene, int v, int e, int t, bool proxy) const
+  {
+    vtkISRCache::Request request;
+    request.Id = { v, e, t, proxy ? vtkISRCache::Kind::Proxy : vtkISRCache::Kind::Mesh, -1 };
+    request.Path = proxy ? scene.ProxyPath(v, e, t) : scene.MeshPath(v, e, t);
+    return request;
+  }
+
+  vtkISRCache::Request AttributeRequest(
+    const vtkISRScene& scene, int v, int e, int t, bool proxy, int a) const
+  {
+    vtkISRCache::Request request;
+    request.Id = { v, e, t, proxy ? vtkISRCache::Kind::ProxyAttribute : vtkISRCache::Kind::Attribute, a };
+    request.Path = vtkISRScene::AttributePath(
+      proxy ? scene.ProxyPath(v, e, t) : scene.MeshPath(v, e, t), scene.Attributes[a].Name);
+    return request;
+  }
+};
+
+vtkISRSceneReader::vtkISRSceneReader()
+  : ElementSelection(vtkDataArraySelection::New())
+  , AttributeSelection(vtkDataArraySelection::New())
+  , Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkISRSceneReader::~vtkISRSceneReader()
+{
+  this->Internal->Pins.clear();
+  this->SetFileName(nullptr);
+  this->SetVariant(nullptr);
+  this->ElementSelection->Delete();
+  this->AttributeSelection->Delete();
+}
+
+void vtkISRSceneReader::SetFileName(const char* fileName)
+{
+  if ((fileName && this->FileName && !std::strcmp(fileName, this->FileName)) ||
+      (!fileName && !this->FileName))
+    return;
+  delete[] this->FileName;
+  this->FileName = nullptr;
+  if (fileName)
+  {
+    this->FileName = new char[std::strlen(fileName) + 1];
+    std::strcpy(this->FileName, fileName);
+  }
+  this->Modified();
+}
+
+vtkMTimeType vtkISRSceneReader::GetMTime()
+{
+  return std::max({ this->Superclass::GetMTime(), this->ElementSelection->GetMTime(),
+    this->AttributeSelection->GetMTime() });
+}
+
+int vtkISRSceneReader::CanReadFile(const char* fileName)
+{
+  if (!fileName)
+    return 0;
+  std::ifstream in(fileName, std::ios::binary);
+  char head[512] = {};
+  in.read(head, sizeof(head) - 1);
+  return std::strstr(head, "\"isr-scene\"") ? 1 : 0;
+}
+
+void vtkISRSceneReader::SetCache(const std::shared_ptr<vtkISRCache>& cache)
+{
+  this->Internal->Pins.clear();
+  this->Internal->Cache = cache;
+  this->Internal->OwnCache = false;
+  this->Modified();
+}
+
+std::shared_ptr<vtkISRCache> vtkISRSceneReader::GetCache()
+{
+  Internals& in = *this->Internal;
+  const std::uint64_t budget = static_cast<std::uint64_t>(this->CacheBudgetMB * 1024 * 1024);
+  if (in.Cache && in.OwnCache &&
+      (in.CacheThreads != this->IOThreads || in.CacheThrottle != this->ThrottleMBPerSecond))
+  {
+    in.Pins.clear();
+    in.Cache.reset(); // settings that need new threads: a new cache
+  }
+  if (!in.Cache)
+  {
+    vtkISRCache::Options options;
+    options.BudgetBytes = budget;
+    options.Threads = this->IOThreads;
+    options.ThrottleBytesPerSecond = static_cast<std::uint64_t>(this->ThrottleMBPerSecond * 1024 * 1024);
+    in.Cache = std::make_shared<vtkISRCache>(options);
+    in.OwnCache = true;
+    in.CacheThreads = this->IOThreads;
+    in.CacheThrottle = this->ThrottleMBPerSecond;
+  }
+  else if (in.OwnCache && in.Cache->GetBudgetBytes() != (budget ? budget : vtkISRCache::DefaultBudget()))
+  {
+    in.Cache->SetBudgetBytes(budget);
+  }
+  return in.Cache;
+}
+
+int vtkISRSceneReader::GetNumberOfVariants() const
+{
+  return this->Scene ? static_cast<int>(this->Scene->Variants.size()) : 0;
+}
+
+const char* vtkISRSceneReader::GetVariantName(int index) const
+{
+  if (!this->Scene || index < 0 || index >= static_cast<int>(this->Scene->Variants.size()))
+    return nullptr;
+  return this->Scene->Variants[index].c_str();
+}
+
+bool vtkISRSceneReader::GetSeriesBounds(double bounds[6]) const
+{
+  if (!this->Scene || !this->Scene->HasCachedLimits())
+    return false;
+  const int variant = this->Variant && *this->Variant ? this->Scene->FindVariant(this->Variant) : 0;
+  const auto b = this->Scene->GetSeriesBounds(std::max(variant, 0));
+  std::copy(b.begin(), b.end(), bounds);
+  return true;
+}
+
+int vtkISRSceneReader::GetTimeStepIndex(double time) const
+{
+  if (!this->Scene)
+    return -1;
+  const auto& steps = this->Scene->TimeSteps;
+  // The last step at or before the time, with a tolerance for times that went through floats.
+  int index = 0;
+  for (int t = 0; t < static_cast<int>(steps.size()); ++t)
+  {
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(steps[t].Time));
+    if (steps[t].Time <= time + tolerance)
+      index = t;
+  }
+  return index;
+}
+
+int vtkISRSceneReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro(<< "No FileName set.");
+    return 0;
+  }
+  Internals& in = *this->Internal;
+  if (!this->Scene || in.LoadedFile != this->FileName)
+  {
+    try
+    {
+      vtkISRScene::LoadOptions options;
+      options.AllowOutsidePaths = this->AllowOutsidePaths;
+      auto scene = std::make_unique<vtkISRScene>(vtkISRScene::Load(this->FileName, options));
+      if (!scene->HasCachedLimits())
+      {
+        std::vector<std::string> problems;
+        vtkISRSceneVerify::ReadLimits(*scene, this->IOThreads, problems);
+        for (const auto& problem : problems)
+          vtkWarningMacro(<< problem);
+      }
+      this->Scene = std::move(scene);
+    }
+    catch (const std::exception& e)
+    {
+      this->Scene.reset();
+      in.LoadedFile.clear();
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+    in.LoadedFile = this->FileName;
+    in.Pins.clear();
+    in.Blocks.clear();
+    if (in.Cache)
+      in.Cache->Clear();
+    // Keep the user's choices for names that still exist; new names start enabled.
+    for (const auto& element : this->Scene->Elements)
+      if (!this->ElementSelection->ArrayExists(element.Name.c_str()))
+        this->ElementSelection->AddArray(element.Name.c_str(), true);
+    for (const auto& attribute : this->Scene->Attributes)
+      if (!this->AttributeSelection->ArrayExists(attribute.Name.c_str()))
+        this->AttributeSelection->AddArray(attribute.Name.c_str(), true);
+  }
+
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  std::vector<double> times;
+  for (const auto& step : this->Scene->TimeSteps)
+    times.push_back(step.Time);
+  info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+  const double range[2] = { times.front(), times.back() };
+  info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  info->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  double bounds[6];
+  if (this->GetSeriesBounds(bounds))
+    info->Set(SERIES_BOUNDS(), bounds, 6);
+  return 1;
+}
+
+int vtkISRSceneReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->Scene)
+  {
+    vtkErrorMacro(<< "No scene loaded.");
+    return 0;
+  }
+  const vtkISRScene& scene = *this->Scene;
+  Internals& in = *this->Internal;
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  auto* output = vtkPartitionedDataSetCollection::GetData(info);
+
+  int variant = 0;
+  if (this->Variant && *this->Variant)
+  {
+    variant = scene.FindVariant(this->Variant);
+    if (variant < 0)
+    {
+      vtkErrorMacro(<< this->FileName << ": no variant \"" << this->Variant << "\"");
+      return 0;
+    }
+  }
+  int step = 0;
+  if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    step = this->GetTimeStepIndex(info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+  const int piece = info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+                      ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+                      : 0;
+  const int pieces = std::max(1, info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+                                   ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+                                   : 1);
+  const bool proxy = this->UseProxies && scene.HasProxies();
+
+  std::vector<int> elements, attributes;
+  for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+    if (this->ElementSelection->ArrayIsEnabled(scene.Elements[e].Name.c_str()))
+      elements.push_back(e);
+  for (int a = 0; a < static_cast<int>(scene.Attributes.size()); ++a)
+    if (this->AttributeSelection->ArrayIsEnabled(scene.Attributes[a].Name.c_str()))
+      attributes.push_back(a);
+
+  // Triangles of each selected element, for the piece shares.
+  std::vector<std::uint64_t> triangles(elements.size(), 0);
+  if (pieces > 1)
+  {
+    for (std::size_t i = 0; i < elements.size(); ++i)
+    {
+      try
+      {
+        triangles[i] =
+          proxy ? vtkISRBinFile::ReadHeader(scene.ProxyPath(variant, elements[i], step)).TriangleCount
+                : scene.GetLimits(variant, elements[i], step).Triangles;
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro(<< e.what());
+      }
+    }
+  }
+  std::uint64_t total = 0;
+  for (const auto t : triangles)
+    total += t;
+  const std::uint64_t shareBegin = total * static_cast<std::uint64_t>(piece) / pieces;
+  const std::uint64_t shareEnd = total * static_cast<std::uint64_t>(piece + 1) / pieces;
+
+  std::shared_ptr<vtkISRCache> cache = this->GetCache();
+  std::vector<vtkISRCache::Pin> pins;
+  std::vector<int> mine; // elements this piece has a share of, for prefetching
+  std::vector<vtkSmartPointer<vtkPolyData>> blocks(elements.size());
+  std::uint64_t offset = 0;
+  for (std::size_t i = 0; i < elements.size(); ++i)
+  {
+    const int e = elements[i];
+    std::uint64_t first = 0, count = 0;
+    bool whole = pieces == 1;
+    if (!whole)
+    {
+      const std::uint64_t begin = std::max(shareBegin, offset),
+                          end = std::min(shareEnd, offset + triangles[i]);
+      offset += triangles[i];
+      if (begin >= end)
+        continue;
+      first = begin - (offset - triangles[i]);
+      count = end - begin;
+      whole = first == 0 && count == triangles[i];
+    }
+    mine.push_back(e);
+    std::vector<int> own;
+    for (const int a : attributes)
+      if (scene.ElementHasAttribute(e, a))
+        own.push_back(a);
+    const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count };
+    try
+    {
+      auto meshPin = cache->Get(in.MeshRequest(scene, variant, e, step, proxy));
+      std::vector<std::shared_ptr<vtkISRBinFile>> files;
+      std::vector<vtkISRCache::Pin> attributePins;
+      for (const int a : own)
+      {
+        attributePins.push_back(cache->Get(in.AttributeRequest(scene, variant, e, step, proxy, a)));
+        files.push_back(attributePins.back().GetFile());
+      }
+      auto previous = in.Blocks.find(e);
+      if (previous != in.Blocks.end() && previous->second.first == source)
+        blocks[i] = previous->second.second;
+      else if (whole)
+        blocks[i] = vtkISRZeroCopy::MakePolyData(meshPin.GetFile(), files);
+      else
+        blocks[i] = vtkISRZeroCopy::MakePolyDataSubset(meshPin.GetFile(), files, first, count);
+      in.Blocks[e] = { source, blocks[i] };
+      pins.push_back(std::move(meshPin));
+      for (auto& pin : attributePins)
+        pins.push_back(std::move(pin));
+    }
+    catch (const std::exception& ex)
+    {
+      in.Blocks.erase(e);
+      vtkErrorMacro(<< ex.what());
+    }
+  }
+  for (auto it = in.Blocks.begin(); it != in.Blocks.end();)
+    it = std::find(elements.begin(), elements.end(), it->first) == elements.end() ? in.Blocks.erase(it)
+                                                                                  : std::next(it);
+
+  output->Initialize();
+  output->SetNumberOfPartitionedDataSets(static_cast<unsigned int>(elements.size()));
+  vtkNew<vtkDataAssembly> assembly;
+  assembly->SetRootNodeName("Scene");
+  for (std::size_t i = 0; i < elements.size(); ++i)
+  {
+    vtkNew<vtkPartitionedDataSet> partitioned;
+    if (blocks[i])
+      partitioned->SetPartition(0, blocks[i]);
+    output->SetPartitionedDataSet(static_cast<unsigned int>(i), partitioned);
+    const std::string& name = scene.Elements[elements[i]].Name;
+    output->GetMetaData(static_cast<unsigned int>(i))->Set(vtkCompositeDataSet::NAME(), name.c_str());
+    const int node = assembly->AddNode(vtkDataAssembly::MakeValidNodeName(name.c_str()).c_str());
+    assembly->AddDataSetIndex(node, static_cast<unsigned int>(i));
+  }
+  output->SetDataAssembly(assembly);
+  double bounds[6];
+  if (this->GetSeriesBounds(bounds))
+  {
+    vtkNew<vtkDoubleArray> seriesBounds;
+    seriesBounds->SetName("ISRSeriesBounds");
+    seriesBounds->SetNumberOfValues(6);
+    for (int k = 0; k < 6; ++k)
+      seriesBounds->SetValue(k, bounds[k]);
+    output->GetFieldData()->AddArray(seriesBounds);
+  }
+  vtkNew<vtkIntArray> stepArray;
+  stepArray->SetName("ISRTimeStep");
+  stepArray->InsertNextValue(step);
+  output->GetFieldData()->AddArray(stepArray);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), scene.TimeSteps[step].Time);
+
+  // The new pins replace the old ones only now: data shown before stays pinned until replaced.
+  in.Pins.swap(pins);
+  pins.clear();
+
+  const int direction =
+    in.LastTimeStep < 0 || in.LastTimeStep == step ? 0 : (step > in.LastTimeStep ? 1 : -1);
+  in.LastTimeStep = step;
+  this->CurrentTimeStep = step;
+  std::vector<vtkISRCache::Request> wanted;
+  if (this->Prefetch)
+  {
+    const std::uint64_t stepBytes = StepBytes(scene, variant, mine, attributes, step);
+    for (const int t : vtkISRPrefetchPlan::Plan(step, direction, static_cast<int>(scene.TimeSteps.size()),
+           this->PrefetchWindow, stepBytes, cache->GetBudgetBytes()))
+    {
+      for (const int e : mine)
+      {
+        wanted.push_back(in.MeshRequest(scene, variant, e, t, proxy));
+        for (const int a : attributes)
+          if (scene.ElementHasAttribute(e, a))
+            wanted.push_back(in.AttributeRequest(scene, variant, e, t, proxy, a));
+      }
+    }
+  }
+  cache->Prefetch(wanted);
+  return 1;
+}
+
+void vtkISRSceneReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Variant: " << (this->Variant ? this->Variant : "(first)") << "\n";
+  os << indent << "UseProxies: " << this->UseProxies << "\n";
+  os << indent << "AllowOutsidePaths: " << this->AllowOutsidePaths << "\n";
+  os << indent << "CacheBudgetMB: " << this->CacheBudgetMB << "\n";
+  os << indent << "IOThreads: " << this->IOThreads << "\n";
+  os << indent << "Prefetch: " << this->Prefetch << " (window " << this->PrefetchWindow << ")\n";
+  os << indent << "CurrentTimeStep: " << this->CurrentTimeStep << "\n";
+}

@@ -1,0 +1,139 @@
+/**
+ * @class   vtkISRSceneReader
+ * @brief   Streams the time steps of an ISR scene (`.isr`) through the pipeline from a cache.
+ *
+ * Output: a vtkPartitionedDataSetCollection with one partitioned data set per enabled element (in
+ * scene order, named after it in the collection's metadata and in a vtkDataAssembly), each holding
+ * polydata with `Normals` and the enabled attributes as point arrays. The collection type is the
+ * one VTK 9 and ParaView 5.11 build their composite handling on (assembly-based block selection,
+ * per-partition parallel distribution); every front end of this project uses it.
+ *
+ * RequestInformation reports TIME_STEPS and TIME_RANGE from the scene file alone: with cached
+ * limits opening a scene opens no mesh file; without, only the 256-byte headers are read, in
+ * parallel. SERIES_BOUNDS() (and the field array `ISRSeriesBounds`) carry the bounds of the whole
+ * series of the selected variant, so views can size themselves once.
+ *
+ * Data comes from a vtkISRCache (shared with the app when it provides one): whole meshes are
+ * zero-copy, and after each execution the neighbouring time steps are prefetched in the playing
+ * direction (vtkISRPrefetchPlan). Blocks whose inputs did not change keep their polydata object,
+ * so downstream filters and mappers see no change.
+ *
+ * Pieces: with N pieces each gets a contiguous share of the selected elements' triangles,
+ * concatenated in element order, so a large element is split when there are fewer elements than
+ * pieces; the union of the pieces is exactly the serial output. Every piece has the same
+ * collection structure (an element it has no share of is an empty partitioned data set).
+ *
+ * A file that cannot be read is reported with vtkErrorMacro naming it; its block stays empty and
+ * the rest of the output is delivered.
+ */
+#ifndef vtkISRSceneReader_h
+#define vtkISRSceneReader_h
+
+#include "vtkISRReaderModule.h"
+#include "vtkPartitionedDataSetCollectionAlgorithm.h"
+
+#include <memory>
+
+class vtkDataArraySelection;
+class vtkInformationDoubleVectorKey;
+class vtkISRCache;
+class vtkISRScene;
+
+class VTKISRREADER_EXPORT vtkISRSceneReader : public vtkPartitionedDataSetCollectionAlgorithm
+{
+public:
+  static vtkISRSceneReader* New();
+  vtkTypeMacro(vtkISRSceneReader, vtkPartitionedDataSetCollectionAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetFileName(const char* fileName);
+  vtkGetStringMacro(FileName);
+
+  /// Variant by name; empty or unset: the scene's first variant.
+  vtkSetStringMacro(Variant);
+  vtkGetStringMacro(Variant);
+
+  vtkGetObjectMacro(ElementSelection, vtkDataArraySelection);
+  vtkGetObjectMacro(AttributeSelection, vtkDataArraySelection);
+
+  /// Deliver the low-polygon proxies instead of the full meshes.
+  vtkSetMacro(UseProxies, bool);
+  vtkGetMacro(UseProxies, bool);
+  vtkBooleanMacro(UseProxies, bool);
+
+  /// Paths may leave the scene's folder (off: such a scene is rejected).
+  vtkSetMacro(AllowOutsidePaths, bool);
+  vtkGetMacro(AllowOutsidePaths, bool);
+
+  ///@{
+  /// Cache settings, used when the reader creates its own cache. Budget 0: a quarter of memory.
+  vtkSetMacro(CacheBudgetMB, double);
+  vtkGetMacro(CacheBudgetMB, double);
+  vtkSetClampMacro(IOThreads, int, 1, 16);
+  vtkGetMacro(IOThreads, int);
+  vtkSetClampMacro(PrefetchWindow, int, 0, 64);
+  vtkGetMacro(PrefetchWindow, int);
+  vtkSetMacro(Prefetch, bool);
+  vtkGetMacro(Prefetch, bool);
+  vtkBooleanMacro(Prefetch, bool);
+  /// Test and benchmark only: a simulated disk bandwidth for the cache's loads (0: off).
+  vtkSetMacro(ThrottleMBPerSecond, double);
+  vtkGetMacro(ThrottleMBPerSecond, double);
+  ///@}
+
+  /// Uses `cache` instead of an own one (the app shares its cache with the reader).
+  void SetCache(const std::shared_ptr<vtkISRCache>& cache);
+  /// The cache in use, created on first need.
+  std::shared_ptr<vtkISRCache> GetCache();
+
+  /// The loaded scene, or nullptr before RequestInformation succeeded.
+  const vtkISRScene* GetScene() const { return this->Scene.get(); }
+
+  int GetNumberOfVariants() const;
+  const char* GetVariantName(int index) const;
+
+  /// Whole-series bounds of the selected variant; false when unknown.
+  bool GetSeriesBounds(double bounds[6]) const;
+
+  /// Index of the time step shown for `time`: the last one at or before it (clamped).
+  int GetTimeStepIndex(double time) const;
+  /// Index of the time step of the last execution (-1 before any).
+  vtkGetMacro(CurrentTimeStep, int);
+
+  /// Whole-series bounds of the selected variant, in the output information.
+  static vtkInformationDoubleVectorKey* SERIES_BOUNDS();
+
+  static int CanReadFile(const char* fileName);
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkISRSceneReader();
+  ~vtkISRSceneReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+  char* Variant = nullptr;
+  bool UseProxies = false;
+  bool AllowOutsidePaths = false;
+  double CacheBudgetMB = 0.0;
+  int IOThreads = 2;
+  int PrefetchWindow = 2;
+  bool Prefetch = true;
+  double ThrottleMBPerSecond = 0.0;
+  int CurrentTimeStep = -1;
+  vtkDataArraySelection* ElementSelection;
+  vtkDataArraySelection* AttributeSelection;
+
+private:
+  vtkISRSceneReader(const vtkISRSceneReader&) = delete;
+  void operator=(const vtkISRSceneReader&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  std::unique_ptr<vtkISRScene> Scene;
+};
+
+#endif

@@ -1,0 +1,567 @@
+#include "vtkISRCache.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <list>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <unordered_map>
+#include <unordered_set>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+}
+
+std::size_t vtkISRCache::KeyHash::operator()(const Key& key) const
+{
+  std::size_t h = static_cast<std::size_t>(key.Variant);
+  h = h * 1000003u ^ static_cast<std::size_t>(key.Element);
+  h = h * 1000003u ^ static_cast<std::size_t>(key.TimeStep);
+  h = h * 1000003u ^ static_cast<std::size_t>(key.What);
+  h = h * 1000003u ^ static_cast<std::size_t>(key.Attribute + 1);
+  return h;
+}
+
+struct vtkISRCache::Pin::Impl
+{
+  struct Entry
+  {
+    std::shared_ptr<vtkISRBinFile> File;
+    std::uint64_t Bytes = 0;
+    int Pins = 0;
+    bool FromPrefetch = false; // loaded by a prefetch and not used yet
+    std::list<Key>::iterator Lru;
+  };
+
+  struct Job
+  {
+    Request What;
+    bool Urgent = false;
+    bool Running = false;
+    bool Done = false;
+    bool Skipped = false; // a prefetch that found no room: waiters schedule it again
+    int Waiters = 0;
+    std::string Error;
+    std::vector<Callback> Callbacks;
+  };
+
+  Options Settings;
+  std::uint64_t Budget = 0;
+
+  mutable std::mutex Mutex;
+  std::condition_variable WorkReady;
+  std::condition_variable LoadDone;
+  mutable std::condition_variable Idle;
+  std::condition_variable Wake; // interrupts throttled sleeps on shutdown
+
+  std::unordered_map<Key, Entry, KeyHash> Entries;
+  std::list<Key> Lru; // front: most recently used
+  std::unordered_map<Key, std::shared_ptr<Job>, KeyHash> Jobs;
+  std::deque<std::shared_ptr<Job>> Queue; // front: served next
+  std::uint64_t Reserved = 0;
+  int Running = 0;
+  bool Stopping = false;
+  Statistics Stats;
+  Clock::time_point DiskFreeAt = Clock::now();
+
+  std::vector<std::thread> Workers;
+
+  // --- all below with Mutex held ---
+
+  void Touch(Entry& entry) { this->Lru.splice(this->Lru.begin(), this->Lru, entry.Lru); }
+
+  void PinEntry(Entry& entry, int count = 1)
+  {
+    if (entry.Pins == 0)
+      this->Stats.PinnedBytes += entry.Bytes;
+    entry.Pins += count;
+  }
+
+  void NotePeaks()
+  {
+    this->Stats.PeakResidentBytes = std::max(this->Stats.PeakResidentBytes, this->Stats.ResidentBytes);
+    const std::uint64_t allowed = this->Budget + this->Stats.PinnedBytes;
+    if (this->Stats.ResidentBytes + this->Reserved > allowed)
+    {
+      this->Stats.PeakOverBudgetBytes =
+        std::max(this->Stats.PeakOverBudgetBytes, this->Stats.ResidentBytes + this->Reserved - allowed);
+    }
+  }
+
+  /// Evicts least recently used unpinned entries until `bytes` more fit; false if they cannot.
+  bool MakeRoom(std::uint64_t bytes)
+  {
+    auto it = this->Lru.end();
+    while (this->Stats.ResidentBytes + this->Reserved + bytes > this->Budget && it != this->Lru.begin())
+    {
+      --it;
+      auto found = this->Entries.find(*it);
+      if (found->second.Pins > 0)
+        continue;
+      this->Stats.ResidentBytes -= found->second.Bytes;
+      ++this->Stats.Evictions;
+      it = this->Lru.erase(it);
+      this->Entries.erase(found);
+    }
+    return this->Stats.ResidentBytes + this->Reserved + bytes <= this->Budget;
+  }
+
+  std::shared_ptr<Job> Schedule(const Request& request, bool urgent)
+  {
+    auto found = this->Jobs.find(request.Id);
+    if (found != this->Jobs.end())
+    {
+      std::shared_ptr<Job> job = found->second;
+      if (urgent && !job->Urgent)
+      {
+        job->Urgent = true;
+        if (!job->Running)
+        {
+          this->Queue.erase(std::find(this->Queue.begin(), this->Queue.end(), job));
+          this->Queue.push_front(job);
+        }
+      }
+      return job;
+    }
+    auto job = std::make_shared<Job>();
+    job->What = request;
+    job->Urgent = urgent;
+    this->Jobs.emplace(request.Id, job);
+    if (urgent)
+      this->Queue.push_front(job);
+    else
+      this->Queue.push_back(job);
+    this->WorkReady.notify_one();
+    return job;
+  }
+
+  void Finish(const std::shared_ptr<Job>& job, std::vector<Callback>& callbacks)
+  {
+    job->Done = true;
+    this->Jobs.erase(job->What.Id);
+    callbacks.swap(job->Callbacks);
+    this->LoadDone.notify_all();
+  }
+
+  // --- IO thread ---
+
+  void Throttle(std::uint64_t bytes, std::unique_lock<std::mutex>& lock)
+  {
+    if (this->Settings.ThrottleBytesPerSecond == 0)
+      return;
+    // One simulated disk shared by every IO thread: reads queue behind each other.
+    const auto start = std::max(Clock::now(), this->DiskFreeAt);
+    this->DiskFreeAt = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                 static_cast<double>(bytes) / this->Settings.ThrottleBytesPerSecond));
+    const auto until = this->DiskFreeAt;
+    this->Wake.wait_until(lock, until, [&] { return this->Stopping; });
+  }
+
+  void Work()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    for (;;)
+    {
+      this->WorkReady.wait(lock, [&] { return this->Stopping || !this->Queue.empty(); });
+      if (this->Stopping)
+        return;
+      std::shared_ptr<Job> job = this->Queue.front();
+      this->Queue.pop_front();
+      job->Running = true;
+      ++this->Running;
+
+      std::vector<Callback> callbacks;
+      bool ok = false;
+      const std::string path = job->What.Path;
+      lock.unlock();
+      struct stat info;
+      const bool exists = ::stat(path.c_str(), &info) == 0;
+      lock.lock();
+      std::uint64_t reserved = 0;
+      if (!exists)
+      {
+        job->Error = path + ": cannot open: no such file or not accessible";
+        ++this->Stats.LoadErrors;
+      }
+      else if (!this->MakeRoom(static_cast<std::uint64_t>(info.st_size)) && !job->Urgent)
+      {
+        ++this->Stats.SkippedPrefetches;
+        job->Skipped = true;
+      }
+      else
+      {
+        reserved = static_cast<std::uint64_t>(info.st_size);
+        this->Reserved += reserved;
+        this->NotePeaks();
+        const Options settings = this->Settings;
+        lock.unlock();
+        std::shared_ptr<vtkISRBinFile> file;
+        std::string error;
+        try
+        {
+          vtkISRBinFile::OpenOptions open;
+          open.Mode = settings.LoadMode;
+          file = vtkISRBinFile::Open(path, open);
+        }
+        catch (const std::exception& e)
+        {
+          error = e.what();
+        }
+        lock.lock();
+        if (file)
+          this->Throttle(file->GetMapping()->GetSize(), lock);
+        this->Reserved -= reserved;
+        if (!file)
+        {
+          job->Error = error;
+          ++this->Stats.LoadErrors;
+        }
+        else if (!this->Stopping)
+        {
+          Entry entry;
+          entry.File = file;
+          entry.Bytes = file->GetMapping()->GetSize();
+          if (file->GetIndicesOwner() != std::static_pointer_cast<const void>(file->GetMapping()) &&
+              file->GetIndicesOwner())
+            entry.Bytes += file->GetHeader().Arrays[vtkISRBinFormat::SlotIndices].Size;
+          entry.FromPrefetch = !job->Urgent;
+          this->MakeRoom(entry.Bytes);
+          this->Lru.push_front(job->What.Id);
+          entry.Lru = this->Lru.begin();
+          auto inserted = this->Entries.emplace(job->What.Id, std::move(entry)).first;
+          this->Stats.ResidentBytes += inserted->second.Bytes;
+          // Waiters get their pins now, so nothing can evict the entry before they wake.
+          if (job->Waiters > 0)
+            this->PinEntry(inserted->second, job->Waiters);
+          ++this->Stats.Loads;
+          this->Stats.BytesRead += file->GetMapping()->GetSize();
+          this->Stats.Entries = this->Entries.size();
+          this->NotePeaks();
+          ok = true;
+        }
+      }
+      this->Finish(job, callbacks);
+      if (!callbacks.empty())
+      {
+        const Key id = job->What.Id;
+        lock.unlock();
+        for (auto& callback : callbacks)
+          callback(id, ok);
+        lock.lock();
+      }
+      --this->Running;
+      if (this->Queue.empty() && this->Running == 0)
+        this->Idle.notify_all();
+    }
+  }
+
+  void Unpin(const Key& key)
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    auto found = this->Entries.find(key);
+    if (found == this->Entries.end())
+      return;
+    if (--found->second.Pins == 0)
+      this->Stats.PinnedBytes -= found->second.Bytes;
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+
+vtkISRCache::Pin::Pin(Pin&& other) noexcept
+  : Owner(std::move(other.Owner))
+  , Id(other.Id)
+  , File(std::move(other.File))
+{
+}
+
+vtkISRCache::Pin& vtkISRCache::Pin::operator=(Pin&& other) noexcept
+{
+  if (this != &other)
+  {
+    this->Reset();
+    this->Owner = std::move(other.Owner);
+    this->Id = other.Id;
+    this->File = std::move(other.File);
+  }
+  return *this;
+}
+
+vtkISRCache::Pin::~Pin()
+{
+  this->Reset();
+}
+
+void vtkISRCache::Pin::Reset()
+{
+  if (this->Owner && this->File)
+  {
+    this->Owner->Unpin(this->Id);
+  }
+  this->Owner.reset();
+  this->File.reset();
+}
+
+// ---------------------------------------------------------------------------------------------
+
+std::uint64_t vtkISRCache::DefaultBudget()
+{
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long pageSize = ::sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || pageSize <= 0)
+    return 1ull << 30;
+  return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(pageSize) / 4;
+}
+
+vtkISRCache::vtkISRCache()
+  : vtkISRCache(Options())
+{
+}
+
+vtkISRCache::vtkISRCache(const Options& options)
+  : State(std::make_shared<Pin::Impl>())
+{
+  this->State->Settings = options;
+  this->State->Budget = options.BudgetBytes ? options.BudgetBytes : DefaultBudget();
+  this->State->Stats.BudgetBytes = this->State->Budget;
+  const int threads = std::max(1, std::min(options.Threads, 64));
+  Pin::Impl* state = this->State.get();
+  for (int i = 0; i < threads; ++i)
+    this->State->Workers.emplace_back([state] { state->Work(); });
+}
+
+vtkISRCache::~vtkISRCache()
+{
+  {
+    std::lock_guard<std::mutex> lock(this->State->Mutex);
+    this->State->Stopping = true;
+    // Waiters of loads that will never run are released with an error.
+    for (auto& job : this->State->Queue)
+    {
+      job->Error = job->What.Path + ": cancelled: the cache was destroyed";
+      job->Done = true;
+    }
+    this->State->Queue.clear();
+    this->State->LoadDone.notify_all();
+    this->State->WorkReady.notify_all();
+    this->State->Wake.notify_all();
+  }
+  for (auto& worker : this->State->Workers)
+    worker.join();
+  std::lock_guard<std::mutex> lock(this->State->Mutex);
+  this->State->Idle.notify_all();
+}
+
+vtkISRCache::Pin vtkISRCache::Get(const Request& request)
+{
+  Pin::Impl& s = *this->State;
+  std::unique_lock<std::mutex> lock(s.Mutex);
+  auto found = s.Entries.find(request.Id);
+  Pin pin;
+  if (found != s.Entries.end())
+  {
+    ++s.Stats.Hits;
+    if (found->second.FromPrefetch)
+    {
+      ++s.Stats.PrefetchHits;
+      found->second.FromPrefetch = false;
+    }
+    s.Touch(found->second);
+    s.PinEntry(found->second);
+  }
+  else
+  {
+    ++s.Stats.Misses;
+    if (s.Stopping)
+      throw std::runtime_error(request.Path + ": cancelled: the cache is shutting down");
+    std::shared_ptr<Pin::Impl::Job> job;
+    do
+    {
+      // A prefetch that was skipped for lack of room before this request made it urgent is
+      // scheduled again, now urgent.
+      job = s.Schedule(request, true);
+      ++job->Waiters;
+      s.LoadDone.wait(lock, [&] { return job->Done; });
+    } while (job->Skipped && !s.Stopping);
+    if (!job->Error.empty())
+      throw std::runtime_error(job->Error);
+    found = s.Entries.find(request.Id);
+    if (found == s.Entries.end())
+      throw std::runtime_error(request.Path + ": cancelled: the cache is shutting down");
+    found->second.FromPrefetch = false;
+    // The pin was taken for this waiter when the load finished.
+  }
+  pin.Owner = this->State;
+  pin.Id = request.Id;
+  pin.File = found->second.File;
+  return pin;
+}
+
+vtkISRCache::Pin vtkISRCache::TryGet(const Request& request, Callback done)
+{
+  Pin::Impl& s = *this->State;
+  std::lock_guard<std::mutex> lock(s.Mutex);
+  auto found = s.Entries.find(request.Id);
+  Pin pin;
+  if (found == s.Entries.end())
+  {
+    ++s.Stats.Misses;
+    if (!s.Stopping)
+    {
+      auto job = s.Schedule(request, true);
+      if (done)
+        job->Callbacks.push_back(std::move(done));
+    }
+    return pin;
+  }
+  ++s.Stats.Hits;
+  if (found->second.FromPrefetch)
+  {
+    ++s.Stats.PrefetchHits;
+    found->second.FromPrefetch = false;
+  }
+  s.Touch(found->second);
+  s.PinEntry(found->second);
+  pin.Owner = this->State;
+  pin.Id = request.Id;
+  pin.File = found->second.File;
+  return pin;
+}
+
+void vtkISRCache::Prefetch(const std::vector<Request>& requests)
+{
+  Pin::Impl& s = *this->State;
+  std::lock_guard<std::mutex> lock(s.Mutex);
+  if (s.Stopping)
+    return;
+  std::unordered_set<Key, KeyHash> wanted;
+  for (const auto& request : requests)
+    wanted.insert(request.Id);
+  // Cancel queued prefetches nobody wants any more; urgent and running jobs stay.
+  std::deque<std::shared_ptr<Pin::Impl::Job>> urgent;
+  for (auto& job : s.Queue)
+  {
+    if (job->Urgent)
+    {
+      urgent.push_back(job);
+    }
+    else if (!wanted.count(job->What.Id))
+    {
+      ++s.Stats.CancelledPrefetches;
+      s.Jobs.erase(job->What.Id);
+    }
+  }
+  s.Queue.swap(urgent);
+  // Wanted entries that are resident become recent, requests[0] the most recent.
+  for (auto it = requests.rbegin(); it != requests.rend(); ++it)
+  {
+    auto found = s.Entries.find(it->Id);
+    if (found != s.Entries.end())
+      s.Touch(found->second);
+  }
+  std::unordered_set<Key, KeyHash> queued;
+  for (const auto& request : requests)
+  {
+    if (s.Entries.count(request.Id) || !queued.insert(request.Id).second)
+      continue;
+    auto existing = s.Jobs.find(request.Id);
+    if (existing != s.Jobs.end())
+    {
+      // Still queued as a prefetch from the previous set: it was removed above; queue it again.
+      if (!existing->second->Running && !existing->second->Urgent)
+        s.Queue.push_back(existing->second);
+      continue;
+    }
+    s.Schedule(request, false);
+  }
+  s.WorkReady.notify_all();
+}
+
+void vtkISRCache::Clear()
+{
+  Pin::Impl& s = *this->State;
+  std::lock_guard<std::mutex> lock(s.Mutex);
+  std::deque<std::shared_ptr<Pin::Impl::Job>> urgent;
+  for (auto& job : s.Queue)
+  {
+    if (job->Urgent)
+      urgent.push_back(job);
+    else
+    {
+      ++s.Stats.CancelledPrefetches;
+      s.Jobs.erase(job->What.Id);
+    }
+  }
+  s.Queue.swap(urgent);
+  for (auto it = s.Lru.begin(); it != s.Lru.end();)
+  {
+    auto found = s.Entries.find(*it);
+    if (found->second.Pins > 0)
+    {
+      ++it;
+      continue;
+    }
+    s.Stats.ResidentBytes -= found->second.Bytes;
+    s.Entries.erase(found);
+    it = s.Lru.erase(it);
+  }
+  s.Stats.Entries = s.Entries.size();
+}
+
+bool vtkISRCache::IsResident(const Key& key) const
+{
+  std::lock_guard<std::mutex> lock(this->State->Mutex);
+  return this->State->Entries.count(key) > 0;
+}
+
+void vtkISRCache::SetBudgetBytes(std::uint64_t bytes)
+{
+  Pin::Impl& s = *this->State;
+  std::lock_guard<std::mutex> lock(s.Mutex);
+  s.Budget = bytes ? bytes : DefaultBudget();
+  s.Stats.BudgetBytes = s.Budget;
+  s.MakeRoom(0);
+  s.Stats.Entries = s.Entries.size();
+}
+
+std::uint64_t vtkISRCache::GetBudgetBytes() const
+{
+  std::lock_guard<std::mutex> lock(this->State->Mutex);
+  return this->State->Budget;
+}
+
+vtkISRCache::Statistics vtkISRCache::GetStatistics() const
+{
+  std::lock_guard<std::mutex> lock(this->State->Mutex);
+  Statistics stats = this->State->Stats;
+  stats.Entries = this->State->Entries.size();
+  stats.LoadsInFlight = static_cast<std::uint64_t>(this->State->Running);
+  return stats;
+}
+
+void vtkISRCache::ResetStatistics()
+{
+  Pin::Impl& s = *this->State;
+  std::lock_guard<std::mutex> lock(s.Mutex);
+  const Statistics old = s.Stats;
+  s.Stats = Statistics();
+  s.Stats.ResidentBytes = old.ResidentBytes;
+  s.Stats.PinnedBytes = old.PinnedBytes;
+  s.Stats.PeakResidentBytes = old.ResidentBytes;
+  s.Stats.BudgetBytes = old.BudgetBytes;
+  s.Stats.Entries = s.Entries.size();
+}
+
+void vtkISRCache::WaitIdle() const
+{
+  std::unique_lock<std::mutex> lock(this->State->Mutex);
+  this->State->Idle.wait(
+    lock, [&] { return this->State->Stopping || (this->State->Queue.empty() && this->State->Running == 0); });
+}
