@@ -270,6 +270,31 @@ TEST(Convert, StaticInputIsSharedByEveryTimeStep)
   EXPECT_TRUE(vtkISRSceneVerify::Verify(scene).Problems.empty());
 }
 
+TEST(Convert, MergeRefusesVariantsThatDoNotMatch)
+{
+  ScratchDirectory dir;
+  WriteVtp(MakeSphereWithArrays(0.0), dir / "lumen.vtp");
+  ASSERT_EQ(RunIsr({ "convert", dir / "lumen.vtp", "-o", dir / "out", "--variant", "full" }).ExitCode, 0);
+  const auto before = isrTest::ReadBytes(dir / "out/scene.isr");
+
+  // Other elements: refused before any file is written.
+  const auto elements = RunIsr({ "convert", dir / "lumen.vtp", "-o", dir / "out", "--variant", "clipped", "--element", "wall" });
+  EXPECT_EQ(elements.ExitCode, 1);
+  EXPECT_NE(elements.Output.find("same elements"), std::string::npos) << elements.Output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/clipped"));
+
+  // The same element without its point arrays: refused, the scene file unchanged.
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkSTLWriter> writer;
+  writer->SetInputConnection(sphere->GetOutputPort());
+  writer->SetFileName((dir / "lumen.stl").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  const auto attributes = RunIsr({ "convert", dir / "lumen.stl", "-o", dir / "out", "--variant", "clipped" });
+  EXPECT_EQ(attributes.ExitCode, 1);
+  EXPECT_NE(attributes.Output.find("same attributes"), std::string::npos) << attributes.Output;
+  EXPECT_EQ(isrTest::ReadBytes(dir / "out/scene.isr"), before);
+}
+
 TEST(Convert, RejectsBadInputsByName)
 {
   ScratchDirectory dir;
