@@ -48,13 +48,24 @@ find_package(VTK REQUIRED COMPONENTS
   IOLegacy
   IOPLY
   IOXML
-  IOXMLParser)
+  IOXMLParser
+  InteractionStyle
+  RenderingCore
+  RenderingFreeType
+  RenderingOpenGL2
+  TestingRendering
+  opengl)
+
+# Shared, like VTK's own modules: the app, the tools and the ParaView plugin then share one copy of
+# the process-wide state (zero-copy registry, buffer pool).
+set(BUILD_SHARED_LIBS ON)
 
 vtk_module_scan(
   MODULE_FILES
     "${CMAKE_CURRENT_SOURCE_DIR}/vtkISR/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/reader/vtk.module"
-  REQUEST_MODULES ISR::Core ISR::Reader
+    "${CMAKE_CURRENT_SOURCE_DIR}/passes/vtk.module"
+  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes
   PROVIDES_MODULES isr_modules
   ENABLE_TESTS OFF)
 

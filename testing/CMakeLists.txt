@@ -33,3 +33,27 @@ add_executable(isrCacheTests TestCache.cxx)
 target_link_libraries(isrCacheTests PRIVATE ISR::Core VTK::CommonCore GTest::gtest_main)
 target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="")
 gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
+
+# Rendering: passes measured on synthetic scenes and compared with baselines (testing/baselines).
+add_executable(isrRenderTests TestSSAOPass.cxx)
+target_link_libraries(isrRenderTests PRIVATE
+  -Wl,--no-as-needed isrExpatFix
+  ISR::Core
+  ISR::Passes
+  ISR::Reader
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::FiltersCore
+  VTK::FiltersSources
+  VTK::InteractionStyle
+  VTK::RenderingCore
+  VTK::RenderingFreeType
+  VTK::RenderingOpenGL2
+  VTK::TestingRendering
+  VTK::opengl
+  GTest::gtest_main)
+vtk_module_autoinit(TARGETS isrRenderTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+target_compile_definitions(isrRenderTests PRIVATE
+  ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+# Discovery runs the executable, which needs no display to list tests.
+gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)

@@ -278,7 +278,8 @@ TEST(Convert, MergeRefusesVariantsThatDoNotMatch)
   const auto before = isrTest::ReadBytes(dir / "out/scene.isr");
 
   // Other elements: refused before any file is written.
-  const auto elements = RunIsr({ "convert", dir / "lumen.vtp", "-o", dir / "out", "--variant", "clipped", "--element", "wall" });
+  const auto elements =
+    RunIsr({ "convert", dir / "lumen.vtp", "-o", dir / "out", "--variant", "clipped", "--element", "wall" });
   EXPECT_EQ(elements.ExitCode, 1);
   EXPECT_NE(elements.Output.find("same elements"), std::string::npos) << elements.Output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out/clipped"));

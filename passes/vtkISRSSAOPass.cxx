@@ -1,0 +1,443 @@
+#include "vtkISRSSAOPass.h"
+
+#include "vtkISRPassUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkHardwareSelector.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkISRSSAOPass);
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr int NoiseSize = 4;
+
+const char* AODeclarations = R"(
+uniform sampler2D texDepth;
+uniform sampler2D texNormal;
+uniform sampler2D texNoise;
+uniform vec3 samples[KERNEL_SIZE];
+uniform mat4 projection;
+uniform mat4 inverseProjection;
+uniform vec2 noiseScale;
+uniform float radius;
+uniform float bias;
+uniform float intensity;
+uniform float viewportHeight;
+
+vec3 viewPosition(vec2 uv, float depth)
+{
+  vec4 v = inverseProjection * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  return v.xyz / v.w;
+}
+
+// View-space z of the surface at uv: only the z and w rows of the inverse projection matter.
+float viewDepth(vec2 uv)
+{
+  float z = texture(texDepth, uv).r * 2.0 - 1.0;
+  return (inverseProjection[2].z * z + inverseProjection[3].z) /
+    (inverseProjection[2].w * z + inverseProjection[3].w);
+}
+)";
+
+const char* AOImplementation = R"(
+  float depth = texture(texDepth, texCoord).r;
+  vec3 normal = texture(texNormal, texCoord).xyz;
+  float ao = 1.0;
+  if (depth < 1.0 && dot(normal, normal) > 0.25)
+  {
+    normal = normalize(normal);
+    vec3 origin = viewPosition(texCoord, depth);
+    vec3 rotation = texture(texNoise, texCoord * noiseScale).xyz;
+    vec3 tangent = normalize(rotation - normal * dot(rotation, normal));
+    vec3 bitangent = cross(normal, tangent);
+    mat3 tbn = mat3(tangent, bitangent, normal);
+    // Depth is looked up at the nearest texel: on a sloped surface that is up to a pixel away, so
+    // the bias grows with the pixel's footprint at this depth (perspective) or stays flat
+    // (parallel), which keeps flat surfaces free of self-occlusion at small radii.
+    float pixelSize = 2.0 * (abs(origin.z) * -projection[2][3] + projection[3][3]) / (projection[1][1] * viewportHeight);
+    float depthBias = bias + pixelSize;
+    float occlusion = 0.0;
+    for (int i = 0; i < KERNEL_SIZE; ++i)
+    {
+      vec3 samplePoint = origin + (tbn * samples[i]) * radius;
+      vec4 offset = projection * vec4(samplePoint, 1.0);
+      vec2 uv = offset.xy / offset.w * 0.5 + 0.5;
+      if (uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0)
+        continue;
+      float sampleDepth = viewDepth(uv);
+      float rangeCheck = smoothstep(0.0, 1.0, radius / abs(origin.z - sampleDepth));
+      occlusion += (sampleDepth >= samplePoint.z + depthBias ? 1.0 : 0.0) * rangeCheck;
+    }
+    ao = clamp(1.0 - intensity * occlusion / float(KERNEL_SIZE), 0.0, 1.0);
+  }
+  gl_FragData[0] = vec4(ao, ao, ao, 1.0);
+)";
+
+// One direction of the separable Gaussian; the composite uses the same sum vertically.
+const char* BlurDeclarations = R"(
+uniform sampler2D texAO;
+uniform vec2 step;
+uniform int blurRadius;
+uniform float weights[9];
+float blurredAO()
+{
+  float sum = weights[0] * texture(texAO, texCoord).r;
+  for (int i = 1; i <= blurRadius; ++i)
+  {
+    sum += weights[i] * (texture(texAO, texCoord + step * float(i)).r + texture(texAO, texCoord - step * float(i)).r);
+  }
+  return sum;
+}
+)";
+
+const char* BlurImplementation = R"(
+  float value = blurredAO();
+  gl_FragData[0] = vec4(value, value, value, 1.0);
+)";
+
+const char* CombineDeclarations = R"(
+uniform sampler2D texColor;
+uniform sampler2D texDepth;
+)";
+
+// Premultiplied "over": geometry replaces what is below, an uncovered pixel (alpha 0) keeps it.
+const char* CombineImplementation = R"(
+  vec4 color = texture(texColor, texCoord);
+  float ao = blurredAO();
+  gl_FragData[0] = vec4(color.rgb * ao, color.a);
+  gl_FragDepth = texture(texDepth, texCoord).r;
+)";
+
+std::vector<float> GaussianWeights(int radius)
+{
+  std::vector<float> weights(9, 0.0f);
+  if (radius <= 0)
+  {
+    weights[0] = 1.0f;
+    return weights;
+  }
+  // sigma of half the radius: the tails at +-radius keep ~13 % of the centre weight.
+  const double sigma = std::max(0.5, 0.5 * radius);
+  double total = 0.0;
+  for (int i = 0; i <= radius; ++i)
+  {
+    weights[i] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
+    total += (i == 0 ? 1.0 : 2.0) * weights[i];
+  }
+  for (int i = 0; i <= radius; ++i)
+    weights[i] = static_cast<float>(weights[i] / total);
+  return weights;
+}
+}
+
+struct vtkISRSSAOPass::Resources
+{
+  vtkNew<vtkOpenGLFramebufferObject> FrameBuffer;
+  vtkISRPassUtilities::Texture Color, Normal, Depth, AO, AOBlurred, Noise;
+  std::unique_ptr<vtkOpenGLQuadHelper> AOQuad, BlurQuad, CombineQuad;
+  int CompiledKernelSize = 0;
+  std::vector<float> Kernel;
+  bool RenderingDelegate = false;
+};
+
+vtkISRSSAOPass::vtkISRSSAOPass()
+  : GL(new Resources)
+{
+}
+
+vtkISRSSAOPass::~vtkISRSSAOPass() = default;
+
+std::vector<float> vtkISRSSAOPass::GenerateKernel(int size, std::uint64_t seed)
+{
+  vtkISRPassUtilities::Random random{ seed };
+  std::vector<float> kernel;
+  for (int i = 0; i < size; ++i)
+  {
+    // Polar angle from the normal below 85 degrees, any azimuth (thesis, section 4.4.3).
+    const double theta = random.Uniform(0.0, 85.0) * Pi / 180.0;
+    const double phi = random.Uniform(0.0, 2.0 * Pi);
+    double scale = static_cast<double>(i) / size;
+    scale = 0.1 + 0.9 * scale * scale;
+    kernel.push_back(static_cast<float>(scale * std::sin(theta) * std::cos(phi)));
+    kernel.push_back(static_cast<float>(scale * std::sin(theta) * std::sin(phi)));
+    kernel.push_back(static_cast<float>(scale * std::cos(theta)));
+  }
+  return kernel;
+}
+
+std::vector<float> vtkISRSSAOPass::GenerateNoise(std::uint64_t seed)
+{
+  vtkISRPassUtilities::Random random{ seed };
+  std::vector<float> noise;
+  for (int i = 0; i < NoiseSize * NoiseSize; ++i)
+  {
+    const double angle = random.Uniform(0.0, 2.0 * Pi);
+    noise.push_back(static_cast<float>(std::cos(angle)));
+    noise.push_back(static_cast<float>(std::sin(angle)));
+    noise.push_back(0.0f);
+  }
+  return noise;
+}
+
+double vtkISRSSAOPass::ComputeRadius(vtkRenderer* renderer)
+{
+  if (this->Radius > 0.0)
+    return this->Radius;
+  double bounds[6];
+  renderer->ComputeVisiblePropBounds(bounds);
+  if (!(bounds[0] <= bounds[1]))
+    return 1.0;
+  const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+                                    std::pow(bounds[5] - bounds[4], 2));
+  return diagonal > 0 ? this->RelativeRadius * diagonal : 1.0;
+}
+
+void vtkISRSSAOPass::Render(const vtkRenderState* s)
+{
+  this->NumberOfRenderedProps = 0;
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro("vtkISRSSAOPass has no delegate.");
+    return;
+  }
+  vtkRenderer* renderer = s->GetRenderer();
+  // Picking: ids, not shaded colours. VTK's pass path does not call the selector's per-prop
+  // hooks (only vtkRenderer::UpdateGeometry does), so hand the props to the selector the way
+  // the renderer would; the occlusion is skipped.
+  if (vtkHardwareSelector* selector = renderer->GetSelector())
+  {
+    this->NumberOfRenderedProps = selector->Render(renderer, s->GetPropArray(), s->GetPropArrayCount());
+    return;
+  }
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
+  int width, height, x, y;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  Resources& gl = *this->GL;
+
+  using vtkISRPassUtilities::Texture;
+  gl.Color.Ensure(window, width, height, Texture::RGBA8);
+  gl.Normal.Ensure(window, width, height, Texture::RGB16F);
+  gl.Depth.Ensure(window, width, height, Texture::Depth32F);
+  gl.AO.Ensure(window, width, height, Texture::R8);
+  gl.AOBlurred.Ensure(window, width, height, Texture::R8);
+  if (!gl.Noise.Get())
+    gl.Noise.CreateNoise(window, NoiseSize, GenerateNoise());
+  gl.FrameBuffer->SetContext(window);
+
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+  vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
+
+  // 1. The G-buffer.
+  this->PreRender(s);
+  gl.FrameBuffer->SaveCurrentBindingsAndBuffers();
+  gl.FrameBuffer->Bind();
+  gl.FrameBuffer->AddColorAttachment(0, gl.Color.Get());
+  gl.FrameBuffer->AddColorAttachment(1, gl.Normal.Get());
+  gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
+  gl.FrameBuffer->ActivateDrawBuffers(2);
+  gl.FrameBuffer->StartNonOrtho(width, height);
+  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglClearDepth(1.0);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.RenderingDelegate = true;
+  this->DelegatePass->Render(s);
+  gl.RenderingDelegate = false;
+  this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+  gl.FrameBuffer->RemoveColorAttachment(1);
+  gl.FrameBuffer->ActivateDrawBuffers(1);
+  this->PostRender(s);
+
+  // 2. Occlusion.
+  vtkNew<vtkMatrix4x4> projection, inverse;
+  projection->DeepCopy(
+    renderer->GetActiveCamera()->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1));
+  vtkMatrix4x4::Invert(projection, inverse);
+  projection->Transpose(); // vtkShaderProgram uploads row-major data as GL's column-major
+  inverse->Transpose();
+  this->EffectiveRadius = this->ComputeRadius(renderer);
+  if (gl.CompiledKernelSize != this->KernelSize)
+  {
+    gl.AOQuad.reset();
+    gl.Kernel = GenerateKernel(this->KernelSize);
+    gl.CompiledKernelSize = this->KernelSize;
+  }
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  if (!gl.AOQuad)
+    ++this->ShaderBuilds;
+  std::string declarations = AODeclarations;
+  vtkShaderProgram::Substitute(declarations, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
+  std::string implementation = AOImplementation;
+  vtkShaderProgram::Substitute(implementation, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
+  vtkShaderProgram* program = vtkISRPassUtilities::ReadyQuad(window, gl.AOQuad, declarations, implementation);
+  if (!program)
+  {
+    vtkErrorMacro("Cannot build the SSAO shader.");
+    gl.FrameBuffer->RestorePreviousBindingsAndBuffers();
+    return;
+  }
+  gl.Depth.Get()->Activate();
+  gl.Normal.Get()->Activate();
+  gl.Noise.Get()->Activate();
+  program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
+  program->SetUniformi("texNormal", gl.Normal.Get()->GetTextureUnit());
+  program->SetUniformi("texNoise", gl.Noise.Get()->GetTextureUnit());
+  program->SetUniform3fv("samples", this->KernelSize, reinterpret_cast<const float(*)[3]>(gl.Kernel.data()));
+  program->SetUniformMatrix("projection", projection);
+  program->SetUniformMatrix("inverseProjection", inverse);
+  const float noiseScale[2] = { static_cast<float>(width) / NoiseSize,
+    static_cast<float>(height) / NoiseSize };
+  program->SetUniform2f("noiseScale", noiseScale);
+  program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
+  program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
+  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
+  program->SetUniformf("viewportHeight", static_cast<float>(height));
+  gl.FrameBuffer->AddColorAttachment(0, gl.AO.Get());
+  gl.FrameBuffer->RemoveDepthAttachment();
+  gl.FrameBuffer->ActivateDrawBuffers(1);
+  gl.AOQuad->Render();
+  gl.Noise.Get()->Deactivate();
+  gl.Normal.Get()->Deactivate();
+
+  // 3. Horizontal blur into AOBlurred.
+  const std::vector<float> weights = GaussianWeights(this->BlurRadius);
+  program = vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, BlurDeclarations, BlurImplementation);
+  if (program)
+  {
+    gl.AO.Get()->Activate();
+    program->SetUniformi("texAO", gl.AO.Get()->GetTextureUnit());
+    const float step[2] = { 1.0f / width, 0.0f };
+    program->SetUniform2f("step", step);
+    program->SetUniformi("blurRadius", this->BlurRadius);
+    program->SetUniform1fv("weights", 9, weights.data());
+    gl.FrameBuffer->AddColorAttachment(0, gl.AOBlurred.Get());
+    gl.BlurQuad->Render();
+    gl.AO.Get()->Deactivate();
+  }
+  gl.FrameBuffer->UnBind();
+  gl.FrameBuffer->RestorePreviousBindingsAndBuffers();
+
+  // 4. Vertical blur, multiply and depth, onto the framebuffer the pass was called with.
+  std::string combine = std::string(BlurDeclarations) + CombineDeclarations;
+  program = vtkISRPassUtilities::ReadyQuad(window, gl.CombineQuad, combine, CombineImplementation);
+  if (!program)
+  {
+    vtkErrorMacro("Cannot build the SSAO composite shader.");
+    gl.Depth.Get()->Deactivate();
+    return;
+  }
+  gl.Color.Get()->Activate();
+  gl.AOBlurred.Get()->Activate();
+  program->SetUniformi("texColor", gl.Color.Get()->GetTextureUnit());
+  program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
+  program->SetUniformi("texAO", gl.AOBlurred.Get()->GetTextureUnit());
+  const float step[2] = { 0.0f, 1.0f / height };
+  program->SetUniform2f("step", step);
+  program->SetUniformi("blurRadius", this->BlurRadius);
+  program->SetUniform1fv("weights", 9, weights.data());
+  state->vtkglViewport(x, y, width, height);
+  state->vtkglScissor(x, y, width, height);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthFunc(GL_ALWAYS);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl.CombineQuad->Render();
+  gl.AOBlurred.Get()->Deactivate();
+  gl.Color.Get()->Deactivate();
+  gl.Depth.Get()->Deactivate();
+}
+
+bool vtkISRSSAOPass::PreReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    vtkShaderProgram::Substitute(
+      fragmentShader, "//VTK::Light::Impl", "//VTK::Light::Impl\n  //VTK::ISRSSAO::Impl\n", false);
+  }
+  return true;
+}
+
+bool vtkISRSSAOPass::PostReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
+{
+  if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+    return true;
+  // The mapper's own lit normal: flat shading, missing normals and back faces are already
+  // handled there. Alpha 1: the opaque pass may blend, and alpha 0 would keep the cleared zero. Translucent
+  // props write no normal, which leaves them (and what they cover) unoccluded, as in the thesis.
+  const bool translucent = prop && prop->HasTranslucentPolygonalGeometry();
+  std::string normal = "vec4(0.0)";
+  auto declares = [&](const char* text) { return fragmentShader.find(text) != std::string::npos; };
+  if (translucent)
+    normal = "vec4(0.0)";
+  else if (declares("vec3 normalVC =") || declares("vec3 normalVC;"))
+    normal = "vec4(normalVC, 1.0)";
+  else if (declares("normalVCVSOutput"))
+    normal = "vec4(normalVCVSOutput, 1.0)"; // normalised and front-facing by now (VTK 9.2)
+  else if (declares("vertexVC"))
+    normal = "vec4(normalize(cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))), 1.0)";
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::ISRSSAO::Impl", "gl_FragData[1] = " + normal + ";", false);
+  return true;
+}
+
+bool vtkISRSSAOPass::SetShaderParameters(
+  vtkShaderProgram*, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
+{
+  // Only while our G-buffer is bound: another pass's framebuffer may have one attachment.
+  Resources& gl = *this->GL;
+  if (gl.RenderingDelegate && vtkISRPassUtilities::IsBound(gl.FrameBuffer))
+  {
+    gl.FrameBuffer->ActivateDrawBuffers(vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ? 2 : 1);
+  }
+  return true;
+}
+
+void vtkISRSSAOPass::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Superclass::ReleaseGraphicsResources(window);
+  Resources& gl = *this->GL;
+  gl.AOQuad.reset();
+  gl.BlurQuad.reset();
+  gl.CombineQuad.reset();
+  gl.CompiledKernelSize = 0;
+  gl.FrameBuffer->ReleaseGraphicsResources(window);
+  for (auto* texture : { &gl.Color, &gl.Normal, &gl.Depth, &gl.AO, &gl.AOBlurred, &gl.Noise })
+    texture->Release(window);
+}
+
+void vtkISRSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Radius: " << this->Radius << " (relative " << this->RelativeRadius << ", last "
+     << this->EffectiveRadius << ")\n";
+  os << indent << "Bias: " << this->Bias << "\n";
+  os << indent << "KernelSize: " << this->KernelSize << "\n";
+  os << indent << "BlurRadius: " << this->BlurRadius << "\n";
+  os << indent << "Intensity: " << this->Intensity << "\n";
+}

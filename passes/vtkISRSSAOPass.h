@@ -1,0 +1,123 @@
+/**
+ * @class   vtkISRSSAOPass
+ * @brief   Screen-space ambient occlusion as a render pass: the ISR Viewer algorithm on VTK.
+ *
+ * Local shadows make stent struts and neointima folds readable at a cost that depends on the
+ * screen size only (Molenaar 2016, section 4.4, after Crytek's SSAO and the tutorials it cites:
+ * J. Chapman, "SSAO Tutorial", 2013; J. de Vries, learnopengl.com, "SSAO").
+ *
+ * 1. The delegate (normally the opaque pass) renders into a G-buffer: colour, view-space normal
+ *    (written by a shader replacement on every polydata mapper, from the mapper's own `normalVC`,
+ *    so flat shading, missing normals and back faces are handled the way the mapper lights them)
+ *    and depth. View-space positions are not stored: they are reconstructed from depth with the
+ *    inverse projection, which works for parallel and perspective cameras and halves the memory
+ *    traffic of the sampling loop compared with a position buffer (VTK's vtkSSAOPass).
+ * 2. A full-screen pass computes the occlusion: a hemisphere kernel generated in spherical
+ *    coordinates with the polar angle kept below 85 degrees (samples never lie in the tangent
+ *    plane, the SSAO equivalent of shadow acne), sample distances lerp(0.1, 1, (i/N)^2) so most
+ *    lie close to the point; a 4x4 tiled noise texture of rotations about the normal (z = 0);
+ *    the tangent frame by Gram-Schmidt; each sample projected to the screen, compared with the
+ *    depth there (plus a bias), weighted by the range check smoothstep(0, 1, r / |z - z_s|) so
+ *    that only local geometry occludes.
+ * 3. A separable Gaussian blur (two 1-D passes) sized to the 4-pixel noise tile removes the noise
+ *    pattern; the vertical half is folded into the composite, which multiplies the colour by the
+ *    occlusion and writes gl_FragDepth, so later translucent and overlay passes still depth-test.
+ *
+ * Kernel and noise come from a fixed seed: images are deterministic. Radius, bias, intensity and
+ * blur are uniforms; only a new kernel size compiles a new shader. During hardware selection the
+ * props go to the selector, as vtkRenderer would hand them (VTK's pass path alone loses the
+ * per-prop ids), and no occlusion is computed. Put the pass in place of the opaque pass of a sequence
+ * (vtkISRRenderSteps does it) so translucent geometry is not occluded, as in the thesis.
+ */
+#ifndef vtkISRSSAOPass_h
+#define vtkISRSSAOPass_h
+
+#include "vtkISRPassesModule.h"
+#include "vtkImageProcessingPass.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLRenderWindow;
+class vtkRenderer;
+class vtkTextureObject;
+
+class VTKISRPASSES_EXPORT vtkISRSSAOPass : public vtkImageProcessingPass
+{
+public:
+  static vtkISRSSAOPass* New();
+  vtkTypeMacro(vtkISRSSAOPass, vtkImageProcessingPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* vao = nullptr) override;
+
+  ///@{
+  /// Hemisphere radius in world units; 0 (default): RelativeRadius times the diagonal of the
+  /// visible props' bounds, so the default suits any scene scale.
+  vtkSetMacro(Radius, double);
+  vtkGetMacro(Radius, double);
+  vtkSetClampMacro(RelativeRadius, double, 0.0, 1.0);
+  vtkGetMacro(RelativeRadius, double);
+  ///@}
+
+  /// Depth bias as a fraction of the radius (against self-occlusion of flat surfaces).
+  vtkSetClampMacro(Bias, double, 0.0, 1.0);
+  vtkGetMacro(Bias, double);
+
+  /// Number of kernel samples (8..128). Changing it compiles a new shader.
+  vtkSetClampMacro(KernelSize, int, 8, 128);
+  vtkGetMacro(KernelSize, int);
+
+  /// Gaussian blur half-width in pixels (0: off; default 2, the half noise tile).
+  vtkSetClampMacro(BlurRadius, int, 0, 8);
+  vtkGetMacro(BlurRadius, int);
+
+  /// Strength: the colour is multiplied by 1 - Intensity * occlusion (clamped to [0, 1]).
+  vtkSetClampMacro(Intensity, double, 0.0, 4.0);
+  vtkGetMacro(Intensity, double);
+
+  /// The radius the last frame used (world units).
+  vtkGetMacro(EffectiveRadius, double);
+
+  /// How many times the occlusion shader was compiled (tests: parameters must not recompile).
+  vtkGetMacro(ShaderBuilds, int);
+
+  /// The kernel: 3 floats per sample, tangent space (z along the normal), deterministic.
+  static std::vector<float> GenerateKernel(int size, std::uint64_t seed = 0x15A0);
+  /// The 4x4 noise: 3 floats per texel, unit rotation vectors with z = 0.
+  static std::vector<float> GenerateNoise(std::uint64_t seed = 0x15A1);
+
+protected:
+  vtkISRSSAOPass();
+  ~vtkISRSSAOPass() override;
+
+private:
+  vtkISRSSAOPass(const vtkISRSSAOPass&) = delete;
+  void operator=(const vtkISRSSAOPass&) = delete;
+
+  double ComputeRadius(vtkRenderer* renderer);
+
+  double Radius = 0.0;
+  double RelativeRadius = 0.03;
+  double Bias = 0.025;
+  int KernelSize = 32;
+  int BlurRadius = 2;
+  double Intensity = 1.0;
+  double EffectiveRadius = 0.0;
+  int ShaderBuilds = 0;
+
+  struct Resources;
+  std::unique_ptr<Resources> GL;
+};
+
+#endif

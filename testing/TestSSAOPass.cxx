@@ -1,0 +1,317 @@
+// vtkISRSSAOPass: measured occlusion on synthetic scenes, robustness, and baseline images.
+#include "isrRenderTestUtilities.h"
+#include "isrTestUtilities.h"
+
+#include "vtkISRDemoScene.h"
+#include "vtkISRRenderSteps.h"
+#include "vtkISRSSAOPass.h"
+#include "vtkISRSceneReader.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkHardwareSelector.h"
+#include "vtkInformation.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkSelection.h"
+#include "vtkSelectionNode.h"
+#include "vtkSphereSource.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <gtest/gtest.h>
+
+using isrRenderTest::MeanRatio;
+using isrRenderTest::Scene;
+
+namespace
+{
+/// A floor (z = 0) and a wall (x = 0) meeting in a crease along y, seen from the open side.
+vtkSmartPointer<vtkPolyData> MakeCrease(bool withNormals = true)
+{
+  vtkNew<vtkPlaneSource> floor;
+  floor->SetOrigin(0, -4, 0);
+  floor->SetPoint1(8, -4, 0);
+  floor->SetPoint2(0, 4, 0);
+  floor->SetResolution(64, 64);
+  vtkNew<vtkPlaneSource> wall;
+  wall->SetOrigin(0, -4, 0);
+  wall->SetPoint1(0, 4, 0);
+  wall->SetPoint2(0, -4, 8);
+  wall->SetResolution(64, 64);
+  vtkNew<vtkAppendPolyData> both;
+  both->AddInputConnection(floor->GetOutputPort());
+  both->AddInputConnection(wall->GetOutputPort());
+  both->Update();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(both->GetOutput());
+  if (!withNormals)
+    data->GetPointData()->SetNormals(nullptr);
+  return data;
+}
+
+void LookAtCrease(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(2, 0, 1);
+  camera->SetPosition(9, -3, 6);
+  camera->SetViewUp(0, 0, 1);
+  renderer->ResetCameraClippingRange();
+}
+
+struct CreaseMeasure
+{
+  double NearCrease, OpenPlane, Mean;
+};
+
+/// AO factors on the floor next to the crease and far from it, and over the whole image.
+CreaseMeasure MeasureCrease(Scene& scene, vtkISRSSAOPass* pass)
+{
+  int* size = scene.Window->GetSize();
+  scene.Renderer->SetPass(nullptr);
+  const auto without = scene.Pixels();
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(pass));
+  const auto with = scene.Pixels();
+  int nx, ny, ox, oy;
+  scene.ToDisplay(0.08, 0.0, 0.0, nx, ny);
+  scene.ToDisplay(2.5, 0.0, 0.0, ox, oy);
+  double sum = 0;
+  int n = 0;
+  for (int y = 0; y < size[1]; ++y)
+    for (int x = 0; x < size[0]; ++x, ++n)
+      sum += isrRenderTest::Ratio(with, without, size[0], x, y);
+  return { MeanRatio(with, without, size[0], nx, ny), MeanRatio(with, without, size[0], ox, oy), sum / n };
+}
+}
+
+TEST(SSAOPass, KernelIsAHemisphereAwayFromTheTangentPlane)
+{
+  const auto kernel = vtkISRSSAOPass::GenerateKernel(64);
+  ASSERT_EQ(kernel.size(), 64u * 3);
+  for (int i = 0; i < 64; ++i)
+  {
+    const double x = kernel[3 * i], y = kernel[3 * i + 1], z = kernel[3 * i + 2];
+    const double length = std::sqrt(x * x + y * y + z * z);
+    const double expected = 0.1 + 0.9 * (i / 64.0) * (i / 64.0);
+    EXPECT_NEAR(length, expected, 1e-6);
+    EXPECT_GT(z / length, std::cos(85.5 * 3.14159265358979 / 180.0))
+      << i; // at most 85 degrees from the normal
+  }
+  EXPECT_EQ(kernel, vtkISRSSAOPass::GenerateKernel(64)); // deterministic
+  const auto noise = vtkISRSSAOPass::GenerateNoise();
+  ASSERT_EQ(noise.size(), 16u * 3);
+  for (int i = 0; i < 16; ++i)
+  {
+    EXPECT_NEAR(noise[3 * i] * noise[3 * i] + noise[3 * i + 1] * noise[3 * i + 1], 1.0, 1e-6);
+    EXPECT_EQ(noise[3 * i + 2], 0.0f);
+  }
+}
+
+TEST(SSAOPass, CreaseIsDarkerThanTheOpenPlane)
+{
+  Scene scene;
+  scene.Add(MakeCrease());
+  LookAtCrease(scene.Renderer);
+  vtkNew<vtkISRSSAOPass> pass;
+  pass->SetRadius(0.5);
+  pass->SetKernelSize(32);
+  const CreaseMeasure m = MeasureCrease(scene, pass);
+  EXPECT_LT(m.NearCrease, 0.85) << "no occlusion in the crease";
+  EXPECT_GT(m.OpenPlane, 0.97) << "the open plane is occluded";
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
+TEST(SSAOPass, LargerRadiusOccludesMore)
+{
+  Scene scene;
+  scene.Add(MakeCrease());
+  LookAtCrease(scene.Renderer);
+  vtkNew<vtkISRSSAOPass> pass;
+  double previous = 1.0;
+  for (const double radius : { 0.1, 0.3, 0.9 })
+  {
+    pass->SetRadius(radius);
+    const CreaseMeasure m = MeasureCrease(scene, pass);
+    EXPECT_LT(m.Mean, previous - 0.0005) << "radius " << radius;
+    previous = m.Mean;
+  }
+  // Parameters are uniforms: none of that compiled a new occlusion shader.
+  EXPECT_EQ(pass->GetShaderBuilds(), 1);
+  pass->SetBias(0.1);
+  pass->SetIntensity(2.0);
+  pass->SetBlurRadius(1);
+  scene.Window->Render();
+  EXPECT_EQ(pass->GetShaderBuilds(), 1);
+  pass->SetKernelSize(16);
+  scene.Window->Render();
+  EXPECT_EQ(pass->GetShaderBuilds(), 2);
+}
+
+TEST(SSAOPass, NoHaloAroundAnIsolatedSphere)
+{
+  // A sphere far in front of a plane: the range check keeps the plane around it unoccluded.
+  Scene scene;
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(64);
+  scene.Add(sphere->GetOutput());
+  sphere->Update();
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-20, -20, -15);
+  plane->SetPoint1(20, -20, -15);
+  plane->SetPoint2(-20, 20, -15);
+  plane->Update();
+  scene.Add(plane->GetOutput());
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(0, 0, 8);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  scene.Renderer->ResetCameraClippingRange();
+  vtkNew<vtkISRSSAOPass> pass;
+  pass->SetRadius(0.5);
+  scene.Renderer->SetPass(nullptr);
+  const auto without = scene.Pixels();
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(pass));
+  const auto with = scene.Pixels();
+  int* size = scene.Window->GetSize();
+  int cx, cy, ex, ey;
+  scene.ToDisplay(0, 0, 0, cx, cy);
+  scene.ToDisplay(1, 0, 0, ex, ey);
+  const int silhouette = ex - cx; // pixels from the centre to the sphere's rim (approximately)
+  double darkest = 1.0;
+  for (int k = 0; k < 16; ++k)
+  {
+    const double angle = 2 * 3.14159265358979 * k / 16;
+    const int x = cx + static_cast<int>((silhouette + 8) * std::cos(angle));
+    const int y = cy + static_cast<int>((silhouette + 8) * std::sin(angle));
+    darkest = std::min(darkest, MeanRatio(with, without, size[0], x, y, 1));
+  }
+  EXPECT_GT(darkest, 0.97) << "a dark halo around the sphere";
+}
+
+TEST(SSAOPass, FlatShadingNoNormalsParallelCameraAndResize)
+{
+  Scene scene;
+  vtkActor* actor = scene.Add(MakeCrease(false));
+  actor->GetProperty()->SetInterpolationToFlat();
+  LookAtCrease(scene.Renderer);
+  scene.Renderer->GetActiveCamera()->ParallelProjectionOn();
+  scene.Renderer->GetActiveCamera()->SetParallelScale(4.0);
+  vtkNew<vtkISRSSAOPass> pass;
+  pass->SetRadius(0.5);
+  CreaseMeasure m = MeasureCrease(scene, pass);
+  EXPECT_LT(m.NearCrease, 0.85);
+  EXPECT_GT(m.OpenPlane, 0.97);
+  scene.Window->SetSize(320, 480);
+  m = MeasureCrease(scene, pass);
+  EXPECT_LT(m.NearCrease, 0.85);
+  EXPECT_GT(m.OpenPlane, 0.97);
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+  // Everything is released, and the pass renders again afterwards.
+  pass->ReleaseGraphicsResources(scene.Window);
+  m = MeasureCrease(scene, pass);
+  EXPECT_LT(m.NearCrease, 0.85);
+}
+
+TEST(SSAOPass, TranslucentPropsAreNotOccluded)
+{
+  Scene scene;
+  vtkActor* actor = scene.Add(MakeCrease());
+  actor->GetProperty()->SetOpacity(0.5);
+  LookAtCrease(scene.Renderer);
+  vtkNew<vtkISRSSAOPass> pass;
+  pass->SetRadius(0.5);
+  const CreaseMeasure m = MeasureCrease(scene, pass);
+  EXPECT_GT(m.NearCrease, 0.98);
+  EXPECT_GT(m.Mean, 0.99);
+}
+
+TEST(SSAOPass, HardwareSelectionRendersIds)
+{
+  Scene scene;
+  vtkActor* actor = scene.Add(MakeCrease());
+  LookAtCrease(scene.Renderer);
+  vtkNew<vtkISRSSAOPass> pass;
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(pass));
+  scene.Window->Render();
+  vtkNew<vtkHardwareSelector> selector;
+  selector->SetRenderer(scene.Renderer);
+  selector->SetArea(150, 100, 250, 200);
+  selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
+  vtkSmartPointer<vtkSelection> selection = vtk::TakeSmartPointer(selector->Select());
+  ASSERT_EQ(selection->GetNumberOfNodes(), 1u);
+  EXPECT_EQ(selection->GetNode(0)->GetProperties()->Get(vtkSelectionNode::PROP()), actor);
+  EXPECT_GT(selection->GetNode(0)->GetSelectionList()->GetNumberOfTuples(), 10);
+}
+
+class SSAOImages : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    vtkISRDemoScene::Options options;
+    options.TimeSteps = 2;
+    options.Proxies = false;
+    this->ScenePath = vtkISRDemoScene::Generate(this->Directory / "demo", options);
+    this->Reader->SetFileName(this->ScenePath.c_str());
+    this->Reader->SetVariant("clipped");
+    this->Reader->UpdateInformation();
+    this->Reader->GetOutputInformation(0)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), 180.0);
+    this->Reader->Update();
+    const double colors[3][3] = { { 0.72, 0.73, 0.78 }, { 0.86, 0.42, 0.40 }, { 0.93, 0.80, 0.68 } };
+    auto* output = this->Reader->GetOutput();
+    for (unsigned int i = 0; i < output->GetNumberOfPartitionedDataSets(); ++i)
+      this->View.Add(vtkPolyData::SafeDownCast(output->GetPartitionedDataSet(i)->GetPartition(0)),
+        colors[i][0], colors[i][1], colors[i][2]);
+    // Perpendicular to the cut, as a user inspects the clipped vessel.
+    vtkCamera* camera = this->View.Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0, 0, 8);
+    camera->SetPosition(0, -20, 8);
+    camera->SetViewUp(1, 0, 0);
+    camera->SetViewAngle(30);
+    this->View.Renderer->ResetCameraClippingRange();
+    this->Pass->SetRelativeRadius(0.04);
+    this->Pass->SetIntensity(1.5);
+  }
+
+  isrTest::ScratchDirectory Directory;
+  std::string ScenePath;
+  vtkNew<vtkISRSceneReader> Reader;
+  vtkNew<vtkISRSSAOPass> Pass;
+  Scene View{ 480, 320 };
+};
+
+// Two checks per image. vtkTesting at threshold 0.05 (its vtkImageDifference error). And, because
+// that metric ignores per-pixel differences below a large colour threshold, a strict one: mean
+// absolute difference <= 1.0 per channel and at most 0.2 % of pixels off by more than 24 (llvmpipe
+// is deterministic; the margins allow for other Mesa builds). The strict check is shown to fail
+// for the plain frame against the SSAO baseline, so the effect cannot vanish unnoticed.
+void ExpectMatches(vtkRenderWindow* window, const std::string& name)
+{
+  EXPECT_EQ(isrRenderTest::CompareWithBaseline(window, name, 0.05), vtkTesting::PASSED) << name;
+  const auto difference = isrRenderTest::CompareStrict(window, name);
+  EXPECT_LE(difference.MeanAbsolute, 1.0) << name;
+  EXPECT_LE(difference.FractionAbove24, 0.002) << name;
+}
+
+TEST_F(SSAOImages, ClippedDemoWithoutAndWithSSAO)
+{
+  ExpectMatches(this->View.Window, "ssao_demo_plain");
+  const auto plainAgainstSSAO = isrRenderTest::CompareStrict(this->View.Window, "ssao_demo");
+  EXPECT_GT(plainAgainstSSAO.FractionAbove24, 0.005) << "SSAO makes no visible difference";
+  this->View.Renderer->SetPass(vtkISRRenderSteps::Make(this->Pass));
+  ExpectMatches(this->View.Window, "ssao_demo");
+}
+
+TEST_F(SSAOImages, ParallelCameraAndResize)
+{
+  this->View.Renderer->SetPass(vtkISRRenderSteps::Make(this->Pass));
+  this->View.Renderer->GetActiveCamera()->ParallelProjectionOn();
+  this->View.Renderer->GetActiveCamera()->SetParallelScale(5.0);
+  this->View.Window->Render();
+  this->View.Window->SetSize(360, 360);
+  ExpectMatches(this->View.Window, "ssao_demo_parallel_resized");
+}
