@@ -45,6 +45,7 @@ find_package(VTK REQUIRED COMPONENTS
   FiltersModeling
   FiltersSources
   IOGeometry
+  IOImage
   IOLegacy
   IOPLY
   IOXML

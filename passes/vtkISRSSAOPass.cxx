@@ -19,8 +19,10 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <array>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 vtkStandardNewMacro(vtkISRSSAOPass);
 
@@ -59,9 +61,11 @@ float viewDepth(vec2 uv)
 
 const char* AOImplementation = R"(
   float depth = texture(texDepth, texCoord).r;
-  vec3 normal = texture(texNormal, texCoord).xyz;
+  vec4 encoded = texture(texNormal, texCoord);
+  vec3 normal = encoded.xyz * 2.0 - 1.0;
   float ao = 1.0;
-  if (depth < 1.0 && dot(normal, normal) > 0.25)
+  // alpha 0: no normal was written here (background, translucent or non-polydata props)
+  if (depth < 1.0 && encoded.a > 0.5)
   {
     normal = normalize(normal);
     vec3 origin = viewPosition(texCoord, depth);
@@ -91,18 +95,21 @@ const char* AOImplementation = R"(
   gl_FragData[0] = vec4(ao, ao, ao, 1.0);
 )";
 
-// One direction of the separable Gaussian; the composite uses the same sum vertically.
+// One direction of the separable Gaussian; the composite uses the same sum vertically. Linear
+// filtering between two texels gives their weighted mean in one fetch, so five fetches cover a
+// radius of four; the loop bound is constant (llvmpipe runs dynamic loops slowly).
 const char* BlurDeclarations = R"(
 uniform sampler2D texAO;
 uniform vec2 step;
-uniform int blurRadius;
-uniform float weights[9];
+uniform float centerWeight;
+uniform vec2 taps[2]; // (offset in texels, weight)
 float blurredAO()
 {
-  float sum = weights[0] * texture(texAO, texCoord).r;
-  for (int i = 1; i <= blurRadius; ++i)
+  float sum = centerWeight * texture(texAO, texCoord).r;
+  for (int i = 0; i < 2; ++i)
   {
-    sum += weights[i] * (texture(texAO, texCoord + step * float(i)).r + texture(texAO, texCoord - step * float(i)).r);
+    vec2 offset = step * taps[i].x;
+    sum += taps[i].y * (texture(texAO, texCoord + offset).r + texture(texAO, texCoord - offset).r);
   }
   return sum;
 }
@@ -116,43 +123,52 @@ const char* BlurImplementation = R"(
 const char* CombineDeclarations = R"(
 uniform sampler2D texColor;
 uniform sampler2D texDepth;
+uniform sampler2D texAO;
 )";
 
 // Premultiplied "over": geometry replaces what is below, an uncovered pixel (alpha 0) keeps it.
 const char* CombineImplementation = R"(
   vec4 color = texture(texColor, texCoord);
-  float ao = blurredAO();
+  float ao = texture(texAO, texCoord).r;
   gl_FragData[0] = vec4(color.rgb * ao, color.a);
   gl_FragDepth = texture(texDepth, texCoord).r;
 )";
 
-std::vector<float> GaussianWeights(int radius)
+/// Centre weight, then (offset, weight) of the two linear-filtered tap pairs of a Gaussian.
+std::array<float, 5> GaussianTaps(int radius)
 {
-  std::vector<float> weights(9, 0.0f);
+  std::array<float, 5> taps{ { 1.0f, 1.0f, 0.0f, 2.0f, 0.0f } };
   if (radius <= 0)
-  {
-    weights[0] = 1.0f;
-    return weights;
-  }
+    return taps;
   // sigma of half the radius: the tails at +-radius keep ~13 % of the centre weight.
   const double sigma = std::max(0.5, 0.5 * radius);
+  double w[5] = { 0, 0, 0, 0, 0 };
   double total = 0.0;
   for (int i = 0; i <= radius; ++i)
   {
-    weights[i] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
-    total += (i == 0 ? 1.0 : 2.0) * weights[i];
+    w[i] = std::exp(-0.5 * i * i / (sigma * sigma));
+    total += (i == 0 ? 1.0 : 2.0) * w[i];
   }
-  for (int i = 0; i <= radius; ++i)
-    weights[i] = static_cast<float>(weights[i] / total);
-  return weights;
+  for (double& weight : w)
+    weight /= total;
+  taps[0] = static_cast<float>(w[0]);
+  for (int pair = 0; pair < 2; ++pair)
+  {
+    const int a = 1 + 2 * pair, b = a + 1;
+    const double weight = w[a] + w[b];
+    taps[1 + 2 * pair] = static_cast<float>(weight > 0 ? (a * w[a] + b * w[b]) / weight : a);
+    taps[2 + 2 * pair] = static_cast<float>(weight);
+  }
+  return taps;
 }
 }
 
 struct vtkISRSSAOPass::Resources
 {
   vtkNew<vtkOpenGLFramebufferObject> FrameBuffer;
-  vtkISRPassUtilities::Texture Color, Normal, Depth, AO, AOBlurred, Noise;
+  vtkISRPassUtilities::Texture Color, Normal, Depth, AO, AOHalfBlurred, AOBlurred, Noise;
   std::unique_ptr<vtkOpenGLQuadHelper> AOQuad, BlurQuad, CombineQuad;
+  int AOWidth = 0, AOHeight = 0;
   int CompiledKernelSize = 0;
   std::vector<float> Kernel;
   bool RenderingDelegate = false;
@@ -235,10 +251,14 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
 
   using vtkISRPassUtilities::Texture;
   gl.Color.Ensure(window, width, height, Texture::RGBA8);
-  gl.Normal.Ensure(window, width, height, Texture::RGB16F);
+  gl.Normal.Ensure(window, width, height, Texture::RGBA8);
   gl.Depth.Ensure(window, width, height, Texture::Depth32F);
-  gl.AO.Ensure(window, width, height, Texture::R8);
-  gl.AOBlurred.Ensure(window, width, height, Texture::R8);
+  // Occlusion is low-frequency: computed and blurred at ResolutionScale, upsampled bilinearly.
+  gl.AOWidth = std::max(1, static_cast<int>(std::lround(width * this->ResolutionScale)));
+  gl.AOHeight = std::max(1, static_cast<int>(std::lround(height * this->ResolutionScale)));
+  gl.AO.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
+  gl.AOHalfBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
+  gl.AOBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
   if (!gl.Noise.Get())
     gl.Noise.CreateNoise(window, NoiseSize, GenerateNoise());
   gl.FrameBuffer->SetContext(window);
@@ -308,40 +328,47 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   program->SetUniform3fv("samples", this->KernelSize, reinterpret_cast<const float(*)[3]>(gl.Kernel.data()));
   program->SetUniformMatrix("projection", projection);
   program->SetUniformMatrix("inverseProjection", inverse);
-  const float noiseScale[2] = { static_cast<float>(width) / NoiseSize,
-    static_cast<float>(height) / NoiseSize };
+  const float noiseScale[2] = { static_cast<float>(gl.AOWidth) / NoiseSize,
+    static_cast<float>(gl.AOHeight) / NoiseSize };
   program->SetUniform2f("noiseScale", noiseScale);
   program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
   program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
   program->SetUniformf("intensity", static_cast<float>(this->Intensity));
-  program->SetUniformf("viewportHeight", static_cast<float>(height));
+  program->SetUniformf("viewportHeight", static_cast<float>(gl.AOHeight));
   gl.FrameBuffer->AddColorAttachment(0, gl.AO.Get());
   gl.FrameBuffer->RemoveDepthAttachment();
   gl.FrameBuffer->ActivateDrawBuffers(1);
+  state->vtkglViewport(0, 0, gl.AOWidth, gl.AOHeight);
+  state->vtkglScissor(0, 0, gl.AOWidth, gl.AOHeight);
   gl.AOQuad->Render();
   gl.Noise.Get()->Deactivate();
   gl.Normal.Get()->Deactivate();
 
-  // 3. Horizontal blur into AOBlurred.
-  const std::vector<float> weights = GaussianWeights(this->BlurRadius);
+  // 3. The separable Gaussian: horizontal, then vertical.
+  const std::array<float, 5> taps = GaussianTaps(this->BlurRadius);
   program = vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, BlurDeclarations, BlurImplementation);
   if (program)
   {
-    gl.AO.Get()->Activate();
-    program->SetUniformi("texAO", gl.AO.Get()->GetTextureUnit());
-    const float step[2] = { 1.0f / width, 0.0f };
-    program->SetUniform2f("step", step);
-    program->SetUniformi("blurRadius", this->BlurRadius);
-    program->SetUniform1fv("weights", 9, weights.data());
-    gl.FrameBuffer->AddColorAttachment(0, gl.AOBlurred.Get());
-    gl.BlurQuad->Render();
-    gl.AO.Get()->Deactivate();
+    program->SetUniformf("centerWeight", taps[0]);
+    program->SetUniform2fv("taps", 2, reinterpret_cast<const float(*)[2]>(taps.data() + 1));
+    const float horizontal[2] = { 1.0f / gl.AOWidth, 0.0f }, vertical[2] = { 0.0f, 1.0f / gl.AOHeight };
+    const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = { { gl.AO.Get(), gl.AOHalfBlurred.Get() },
+      { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() } };
+    for (int direction = 0; direction < 2; ++direction)
+    {
+      steps[direction].first->Activate();
+      program->SetUniformi("texAO", steps[direction].first->GetTextureUnit());
+      program->SetUniform2f("step", direction == 0 ? horizontal : vertical);
+      gl.FrameBuffer->AddColorAttachment(0, steps[direction].second);
+      gl.BlurQuad->Render();
+      steps[direction].first->Deactivate();
+    }
   }
   gl.FrameBuffer->UnBind();
   gl.FrameBuffer->RestorePreviousBindingsAndBuffers();
 
   // 4. Vertical blur, multiply and depth, onto the framebuffer the pass was called with.
-  std::string combine = std::string(BlurDeclarations) + CombineDeclarations;
+  const std::string combine = CombineDeclarations;
   program = vtkISRPassUtilities::ReadyQuad(window, gl.CombineQuad, combine, CombineImplementation);
   if (!program)
   {
@@ -354,10 +381,6 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   program->SetUniformi("texColor", gl.Color.Get()->GetTextureUnit());
   program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
   program->SetUniformi("texAO", gl.AOBlurred.Get()->GetTextureUnit());
-  const float step[2] = { 0.0f, 1.0f / height };
-  program->SetUniform2f("step", step);
-  program->SetUniformi("blurRadius", this->BlurRadius);
-  program->SetUniform1fv("weights", 9, weights.data());
   state->vtkglViewport(x, y, width, height);
   state->vtkglScissor(x, y, width, height);
   state->vtkglEnable(GL_DEPTH_TEST);
@@ -396,11 +419,11 @@ bool vtkISRSSAOPass::PostReplaceShaderValues(
   if (translucent)
     normal = "vec4(0.0)";
   else if (declares("vec3 normalVC =") || declares("vec3 normalVC;"))
-    normal = "vec4(normalVC, 1.0)";
+    normal = "vec4(normalVC * 0.5 + 0.5, 1.0)";
   else if (declares("normalVCVSOutput"))
-    normal = "vec4(normalVCVSOutput, 1.0)"; // normalised and front-facing by now (VTK 9.2)
+    normal = "vec4(normalVCVSOutput * 0.5 + 0.5, 1.0)"; // normalised, front-facing by now (VTK 9.2)
   else if (declares("vertexVC"))
-    normal = "vec4(normalize(cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))), 1.0)";
+    normal = "vec4(normalize(cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))) * 0.5 + 0.5, 1.0)";
   vtkShaderProgram::Substitute(
     fragmentShader, "//VTK::ISRSSAO::Impl", "gl_FragData[1] = " + normal + ";", false);
   return true;
@@ -427,7 +450,7 @@ void vtkISRSSAOPass::ReleaseGraphicsResources(vtkWindow* window)
   gl.CombineQuad.reset();
   gl.CompiledKernelSize = 0;
   gl.FrameBuffer->ReleaseGraphicsResources(window);
-  for (auto* texture : { &gl.Color, &gl.Normal, &gl.Depth, &gl.AO, &gl.AOBlurred, &gl.Noise })
+  for (auto* texture : { &gl.Color, &gl.Normal, &gl.Depth, &gl.AO, &gl.AOHalfBlurred, &gl.AOBlurred, &gl.Noise })
     texture->Release(window);
 }
 

@@ -19,9 +19,12 @@
  *    the tangent frame by Gram-Schmidt; each sample projected to the screen, compared with the
  *    depth there (plus a bias), weighted by the range check smoothstep(0, 1, r / |z - z_s|) so
  *    that only local geometry occludes.
- * 3. A separable Gaussian blur (two 1-D passes) sized to the 4-pixel noise tile removes the noise
- *    pattern; the vertical half is folded into the composite, which multiplies the colour by the
- *    occlusion and writes gl_FragDepth, so later translucent and overlay passes still depth-test.
+ * 3. A separable Gaussian blur (two 1-D passes, linear-filtered taps) sized to the 4-pixel noise
+ *    tile removes the noise pattern. Steps 2 and 3 run at ResolutionScale (default half) of the
+ *    viewport: occlusion is low-frequency, and this is where the pass saves most of its time
+ *    against VTK's (docs/performance.md).
+ * 4. The composite multiplies the colour by the upsampled occlusion and writes gl_FragDepth, so
+ *    later translucent and overlay passes still depth-test.
  *
  * Kernel and noise come from a fixed seed: images are deterministic. Radius, bias, intensity and
  * blur are uniforms; only a new kernel size compiles a new shader. During hardware selection the
@@ -78,9 +81,14 @@ public:
   vtkSetClampMacro(KernelSize, int, 8, 128);
   vtkGetMacro(KernelSize, int);
 
-  /// Gaussian blur half-width in pixels (0: off; default 2, the half noise tile).
-  vtkSetClampMacro(BlurRadius, int, 0, 8);
+  /// Gaussian blur half-width in pixels (0: off; default 2, the half noise tile; at most 4).
+  vtkSetClampMacro(BlurRadius, int, 0, 4);
   vtkGetMacro(BlurRadius, int);
+
+  /// Resolution of the occlusion buffers relative to the viewport (default 0.5: a quarter of
+  /// the pixels; occlusion is low-frequency and the composite upsamples it bilinearly).
+  vtkSetClampMacro(ResolutionScale, double, 0.25, 1.0);
+  vtkGetMacro(ResolutionScale, double);
 
   /// Strength: the colour is multiplied by 1 - Intensity * occlusion (clamped to [0, 1]).
   vtkSetClampMacro(Intensity, double, 0.0, 4.0);
@@ -113,6 +121,7 @@ private:
   int KernelSize = 32;
   int BlurRadius = 2;
   double Intensity = 1.0;
+  double ResolutionScale = 0.5;
   double EffectiveRadius = 0.0;
   int ShaderBuilds = 0;
 

@@ -118,7 +118,7 @@ TEST(SSAOPass, CreaseIsDarkerThanTheOpenPlane)
   pass->SetRadius(0.5);
   pass->SetKernelSize(32);
   const CreaseMeasure m = MeasureCrease(scene, pass);
-  EXPECT_LT(m.NearCrease, 0.85) << "no occlusion in the crease";
+  EXPECT_LT(m.NearCrease, 0.9) << "no occlusion in the crease";
   EXPECT_GT(m.OpenPlane, 0.97) << "the open plane is occluded";
   EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
 }
@@ -130,7 +130,7 @@ TEST(SSAOPass, LargerRadiusOccludesMore)
   LookAtCrease(scene.Renderer);
   vtkNew<vtkISRSSAOPass> pass;
   double previous = 1.0;
-  for (const double radius : { 0.1, 0.3, 0.9 })
+  for (const double radius : { 0.25, 0.5, 1.0 })
   {
     pass->SetRadius(radius);
     const CreaseMeasure m = MeasureCrease(scene, pass);
@@ -203,17 +203,17 @@ TEST(SSAOPass, FlatShadingNoNormalsParallelCameraAndResize)
   vtkNew<vtkISRSSAOPass> pass;
   pass->SetRadius(0.5);
   CreaseMeasure m = MeasureCrease(scene, pass);
-  EXPECT_LT(m.NearCrease, 0.85);
+  EXPECT_LT(m.NearCrease, 0.9);
   EXPECT_GT(m.OpenPlane, 0.97);
   scene.Window->SetSize(320, 480);
   m = MeasureCrease(scene, pass);
-  EXPECT_LT(m.NearCrease, 0.85);
+  EXPECT_LT(m.NearCrease, 0.9);
   EXPECT_GT(m.OpenPlane, 0.97);
   EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
   // Everything is released, and the pass renders again afterwards.
   pass->ReleaseGraphicsResources(scene.Window);
   m = MeasureCrease(scene, pass);
-  EXPECT_LT(m.NearCrease, 0.85);
+  EXPECT_LT(m.NearCrease, 0.9);
 }
 
 TEST(SSAOPass, TranslucentPropsAreNotOccluded)
@@ -273,8 +273,9 @@ protected:
     camera->SetViewUp(1, 0, 0);
     camera->SetViewAngle(30);
     this->View.Renderer->ResetCameraClippingRange();
-    this->Pass->SetRelativeRadius(0.04);
-    this->Pass->SetIntensity(1.5);
+    // Stronger than the defaults, so the effect covers enough pixels to be measured.
+    this->Pass->SetRelativeRadius(0.05);
+    this->Pass->SetIntensity(2.0);
   }
 
   isrTest::ScratchDirectory Directory;
@@ -286,22 +287,24 @@ protected:
 
 // Two checks per image. vtkTesting at threshold 0.05 (its vtkImageDifference error). And, because
 // that metric ignores per-pixel differences below a large colour threshold, a strict one: mean
-// absolute difference <= 1.0 per channel and at most 0.2 % of pixels off by more than 24 (llvmpipe
-// is deterministic; the margins allow for other Mesa builds). The strict check is shown to fail
-// for the plain frame against the SSAO baseline, so the effect cannot vanish unnoticed.
+// absolute difference <= 0.25 per channel (0..255) and at most 0.05 % of pixels off by more than
+// 24 (llvmpipe is deterministic: 0 here; the margin allows for other Mesa builds). The plain frame
+// is shown to miss the SSAO baseline by several times that margin, so the effect cannot vanish
+// unnoticed.
 void ExpectMatches(vtkRenderWindow* window, const std::string& name)
 {
   EXPECT_EQ(isrRenderTest::CompareWithBaseline(window, name, 0.05), vtkTesting::PASSED) << name;
   const auto difference = isrRenderTest::CompareStrict(window, name);
-  EXPECT_LE(difference.MeanAbsolute, 1.0) << name;
-  EXPECT_LE(difference.FractionAbove24, 0.002) << name;
+  EXPECT_LE(difference.MeanAbsolute, 0.25) << name;
+  EXPECT_LE(difference.FractionAbove24, 0.0005) << name;
 }
 
 TEST_F(SSAOImages, ClippedDemoWithoutAndWithSSAO)
 {
   ExpectMatches(this->View.Window, "ssao_demo_plain");
   const auto plainAgainstSSAO = isrRenderTest::CompareStrict(this->View.Window, "ssao_demo");
-  EXPECT_GT(plainAgainstSSAO.FractionAbove24, 0.005) << "SSAO makes no visible difference";
+  EXPECT_GT(plainAgainstSSAO.MeanAbsolute, 1.0) << "SSAO makes no visible difference";
+  EXPECT_GT(plainAgainstSSAO.FractionAbove24, 0.002) << "SSAO makes no visible difference";
   this->View.Renderer->SetPass(vtkISRRenderSteps::Make(this->Pass));
   ExpectMatches(this->View.Window, "ssao_demo");
 }

@@ -3,6 +3,7 @@ add_executable(isr
   isrBench.cxx
   isrBenchCache.cxx
   isrBenchRead.cxx
+  isrBenchSSAO.cxx
   isrConvert.cxx
   isrDemo.cxx
   isrInfo.cxx
@@ -11,6 +12,7 @@ add_executable(isr
 target_link_libraries(isr PRIVATE
   -Wl,--no-as-needed isrExpatFix
   ISR::Core
+  ISR::Passes
   ISR::Reader
   VTK::CommonCore
   VTK::CommonDataModel
@@ -20,5 +22,11 @@ target_link_libraries(isr PRIVATE
   VTK::IOLegacy
   VTK::IOPLY
   VTK::IOXML
-  VTK::IOXMLParser)
+  VTK::IOXMLParser
+  VTK::IOImage
+  VTK::RenderingCore
+  VTK::RenderingFreeType
+  VTK::RenderingOpenGL2
+  VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS isr MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 install(TARGETS isr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

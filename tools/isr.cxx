@@ -19,7 +19,7 @@ commands:
   verify SCENE
       check every file of a scene; exit 1 with a list of problems
   bench SUITE [--json] [--size small|medium|large]
-      run a benchmark suite (read, cache)
+      run a benchmark suite (read, cache, ssao)
 
 Run 'isr COMMAND --help' for the options of one command.
 )";

@@ -49,9 +49,9 @@ double isrMedianMs(int repeats, const std::function<void()>& run)
 
 int isrBench(int argc, char** argv)
 {
-  const isrArguments args(argc, argv, { "size", "repeats", "workdir" }, { "json", "keep", "help" });
+  const isrArguments args(argc, argv, { "size", "repeats", "workdir", "images" }, { "json", "keep", "help" });
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
-    { "cache", &isrBenchCache } };
+    { "cache", &isrBenchCache }, { "ssao", &isrBenchSSAO } };
   if (args.Flag("help") || args.Positional.size() != 1 || !suites.count(args.Positional[0]))
   {
     std::cerr << "usage: isr bench SUITE [--json] [--size small|medium|large] [--repeats N] [--workdir DIR] "
@@ -64,7 +64,8 @@ int isrBench(int argc, char** argv)
   }
   isrBenchContext context;
   context.Json = args.Flag("json");
-  context.Size = args.Get("size"); // empty: each suite's own default
+  context.Size = args.Get("size");
+  context.ImageDirectory = args.Get("images"); // empty: each suite's own default
   context.Repeats = static_cast<int>(args.GetInteger("repeats", 5, 1, 1000));
   namespace fs = std::filesystem;
   const bool ownDirectory = !args.Has("workdir");

@@ -17,7 +17,8 @@ struct isrBenchContext
   bool Json = false;
   std::string Size; ///< demo scene size; empty: the suite's default
   int Repeats = 5;
-  std::string WorkDirectory; ///< scratch space, removed afterwards unless --keep
+  std::string WorkDirectory;  ///< scratch space, removed afterwards unless --keep
+  std::string ImageDirectory; ///< where suites that take screenshots write them (--images)
 
   /// Prints one figure: {"suite":..,"metric":..,"value":..,"unit":..}.
   void Report(
@@ -29,5 +30,6 @@ double isrMedianMs(int repeats, const std::function<void()>& run);
 
 int isrBenchRead(const isrBenchContext& context);
 int isrBenchCache(const isrBenchContext& context);
+int isrBenchSSAO(const isrBenchContext& context);
 
 #endif
