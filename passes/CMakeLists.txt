@@ -1,7 +1,8 @@
 set(classes
   vtkISRPassUtilities
   vtkISRRenderSteps
-  vtkISRSSAOPass)
+  vtkISRSSAOPass
+  vtkISRShadowCubePass)
 
 vtk_module_add_module(ISR::Passes
   CLASSES ${classes})

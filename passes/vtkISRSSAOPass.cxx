@@ -352,8 +352,9 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
     program->SetUniformf("centerWeight", taps[0]);
     program->SetUniform2fv("taps", 2, reinterpret_cast<const float(*)[2]>(taps.data() + 1));
     const float horizontal[2] = { 1.0f / gl.AOWidth, 0.0f }, vertical[2] = { 0.0f, 1.0f / gl.AOHeight };
-    const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = { { gl.AO.Get(), gl.AOHalfBlurred.Get() },
-      { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() } };
+    const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = {
+      { gl.AO.Get(), gl.AOHalfBlurred.Get() }, { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() }
+    };
     for (int direction = 0; direction < 2; ++direction)
     {
       steps[direction].first->Activate();
@@ -450,7 +451,8 @@ void vtkISRSSAOPass::ReleaseGraphicsResources(vtkWindow* window)
   gl.CombineQuad.reset();
   gl.CompiledKernelSize = 0;
   gl.FrameBuffer->ReleaseGraphicsResources(window);
-  for (auto* texture : { &gl.Color, &gl.Normal, &gl.Depth, &gl.AO, &gl.AOHalfBlurred, &gl.AOBlurred, &gl.Noise })
+  for (auto* texture :
+    { &gl.Color, &gl.Normal, &gl.Depth, &gl.AO, &gl.AOHalfBlurred, &gl.AOBlurred, &gl.Noise })
     texture->Release(window);
 }
 

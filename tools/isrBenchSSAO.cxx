@@ -79,7 +79,8 @@ double MedianFrameMs(vtkRenderWindow* window, vtkRenderer* renderer, int frames)
     const auto start = std::chrono::steady_clock::now();
     window->Render();
     window->WaitForCompletion();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (i >= 3) // the first frames build shaders and upload buffers
       times.push_back(ms);
   }
@@ -104,7 +105,8 @@ void Use(Viewer& viewer, Mode mode)
   {
     viewer.Renderer->SetUseSSAO(true);
     viewer.Renderer->SetSSAOKernelSize(KernelSize);
-    viewer.Renderer->SetSSAORadius(viewer.Pass->GetEffectiveRadius() > 0 ? viewer.Pass->GetEffectiveRadius() : 0.5);
+    viewer.Renderer->SetSSAORadius(
+      viewer.Pass->GetEffectiveRadius() > 0 ? viewer.Pass->GetEffectiveRadius() : 0.5);
     viewer.Renderer->SetSSAOBias(viewer.Pass->GetBias() * viewer.Renderer->GetSSAORadius());
     viewer.Renderer->SetSSAOBlur(true);
   }
@@ -156,7 +158,8 @@ Overheads Measure(const std::string& scene, int frames, const std::string& image
     Use(viewer, Mode::ISR);
     Screenshot(window, images + "/ssao_on.png");
   }
-  auto median = [](std::vector<double> v) {
+  auto median = [](std::vector<double> v)
+  {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
@@ -167,7 +170,8 @@ Overheads Measure(const std::string& scene, int frames, const std::string& image
 int isrBenchSSAO(const isrBenchContext& context)
 {
   const std::string suite = "ssao";
-  auto generate = [&](vtkISRDemoScene::Size size, const char* name) {
+  auto generate = [&](vtkISRDemoScene::Size size, const char* name)
+  {
     vtkISRDemoScene::Options options;
     options.TimeSteps = 1;
     options.Proxies = false;

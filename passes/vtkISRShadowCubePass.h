@@ -1,0 +1,100 @@
+/**
+ * @class   vtkISRShadowCubePass
+ * @brief   The shadow projection cube: the model's orthographic projections on three far walls.
+ *
+ * In the original ISR Viewer an axis-aligned box around the model shows the model's shadows on
+ * its walls, one orthographic projection per axis (Molenaar 2016, section 4.3): looking
+ * perpendicular to a clip plane, the user still sees where things are in depth. Shadow mapping
+ * with three "lights" at infinity along the axes; the shadow maps' viewports follow from the box,
+ * which the thesis sizes from the whole series' limits so that it does not jump between steps.
+ *
+ * - The box is the bounds given with SetBounds() (the scene's series bounds), else the visible
+ *   props' bounds, plus Padding (a fraction of the diagonal). It is drawn as three pairs of
+ *   outward-facing quads with front-face culling: whatever the view direction, only the three
+ *   walls facing away from the camera remain.
+ * - Three depth maps (DepthResolution squared, default 1024) are rendered by the delegate with an
+ *   orthographic camera along each axis, explicit aspect ratio for the face, and the walls
+ *   excluded (they are not renderer props). They are re-baked only when the visible props' redraw
+ *   time, their visibility or the box change, not when the camera moves.
+ * - Each wall pair samples only its axis's map, in its own shader (a replacement on the walls'
+ *   actors; nothing else is touched): coverage with a depth bias against acne, 3x3
+ *   percentage-closer filtering for soft edges, darkened towards ShadowColor by ShadowStrength.
+ *
+ * Put it in the opaque slot (vtkISRRenderSteps), alone or with vtkISRSSAOPass in either order.
+ * During hardware selection the delegate renders alone, and the walls are not pickable.
+ */
+#ifndef vtkISRShadowCubePass_h
+#define vtkISRShadowCubePass_h
+
+#include "vtkISRPassesModule.h"
+#include "vtkImageProcessingPass.h"
+
+#include <array>
+#include <memory>
+
+class vtkActor;
+class vtkRenderer;
+
+class VTKISRPASSES_EXPORT vtkISRShadowCubePass : public vtkImageProcessingPass
+{
+public:
+  static vtkISRShadowCubePass* New();
+  vtkTypeMacro(vtkISRShadowCubePass, vtkImageProcessingPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  /// Fixed bounds for the box (e.g. the whole series'); without them the visible props' bounds.
+  void SetBounds(const double bounds[6]);
+  void ClearBounds();
+
+  /// Space between the model and the walls, as a fraction of the bounds' diagonal.
+  vtkSetClampMacro(Padding, double, 0.0, 2.0);
+  vtkGetMacro(Padding, double);
+
+  /// Side of each square depth map in texels.
+  vtkSetClampMacro(DepthResolution, int, 64, 8192);
+  vtkGetMacro(DepthResolution, int);
+
+  /// 0: no shadow, 1: ShadowColor where the model projects.
+  vtkSetClampMacro(ShadowStrength, double, 0.0, 1.0);
+  vtkGetMacro(ShadowStrength, double);
+  vtkSetVector3Macro(ShadowColor, double);
+  vtkGetVector3Macro(ShadowColor, double);
+  vtkSetVector3Macro(WallColor, double);
+  vtkGetVector3Macro(WallColor, double);
+
+  /// How many times the maps were rendered (tests: the camera alone must not re-bake).
+  vtkGetMacro(BakeCount, int);
+
+  /// The box of the last frame: xmin, xmax, ymin, ymax, zmin, zmax.
+  std::array<double, 6> GetBox() const { return this->Box; }
+
+protected:
+  vtkISRShadowCubePass();
+  ~vtkISRShadowCubePass() override;
+
+private:
+  vtkISRShadowCubePass(const vtkISRShadowCubePass&) = delete;
+  void operator=(const vtkISRShadowCubePass&) = delete;
+
+  bool ComputeBox(vtkRenderer* renderer);
+  void Bake(const vtkRenderState* s);
+  void RenderWalls(vtkRenderer* renderer);
+
+  bool HasBounds = false;
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
+  double Padding = 0.1;
+  int DepthResolution = 1024;
+  double ShadowStrength = 0.6;
+  double ShadowColor[3] = { 0.25, 0.27, 0.32 };
+  double WallColor[3] = { 0.95, 0.95, 0.96 };
+  int BakeCount = 0;
+  std::array<double, 6> Box{ {} };
+
+  struct Resources;
+  std::unique_ptr<Resources> GL;
+};
+
+#endif

@@ -1,0 +1,258 @@
+// vtkISRShadowCubePass: shadow discs measured against the orthographic projection, re-baking,
+// composition with SSAO, and baseline images of the demo from three directions.
+#include "isrRenderTestUtilities.h"
+#include "isrTestUtilities.h"
+
+#include "vtkISRDemoScene.h"
+#include "vtkISRRenderSteps.h"
+#include "vtkISRSSAOPass.h"
+#include "vtkISRSceneReader.h"
+#include "vtkISRShadowCubePass.h"
+
+#include "vtkInformation.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkSphereSource.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using isrRenderTest::Scene;
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+struct Disc
+{
+  double X = 0, Y = 0, Radius = 0;
+  int Pixels = 0;
+};
+
+/// Pixels whose brightness drops by more than half the shadow's full effect.
+std::vector<bool> ShadowMask(
+  const std::vector<unsigned char>& lit, const std::vector<unsigned char>& shadowed)
+{
+  std::vector<bool> mask(lit.size() / 3);
+  for (std::size_t i = 0; i < mask.size(); ++i)
+  {
+    const int a = lit[3 * i] + lit[3 * i + 1] + lit[3 * i + 2];
+    const int b = shadowed[3 * i] + shadowed[3 * i + 1] + shadowed[3 * i + 2];
+    mask[i] = a - b > 3 * 40;
+  }
+  return mask;
+}
+
+/// The expected ellipse of a circle on a wall, as the polygon of its projected boundary.
+Disc ExpectedDisc(Scene& scene, int axis, double wall, const double centre[3], double radius)
+{
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  double area = 0;
+  int cx, cy;
+  double p[3] = { centre[0], centre[1], centre[2] };
+  p[axis] = wall;
+  scene.ToDisplay(p[0], p[1], p[2], cx, cy);
+  std::vector<std::pair<double, double>> polygon;
+  for (int k = 0; k < 360; ++k)
+  {
+    double q[3] = { p[0], p[1], p[2] };
+    q[u] += radius * std::cos(2 * Pi * k / 360);
+    q[v] += radius * std::sin(2 * Pi * k / 360);
+    scene.Renderer->SetWorldPoint(q[0], q[1], q[2], 1.0);
+    scene.Renderer->WorldToDisplay();
+    polygon.emplace_back(scene.Renderer->GetDisplayPoint()[0], scene.Renderer->GetDisplayPoint()[1]);
+  }
+  for (std::size_t k = 0; k < polygon.size(); ++k)
+  {
+    const auto& a = polygon[k];
+    const auto& b = polygon[(k + 1) % polygon.size()];
+    area += a.first * b.second - b.first * a.second;
+  }
+  Disc disc;
+  disc.X = cx;
+  disc.Y = cy;
+  disc.Radius = std::sqrt(std::abs(area) / 2 / Pi);
+  return disc;
+}
+}
+
+TEST(ShadowCubePass, DiscsMatchTheOrthographicProjections)
+{
+  Scene scene(512, 512);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(96);
+  sphere->SetPhiResolution(96);
+  sphere->Update();
+  vtkActor* ball = scene.Add(sphere->GetOutput());
+  const double centre[3] = { 1.0, -0.5, 0.5 };
+  ball->SetPosition(centre[0], centre[1], centre[2]);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(10, 8, 9);
+  camera->SetViewUp(0, 0, 1);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(5.2);
+  scene.Renderer->ResetCameraClippingRange(-4, 4, -4, 4, -4, 4);
+
+  vtkNew<vtkISRShadowCubePass> cube;
+  const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
+  cube->SetBounds(bounds);
+  cube->SetPadding(0.0);
+  cube->SetDepthResolution(512);
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  cube->SetShadowStrength(0.0);
+  const auto lit = scene.Pixels();
+  cube->SetShadowStrength(1.0);
+  const auto shadowed = scene.Pixels();
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+  const auto mask = ShadowMask(lit, shadowed);
+
+  // The camera looks from +x+y+z: the walls at x, y, z = -3 face away from it.
+  Disc expected[3];
+  for (int axis = 0; axis < 3; ++axis)
+    expected[axis] = ExpectedDisc(scene, axis, -3.0, centre, 1.0);
+  Disc measured[3];
+  for (int y = 0; y < 512; ++y)
+    for (int x = 0; x < 512; ++x)
+    {
+      if (!mask[static_cast<std::size_t>(y) * 512 + x])
+        continue;
+      int nearest = 0;
+      double best = 1e30;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const double d = std::hypot(x - expected[axis].X, y - expected[axis].Y);
+        if (d < best)
+        {
+          best = d;
+          nearest = axis;
+        }
+      }
+      measured[nearest].X += x;
+      measured[nearest].Y += y;
+      ++measured[nearest].Pixels;
+    }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    ASSERT_GT(measured[axis].Pixels, 100) << "no shadow on the wall of axis " << axis;
+    const double mx = measured[axis].X / measured[axis].Pixels, my = measured[axis].Y / measured[axis].Pixels;
+    const double radius = std::sqrt(measured[axis].Pixels / Pi);
+    EXPECT_NEAR(mx, expected[axis].X, 2.0) << "axis " << axis;
+    EXPECT_NEAR(my, expected[axis].Y, 2.0) << "axis " << axis;
+    EXPECT_NEAR(radius, expected[axis].Radius, 2.0) << "axis " << axis;
+  }
+  // A wall point outside every projection keeps its colour.
+  int fx, fy;
+  scene.ToDisplay(-3.0, 2.0, -2.0, fx, fy);
+  EXPECT_FALSE(mask[static_cast<std::size_t>(fy) * 512 + fx]);
+  EXPECT_GT(isrRenderTest::MeanRatio(shadowed, lit, 512, fx, fy), 0.99);
+
+  // Rotating the camera does not re-bake; moving the sphere does.
+  const int bakes = cube->GetBakeCount();
+  camera->Azimuth(10);
+  scene.Window->Render();
+  EXPECT_EQ(cube->GetBakeCount(), bakes);
+  ball->SetPosition(0.5, 0.5, 0.5);
+  scene.Window->Render();
+  EXPECT_EQ(cube->GetBakeCount(), bakes + 1);
+}
+
+TEST(ShadowCubePass, ComposesWithSSAOInEitherOrder)
+{
+  for (const bool cubeOutside : { true, false })
+  {
+    Scene scene(320, 320);
+    vtkNew<vtkSphereSource> sphere;
+    sphere->Update();
+    scene.Add(sphere->GetOutput());
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    camera->SetPosition(3, 2.5, 2.8);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 0, 1);
+    vtkNew<vtkISRShadowCubePass> cube;
+    cube->SetShadowStrength(1.0);
+    vtkNew<vtkISRSSAOPass> ssao;
+    scene.Renderer->SetPass(
+      cubeOutside ? vtkISRRenderSteps::Make(ssao, cube) : vtkISRRenderSteps::Make(cube, ssao));
+    scene.Renderer->ResetCamera();
+    const auto pixels = scene.Pixels();
+    EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+    // The shadow of the sphere on the floor wall (z minimum) is there, under the sphere.
+    const auto box = cube->GetBox();
+    int x, y;
+    scene.ToDisplay(0, 0, box[4], x, y);
+    const std::size_t i = 3 * (static_cast<std::size_t>(y) * 320 + x);
+    EXPECT_LT(pixels[i] + pixels[i + 1] + pixels[i + 2], 3 * 200)
+      << (cubeOutside ? "cube outside" : "SSAO outside");
+    EXPECT_EQ(cube->GetBakeCount() >= 1, true);
+  }
+}
+
+class ShadowCubeImages : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    vtkISRDemoScene::Options options;
+    options.TimeSteps = 2;
+    options.Proxies = false;
+    const std::string path = vtkISRDemoScene::Generate(this->Directory / "demo", options);
+    this->Reader->SetFileName(path.c_str());
+    this->Reader->SetVariant("clipped");
+    this->Reader->UpdateInformation();
+    this->Reader->GetOutputInformation(0)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), 180.0);
+    this->Reader->Update();
+    const double colors[3][3] = { { 0.72, 0.73, 0.78 }, { 0.86, 0.42, 0.40 }, { 0.93, 0.80, 0.68 } };
+    auto* output = this->Reader->GetOutput();
+    for (unsigned int i = 0; i < output->GetNumberOfPartitionedDataSets(); ++i)
+      this->View.Add(vtkPolyData::SafeDownCast(output->GetPartitionedDataSet(i)->GetPartition(0)),
+        colors[i][0], colors[i][1], colors[i][2]);
+    double bounds[6];
+    ASSERT_TRUE(this->Reader->GetSeriesBounds(bounds));
+    this->Cube->SetBounds(bounds);
+    this->View.Renderer->SetPass(vtkISRRenderSteps::Make(this->SSAO, this->Cube));
+  }
+
+  void LookFrom(double x, double y, double z)
+  {
+    vtkCamera* camera = this->View.Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0, 0, 8);
+    camera->SetPosition(x, y, z);
+    camera->SetViewUp(0, 0, 1);
+    if (std::abs(x) < 1e-9 && std::abs(y) < 1e-9)
+      camera->SetViewUp(0, 1, 0);
+    this->View.Renderer->ResetCamera();
+    camera->Zoom(0.8); // the box lies outside the props' bounds
+  }
+
+  isrTest::ScratchDirectory Directory;
+  vtkNew<vtkISRSceneReader> Reader;
+  vtkNew<vtkISRSSAOPass> SSAO;
+  vtkNew<vtkISRShadowCubePass> Cube;
+  Scene View{ 400, 300 };
+};
+
+// Thresholds as for the SSAO images (see TestSSAOPass.cxx): vtkTesting at 0.05 and a strict
+// pixel comparison.
+TEST_F(ShadowCubeImages, DemoFromThreeDirections)
+{
+  const std::pair<const char*, std::array<double, 3>> views[3] = { { "shadowcube_front",
+                                                                     { { -14, -20, 20 } } },
+    { "shadowcube_side", { { 24, 6, 14 } } }, { "shadowcube_top", { { 4, -6, 34 } } } };
+  for (const auto& view : views)
+  {
+    this->LookFrom(view.second[0], view.second[1], view.second[2]);
+    EXPECT_EQ(isrRenderTest::CompareWithBaseline(this->View.Window, view.first, 0.05), vtkTesting::PASSED)
+      << view.first;
+    const auto difference = isrRenderTest::CompareStrict(this->View.Window, view.first);
+    EXPECT_LE(difference.MeanAbsolute, 0.25) << view.first;
+    EXPECT_LE(difference.FractionAbove24, 0.0005) << view.first;
+  }
+  // The camera moved three times; the maps were baked once (plus once when SSAO first tagged
+  // the props, which changes their modification time).
+  EXPECT_LE(this->Cube->GetBakeCount(), 2);
+}
