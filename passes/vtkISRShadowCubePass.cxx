@@ -9,6 +9,7 @@
 #include "vtkHardwareSelector.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLTexture.h"
@@ -19,12 +20,14 @@
 #include "vtkProperty.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
 #include "vtkUniforms.h"
 #include "vtk_glew.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 vtkStandardNewMacro(vtkISRShadowCubePass);
@@ -34,61 +37,79 @@ namespace
 // For each axis, the two in-plane axes (u to the right, v up on its depth map).
 constexpr int PlaneAxes[3][2] = { { 1, 2 }, { 2, 0 }, { 0, 1 } };
 
+// World positions (the box has an identity matrix); a fragment's wall is the box face it lies on.
 const char* WallVertexDeclaration = "//VTK::PositionVC::Dec\nout vec4 isrWallPosition;\n";
 const char* WallVertexImplementation = "//VTK::PositionVC::Impl\n  isrWallPosition = vertexMC;\n";
 // The map is a property texture (the mapper declares and binds `isrShadowMap`); the other
 // isr* uniforms are custom uniforms, declared by the mapper from their values.
 const char* WallFragmentDeclaration = "//VTK::PositionVC::Dec\nin vec4 isrWallPosition;\n";
-// Coverage of the 3x3 neighbourhood (percentage-closer filtering): a map texel covered by the
-// model has a depth below 1; the bias keeps the cleared far plane from counting.
+// The maps hold coverage (1 where the model projects), filtered linearly: one fetch gives the
+// 2x2 percentage-closer result, soft over one texel. The walls cover much of the screen, so the
+// comparison against depth is made once per texel at bake time, not per wall fragment.
 const char* WallFragmentImplementation = R"(//VTK::Light::Impl
   {
     vec3 boxCoord = (isrWallPosition.xyz - isrBoxMin) / (isrBoxMax - isrBoxMin);
-    vec2 mapCoord = isrAxis == 0 ? boxCoord.yz : (isrAxis == 1 ? boxCoord.zx : boxCoord.xy);
-    float covered = 0.0;
-    for (int i = -1; i <= 1; ++i)
+    vec3 distance = min(boxCoord, 1.0 - boxCoord); // 0 along the axis of the fragment's wall
+    float covered;
+    float shade;
+    if (distance.x <= distance.y && distance.x <= distance.z)
     {
-      for (int j = -1; j <= 1; ++j)
-      {
-        covered += texture(isrShadowMap, mapCoord + vec2(float(i), float(j)) * isrTexel).r < 0.9999 ? 1.0 : 0.0;
-      }
+      covered = texture(isrShadowMapX, boxCoord.yz).r;
+      shade = isrWallShade.x;
     }
-    float shadow = isrShadowStrength * covered / 9.0;
-    fragOutput0.rgb = mix(fragOutput0.rgb, isrShadowColor, shadow);
+    else if (distance.y <= distance.z)
+    {
+      covered = texture(isrShadowMapY, boxCoord.zx).r;
+      shade = isrWallShade.y;
+    }
+    else
+    {
+      covered = texture(isrShadowMapZ, boxCoord.xy).r;
+      shade = isrWallShade.z;
+    }
+    fragOutput0.rgb = mix(fragOutput0.rgb * shade, isrShadowColor, isrShadowStrength * covered);
   }
 )";
 
-vtkSmartPointer<vtkPolyData> MakeWallPair(const std::array<double, 6>& box, int axis)
+// Depth to coverage, with a bias that keeps the cleared far plane from counting (the acne of
+// this projection: depths that round to the far plane).
+const char* CoverageDeclarations = "uniform sampler2D depthMap;\n";
+const char* CoverageImplementation = "  float covered = texture(depthMap, texCoord).r < 0.9999 ? 1.0 : 0.0;\n"
+                                     "  gl_FragData[0] = vec4(covered, covered, covered, 1.0);\n";
+
+/// The six faces of the box, outward, with flat normals (each face its own vertices).
+vtkSmartPointer<vtkPolyData> MakeWalls(const std::array<double, 6>& box)
 {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto normals = vtkSmartPointer<vtkFloatArray>::New();
   normals->SetNumberOfComponents(3);
   normals->SetName("Normals");
   auto quads = vtkSmartPointer<vtkCellArray>::New();
-  const int u = PlaneAxes[axis][0], v = PlaneAxes[axis][1];
-  for (const int side : { 0, 1 })
-  {
-    // Outward normal: -axis at the minimum, +axis at the maximum.
-    const double sign = side == 0 ? -1.0 : 1.0;
-    vtkIdType ids[4];
-    const double corners[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
-    for (int k = 0; k < 4; ++k)
+  for (int axis = 0; axis < 3; ++axis)
+    for (const int side : { 0, 1 })
     {
-      double p[3];
-      p[axis] = box[2 * axis + side];
-      p[u] = box[2 * u + static_cast<int>(corners[k][0])];
-      p[v] = box[2 * v + static_cast<int>(corners[k][1])];
-      ids[k] = points->InsertNextPoint(p);
-      float n[3] = { 0, 0, 0 };
-      n[axis] = static_cast<float>(sign);
-      normals->InsertNextTuple(n);
+      const int u = PlaneAxes[axis][0], v = PlaneAxes[axis][1];
+      // Outward normal: -axis at the minimum, +axis at the maximum.
+      const double sign = side == 0 ? -1.0 : 1.0;
+      vtkIdType ids[4];
+      const double corners[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+      for (int k = 0; k < 4; ++k)
+      {
+        double p[3];
+        p[axis] = box[2 * axis + side];
+        p[u] = box[2 * u + static_cast<int>(corners[k][0])];
+        p[v] = box[2 * v + static_cast<int>(corners[k][1])];
+        ids[k] = points->InsertNextPoint(p);
+        float n[3] = { 0, 0, 0 };
+        n[axis] = static_cast<float>(sign);
+        normals->InsertNextTuple(n);
+      }
+      // Counter-clockwise seen from outside: (u, v) order is counter-clockwise seen from +axis.
+      if (side == 1)
+        quads->InsertNextCell({ ids[0], ids[1], ids[2], ids[3] });
+      else
+        quads->InsertNextCell({ ids[0], ids[3], ids[2], ids[1] });
     }
-    // Counter-clockwise seen from outside: (u, v) order is counter-clockwise seen from +axis.
-    if (side == 1)
-      quads->InsertNextCell({ ids[0], ids[1], ids[2], ids[3] });
-    else
-      quads->InsertNextCell({ ids[0], ids[3], ids[2], ids[1] });
-  }
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->SetPoints(points);
   data->SetPolys(quads);
@@ -100,26 +121,26 @@ vtkSmartPointer<vtkPolyData> MakeWallPair(const std::array<double, 6>& box, int 
 struct vtkISRShadowCubePass::Resources
 {
   vtkNew<vtkOpenGLFramebufferObject> FrameBuffer;
-  vtkISRPassUtilities::Texture Maps[3];
+  vtkISRPassUtilities::Texture Depth;   // one depth target, reused for each axis
+  vtkISRPassUtilities::Texture Maps[3]; // coverage per axis, R8, linear
+  std::unique_ptr<vtkOpenGLQuadHelper> CoverageQuad;
   vtkNew<vtkOpenGLTexture> MapTextures[3];
   vtkNew<vtkCamera> MapCamera;
-  vtkSmartPointer<vtkActor> Walls[3];
-  vtkNew<vtkPolyDataMapper> WallMappers[3];
+  vtkNew<vtkActor> Walls;
+  vtkNew<vtkPolyDataMapper> WallMapper;
   std::vector<double> BakedSignature;
+  std::array<double, 6> WallBox{ { 1, -1, 1, -1, 1, -1 } }; // the box the wall geometry was built for
 };
 
 vtkISRShadowCubePass::vtkISRShadowCubePass()
   : GL(new Resources)
 {
-  for (int axis = 0; axis < 3; ++axis)
   {
-    auto& wall = this->GL->Walls[axis];
-    wall = vtkSmartPointer<vtkActor>::New();
-    wall->SetMapper(this->GL->WallMappers[axis]);
+    vtkActor* wall = this->GL->Walls;
+    wall->SetMapper(this->GL->WallMapper);
     wall->GetProperty()->FrontfaceCullingOn();
-    wall->GetProperty()->SetAmbient(0.75);
-    wall->GetProperty()->SetDiffuse(0.3);
-    wall->GetProperty()->SetSpecular(0.0);
+    // Unlit: the walls cover much of the screen; the shader shades each wall pair instead.
+    wall->GetProperty()->LightingOff();
     vtkShaderProperty* shaders = wall->GetShaderProperty();
     shaders->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true, WallVertexDeclaration, false);
     shaders->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true, WallVertexImplementation, false);
@@ -180,11 +201,12 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     signature.push_back(prop->GetVisibility());
     signature.push_back(static_cast<double>(prop->GetRedrawMTime()));
   }
-  bool fresh = false;
+  bool fresh = gl.Depth.Ensure(
+    window, this->DepthResolution, this->DepthResolution, vtkISRPassUtilities::Texture::Depth32F);
   for (auto& map : gl.Maps)
-    fresh = map.Ensure(
-              window, this->DepthResolution, this->DepthResolution, vtkISRPassUtilities::Texture::Depth32F) ||
-            fresh;
+    fresh =
+      map.Ensure(window, this->DepthResolution, this->DepthResolution, vtkISRPassUtilities::Texture::R8) ||
+      fresh;
   if (!fresh && signature == gl.BakedSignature)
     return;
   gl.BakedSignature = signature;
@@ -220,7 +242,8 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     camera->SetClippingRange(0.5 * extentAxis, 1.5 * extentAxis);
     renderer->SetActiveCamera(camera);
 
-    gl.FrameBuffer->AddDepthAttachment(gl.Maps[axis].Get());
+    gl.FrameBuffer->RemoveColorAttachment(0);
+    gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
     gl.FrameBuffer->DeactivateDrawBuffers();
     gl.FrameBuffer->DeactivateReadBuffer();
     state->vtkglViewport(0, 0, this->DepthResolution, this->DepthResolution);
@@ -236,8 +259,25 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
       if (prop->GetVisibility())
         prop->RenderOpaqueGeometry(renderer);
     }
+
+    // Coverage of this axis from its depth.
+    gl.FrameBuffer->RemoveDepthAttachment();
+    gl.FrameBuffer->AddColorAttachment(0, gl.Maps[axis].Get());
+    gl.FrameBuffer->ActivateDrawBuffers(1);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable blending(state, GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_BLEND);
+    if (vtkShaderProgram* program = vtkISRPassUtilities::ReadyQuad(
+          window, gl.CoverageQuad, CoverageDeclarations, CoverageImplementation))
+    {
+      gl.Depth.Get()->Activate();
+      program->SetUniformi("depthMap", gl.Depth.Get()->GetTextureUnit());
+      gl.CoverageQuad->Render();
+      gl.Depth.Get()->Deactivate();
+    }
   }
-  gl.FrameBuffer->RemoveDepthAttachment();
+  gl.FrameBuffer->RemoveColorAttachment(0);
   gl.FrameBuffer->UnBind();
   gl.FrameBuffer->RestorePreviousBindingsAndBuffers();
   renderer->SetActiveCamera(userCamera);
@@ -246,29 +286,40 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
 void vtkISRShadowCubePass::RenderWalls(vtkRenderer* renderer)
 {
   Resources& gl = *this->GL;
+  // New geometry only when the box changes: new input data would be uploaded again.
+  if (gl.WallBox != this->Box)
+  {
+    gl.WallMapper->SetInputData(MakeWalls(this->Box));
+    gl.WallBox = this->Box;
+  }
+  vtkActor* wall = gl.Walls;
+  wall->GetProperty()->SetColor(this->WallColor);
+  static const char* names[3] = { "isrShadowMapX", "isrShadowMapY", "isrShadowMapZ" };
+  // Only when the maps are new: SetTexture modifies the property, which makes the mapper check
+  // (and rebuild) its shader.
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (gl.MapTextures[axis]->GetTextureObject() != gl.Maps[axis].Get())
+    {
+      gl.MapTextures[axis]->SetTextureObject(gl.Maps[axis].Get());
+      wall->GetProperty()->SetTexture(names[axis], gl.MapTextures[axis]);
+    }
+  }
   const float boxMin[3] = { static_cast<float>(this->Box[0]), static_cast<float>(this->Box[2]),
     static_cast<float>(this->Box[4]) };
   const float boxMax[3] = { static_cast<float>(this->Box[1]), static_cast<float>(this->Box[3]),
     static_cast<float>(this->Box[5]) };
-  const float texel[2] = { 1.0f / this->DepthResolution, 1.0f / this->DepthResolution };
   const float shadowColor[3] = { static_cast<float>(this->ShadowColor[0]),
     static_cast<float>(this->ShadowColor[1]), static_cast<float>(this->ShadowColor[2]) };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    vtkActor* wall = gl.Walls[axis];
-    gl.WallMappers[axis]->SetInputData(MakeWallPair(this->Box, axis));
-    wall->GetProperty()->SetColor(this->WallColor);
-    gl.MapTextures[axis]->SetTextureObject(gl.Maps[axis].Get());
-    wall->GetProperty()->SetTexture("isrShadowMap", gl.MapTextures[axis]);
-    vtkUniforms* uniforms = wall->GetShaderProperty()->GetFragmentCustomUniforms();
-    uniforms->SetUniformi("isrAxis", axis);
-    uniforms->SetUniform3f("isrBoxMin", boxMin);
-    uniforms->SetUniform3f("isrBoxMax", boxMax);
-    uniforms->SetUniform2f("isrTexel", texel);
-    uniforms->SetUniformf("isrShadowStrength", static_cast<float>(this->ShadowStrength));
-    uniforms->SetUniform3f("isrShadowColor", shadowColor);
-    wall->RenderOpaqueGeometry(renderer);
-  }
+  // A fixed shade per wall pair (the floor darkest) reads as a lit box without lighting.
+  const float shade[3] = { 0.97f, 1.0f, 0.92f };
+  vtkUniforms* uniforms = wall->GetShaderProperty()->GetFragmentCustomUniforms();
+  uniforms->SetUniform3f("isrBoxMin", boxMin);
+  uniforms->SetUniform3f("isrBoxMax", boxMax);
+  uniforms->SetUniformf("isrShadowStrength", static_cast<float>(this->ShadowStrength));
+  uniforms->SetUniform3f("isrShadowColor", shadowColor);
+  uniforms->SetUniform3f("isrWallShade", shade);
+  wall->RenderOpaqueGeometry(renderer);
 }
 
 void vtkISRShadowCubePass::Render(const vtkRenderState* s)
@@ -286,10 +337,12 @@ void vtkISRShadowCubePass::Render(const vtkRenderState* s)
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
   }
-  this->Bake(s);
+  if (!getenv("NOBAKE"))
+    this->Bake(s);
   this->DelegatePass->Render(s);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  this->RenderWalls(renderer);
+  if (!getenv("NOWALLS"))
+    this->RenderWalls(renderer);
 }
 
 void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
@@ -297,10 +350,11 @@ void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
   Resources& gl = *this->GL;
   gl.FrameBuffer->ReleaseGraphicsResources(window);
+  gl.CoverageQuad.reset();
+  gl.Depth.Release(window);
   for (auto& map : gl.Maps)
     map.Release(window);
-  for (auto& wall : gl.Walls)
-    wall->ReleaseGraphicsResources(window);
+  gl.Walls->ReleaseGraphicsResources(window);
   for (auto& texture : gl.MapTextures)
     texture->ReleaseGraphicsResources(window);
   gl.BakedSignature.clear();

@@ -17,8 +17,10 @@
  *   excluded (they are not renderer props). They are re-baked only when the visible props' redraw
  *   time, their visibility or the box change, not when the camera moves.
  * - Each wall pair samples only its axis's map, in its own shader (a replacement on the walls'
- *   actors; nothing else is touched): coverage with a depth bias against acne, 3x3
- *   percentage-closer filtering for soft edges, darkened towards ShadowColor by ShadowStrength.
+ *   actor; nothing else is touched). At bake time each depth map becomes a coverage map (depth
+ *   below the far plane, with a bias against acne), sampled with linear filtering: one fetch per
+ *   wall fragment gives 2x2 percentage-closer filtering, soft edges over one texel. The colour
+ *   goes towards ShadowColor by ShadowStrength.
  *
  * Put it in the opaque slot (vtkISRRenderSteps), alone or with vtkISRSSAOPass in either order.
  * During hardware selection the delegate renders alone, and the walls are not pickable.

@@ -4,6 +4,7 @@ add_executable(isr
   isrBenchCache.cxx
   isrBenchRead.cxx
   isrBenchSSAO.cxx
+  isrBenchShadowCube.cxx
   isrConvert.cxx
   isrDemo.cxx
   isrInfo.cxx

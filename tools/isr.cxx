@@ -19,7 +19,7 @@ commands:
   verify SCENE
       check every file of a scene; exit 1 with a list of problems
   bench SUITE [--json] [--size small|medium|large]
-      run a benchmark suite (read, cache, ssao)
+      run a benchmark suite (read, cache, ssao, shadowcube)
 
 Run 'isr COMMAND --help' for the options of one command.
 )";

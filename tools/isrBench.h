@@ -31,5 +31,6 @@ double isrMedianMs(int repeats, const std::function<void()>& run);
 int isrBenchRead(const isrBenchContext& context);
 int isrBenchCache(const isrBenchContext& context);
 int isrBenchSSAO(const isrBenchContext& context);
+int isrBenchShadowCube(const isrBenchContext& context);
 
 #endif
