@@ -130,11 +130,19 @@ struct vtkISRShadowCubePass::Resources
   vtkNew<vtkPolyDataMapper> WallMapper;
   std::vector<double> BakedSignature;
   std::array<double, 6> WallBox{ { 1, -1, 1, -1, 1, -1 } }; // the box the wall geometry was built for
+  vtkNew<vtkActor> OutlineActor;
+  vtkNew<vtkPolyDataMapper> OutlineMapper;
+  int OutlineWalls = -1;
+  std::array<double, 6> OutlineBox{ { 1, -1, 1, -1, 1, -1 } };
 };
 
 vtkISRShadowCubePass::vtkISRShadowCubePass()
   : GL(new Resources)
 {
+  this->GL->OutlineActor->SetMapper(this->GL->OutlineMapper);
+  this->GL->OutlineActor->GetProperty()->LightingOff();
+  this->GL->OutlineActor->GetProperty()->SetColor(0.55, 0.56, 0.6);
+  this->GL->OutlineActor->GetProperty()->SetLineWidth(1.0);
   {
     vtkActor* wall = this->GL->Walls;
     wall->SetMapper(this->GL->WallMapper);
@@ -331,7 +339,14 @@ void vtkISRShadowCubePass::Render(const vtkRenderState* s)
     return;
   }
   vtkRenderer* renderer = s->GetRenderer();
-  if (renderer->GetSelector() || !this->ComputeBox(renderer))
+  // Picking: hand the props to the selector as vtkRenderer would (VTK's pass path loses the
+  // per-prop ids); the walls are not pickable.
+  if (vtkHardwareSelector* selector = renderer->GetSelector())
+  {
+    this->NumberOfRenderedProps = selector->Render(renderer, s->GetPropArray(), s->GetPropArrayCount());
+    return;
+  }
+  if (!this->ComputeBox(renderer))
   {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
@@ -343,6 +358,64 @@ void vtkISRShadowCubePass::Render(const vtkRenderState* s)
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   if (!getenv("NOWALLS"))
     this->RenderWalls(renderer);
+  if (this->Outline)
+    this->RenderOutline(renderer);
+}
+
+void vtkISRShadowCubePass::RenderOutline(vtkRenderer* renderer)
+{
+  Resources& gl = *this->GL;
+  // The edges of the walls that are drawn: for each axis, a wall the camera sees from inside.
+  double eye[3];
+  renderer->GetActiveCamera()->GetPosition(eye);
+  const bool parallel = renderer->GetActiveCamera()->GetParallelProjection();
+  double direction[3];
+  renderer->GetActiveCamera()->GetDirectionOfProjection(direction);
+  int drawn = 0; // bit 2 * axis + side
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const double outward = side == 0 ? -1.0 : 1.0;
+      // Back-facing: the outward normal points away from the viewer.
+      const double facing =
+        parallel ? outward * direction[axis] : outward * (this->Box[2 * axis + side] - eye[axis]);
+      if (facing > 0)
+        drawn |= 1 << (2 * axis + side);
+    }
+  }
+  if (drawn != gl.OutlineWalls || gl.OutlineBox != this->Box)
+  {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const int u = PlaneAxes[axis][0], v = PlaneAxes[axis][1];
+      for (int side = 0; side < 2; ++side)
+      {
+        if (!(drawn & (1 << (2 * axis + side))))
+          continue;
+        const int corners[5][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 0, 0 } };
+        vtkIdType ids[5];
+        for (int k = 0; k < 5; ++k)
+        {
+          double p[3];
+          p[axis] = this->Box[2 * axis + side];
+          p[u] = this->Box[2 * u + corners[k][0]];
+          p[v] = this->Box[2 * v + corners[k][1]];
+          ids[k] = points->InsertNextPoint(p);
+        }
+        lines->InsertNextCell(5, ids);
+      }
+    }
+    auto outline = vtkSmartPointer<vtkPolyData>::New();
+    outline->SetPoints(points);
+    outline->SetLines(lines);
+    gl.OutlineMapper->SetInputData(outline);
+    gl.OutlineWalls = drawn;
+    gl.OutlineBox = this->Box;
+  }
+  gl.OutlineActor->RenderOpaqueGeometry(renderer);
 }
 
 void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
@@ -355,6 +428,7 @@ void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
   for (auto& map : gl.Maps)
     map.Release(window);
   gl.Walls->ReleaseGraphicsResources(window);
+  gl.OutlineActor->ReleaseGraphicsResources(window);
   for (auto& texture : gl.MapTextures)
     texture->ReleaseGraphicsResources(window);
   gl.BakedSignature.clear();

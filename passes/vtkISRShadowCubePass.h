@@ -23,7 +23,9 @@
  *   goes towards ShadowColor by ShadowStrength.
  *
  * Put it in the opaque slot (vtkISRRenderSteps), alone or with vtkISRSSAOPass in either order.
- * During hardware selection the delegate renders alone, and the walls are not pickable.
+ * During hardware selection the props go to the selector (as vtkRenderer would hand them) and the
+ * walls are not drawn. A thin outline marks the edges of the drawn walls (Outline, default on).
+ * Not yet: shadows in each element's own colour (the thesis's per-element variant).
  */
 #ifndef vtkISRShadowCubePass_h
 #define vtkISRShadowCubePass_h
@@ -67,6 +69,11 @@ public:
   vtkSetVector3Macro(WallColor, double);
   vtkGetVector3Macro(WallColor, double);
 
+  /// A thin outline of the edges of the walls that are drawn (default on).
+  vtkSetMacro(Outline, bool);
+  vtkGetMacro(Outline, bool);
+  vtkBooleanMacro(Outline, bool);
+
   /// How many times the maps were rendered (tests: the camera alone must not re-bake).
   vtkGetMacro(BakeCount, int);
 
@@ -84,6 +91,7 @@ private:
   bool ComputeBox(vtkRenderer* renderer);
   void Bake(const vtkRenderState* s);
   void RenderWalls(vtkRenderer* renderer);
+  void RenderOutline(vtkRenderer* renderer);
 
   bool HasBounds = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
@@ -92,6 +100,7 @@ private:
   double ShadowStrength = 0.6;
   double ShadowColor[3] = { 0.25, 0.27, 0.32 };
   double WallColor[3] = { 0.95, 0.95, 0.96 };
+  bool Outline = true;
   int BakeCount = 0;
   std::array<double, 6> Box{ {} };
 

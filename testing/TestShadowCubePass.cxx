@@ -9,10 +9,13 @@
 #include "vtkISRSceneReader.h"
 #include "vtkISRShadowCubePass.h"
 
+#include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkSelection.h"
+#include "vtkSelectionNode.h"
 #include "vtkSphereSource.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -190,6 +193,41 @@ TEST(ShadowCubePass, ComposesWithSSAOInEitherOrder)
       << (cubeOutside ? "cube outside" : "SSAO outside");
     EXPECT_EQ(cube->GetBakeCount() >= 1, true);
   }
+}
+
+TEST(ShadowCubePass, HardwareSelectionAndResize)
+{
+  Scene scene(300, 300);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->Update();
+  vtkActor* ball = scene.Add(sphere->GetOutput());
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(3, 2.5, 2.8);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  vtkNew<vtkISRShadowCubePass> cube;
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  scene.Renderer->ResetCamera();
+  scene.Window->Render();
+  vtkNew<vtkHardwareSelector> selector;
+  selector->SetRenderer(scene.Renderer);
+  selector->SetArea(140, 140, 160, 160);
+  selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
+  vtkSmartPointer<vtkSelection> selection = vtk::TakeSmartPointer(selector->Select());
+  ASSERT_EQ(selection->GetNumberOfNodes(), 1u);
+  EXPECT_EQ(selection->GetNode(0)->GetProperties()->Get(vtkSelectionNode::PROP()), ball);
+  // A resize neither re-bakes (the maps do not depend on the window) nor breaks the walls.
+  const int bakes = cube->GetBakeCount();
+  scene.Window->SetSize(420, 260);
+  const auto pixels = scene.Pixels();
+  EXPECT_EQ(cube->GetBakeCount(), bakes);
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+  const auto box = cube->GetBox();
+  int x, y;
+  scene.ToDisplay(0, 0, box[4], x, y);
+  const std::size_t i = 3 * (static_cast<std::size_t>(y) * 420 + x);
+  EXPECT_LT(pixels[i] + pixels[i + 1] + pixels[i + 2], 3 * 200)
+    << "no shadow under the sphere after the resize";
 }
 
 class ShadowCubeImages : public ::testing::Test
