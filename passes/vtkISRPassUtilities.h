@@ -1,7 +1,7 @@
 /**
  * @class   vtkISRPassUtilities
  * @brief   Small pieces the ISR render passes share: textures that follow the viewport size,
- *          full-screen quad programs, a seeded random generator, framebuffer checks.
+ *          full-screen quad programs, framebuffer checks.
  *
  * Kept out of the passes so that each pass file holds its algorithm only.
  */
@@ -62,22 +62,6 @@ VTKISRPASSES_EXPORT vtkShaderProgram* ReadyQuad(vtkOpenGLRenderWindow* window,
 /// True when `framebuffer` is the one bound for drawing.
 VTKISRPASSES_EXPORT bool IsBound(vtkOpenGLFramebufferObject* framebuffer);
 
-/// SplitMix64: seedable, the same sequence on every platform (std distributions are not).
-struct Random
-{
-  std::uint64_t State;
-  std::uint64_t Next()
-  {
-    std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double Uniform(double low, double high)
-  {
-    return low + (high - low) * static_cast<double>(this->Next() >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
 }
 
 #endif

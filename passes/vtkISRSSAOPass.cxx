@@ -1,6 +1,7 @@
 #include "vtkISRSSAOPass.h"
 
 #include "vtkISRPassUtilities.h"
+#include "vtkISRRandom.h"
 
 #include "vtkCamera.h"
 #include "vtkHardwareSelector.h"
@@ -183,7 +184,7 @@ vtkISRSSAOPass::~vtkISRSSAOPass() = default;
 
 std::vector<float> vtkISRSSAOPass::GenerateKernel(int size, std::uint64_t seed)
 {
-  vtkISRPassUtilities::Random random{ seed };
+  vtkISRRandom random{ seed };
   std::vector<float> kernel;
   for (int i = 0; i < size; ++i)
   {
@@ -201,7 +202,7 @@ std::vector<float> vtkISRSSAOPass::GenerateKernel(int size, std::uint64_t seed)
 
 std::vector<float> vtkISRSSAOPass::GenerateNoise(std::uint64_t seed)
 {
-  vtkISRPassUtilities::Random random{ seed };
+  vtkISRRandom random{ seed };
   std::vector<float> noise;
   for (int i = 0; i < NoiseSize * NoiseSize; ++i)
   {

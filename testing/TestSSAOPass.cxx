@@ -252,20 +252,7 @@ class SSAOImages : public ::testing::Test
 protected:
   void SetUp() override
   {
-    vtkISRDemoScene::Options options;
-    options.TimeSteps = 2;
-    options.Proxies = false;
-    this->ScenePath = vtkISRDemoScene::Generate(this->Directory / "demo", options);
-    this->Reader->SetFileName(this->ScenePath.c_str());
-    this->Reader->SetVariant("clipped");
-    this->Reader->UpdateInformation();
-    this->Reader->GetOutputInformation(0)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), 180.0);
-    this->Reader->Update();
-    const double colors[3][3] = { { 0.72, 0.73, 0.78 }, { 0.86, 0.42, 0.40 }, { 0.93, 0.80, 0.68 } };
-    auto* output = this->Reader->GetOutput();
-    for (unsigned int i = 0; i < output->GetNumberOfPartitionedDataSets(); ++i)
-      this->View.Add(vtkPolyData::SafeDownCast(output->GetPartitionedDataSet(i)->GetPartition(0)),
-        colors[i][0], colors[i][1], colors[i][2]);
+    isrRenderTest::AddClippedDemo(this->View, this->Reader, this->Directory / "demo");
     // Perpendicular to the cut, as a user inspects the clipped vessel.
     vtkCamera* camera = this->View.Renderer->GetActiveCamera();
     camera->SetFocalPoint(0, 0, 8);
@@ -279,7 +266,6 @@ protected:
   }
 
   isrTest::ScratchDirectory Directory;
-  std::string ScenePath;
   vtkNew<vtkISRSceneReader> Reader;
   vtkNew<vtkISRSSAOPass> Pass;
   Scene View{ 480, 320 };

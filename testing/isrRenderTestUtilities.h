@@ -5,11 +5,18 @@
 #ifndef isrRenderTestUtilities_h
 #define isrRenderTestUtilities_h
 
+#include "vtkISRDemoScene.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneReader.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -17,6 +24,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTesting.h"
 #include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
@@ -190,6 +198,30 @@ inline Difference CompareStrict(vtkRenderWindow* window, const std::string& name
   result.MeanAbsolute = sum / (3.0 * n);
   result.FractionAbove24 = static_cast<double>(above) / n;
   return result;
+}
+
+/**
+ * Generates a small demo scene (two time steps, no proxies) into `directory`, reads the clipped
+ * variant's last step with `reader` and adds one actor per element in the scene's own colours.
+ */
+inline void AddClippedDemo(Scene& scene, vtkISRSceneReader* reader, const std::string& directory)
+{
+  vtkISRDemoScene::Options options;
+  options.TimeSteps = 2;
+  options.Proxies = false;
+  const std::string path = vtkISRDemoScene::Generate(directory, options);
+  reader->SetFileName(path.c_str());
+  reader->SetVariant("clipped");
+  reader->UpdateInformation();
+  reader->GetOutputInformation(0)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), 1e30);
+  reader->Update();
+  auto* output = reader->GetOutput();
+  for (unsigned int i = 0; i < output->GetNumberOfPartitionedDataSets(); ++i)
+  {
+    const auto& color = reader->GetScene()->Elements[i].Color;
+    scene.Add(vtkPolyData::SafeDownCast(output->GetPartitionedDataSet(i)->GetPartition(0)), color[0],
+      color[1], color[2]);
+  }
 }
 
 inline unsigned int GLErrors()

@@ -14,7 +14,8 @@ set(classes
   vtkISRZeroCopy)
 
 vtk_module_add_module(ISR::Core
-  CLASSES ${classes})
+  CLASSES ${classes}
+  HEADERS vtkISRRandom.h)
 
 # Not part of the module: a shim that every executable links first (see the file's comment).
 add_library(isrExpatFix SHARED isrExpatReparseFix.cxx)

@@ -77,6 +77,20 @@ struct vtkISRCache::Pin::Impl
 
   void Touch(Entry& entry) { this->Lru.splice(this->Lru.begin(), this->Lru, entry.Lru); }
 
+  /// A hit: counted (first use of a prefetched entry also as a prefetch hit), made the most
+  /// recent, pinned.
+  void UseResident(Entry& entry)
+  {
+    ++this->Stats.Hits;
+    if (entry.FromPrefetch)
+    {
+      ++this->Stats.PrefetchHits;
+      entry.FromPrefetch = false;
+    }
+    this->Touch(entry);
+    this->PinEntry(entry);
+  }
+
   void PinEntry(Entry& entry, int count = 1)
   {
     if (entry.Pins == 0)
@@ -367,14 +381,7 @@ vtkISRCache::Pin vtkISRCache::Get(const Request& request)
   Pin pin;
   if (found != s.Entries.end())
   {
-    ++s.Stats.Hits;
-    if (found->second.FromPrefetch)
-    {
-      ++s.Stats.PrefetchHits;
-      found->second.FromPrefetch = false;
-    }
-    s.Touch(found->second);
-    s.PinEntry(found->second);
+    s.UseResident(found->second);
   }
   else
   {
@@ -421,14 +428,7 @@ vtkISRCache::Pin vtkISRCache::TryGet(const Request& request, Callback done)
     }
     return pin;
   }
-  ++s.Stats.Hits;
-  if (found->second.FromPrefetch)
-  {
-    ++s.Stats.PrefetchHits;
-    found->second.FromPrefetch = false;
-  }
-  s.Touch(found->second);
-  s.PinEntry(found->second);
+  s.UseResident(found->second);
   pin.Owner = this->State;
   pin.Id = request.Id;
   pin.File = found->second.File;

@@ -2,6 +2,7 @@
 
 #include "vtkISRBinWriter.h"
 #include "vtkISRMeshBuffer.h"
+#include "vtkISRRandom.h"
 #include "vtkISRScene.h"
 
 #include <algorithm>
@@ -72,23 +73,6 @@ Resolution GetResolution(vtkISRDemoScene::Size size, bool proxy)
   return r;
 }
 
-/// SplitMix64: tiny, seedable, and the same on every platform.
-struct Random
-{
-  std::uint64_t State;
-  std::uint64_t Next()
-  {
-    std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double Uniform(double low, double high)
-  {
-    return low + (high - low) * static_cast<double>(this->Next() >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
-
 /// A smooth, periodic-in-theta field in [-1, 1]: a few random waves.
 struct NoiseField
 {
@@ -101,7 +85,7 @@ struct NoiseField
 
   explicit NoiseField(std::uint64_t seed)
   {
-    Random random{ seed };
+    vtkISRRandom random{ seed };
     double total = 0;
     for (int i = 0; i < 6; ++i)
     {
