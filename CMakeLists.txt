@@ -51,6 +51,7 @@ find_package(VTK REQUIRED COMPONENTS
   IOXML
   IOXMLParser
   InteractionStyle
+  RenderingAnnotation
   RenderingCore
   RenderingFreeType
   RenderingOpenGL2

@@ -1,4 +1,5 @@
 set(classes
+  vtkISRColorMapping
   vtkISRPassUtilities
   vtkISRRenderSteps
   vtkISRSSAOPass

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(isrCoreTests
   TestBinFormat.cxx
   TestCli.cxx
+  TestColorMaps.cxx
   TestConvert.cxx
   TestJson.cxx
   TestScene.cxx
@@ -35,7 +36,7 @@ target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_
 gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
 
 # Rendering: passes measured on synthetic scenes and compared with baselines (testing/baselines).
-add_executable(isrRenderTests TestSSAOPass.cxx TestShadowCubePass.cxx)
+add_executable(isrRenderTests TestColorMapping.cxx TestSSAOPass.cxx TestShadowCubePass.cxx)
 target_link_libraries(isrRenderTests PRIVATE
   -Wl,--no-as-needed isrExpatFix
   ISR::Core
@@ -46,6 +47,7 @@ target_link_libraries(isrRenderTests PRIVATE
   VTK::FiltersCore
   VTK::FiltersSources
   VTK::InteractionStyle
+  VTK::RenderingAnnotation
   VTK::RenderingCore
   VTK::RenderingFreeType
   VTK::RenderingOpenGL2

@@ -4,6 +4,7 @@ set(classes
   vtkISRBinWriter
   vtkISRCache
   vtkISRChecksum
+  vtkISRColorMaps
   vtkISRDemoScene
   vtkISRJson
   vtkISRMappedFile
