@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 using isrTest::RunIsr;
 using isrTest::ScratchDirectory;
 
@@ -70,4 +73,26 @@ TEST(Cli, BadInputGivesAClearErrorAndNonZeroExit)
   EXPECT_NE(value.Output.find("--timesteps"), std::string::npos) << value.Output;
   EXPECT_NE(RunIsr({ "demo", dir / "x", "--size", "huge" }).ExitCode, 0);
   EXPECT_NE(RunIsr({ "bench", "nosuchsuite" }).ExitCode, 0);
+}
+
+TEST(Cli, ColormapsListAndExportParaViewPresets)
+{
+  ScratchDirectory dir;
+  const auto result = RunIsr({ "colormaps", "--export-paraview", dir / "presets.json" });
+  ASSERT_EQ(result.ExitCode, 0) << result.Output;
+  EXPECT_NE(result.Output.find("cool-to-warm"), std::string::npos);
+  EXPECT_NE(result.Output.find("symlog"), std::string::npos);
+  vtkISRJson presets;
+  std::string error;
+  std::ifstream in(dir / "presets.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(vtkISRJson::Parse(text, presets, error)) << error;
+  bool viridis = false;
+  for (const auto& preset : presets.Elements())
+    viridis = viridis || preset.Find("Name")->AsString() == "ISR viridis";
+  EXPECT_TRUE(viridis);
+  isrTest::WriteBytes(dir / "bad.json", { '{' });
+  const auto bad = RunIsr({ "colormaps", "--load", dir / "bad.json" });
+  EXPECT_EQ(bad.ExitCode, 1);
+  EXPECT_NE(bad.Output.find(dir / "bad.json"), std::string::npos) << bad.Output;
 }

@@ -2,6 +2,8 @@ add_executable(isr
   isr.cxx
   isrBench.cxx
   isrBenchCache.cxx
+  isrBenchCutoff.cxx
+  isrColormapsCommand.cxx
   isrBenchRead.cxx
   isrBenchSSAO.cxx
   isrBenchShadowCube.cxx

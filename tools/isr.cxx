@@ -19,7 +19,9 @@ commands:
   verify SCENE
       check every file of a scene; exit 1 with a list of problems
   bench SUITE [--json] [--size small|medium|large]
-      run a benchmark suite (read, cache, ssao, shadowcube)
+      run a benchmark suite (read, cache, ssao, shadowcube, cutoff)
+  colormaps [--load FILE.json]... [--export-paraview PRESETS.json]
+      list colormaps and scales; export them as ParaView colour presets
 
 Run 'isr COMMAND --help' for the options of one command.
 )";
@@ -45,6 +47,8 @@ int main(int argc, char** argv)
       return isrVerify(argc - 2, argv + 2);
     if (command == "bench")
       return isrBench(argc - 2, argv + 2);
+    if (command == "colormaps")
+      return isrColormaps(argc - 2, argv + 2);
   }
   catch (const std::exception& e)
   {

@@ -32,5 +32,6 @@ int isrBenchRead(const isrBenchContext& context);
 int isrBenchCache(const isrBenchContext& context);
 int isrBenchSSAO(const isrBenchContext& context);
 int isrBenchShadowCube(const isrBenchContext& context);
+int isrBenchCutoff(const isrBenchContext& context);
 
 #endif

@@ -9,5 +9,6 @@ int isrConvert(int argc, char** argv);
 int isrInfo(int argc, char** argv);
 int isrVerify(int argc, char** argv);
 int isrBench(int argc, char** argv);
+int isrColormaps(int argc, char** argv);
 
 #endif
