@@ -23,6 +23,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -76,6 +77,7 @@ struct vtkISRSceneReader::Internals
   std::vector<vtkISRCache::Pin> Pins;
   std::map<int, std::pair<BlockSource, vtkSmartPointer<vtkPolyData>>> Blocks; // by element
   int LastTimeStep = -1;
+  std::map<std::string, std::array<double, 2>> StepRanges; // of the last execution
 
   vtkISRCache::Request MeshRequest(const vtkISRScene& scene, int v, int e, int t, bool proxy) const
   {
@@ -199,6 +201,30 @@ bool vtkISRSceneReader::GetSeriesBounds(double bounds[6]) const
   const int variant = this->Variant && *this->Variant ? this->Scene->FindVariant(this->Variant) : 0;
   const auto b = this->Scene->GetSeriesBounds(std::max(variant, 0));
   std::copy(b.begin(), b.end(), bounds);
+  return true;
+}
+
+bool vtkISRSceneReader::GetSeriesRange(const char* attribute, double range[2]) const
+{
+  if (!this->Scene || !attribute)
+    return false;
+  const int a = this->Scene->FindAttribute(attribute);
+  if (a < 0 || !this->Scene->Attributes[a].HasRange)
+    return false;
+  range[0] = this->Scene->Attributes[a].Range[0];
+  range[1] = this->Scene->Attributes[a].Range[1];
+  return true;
+}
+
+bool vtkISRSceneReader::GetTimeStepRange(const char* attribute, double range[2]) const
+{
+  if (!attribute)
+    return false;
+  const auto found = this->Internal->StepRanges.find(attribute);
+  if (found == this->Internal->StepRanges.end())
+    return false;
+  range[0] = found->second[0];
+  range[1] = found->second[1];
   return true;
 }
 
@@ -348,6 +374,7 @@ int vtkISRSceneReader::RequestData(
   std::vector<vtkISRCache::Pin> pins;
   std::vector<int> mine; // elements this piece has a share of, for prefetching
   std::vector<vtkSmartPointer<vtkPolyData>> blocks(elements.size());
+  std::map<std::string, std::array<double, 2>> stepRanges;
   std::uint64_t offset = 0;
   for (std::size_t i = 0; i < elements.size(); ++i)
   {
@@ -380,6 +407,12 @@ int vtkISRSceneReader::RequestData(
       {
         attributePins.push_back(cache->Get(in.AttributeRequest(scene, variant, e, step, proxy, a)));
         files.push_back(attributePins.back().GetFile());
+        const double* range = files.back()->GetHeader().ValueRange;
+        auto inserted =
+          stepRanges.emplace(scene.Attributes[a].Name, std::array<double, 2>{ { range[0], range[1] } });
+        if (!inserted.second)
+          inserted.first->second = { { std::min(inserted.first->second[0], range[0]),
+            std::max(inserted.first->second[1], range[1]) } };
       }
       auto previous = in.Blocks.find(e);
       if (previous != in.Blocks.end() && previous->second.first == source)
@@ -438,6 +471,7 @@ int vtkISRSceneReader::RequestData(
   // The new pins replace the old ones only now: data shown before stays pinned until replaced.
   in.Pins.swap(pins);
   pins.clear();
+  in.StepRanges.swap(stepRanges);
 
   const int direction =
     in.LastTimeStep < 0 || in.LastTimeStep == step ? 0 : (step > in.LastTimeStep ? 1 : -1);

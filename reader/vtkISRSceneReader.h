@@ -95,6 +95,13 @@ public:
   /// Whole-series bounds of the selected variant; false when unknown.
   bool GetSeriesBounds(double bounds[6]) const;
 
+  ///@{
+  /// Colour ranges of an attribute: over the whole series (the scene file's), or over the
+  /// blocks of the last execution (from the attribute files' headers). False when unknown.
+  bool GetSeriesRange(const char* attribute, double range[2]) const;
+  bool GetTimeStepRange(const char* attribute, double range[2]) const;
+  ///@}
+
   /// Index of the time step shown for `time`: the last one at or before it (clamped).
   int GetTimeStepIndex(double time) const;
   /// Index of the time step of the last execution (-1 before any).

@@ -172,6 +172,18 @@ TEST(SceneReader, ReadsExactlyTheSelectedFiles)
   SetTime(reader, scene.TimeSteps[2].Time);
   EXPECT_EQ(cache->GetStatistics().Loads, loads);
 
+  // Colour ranges: the series' from the scene, the step's from the attribute headers.
+  double series[2], current[2];
+  ASSERT_TRUE(reader->GetSeriesRange("wss", series));
+  ASSERT_TRUE(reader->GetTimeStepRange("wss", current));
+  const auto wssHeader =
+    vtkISRBinFile::ReadHeader(vtkISRScene::AttributePath(scene.MeshPath(1, 1, 2), "wss"));
+  EXPECT_EQ(current[0], wssHeader.ValueRange[0]);
+  EXPECT_EQ(current[1], wssHeader.ValueRange[1]);
+  EXPECT_LE(series[0], current[0]);
+  EXPECT_GE(series[1], current[1]);
+  EXPECT_FALSE(reader->GetTimeStepRange("nonexistent", current));
+
   // Proxies instead of full meshes.
   const vtkIdType fullPoints = Block(output, 1)->GetNumberOfPoints();
   reader->UseProxiesOn();

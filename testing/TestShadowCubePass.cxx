@@ -3,16 +3,20 @@
 #include "isrRenderTestUtilities.h"
 #include "isrTestUtilities.h"
 
+#include "vtkISRColorMapping.h"
+#include "vtkISRColorMaps.h"
 #include "vtkISRDemoScene.h"
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
 #include "vtkISRSceneReader.h"
 #include "vtkISRShadowCubePass.h"
 
+#include "vtkFloatArray.h"
 #include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
+#include "vtkPointData.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkSelection.h"
 #include "vtkSelectionNode.h"
@@ -193,6 +197,54 @@ TEST(ShadowCubePass, ComposesWithSSAOInEitherOrder)
       << (cubeOutside ? "cube outside" : "SSAO outside");
     EXPECT_EQ(cube->GetBakeCount() >= 1, true);
   }
+}
+
+TEST(ShadowCubePass, CutOffPartsCastNoShadow)
+{
+  // A sphere whose upper half (z > 0) is cut off by the colour mapping's cutoff: the bake renders
+  // the same shader, so the shadow on the x wall is the lower half-disc only.
+  Scene scene(400, 400);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(64);
+  sphere->Update();
+  vtkPolyData* data = sphere->GetOutput();
+  vtkNew<vtkFloatArray> height;
+  height->SetName("height");
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+    height->InsertNextValue(static_cast<float>(data->GetPoint(i)[2]));
+  data->GetPointData()->AddArray(height);
+  vtkActor* ball = scene.Add(data);
+  const vtkISRColorMaps::Registry registry;
+  vtkISRColorMapping::Settings settings;
+  settings.Attribute = "height";
+  settings.ColorMap = *registry.FindColorMap("viridis");
+  settings.Scale = *registry.FindScale("linear");
+  settings.Range = { { -1, 1 } };
+  settings.Cutoff = { { -2, 0 } };
+  vtkISRColorMapping::Apply(ball, settings);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(10, 8, 9);
+  camera->SetViewUp(0, 0, 1);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(5.2);
+  scene.Renderer->ResetCameraClippingRange(-4, 4, -4, 4, -4, 4);
+  vtkNew<vtkISRShadowCubePass> cube;
+  const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
+  cube->SetBounds(bounds);
+  cube->SetPadding(0.0);
+  cube->SetShadowStrength(0.0);
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  const auto lit = scene.Pixels();
+  cube->SetShadowStrength(1.0);
+  const auto shadowed = scene.Pixels();
+  int x, y;
+  scene.ToDisplay(-3.0, 0.0, -0.5, x, y); // under the kept lower half
+  EXPECT_LT(isrRenderTest::MeanRatio(shadowed, lit, 400, x, y), 0.7);
+  scene.ToDisplay(-3.0, 0.0, 0.5, x, y); // under the cut-off upper half
+  EXPECT_GT(isrRenderTest::MeanRatio(shadowed, lit, 400, x, y), 0.98);
 }
 
 TEST(ShadowCubePass, HardwareSelectionAndResize)
