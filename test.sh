@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds into build/ (Release) and runs every test; then builds the
-# threaded code (the cache and its IO threads) with ThreadSanitizer into build-tsan/ and runs
-# its tests there. Extra arguments go to the first ctest run (e.g. -R Convert).
+# Installs what is missing, builds into build/ (Release) and runs every test. Then the same code
+# again under the sanitizers: the cache and its IO threads with ThreadSanitizer (build-tsan/),
+# and every test with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/).
+# Extra arguments go to the first ctest run (e.g. -R Convert).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/scripts/setup.sh"
 
@@ -9,11 +10,27 @@ isr_install_packages
 isr_build
 (cd "$ISR_BUILD" && isr_with_display ctest --output-on-failure -j2 "$@")
 
-echo "==> ThreadSanitizer: cache and IO threads"
-tsan="$ISR_ROOT/build-tsan"
-if [ ! -f "$tsan/CMakeCache.txt" ]; then
-  cmake -S "$ISR_ROOT" -B "$tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DISR_SANITIZE_THREAD=ON
-fi
-cmake --build "$tsan" -j2 --target isrCacheTests
-(cd "$tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+sanitizer_build() { # DIRECTORY OPTION TARGET...
+  local directory="$1" option="$2"
+  shift 2
+  if [ ! -f "$directory/CMakeCache.txt" ]; then
+    cmake -S "$ISR_ROOT" -B "$directory" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-D$option=ON"
+  fi
+  cmake --build "$directory" -j2 --target "$@"
+}
+
+echo "==> ThreadSanitizer: the cache and its IO threads"
+sanitizer_build "$ISR_ROOT/build-tsan" ISR_SANITIZE_THREAD isrCacheTests
+(cd "$ISR_ROOT/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
   ctest --output-on-failure -R '^(Cache|PrefetchPlan)\.')
+
+echo "==> AddressSanitizer + UndefinedBehaviorSanitizer: every test"
+sanitizer_build "$ISR_ROOT/build-asan" ISR_SANITIZE_ADDRESS isr isrCoreTests isrCacheTests isrRenderTests
+render='^(SSAOPass|SSAOImages|ShadowCubePass|ShadowCubeImages|ColorMapping)\.'
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Leak checking everywhere but in the rendering tests, whose only leaks are Mesa's own
+# allocations from JIT-compiled code (no symbols, nothing of ours).
+(cd "$ISR_ROOT/build-asan" && ASAN_OPTIONS="detect_leaks=1:halt_on_error=1" \
+  ctest --output-on-failure -j2 -E "$render")
+(cd "$ISR_ROOT/build-asan" && ASAN_OPTIONS="detect_leaks=0:halt_on_error=1" \
+  isr_with_display ctest --output-on-failure -R "$render")
