@@ -13,6 +13,7 @@ add_compile_options(-Wall -Wextra)
 option(ISR_BUILD_TESTING "Build the tests" ON)
 option(ISR_SANITIZE_ADDRESS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ISR_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+option(ISR_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(ISR_SANITIZE_ADDRESS AND ISR_SANITIZE_THREAD)
   message(FATAL_ERROR "ISR_SANITIZE_ADDRESS and ISR_SANITIZE_THREAD exclude each other")
 endif()
@@ -23,6 +24,15 @@ endif()
 if(ISR_SANITIZE_THREAD)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+
+if(ISR_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ISR_BUILD_FUZZERS needs clang (CC=clang CXX=clang++)")
+  endif()
+  # Everything the fuzzers link is instrumented too.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
@@ -81,6 +91,9 @@ vtk_module_build(
   SOVERSION 1)
 
 add_subdirectory(tools)
+if(ISR_BUILD_FUZZERS)
+  add_subdirectory(testing/fuzz)
+endif()
 
 if(ISR_BUILD_TESTING)
   enable_testing()

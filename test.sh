@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds into build/ (Release) and runs every test. Then the same code
-# again under the sanitizers: the cache and its IO threads with ThreadSanitizer (build-tsan/),
-# and every test with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/).
+# Installs what is missing, builds into build/ (Release) and runs every test. Then a short run of
+# each libFuzzer target (build-fuzz/, clang), and the tests again under the sanitizers: the
+# cache and its IO threads with ThreadSanitizer (build-tsan/), every test with AddressSanitizer
+# + UndefinedBehaviorSanitizer (build-asan/).
 # Extra arguments go to the first ctest run (e.g. -R Convert).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/scripts/setup.sh"
@@ -9,6 +10,22 @@ source "$(dirname "${BASH_SOURCE[0]}")/scripts/setup.sh"
 isr_install_packages
 isr_build
 (cd "$ISR_BUILD" && isr_with_display ctest --output-on-failure -j2 "$@")
+
+echo "==> libFuzzer: BIN files, scene files, colormap files (${ISR_FUZZ_SECONDS:-30} s each)"
+fuzz="$ISR_ROOT/build-fuzz"
+if [ ! -f "$fuzz/CMakeCache.txt" ]; then
+  CC=clang CXX=clang++ cmake -S "$ISR_ROOT" -B "$fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DISR_BUILD_FUZZERS=ON -DISR_BUILD_TESTING=OFF
+fi
+cmake --build "$fuzz" -j2 --target FuzzBinFile FuzzScene FuzzColorMaps
+for pair in bin:FuzzBinFile scene:FuzzScene colormaps:FuzzColorMaps; do
+  corpus="${pair%%:*}" target="${pair##*:}"
+  # New inputs go to a scratch folder; the checked-in corpus (seeds and every crash ever found,
+  # kept as regressions) is only read.
+  mkdir -p "$fuzz/work/$corpus"
+  "$fuzz/bin/$target" -max_total_time="${ISR_FUZZ_SECONDS:-30}" -max_len=4096 -timeout=5 \
+    -artifact_prefix="$fuzz/" "$fuzz/work/$corpus" "$ISR_ROOT/testing/fuzz/corpus/$corpus" 2>&1 | tail -n 3
+done
 
 sanitizer_build() { # DIRECTORY OPTION TARGET...
   local directory="$1" option="$2"

@@ -20,6 +20,7 @@ ISR_PACKAGES=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libnetcdf-dev libnetcdf-cxx-legacy-dev libgdal-dev
   libgtest-dev
+  clang libclang-rt-14-dev
 )
 
 isr_missing_packages() {
