@@ -3,11 +3,37 @@
 #include "vtkISRJson.h"
 #include "vtkISRScene.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+
+namespace
+{
+/// True if the absolute path, normalised lexically, still lies below /scene/. Scenes may use ".."
+/// inside their own folder ("a/b/../c"), so the check must resolve it rather than reject it.
+bool InsideSceneFolder(const std::string& path)
+{
+  const std::string root = "/scene/";
+  if (path.compare(0, root.size(), root) != 0)
+    return false;
+  int depth = 0;
+  std::size_t start = root.size();
+  while (start <= path.size())
+  {
+    const std::size_t end = std::min(path.find('/', start), path.size());
+    const std::string part = path.substr(start, end - start);
+    if (part == ".." && --depth < 0)
+      return false;
+    if (part != ".." && !part.empty() && part != ".")
+      ++depth;
+    start = end + 1;
+  }
+  return depth > 0;
+}
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
@@ -29,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (int t = 0; t < steps; ++t)
         {
           const std::string path = scene.MeshPath(v, e, t);
-          if (path.compare(0, 7, "/scene/") != 0 || path.find("/../") != std::string::npos)
+          if (!InsideSceneFolder(path))
             std::abort(); // a path that leaves the folder got through
           if (scene.HasCachedLimits())
             (void)scene.GetLimits(v, e, t);
