@@ -28,6 +28,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 
 vtkStandardNewMacro(vtkISRSceneReader);
 vtkInformationKeyRestrictedMacro(vtkISRSceneReader, SERIES_BOUNDS, DoubleVector, 6);
@@ -407,6 +408,11 @@ int vtkISRSceneReader::RequestData(
       {
         attributePins.push_back(cache->Get(in.AttributeRequest(scene, variant, e, step, proxy, a)));
         files.push_back(attributePins.back().GetFile());
+        // A mislabelled file would colour the element with another quantity's values.
+        const auto& file = files.back();
+        if (file->IsAttribute() && file->GetAttributeName() != scene.Attributes[a].Name)
+          throw std::runtime_error(file->GetPath() + ": attribute name: \"" + file->GetAttributeName() +
+                                   "\" where the scene expects \"" + scene.Attributes[a].Name + "\"");
         const double* range = files.back()->GetHeader().ValueRange;
         auto inserted =
           stepRanges.emplace(scene.Attributes[a].Name, std::array<double, 2>{ { range[0], range[1] } });

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(isrCoreTests
+  TestBadInput.cxx
   TestBinFormat.cxx
   TestCli.cxx
   TestColorMaps.cxx
@@ -24,7 +25,8 @@ target_link_libraries(isrCoreTests PRIVATE
   VTK::IOGeometry
   VTK::IOXML
   GTest::gtest_main)
-target_compile_definitions(isrCoreTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>")
+target_compile_definitions(isrCoreTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>")
 add_dependencies(isrCoreTests isr)
 gtest_discover_tests(isrCoreTests DISCOVERY_TIMEOUT 60)
 

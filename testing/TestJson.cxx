@@ -59,6 +59,20 @@ TEST(Json, RejectsMalformedDocumentsWithAPosition)
   EXPECT_NE(ParseError("{\"a\": 1, \"a\": 2}").find("duplicate key"), std::string::npos);
 }
 
+TEST(Json, AcceptsUtf8AndRejectsMalformedSequences)
+{
+  vtkISRJson value;
+  std::string error;
+  const std::string text = "\"\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 \xF4\x8F\xBF\xBF\"";
+  ASSERT_TRUE(vtkISRJson::Parse(text, value, error)) << error;
+  EXPECT_EQ(value.AsString(), text.substr(1, text.size() - 2));
+  for (const char* bad : { "\"\x80\"", "\"\xC0\xAF\"", "\"\xC3\"", "\"\xE2\x82\"", "\"\xED\xA0\x80\"",
+         "\"\xF4\x90\x80\x80\"", "\"\xF5\x80\x80\x80\"", "\"\xE0\x80\xAF\"", "\"\xFF\"" })
+  {
+    EXPECT_NE(ParseError(bad).find("invalid UTF-8"), std::string::npos) << ParseError(bad);
+  }
+}
+
 TEST(Json, RejectsHostileDocuments)
 {
   // Deep nesting stops at the limit instead of exhausting the stack.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <memory>
 
 namespace
 {
@@ -21,7 +22,10 @@ vtkISRJson Numbers(const double* values, int count)
 
 vtkISRJson DescribeBin(const std::string& path)
 {
-  const vtkISRBinFormat::Header h = vtkISRBinFile::ReadHeader(path);
+  // Open as a reader would (indices included), so that info never describes a file the
+  // readers reject.
+  const std::shared_ptr<vtkISRBinFile> file = vtkISRBinFile::Open(path);
+  const vtkISRBinFormat::Header& h = file->GetHeader();
   vtkISRJson info = vtkISRJson::MakeObject();
   info.Set("file", path);
   info.Set("format", "isr-bin");

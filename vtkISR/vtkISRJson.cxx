@@ -234,6 +234,54 @@ private:
     }
   }
 
+  /// JSON text must be UTF-8 (RFC 8259): names become file paths, block names and labels, so
+  /// a malformed sequence is rejected here rather than showing up as mojibake or a bad path.
+  /// Expects Pos just after the lead byte; rejects overlong forms, surrogates and > U+10FFFF.
+  void AppendUtf8Sequence(std::string& out)
+  {
+    const std::size_t start = this->Pos - 1;
+    const auto lead = static_cast<unsigned char>(this->Text[start]);
+    int continuation = 0;
+    std::uint32_t cp = 0;
+    if (lead >= 0xC2 && lead <= 0xDF)
+    {
+      continuation = 1;
+      cp = lead & 0x1F;
+    }
+    else if (lead >= 0xE0 && lead <= 0xEF)
+    {
+      continuation = 2;
+      cp = lead & 0x0F;
+    }
+    else if (lead >= 0xF0 && lead <= 0xF4)
+    {
+      continuation = 3;
+      cp = lead & 0x07;
+    }
+    else
+    {
+      this->Pos = start;
+      this->Fail("invalid UTF-8 in string");
+    }
+    for (int i = 0; i < continuation; ++i)
+    {
+      if (this->Pos >= this->Text.size() ||
+          (static_cast<unsigned char>(this->Text[this->Pos]) & 0xC0) != 0x80)
+      {
+        this->Pos = start;
+        this->Fail("invalid UTF-8 in string");
+      }
+      cp = (cp << 6) | (static_cast<unsigned char>(this->Text[this->Pos++]) & 0x3F);
+    }
+    const std::uint32_t smallest[] = { 0, 0x80, 0x800, 0x10000 };
+    if (cp < smallest[continuation] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+    {
+      this->Pos = start;
+      this->Fail("invalid UTF-8 in string");
+    }
+    out.append(this->Text, start, this->Pos - start);
+  }
+
   std::string ParseString()
   {
     this->Expect('"');
@@ -253,6 +301,11 @@ private:
       {
         --this->Pos;
         this->Fail("control character in string");
+      }
+      if (static_cast<unsigned char>(c) >= 0x80)
+      {
+        this->AppendUtf8Sequence(out);
+        continue;
       }
       if (c != '\\')
       {
