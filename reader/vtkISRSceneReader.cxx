@@ -408,11 +408,12 @@ int vtkISRSceneReader::RequestData(
       {
         attributePins.push_back(cache->Get(in.AttributeRequest(scene, variant, e, step, proxy, a)));
         files.push_back(attributePins.back().GetFile());
-        // A mislabelled file would colour the element with another quantity's values.
-        const auto& file = files.back();
-        if (file->IsAttribute() && file->GetAttributeName() != scene.Attributes[a].Name)
-          throw std::runtime_error(file->GetPath() + ": attribute name: \"" + file->GetAttributeName() +
-                                   "\" where the scene expects \"" + scene.Attributes[a].Name + "\"");
+        if (files.back()->IsAttribute())
+        {
+          const std::string problem = files.back()->AttributeNameProblem(scene.Attributes[a].Name);
+          if (!problem.empty())
+            throw std::runtime_error(problem);
+        }
         const double* range = files.back()->GetHeader().ValueRange;
         auto inserted =
           stepRanges.emplace(scene.Attributes[a].Name, std::array<double, 2>{ { range[0], range[1] } });

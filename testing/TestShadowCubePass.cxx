@@ -39,6 +39,18 @@ struct Disc
   int Pixels = 0;
 };
 
+/// A parallel camera from the corner the walls leave open, framing the cube [-3, 3]^3.
+void LookFromTheOpenCorner(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(10, 8, 9);
+  camera->SetViewUp(0, 0, 1);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(5.2);
+  renderer->ResetCameraClippingRange(-4, 4, -4, 4, -4, 4);
+}
+
 /// Pixels whose brightness drops by more than half the shadow's full effect.
 std::vector<bool> ShadowMask(
   const std::vector<unsigned char>& lit, const std::vector<unsigned char>& shadowed)
@@ -97,13 +109,7 @@ TEST(ShadowCubePass, DiscsMatchTheOrthographicProjections)
   vtkActor* ball = scene.Add(sphere->GetOutput());
   const double centre[3] = { 1.0, -0.5, 0.5 };
   ball->SetPosition(centre[0], centre[1], centre[2]);
-  vtkCamera* camera = scene.Renderer->GetActiveCamera();
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(10, 8, 9);
-  camera->SetViewUp(0, 0, 1);
-  camera->ParallelProjectionOn();
-  camera->SetParallelScale(5.2);
-  scene.Renderer->ResetCameraClippingRange(-4, 4, -4, 4, -4, 4);
+  LookFromTheOpenCorner(scene.Renderer);
 
   vtkNew<vtkISRShadowCubePass> cube;
   const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
@@ -160,7 +166,7 @@ TEST(ShadowCubePass, DiscsMatchTheOrthographicProjections)
 
   // Rotating the camera does not re-bake; moving the sphere does.
   const int bakes = cube->GetBakeCount();
-  camera->Azimuth(10);
+  scene.Renderer->GetActiveCamera()->Azimuth(10);
   scene.Window->Render();
   EXPECT_EQ(cube->GetBakeCount(), bakes);
   ball->SetPosition(0.5, 0.5, 0.5);
@@ -224,13 +230,7 @@ TEST(ShadowCubePass, CutOffPartsCastNoShadow)
   settings.Range = { { -1, 1 } };
   settings.Cutoff = { { -2, 0 } };
   vtkISRColorMapping::Apply(ball, settings);
-  vtkCamera* camera = scene.Renderer->GetActiveCamera();
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(10, 8, 9);
-  camera->SetViewUp(0, 0, 1);
-  camera->ParallelProjectionOn();
-  camera->SetParallelScale(5.2);
-  scene.Renderer->ResetCameraClippingRange(-4, 4, -4, 4, -4, 4);
+  LookFromTheOpenCorner(scene.Renderer);
   vtkNew<vtkISRShadowCubePass> cube;
   const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
   cube->SetBounds(bounds);

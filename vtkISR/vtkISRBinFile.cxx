@@ -203,6 +203,16 @@ std::uint32_t vtkISRBinFile::ComputePayloadChecksum() const
   return crc;
 }
 
+std::string vtkISRBinFile::AttributeNameProblem(const std::string& expected) const
+{
+  const std::string name = this->GetAttributeName();
+  if (name == expected)
+  {
+    return std::string();
+  }
+  return this->GetPath() + ": attribute name: \"" + name + "\" where the scene expects \"" + expected + "\"";
+}
+
 bool vtkISRBinFile::VerifyPayload(std::vector<std::string>& problems) const
 {
   const std::size_t before = problems.size();

@@ -45,6 +45,9 @@ public:
   std::uint64_t GetVertexCount() const { return this->Header.VertexCount; }
   std::uint64_t GetTriangleCount() const { return this->Header.TriangleCount; }
   std::string GetAttributeName() const { return vtkISRBinFormat::AttributeName(this->Header); }
+  /// Empty, or the message for an attribute file whose name is not the `expected` one of the
+  /// scene (a mislabelled file would colour with another quantity's values).
+  std::string AttributeNameProblem(const std::string& expected) const;
 
   const std::uint32_t* GetIndices() const;
   const float* GetPositions() const;

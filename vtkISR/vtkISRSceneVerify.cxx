@@ -7,6 +7,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace
 {
@@ -128,9 +129,9 @@ vtkISRSceneVerify::Report vtkISRSceneVerify::Verify(const vtkISRScene& scene, in
             out.push_back(path + ": kind: a mesh file where an attribute was expected");
             continue;
           }
-          if (values->GetAttributeName() != attribute.Name)
-            out.push_back(path + ": attribute name: \"" + values->GetAttributeName() +
-                          "\" where the scene expects \"" + attribute.Name + "\"");
+          std::string nameProblem = values->AttributeNameProblem(attribute.Name);
+          if (!nameProblem.empty())
+            out.push_back(std::move(nameProblem));
           if (values->GetVertexCount() != mesh->GetVertexCount())
             out.push_back(path + ": vertex count: " + std::to_string(values->GetVertexCount()) +
                           " values for a mesh of " + std::to_string(mesh->GetVertexCount()) + " vertices");

@@ -14,6 +14,8 @@ namespace
 {
 /// True if the absolute path, normalised lexically, still lies below /scene/. Scenes may use ".."
 /// inside their own folder ("a/b/../c"), so the check must resolve it rather than reject it.
+/// Written apart from the model's own check on purpose: an oracle that called it could not
+/// catch a bug in it.
 bool InsideSceneFolder(const std::string& path)
 {
   const std::string root = "/scene/";
