@@ -54,6 +54,7 @@ find_package(VTK REQUIRED COMPONENTS
   FiltersGeometry
   FiltersModeling
   FiltersSources
+  GUISupportQt
   IOGeometry
   IOImage
   IOLegacy
@@ -77,7 +78,8 @@ vtk_module_scan(
     "${CMAKE_CURRENT_SOURCE_DIR}/vtkISR/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/reader/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/passes/vtk.module"
-  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes
+    "${CMAKE_CURRENT_SOURCE_DIR}/view/vtk.module"
+  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes ISR::View
   PROVIDES_MODULES isr_modules
   ENABLE_TESTS OFF)
 
@@ -91,6 +93,7 @@ vtk_module_build(
   SOVERSION 1)
 
 add_subdirectory(tools)
+add_subdirectory(app)
 if(ISR_BUILD_FUZZERS)
   add_subdirectory(testing/fuzz)
 endif()

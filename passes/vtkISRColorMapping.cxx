@@ -98,15 +98,20 @@ void vtkISRColorMapping::Apply(vtkActor* actor, const Settings& settings)
   // VTK treats a property texture as a colour texture and, where the data has texture
   // coordinates, multiplies the fragment by it: the colormap must not be applied twice.
   shaders->AddFragmentShaderReplacement("//VTK::TCoord::Impl", true, "", false);
-  vtkUniforms* uniforms = shaders->GetFragmentCustomUniforms();
-  uniforms->SetUniformf("isrRangeLow", static_cast<float>(settings.Range[0]));
-  uniforms->SetUniformf("isrRangeHigh", static_cast<float>(settings.Range[1]));
+  SetRange(actor, settings.Range[0], settings.Range[1]);
   SetCutoffUniforms(actor, settings.Cutoff[0], settings.Cutoff[1]);
 }
 
 void vtkISRColorMapping::SetCutoff(vtkActor* actor, double low, double high)
 {
   SetCutoffUniforms(actor, low, high);
+}
+
+void vtkISRColorMapping::SetRange(vtkActor* actor, double low, double high)
+{
+  vtkUniforms* uniforms = actor->GetShaderProperty()->GetFragmentCustomUniforms();
+  uniforms->SetUniformf("isrRangeLow", static_cast<float>(low));
+  uniforms->SetUniformf("isrRangeHigh", static_cast<float>(high));
 }
 
 vtkSmartPointer<vtkLookupTable> vtkISRColorMapping::MakeLookupTable(const Settings& settings)

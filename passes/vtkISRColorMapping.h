@@ -48,6 +48,8 @@ VTKISRPASSES_EXPORT void Apply(vtkActor* actor, const Settings& settings);
 
 /// Moves only the cutoffs (two uniforms), the real-time path.
 VTKISRPASSES_EXPORT void SetCutoff(vtkActor* actor, double low, double high);
+/// Moves only the colour range (two uniforms): a new range recompiles nothing.
+VTKISRPASSES_EXPORT void SetRange(vtkActor* actor, double low, double high);
 
 /// A lookup table for VTK's scalar bar: log scales use VTK's log10 table so the bar's labels
 /// fall on decades; other scales are sampled through the scale into 256 entries.

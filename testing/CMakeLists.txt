@@ -61,3 +61,30 @@ target_compile_definitions(isrRenderTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 # Discovery runs the executable, which needs no display to list tests.
 gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+
+# isr-viewer's command line, headless screenshots against baselines.
+add_executable(isrViewerCliTests TestViewerCli.cxx)
+target_link_libraries(isrViewerCliTests PRIVATE
+  ISR::Core VTK::CommonCore VTK::CommonDataModel VTK::IOImage GTest::gtest_main)
+target_compile_definitions(isrViewerCliTests PRIVATE
+  ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
+  ISR_VIEWER_EXECUTABLE="$<TARGET_FILE:isr-viewer>" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+add_dependencies(isrViewerCliTests isr-viewer)
+gtest_discover_tests(isrViewerCliTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+
+# isr-viewer's window under Qt Test (one ctest test per test function).
+find_package(Qt5 REQUIRED COMPONENTS Test)
+add_executable(isrViewerAppTests TestViewerApp.cxx)
+set_target_properties(isrViewerAppTests PROPERTIES AUTOMOC ON)
+target_link_libraries(isrViewerAppTests PRIVATE -Wl,--no-as-needed isrExpatFix isrViewerApp Qt5::Test
+  VTK::RenderingCore VTK::CommonCore)
+vtk_module_autoinit(TARGETS isrViewerAppTests
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
+foreach(test_function
+    loadsTheDemoScene sliderChangesTheTimeStep togglesChangeThePipeline grabKeepsThePointUnderTheCursor
+    grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
+    pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
+    settingsPersistUnderTheOptionNames)
+  add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
+  set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+endforeach()

@@ -120,10 +120,12 @@ struct CommandResult
   std::string Output; ///< stdout and stderr together
 };
 
-/// Runs the built `isr` tool with arguments (quoted for the shell).
-inline CommandResult RunIsr(const std::vector<std::string>& arguments)
+/// Runs a program with arguments (quoted for the shell); `environment` is prepended as is
+/// ("NAME=value ...").
+inline CommandResult RunProgram(const std::string& executable, const std::vector<std::string>& arguments,
+  const std::string& environment = "")
 {
-  std::string command = "'" ISR_EXECUTABLE "'";
+  std::string command = environment + " '" + executable + "'";
   for (const auto& argument : arguments)
   {
     std::string quoted = "'";
@@ -143,6 +145,12 @@ inline CommandResult RunIsr(const std::vector<std::string>& arguments)
   const int status = ::pclose(pipe);
   result.ExitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
+}
+
+/// Runs the built `isr` tool.
+inline CommandResult RunIsr(const std::vector<std::string>& arguments)
+{
+  return RunProgram(ISR_EXECUTABLE, arguments);
 }
 }
 

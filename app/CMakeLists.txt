@@ -1,0 +1,34 @@
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
+
+# Everything but main() is a library: the app's Qt tests drive the same main window.
+add_library(isrViewerApp STATIC
+  isrHeadless.cxx
+  isrMainWindow.cxx
+  isrMainWindowPanels.cxx
+  isrRangeSlider.cxx
+  isrSettingsDialog.cxx
+  isrTouchNavigation.cxx)
+set_target_properties(isrViewerApp PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+target_include_directories(isrViewerApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(isrViewerApp PUBLIC
+  ISR::Core
+  ISR::Passes
+  ISR::Reader
+  ISR::View
+  Qt5::Widgets
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonSystem
+  VTK::GUISupportQt
+  VTK::IOImage
+  VTK::InteractionStyle
+  VTK::RenderingAnnotation
+  VTK::RenderingCore
+  VTK::RenderingFreeType
+  VTK::RenderingOpenGL2)
+
+add_executable(isr-viewer main.cxx)
+target_link_libraries(isr-viewer PRIVATE -Wl,--no-as-needed isrExpatFix isrViewerApp)
+vtk_module_autoinit(TARGETS isr-viewer isrViewerApp
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
+install(TARGETS isr-viewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,22 @@
+/**
+ * @brief   `isr-viewer --screenshot`: one frame of a scene rendered offscreen into a PNG.
+ *
+ * No Qt: the same vtkISRSceneView as the window, on an offscreen render window of --size, so a
+ * screenshot shows what the app shows for the same options.
+ */
+#ifndef isrHeadless_h
+#define isrHeadless_h
+
+#include <string>
+
+struct vtkISRViewOptions;
+
+namespace isrHeadless
+{
+/// Renders and writes options.Screenshot; returns the exit code, messages on stderr.
+int Run(const vtkISRViewOptions& options);
+/// The built-in demo scene: generated on first use into the user's cache directory.
+std::string DemoScene();
+}
+
+#endif

@@ -1,0 +1,469 @@
+#include "isrMainWindow.h"
+
+#include "isrHeadless.h"
+#include "isrSettingsDialog.h"
+#include "isrTouchNavigation.h"
+
+#include "vtkISRInteractorStyle.h"
+#include "vtkISRSSAOPass.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneView.h"
+#include "vtkISRShadowCubePass.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkCallbackCommand.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkImageData.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <QAbstractSpinBox>
+#include <QAction>
+#include <QApplication>
+#include <QDateTime>
+#include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QSlider>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <stdexcept>
+
+namespace
+{
+constexpr int MaximumRecent = 8;
+}
+
+isrMainWindow::isrMainWindow(const vtkISRViewOptions& options, QWidget* parent)
+  : QMainWindow(parent)
+  , Options(options)
+{
+  this->LoadSettings();
+  this->setWindowTitle("ISR Viewer");
+  this->setAcceptDrops(true);
+  this->resize(this->Options.Size[0] + 320, this->Options.Size[1] + 80);
+
+  this->RenderWidget = new QVTKOpenGLNativeWidget(this);
+  this->Window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  this->RenderWidget->setRenderWindow(this->Window);
+  this->RenderWidget->setMinimumSize(320, 240);
+  this->Renderer->SetBackground(1.0, 1.0, 1.0);
+  this->Window->AddRenderer(this->Renderer);
+  this->Window->GetInteractor()->SetInteractorStyle(this->Style);
+  this->SceneView->SetRenderer(this->Renderer);
+  this->Style->SetResetView([this] { this->SceneView->ResetCamera(); });
+  this->Style->SetViewAlongAxis(
+    [this](int axis, bool positive) { this->SceneView->ViewAlongAxis(axis, positive); });
+  this->Touch = new isrTouchNavigation(this->RenderWidget, this->Style, this);
+
+  this->Overlay->GetTextProperty()->SetFontSize(14);
+  this->Overlay->GetTextProperty()->SetColor(0.2, 0.2, 0.2);
+  this->Overlay->SetDisplayPosition(10, 10);
+  this->Overlay->SetVisibility(this->Options.FrameTimes);
+  this->Renderer->AddActor2D(this->Overlay);
+  vtkNew<vtkCallbackCommand> start, end;
+  start->SetClientData(this);
+  start->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void*) { static_cast<isrMainWindow*>(self)->OnRenderStart(); });
+  end->SetClientData(this);
+  end->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void*) { static_cast<isrMainWindow*>(self)->OnRenderEnd(); });
+  this->Window->AddObserver(vtkCommand::StartEvent, start);
+  this->Window->AddObserver(vtkCommand::EndEvent, end);
+
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  auto* row = new QHBoxLayout;
+  row->addWidget(this->RenderWidget, 1);
+  row->addWidget(this->BuildScenePanel());
+  layout->addLayout(row, 1);
+  layout->addWidget(this->BuildTimeline());
+  this->setCentralWidget(central);
+  this->BuildMenus();
+
+  qApp->installEventFilter(this);
+  this->PlayTimer = new QTimer(this);
+  connect(this->PlayTimer, &QTimer::timeout, this, [this] { this->StepBy(1); });
+}
+
+bool isrMainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+  // The timeline's keys work wherever the focus is in this window, except in fields that edit
+  // text or numbers. An application-wide filter rather than QAction shortcuts: those need an
+  // active window, which a window manager grants and a test under Xvfb cannot get.
+  auto* widget = qobject_cast<QWidget*>(watched);
+  if (event->type() != QEvent::KeyPress || !widget || widget->window() != this ||
+      qobject_cast<QLineEdit*>(widget) || qobject_cast<QAbstractSpinBox*>(widget))
+    return QMainWindow::eventFilter(watched, event);
+  auto* key = static_cast<QKeyEvent*>(event);
+  if (key->modifiers() & ~Qt::KeypadModifier)
+    return QMainWindow::eventFilter(watched, event);
+  switch (key->key())
+  {
+    case Qt::Key_Space:
+      this->TogglePlay();
+      return true;
+    case Qt::Key_Right:
+      this->StepBy(1);
+      return true;
+    case Qt::Key_Left:
+      this->StepBy(-1);
+      return true;
+    case Qt::Key_Home:
+      this->SetTimeStep(0);
+      return true;
+    case Qt::Key_End:
+      this->SetTimeStep(-1);
+      return true;
+    default:
+      return QMainWindow::eventFilter(watched, event);
+  }
+}
+
+isrMainWindow::~isrMainWindow()
+{
+  qApp->removeEventFilter(this);
+  this->SaveSettings();
+}
+
+void isrMainWindow::LoadSettings()
+{
+  QSettings settings;
+  for (const auto& option : vtkISRViewOptions::Table())
+  {
+    const QString key = QString::fromStdString(option.Name);
+    if (!option.Setting || !settings.contains(key))
+      continue;
+    // A stored value the table rejects (edited by hand, older version) keeps the default.
+    const std::string error = this->Options.Set(option.Name, settings.value(key).toString().toStdString());
+    if (!error.empty())
+      qWarning("isr-viewer: ignoring setting %s: %s", option.Name.c_str(), error.c_str());
+  }
+  this->Recent = settings.value("recent-files").toStringList();
+}
+
+void isrMainWindow::SaveSettings()
+{
+  QSettings settings;
+  for (const auto& option : vtkISRViewOptions::Table())
+    if (option.Setting)
+      settings.setValue(
+        QString::fromStdString(option.Name), QString::fromStdString(option.Format(this->Options)));
+  settings.setValue("recent-files", this->Recent);
+}
+
+void isrMainWindow::BuildMenus()
+{
+  QMenu* file = this->menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open..."), this, &isrMainWindow::OpenDialog, QKeySequence::Open);
+  this->RecentMenu = file->addMenu(tr("Open &Recent"));
+  file->addAction(tr("Open the &Demo Scene"), this, [this] { this->OpenScene(QString()); });
+  file->addSeparator();
+  file->addAction(
+    tr("Save &Screenshot..."), this, [this] { this->SaveScreenshot(); }, QKeySequence(tr("Ctrl+P")));
+  file->addAction(tr("Se&ttings..."), this, &isrMainWindow::ShowSettingsDialog);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+  this->UpdateRecentMenu();
+
+  QMenu* view = this->menuBar()->addMenu(tr("&View"));
+  view->addAction(
+    tr("&Reset View"), this,
+    [this]
+    {
+      this->SceneView->ResetCamera();
+      this->Render();
+    },
+    QKeySequence(tr("R")));
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const QString name = QString("XYZ"[axis]);
+    view->addAction(tr("Look Along +%1").arg(name), this,
+      [this, axis]
+      {
+        this->SceneView->ViewAlongAxis(axis, true);
+        this->Render();
+      });
+    view->addAction(tr("Look Along -%1").arg(name), this,
+      [this, axis]
+      {
+        this->SceneView->ViewAlongAxis(axis, false);
+        this->Render();
+      });
+  }
+  view->addSeparator();
+  this->OverlayAction = view->addAction(tr("&Frame Times"));
+  this->OverlayAction->setCheckable(true);
+  this->OverlayAction->setChecked(this->Options.FrameTimes);
+  connect(this->OverlayAction, &QAction::toggled, this,
+    [this](bool on)
+    {
+      this->Options.FrameTimes = on;
+      this->Overlay->SetVisibility(on);
+      this->Render();
+    });
+}
+
+QWidget* isrMainWindow::BuildTimeline()
+{
+  auto* bar = new QWidget(this);
+  auto* layout = new QHBoxLayout(bar);
+  auto button = [&](const QString& text, const QString& tip, auto slot)
+  {
+    auto* b = new QToolButton(bar);
+    b->setText(text);
+    b->setToolTip(tip);
+    connect(b, &QToolButton::clicked, this, slot);
+    layout->addWidget(b);
+    return b;
+  };
+  button("|<", tr("First time step (Home)"), [this] { this->SetTimeStep(0); });
+  button("<", tr("Step back (Left)"), [this] { this->StepBy(-1); });
+  this->PlayButton = button(tr("Play"), tr("Play or pause (Space)"), [this] { this->TogglePlay(); });
+  button(">", tr("Step forward (Right)"), [this] { this->StepBy(1); });
+  button(">|", tr("Last time step (End)"), [this] { this->SetTimeStep(-1); });
+  this->TimeSlider = new QSlider(Qt::Horizontal, bar);
+  this->TimeSlider->setFocusPolicy(Qt::NoFocus);
+  layout->addWidget(this->TimeSlider, 1);
+  connect(this->TimeSlider, &QSlider::valueChanged, this, [this](int value) { this->SetTimeStep(value); });
+  this->SpeedBox = new QDoubleSpinBox(bar);
+  this->SpeedBox->setRange(0.5, 60.0);
+  this->SpeedBox->setValue(10.0);
+  this->SpeedBox->setSuffix(tr(" steps/s"));
+  this->SpeedBox->setToolTip(tr("Playback speed"));
+  connect(this->SpeedBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+    [this](double speed) { this->PlayTimer->setInterval(static_cast<int>(1000.0 / speed)); });
+  layout->addWidget(this->SpeedBox);
+  this->TimeLabel = new QLabel(bar);
+  this->TimeLabel->setMinimumWidth(170);
+  layout->addWidget(this->TimeLabel);
+
+  return bar;
+}
+
+bool isrMainWindow::OpenScene(const QString& path, bool showErrors)
+{
+  try
+  {
+    const std::string file = path.isEmpty() ? isrHeadless::DemoScene() : path.toStdString();
+    this->SceneView->SetReaderSettings(
+      this->Options.CacheBudgetMB, this->Options.PrefetchWindow, this->Options.IOThreads);
+    this->SceneView->Open(file);
+    this->PlayTimer->stop();
+    this->PlayButton->setText(tr("Play"));
+    this->FrameTimes.Clear();
+    // The command line's picture applies to the scene it names; a later Open starts plain.
+    this->SceneView->Apply(this->Options);
+    this->Options.HasCamera = false;
+    this->Options.HasCutoff = false;
+    this->Options.TimeStep = 0;
+    this->Options.Attribute.clear();
+    this->Options.Variant.clear();
+    this->PopulateScenePanel();
+    if (!path.isEmpty())
+      this->AddRecent(QFileInfo(path).absoluteFilePath());
+    this->setWindowTitle(QString("ISR Viewer - %1").arg(QString::fromStdString(file)));
+    this->Error.clear();
+    this->statusBar()->showMessage(tr("Opened %1").arg(QString::fromStdString(file)), 5000);
+    this->Render();
+    return true;
+  }
+  catch (const std::exception& error)
+  {
+    this->Error = QString::fromStdString(error.what());
+    qWarning("isr-viewer: %s", error.what());
+    if (showErrors)
+      QMessageBox::critical(this, tr("Cannot open the scene"), this->Error);
+    return false;
+  }
+}
+
+void isrMainWindow::OpenDialog()
+{
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open an ISR scene"),
+    this->Recent.isEmpty() ? QString() : QFileInfo(this->Recent.front()).absolutePath(),
+    tr("ISR scenes (*.isr);;All files (*)"));
+  if (!path.isEmpty())
+    this->OpenScene(path);
+}
+
+void isrMainWindow::AddRecent(const QString& path)
+{
+  this->Recent.removeAll(path);
+  this->Recent.prepend(path);
+  while (this->Recent.size() > MaximumRecent)
+    this->Recent.removeLast();
+  this->UpdateRecentMenu();
+}
+
+void isrMainWindow::UpdateRecentMenu()
+{
+  this->RecentMenu->clear();
+  for (const QString& path : this->Recent)
+    this->RecentMenu->addAction(path, this, [this, path] { this->OpenScene(path); });
+  this->RecentMenu->setEnabled(!this->Recent.isEmpty());
+}
+
+void isrMainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile() && url.toLocalFile().endsWith(".isr"))
+    {
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+void isrMainWindow::dropEvent(QDropEvent* event)
+{
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile() && url.toLocalFile().endsWith(".isr"))
+    {
+      this->OpenScene(url.toLocalFile());
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+void isrMainWindow::SetTimeStep(int timeStep)
+{
+  const int count = this->SceneView->GetNumberOfTimeSteps();
+  if (count == 0)
+    return;
+  this->SceneView->SetTimeStep(timeStep);
+  const int shown = this->SceneView->GetTimeStep();
+  if (this->TimeSlider->value() != shown)
+  {
+    const QSignalBlocker blocker(this->TimeSlider);
+    this->TimeSlider->setValue(shown);
+  }
+  this->UpdateTimeLabel();
+  if (this->SceneView->GetRangeMode() == vtkISRSceneView::RangeMode::Current)
+    this->UpdateCutoffSlider();
+  this->Render();
+}
+
+void isrMainWindow::StepBy(int delta)
+{
+  const int count = this->SceneView->GetNumberOfTimeSteps();
+  if (count == 0)
+    return;
+  // Playing wraps around; stepping by hand stops at the ends.
+  int next = this->SceneView->GetTimeStep() + delta;
+  if (this->PlayTimer->isActive())
+    next = (next % count + count) % count;
+  this->SetTimeStep(std::min(std::max(next, 0), count - 1));
+}
+
+void isrMainWindow::TogglePlay()
+{
+  if (this->PlayTimer->isActive())
+  {
+    this->PlayTimer->stop();
+    this->PlayButton->setText(tr("Play"));
+  }
+  else
+  {
+    this->PlayTimer->start(static_cast<int>(1000.0 / this->SpeedBox->value()));
+    this->PlayButton->setText(tr("Pause"));
+  }
+}
+
+void isrMainWindow::UpdateTimeLabel()
+{
+  const int step = this->SceneView->GetTimeStep();
+  const auto* scene = this->SceneView->GetScene();
+  const QString unit = scene ? QString::fromStdString(scene->TimeUnit) : QString();
+  this->TimeLabel->setText(tr("step %1/%2  t = %3 %4")
+                             .arg(step + 1)
+                             .arg(this->SceneView->GetNumberOfTimeSteps())
+                             .arg(this->SceneView->GetTime(step), 0, 'g', 4)
+                             .arg(unit));
+}
+
+void isrMainWindow::Render()
+{
+  this->SceneView->Update();
+  if (!this->SceneView->GetErrors().empty())
+  {
+    this->statusBar()->showMessage(QString::fromStdString(this->SceneView->GetErrors().back()));
+    this->SceneView->ClearErrors();
+  }
+  this->Overlay->SetInput(this->FrameTimes.Summary().c_str());
+  this->Window->Render();
+}
+
+void isrMainWindow::OnRenderStart()
+{
+  this->RenderStartSeconds = vtkTimerLog::GetUniversalTime();
+}
+
+void isrMainWindow::OnRenderEnd()
+{
+  this->FrameTimes.Add(1000.0 * (vtkTimerLog::GetUniversalTime() - this->RenderStartSeconds));
+}
+
+void isrMainWindow::SaveScreenshot(const QString& requested)
+{
+  QString path = requested;
+  if (path.isEmpty())
+    path = QFileDialog::getSaveFileName(this, tr("Save a screenshot"),
+      QString("isr-%1.png").arg(QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss")),
+      tr("PNG images (*.png)"));
+  if (path.isEmpty())
+    return;
+  this->Render();
+  const int* size = this->Window->GetSize();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  this->Window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels.GetPointer(), 0);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(size[0], size[1], 1);
+  pixels->SetNumberOfComponents(3);
+  image->GetPointData()->SetScalars(pixels);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.toStdString().c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+    QMessageBox::critical(this, tr("Cannot save the screenshot"), tr("%1: cannot write the PNG").arg(path));
+  else
+    this->statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+}
+
+void isrMainWindow::ShowSettingsDialog()
+{
+  isrSettingsDialog dialog(this->Options, this);
+  if (dialog.exec() != QDialog::Accepted)
+    return;
+  this->Options = dialog.GetOptions();
+  this->SaveSettings();
+  vtkISRSSAOPass* ssao = this->SceneView->GetSSAOPass();
+  ssao->SetRadius(this->Options.SSAORadius);
+  ssao->SetKernelSize(this->Options.SSAOKernelSize);
+  ssao->SetIntensity(this->Options.SSAOIntensity);
+  ssao->SetBlurRadius(this->Options.SSAOBlur);
+  this->SceneView->GetShadowCubePass()->SetDepthResolution(this->Options.ShadowResolution);
+  this->statusBar()->showMessage(tr("Cache and thread settings apply to the next scene opened"), 5000);
+  this->PopulateScenePanel();
+  this->Render();
+}

@@ -1,0 +1,145 @@
+/**
+ * @class   isrMainWindow
+ * @brief   The isr-viewer window: UI wiring around a vtkISRSceneView, nothing else.
+ *
+ * Timeline at the bottom (first, back, play/pause, forward, last, slider, speed, physical time),
+ * scene panel on the right (variant, elements with visibility and colour-mapping check boxes,
+ * attribute, colormap, scale, range mode, the cutoff slider, SSAO and shadow cube), a frame-time
+ * overlay in the render area. Settings come from the shared option table (vtkISRViewOptions) and
+ * persist with QSettings under the options' command-line names.
+ */
+#ifndef isrMainWindow_h
+#define isrMainWindow_h
+
+#include "vtkISRFrameTimes.h"
+#include "vtkISRViewOptions.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <QMainWindow>
+#include <QStringList>
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QTimer;
+class QToolButton;
+class QTreeWidget;
+class QTreeWidgetItem;
+class QVTKOpenGLNativeWidget;
+class isrRangeSlider;
+class isrTouchNavigation;
+class vtkGenericOpenGLRenderWindow;
+class vtkISRInteractorStyle;
+class vtkISRSceneView;
+class vtkRenderer;
+class vtkTextActor;
+
+class isrMainWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  explicit isrMainWindow(const vtkISRViewOptions& options, QWidget* parent = nullptr);
+  ~isrMainWindow() override;
+
+  /// Opens a scene (empty: the built-in demo). On failure shows an error dialog (when
+  /// `showErrors`) and keeps the previous scene; returns false.
+  bool OpenScene(const QString& path, bool showErrors = true);
+  QString LastError() const { return this->Error; }
+
+  void SetTimeStep(int timeStep);
+  void Render();
+
+  ///@{
+  /// For tests and scripting: the parts the window wires together.
+  vtkISRSceneView* GetSceneView() const { return this->SceneView; }
+  vtkRenderer* GetRenderer() const { return this->Renderer; }
+  vtkISRInteractorStyle* GetStyle() const { return this->Style; }
+  QVTKOpenGLNativeWidget* GetRenderWidget() const { return this->RenderWidget; }
+  QSlider* GetTimeSlider() const { return this->TimeSlider; }
+  QComboBox* GetVariantBox() const { return this->VariantBox; }
+  QComboBox* GetAttributeBox() const { return this->AttributeBox; }
+  QTreeWidget* GetElementList() const { return this->ElementList; }
+  QCheckBox* GetSSAOBox() const { return this->SSAOBox; }
+  QCheckBox* GetShadowCubeBox() const { return this->ShadowCubeBox; }
+  isrRangeSlider* GetCutoffSlider() const { return this->CutoffSlider; }
+  const vtkISRFrameTimes& GetFrameTimes() const { return this->FrameTimes; }
+  ///@}
+
+public slots:
+  void OpenDialog();
+  void SaveScreenshot(const QString& path = QString());
+  void TogglePlay();
+  void StepBy(int delta);
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+private:
+  // isrMainWindow.cxx: window, menus, timeline, rendering.
+  void BuildMenus();
+  QWidget* BuildTimeline();
+  void LoadSettings();
+  void SaveSettings();
+  void UpdateRecentMenu();
+  void AddRecent(const QString& path);
+  void UpdateTimeLabel();
+  void OnRenderStart();
+  void OnRenderEnd();
+  void ShowSettingsDialog();
+  // isrMainWindowPanels.cxx: the scene panel and its wiring.
+  QWidget* BuildScenePanel();
+  void PopulateScenePanel();
+  void ApplyColoring();
+  void UpdateCutoffSlider();
+  void OnElementChanged(QTreeWidgetItem* item, int column);
+
+  vtkISRViewOptions Options;
+  QString Error;
+  bool Populating = false;
+
+  QVTKOpenGLNativeWidget* RenderWidget = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkISRSceneView> SceneView;
+  vtkNew<vtkISRInteractorStyle> Style;
+  vtkNew<vtkTextActor> Overlay;
+  isrTouchNavigation* Touch = nullptr;
+  vtkISRFrameTimes FrameTimes;
+  double RenderStartSeconds = 0.0;
+
+  QSlider* TimeSlider = nullptr;
+  QToolButton* PlayButton = nullptr;
+  QDoubleSpinBox* SpeedBox = nullptr;
+  QLabel* TimeLabel = nullptr;
+  QTimer* PlayTimer = nullptr;
+  QMenu* RecentMenu = nullptr;
+  QAction* OverlayAction = nullptr;
+  QStringList Recent;
+
+  QComboBox* VariantBox = nullptr;
+  QTreeWidget* ElementList = nullptr;
+  QComboBox* AttributeBox = nullptr;
+  QComboBox* ColorMapBox = nullptr;
+  QComboBox* ScaleBox = nullptr;
+  QComboBox* RangeModeBox = nullptr;
+  QDoubleSpinBox* ManualLow = nullptr;
+  QDoubleSpinBox* ManualHigh = nullptr;
+  isrRangeSlider* CutoffSlider = nullptr;
+  QLabel* CutoffLabel = nullptr;
+  QCheckBox* SSAOBox = nullptr;
+  QDoubleSpinBox* SSAOIntensity = nullptr;
+  QSpinBox* SSAOKernel = nullptr;
+  QCheckBox* ShadowCubeBox = nullptr;
+  QDoubleSpinBox* ShadowStrength = nullptr;
+};
+
+#endif

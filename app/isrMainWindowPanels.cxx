@@ -1,0 +1,303 @@
+// The scene panel of isrMainWindow: variant, elements, colour mapping, passes.
+#include "isrMainWindow.h"
+
+#include "isrRangeSlider.h"
+
+#include "vtkISRSSAOPass.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneView.h"
+#include "vtkISRShadowCubePass.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QScrollArea>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace
+{
+enum Column
+{
+  NameColumn = 0,
+  VisibleColumn = 1,
+  MappedColumn = 2
+};
+}
+
+QWidget* isrMainWindow::BuildScenePanel()
+{
+  auto* panel = new QWidget(this);
+  panel->setFixedWidth(300);
+  auto* layout = new QVBoxLayout(panel);
+
+  auto* scene = new QGroupBox(tr("Scene"), panel);
+  auto* sceneForm = new QFormLayout(scene);
+  this->VariantBox = new QComboBox(scene);
+  sceneForm->addRow(tr("Variant"), this->VariantBox);
+  connect(this->VariantBox, &QComboBox::currentTextChanged, this,
+    [this](const QString& name)
+    {
+      if (this->Populating || name.isEmpty())
+        return;
+      this->SceneView->SetVariant(name.toStdString());
+      this->Render();
+    });
+  this->ElementList = new QTreeWidget(scene);
+  this->ElementList->setColumnCount(3);
+  this->ElementList->setHeaderLabels({ tr("Element"), tr("Shown"), tr("Coloured") });
+  this->ElementList->setRootIsDecorated(false);
+  this->ElementList->header()->setStretchLastSection(false);
+  this->ElementList->header()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
+  this->ElementList->header()->setSectionResizeMode(VisibleColumn, QHeaderView::ResizeToContents);
+  this->ElementList->header()->setSectionResizeMode(MappedColumn, QHeaderView::ResizeToContents);
+  this->ElementList->setMinimumHeight(110);
+  this->ElementList->setMaximumHeight(160);
+  connect(this->ElementList, &QTreeWidget::itemChanged, this, &isrMainWindow::OnElementChanged);
+  sceneForm->addRow(this->ElementList);
+  layout->addWidget(scene);
+
+  auto* colour = new QGroupBox(tr("Colour mapping"), panel);
+  auto* colourForm = new QFormLayout(colour);
+  this->AttributeBox = new QComboBox(colour);
+  this->ColorMapBox = new QComboBox(colour);
+  this->ScaleBox = new QComboBox(colour);
+  this->RangeModeBox = new QComboBox(colour);
+  for (const auto& map : this->SceneView->GetRegistry().GetColorMaps())
+    this->ColorMapBox->addItem(QString::fromStdString(map.Name));
+  for (const auto& scale : this->SceneView->GetRegistry().GetScales())
+    this->ScaleBox->addItem(QString::fromStdString(scale.Name));
+  this->RangeModeBox->addItems({ tr("series"), tr("current"), tr("manual") });
+  this->RangeModeBox->setToolTip(tr("Colour range: the whole series, the current time step, or your own"));
+  colourForm->addRow(tr("Attribute"), this->AttributeBox);
+  colourForm->addRow(tr("Colormap"), this->ColorMapBox);
+  colourForm->addRow(tr("Scale"), this->ScaleBox);
+  colourForm->addRow(tr("Range"), this->RangeModeBox);
+  auto* manual = new QWidget(colour);
+  auto* manualRow = new QHBoxLayout(manual);
+  manualRow->setContentsMargins(0, 0, 0, 0);
+  this->ManualLow = new QDoubleSpinBox(manual);
+  this->ManualHigh = new QDoubleSpinBox(manual);
+  for (QDoubleSpinBox* box : { this->ManualLow, this->ManualHigh })
+  {
+    box->setDecimals(4);
+    box->setRange(-1e12, 1e12);
+    manualRow->addWidget(box);
+  }
+  colourForm->addRow(tr("Manual"), manual);
+  this->CutoffSlider = new isrRangeSlider(colour);
+  colourForm->addRow(this->CutoffSlider);
+  this->CutoffLabel = new QLabel(colour);
+  colourForm->addRow(tr("Shown"), this->CutoffLabel);
+  layout->addWidget(colour);
+
+  auto coloring = [this](auto&&...)
+  {
+    if (!this->Populating)
+      this->ApplyColoring();
+  };
+  connect(this->AttributeBox, &QComboBox::currentTextChanged, this, coloring);
+  connect(this->ColorMapBox, &QComboBox::currentTextChanged, this, coloring);
+  connect(this->ScaleBox, &QComboBox::currentTextChanged, this, coloring);
+  connect(this->RangeModeBox, &QComboBox::currentTextChanged, this, coloring);
+  connect(this->ManualLow, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, coloring);
+  connect(this->ManualHigh, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, coloring);
+  connect(this->CutoffSlider, &isrRangeSlider::CutoffChanged, this,
+    [this](double low, double high)
+    {
+      if (this->CutoffSlider->IsFullRange())
+        this->SceneView->ClearCutoff();
+      else
+        this->SceneView->SetCutoff(low, high);
+      this->CutoffLabel->setText(QString("%1 .. %2").arg(low, 0, 'g', 4).arg(high, 0, 'g', 4));
+      this->Render();
+    });
+
+  auto* passes = new QGroupBox(tr("Depth cues"), panel);
+  auto* passForm = new QFormLayout(passes);
+  this->SSAOBox = new QCheckBox(tr("Ambient occlusion (SSAO)"), passes);
+  this->SSAOIntensity = new QDoubleSpinBox(passes);
+  this->SSAOIntensity->setRange(0.0, 4.0);
+  this->SSAOIntensity->setSingleStep(0.1);
+  this->SSAOKernel = new QSpinBox(passes);
+  this->SSAOKernel->setRange(8, 128);
+  this->ShadowCubeBox = new QCheckBox(tr("Shadow cube"), passes);
+  this->ShadowStrength = new QDoubleSpinBox(passes);
+  this->ShadowStrength->setRange(0.0, 1.0);
+  this->ShadowStrength->setSingleStep(0.05);
+  passForm->addRow(this->SSAOBox);
+  passForm->addRow(tr("Intensity"), this->SSAOIntensity);
+  passForm->addRow(tr("Samples"), this->SSAOKernel);
+  passForm->addRow(this->ShadowCubeBox);
+  passForm->addRow(tr("Strength"), this->ShadowStrength);
+  layout->addWidget(passes);
+  layout->addStretch(1);
+
+  connect(this->SSAOBox, &QCheckBox::toggled, this,
+    [this](bool on)
+    {
+      this->Options.SSAO = on;
+      this->SceneView->SetSSAO(on);
+      this->Render();
+    });
+  connect(this->ShadowCubeBox, &QCheckBox::toggled, this,
+    [this](bool on)
+    {
+      this->Options.ShadowCube = on;
+      this->SceneView->SetShadowCube(on);
+      this->Render();
+    });
+  connect(this->SSAOIntensity, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+    [this](double value)
+    {
+      this->Options.SSAOIntensity = value;
+      this->SceneView->GetSSAOPass()->SetIntensity(value);
+      this->Render();
+    });
+  connect(this->SSAOKernel, QOverload<int>::of(&QSpinBox::valueChanged), this,
+    [this](int value)
+    {
+      this->Options.SSAOKernelSize = value;
+      this->SceneView->GetSSAOPass()->SetKernelSize(value);
+      this->Render();
+    });
+  connect(this->ShadowStrength, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+    [this](double value)
+    {
+      this->SceneView->GetShadowCubePass()->SetShadowStrength(value);
+      this->Render();
+    });
+  return panel;
+}
+
+void isrMainWindow::PopulateScenePanel()
+{
+  const QSignalBlocker blockElements(this->ElementList);
+  this->Populating = true;
+  const vtkISRScene* scene = this->SceneView->GetScene();
+
+  this->VariantBox->clear();
+  for (const auto& variant : this->SceneView->GetVariants())
+    this->VariantBox->addItem(QString::fromStdString(variant));
+  this->VariantBox->setCurrentText(QString::fromStdString(this->SceneView->GetVariant()));
+
+  this->ElementList->clear();
+  for (int e = 0; e < this->SceneView->GetNumberOfElements(); ++e)
+  {
+    auto* item = new QTreeWidgetItem(this->ElementList);
+    item->setText(NameColumn, QString::fromStdString(this->SceneView->GetElementName(e)));
+    const auto& c = scene->Elements[e].Color;
+    item->setIcon(NameColumn,
+      [&]
+      {
+        QPixmap swatch(12, 12);
+        swatch.fill(QColor::fromRgbF(c[0], c[1], c[2]));
+        return QIcon(swatch);
+      }());
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(VisibleColumn, this->SceneView->GetElementVisible(e) ? Qt::Checked : Qt::Unchecked);
+    item->setCheckState(
+      MappedColumn, this->SceneView->GetElementColorMapped(e) ? Qt::Checked : Qt::Unchecked);
+  }
+
+  this->AttributeBox->clear();
+  this->AttributeBox->addItem(tr("(none)"), QString());
+  for (const auto& attribute : this->SceneView->GetAttributes())
+    this->AttributeBox->addItem(QString::fromStdString(attribute), QString::fromStdString(attribute));
+  const int attribute = this->AttributeBox->findData(QString::fromStdString(this->SceneView->GetAttribute()));
+  this->AttributeBox->setCurrentIndex(std::max(attribute, 0));
+  this->ColorMapBox->setCurrentText(QString::fromStdString(this->SceneView->GetColorMap()));
+  this->ScaleBox->setCurrentText(QString::fromStdString(this->SceneView->GetScale()));
+  this->RangeModeBox->setCurrentIndex(static_cast<int>(this->SceneView->GetRangeMode()));
+
+  this->SSAOBox->setChecked(this->SceneView->GetSSAO());
+  this->ShadowCubeBox->setChecked(this->SceneView->GetShadowCube());
+  this->SSAOIntensity->setValue(this->SceneView->GetSSAOPass()->GetIntensity());
+  this->SSAOKernel->setValue(this->SceneView->GetSSAOPass()->GetKernelSize());
+  this->ShadowStrength->setValue(this->SceneView->GetShadowCubePass()->GetShadowStrength());
+
+  const int steps = this->SceneView->GetNumberOfTimeSteps();
+  {
+    const QSignalBlocker blockSlider(this->TimeSlider);
+    this->TimeSlider->setRange(0, std::max(steps - 1, 0));
+    this->TimeSlider->setValue(this->SceneView->GetTimeStep());
+  }
+  this->UpdateTimeLabel();
+  this->Populating = false;
+  this->UpdateCutoffSlider();
+}
+
+void isrMainWindow::ApplyColoring()
+{
+  try
+  {
+    this->SceneView->SetAttribute(this->AttributeBox->currentData().toString().toStdString());
+    this->SceneView->SetColorMap(this->ColorMapBox->currentText().toStdString());
+    this->SceneView->SetScale(this->ScaleBox->currentText().toStdString());
+    const int mode = this->RangeModeBox->currentIndex();
+    if (mode == 2 && this->ManualLow->value() < this->ManualHigh->value())
+      this->SceneView->SetManualRange(this->ManualLow->value(), this->ManualHigh->value());
+    else
+      this->SceneView->SetRangeMode(
+        mode == 1 ? vtkISRSceneView::RangeMode::Current : vtkISRSceneView::RangeMode::Series);
+  }
+  catch (const std::exception& error)
+  {
+    this->Error = QString::fromStdString(error.what());
+  }
+  // The current step's range is known once the step with the attribute has been read.
+  this->SceneView->Update();
+  this->UpdateCutoffSlider();
+  this->Render();
+}
+
+void isrMainWindow::UpdateCutoffSlider()
+{
+  const bool mapped = !this->SceneView->GetAttribute().empty();
+  const auto range = this->SceneView->GetColorRange();
+  const auto& registry = this->SceneView->GetRegistry();
+  this->CutoffSlider->setEnabled(mapped);
+  this->CutoffSlider->SetColorMap(*registry.FindColorMap(this->SceneView->GetColorMap()));
+  this->CutoffSlider->SetScale(*registry.FindScale(this->SceneView->GetScale()));
+  this->CutoffSlider->SetRange(range[0], range[1]);
+  if (this->SceneView->HasCutoff())
+  {
+    const auto cutoff = this->SceneView->GetCutoff();
+    this->CutoffSlider->SetCutoff(cutoff[0], cutoff[1]);
+  }
+  else
+    this->CutoffSlider->SetCutoff(range[0], range[1]);
+  const bool manual = this->SceneView->GetRangeMode() == vtkISRSceneView::RangeMode::Manual;
+  this->ManualLow->setEnabled(manual && mapped);
+  this->ManualHigh->setEnabled(manual && mapped);
+  if (!manual)
+  {
+    const QSignalBlocker low(this->ManualLow), high(this->ManualHigh);
+    this->ManualLow->setValue(range[0]);
+    this->ManualHigh->setValue(range[1]);
+  }
+  const auto shown = this->CutoffSlider->GetCutoff();
+  this->CutoffLabel->setText(
+    mapped ? QString("%1 .. %2").arg(shown[0], 0, 'g', 4).arg(shown[1], 0, 'g', 4) : tr("everything"));
+}
+
+void isrMainWindow::OnElementChanged(QTreeWidgetItem* item, int column)
+{
+  const int element = this->ElementList->indexOfTopLevelItem(item);
+  const bool checked = item->checkState(column) == Qt::Checked;
+  if (column == VisibleColumn)
+    this->SceneView->SetElementVisible(element, checked);
+  else if (column == MappedColumn)
+    this->SceneView->SetElementColorMapped(element, checked);
+  else
+    return;
+  this->Render();
+}

@@ -1,0 +1,39 @@
+// isr-viewer: the standalone app. With --screenshot it renders one frame offscreen and exits.
+#include "isrHeadless.h"
+#include "isrMainWindow.h"
+
+#include "vtkISRViewOptions.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+
+#include <QApplication>
+#include <QSurfaceFormat>
+
+#include <iostream>
+
+int main(int argc, char* argv[])
+{
+  vtkISRViewOptions options;
+  if (const std::string error = options.Parse(argc, argv); !error.empty())
+  {
+    std::cerr << "isr-viewer: " << error << "\n";
+    return 2;
+  }
+  if (options.Help)
+  {
+    std::cout << vtkISRViewOptions::Usage("isr-viewer");
+    return 0;
+  }
+  if (!options.Screenshot.empty())
+    return isrHeadless::Run(options);
+
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication application(argc, argv);
+  QApplication::setOrganizationName("isr-viewer");
+  QApplication::setApplicationName("isr-viewer");
+  isrMainWindow window(options);
+  window.show();
+  if (!window.OpenScene(options.Scene.empty() ? QString() : QString::fromStdString(options.Scene)))
+    return 1;
+  return QApplication::exec();
+}

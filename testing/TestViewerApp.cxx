@@ -1,0 +1,475 @@
+// isr-viewer's window under Qt Test: loading, the timeline, toggles, and navigation with synthetic
+// mouse and touch events measured against VTK's own picking and projection.
+#include "isrMainWindow.h"
+#include "isrRangeSlider.h"
+
+#include "vtkISRInteractorStyle.h"
+#include "vtkISRSceneReader.h"
+#include "vtkISRSceneView.h"
+#include "vtkISRSSAOPass.h"
+#include "vtkISRShadowCubePass.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellPicker.h"
+#include "vtkDataArraySelection.h"
+#include "vtkMapper.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProperty.h"
+#include "vtkSmartPointer.h"
+#include "vtkUniforms.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QSlider>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QTreeWidget>
+#include <QWheelEvent>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+namespace
+{
+int ElementIndex(vtkISRSceneView* view, const std::string& name)
+{
+  for (int e = 0; e < view->GetNumberOfElements(); ++e)
+    if (view->GetElementName(e) == name)
+      return e;
+  return -1;
+}
+}
+
+class TestViewerApp : public QObject
+{
+  Q_OBJECT
+
+private:
+  QTemporaryDir Scratch;
+  std::unique_ptr<isrMainWindow> Window;
+  QTouchDevice* Touch = nullptr;
+
+  QVTKOpenGLNativeWidget* Widget() const { return this->Window->GetRenderWidget(); }
+  vtkRenderer* Renderer() const { return this->Window->GetRenderer(); }
+
+  void RenderNow()
+  {
+    this->Window->Render();
+    QApplication::processEvents();
+  }
+
+  /// VTK display coordinates (origin bottom left, pixel centres at +0.5) of a widget position.
+  QPointF Display(const QPoint& q) const
+  {
+    return { q.x() + 0.5, this->Widget()->height() - 1 - q.y() + 0.5 };
+  }
+
+  /// The surface point under a widget position, by ray casting the geometry (not the depth
+  /// buffer the style uses): an independent reference.
+  bool Pick(const QPoint& q, double world[3])
+  {
+    vtkNew<vtkCellPicker> picker;
+    picker->SetTolerance(0.0005);
+    const QPointF d = this->Display(q);
+    if (!picker->Pick(d.x(), d.y(), 0, this->Renderer()))
+      return false;
+    picker->GetPickPosition(world);
+    return true;
+  }
+
+  /// Pixel distance between where `world` projects now and the widget position `q`.
+  double Miss(const double world[3], const QPoint& q)
+  {
+    vtkRenderer* renderer = this->Renderer();
+    renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* p = renderer->GetDisplayPoint();
+    const QPointF d = this->Display(q);
+    return std::hypot(p[0] - d.x(), p[1] - d.y());
+  }
+
+  void Mouse(QEvent::Type type, const QPoint& q, Qt::MouseButton button, Qt::MouseButtons buttons)
+  {
+    QMouseEvent event(type, q, this->Widget()->mapToGlobal(q), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(this->Widget(), &event);
+  }
+
+  /// A surface position near the centre with room around it, and its world point.
+  QPoint SurfacePoint(double world[3], int dx = 0, int dy = 0)
+  {
+    const QPoint centre(this->Widget()->width() / 2 + dx, this->Widget()->height() / 2 + dy);
+    if (!this->Pick(centre, world))
+      qFatal("no surface at (%d, %d)", centre.x(), centre.y());
+    return centre;
+  }
+
+  void StandardView()
+  {
+    this->Window->GetSceneView()->SetCameraView(30, 15, 1.6);
+    this->RenderNow();
+  }
+
+private slots:
+  void initTestCase()
+  {
+    QVERIFY(this->Scratch.isValid());
+    qputenv("XDG_CACHE_HOME", this->Scratch.filePath("cache").toUtf8());
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().clear(); // settings persist between runs: start from the defaults
+    vtkISRViewOptions options;
+    options.Size = { { 640, 400 } };
+    this->Window = std::make_unique<isrMainWindow>(options);
+    this->Window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(this->Window.get()));
+    QVERIFY2(this->Window->OpenScene(QString(), false), qPrintable(this->Window->LastError()));
+    this->Touch = QTest::createTouchDevice();
+  }
+
+  void loadsTheDemoScene()
+  {
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    QCOMPARE(view->GetNumberOfTimeSteps(), 20);
+    QCOMPARE(this->Window->GetTimeSlider()->maximum(), 19);
+    QCOMPARE(this->Window->GetElementList()->topLevelItemCount(), 3);
+    QCOMPARE(this->Window->GetVariantBox()->count(), 2);
+    QVERIFY(this->Window->GetAttributeBox()->findText("wss") >= 0);
+    QVERIFY(this->Window->GetAttributeBox()->findText("thickness") >= 0);
+    const int wall = ElementIndex(view, "wall");
+    QVERIFY(wall >= 0);
+    auto* data = vtkPolyData::SafeDownCast(view->GetElementActor(wall)->GetMapper()->GetInput());
+    QVERIFY(data && data->GetNumberOfCells() > 1000);
+  }
+
+  void sliderChangesTheTimeStep()
+  {
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    const int lumen = ElementIndex(view, "lumen");
+    this->Window->GetTimeSlider()->setValue(0);
+    this->RenderNow();
+    vtkSmartPointer<vtkPolyData> first =
+      vtkPolyData::SafeDownCast(view->GetElementActor(lumen)->GetMapper()->GetInput());
+    this->Window->GetTimeSlider()->setValue(12);
+    this->RenderNow();
+    QCOMPARE(view->GetTimeStep(), 12);
+    QCOMPARE(view->GetReader()->GetCurrentTimeStep(), 12);
+    auto* later = vtkPolyData::SafeDownCast(view->GetElementActor(lumen)->GetMapper()->GetInput());
+    QVERIFY(later != first.Get());
+    // The neointima grows: the lumen narrows.
+    double a[6], b[6];
+    first->GetBounds(a);
+    later->GetBounds(b);
+    QVERIFY2(later->GetPoints()->GetNumberOfPoints() > 0, "no lumen at step 12");
+    double moved = 0;
+    for (vtkIdType i = 0; i < std::min<vtkIdType>(later->GetNumberOfPoints(), first->GetNumberOfPoints());
+         i += 97)
+    {
+      double p[3], q[3];
+      first->GetPoint(i, p);
+      later->GetPoint(i, q);
+      moved = std::max(moved, std::hypot(p[0] - q[0], p[1] - q[1]));
+    }
+    QVERIFY2(moved > 1e-3, "step 12 shows the same lumen as step 0");
+    // Keyboard: End and Home.
+    QTest::keyClick(this->Widget(), Qt::Key_End);
+    QCOMPARE(view->GetTimeStep(), 19);
+    QCOMPARE(this->Window->GetTimeSlider()->value(), 19);
+    QTest::keyClick(this->Window->GetElementList(), Qt::Key_Home);
+    QCOMPARE(view->GetTimeStep(), 0);
+    QTest::keyClick(this->Widget(), Qt::Key_Right);
+    QCOMPARE(view->GetTimeStep(), 1);
+    QTest::keyClick(this->Widget(), Qt::Key_Left);
+    QCOMPARE(view->GetTimeStep(), 0);
+    // Space plays (10 steps per second by default) and pauses.
+    QTest::keyClick(this->Widget(), Qt::Key_Space);
+    QTRY_VERIFY_WITH_TIMEOUT(view->GetTimeStep() >= 3, 5000);
+    QTest::keyClick(this->Widget(), Qt::Key_Space);
+    const int paused = view->GetTimeStep();
+    QTest::qWait(400);
+    QCOMPARE(view->GetTimeStep(), paused);
+    this->Window->GetTimeSlider()->setValue(0);
+  }
+
+  void togglesChangeThePipeline()
+  {
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    QCOMPARE(this->Renderer()->GetPass(), nullptr);
+    this->Window->GetSSAOBox()->setChecked(true);
+    QVERIFY(this->Renderer()->GetPass() != nullptr);
+    QVERIFY(view->GetSSAO());
+    const int bakes = view->GetShadowCubePass()->GetBakeCount();
+    this->Window->GetShadowCubeBox()->setChecked(true);
+    this->RenderNow();
+    QVERIFY(view->GetShadowCubePass()->GetBakeCount() > bakes);
+    this->Window->GetSSAOBox()->setChecked(false);
+    this->Window->GetShadowCubeBox()->setChecked(false);
+    QCOMPARE(this->Renderer()->GetPass(), nullptr);
+
+    // Hiding an element hides its actor and stops reading it.
+    const int wall = ElementIndex(view, "wall");
+    QTreeWidgetItem* item = this->Window->GetElementList()->topLevelItem(wall);
+    item->setCheckState(1, Qt::Unchecked);
+    this->RenderNow();
+    QVERIFY(!view->GetElementActor(wall)->GetVisibility());
+    QVERIFY(!view->GetReader()->GetElementSelection()->ArrayIsEnabled("wall"));
+    item->setCheckState(1, Qt::Checked);
+    this->RenderNow();
+    QVERIFY(view->GetElementActor(wall)->GetVisibility());
+
+    // The attribute colours the elements that have it, and only those with the box checked.
+    const int lumen = ElementIndex(view, "lumen"), stent = ElementIndex(view, "stent");
+    this->Window->GetAttributeBox()->setCurrentText("wss");
+    this->RenderNow();
+    QVERIFY(view->GetElementActor(lumen)->GetProperty()->GetTexture("isrColormap") != nullptr);
+    QVERIFY(view->GetElementActor(stent)->GetProperty()->GetTexture("isrColormap") == nullptr);
+    this->Window->GetElementList()->topLevelItem(lumen)->setCheckState(2, Qt::Unchecked);
+    this->RenderNow();
+    QVERIFY(view->GetElementActor(lumen)->GetProperty()->GetTexture("isrColormap") == nullptr);
+    this->Window->GetElementList()->topLevelItem(lumen)->setCheckState(2, Qt::Checked);
+    this->RenderNow();
+    QVERIFY(view->GetElementActor(lumen)->GetProperty()->GetTexture("isrColormap") != nullptr);
+
+    // Dragging the cutoff slider's low handle sets the lumen's cutoff uniform.
+    isrRangeSlider* slider = this->Window->GetCutoffSlider();
+    const auto range = slider->GetRange();
+    QTest::mousePress(slider, Qt::LeftButton, {}, QPoint(2, 10));
+    QMouseEvent move(
+      QEvent::MouseMove, QPoint(slider->width() * 2 / 5, 10), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(slider, &move);
+    QTest::mouseRelease(slider, Qt::LeftButton, {}, QPoint(slider->width() * 2 / 5, 10));
+    QVERIFY(view->HasCutoff());
+    const auto cutoff = view->GetCutoff();
+    QVERIFY(cutoff[0] > range[0]);
+    QCOMPARE(cutoff[1], range[1]);
+    float uniform = 0;
+    QVERIFY(view->GetElementActor(lumen)->GetShaderProperty()->GetFragmentCustomUniforms()->GetUniformf(
+      "isrCutoffLow", uniform));
+    QVERIFY(std::abs(uniform - cutoff[0]) <= 1e-5 * std::abs(cutoff[0]) + 1e-6);
+    this->Window->GetAttributeBox()->setCurrentIndex(0);
+    this->RenderNow();
+    QVERIFY(view->GetElementActor(lumen)->GetProperty()->GetTexture("isrColormap") == nullptr);
+  }
+
+  void grabKeepsThePointUnderTheCursor()
+  {
+    this->StandardView();
+    double world[3];
+    const QPoint start = this->SurfacePoint(world, 40, 10);
+    const QPoint end = start + QPoint(-70, 35);
+    this->Mouse(QEvent::MouseButtonPress, start, Qt::MiddleButton, Qt::MiddleButton);
+    for (int i = 1; i <= 5; ++i)
+      this->Mouse(QEvent::MouseMove, start + (end - start) * i / 5, Qt::NoButton, Qt::MiddleButton);
+    this->Mouse(QEvent::MouseButtonRelease, end, Qt::MiddleButton, Qt::NoButton);
+    this->RenderNow();
+    QVERIFY(this->Window->GetStyle()->GetLastAnchorOnSurface());
+    const double miss = this->Miss(world, end);
+    QVERIFY2(miss <= 2.0, qPrintable(QString("the grabbed point is %1 px from the cursor").arg(miss)));
+    QVERIFY(this->Miss(world, start) > 50); // it did move
+  }
+
+  void grabOnTheBackgroundPans()
+  {
+    this->StandardView();
+    const QPoint corner(5, 5);
+    double world[3];
+    QVERIFY(!this->Pick(corner, world));
+    double before[3];
+    this->Renderer()->GetActiveCamera()->GetFocalPoint(before);
+    this->Mouse(QEvent::MouseButtonPress, corner, Qt::MiddleButton, Qt::MiddleButton);
+    this->Mouse(QEvent::MouseMove, corner + QPoint(30, 20), Qt::NoButton, Qt::MiddleButton);
+    this->Mouse(QEvent::MouseButtonRelease, corner + QPoint(30, 20), Qt::MiddleButton, Qt::NoButton);
+    this->RenderNow();
+    QVERIFY(!this->Window->GetStyle()->GetLastAnchorOnSurface());
+    // The focal point (on the focal plane) followed the cursor: it is 36 px from where it was.
+    const double miss = this->Miss(before, this->Widget()->rect().center());
+    QVERIFY2(std::abs(miss - std::hypot(30.0, 20.0)) < 2.0, qPrintable(QString::number(miss)));
+  }
+
+  void wheelZoomKeepsThePointUnderTheCursor()
+  {
+    this->StandardView();
+    double world[3];
+    const QPoint cursor = this->SurfacePoint(world, -60, 15);
+    double before[3], after[3];
+    this->Renderer()->GetActiveCamera()->GetPosition(before);
+    for (int i = 0; i < 3; ++i)
+    {
+      QWheelEvent wheel(QPointF(cursor), QPointF(this->Widget()->mapToGlobal(cursor)), QPoint(),
+        QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(this->Widget(), &wheel);
+      this->RenderNow();
+    }
+    this->Renderer()->GetActiveCamera()->GetPosition(after);
+    const double miss = this->Miss(world, cursor);
+    QVERIFY2(miss <= 2.0, qPrintable(QString("the point under the cursor moved %1 px").arg(miss)));
+    const double distanceBefore =
+      std::hypot(before[0] - world[0], before[1] - world[1], before[2] - world[2]);
+    const double distanceAfter = std::hypot(after[0] - world[0], after[1] - world[1], after[2] - world[2]);
+    QVERIFY2(std::abs(distanceBefore / distanceAfter - std::pow(1.1, 3)) < 0.01, "not a 1.1x step per notch");
+    QCOMPARE(this->Renderer()->GetActiveCamera()->GetViewAngle(), 30.0); // no field-of-view zoom
+
+    // Right drag zooms about the press point too.
+    double second[3];
+    const QPoint press = this->SurfacePoint(second, 50, -20);
+    this->Mouse(QEvent::MouseButtonPress, press, Qt::RightButton, Qt::RightButton);
+    this->Mouse(QEvent::MouseMove, press + QPoint(0, -30), Qt::NoButton, Qt::RightButton);
+    this->Mouse(QEvent::MouseButtonRelease, press + QPoint(0, -30), Qt::RightButton, Qt::NoButton);
+    this->RenderNow();
+    const double dragMiss = this->Miss(second, press);
+    QVERIFY2(dragMiss <= 2.0, qPrintable(QString("right-drag zoom moved the anchor %1 px").arg(dragMiss)));
+  }
+
+  void zoomMovesTheLookAtPointOntoTheSurface()
+  {
+    this->StandardView();
+    double world[3];
+    const QPoint cursor = this->SurfacePoint(world, -50, 10);
+    QWheelEvent wheel(QPointF(cursor), QPointF(this->Widget()->mapToGlobal(cursor)), QPoint(), QPoint(0, 120),
+      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(this->Widget(), &wheel);
+    this->RenderNow(); // the frame after the zoom moves the focal point
+    this->RenderNow();
+    double focal[3], centre[3];
+    this->Renderer()->GetActiveCamera()->GetFocalPoint(focal);
+    const QPoint middle(this->Widget()->width() / 2, this->Widget()->height() / 2);
+    QVERIFY(this->Pick(middle, centre));
+    const double* bounds = this->Renderer()->ComputeVisiblePropBounds();
+    const double diagonal = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]);
+    const double gap = std::hypot(focal[0] - centre[0], focal[1] - centre[1], focal[2] - centre[2]);
+    QVERIFY2(gap < 0.01 * diagonal, qPrintable(QString("focal point %1 off the surface").arg(gap)));
+    QVERIFY(this->Miss(focal, middle) < 1.5);
+  }
+
+  void pinchZoomsAboutItsCentre()
+  {
+    this->StandardView();
+    double world[3];
+    const QPoint centre = this->SurfacePoint(world, 30, -10);
+    double before[3], after[3];
+    this->Renderer()->GetActiveCamera()->GetPosition(before);
+    const QPoint spread(40, 0);
+    QTest::touchEvent(this->Widget(), this->Touch)
+      .press(0, centre - spread, this->Widget())
+      .press(1, centre + spread, this->Widget());
+    for (int i = 1; i <= 4; ++i)
+      QTest::touchEvent(this->Widget(), this->Touch)
+        .move(0, centre - spread - QPoint(10 * i, 0), this->Widget())
+        .move(1, centre + spread + QPoint(10 * i, 0), this->Widget());
+    QTest::touchEvent(this->Widget(), this->Touch)
+      .release(0, centre - spread - QPoint(40, 0), this->Widget())
+      .release(1, centre + spread + QPoint(40, 0), this->Widget());
+    this->RenderNow();
+    this->Renderer()->GetActiveCamera()->GetPosition(after);
+    const double miss = this->Miss(world, centre);
+    QVERIFY2(miss <= 2.0, qPrintable(QString("the pinch centre's point moved %1 px").arg(miss)));
+    const double ratio = std::hypot(before[0] - world[0], before[1] - world[1], before[2] - world[2]) /
+                         std::hypot(after[0] - world[0], after[1] - world[1], after[2] - world[2]);
+    QVERIFY2(std::abs(ratio - 2.0) < 0.05, qPrintable(QString("zoomed %1x for a 2x spread").arg(ratio)));
+  }
+
+  void touchHoldThenDragGrabs()
+  {
+    this->StandardView();
+    double world[3];
+    const QPoint start = this->SurfacePoint(world, -30, 0);
+    const QPoint end = start + QPoint(60, 25);
+    QTest::touchEvent(this->Widget(), this->Touch).press(0, start, this->Widget());
+    QTest::qWait(700);
+    for (int i = 1; i <= 4; ++i)
+      QTest::touchEvent(this->Widget(), this->Touch).move(0, start + (end - start) * i / 4, this->Widget());
+    QTest::touchEvent(this->Widget(), this->Touch).release(0, end, this->Widget());
+    this->RenderNow();
+    const double miss = this->Miss(world, end);
+    QVERIFY2(miss <= 2.0, qPrintable(QString("the held point is %1 px from the finger").arg(miss)));
+
+    // Without the hold, a one-finger drag rotates: the point does not follow the finger.
+    this->StandardView();
+    double camera[3], rotated[3];
+    this->Renderer()->GetActiveCamera()->GetPosition(camera);
+    QTest::touchEvent(this->Widget(), this->Touch).press(0, start, this->Widget());
+    for (int i = 1; i <= 4; ++i)
+      QTest::touchEvent(this->Widget(), this->Touch).move(0, start + (end - start) * i / 4, this->Widget());
+    QTest::touchEvent(this->Widget(), this->Touch).release(0, end, this->Widget());
+    this->RenderNow();
+    this->Renderer()->GetActiveCamera()->GetPosition(rotated);
+    double focal[3];
+    this->Renderer()->GetActiveCamera()->GetFocalPoint(focal);
+    const double radiusBefore = std::hypot(camera[0] - focal[0], camera[1] - focal[1], camera[2] - focal[2]);
+    const double radiusAfter =
+      std::hypot(rotated[0] - focal[0], rotated[1] - focal[1], rotated[2] - focal[2]);
+    QVERIFY(std::abs(radiusBefore - radiusAfter) < 1e-6 * radiusBefore); // about the focal point
+    QVERIFY(std::hypot(camera[0] - rotated[0], camera[1] - rotated[1], camera[2] - rotated[2]) >
+            0.1 * radiusBefore);
+  }
+
+  void corruptSceneShowsAnErrorAndKeepsThePrevious()
+  {
+    namespace fs = std::filesystem;
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    const std::string previous = view->GetFileName();
+    const fs::path demo = fs::path(previous).parent_path();
+    const fs::path copy = this->Scratch.filePath("corrupt").toStdString();
+    fs::copy(demo, copy, fs::copy_options::recursive);
+    const fs::path mesh = copy / "full" / "lumen" / "lumen_0000.bin";
+    QVERIFY(fs::exists(mesh));
+    fs::resize_file(mesh, fs::file_size(mesh) / 3);
+
+    QString dialogText;
+    QTimer closer;
+    connect(&closer, &QTimer::timeout, this,
+      [&]
+      {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+        {
+          dialogText = box->text();
+          box->accept();
+        }
+      });
+    closer.start(50);
+    const bool opened = this->Window->OpenScene(QString::fromStdString((copy / "scene.isr").string()));
+    closer.stop();
+    QVERIFY(!opened);
+    QVERIFY2(dialogText.contains("lumen_0000.bin"), qPrintable(dialogText));
+    QCOMPARE(view->GetFileName(), previous);
+    QCOMPARE(view->GetNumberOfTimeSteps(), 20);
+    this->RenderNow();
+    QVERIFY(view->GetErrors().empty());
+  }
+
+  void settingsPersistUnderTheOptionNames()
+  {
+    {
+      QSettings settings;
+      settings.setValue("ssao-kernel-size", "16");
+      settings.setValue("io-threads", "many"); // rejected by the option's parser: the default stays
+    }
+    {
+      vtkISRViewOptions options;
+      isrMainWindow second(options);
+      QVERIFY(second.OpenScene(QString(), false));
+      QCOMPARE(second.GetSceneView()->GetSSAOPass()->GetKernelSize(), 16);
+    }
+    QSettings settings;
+    QCOMPARE(settings.value("ssao-kernel-size").toString(), QString("16"));
+    QCOMPARE(settings.value("io-threads").toString(), QString("2"));
+    QVERIFY(settings.contains("cache-budget"));
+    settings.clear();
+  }
+
+  void cleanupTestCase() { this->Window.reset(); }
+};
+
+QTEST_MAIN(TestViewerApp)
+#include "TestViewerApp.moc"

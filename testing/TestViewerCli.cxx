@@ -1,0 +1,264 @@
+// isr-viewer's command line: headless screenshots against baselines, and bad arguments and scenes.
+#include "isrTestUtilities.h"
+
+#include "vtkISRDemoScene.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace
+{
+namespace fs = std::filesystem;
+
+struct ImageDifference
+{
+  bool SameSize = false;
+  double MeanAbsolute = 1e9;    ///< per channel, 0..255
+  double FractionAbove24 = 1.0; ///< pixels whose largest channel difference exceeds 24
+  double FractionAbove8 = 1.0;
+  double FractionNonWhite = 0.0;
+};
+
+ImageDifference Compare(const std::string& actualPath, const std::string& expectedPath)
+{
+  ImageDifference result;
+  vtkNew<vtkPNGReader> actual, expected;
+  actual->SetFileName(actualPath.c_str());
+  expected->SetFileName(expectedPath.c_str());
+  actual->Update();
+  if (!fs::exists(expectedPath))
+    return result;
+  expected->Update();
+  int* a = actual->GetOutput()->GetDimensions();
+  int* b = expected->GetOutput()->GetDimensions();
+  if (a[0] != b[0] || a[1] != b[1])
+    return result;
+  result.SameSize = true;
+  vtkDataArray* x = actual->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* y = expected->GetOutput()->GetPointData()->GetScalars();
+  const vtkIdType n = x->GetNumberOfTuples();
+  double sum = 0;
+  vtkIdType above = 0, above8 = 0, nonWhite = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double largest = 0;
+    bool white = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = std::abs(x->GetComponent(i, c) - y->GetComponent(i, c));
+      sum += d;
+      largest = std::max(largest, d);
+      white = white && x->GetComponent(i, c) > 250;
+    }
+    above += largest > 24 ? 1 : 0;
+    above8 += largest > 8 ? 1 : 0;
+    nonWhite += white ? 0 : 1;
+  }
+  result.MeanAbsolute = sum / (3.0 * n);
+  result.FractionAbove24 = static_cast<double>(above) / n;
+  result.FractionAbove8 = static_cast<double>(above8) / n;
+  result.FractionNonWhite = static_cast<double>(nonWhite) / n;
+  return result;
+}
+
+class ViewerCli : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    Scratch = new isrTest::ScratchDirectory;
+    vtkISRDemoScene::Options options;
+    options.TimeSteps = 3;
+    options.Proxies = false;
+    Scene = vtkISRDemoScene::Generate(Scratch->Path + "/demo", options);
+  }
+  static void TearDownTestSuite()
+  {
+    delete Scratch;
+    Scratch = nullptr;
+  }
+
+  static isrTest::CommandResult Viewer(
+    const std::vector<std::string>& arguments, const std::string& environment = "")
+  {
+    return isrTest::RunProgram(ISR_VIEWER_EXECUTABLE, arguments, environment);
+  }
+
+  /**
+   * Renders `arguments` at 480x270 and compares with testing/baselines/NAME.png. Threshold: the
+   * picture is deterministic on one GL implementation, so mean channel difference below 1.5 and
+   * fewer than 0.5% of the pixels off by more than 24. A missing baseline fails and leaves the
+   * image in Testing/Temporary to be looked at.
+   */
+  static void ExpectBaseline(const std::string& name, std::vector<std::string> arguments)
+  {
+    const std::string temporary = std::string(ISR_BINARY_DIR) + "/Testing/Temporary";
+    fs::create_directories(temporary);
+    const std::string output = temporary + "/" + name + ".png";
+    arguments.insert(arguments.begin(), Scene);
+    for (const char* extra : { "--size", "480x270", "--screenshot" })
+      arguments.push_back(extra);
+    arguments.push_back(output);
+    const auto run = Viewer(arguments);
+    ASSERT_EQ(run.ExitCode, 0) << run.Output;
+    const std::string baseline = std::string(ISR_BASELINE_DIR) + "/" + name + ".png";
+    ASSERT_TRUE(fs::exists(baseline)) << "no baseline: look at " << output << " and copy it to " << baseline;
+    const auto difference = Compare(output, baseline);
+    ASSERT_TRUE(difference.SameSize) << output;
+    EXPECT_LT(difference.MeanAbsolute, 1.5) << name;
+    EXPECT_LT(difference.FractionAbove24, 0.005) << name;
+  }
+
+  static isrTest::ScratchDirectory* Scratch;
+  static std::string Scene;
+};
+
+isrTest::ScratchDirectory* ViewerCli::Scratch = nullptr;
+std::string ViewerCli::Scene;
+}
+
+TEST_F(ViewerCli, PlainScreenshotMatchesBaseline)
+{
+  ExpectBaseline("viewer_plain", {});
+}
+
+TEST_F(ViewerCli, ClippedVariantMatchesBaseline)
+{
+  ExpectBaseline("viewer_clipped", { "--variant", "clipped", "--timestep", "-1" });
+}
+
+TEST_F(ViewerCli, SSAOMatchesBaseline)
+{
+  ExpectBaseline(
+    "viewer_ssao", { "--variant", "clipped", "--timestep", "-1", "--ssao", "--camera", "25,20,1.2" });
+}
+
+TEST_F(ViewerCli, ShadowCubeMatchesBaseline)
+{
+  ExpectBaseline("viewer_shadowcube",
+    { "--variant", "clipped", "--timestep", "1", "--shadow-cube", "--camera", "35,25,1" });
+}
+
+TEST_F(ViewerCli, ColourMappingWithCutoffsMatchesBaseline)
+{
+  ExpectBaseline(
+    "viewer_colormap_cutoff", { "--variant", "clipped", "--timestep", "-1", "--attribute", "wss",
+                                "--colormap", "viridis", "--scale", "log", "--cutoff", "0.5,3" });
+}
+
+TEST_F(ViewerCli, OptionsChangeThePicture)
+{
+  // Each option the baselines rely on must change the image: otherwise a baseline could pass
+  // while the option is ignored.
+  const std::string temporary = Scratch->Path;
+  auto shot = [&](std::vector<std::string> arguments, const std::string& name)
+  {
+    const std::string output = temporary + "/" + name + ".png";
+    arguments.insert(arguments.begin(), Scene);
+    for (const std::string& extra : { std::string("--variant"), std::string("clipped"), std::string("--size"),
+           std::string("320x180"), std::string("--screenshot"), output })
+      arguments.push_back(extra);
+    const auto run = Viewer(arguments);
+    EXPECT_EQ(run.ExitCode, 0) << run.Output;
+    return output;
+  };
+  const std::string base = shot({ "--timestep", "-1" }, "base");
+  EXPECT_GT(Compare(base, base).FractionNonWhite, 0.2) << "the scene should fill the frame";
+  for (const auto& [name, arguments] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+         { "ssao", { "--timestep", "-1", "--ssao" } }, { "cube", { "--timestep", "-1", "--shadow-cube" } },
+         { "wss", { "--timestep", "-1", "--attribute", "wss" } }, { "step", { "--timestep", "0" } },
+         { "camera", { "--timestep", "-1", "--camera", "90,0,1" } } })
+  {
+    const auto difference = Compare(shot(arguments, name), base);
+    EXPECT_GT(difference.FractionAbove8, 0.01) << "--" << name << " did not change the picture";
+  }
+}
+
+TEST_F(ViewerCli, BuiltInDemoSceneIsGeneratedOnFirstUse)
+{
+  const std::string cache = Scratch->Path + "/cache";
+  const std::string output = Scratch->Path + "/builtin.png";
+  const auto run = Viewer({ "--size", "160x90", "--screenshot", output }, "XDG_CACHE_HOME='" + cache + "'");
+  ASSERT_EQ(run.ExitCode, 0) << run.Output;
+  EXPECT_TRUE(fs::exists(cache + "/isr-viewer/demo/scene.isr"));
+  ImageDifference self = Compare(output, output);
+  EXPECT_GT(self.FractionNonWhite, 0.1);
+}
+
+TEST_F(ViewerCli, BadArgumentsFailWithAClearMessage)
+{
+  const std::string out = Scratch->Path + "/never.png";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+    { { "--bogus" }, "unknown option \"--bogus\"" },
+    { { "--size", "10x10" }, "--size: \"10x10\"" },
+    { { "--size", "wide" }, "--size: \"wide\"" },
+    { { "--cutoff", "5" }, "--cutoff: \"5\"" },
+    { { "--cutoff", "3,1" }, "--cutoff: \"3,1\"" },
+    { { "--camera", "1,2" }, "--camera: \"1,2\"" },
+    { { "--timestep" }, "--timestep needs a value" },
+    { { "--timestep", "two" }, "--timestep: \"two\"" },
+    { { "--range-mode", "auto" }, "--range-mode: \"auto\"" },
+    { { Scene, Scene }, "unexpected argument" },
+    { { Scene, "--attribute", "nope", "--screenshot", out }, "no attribute \"nope\"" },
+    { { Scene, "--variant", "nope", "--screenshot", out }, "no variant \"nope\"" },
+    { { Scene, "--colormap", "nope", "--screenshot", out }, "no colormap \"nope\"" },
+    { { Scene, "--scale", "nope", "--screenshot", out }, "no colour scale \"nope\"" },
+    { { Scene, "--cutoff", "1,2", "--screenshot", out }, "--cutoff needs --attribute" },
+    { { "/nonexistent/scene.isr", "--screenshot", out }, "/nonexistent/scene.isr" },
+    { { Scene, "--screenshot", "/nonexistent-folder/x.png" }, "/nonexistent-folder" },
+  };
+  for (const auto& [arguments, expected] : cases)
+  {
+    const auto run = Viewer(arguments);
+    std::string joined;
+    for (const auto& a : arguments)
+      joined += a + " ";
+    EXPECT_NE(run.ExitCode, 0) << joined;
+    EXPECT_LT(run.ExitCode, 128) << joined << ": crashed\n" << run.Output;
+    EXPECT_NE(run.Output.find(expected), std::string::npos) << joined << "\n" << run.Output;
+    EXPECT_FALSE(fs::exists(out)) << joined;
+  }
+}
+
+TEST_F(ViewerCli, CorruptSceneFailsNamingTheFile)
+{
+  const std::string copy = Scratch->Path + "/corrupt";
+  fs::copy(Scratch->Path + "/demo", copy, fs::copy_options::recursive);
+  const std::string mesh = copy + "/full/lumen/lumen_0000.bin";
+  ASSERT_TRUE(fs::exists(mesh));
+  fs::resize_file(mesh, fs::file_size(mesh) / 2);
+  const std::string out = Scratch->Path + "/corrupt.png";
+  const auto run = Viewer({ copy + "/scene.isr", "--screenshot", out });
+  EXPECT_EQ(run.ExitCode, 1) << run.Output;
+  EXPECT_NE(run.Output.find("lumen_0000.bin"), std::string::npos) << run.Output;
+  EXPECT_FALSE(fs::exists(out));
+
+  // A broken step later in the series: the frame of that step is refused, not drawn without it.
+  fs::copy_file(
+    Scratch->Path + "/demo/full/lumen/lumen_0000.bin", mesh, fs::copy_options::overwrite_existing);
+  const std::string later = copy + "/full/wall/wall_0002.bin";
+  fs::resize_file(later, 300);
+  const auto lastStep = Viewer({ copy + "/scene.isr", "--timestep", "2", "--screenshot", out });
+  EXPECT_EQ(lastStep.ExitCode, 1) << lastStep.Output;
+  EXPECT_NE(lastStep.Output.find("wall_0002.bin"), std::string::npos) << lastStep.Output;
+  const auto firstStep = Viewer({ copy + "/scene.isr", "--timestep", "0", "--screenshot", out });
+  EXPECT_EQ(firstStep.ExitCode, 0) << firstStep.Output;
+}
+
+TEST_F(ViewerCli, HelpListsEveryOption)
+{
+  const auto run = Viewer({ "--help" });
+  EXPECT_EQ(run.ExitCode, 0);
+  for (const char* option : { "--timestep", "--variant", "--attribute", "--colormap", "--scale", "--cutoff",
+         "--ssao", "--shadow-cube", "--camera", "--size", "--screenshot", "--cache-budget" })
+    EXPECT_NE(run.Output.find(option), std::string::npos) << option;
+}

@@ -1,0 +1,8 @@
+set(classes
+  vtkISRFrameTimes
+  vtkISRInteractorStyle
+  vtkISRSceneView
+  vtkISRViewOptions)
+
+vtk_module_add_module(ISR::View
+  CLASSES ${classes})

@@ -1,0 +1,166 @@
+/**
+ * @class   vtkISRSceneView
+ * @brief   An ISR scene on a renderer: one actor per element, colour mapping, passes, camera.
+ *
+ * What every front end that shows a scene needs and should not re-implement: the app's window,
+ * its headless screenshots and the benchmarks all drive this class, so they show the same picture
+ * for the same options. It owns a vtkISRSceneReader (and through it the prefetching cache) and
+ * keeps one actor per element of the scene for the scene's lifetime: switching time steps changes
+ * the actors' input data, never the actors, because removing a prop from a renderer releases its
+ * GPU buffers (docs/architecture.md).
+ *
+ * - Open() validates the new scene (scene file and its first time step) in a new reader before it
+ *   replaces the current one: on failure it throws std::runtime_error with the reader's messages
+ *   (which name the file) and the previous scene stays shown.
+ * - Elements: visibility (hidden elements are not read) and per-element colour mapping (off: the
+ *   element's own colour from the scene).
+ * - Colour: attribute, colormap, scale, range mode (the whole series' range from the scene file,
+ *   the current step's from the attribute files' headers, or manual) and cutoffs, which only move
+ *   two uniforms (vtkISRColorMapping).
+ * - Passes: SSAO and the shadow cube (vtkISRRenderSteps); the cube uses the series bounds of the
+ *   variant so it does not jump between time steps. With both off the renderer's plain path runs.
+ * - Camera: a default view from the series bounds (looking along +y at the vessel, whose axis lies
+ *   horizontally), views along each axis, and azimuth/elevation/zoom relative to the default.
+ *
+ * Errors while reading a later time step are collected (GetErrors()) instead of going to the
+ * output window, so the app can show them and the headless mode can fail with them.
+ */
+#ifndef vtkISRSceneView_h
+#define vtkISRSceneView_h
+
+#include "vtkISRColorMaps.h"
+#include "vtkISRViewModule.h"
+#include "vtkObject.h"
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkActor;
+class vtkISRSceneReader;
+class vtkISRShadowCubePass;
+class vtkISRSSAOPass;
+class vtkRenderer;
+class vtkISRScene;
+struct vtkISRViewOptions;
+
+class VTKISRVIEW_EXPORT vtkISRSceneView : public vtkObject
+{
+public:
+  static vtkISRSceneView* New();
+  vtkTypeMacro(vtkISRSceneView, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum class RangeMode
+  {
+    Series,
+    Current,
+    Manual
+  };
+
+  /// The renderer the actors go into (set before Open).
+  void SetRenderer(vtkRenderer* renderer);
+  vtkRenderer* GetRenderer() const;
+
+  /// Reader settings used by the next Open (cache budget, prefetch window, IO threads).
+  void SetReaderSettings(double cacheBudgetMB, int prefetchWindow, int ioThreads);
+
+  /// Opens a scene; throws std::runtime_error (naming the file) and keeps the previous one.
+  void Open(const std::string& path);
+  bool IsOpen() const;
+  const std::string& GetFileName() const;
+  const vtkISRScene* GetScene() const;
+  vtkISRSceneReader* GetReader() const;
+
+  ///@{
+  int GetNumberOfTimeSteps() const;
+  double GetTime(int timeStep) const;
+  /// Clamped to the scene's steps; negative counts from the end.
+  void SetTimeStep(int timeStep);
+  int GetTimeStep() const;
+  ///@}
+
+  std::vector<std::string> GetVariants() const;
+  /// Throws std::runtime_error for an unknown name; the current variant stays.
+  void SetVariant(const std::string& name);
+  std::string GetVariant() const;
+
+  ///@{
+  int GetNumberOfElements() const;
+  std::string GetElementName(int element) const;
+  void SetElementVisible(int element, bool visible);
+  bool GetElementVisible(int element) const;
+  void SetElementColorMapped(int element, bool mapped);
+  bool GetElementColorMapped(int element) const;
+  /// The actor of an element (tests, and the app's picking).
+  vtkActor* GetElementActor(int element) const;
+  ///@}
+
+  ///@{
+  /// Colour mapping. Names are checked (std::runtime_error); "" as attribute: no mapping.
+  std::vector<std::string> GetAttributes() const;
+  void SetAttribute(const std::string& name);
+  const std::string& GetAttribute() const;
+  void SetColorMap(const std::string& name);
+  const std::string& GetColorMap() const;
+  void SetScale(const std::string& name);
+  const std::string& GetScale() const;
+  void SetRangeMode(RangeMode mode);
+  RangeMode GetRangeMode() const;
+  void SetManualRange(double low, double high);
+  /// The range colours are spread over now ([0, 1] when there is no attribute).
+  std::array<double, 2> GetColorRange() const;
+  /// Visible values; outside are discarded. Two uniforms: no pipeline update.
+  void SetCutoff(double low, double high);
+  void ClearCutoff();
+  std::array<double, 2> GetCutoff() const;
+  bool HasCutoff() const;
+  const vtkISRColorMaps::Registry& GetRegistry() const;
+  /// A scalar bar for the mapped attribute (default on).
+  void SetScalarBarVisible(bool visible);
+  ///@}
+
+  ///@{
+  void SetSSAO(bool on);
+  bool GetSSAO() const;
+  void SetShadowCube(bool on);
+  bool GetShadowCube() const;
+  vtkISRSSAOPass* GetSSAOPass() const;
+  vtkISRShadowCubePass* GetShadowCubePass() const;
+  ///@}
+
+  ///@{
+  /// The default view of the series bounds.
+  void ResetCamera();
+  /// From the default view: azimuth and elevation in degrees about the centre, then a dolly by
+  /// `zoom` (> 1: closer). Not a field-of-view change.
+  void SetCameraView(double azimuth, double elevation, double zoom);
+  /// Looking along +axis (positive) or -axis, axis 0..2, the whole scene in view.
+  void ViewAlongAxis(int axis, bool positive);
+  ///@}
+
+  /// Applies the options that describe the picture (not the file or size): throws on bad names.
+  void Apply(const vtkISRViewOptions& options);
+
+  /// Brings the reader and the actors up to date; call before rendering.
+  void Update();
+
+  /// Reader errors since the last ClearErrors (each names its file).
+  const std::vector<std::string>& GetErrors() const;
+  void ClearErrors();
+
+protected:
+  vtkISRSceneView();
+  ~vtkISRSceneView() override;
+
+private:
+  vtkISRSceneView(const vtkISRSceneView&) = delete;
+  void operator=(const vtkISRSceneView&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

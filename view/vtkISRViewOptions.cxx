@@ -1,0 +1,300 @@
+#include "vtkISRViewOptions.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace
+{
+using Options = vtkISRViewOptions;
+
+bool ToDouble(const std::string& text, double& value)
+{
+  if (text.empty())
+    return false;
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(text.c_str(), &end);
+  return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+bool ToInt(const std::string& text, int& value)
+{
+  if (text.empty())
+    return false;
+  char* end = nullptr;
+  errno = 0;
+  const long parsed = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || end != text.c_str() + text.size() || parsed < -1000000000 || parsed > 1000000000)
+    return false;
+  value = static_cast<int>(parsed);
+  return true;
+}
+
+bool ToBool(const std::string& text, bool& value)
+{
+  if (text == "1" || text == "true" || text == "on" || text == "yes")
+    value = true;
+  else if (text == "0" || text == "false" || text == "off" || text == "no")
+    value = false;
+  else
+    return false;
+  return true;
+}
+
+/// "a,b,c" into exactly `count` finite numbers.
+bool ToDoubles(const std::string& text, std::size_t count, double* values)
+{
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream stream(text);
+  while (std::getline(stream, part, ','))
+    parts.push_back(part);
+  if (parts.size() != count || (!text.empty() && text.back() == ','))
+    return false;
+  for (std::size_t i = 0; i < count; ++i)
+    if (!ToDouble(parts[i], values[i]))
+      return false;
+  return true;
+}
+
+std::string Number(double value)
+{
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  return text.str();
+}
+
+std::string Bad(const std::string& name, const std::string& value, const std::string& expected)
+{
+  return "--" + name + ": \"" + value + "\" is not " + expected;
+}
+
+Options::Option Text(const char* name, const char* value, const char* help, std::string Options::*member)
+{
+  return { name, value, help, false,
+    [member](Options& o, const std::string& v) -> std::string
+    {
+      o.*member = v;
+      return "";
+    },
+    [member](const Options& o) { return o.*member; } };
+}
+
+Options::Option Integer(
+  const char* name, const char* help, bool setting, int Options::*member, int low, int high)
+{
+  return { name, "N", help, setting,
+    [=](Options& o, const std::string& v) -> std::string
+    {
+      int parsed = 0;
+      if (!ToInt(v, parsed) || parsed < low || parsed > high)
+        return Bad(name, v, "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+      o.*member = parsed;
+      return "";
+    },
+    [member](const Options& o) { return std::to_string(o.*member); } };
+}
+
+Options::Option Real(const char* name, const char* value, const char* help, bool setting,
+  double Options::*member, double low, double high)
+{
+  return { name, value, help, setting,
+    [=](Options& o, const std::string& v) -> std::string
+    {
+      double parsed = 0;
+      if (!ToDouble(v, parsed) || parsed < low || parsed > high)
+        return Bad(name, v, "a number in [" + Number(low) + ", " + Number(high) + "]");
+      o.*member = parsed;
+      return "";
+    },
+    [member](const Options& o) { return Number(o.*member); } };
+}
+
+Options::Option Flag(const char* name, const char* help, bool setting, bool Options::*member)
+{
+  return { name, "", help, setting,
+    [=](Options& o, const std::string& v) -> std::string
+    {
+      bool parsed = true;
+      if (!v.empty() && !ToBool(v, parsed))
+        return Bad(name, v, "true or false");
+      o.*member = parsed;
+      return "";
+    },
+    [member](const Options& o) { return std::string(o.*member ? "true" : "false"); } };
+}
+
+std::vector<Options::Option> MakeTable()
+{
+  std::vector<Options::Option> table;
+  table.push_back(Integer("timestep", "time step index to show (negative: from the end)", false,
+    &Options::TimeStep, -1000000, 1000000));
+  table.push_back(Text("variant", "NAME", "variant to show (default: the scene's first)", &Options::Variant));
+  table.push_back(Text("attribute", "NAME", "attribute to colour by", &Options::Attribute));
+  table.push_back(Text("colormap", "NAME", "colormap (isr colormaps lists them)", &Options::ColorMap));
+  table.push_back(Text("scale", "NAME", "colour scale: linear, log, sqrt, symlog, power", &Options::Scale));
+  table.push_back({ "range-mode", "MODE", "colour range: series, current or manual", false,
+    [](Options& o, const std::string& v) -> std::string
+    {
+      if (v != "series" && v != "current" && v != "manual")
+        return Bad("range-mode", v, "series, current or manual");
+      o.RangeMode = v;
+      return "";
+    },
+    [](const Options& o) { return o.RangeMode; } });
+  table.push_back({ "range", "LO,HI", "manual colour range (sets --range-mode manual)", false,
+    [](Options& o, const std::string& v) -> std::string
+    {
+      double values[2];
+      if (!ToDoubles(v, 2, values) || !(values[0] < values[1]))
+        return Bad("range", v, "two numbers LO,HI with LO < HI");
+      o.Range = { { values[0], values[1] } };
+      o.HasRange = true;
+      o.RangeMode = "manual";
+      return "";
+    },
+    [](const Options& o) { return Number(o.Range[0]) + "," + Number(o.Range[1]); } });
+  table.push_back({ "cutoff", "LO,HI", "show only values in [LO, HI] of the attribute", false,
+    [](Options& o, const std::string& v) -> std::string
+    {
+      double values[2];
+      if (!ToDoubles(v, 2, values) || !(values[0] <= values[1]))
+        return Bad("cutoff", v, "two numbers LO,HI with LO <= HI");
+      o.Cutoff = { { values[0], values[1] } };
+      o.HasCutoff = true;
+      return "";
+    },
+    [](const Options& o) { return Number(o.Cutoff[0]) + "," + Number(o.Cutoff[1]); } });
+  table.push_back(Flag("ssao", "screen-space ambient occlusion", true, &Options::SSAO));
+  table.push_back(Flag("shadow-cube", "the shadow projection cube", true, &Options::ShadowCube));
+  table.push_back({ "camera", "AZ,EL,ZOOM", "camera from the default view: degrees, degrees, factor", false,
+    [](Options& o, const std::string& v) -> std::string
+    {
+      double values[3];
+      if (!ToDoubles(v, 3, values) || !(values[2] > 0))
+        return Bad("camera", v, "AZIMUTH,ELEVATION,ZOOM with ZOOM > 0");
+      o.Camera = { { values[0], values[1], values[2] } };
+      o.HasCamera = true;
+      return "";
+    },
+    [](const Options& o)
+    { return Number(o.Camera[0]) + "," + Number(o.Camera[1]) + "," + Number(o.Camera[2]); } });
+  table.push_back({ "size", "WxH", "image or window size in pixels", false,
+    [](Options& o, const std::string& v) -> std::string
+    {
+      const auto x = v.find('x');
+      int w = 0, h = 0;
+      if (x == std::string::npos || !ToInt(v.substr(0, x), w) || !ToInt(v.substr(x + 1), h) || w < 16 ||
+          h < 16 || w > 8192 || h > 8192)
+        return Bad("size", v, "WIDTHxHEIGHT with each in [16, 8192]");
+      o.Size = { { w, h } };
+      return "";
+    },
+    [](const Options& o) { return std::to_string(o.Size[0]) + "x" + std::to_string(o.Size[1]); } });
+  table.push_back(
+    Text("screenshot", "OUT.png", "render one frame offscreen into OUT.png and exit", &Options::Screenshot));
+  table.push_back(Real("cache-budget", "MB", "memory for cached time steps (0: a quarter of the memory)",
+    true, &Options::CacheBudgetMB, 0.0, 1e7));
+  table.push_back(
+    Integer("prefetch-window", "time steps read ahead while playing", true, &Options::PrefetchWindow, 0, 64));
+  table.push_back(Integer("io-threads", "threads reading time steps", true, &Options::IOThreads, 1, 16));
+  table.push_back(
+    Real("upload-budget", "MB", "GPU upload budget per frame", true, &Options::UploadBudgetMB, 1.0, 4096.0));
+  table.push_back(
+    Integer("shadow-resolution", "shadow map side in texels", true, &Options::ShadowResolution, 64, 8192));
+  table.push_back(Real("ssao-radius", "R", "SSAO radius in scene units (0: 5% of the scene)", true,
+    &Options::SSAORadius, 0.0, 1e9));
+  table.push_back(
+    Integer("ssao-kernel-size", "SSAO samples per pixel", true, &Options::SSAOKernelSize, 8, 128));
+  table.push_back(Real("ssao-intensity", "F", "SSAO strength", true, &Options::SSAOIntensity, 0.0, 4.0));
+  table.push_back(
+    Integer("ssao-blur", "SSAO blur radius in pixels (0: off)", true, &Options::SSAOBlur, 0, 4));
+  table.push_back(Flag("frame-times", "show the frame-time overlay", true, &Options::FrameTimes));
+  table.push_back(Flag("help", "print this help and exit", false, &Options::Help));
+  return table;
+}
+}
+
+const std::vector<vtkISRViewOptions::Option>& vtkISRViewOptions::Table()
+{
+  static const std::vector<Option> table = MakeTable();
+  return table;
+}
+
+const vtkISRViewOptions::Option* vtkISRViewOptions::Find(const std::string& name)
+{
+  for (const auto& option : Table())
+    if (option.Name == name)
+      return &option;
+  return nullptr;
+}
+
+std::string vtkISRViewOptions::Parse(int argc, const char* const* argv)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string argument = argv[i];
+    if (argument.rfind("--", 0) != 0)
+    {
+      if (!this->Scene.empty())
+        return "unexpected argument \"" + argument + "\" (a scene was already given: \"" + this->Scene +
+               "\")";
+      this->Scene = argument;
+      continue;
+    }
+    std::string name = argument.substr(2), value;
+    bool hasValue = false;
+    if (const auto equals = name.find('='); equals != std::string::npos)
+    {
+      value = name.substr(equals + 1);
+      name = name.substr(0, equals);
+      hasValue = true;
+    }
+    const Option* option = Find(name);
+    if (!option)
+      return "unknown option \"--" + name + "\" (see --help)";
+    if (!option->Value.empty() && !hasValue)
+    {
+      if (i + 1 >= argc)
+        return "--" + name + " needs a value " + option->Value;
+      value = argv[++i];
+    }
+    if (const std::string error = option->Parse(*this, value); !error.empty())
+      return error;
+  }
+  return "";
+}
+
+std::string vtkISRViewOptions::Set(const std::string& name, const std::string& value)
+{
+  const Option* option = Find(name);
+  if (!option)
+    return "unknown option \"" + name + "\"";
+  return option->Parse(*this, value);
+}
+
+std::string vtkISRViewOptions::Get(const std::string& name) const
+{
+  const Option* option = Find(name);
+  return option ? option->Format(*this) : std::string();
+}
+
+std::string vtkISRViewOptions::Usage(const std::string& program)
+{
+  std::ostringstream text;
+  text << "usage: " << program << " [SCENE.isr] [options]\n"
+       << "Opens an ISR scene (default: the built-in demo scene).\n\noptions:\n";
+  for (const auto& option : Table())
+  {
+    std::string left = "  --" + option.Name + (option.Value.empty() ? "" : " " + option.Value);
+    if (left.size() < 28)
+      left.resize(28, ' ');
+    else
+      left += "  ";
+    text << left << option.Help << (option.Setting ? " [setting]" : "") << "\n";
+  }
+  return text.str();
+}
