@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds into build/ and opens the demo scene.
+# Installs what is missing, builds into build/ and opens isr-viewer on the built-in demo scene
+# (generated on first use into ~/.cache/isr-viewer/demo). Arguments go to isr-viewer, e.g.
+# ./run.sh my/scene.isr --variant clipped --ssao
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/scripts/setup.sh"
 
 isr_install_packages
 isr_build
 
-# Until the isr-viewer app exists: generate the demo scene once and describe it.
-demo="${XDG_CACHE_HOME:-$HOME/.cache}/isr-viewer/demo"
-if [ ! -f "$demo/scene.isr" ]; then
-  "$ISR_BUILD/bin/isr" demo "$demo" --size small
+if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
+  exec "$ISR_BUILD/bin/isr-viewer" "$@"
 fi
-"$ISR_BUILD/bin/isr" info "$demo/scene.isr"
+# No display to open a window on: render the same view offscreen (under Xvfb) into a PNG.
+shot="$ISR_BUILD/isr-viewer-demo.png"
+echo "==> no display: rendering the view into $shot instead of opening a window"
+isr_with_display "$ISR_BUILD/bin/isr-viewer" "$@" --variant clipped --timestep -1 --ssao --screenshot "$shot"
+echo "==> wrote $shot (run ./run.sh from a desktop session to open the window)"

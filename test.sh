@@ -42,11 +42,12 @@ sanitizer_build "$ISR_ROOT/build-tsan" ISR_SANITIZE_THREAD isrCacheTests
   ctest --output-on-failure -R '^(Cache|PrefetchPlan)\.')
 
 echo "==> AddressSanitizer + UndefinedBehaviorSanitizer: every test"
-sanitizer_build "$ISR_ROOT/build-asan" ISR_SANITIZE_ADDRESS isr isrCoreTests isrCacheTests isrRenderTests
-render='^(SSAOPass|SSAOImages|ShadowCubePass|ShadowCubeImages|ColorMapping)\.'
+sanitizer_build "$ISR_ROOT/build-asan" ISR_SANITIZE_ADDRESS isr isr-viewer isrCoreTests isrCacheTests \
+  isrRenderTests isrViewerCliTests isrViewerAppTests
+render='^(SSAOPass|SSAOImages|ShadowCubePass|ShadowCubeImages|ColorMapping|ViewerCli|BenchSoak|isrViewerApp)\.'
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# Leak checking everywhere but in the rendering tests, whose only leaks are Mesa's own
-# allocations from JIT-compiled code (no symbols, nothing of ours).
+# Leak checking everywhere but in the rendering tests (the passes, isr-viewer and its window),
+# whose only leaks are Mesa's own allocations from JIT-compiled code (no symbols, nothing of ours).
 (cd "$ISR_ROOT/build-asan" && ASAN_OPTIONS="detect_leaks=1:halt_on_error=1" \
   ctest --output-on-failure -j2 -E "$render")
 (cd "$ISR_ROOT/build-asan" && ASAN_OPTIONS="detect_leaks=0:halt_on_error=1" \

@@ -11,7 +11,7 @@ ISR_BUILD="${ISR_BUILD:-$ISR_ROOT/build}"
 ISR_PACKAGES=(
   build-essential cmake git pkg-config
   paraview paraview-dev python3-paraview
-  libqt5svg5-dev qttools5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools libqt5opengl5-dev
+  qtbase5-dev libqt5svg5-dev qttools5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools libqt5opengl5-dev
   xvfb xauth
   libxml2-dev libutfcpp-dev libexpat1-dev libfreetype6-dev
   libgl-dev libgl1-mesa-dev libglew-dev libglu1-mesa-dev libgl2ps-dev

@@ -68,7 +68,8 @@ target_link_libraries(isrViewerCliTests PRIVATE
   ISR::Core VTK::CommonCore VTK::CommonDataModel VTK::IOImage GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
-  ISR_VIEWER_EXECUTABLE="$<TARGET_FILE:isr-viewer>" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+  ISR_VIEWER_EXECUTABLE="$<TARGET_FILE:isr-viewer>" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
+  ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(isrViewerCliTests isr-viewer)
 gtest_discover_tests(isrViewerCliTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 

@@ -101,17 +101,13 @@ TEST(BadInput, ScenesWithBadDataFailVerifyNamingTheDataFile)
                                                                                << result.Output;
     EXPECT_NE(result.Output.find("1 problem"), std::string::npos) << scene << "\n" << result.Output;
 
-    // The reader checks what opening checks (headers, counts, indices, names, missing files)
-    // and must survive the rest; non-finite payload values are isr verify's job.
+    // The reader refuses what opening refuses (headers, counts, indices, names, missing files,
+    // non-finite positions, normals and values) and names the file.
     vtkNew<vtkISRSceneReader> reader;
     reader->SetFileName(scene.c_str());
     isrTest::ErrorObserver errors(reader);
     reader->Update();
-    const bool payloadOnly = scene.find("nan-") != std::string::npos;
-    if (!payloadOnly)
-    {
-      EXPECT_NE(errors.Messages.find("full/lumen/lumen_0000."), std::string::npos) << scene << "\n"
-                                                                                   << errors.Messages;
-    }
+    EXPECT_NE(errors.Messages.find("full/lumen/lumen_0000."), std::string::npos) << scene << "\n"
+                                                                                 << errors.Messages;
   }
 }

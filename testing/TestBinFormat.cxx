@@ -27,11 +27,11 @@ using isrTest::ScratchDirectory;
 
 namespace
 {
-std::string OpenError(const std::string& path)
+std::string OpenError(const std::string& path, const vtkISRBinFile::OpenOptions& options = {})
 {
   try
   {
-    vtkISRBinFile::Open(path);
+    vtkISRBinFile::Open(path, options);
   }
   catch (const std::exception& e)
   {
@@ -284,12 +284,61 @@ TEST(BinFormat, VerifyFindsNonFinitePositions)
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::memcpy(bytes.data() + h.Arrays[1].Offset + 8, &nan, 4);
   isrTest::WriteBytes(path, bytes);
+  vtkISRBinFile::OpenOptions unchecked;
+  unchecked.CheckFinite = false;
   std::vector<std::string> problems;
-  vtkISRBinFile::Open(path)->VerifyPayload(problems);
+  vtkISRBinFile::Open(path, unchecked)->VerifyPayload(problems);
   bool found = false;
   for (const auto& p : problems)
     found = found || p.find("non-finite coordinates") != std::string::npos;
   EXPECT_TRUE(found);
+}
+
+TEST(BinFormat, OpenRefusesNonFiniteArrays)
+{
+  // Byte offset into the array, the array slot, and the message Open must give.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  struct Case
+  {
+    int Slot;
+    std::size_t Byte;
+    float Value;
+    const char* Expected;
+  };
+  for (const Case& c : { Case{ 1, 8, nan, "positions array: non-finite value at vertex 0 component 2" },
+         Case{ 1, 12 * 5, -inf, "positions array: non-finite value at vertex 5 component 0" },
+         Case{ 2, 12 * 3 + 4, nan, "normals array: non-finite value at vertex 3 component 1" } })
+  {
+    ScratchDirectory dir;
+    const std::string path = WriteOctahedron(dir);
+    std::vector<char> bytes = isrTest::ReadBytes(path);
+    Header h;
+    std::memcpy(&h, bytes.data(), sizeof(h));
+    std::memcpy(bytes.data() + h.Arrays[c.Slot].Offset + c.Byte, &c.Value, 4);
+    isrTest::WriteBytes(path, bytes);
+    for (const auto mode : { vtkISRMappedFile::Mode::Map, vtkISRMappedFile::Mode::Read })
+    {
+      vtkISRBinFile::OpenOptions options;
+      options.Mode = mode;
+      const std::string error = OpenError(path, options);
+      EXPECT_NE(error.find(path + ": " + c.Expected), std::string::npos) << error;
+    }
+  }
+
+  ScratchDirectory dir;
+  const std::vector<float> values{ 1.0f, 2.0f, nan, 4.0f, 5.0f, 6.0f };
+  // The writer refuses to write a NaN; patch one in after writing finite values.
+  std::vector<float> finite = values;
+  finite[2] = 3.0f;
+  vtkISRBinWriter::WriteAttribute(dir / "mesh.wss.bin", "wss", finite.data(), finite.size());
+  std::vector<char> bytes = isrTest::ReadBytes(dir / "mesh.wss.bin");
+  Header h;
+  std::memcpy(&h, bytes.data(), sizeof(h));
+  std::memcpy(bytes.data() + h.Arrays[3].Offset + 8, &nan, 4);
+  isrTest::WriteBytes(dir / "mesh.wss.bin", bytes);
+  const std::string error = OpenError(dir / "mesh.wss.bin");
+  EXPECT_NE(error.find("values array: non-finite value at vertex 2"), std::string::npos) << error;
 }
 
 TEST(ZeroCopy, PolyDataUsesTheMappingInPlace)

@@ -262,3 +262,57 @@ TEST_F(ViewerCli, HelpListsEveryOption)
          "--ssao", "--shadow-cube", "--camera", "--size", "--screenshot", "--cache-budget" })
     EXPECT_NE(run.Output.find(option), std::string::npos) << option;
 }
+
+TEST_F(ViewerCli, BadInputCorpusFailsWithAClearMessage)
+{
+  // testing/bad-input (see its generate.py): every scene file with bad JSON or bad references,
+  // and every scene folder with one bad data file. isr-viewer must fail naming the file, not
+  // crash, hang (ctest's timeout) or write a picture.
+  const fs::path corpus = fs::path(ISR_SOURCE_DIR) / "testing/bad-input";
+  const std::string out = Scratch->Path + "/bad.png";
+  int cases = 0;
+  for (const auto& entry : fs::directory_iterator(corpus / "scene"))
+  {
+    const std::string scene = entry.path().string();
+    const auto run = Viewer({ scene, "--size", "64x64", "--screenshot", out });
+    EXPECT_EQ(run.ExitCode, 1) << scene << "\n" << run.Output;
+    EXPECT_NE(run.Output.find(scene), std::string::npos) << scene << "\n" << run.Output;
+    EXPECT_FALSE(fs::exists(out)) << scene;
+    ++cases;
+  }
+  for (const auto& entry : fs::directory_iterator(corpus / "verify"))
+  {
+    const std::string scene = (entry.path() / "scene.isr").string();
+    // Colour by the attribute so that bad attribute files are read too.
+    const auto run = Viewer({ scene, "--attribute", "wss", "--size", "64x64", "--screenshot", out });
+    EXPECT_EQ(run.ExitCode, 1) << scene << "\n" << run.Output;
+    EXPECT_NE(run.Output.find("full/lumen/lumen_0000."), std::string::npos) << scene << "\n" << run.Output;
+    EXPECT_FALSE(fs::exists(out)) << scene;
+    ++cases;
+  }
+  EXPECT_GE(cases, 20);
+  const auto good =
+    Viewer({ (corpus / "good/scene/scene.isr").string(), "--size", "64x64", "--screenshot", out });
+  EXPECT_EQ(good.ExitCode, 0) << good.Output;
+}
+
+TEST(BenchSoak, ShortSoakStaysInsideTheBudgetWithoutErrors)
+{
+  // A short version of `isr bench soak` (docs/performance.md has the 10,000-change run): the
+  // memory figures are exact, not timings, so they can be asserted.
+  const auto run = isrTest::RunIsr({ "bench", "soak", "--json", "--size", "small", "--changes", "300" });
+  ASSERT_EQ(run.ExitCode, 0) << run.Output;
+  auto figure = [&](const std::string& metric)
+  {
+    const std::string key = "\"metric\":\"" + metric + "\",\"value\":";
+    const auto at = run.Output.find(key);
+    EXPECT_NE(at, std::string::npos) << metric << "\n" << run.Output;
+    return at == std::string::npos ? -1.0 : std::stod(run.Output.substr(at + key.size()));
+  };
+  EXPECT_EQ(figure("changes"), 300);
+  EXPECT_EQ(figure("errors"), 0);
+  EXPECT_GT(figure("evictions"), 0) << "the budget should be small enough to evict";
+  const double peak = figure("peak_resident_over_budget");
+  EXPECT_GT(peak, 0.3);
+  EXPECT_LE(peak, 1.0);
+}

@@ -7,6 +7,7 @@ add_executable(isr
   isrBenchRead.cxx
   isrBenchSSAO.cxx
   isrBenchShadowCube.cxx
+  isrBenchSoak.cxx
   isrConvert.cxx
   isrDemo.cxx
   isrInfo.cxx
@@ -17,6 +18,7 @@ target_link_libraries(isr PRIVATE
   ISR::Core
   ISR::Passes
   ISR::Reader
+  ISR::View
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::FiltersCore

@@ -49,14 +49,15 @@ double isrMedianMs(int repeats, const std::function<void()>& run)
 
 int isrBench(int argc, char** argv)
 {
-  const isrArguments args(argc, argv, { "size", "repeats", "workdir", "images" }, { "json", "keep", "help" });
+  const isrArguments args(
+    argc, argv, { "size", "repeats", "workdir", "images", "changes" }, { "json", "keep", "help" });
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
     { "cache", &isrBenchCache }, { "ssao", &isrBenchSSAO }, { "shadowcube", &isrBenchShadowCube },
-    { "cutoff", &isrBenchCutoff } };
+    { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak } };
   if (args.Flag("help") || args.Positional.size() != 1 || !suites.count(args.Positional[0]))
   {
     std::cerr << "usage: isr bench SUITE [--json] [--size small|medium|large] [--repeats N] [--workdir DIR] "
-                 "[--keep]\n"
+                 "[--keep] [--changes N]\n"
                  "suites:";
     for (const auto& suite : suites)
       std::cerr << " " << suite.first;
@@ -68,6 +69,7 @@ int isrBench(int argc, char** argv)
   context.Size = args.Get("size");
   context.ImageDirectory = args.Get("images"); // empty: each suite's own default
   context.Repeats = static_cast<int>(args.GetInteger("repeats", 5, 1, 1000));
+  context.Changes = static_cast<int>(args.GetInteger("changes", 0, 1, 10000000));
   namespace fs = std::filesystem;
   const bool ownDirectory = !args.Has("workdir");
   if (ownDirectory)

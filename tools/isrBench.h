@@ -17,6 +17,7 @@ struct isrBenchContext
   bool Json = false;
   std::string Size; ///< demo scene size; empty: the suite's default
   int Repeats = 5;
+  int Changes = 0;            ///< soak: number of changes; 0: the suite's default
   std::string WorkDirectory;  ///< scratch space, removed afterwards unless --keep
   std::string ImageDirectory; ///< where suites that take screenshots write them (--images)
 
@@ -33,5 +34,6 @@ int isrBenchCache(const isrBenchContext& context);
 int isrBenchSSAO(const isrBenchContext& context);
 int isrBenchShadowCube(const isrBenchContext& context);
 int isrBenchCutoff(const isrBenchContext& context);
+int isrBenchSoak(const isrBenchContext& context);
 
 #endif

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <stdexcept>
 
 #include <fcntl.h>
@@ -55,6 +56,81 @@ std::uint64_t FindIndexOutOfRange(const std::uint32_t* indices, std::uint64_t co
   return count;
 }
 
+/// Index of the first non-finite float of `count`, or `count`. An exponent of all ones is NaN or
+/// infinity; the branch-free OR over a block vectorizes, and only a block that has one is searched.
+std::uint64_t FindNonFinite(const float* values, std::uint64_t count)
+{
+  const auto* bits = reinterpret_cast<const std::uint32_t*>(values);
+  const std::uint64_t block = 16 * 1024;
+  for (std::uint64_t first = 0; first < count; first += block)
+  {
+    const std::uint64_t end = std::min(count, first + block);
+    std::uint32_t any = 0;
+    for (std::uint64_t i = first; i < end; ++i)
+    {
+      any |= static_cast<std::uint32_t>((bits[i] & 0x7f800000u) == 0x7f800000u);
+    }
+    if (any)
+    {
+      for (std::uint64_t i = first; i < end; ++i)
+      {
+        if ((bits[i] & 0x7f800000u) == 0x7f800000u)
+        {
+          return i;
+        }
+      }
+    }
+  }
+  return count;
+}
+
+/**
+ * Fails when an array of `count` vertices of `components` floats has a non-finite value. A
+ * mapped file is read through the descriptor in cache-sized chunks instead of through the
+ * mapping: touching mapped pages faults them in one by one, which costs several times the
+ * read (docs/performance.md), and the mapping stays untouched until OpenGL reads it.
+ */
+void CheckFinite(const std::string& path, const vtkISRBinFile& file, int fd, std::uint32_t slot,
+  const char* array, int components)
+{
+  const auto& ref = file.GetHeader().Arrays[slot];
+  const std::uint64_t total = ref.Size / 4;
+  if (total == 0)
+  {
+    return;
+  }
+  std::uint64_t bad = total;
+  const std::uint8_t* data = file.GetMapping()->GetData() + ref.Offset;
+  if (file.GetMapping()->IsMapped())
+  {
+    constexpr std::uint64_t chunk = 64 * 1024; // floats (256 KiB)
+    std::vector<float> buffer(static_cast<std::size_t>(std::min(chunk, total)));
+    for (std::uint64_t first = 0; first < total && bad == total; first += chunk)
+    {
+      const std::uint64_t n = std::min(chunk, total - first);
+      vtkISRMappedFile::ReadExactly(
+        fd, path, reinterpret_cast<std::uint8_t*>(buffer.data()), n * 4, ref.Offset + first * 4);
+      const std::uint64_t local = FindNonFinite(buffer.data(), n);
+      if (local < n)
+      {
+        bad = first + local;
+      }
+    }
+  }
+  else
+  {
+    bad = FindNonFinite(reinterpret_cast<const float*>(data), total);
+  }
+  if (bad < total)
+  {
+    Fail(path, std::string(array) + " array: non-finite value at vertex " + FormatCount(bad / components) +
+                 (components == 1 ? std::string() : " component " + FormatCount(bad % components)));
+  }
+}
+
+/// Files from this size on check their floats on a second thread (a thread costs ~50 us).
+constexpr std::uint64_t ParallelCheckBytes = 4 << 20;
+
 struct Descriptor
 {
   int Fd;
@@ -79,9 +155,37 @@ std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path, cons
     Fail(path, error);
   }
   result->File = vtkISRMappedFile::FromDescriptor(file.Fd, path, size, options.Mode);
-  if (!options.CheckIndices || !result->IsMesh())
+  // A NaN position or normal is not an error OpenGL reports: the triangle just vanishes or is lit
+  // black. A wrong picture is worse than a refused file.
+  auto checkFinite = [&path, &result, fd = file.Fd]()
   {
+    if (result->IsMesh())
+    {
+      CheckFinite(path, *result, fd, vtkISRBinFormat::SlotPositions, "positions", 3);
+      CheckFinite(path, *result, fd, vtkISRBinFormat::SlotNormals, "normals", 3);
+    }
+    else
+    {
+      CheckFinite(path, *result, fd, vtkISRBinFormat::SlotValues, "values", 1);
+    }
+  };
+  const bool checkIndices = options.CheckIndices && result->IsMesh();
+  if (!checkIndices)
+  {
+    if (options.CheckFinite)
+    {
+      checkFinite();
+    }
     return result;
+  }
+  // A large mesh has its floats checked on a second thread while this one copies and checks the
+  // indices: both are bound by memory bandwidth per core, and the reader must not cost much more
+  // than reading the file (docs/performance.md). The future joins before any error leaves.
+  std::future<void> finite;
+  const bool parallel = options.CheckFinite && size >= ParallelCheckBytes;
+  if (parallel)
+  {
+    finite = std::async(std::launch::async, checkFinite);
   }
 
   const std::uint64_t count = result->Header.TriangleCount * 3;
@@ -113,9 +217,21 @@ std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path, cons
   }
   if (bad < count)
   {
+    if (finite.valid())
+    {
+      finite.wait();
+    }
     Fail(path, "indices array: index " + FormatCount(result->GetIndices()[bad]) + " at position " +
                  FormatCount(bad) + " (triangle " + FormatCount(bad / 3) +
                  ") is not below the vertex count " + FormatCount(vertexCount));
+  }
+  if (parallel)
+  {
+    finite.get(); // rethrows the check's error
+  }
+  else if (options.CheckFinite)
+  {
+    checkFinite();
   }
   return result;
 }

@@ -4,8 +4,9 @@
  *
  * Open() maps the file, validates the header against the file size (vtkISRBinFormat) and, for
  * meshes, checks every index against the vertex count in one pass, so that nothing downstream
- * (VTK filters, OpenGL) can read past the positions. Positions, normals and values are never
- * copied or touched on open. Errors throw std::runtime_error with "PATH: field: problem".
+ * (VTK filters, OpenGL) can read past the positions. Positions, normals and values are read once
+ * to check that they are finite (a NaN vertex would silently vanish from the picture), never
+ * copied. Errors throw std::runtime_error with "PATH: field: problem".
  */
 #ifndef vtkISRBinFile_h
 #define vtkISRBinFile_h
@@ -26,6 +27,8 @@ public:
   {
     vtkISRMappedFile::Mode Mode = vtkISRMappedFile::Mode::Map;
     bool CheckIndices = true;
+    /// Positions, normals and values must be finite (NaN or infinity: the file is refused).
+    bool CheckFinite = true;
   };
 
   static std::shared_ptr<vtkISRBinFile> Open(const std::string& path);

@@ -89,6 +89,7 @@ vtkISRSceneVerify::Report vtkISRSceneVerify::Verify(const vtkISRScene& scene, in
       {
         vtkISRBinFile::OpenOptions options;
         options.Mode = vtkISRMappedFile::Mode::Read;
+        options.CheckFinite = false; // VerifyPayload reports every payload problem at once
         mesh = vtkISRBinFile::Open(meshPath, options);
         ++files;
         bytes += mesh->GetMapping()->GetSize();
@@ -121,6 +122,7 @@ vtkISRSceneVerify::Report vtkISRSceneVerify::Verify(const vtkISRScene& scene, in
         {
           vtkISRBinFile::OpenOptions options;
           options.Mode = vtkISRMappedFile::Mode::Read;
+          options.CheckFinite = false;
           auto values = vtkISRBinFile::Open(path, options);
           ++files;
           bytes += values->GetMapping()->GetSize();
