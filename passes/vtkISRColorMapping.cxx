@@ -88,6 +88,8 @@ void vtkISRColorMapping::Apply(vtkActor* actor, const Settings& settings)
   mapper->ScalarVisibilityOff(); // the colour comes from the shader, not from CPU-mapped scalars
   mapper->MapDataArrayToVertexAttribute(
     VertexAttribute, settings.Attribute.c_str(), vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  // vtkProperty warns when a named texture is replaced: a re-applied mapping removes it first.
+  actor->GetProperty()->RemoveTexture(TextureName);
   actor->GetProperty()->SetTexture(TextureName, MakeTexture(settings.ColorMap));
   shaders->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true, VertexDeclaration, false);
   shaders->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true, VertexImplementation, false);
