@@ -92,6 +92,29 @@ vtk_module_build(
   VERSION "${PROJECT_VERSION}"
   SOVERSION 1)
 
+# The ParaView plugin. Not in sanitizer or fuzzer builds: pvpython and pvbatch are not
+# instrumented, and an instrumented plugin cannot load into them.
+option(ISR_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (plugin/)" ON)
+if(ISR_BUILD_PARAVIEW_PLUGIN AND (ISR_SANITIZE_ADDRESS OR ISR_SANITIZE_THREAD OR ISR_BUILD_FUZZERS))
+  set(ISR_BUILD_PARAVIEW_PLUGIN OFF)
+endif()
+if(ISR_BUILD_PARAVIEW_PLUGIN)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/plugin/paraview.plugin"
+    PROVIDES_PLUGINS isr_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  # build/lib/paraview-5.11/plugins/ISRViewer/ISRViewer.so, installed under the same path.
+  paraview_plugin_build(
+    PLUGINS ${isr_plugins}
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+    PLUGINS_FILE_NAME "isr.plugins.xml"
+    TARGET isr_paraview_plugins
+    ADD_INSTALL_RPATHS ON)
+endif()
+
 add_subdirectory(tools)
 add_subdirectory(app)
 if(ISR_BUILD_FUZZERS)

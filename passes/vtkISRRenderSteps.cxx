@@ -1,7 +1,15 @@
 #include "vtkISRRenderSteps.h"
 
 #include "vtkImageProcessingPass.h"
+#include "vtkLightsPass.h"
+#include "vtkNew.h"
+#include "vtkOpaquePass.h"
+#include "vtkOverlayPass.h"
+#include "vtkRenderPassCollection.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkSequencePass.h"
+#include "vtkTranslucentPass.h"
+#include "vtkVolumetricPass.h"
 
 vtkSmartPointer<vtkRenderStepsPass> vtkISRRenderSteps::Make(
   vtkImageProcessingPass* first, vtkImageProcessingPass* second)
@@ -18,4 +26,27 @@ vtkSmartPointer<vtkRenderStepsPass> vtkISRRenderSteps::Make(
   }
   steps->SetOpaquePass(opaque);
   return steps;
+}
+
+vtkSmartPointer<vtkRenderPass> vtkISRRenderSteps::MakeWithoutCamera(
+  vtkImageProcessingPass* first, vtkImageProcessingPass* second)
+{
+  vtkSmartPointer<vtkRenderPass> opaque = vtkSmartPointer<vtkOpaquePass>::New();
+  for (vtkImageProcessingPass* wrapper : { first, second })
+  {
+    if (wrapper)
+    {
+      wrapper->SetDelegatePass(opaque);
+      opaque = wrapper;
+    }
+  }
+  vtkNew<vtkRenderPassCollection> passes;
+  passes->AddItem(vtkSmartPointer<vtkLightsPass>::New());
+  passes->AddItem(opaque);
+  passes->AddItem(vtkSmartPointer<vtkTranslucentPass>::New());
+  passes->AddItem(vtkSmartPointer<vtkVolumetricPass>::New());
+  passes->AddItem(vtkSmartPointer<vtkOverlayPass>::New());
+  auto sequence = vtkSmartPointer<vtkSequencePass>::New();
+  sequence->SetPasses(passes);
+  return sequence;
 }

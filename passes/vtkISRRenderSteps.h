@@ -15,6 +15,7 @@
 #include "vtkSmartPointer.h"
 
 class vtkImageProcessingPass;
+class vtkRenderPass;
 class vtkRenderStepsPass;
 
 namespace vtkISRRenderSteps
@@ -24,6 +25,15 @@ namespace vtkISRRenderSteps
  * `second` wraps `first`. Null entries are skipped; none gives VTK's default steps.
  */
 VTKISRPASSES_EXPORT vtkSmartPointer<vtkRenderStepsPass> Make(
+  vtkImageProcessingPass* first = nullptr, vtkImageProcessingPass* second = nullptr);
+
+/**
+ * The same steps without the camera pass (lights, wrapped opaque, translucent, volumetric,
+ * overlay): for renderers that set up the camera and clear themselves, such as ParaView's
+ * synchronized renderers, whose render-pass slot runs inside their own camera pass (and, in
+ * parallel, inside IceT's draw callback, where a second clear would be wrong).
+ */
+VTKISRPASSES_EXPORT vtkSmartPointer<vtkRenderPass> MakeWithoutCamera(
   vtkImageProcessingPass* first = nullptr, vtkImageProcessingPass* second = nullptr);
 }
 

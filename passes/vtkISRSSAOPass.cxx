@@ -60,9 +60,34 @@ float viewDepth(vec2 uv)
 }
 )";
 
+// The normal at uv: written by the mapper into the G-buffer, or reconstructed from the depth
+// buffer (the neighbour on the side with the smaller depth jump, so silhouettes keep the normal
+// of the surface they belong to).
+const char* GBufferNormal = R"(
+vec4 fetchNormal(vec2 uv, float depth)
+{
+  return texture(texNormal, uv);
+}
+)";
+const char* DepthNormal = R"(
+vec4 fetchNormal(vec2 uv, float depth)
+{
+  vec2 texel = 1.0 / vec2(textureSize(texDepth, 0));
+  vec3 p = viewPosition(uv, depth);
+  vec2 ux = uv + vec2(texel.x, 0.0), lx = uv - vec2(texel.x, 0.0);
+  vec2 uy = uv + vec2(0.0, texel.y), ly = uv - vec2(0.0, texel.y);
+  vec3 px = viewPosition(ux, texture(texDepth, ux).r), nx = viewPosition(lx, texture(texDepth, lx).r);
+  vec3 py = viewPosition(uy, texture(texDepth, uy).r), ny = viewPosition(ly, texture(texDepth, ly).r);
+  vec3 dx = abs(px.z - p.z) < abs(p.z - nx.z) ? px - p : p - nx;
+  vec3 dy = abs(py.z - p.z) < abs(p.z - ny.z) ? py - p : p - ny;
+  vec3 n = cross(dx, dy);
+  return dot(n, n) > 0.0 ? vec4(normalize(n) * 0.5 + 0.5, 1.0) : vec4(0.0);
+}
+)";
+
 const char* AOImplementation = R"(
   float depth = texture(texDepth, texCoord).r;
-  vec4 encoded = texture(texNormal, texCoord);
+  vec4 encoded = fetchNormal(texCoord, depth);
   vec3 normal = encoded.xyz * 2.0 - 1.0;
   float ao = 1.0;
   // alpha 0: no normal was written here (background, translucent or non-polydata props)
@@ -171,6 +196,7 @@ struct vtkISRSSAOPass::Resources
   std::unique_ptr<vtkOpenGLQuadHelper> AOQuad, BlurQuad, CombineQuad;
   int AOWidth = 0, AOHeight = 0;
   int CompiledKernelSize = 0;
+  bool CompiledNormalsFromDepth = false;
   std::vector<float> Kernel;
   bool RenderingDelegate = false;
 };
@@ -270,14 +296,18 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
   vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
 
-  // 1. The G-buffer.
-  this->PreRender(s);
+  // 1. The G-buffer. With normals from depth the delegate renders unchanged (it may be a
+  // compositing pass that draws an image, not props).
+  const bool geometryNormals = !this->NormalsFromDepth;
+  if (geometryNormals)
+    this->PreRender(s);
   gl.FrameBuffer->SaveCurrentBindingsAndBuffers();
   gl.FrameBuffer->Bind();
   gl.FrameBuffer->AddColorAttachment(0, gl.Color.Get());
-  gl.FrameBuffer->AddColorAttachment(1, gl.Normal.Get());
+  if (geometryNormals)
+    gl.FrameBuffer->AddColorAttachment(1, gl.Normal.Get());
   gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
-  gl.FrameBuffer->ActivateDrawBuffers(2);
+  gl.FrameBuffer->ActivateDrawBuffers(geometryNormals ? 2 : 1);
   gl.FrameBuffer->StartNonOrtho(width, height);
   state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
   state->vtkglDepthMask(GL_TRUE);
@@ -287,9 +317,12 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   this->DelegatePass->Render(s);
   gl.RenderingDelegate = false;
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
-  gl.FrameBuffer->RemoveColorAttachment(1);
-  gl.FrameBuffer->ActivateDrawBuffers(1);
-  this->PostRender(s);
+  if (geometryNormals)
+  {
+    gl.FrameBuffer->RemoveColorAttachment(1);
+    gl.FrameBuffer->ActivateDrawBuffers(1);
+    this->PostRender(s);
+  }
 
   // 2. Occlusion.
   vtkNew<vtkMatrix4x4> projection, inverse;
@@ -299,8 +332,9 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   projection->Transpose(); // vtkShaderProgram uploads row-major data as GL's column-major
   inverse->Transpose();
   this->EffectiveRadius = this->ComputeRadius(renderer);
-  if (gl.CompiledKernelSize != this->KernelSize)
+  if (gl.CompiledKernelSize != this->KernelSize || gl.CompiledNormalsFromDepth != this->NormalsFromDepth)
   {
+    gl.CompiledNormalsFromDepth = this->NormalsFromDepth;
     gl.AOQuad.reset();
     gl.Kernel = GenerateKernel(this->KernelSize);
     gl.CompiledKernelSize = this->KernelSize;
@@ -309,7 +343,8 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   state->vtkglDisable(GL_DEPTH_TEST);
   if (!gl.AOQuad)
     ++this->ShaderBuilds;
-  std::string declarations = AODeclarations;
+  std::string declarations =
+    std::string(AODeclarations) + (this->NormalsFromDepth ? DepthNormal : GBufferNormal);
   vtkShaderProgram::Substitute(declarations, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
   std::string implementation = AOImplementation;
   vtkShaderProgram::Substitute(implementation, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
@@ -321,10 +356,12 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
     return;
   }
   gl.Depth.Get()->Activate();
-  gl.Normal.Get()->Activate();
+  if (geometryNormals)
+    gl.Normal.Get()->Activate();
   gl.Noise.Get()->Activate();
   program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
-  program->SetUniformi("texNormal", gl.Normal.Get()->GetTextureUnit());
+  if (geometryNormals)
+    program->SetUniformi("texNormal", gl.Normal.Get()->GetTextureUnit());
   program->SetUniformi("texNoise", gl.Noise.Get()->GetTextureUnit());
   program->SetUniform3fv("samples", this->KernelSize, reinterpret_cast<const float(*)[3]>(gl.Kernel.data()));
   program->SetUniformMatrix("projection", projection);
@@ -343,7 +380,8 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   state->vtkglScissor(0, 0, gl.AOWidth, gl.AOHeight);
   gl.AOQuad->Render();
   gl.Noise.Get()->Deactivate();
-  gl.Normal.Get()->Deactivate();
+  if (geometryNormals)
+    gl.Normal.Get()->Deactivate();
 
   // 3. The separable Gaussian: horizontal, then vertical.
   const std::array<float, 5> taps = GaussianTaps(this->BlurRadius);

@@ -94,6 +94,16 @@ public:
   vtkSetClampMacro(Intensity, double, 0.0, 4.0);
   vtkGetMacro(Intensity, double);
 
+  /**
+   * Normals reconstructed from the depth buffer instead of written by the mappers. For a pass
+   * whose delegate draws an image rather than props: after parallel compositing (ParaView's
+   * image-processing slot) only colour and depth exist, and occlusion computed there sees every
+   * rank's geometry, so it has no seams at piece boundaries. Off by default: the mapper's normal
+   * is exact at silhouettes and on thin struts, where differences of depth are not.
+   */
+  vtkSetMacro(NormalsFromDepth, bool);
+  vtkGetMacro(NormalsFromDepth, bool);
+  vtkBooleanMacro(NormalsFromDepth, bool);
   /// The radius the last frame used (world units).
   vtkGetMacro(EffectiveRadius, double);
 
@@ -123,6 +133,7 @@ private:
   double Intensity = 1.0;
   double ResolutionScale = 0.5;
   double EffectiveRadius = 0.0;
+  bool NormalsFromDepth = false;
   int ShaderBuilds = 0;
 
   struct Resources;

@@ -129,6 +129,7 @@ struct vtkISRShadowCubePass::Resources
   vtkNew<vtkActor> Walls;
   vtkNew<vtkPolyDataMapper> WallMapper;
   std::vector<double> BakedSignature;
+  std::vector<unsigned char> Combined; // the three coverage maps on the CPU, for CoverageCombiner
   std::array<double, 6> WallBox{ { 1, -1, 1, -1, 1, -1 } }; // the box the wall geometry was built for
   vtkNew<vtkActor> OutlineActor;
   vtkNew<vtkPolyDataMapper> OutlineMapper;
@@ -215,7 +216,11 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     fresh =
       map.Ensure(window, this->DepthResolution, this->DepthResolution, vtkISRPassUtilities::Texture::R8) ||
       fresh;
-  if (!fresh && signature == gl.BakedSignature)
+  bool needed = fresh || signature != gl.BakedSignature;
+  // In a parallel view every rank bakes when any rank must: the combination below is collective.
+  if (this->BakeSynchronizer)
+    needed = this->BakeSynchronizer(needed);
+  if (!needed)
     return;
   gl.BakedSignature = signature;
   ++this->BakeCount;
@@ -283,6 +288,29 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
       program->SetUniformi("depthMap", gl.Depth.Get()->GetTextureUnit());
       gl.CoverageQuad->Render();
       gl.Depth.Get()->Deactivate();
+    }
+    if (this->CoverageCombiner)
+    {
+      const std::size_t texels = static_cast<std::size_t>(this->DepthResolution) * this->DepthResolution;
+      gl.Combined.resize(3 * texels);
+      gl.FrameBuffer->ActivateReadBuffer(0);
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glReadPixels(0, 0, this->DepthResolution, this->DepthResolution, GL_RED, GL_UNSIGNED_BYTE,
+        gl.Combined.data() + axis * texels);
+    }
+  }
+  if (this->CoverageCombiner)
+  {
+    // Each rank baked its own piece: the union of the coverages is the whole model's shadow.
+    this->CoverageCombiner(gl.Combined);
+    const std::size_t texels = static_cast<std::size_t>(this->DepthResolution) * this->DepthResolution;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      gl.Maps[axis].Get()->Bind();
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, this->DepthResolution, this->DepthResolution, GL_RED,
+        GL_UNSIGNED_BYTE, gl.Combined.data() + axis * texels);
+      gl.Maps[axis].Get()->Deactivate();
     }
   }
   gl.FrameBuffer->RemoveColorAttachment(0);
@@ -352,12 +380,10 @@ void vtkISRShadowCubePass::Render(const vtkRenderState* s)
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
   }
-  if (!getenv("NOBAKE"))
-    this->Bake(s);
+  this->Bake(s);
   this->DelegatePass->Render(s);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  if (!getenv("NOWALLS"))
-    this->RenderWalls(renderer);
+  this->RenderWalls(renderer);
   if (this->Outline)
     this->RenderOutline(renderer);
 }

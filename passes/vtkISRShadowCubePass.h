@@ -25,7 +25,9 @@
  * Put it in the opaque slot (vtkISRRenderSteps), alone or with vtkISRSSAOPass in either order.
  * During hardware selection the props go to the selector (as vtkRenderer would hand them) and the
  * walls are not drawn. A thin outline marks the edges of the drawn walls (Outline, default on).
- * Not yet: shadows in each element's own colour (the thesis's per-element variant).
+ * In parallel views each rank bakes its piece and the coverage maps are combined across ranks
+ * (SetCoverageCombiner), so every rank draws the whole model's shadows and compositing shows no
+ * seams. Not yet: shadows in each element's own colour (the thesis's per-element variant).
  */
 #ifndef vtkISRShadowCubePass_h
 #define vtkISRShadowCubePass_h
@@ -34,7 +36,9 @@
 #include "vtkImageProcessingPass.h"
 
 #include <array>
+#include <functional>
 #include <memory>
+#include <vector>
 
 class vtkActor;
 class vtkRenderer;
@@ -74,6 +78,24 @@ public:
   vtkGetMacro(Outline, bool);
   vtkBooleanMacro(Outline, bool);
 
+  ///@{
+  /**
+   * Parallel views (one piece of the model per rank, composited afterwards): every frame the
+   * synchronizer gets this rank's "the maps are stale" and returns whether any rank's are (all
+   * ranks must then bake); after a bake the combiner gets the three coverage maps (3 x
+   * DepthResolution^2 bytes, 0 or 255) and must leave their union over the ranks in it. Without
+   * them each rank's walls would show only its own piece's shadow.
+   */
+  void SetBakeSynchronizer(std::function<bool(bool)> synchronizer)
+  {
+    this->BakeSynchronizer = std::move(synchronizer);
+  }
+  void SetCoverageCombiner(std::function<void(std::vector<unsigned char>&)> combiner)
+  {
+    this->CoverageCombiner = std::move(combiner);
+  }
+  ///@}
+
   /// How many times the maps were rendered (tests: the camera alone must not re-bake).
   vtkGetMacro(BakeCount, int);
 
@@ -102,6 +124,8 @@ private:
   double WallColor[3] = { 0.95, 0.95, 0.96 };
   bool Outline = true;
   int BakeCount = 0;
+  std::function<bool(bool)> BakeSynchronizer;
+  std::function<void(std::vector<unsigned char>&)> CoverageCombiner;
   std::array<double, 6> Box{ {} };
 
   struct Resources;

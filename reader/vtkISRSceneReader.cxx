@@ -21,6 +21,7 @@
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <array>
@@ -102,6 +103,7 @@ struct vtkISRSceneReader::Internals
 vtkISRSceneReader::vtkISRSceneReader()
   : ElementSelection(vtkDataArraySelection::New())
   , AttributeSelection(vtkDataArraySelection::New())
+  , VariantNames(vtkStringArray::New())
   , Internal(new Internals)
 {
   this->SetNumberOfInputPorts(0);
@@ -114,6 +116,7 @@ vtkISRSceneReader::~vtkISRSceneReader()
   this->SetVariant(nullptr);
   this->ElementSelection->Delete();
   this->AttributeSelection->Delete();
+  this->VariantNames->Delete();
 }
 
 void vtkISRSceneReader::SetFileName(const char* fileName)
@@ -186,6 +189,15 @@ std::shared_ptr<vtkISRCache> vtkISRSceneReader::GetCache()
 int vtkISRSceneReader::GetNumberOfVariants() const
 {
   return this->Scene ? static_cast<int>(this->Scene->Variants.size()) : 0;
+}
+
+vtkStringArray* vtkISRSceneReader::GetVariantNames()
+{
+  this->VariantNames->Initialize();
+  if (this->Scene)
+    for (const auto& variant : this->Scene->Variants)
+      this->VariantNames->InsertNextValue(variant);
+  return this->VariantNames;
 }
 
 const char* vtkISRSceneReader::GetVariantName(int index) const

@@ -35,6 +35,7 @@
 #include <memory>
 
 class vtkDataArraySelection;
+class vtkStringArray;
 class vtkInformationDoubleVectorKey;
 class vtkISRCache;
 class vtkISRScene;
@@ -91,6 +92,8 @@ public:
 
   int GetNumberOfVariants() const;
   const char* GetVariantName(int index) const;
+  /// The variant names (ParaView's drop-down reads them through a string array).
+  vtkStringArray* GetVariantNames();
 
   /// Whole-series bounds of the selected variant; false when unknown.
   bool GetSeriesBounds(double bounds[6]) const;
@@ -133,6 +136,7 @@ protected:
   int CurrentTimeStep = -1;
   vtkDataArraySelection* ElementSelection;
   vtkDataArraySelection* AttributeSelection;
+  vtkStringArray* VariantNames;
 
 private:
   vtkISRSceneReader(const vtkISRSceneReader&) = delete;

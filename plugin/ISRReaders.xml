@@ -1,0 +1,116 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="ISRSceneReader" class="vtkISRSceneReader" label="ISR Scene Reader">
+      <Documentation short_help="Reads an ISR scene (.isr) through a prefetching cache."
+                     long_help="Time steps of an in-stent restenosis scene: elements (stent, vessel layers, neointima) in variants, with per-vertex attributes.">
+        The ISR scene reader streams the time steps of a scene from a memory-budgeted cache that
+        reads the neighbouring steps ahead in the playing direction. Each element is a partitioned
+        data set of the output; the attributes are point arrays.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The scene file (.isr).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The physical times of the scene's time steps.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="VariantNames" command="GetVariantNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Variant" command="SetVariant" number_of_elements="1" default_values="">
+        <StringListDomain name="list">
+          <RequiredProperties>
+            <Property name="VariantNames" function="ArrayList"/>
+          </RequiredProperties>
+        </StringListDomain>
+        <Documentation>The variant to show (for example the full or the clipped vessel).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ElementInfo" command="GetElementSelection" number_of_elements_per_command="2"
+                            information_only="1" si_class="vtkSIDataArraySelectionProperty"/>
+      <StringVectorProperty name="Elements" command="GetElementSelection" information_property="ElementInfo"
+                            number_of_elements_per_command="2" element_types="2 0" repeat_command="1"
+                            si_class="vtkSIDataArraySelectionProperty">
+        <ArraySelectionDomain name="array_list">
+          <RequiredProperties>
+            <Property function="ArrayList" name="ElementInfo"/>
+          </RequiredProperties>
+        </ArraySelectionDomain>
+        <Documentation>The elements to read (hidden elements are not read at all).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="AttributeInfo" command="GetAttributeSelection" number_of_elements_per_command="2"
+                            information_only="1" si_class="vtkSIDataArraySelectionProperty"/>
+      <StringVectorProperty name="Attributes" command="GetAttributeSelection" information_property="AttributeInfo"
+                            number_of_elements_per_command="2" element_types="2 0" repeat_command="1"
+                            si_class="vtkSIDataArraySelectionProperty">
+        <ArraySelectionDomain name="array_list">
+          <RequiredProperties>
+            <Property function="ArrayList" name="AttributeInfo"/>
+          </RequiredProperties>
+        </ArraySelectionDomain>
+        <Documentation>The per-vertex attributes to read.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="UseProxies" command="SetUseProxies" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Read the scene's low-polygon proxies instead of the full meshes.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CacheBudgetMB" command="SetCacheBudgetMB" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Memory for cached time steps in MB (0: a quarter of the memory).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Prefetch" command="SetPrefetch" number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Read the neighbouring time steps ahead, in the playing direction.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PrefetchWindow" command="SetPrefetchWindow" number_of_elements="1"
+                         default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>How many time steps to read ahead.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="IOThreads" command="SetIOThreads" number_of_elements="1" default_values="2"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="16"/>
+        <Documentation>Threads reading files.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="isr" file_description="ISR Scene Files"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ISRBinReader" class="vtkISRBinReader" label="ISR BIN Reader">
+      <Documentation short_help="Reads one ISR BIN mesh and its attribute files."
+                     long_help="One mesh of the ISR BIN format (docs/bin-format.md) with the attribute files next to it.">
+        Positions, normals, triangles and per-vertex attributes, used in place from a memory map.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The mesh file (.bin).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="AttributeInfo" command="GetAttributeSelection" number_of_elements_per_command="2"
+                            information_only="1" si_class="vtkSIDataArraySelectionProperty"/>
+      <StringVectorProperty name="Attributes" command="GetAttributeSelection" information_property="AttributeInfo"
+                            number_of_elements_per_command="2" element_types="2 0" repeat_command="1"
+                            si_class="vtkSIDataArraySelectionProperty">
+        <ArraySelectionDomain name="array_list">
+          <RequiredProperties>
+            <Property function="ArrayList" name="AttributeInfo"/>
+          </RequiredProperties>
+        </ArraySelectionDomain>
+        <Documentation>The attribute files (mesh.NAME.bin) to read.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="UseMemoryMap" command="SetUseMemoryMap" number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Map the file (off: read it into memory, for file systems that cannot map).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="bin" file_description="ISR BIN Mesh Files"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

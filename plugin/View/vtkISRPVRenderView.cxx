@@ -1,0 +1,256 @@
+#include "vtkISRPVRenderView.h"
+
+#include "vtkISRRenderSteps.h"
+#include "vtkISRSSAOPass.h"
+#include "vtkISRShadowCubePass.h"
+
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkCommunicator.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkMapper.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVSynchronizedRenderer.h"
+#include "vtkRenderPass.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkISRPVRenderView);
+
+namespace
+{
+/// The controller of a parallel (MPI) run, or nullptr in a single process.
+vtkMultiProcessController* Parallel()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
+
+/// ISRSeriesBounds (the ISR scene reader's field array) of a data object or its first leaf.
+bool SeriesBoundsOf(vtkDataObject* data, double bounds[6])
+{
+  if (!data)
+    return false;
+  auto fromFieldData = [&](vtkFieldData* fields)
+  {
+    vtkDataArray* array = fields ? fields->GetArray("ISRSeriesBounds") : nullptr;
+    if (!array || array->GetNumberOfValues() != 6)
+      return false;
+    for (int i = 0; i < 6; ++i)
+      bounds[i] = array->GetComponent(0, i);
+    return true;
+  };
+  if (fromFieldData(data->GetFieldData()))
+    return true;
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      if (fromFieldData(it->GetCurrentDataObject()->GetFieldData()))
+        return true;
+  }
+  return false;
+}
+}
+
+vtkISRPVRenderView::vtkISRPVRenderView()
+{
+  this->SSAO->SetNormalsFromDepth(true);
+  this->SSAO->SetIntensity(2.0);
+  // Every rank bakes when one must (the combination is collective), and the union of the
+  // coverage maps is the whole model's shadow.
+  this->ShadowCube->SetBakeSynchronizer(
+    [](bool stale)
+    {
+      vtkMultiProcessController* controller = Parallel();
+      if (!controller)
+        return stale;
+      int local = stale ? 1 : 0, any = 0;
+      controller->AllReduce(&local, &any, 1, vtkCommunicator::MAX_OP);
+      return any != 0;
+    });
+  this->ShadowCube->SetCoverageCombiner(
+    [](std::vector<unsigned char>& maps)
+    {
+      vtkMultiProcessController* controller = Parallel();
+      if (!controller)
+        return;
+      std::vector<unsigned char> all(maps.size());
+      controller->AllReduce(
+        maps.data(), all.data(), static_cast<vtkIdType>(maps.size()), vtkCommunicator::MAX_OP);
+      maps.swap(all);
+    });
+  this->InstallPasses();
+}
+
+vtkISRPVRenderView::~vtkISRPVRenderView() = default;
+
+void vtkISRPVRenderView::InstallPasses()
+{
+  vtkPVSynchronizedRenderer* renderers = this->SynchronizedRenderers;
+  if (!renderers)
+    return;
+  // Before compositing, on every rank.
+  this->Steps = this->ISRShadowCube ? vtkISRRenderSteps::MakeWithoutCamera(this->ShadowCube) : nullptr;
+  renderers->SetRenderPass(this->Steps);
+  // After compositing, with the composited depth.
+  renderers->SetImageProcessingPass(this->ISRSSAO ? this->SSAO.GetPointer() : nullptr);
+  renderers->SetUseDepthBuffer(this->ISRSSAO);
+}
+
+bool vtkISRPVRenderView::SceneBounds(double bounds[6])
+{
+  vtkBoundingBox box;
+  if (this->GeometryBounds.IsValid())
+    box.AddBox(this->GeometryBounds);
+  vtkActorCollection* actors = this->GetRenderer()->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* actor = actors->GetNextActor())
+  {
+    double series[6];
+    if (actor->GetVisibility() && actor->GetMapper() &&
+        SeriesBoundsOf(actor->GetMapper()->GetInputDataObject(0, 0), series))
+      box.AddBounds(series);
+  }
+  // Every rank must draw the same box: the union over the ranks.
+  double local[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
+  if (box.IsValid())
+    box.GetBounds(local);
+  if (vtkMultiProcessController* controller = Parallel())
+  {
+    double minima[3] = { local[0], local[2], local[4] }, maxima[3] = { local[1], local[3], local[5] };
+    double globalMinima[3], globalMaxima[3];
+    controller->AllReduce(minima, globalMinima, 3, vtkCommunicator::MIN_OP);
+    controller->AllReduce(maxima, globalMaxima, 3, vtkCommunicator::MAX_OP);
+    for (int i = 0; i < 3; ++i)
+    {
+      local[2 * i] = globalMinima[i];
+      local[2 * i + 1] = globalMaxima[i];
+    }
+  }
+  for (int i = 0; i < 6; ++i)
+    bounds[i] = local[i];
+  return local[0] <= local[1] && local[2] <= local[3] && local[4] <= local[5];
+}
+
+void vtkISRPVRenderView::Update()
+{
+  this->Superclass::Update();
+  // IceT skips the render pass on ranks whose bounds are empty or culled; the shadow cube's
+  // combination of coverage maps is collective, so every rank must take part.
+  if (this->ISRShadowCube)
+    this->RenderEmptyImages = true;
+}
+
+void vtkISRPVRenderView::AboutToRenderOnLocalProcess(bool interactive)
+{
+  this->Superclass::AboutToRenderOnLocalProcess(interactive);
+  if (!this->ISRSSAO && !this->ISRShadowCube)
+    return;
+  double bounds[6];
+  if (!this->SceneBounds(bounds))
+  {
+    this->ShadowCube->ClearBounds();
+    return;
+  }
+  this->ShadowCube->SetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+                                    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+                                    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  // The same radius on every rank and in serial: from the global bounds, not the local props.
+  this->SSAO->SetRadius(
+    this->ISRSSAORadius > 0 ? this->ISRSSAORadius : this->ISRSSAORelativeRadius * diagonal);
+}
+
+void vtkISRPVRenderView::SetISRSSAO(bool on)
+{
+  if (on != this->ISRSSAO)
+  {
+    this->ISRSSAO = on;
+    this->InstallPasses();
+    this->Modified();
+  }
+}
+
+void vtkISRPVRenderView::SetISRSSAORadius(double radius)
+{
+  this->ISRSSAORadius = radius;
+  this->Modified();
+}
+
+void vtkISRPVRenderView::SetISRSSAORelativeRadius(double fraction)
+{
+  this->ISRSSAORelativeRadius = fraction;
+  this->Modified();
+}
+
+void vtkISRPVRenderView::SetISRSSAOKernelSize(int size)
+{
+  this->SSAO->SetKernelSize(size);
+  this->Modified();
+}
+
+void vtkISRPVRenderView::SetISRSSAOBlur(int radius)
+{
+  this->SSAO->SetBlurRadius(radius);
+  this->Modified();
+}
+
+void vtkISRPVRenderView::SetISRSSAOIntensity(double intensity)
+{
+  this->SSAO->SetIntensity(intensity);
+  this->Modified();
+}
+
+void vtkISRPVRenderView::SetISRShadowCube(bool on)
+{
+  if (on != this->ISRShadowCube)
+  {
+    this->ISRShadowCube = on;
+    this->InstallPasses();
+    this->Modified();
+  }
+}
+
+void vtkISRPVRenderView::SetISRShadowCubePadding(double padding)
+{
+  this->ShadowCube->SetPadding(padding);
+  this->Modified();
+}
+
+void vtkISRPVRenderView::SetISRShadowCubeResolution(int texels)
+{
+  this->ShadowCube->SetDepthResolution(texels);
+  this->Modified();
+}
+
+void vtkISRPVRenderView::SetISRShadowCubeStrength(double strength)
+{
+  this->ShadowCube->SetShadowStrength(strength);
+  this->Modified();
+}
+
+vtkISRSSAOPass* vtkISRPVRenderView::GetSSAOPass()
+{
+  return this->SSAO;
+}
+
+vtkISRShadowCubePass* vtkISRPVRenderView::GetShadowCubePass()
+{
+  return this->ShadowCube;
+}
+
+void vtkISRPVRenderView::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ISRSSAO: " << this->ISRSSAO << " (radius " << this->ISRSSAORadius << ")\n";
+  os << indent << "ISRShadowCube: " << this->ISRShadowCube << "\n";
+}

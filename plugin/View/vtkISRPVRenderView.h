@@ -1,0 +1,89 @@
+/**
+ * @class   vtkISRPVRenderView
+ * @brief   ParaView's render view with the ISR passes: ambient occlusion and the shadow cube.
+ *
+ * The Eye-Dome-Lighting pattern (vtkPVRenderViewWithEDL): a vtkPVRenderView subclass whose
+ * constructor hands passes to its synchronized renderers; the "ISR View" proxy (ISRView.xml)
+ * derives from ParaView's RenderView, so everything else of the render view stays.
+ *
+ * Where each pass runs, so that parallel images have no seams at piece boundaries:
+ * - SSAO after compositing (the image-processing slot, with the composited depth): occlusion
+ *   then sees every rank's geometry. Normals come from the depth buffer there
+ *   (vtkISRSSAOPass::NormalsFromDepth), and the radius from the view's global bounds, so serial
+ *   and parallel images agree.
+ * - The shadow cube before compositing, on every rank (the render-pass slot): each rank bakes
+ *   its piece, the coverage maps are combined with an all-reduce (maximum) so every rank's walls
+ *   carry the whole model's shadow, and the box is the view's global bounds (or the scene's
+ *   series bounds, from the ISRSeriesBounds field array of the ISR scene reader, when present).
+ */
+#ifndef vtkISRPVRenderView_h
+#define vtkISRPVRenderView_h
+
+#include "vtkISRParaViewViewModule.h"
+#include "vtkNew.h"
+#include "vtkPVRenderView.h"
+#include "vtkSmartPointer.h"
+
+class vtkRenderPass;
+class vtkISRSSAOPass;
+class vtkISRShadowCubePass;
+
+class VTKISRPARAVIEWVIEW_EXPORT vtkISRPVRenderView : public vtkPVRenderView
+{
+public:
+  static vtkISRPVRenderView* New();
+  vtkTypeMacro(vtkISRPVRenderView, vtkPVRenderView);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// ISR ambient occlusion. Radius in world units; 0: a fraction of the scene's diagonal.
+  void SetISRSSAO(bool on);
+  vtkGetMacro(ISRSSAO, bool);
+  void SetISRSSAORadius(double radius);
+  vtkGetMacro(ISRSSAORadius, double);
+  void SetISRSSAORelativeRadius(double fraction);
+  void SetISRSSAOKernelSize(int size);
+  void SetISRSSAOBlur(int radius);
+  void SetISRSSAOIntensity(double intensity);
+  ///@}
+
+  ///@{
+  /// The shadow projection cube.
+  void SetISRShadowCube(bool on);
+  vtkGetMacro(ISRShadowCube, bool);
+  void SetISRShadowCubePadding(double padding);
+  void SetISRShadowCubeResolution(int texels);
+  void SetISRShadowCubeStrength(double strength);
+  ///@}
+
+  /// The passes (tests).
+  vtkISRSSAOPass* GetSSAOPass();
+  vtkISRShadowCubePass* GetShadowCubePass();
+
+protected:
+  vtkISRPVRenderView();
+  ~vtkISRPVRenderView() override;
+
+  void AboutToRenderOnLocalProcess(bool interactive) override;
+
+public:
+  void Update() override;
+
+protected:
+private:
+  vtkISRPVRenderView(const vtkISRPVRenderView&) = delete;
+  void operator=(const vtkISRPVRenderView&) = delete;
+
+  void InstallPasses();
+  bool SceneBounds(double bounds[6]);
+
+  bool ISRSSAO = false;
+  double ISRSSAORadius = 0.0;
+  double ISRSSAORelativeRadius = 0.05;
+  bool ISRShadowCube = false;
+  vtkNew<vtkISRSSAOPass> SSAO;
+  vtkNew<vtkISRShadowCubePass> ShadowCube;
+  vtkSmartPointer<vtkRenderPass> Steps;
+};
+
+#endif
