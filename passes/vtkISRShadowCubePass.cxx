@@ -317,6 +317,10 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
   gl.FrameBuffer->UnBind();
   gl.FrameBuffer->RestorePreviousBindingsAndBuffers();
   renderer->SetActiveCamera(userCamera);
+  // The mappers' programs now hold lighting uniforms computed in the map camera's frame and
+  // stamped with its (newer) time; with more than a headlight (ParaView's light kit) they would
+  // not be recomputed for the user's camera, and the model would be lit from the wrong side.
+  userCamera->Modified();
 }
 
 void vtkISRShadowCubePass::RenderWalls(vtkRenderer* renderer)

@@ -89,3 +89,30 @@ foreach(test_function
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
   set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 endforeach()
+
+# The ParaView plugin through pvpython, pvbatch, mpiexec and pvserver (testing/paraview).
+if(ISR_BUILD_PARAVIEW_PLUGIN)
+  find_program(ISR_PVPYTHON pvpython REQUIRED)
+  find_program(ISR_PVBATCH pvbatch REQUIRED)
+  find_program(ISR_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+  set(plugin_file "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ISRViewer/ISRViewer.so")
+  set(plugin_script "${CMAKE_CURRENT_SOURCE_DIR}/paraview/isr_plugin_test.py")
+  set(plugin_work "${CMAKE_BINARY_DIR}/Testing/paraview")
+  set(plugin_arguments "${plugin_file}" "$<TARGET_FILE:isr>" "${plugin_work}" "${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+  # OpenMPI refuses root without the two variables (CI runs as root).
+  set(plugin_environment "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  foreach(case reader images client-server pvd serial-reference)
+    add_test(NAME ParaView.${case} COMMAND "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case} ${plugin_arguments})
+  endforeach()
+  add_test(NAME ParaView.parallel
+    COMMAND "${ISR_MPIEXEC}" -n 2 "${ISR_PVBATCH}" --dr "${plugin_script}" parallel ${plugin_arguments})
+  set_tests_properties(ParaView.reader ParaView.images ParaView.client-server ParaView.pvd
+    ParaView.serial-reference ParaView.parallel PROPERTIES
+    ENVIRONMENT "${plugin_environment}" RUN_SERIAL TRUE TIMEOUT 300)
+  # Only the .pvd case reads VTK XML files, through Debian's Expat: the same fix as our
+  # executables (docs/architecture.md). Preloaded only there: pvserver and pvbatch children
+  # started under it lose their X connection.
+  set_property(TEST ParaView.pvd APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:isrExpatFix>")
+  set_tests_properties(ParaView.serial-reference PROPERTIES FIXTURES_SETUP isr_paraview_serial)
+  set_tests_properties(ParaView.parallel PROPERTIES FIXTURES_REQUIRED isr_paraview_serial)
+endif()

@@ -26,6 +26,21 @@ vtkStandardNewMacro(vtkISRPVRenderView);
 
 namespace
 {
+/**
+ * A prop that draws nothing and has the shadow cube's box as its bounds. The walls are drawn by
+ * the pass, not by a prop, so without it IceT (which composites only the screen area of each
+ * rank's visible prop bounds) would cut them off, and the clipping range would ignore them.
+ */
+class BoxBoundsProp : public vtkProp
+{
+public:
+  static BoxBoundsProp* New();
+  vtkTypeMacro(BoxBoundsProp, vtkProp);
+  double* GetBounds() override { return this->Box; }
+  double Box[6] = { -1, 1, -1, 1, -1, 1 };
+};
+vtkStandardNewMacro(BoxBoundsProp);
+
 /// The controller of a parallel (MPI) run, or nullptr in a single process.
 vtkMultiProcessController* Parallel()
 {
@@ -87,6 +102,10 @@ vtkISRPVRenderView::vtkISRPVRenderView()
         maps.data(), all.data(), static_cast<vtkIdType>(maps.size()), vtkCommunicator::MAX_OP);
       maps.swap(all);
     });
+  this->BoxProp = vtkSmartPointer<BoxBoundsProp>::New();
+  this->BoxProp->SetPickable(0);
+  this->BoxProp->SetVisibility(0);
+  this->GetRenderer()->AddViewProp(this->BoxProp);
   this->InstallPasses();
 }
 
@@ -165,6 +184,19 @@ void vtkISRPVRenderView::AboutToRenderOnLocalProcess(bool interactive)
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
                                     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
                                     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  // Modified only on change: the shadow cube re-bakes when a prop's time changes.
+  auto* box = static_cast<BoxBoundsProp*>(this->BoxProp.Get());
+  const double padding = this->ShadowCube->GetPadding() * diagonal;
+  bool changed = false;
+  for (int i = 0; i < 6; ++i)
+  {
+    const double value = bounds[i] + (i % 2 ? padding : -padding);
+    changed = changed || value != box->Box[i];
+    box->Box[i] = value;
+  }
+  if (changed)
+    box->Modified();
+  box->SetVisibility(this->ISRShadowCube);
   // The same radius on every rank and in serial: from the global bounds, not the local props.
   this->SSAO->SetRadius(
     this->ISRSSAORadius > 0 ? this->ISRSSAORadius : this->ISRSSAORelativeRadius * diagonal);

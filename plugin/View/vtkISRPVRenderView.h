@@ -24,6 +24,7 @@
 #include "vtkPVRenderView.h"
 #include "vtkSmartPointer.h"
 
+class vtkProp;
 class vtkRenderPass;
 class vtkISRSSAOPass;
 class vtkISRShadowCubePass;
@@ -84,6 +85,7 @@ private:
   vtkNew<vtkISRSSAOPass> SSAO;
   vtkNew<vtkISRShadowCubePass> ShadowCube;
   vtkSmartPointer<vtkRenderPass> Steps;
+  vtkSmartPointer<vtkProp> BoxProp; ///< the cube's box as bounds (see the .cxx)
 };
 
 #endif
