@@ -39,7 +39,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 include(GNUInstallDirs)
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+# Relative, so an installed tree works wherever it is put: bin/ and lib/ find lib/, and the
+# ParaView plugin in lib/paraview-5.11/plugins/ISRViewer/ finds lib/ three levels up.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../..")
 
 # VTK comes from Debian's ParaView 5.11 (never libvtk9-dev, which conflicts with paraview-dev).
 find_package(ParaView REQUIRED)

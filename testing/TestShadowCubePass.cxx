@@ -9,6 +9,8 @@
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
 #include "vtkISRSceneReader.h"
+
+#include "vtkLight.h"
 #include "vtkISRShadowCubePass.h"
 
 #include "vtkFloatArray.h"
@@ -332,4 +334,45 @@ TEST_F(ShadowCubeImages, DemoFromThreeDirections)
   // The camera moved three times; the maps were baked once (plus once when SSAO first tagged
   // the props, which changes their modification time).
   EXPECT_LE(this->Cube->GetBakeCount(), 2);
+}
+
+TEST(ShadowCubePass, BakeLeavesTheLightingOfTheModelAlone)
+{
+  // Lights that depend on the camera (anything beyond a headlight, such as ParaView's light kit):
+  // the bake renders the model with its own cameras, and the model must afterwards be lit for
+  // the user's camera again, on the first frame after a bake and on later ones.
+  Scene scene(256, 256);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.5);
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(64);
+  sphere->Update();
+  scene.Add(sphere->GetOutput());
+  LookFromTheOpenCorner(scene.Renderer);
+  scene.Renderer->AutomaticLightCreationOff();
+  vtkNew<vtkLight> key;
+  key->SetLightTypeToCameraLight();
+  key->SetPosition(-1.0, 1.0, 1.0); // above left, in the camera's frame
+  key->SetFocalPoint(0, 0, 0);
+  scene.Renderer->AddLight(key);
+
+  const auto plain = scene.Pixels();
+  vtkNew<vtkISRShadowCubePass> cube;
+  const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
+  cube->SetBounds(bounds);
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  const int bakes = cube->GetBakeCount();
+  const auto afterBake = scene.Pixels();
+  ASSERT_GT(cube->GetBakeCount(), bakes);
+  const auto later = scene.Pixels();
+  // The sphere's centre and a point towards the key light: same brightness with and without the
+  // cube (the walls are behind the sphere there).
+  int cx, cy;
+  scene.ToDisplay(0, 0, 0, cx, cy);
+  for (const auto& frame : { afterBake, later })
+  {
+    EXPECT_NEAR(isrRenderTest::MeanRatio(frame, plain, 256, cx, cy), 1.0, 0.02);
+    EXPECT_NEAR(isrRenderTest::MeanRatio(frame, plain, 256, cx - 25, cy + 25), 1.0, 0.02);
+    EXPECT_NEAR(isrRenderTest::MeanRatio(frame, plain, 256, cx + 25, cy - 25), 1.0, 0.02);
+  }
 }

@@ -8,6 +8,7 @@ add_executable(isr
   isrBenchSSAO.cxx
   isrBenchShadowCube.cxx
   isrBenchSoak.cxx
+  isrBenchParaView.cxx
   isrConvert.cxx
   isrDemo.cxx
   isrInfo.cxx
@@ -35,3 +36,5 @@ target_link_libraries(isr PRIVATE
   VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS isr MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 install(TARGETS isr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+target_compile_definitions(isr PRIVATE ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(FILES paraview/isr_bench_paraview.py DESTINATION "${CMAKE_INSTALL_DATADIR}/isr")

@@ -35,5 +35,6 @@ int isrBenchSSAO(const isrBenchContext& context);
 int isrBenchShadowCube(const isrBenchContext& context);
 int isrBenchCutoff(const isrBenchContext& context);
 int isrBenchSoak(const isrBenchContext& context);
+int isrBenchParaView(const isrBenchContext& context);
 
 #endif

@@ -1,0 +1,116 @@
+"""`isr bench paraview`: stepping through time in ParaView, the ISR reader against .pvd/.vtp.
+
+Run by `isr bench paraview` as: pvpython isr_bench_paraview.py PLUGIN ISR WORKDIR SIZE REPEATS JSON
+Prints the suite's figures as JSON lines (or a table). Both readers feed the same render view
+(1280x720); a step is the change of the animation time up to the finished frame, as when a user
+plays the series. Every step of the series is played REPEATS times after one warm-up pass; the
+median over all steps is reported.
+"""
+import json
+import os
+import subprocess
+import sys
+import time
+
+from paraview.simple import *
+
+PLUGIN, ISR, WORKDIR, SIZE, REPEATS, AS_JSON = sys.argv[1:7]
+REPEATS = int(REPEATS)
+AS_JSON = AS_JSON == "1"
+LoadPlugin(PLUGIN, remote=False, ns=globals())
+
+
+def report(metric, value, unit):
+    if AS_JSON:
+        print(json.dumps({"suite": "paraview", "metric": metric, "value": value, "unit": unit}), flush=True)
+    else:
+        print("%-12s%-28s%14.3f %s" % ("paraview", metric, value, unit), flush=True)
+
+
+def median(values):
+    values = sorted(values)
+    return values[len(values) // 2]
+
+
+demo = os.path.join(WORKDIR, "demo")
+subprocess.run([ISR, "demo", demo, "--size", SIZE, "--timesteps", "20"], check=True, stdout=subprocess.DEVNULL)
+scene_path = os.path.join(demo, "scene.isr")
+with open(scene_path) as f:
+    scene = json.load(f)
+elements = [e["name"] if isinstance(e, dict) else e for e in scene["elements"]]
+times = [t["time"] for t in scene["timesteps"]]
+
+# The same meshes as .vtp series, one .pvd per element (what a ParaView user has today).
+writer_source = ISRSceneReader(FileName=scene_path)
+writer_source.UpdatePipelineInformation()
+series = []
+for element in elements:
+    writer_source.Elements = [element]
+    surface = ExtractSurface(Input=MergeBlocks(Input=writer_source))
+    path = os.path.join(WORKDIR, "pvd", element + ".pvd")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    SaveData(path, proxy=surface, WriteTimeSteps=1)
+    series.append(path)
+    Delete(surface)
+writer_source.Elements = elements
+
+view = CreateView("RenderView")
+view.ViewSize = [1280, 720]
+view.OrientationAxesVisibility = 0
+animation = GetAnimationScene()
+
+
+def fixed_camera():
+    """The same camera for both readers: the frame time depends on the pixels covered."""
+    view.CameraFocalPoint = [0.0, 0.0, 8.0]
+    view.CameraPosition = [6.0, -28.0, 12.0]
+    view.CameraViewUp = [1.0, 0.0, 0.0]
+    view.CameraViewAngle = 30.0
+
+
+def play(sources):
+    for source in sources:
+        Show(source, view)
+    fixed_camera()
+    animation.UpdateAnimationUsingDataTimeSteps()
+    steps = []
+    for repeat in range(REPEATS + 1):
+        for t in times:
+            start = time.perf_counter()
+            animation.AnimationTime = t
+            Render(view)
+            elapsed = 1000.0 * (time.perf_counter() - start)
+            if repeat > 0:
+                steps.append(elapsed)
+    for source in sources:
+        Hide(source, view)
+    return median(steps)
+
+
+def read_only(sources):
+    """The readers alone (no representation, no render): one UpdatePipeline per step."""
+    steps = []
+    for repeat in range(REPEATS + 1):
+        for t in times:
+            start = time.perf_counter()
+            for source in sources:
+                source.UpdatePipeline(t)
+            if repeat > 0:
+                steps.append(1000.0 * (time.perf_counter() - start))
+    return median(steps)
+
+
+isr_reader = ISRSceneReader(FileName=scene_path)
+isr_reader.Prefetch = 1
+isr_ms = play([isr_reader])
+isr_read_ms = read_only([isr_reader])
+Delete(isr_reader)
+pvd_readers = [PVDReader(FileName=path) for path in series]
+pvd_ms = play(pvd_readers)
+pvd_read_ms = read_only(pvd_readers)
+report("step_ms_isr", isr_ms, "ms")
+report("step_ms_pvd", pvd_ms, "ms")
+report("speedup_vs_pvd", pvd_ms / isr_ms, "x")
+report("read_ms_isr", isr_read_ms, "ms")
+report("read_ms_pvd", pvd_read_ms, "ms")
+report("read_speedup_vs_pvd", pvd_read_ms / isr_read_ms, "x")
