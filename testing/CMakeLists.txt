@@ -63,9 +63,9 @@ target_compile_definitions(isrRenderTests PRIVATE
 gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
 # isr-viewer's command line, headless screenshots against baselines.
-add_executable(isrViewerCliTests TestViewerCli.cxx)
+add_executable(isrViewerCliTests TestViewerCli.cxx TestViewOptions.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE
-  ISR::Core VTK::CommonCore VTK::CommonDataModel VTK::IOImage GTest::gtest_main)
+  ISR::Core ISR::View VTK::CommonCore VTK::CommonDataModel VTK::IOImage GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
   ISR_VIEWER_EXECUTABLE="$<TARGET_FILE:isr-viewer>" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"

@@ -1,0 +1,120 @@
+// The option table every front end shares, and the frame-time statistics of the overlay.
+#include "vtkISRFrameTimes.h"
+#include "vtkISRViewOptions.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <vector>
+
+namespace
+{
+std::string Parse(vtkISRViewOptions& options, std::vector<const char*> arguments)
+{
+  arguments.insert(arguments.begin(), "isr-viewer");
+  return options.Parse(static_cast<int>(arguments.size()), arguments.data());
+}
+}
+
+TEST(ViewOptions, ParsesTheHeadlessCommandLine)
+{
+  vtkISRViewOptions o;
+  ASSERT_EQ(
+    Parse(o, { "scene.isr", "--timestep", "-1", "--variant", "clipped", "--attribute", "wss", "--colormap",
+               "viridis", "--scale", "log", "--cutoff", "0.5,3", "--ssao", "--shadow-cube", "--camera",
+               "30,-15,1.5", "--size=640x360", "--screenshot", "out.png" }),
+    "");
+  EXPECT_EQ(o.Scene, "scene.isr");
+  EXPECT_EQ(o.TimeStep, -1);
+  EXPECT_EQ(o.Variant, "clipped");
+  EXPECT_EQ(o.Attribute, "wss");
+  EXPECT_EQ(o.ColorMap, "viridis");
+  EXPECT_EQ(o.Scale, "log");
+  EXPECT_TRUE(o.HasCutoff);
+  EXPECT_EQ(o.Cutoff[0], 0.5);
+  EXPECT_EQ(o.Cutoff[1], 3.0);
+  EXPECT_TRUE(o.SSAO);
+  EXPECT_TRUE(o.ShadowCube);
+  EXPECT_TRUE(o.HasCamera);
+  EXPECT_EQ(o.Camera[1], -15.0);
+  EXPECT_EQ(o.Size[0], 640);
+  EXPECT_EQ(o.Size[1], 360);
+  EXPECT_EQ(o.Screenshot, "out.png");
+}
+
+TEST(ViewOptions, RangeImpliesManualMode)
+{
+  vtkISRViewOptions o;
+  ASSERT_EQ(Parse(o, { "--range", "1,4" }), "");
+  EXPECT_EQ(o.RangeMode, "manual");
+  EXPECT_TRUE(o.HasRange);
+}
+
+TEST(ViewOptions, RejectsBadValuesNamingTheOption)
+{
+  for (const auto& [arguments, expected] : std::vector<std::pair<std::vector<const char*>, std::string>>{
+         { { "--size", "0x10" }, "--size" }, { { "--cutoff", "nan,1" }, "--cutoff" },
+         { { "--camera", "1,2,0" }, "--camera" }, { { "--io-threads", "0" }, "--io-threads" },
+         { { "--cache-budget", "-5" }, "--cache-budget" }, { { "--ssao=maybe" }, "--ssao" },
+         { { "--timestep", "1e3" }, "--timestep" }, { { "--nope" }, "unknown option" } })
+  {
+    vtkISRViewOptions o;
+    const std::string error = Parse(o, arguments);
+    EXPECT_NE(error.find(expected), std::string::npos) << error;
+  }
+}
+
+TEST(ViewOptions, SettingsRoundTripThroughText)
+{
+  // What QSettings stores is Format(); reading it back with Set() must give the same option.
+  vtkISRViewOptions changed;
+  ASSERT_EQ(Parse(changed, { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3",
+                             "--upload-budget", "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25",
+                             "--ssao-kernel-size", "64", "--ssao-intensity", "1.5", "--ssao-blur", "3",
+                             "--ssao", "--shadow-cube", "--frame-times=false" }),
+    "");
+  std::set<std::string> names;
+  int settings = 0;
+  for (const auto& option : vtkISRViewOptions::Table())
+  {
+    EXPECT_TRUE(names.insert(option.Name).second) << "duplicate option " << option.Name;
+    if (!option.Setting)
+      continue;
+    ++settings;
+    vtkISRViewOptions restored;
+    EXPECT_EQ(restored.Set(option.Name, changed.Get(option.Name)), "") << option.Name;
+    EXPECT_EQ(restored.Get(option.Name), changed.Get(option.Name)) << option.Name;
+    EXPECT_NE(vtkISRViewOptions().Get(option.Name), changed.Get(option.Name))
+      << option.Name << " was not changed";
+    EXPECT_NE(vtkISRViewOptions::Usage("isr-viewer").find("--" + option.Name), std::string::npos);
+  }
+  EXPECT_GE(settings, 10);
+}
+
+TEST(FrameTimes, PercentilesAreNearestRank)
+{
+  vtkISRFrameTimes times(1000);
+  EXPECT_EQ(times.GetPercentile(50), 0.0);
+  for (int i = 100; i >= 1; --i)
+    times.Add(i);
+  EXPECT_EQ(times.GetPercentile(50), 50.0);
+  EXPECT_EQ(times.GetPercentile(99), 99.0);
+  EXPECT_EQ(times.GetPercentile(100), 100.0);
+  EXPECT_EQ(times.GetPercentile(0), 1.0);
+  EXPECT_EQ(times.GetMaximum(), 100.0);
+  EXPECT_EQ(times.GetLast(), 1.0);
+}
+
+TEST(FrameTimes, TheWindowKeepsTheLatestFramesAndIgnoresNonsense)
+{
+  vtkISRFrameTimes times(4);
+  for (double ms : { 100.0, 100.0, 100.0, 100.0, 1.0, 2.0, 3.0, 4.0 })
+    times.Add(ms);
+  times.Add(std::nan(""));
+  times.Add(-5.0);
+  EXPECT_EQ(times.GetCount(), 4u);
+  EXPECT_EQ(times.GetMaximum(), 4.0);
+  EXPECT_EQ(times.GetLast(), 4.0);
+  EXPECT_NE(times.Summary().find("p99 4.0"), std::string::npos) << times.Summary();
+}
