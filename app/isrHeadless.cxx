@@ -2,15 +2,12 @@
 
 #include "vtkISRDemoScene.h"
 #include "vtkISRSceneView.h"
+#include "vtkISRScreenshot.h"
 #include "vtkISRViewOptions.h"
 
-#include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
-#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -62,19 +59,7 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
         text += (text.empty() ? "" : "\n") + error;
       throw std::runtime_error(text);
     }
-    // The frame as rendered: a window-to-image filter would render again without the passes.
-    const int* size = window->GetSize();
-    vtkNew<vtkUnsignedCharArray> pixels;
-    window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(size[0], size[1], 1);
-    pixels->SetNumberOfComponents(3);
-    image->GetPointData()->SetScalars(pixels);
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputData(image);
-    writer->SetFileName(options.Screenshot.c_str());
-    writer->Write();
-    if (writer->GetErrorCode() != 0 || !std::filesystem::exists(output))
+    if (!vtkISRScreenshot::WritePNG(window, options.Screenshot))
       throw std::runtime_error(options.Screenshot + ": cannot write the PNG");
     return 0;
   }

@@ -8,20 +8,17 @@
 #include "vtkISRSSAOPass.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneView.h"
+#include "vtkISRScreenshot.h"
 #include "vtkISRShadowCubePass.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkCallbackCommand.h"
 #include "vtkGenericOpenGLRenderWindow.h"
-#include "vtkImageData.h"
-#include "vtkPNGWriter.h"
-#include "vtkPointData.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkTimerLog.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -432,19 +429,8 @@ void isrMainWindow::SaveScreenshot(const QString& requested)
       tr("PNG images (*.png)"));
   if (path.isEmpty())
     return;
-  this->Render();
-  const int* size = this->Window->GetSize();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  this->Window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels.GetPointer(), 0);
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(size[0], size[1], 1);
-  pixels->SetNumberOfComponents(3);
-  image->GetPointData()->SetScalars(pixels);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(path.toStdString().c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
+  this->SceneView->Update();
+  if (!vtkISRScreenshot::WritePNG(this->Window, path.toStdString()))
     QMessageBox::critical(this, tr("Cannot save the screenshot"), tr("%1: cannot write the PNG").arg(path));
   else
     this->statusBar()->showMessage(tr("Saved %1").arg(path), 5000);

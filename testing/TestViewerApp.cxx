@@ -4,9 +4,9 @@
 #include "isrRangeSlider.h"
 
 #include "vtkISRInteractorStyle.h"
+#include "vtkISRSSAOPass.h"
 #include "vtkISRSceneReader.h"
 #include "vtkISRSceneView.h"
-#include "vtkISRSSAOPass.h"
 #include "vtkISRShadowCubePass.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -27,10 +27,11 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QImage>
 #include <QMessageBox>
 #include <QMouseEvent>
-#include <QSlider>
 #include <QSettings>
+#include <QSlider>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -446,6 +447,22 @@ private slots:
     QCOMPARE(view->GetNumberOfTimeSteps(), 20);
     this->RenderNow();
     QVERIFY(view->GetErrors().empty());
+  }
+
+  void screenshotWritesTheRenderArea()
+  {
+    const QString path = this->Scratch.filePath("window.png");
+    this->Window->SaveScreenshot(path);
+    QImage image(path);
+    QVERIFY2(!image.isNull(), "no PNG written");
+    const double ratio = this->Widget()->devicePixelRatioF();
+    QCOMPARE(image.width(), static_cast<int>(this->Widget()->width() * ratio));
+    QCOMPARE(image.height(), static_cast<int>(this->Widget()->height() * ratio));
+    int coloured = 0;
+    for (int y = 0; y < image.height(); y += 4)
+      for (int x = 0; x < image.width(); x += 4)
+        coloured += qGray(image.pixel(x, y)) < 235 ? 1 : 0;
+    QVERIFY2(coloured > image.width() * image.height() / 16 / 10, "the screenshot is empty");
   }
 
   void settingsPersistUnderTheOptionNames()

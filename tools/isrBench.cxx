@@ -1,5 +1,8 @@
 #include "isrBench.h"
 
+#include "vtkISRDemoScene.h"
+#include "vtkISRScene.h"
+
 #include "isrArguments.h"
 #include "isrCommands.h"
 
@@ -45,6 +48,31 @@ double isrMedianMs(int repeats, const std::function<void()>& run)
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
+}
+
+std::string isrBenchDemo(const isrBenchContext& context, int steps, const char* fallbackSize, bool proxies)
+{
+  vtkISRDemoScene::Options options;
+  options.TimeSteps = steps;
+  options.Proxies = proxies;
+  const std::string size = context.Size.empty() ? fallbackSize : context.Size;
+  if (!vtkISRDemoScene::ParseSize(size, options.MeshSize))
+    throw std::runtime_error("--size: \"" + size + "\" is not small, medium or large");
+  return vtkISRDemoScene::Generate(context.WorkDirectory + "/demo", options);
+}
+
+double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step)
+{
+  double bytes = 0;
+  for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+  {
+    const auto& l = scene.GetLimits(variant, e, step);
+    bytes += 256 + 12.0 * l.Triangles + 24.0 * l.Vertices;
+    for (int a = 0; a < static_cast<int>(scene.Attributes.size()); ++a)
+      if (scene.ElementHasAttribute(e, a))
+        bytes += 256 + 4.0 * l.Vertices;
+  }
+  return bytes;
 }
 
 int isrBench(int argc, char** argv)

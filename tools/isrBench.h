@@ -26,6 +26,13 @@ struct isrBenchContext
     const std::string& suite, const std::string& metric, double value, const std::string& unit) const;
 };
 
+class vtkISRScene;
+
+/// The demo scene of a suite: `steps` time steps of --size (or `fallbackSize`) in the work folder.
+std::string isrBenchDemo(const isrBenchContext& context, int steps, const char* fallbackSize, bool proxies);
+/// What one time step of a variant costs the cache: every mesh and every attribute file.
+double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step);
+
 /// Median wall time in milliseconds of `repeats` runs of `run` (after one warm-up run).
 double isrMedianMs(int repeats, const std::function<void()>& run);
 

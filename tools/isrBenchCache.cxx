@@ -122,19 +122,10 @@ int isrBenchCache(const isrBenchContext& context)
   context.Report(suite, "open_ms_1000_steps", openMs, "ms");
   context.Report(suite, "mesh_files_opened_on_open", static_cast<double>(opened), "files");
 
-  vtkISRDemoScene::Options options;
-  options.TimeSteps = 16;
-  if (!vtkISRDemoScene::ParseSize(context.Size.empty() ? "medium" : context.Size, options.MeshSize))
-    throw std::runtime_error("--size: \"" + context.Size + "\" is not small, medium or large");
-  const std::string scenePath = vtkISRDemoScene::Generate(context.WorkDirectory + "/demo", options);
+  const std::string scenePath = isrBenchDemo(context, 16, "medium", true);
   // A budget of about six time steps of the full variant: eviction happens, the window still fits.
   const vtkISRScene scene = vtkISRScene::Load(scenePath);
-  double stepBytes = 0;
-  for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
-  {
-    const auto& l = scene.GetLimits(0, e, 0);
-    stepBytes += 256 + 12.0 * l.Triangles + 24.0 * l.Vertices + (e == 1 ? 2 * (256 + 4.0 * l.Vertices) : 0);
-  }
+  const double stepBytes = isrBenchStepBytes(scene, 0, 0);
   const double budgetMB = 6.5 * stepBytes / (1024 * 1024);
   const double throttleMB = 200.0;
   const SteppingResult with = StepThrough(scenePath, true, budgetMB, throttleMB);

@@ -40,20 +40,11 @@ int isrBenchSoak(const isrBenchContext& context)
   // A frame every so many changes: the mappers and the GPU see the data, at a cost that keeps
   // 10,000 changes within minutes on a software renderer.
   const int renderEvery = 10;
-  vtkISRDemoScene::Options options;
-  options.TimeSteps = 20;
-  if (!vtkISRDemoScene::ParseSize(context.Size.empty() ? "medium" : context.Size, options.MeshSize))
-    throw std::runtime_error("--size: \"" + context.Size + "\" is not small, medium or large");
-  const std::string path = vtkISRDemoScene::Generate(context.WorkDirectory + "/demo", options);
-
+  const int steps = 20;
+  const std::string path = isrBenchDemo(context, steps, "medium", true);
   // About three time steps of one variant with its attributes: most changes evict.
   const vtkISRScene scene = vtkISRScene::Load(path);
-  double stepBytes = 0;
-  for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
-  {
-    const auto& l = scene.GetLimits(0, e, options.TimeSteps - 1);
-    stepBytes += 256 + 12.0 * l.Triangles + 24.0 * l.Vertices + 2 * (256 + 4.0 * l.Vertices);
-  }
+  const double stepBytes = isrBenchStepBytes(scene, 0, steps - 1);
   const double budgetMB = 3.0 * stepBytes / (1024 * 1024);
 
   vtkNew<vtkRenderWindow> window;
@@ -72,7 +63,6 @@ int isrBenchSoak(const isrBenchContext& context)
   auto below = [&](int n) { return static_cast<int>(random.Next() % static_cast<std::uint64_t>(n)); };
   const std::vector<std::string> variants = view->GetVariants();
   const std::vector<std::string> attributes = view->GetAttributes();
-  const int steps = view->GetNumberOfTimeSteps();
   const int elements = view->GetNumberOfElements();
   std::size_t errors = 0;
   double peakRatio = 0.0, warmRss = 0.0;

@@ -2,6 +2,7 @@ set(classes
   vtkISRFrameTimes
   vtkISRInteractorStyle
   vtkISRSceneView
+  vtkISRScreenshot
   vtkISRViewOptions)
 
 vtk_module_add_module(ISR::View
