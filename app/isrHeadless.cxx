@@ -48,6 +48,10 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
     vtkNew<vtkISRSceneView> view;
     view->SetRenderer(renderer);
     view->SetReaderSettings(options.CacheBudgetMB, 0, options.IOThreads);
+    for (const auto& warning : view->GetColorMapWarnings())
+      std::cerr << "isr-viewer: warning: " << warning << "\n";
+    for (const auto& file : options.ColorMapFiles)
+      view->LoadColorMapFile(file);
     view->Open(options.Scene.empty() ? DemoScene() : options.Scene);
     view->Apply(options);
     view->Update();

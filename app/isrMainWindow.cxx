@@ -67,6 +67,20 @@ isrMainWindow::isrMainWindow(const vtkISRViewOptions& options, QWidget* parent)
   this->Window->AddRenderer(this->Renderer);
   this->Window->GetInteractor()->SetInteractorStyle(this->Style);
   this->SceneView->SetRenderer(this->Renderer);
+  for (const auto& warning : this->SceneView->GetColorMapWarnings())
+    qWarning("isr-viewer: %s", warning.c_str());
+  for (const auto& file : this->Options.ColorMapFiles)
+  {
+    try
+    {
+      this->SceneView->LoadColorMapFile(file);
+    }
+    catch (const std::exception& error)
+    {
+      this->Error = QString::fromStdString(error.what());
+      qWarning("isr-viewer: %s", error.what());
+    }
+  }
   this->Style->SetResetView([this] { this->SceneView->ResetCamera(); });
   this->Style->SetViewAlongAxis(
     [this](int axis, bool positive) { this->SceneView->ViewAlongAxis(axis, positive); });

@@ -32,6 +32,8 @@ int main(int argc, char* argv[])
   QApplication::setOrganizationName("isr-viewer");
   QApplication::setApplicationName("isr-viewer");
   isrMainWindow window(options);
+  if (!window.LastError().isEmpty())
+    return 1; // a bad --colormap-file, already reported
   window.show();
   if (!window.OpenScene(options.Scene.empty() ? QString() : QString::fromStdString(options.Scene)))
     return 1;

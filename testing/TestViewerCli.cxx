@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 namespace
 {
@@ -315,4 +316,34 @@ TEST(BenchSoak, ShortSoakStaysInsideTheBudgetWithoutErrors)
   const double peak = figure("peak_resident_over_budget");
   EXPECT_GT(peak, 0.3);
   EXPECT_LE(peak, 1.0);
+}
+
+TEST_F(ViewerCli, ColormapFilesFromTheCommandLine)
+{
+  const std::string maps = Scratch->Path + "/maps.json";
+  {
+    std::ofstream out(maps);
+    out << R"({"colormaps": [{"name": "black-red", "points": [[0, 0, 0, 0], [1, 1, 0, 0]]}]})";
+  }
+  const std::string bad = Scratch->Path + "/bad.json";
+  {
+    std::ofstream out(bad);
+    out << R"({"colormaps": [{"name": "broken", "points": [[0, 0, 0]]}]})";
+  }
+  auto shot = [&](const std::vector<std::string>& extra, const std::string& name)
+  {
+    std::vector<std::string> arguments = { Scene, "--variant", "clipped", "--timestep", "-1", "--attribute",
+      "wss", "--size", "160x90", "--screenshot", Scratch->Path + "/" + name + ".png" };
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return Viewer(arguments);
+  };
+  const auto mine = shot({ "--colormap-file", maps, "--colormap", "black-red" }, "black-red");
+  ASSERT_EQ(mine.ExitCode, 0) << mine.Output;
+  ASSERT_EQ(shot({ "--colormap", "viridis" }, "viridis").ExitCode, 0);
+  EXPECT_GT(Compare(Scratch->Path + "/black-red.png", Scratch->Path + "/viridis.png").FractionAbove24, 0.05);
+  // Without the file the name is unknown; a bad file is refused naming it.
+  EXPECT_NE(shot({ "--colormap", "black-red" }, "unknown").ExitCode, 0);
+  const auto broken = shot({ "--colormap-file", bad }, "broken");
+  EXPECT_EQ(broken.ExitCode, 1);
+  EXPECT_NE(broken.Output.find(bad), std::string::npos) << broken.Output;
 }

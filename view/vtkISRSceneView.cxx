@@ -92,6 +92,7 @@ struct vtkISRSceneView::Internals
   int TimeStep = 0;
 
   vtkISRColorMaps::Registry Registry;
+  std::vector<std::string> ColorMapWarnings;
   std::string Attribute;
   std::string ColorMap = "cool-to-warm";
   std::string Scale = "linear";
@@ -320,6 +321,8 @@ struct vtkISRSceneView::Internals
 vtkISRSceneView::vtkISRSceneView()
   : Internal(new Internals)
 {
+  this->Internal->Registry.LoadDirectory(
+    vtkISRColorMaps::Registry::UserDirectory(), this->Internal->ColorMapWarnings);
   this->Internal->ErrorObserver->SetCallback(CollectError);
   this->Internal->ErrorObserver->SetClientData(&this->Internal->Errors);
   this->Internal->ClippingObserver->SetCallback(Internals::ResetClipping);
@@ -683,6 +686,16 @@ bool vtkISRSceneView::HasCutoff() const
 const vtkISRColorMaps::Registry& vtkISRSceneView::GetRegistry() const
 {
   return this->Internal->Registry;
+}
+
+void vtkISRSceneView::LoadColorMapFile(const std::string& path)
+{
+  this->Internal->Registry.LoadFile(path);
+}
+
+const std::vector<std::string>& vtkISRSceneView::GetColorMapWarnings() const
+{
+  return this->Internal->ColorMapWarnings;
 }
 
 void vtkISRSceneView::SetScalarBarVisible(bool visible)

@@ -118,6 +118,11 @@ public:
   std::array<double, 2> GetCutoff() const;
   bool HasCutoff() const;
   const vtkISRColorMaps::Registry& GetRegistry() const;
+  /// Adds the colormaps and scales of a JSON file (docs/colormaps.md); throws naming the file.
+  void LoadColorMapFile(const std::string& path);
+  /// The user's colormap folder (vtkISRColorMaps::Registry::UserDirectory) is read on
+  /// construction; its bad files are reported here (one message each) and skipped.
+  const std::vector<std::string>& GetColorMapWarnings() const;
   /// A scalar bar for the mapped attribute (default on).
   void SetScalarBarVisible(bool visible);
   ///@}

@@ -135,6 +135,22 @@ std::vector<Options::Option> MakeTable()
   table.push_back(Text("variant", "NAME", "variant to show (default: the scene's first)", &Options::Variant));
   table.push_back(Text("attribute", "NAME", "attribute to colour by", &Options::Attribute));
   table.push_back(Text("colormap", "NAME", "colormap (isr colormaps lists them)", &Options::ColorMap));
+  table.push_back(
+    { "colormap-file", "FILE.json", "more colormaps and scales (docs/colormaps.md; repeatable)", false,
+      [](Options& o, const std::string& v) -> std::string
+      {
+        if (v.empty())
+          return "--colormap-file needs a file name";
+        o.ColorMapFiles.push_back(v);
+        return "";
+      },
+      [](const Options& o)
+      {
+        std::string text;
+        for (const auto& file : o.ColorMapFiles)
+          text += (text.empty() ? "" : ",") + file;
+        return text;
+      } });
   table.push_back(Text("scale", "NAME", "colour scale: linear, log, sqrt, symlog, power", &Options::Scale));
   table.push_back({ "range-mode", "MODE", "colour range: series, current or manual", false,
     [](Options& o, const std::string& v) -> std::string

@@ -26,8 +26,9 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   std::string Attribute; ///< empty: no colour mapping
   std::string ColorMap = "cool-to-warm";
   std::string Scale = "linear";
-  std::string RangeMode = "series"; ///< series, current or manual
-  bool HasRange = false;            ///< --range LO,HI (implies manual)
+  std::vector<std::string> ColorMapFiles; ///< --colormap-file, repeatable
+  std::string RangeMode = "series";       ///< series, current or manual
+  bool HasRange = false;                  ///< --range LO,HI (implies manual)
   std::array<double, 2> Range{ { 0.0, 1.0 } };
   bool HasCutoff = false;
   std::array<double, 2> Cutoff{ { 0.0, 0.0 } };
