@@ -85,7 +85,7 @@ foreach(test_function
     loadsTheDemoScene sliderChangesTheTimeStep togglesChangeThePipeline grabKeepsThePointUnderTheCursor
     grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
     pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
-    screenshotWritesTheRenderArea settingsPersistUnderTheOptionNames)
+    droppingASceneFileOpensIt screenshotWritesTheRenderArea settingsPersistUnderTheOptionNames)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
   set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 endforeach()

@@ -27,8 +27,11 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QImage>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QSettings>
 #include <QSlider>
@@ -37,6 +40,7 @@
 #include <QTest>
 #include <QTimer>
 #include <QTreeWidget>
+#include <QUrl>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -447,6 +451,33 @@ private slots:
     QCOMPARE(view->GetNumberOfTimeSteps(), 20);
     this->RenderNow();
     QVERIFY(view->GetErrors().empty());
+  }
+
+  void droppingASceneFileOpensIt()
+  {
+    namespace fs = std::filesystem;
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    const std::string previous = view->GetFileName();
+    const fs::path copy = this->Scratch.filePath("dropped").toStdString();
+    fs::copy(fs::path(previous).parent_path(), copy, fs::copy_options::recursive);
+    const QString dropped = QString::fromStdString((copy / "scene.isr").string());
+    QMimeData mime;
+    mime.setUrls({ QUrl::fromLocalFile(dropped) });
+    const QPoint where = this->Window->rect().center();
+    QDragEnterEvent enter(where, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(this->Window.get(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(where, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(this->Window.get(), &drop);
+    QCOMPARE(QString::fromStdString(view->GetFileName()), dropped);
+    // Other files are not accepted.
+    QMimeData text;
+    text.setUrls({ QUrl::fromLocalFile(this->Scratch.filePath("notes.txt")) });
+    QDragEnterEvent refused(where, Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    refused.ignore();
+    QApplication::sendEvent(this->Window.get(), &refused);
+    QVERIFY(!refused.isAccepted());
+    QVERIFY(this->Window->OpenScene(QString::fromStdString(previous), false));
   }
 
   void screenshotWritesTheRenderArea()
