@@ -8,6 +8,7 @@
 #include "vtkISRZeroCopy.h"
 
 #include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
 #include "vtkDataArraySelection.h"
 #include "vtkDataAssembly.h"
 #include "vtkDoubleArray.h"
@@ -19,6 +20,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -436,10 +438,20 @@ int vtkISRSceneReader::RequestData(
       auto previous = in.Blocks.find(e);
       if (previous != in.Blocks.end() && previous->second.first == source)
         blocks[i] = previous->second.second;
-      else if (whole)
-        blocks[i] = vtkISRZeroCopy::MakePolyData(meshPin.GetFile(), files);
       else
-        blocks[i] = vtkISRZeroCopy::MakePolyDataSubset(meshPin.GetFile(), files, first, count);
+      {
+        blocks[i] = whole ? vtkISRZeroCopy::MakePolyData(meshPin.GetFile(), files)
+                          : vtkISRZeroCopy::MakePolyDataSubset(meshPin.GetFile(), files, first, count);
+        // The first selected attribute is the active scalars: ParaView (and any VTK mapper
+        // with scalar visibility) colours by it without being told.
+        vtkPointData* point = blocks[i]->GetPointData();
+        for (int k = 0; k < point->GetNumberOfArrays(); ++k)
+          if (point->GetArray(k) != point->GetNormals())
+          {
+            point->SetActiveScalars(point->GetArray(k)->GetName());
+            break;
+          }
+      }
       in.Blocks[e] = { source, blocks[i] };
       pins.push_back(std::move(meshPin));
       for (auto& pin : attributePins)

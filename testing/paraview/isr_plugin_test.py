@@ -175,6 +175,11 @@ def case_reader():
     info = bin_reader.GetDataInformation()
     check(info.GetNumberOfPoints() == document["limits"]["full"]["lumen"][0]["vertices"], "BIN reader points")
 
+    # Coloured by the first selected attribute without being told (its active scalars).
+    colored = Show(reader)
+    check(colored.ColorArrayName[1] == "wss", "shown coloured by %s, not wss" % (colored.ColorArrayName,))
+    Hide(reader)
+
     # The presets.
     presets = servermanager.vtkSMTransferFunctionPresets.GetInstance()
     for name in ["ISR cool-to-warm", "ISR viridis"]:
