@@ -95,24 +95,31 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   find_program(ISR_PVPYTHON pvpython REQUIRED)
   find_program(ISR_PVBATCH pvbatch REQUIRED)
   find_program(ISR_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+  # Each case gets an X server of its own: pvbatch ranks and a pvserver started by the test lost
+  # their connection to the shared one now and then (see the note in docs/architecture.md).
+  find_program(ISR_XVFB_RUN xvfb-run REQUIRED)
+  set(own_display "${ISR_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
   set(plugin_file "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ISRViewer/ISRViewer.so")
   set(plugin_script "${CMAKE_CURRENT_SOURCE_DIR}/paraview/isr_plugin_test.py")
   set(plugin_work "${CMAKE_BINARY_DIR}/Testing/paraview")
   set(plugin_arguments "${plugin_file}" "$<TARGET_FILE:isr>" "${plugin_work}" "${CMAKE_CURRENT_SOURCE_DIR}/baselines")
   # OpenMPI refuses root without the two variables (CI runs as root).
   set(plugin_environment "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-  foreach(case reader images client-server pvd serial-reference)
-    add_test(NAME ParaView.${case} COMMAND "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case} ${plugin_arguments})
+  foreach(case reader images client-server serial-reference)
+    add_test(NAME ParaView.${case}
+      COMMAND ${own_display} "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case} ${plugin_arguments})
   endforeach()
+  # Only the .pvd case reads VTK XML files, through Debian's Expat: the same fix as our
+  # executables (docs/architecture.md), preloaded into pvpython only (not into Xvfb, pvserver or
+  # pvbatch, which then lose or crash their X connection).
+  add_test(NAME ParaView.pvd
+    COMMAND ${own_display} env "LD_PRELOAD=$<TARGET_FILE:isrExpatFix>" "${ISR_PVPYTHON}" --dr "${plugin_script}" pvd
+      ${plugin_arguments})
   add_test(NAME ParaView.parallel
-    COMMAND "${ISR_MPIEXEC}" -n 2 "${ISR_PVBATCH}" --dr "${plugin_script}" parallel ${plugin_arguments})
+    COMMAND ${own_display} "${ISR_MPIEXEC}" -n 2 "${ISR_PVBATCH}" --dr "${plugin_script}" parallel ${plugin_arguments})
   set_tests_properties(ParaView.reader ParaView.images ParaView.client-server ParaView.pvd
     ParaView.serial-reference ParaView.parallel PROPERTIES
     ENVIRONMENT "${plugin_environment}" RUN_SERIAL TRUE TIMEOUT 300)
-  # Only the .pvd case reads VTK XML files, through Debian's Expat: the same fix as our
-  # executables (docs/architecture.md). Preloaded only there: pvserver and pvbatch children
-  # started under it lose their X connection.
-  set_property(TEST ParaView.pvd APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:isrExpatFix>")
   set_tests_properties(ParaView.serial-reference PROPERTIES FIXTURES_SETUP isr_paraview_serial)
   set_tests_properties(ParaView.parallel PROPERTIES FIXTURES_REQUIRED isr_paraview_serial)
 endif()

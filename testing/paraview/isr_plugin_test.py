@@ -291,7 +291,8 @@ def case_client_server():
                 break
             time.sleep(0.2)
         check("Accepting connection" in open(log_path).read(), "pvserver did not start:\n" + open(log_path).read())
-        connection = Connect("localhost", port, timeout=30)
+        # An address, not "localhost": a minimal system may resolve that name to nothing or to ::1.
+        connection = Connect("127.0.0.1", port, timeout=30)
         check(connection is not None, "could not connect to pvserver on port %d" % port)
         LoadPlugin(PLUGIN, remote=True, ns=globals())
         LoadPlugin(PLUGIN, remote=False, ns=globals())

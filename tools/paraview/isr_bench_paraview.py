@@ -1,10 +1,10 @@
 """`isr bench paraview`: stepping through time in ParaView, the ISR reader against .pvd/.vtp.
 
 Run by `isr bench paraview` as: pvpython isr_bench_paraview.py PLUGIN ISR WORKDIR SIZE REPEATS JSON
-Prints the suite's figures as JSON lines (or a table). Both readers feed the same render view
-(1280x720); a step is the change of the animation time up to the finished frame, as when a user
-plays the series. Every step of the series is played REPEATS times after one warm-up pass; the
-median over all steps is reported.
+Prints the suite's figures as JSON lines (or a table). Each reader feeds a render view of its
+own (1280x720, the same camera); a step is the change of the animation time up to the finished
+frame, as when a user plays the series. After one warm-up pass each, the two are played in turn
+REPEATS times; the median over all steps is reported.
 """
 import json
 import os
@@ -54,60 +54,69 @@ for element in elements:
     Delete(surface)
 writer_source.Elements = elements
 
-view = CreateView("RenderView")
-view.ViewSize = [1280, 720]
-view.OrientationAxesVisibility = 0
-animation = GetAnimationScene()
-
-
-def fixed_camera():
-    """The same camera for both readers: the frame time depends on the pixels covered."""
+def make_view():
+    view = CreateView("RenderView")
+    view.ViewSize = [1280, 720]
+    view.OrientationAxesVisibility = 0
+    # The same camera for both readers: the frame time depends on the pixels covered.
     view.CameraFocalPoint = [0.0, 0.0, 8.0]
     view.CameraPosition = [6.0, -28.0, 12.0]
     view.CameraViewUp = [1.0, 0.0, 0.0]
     view.CameraViewAngle = 30.0
+    return view
 
 
-def play(sources):
-    for source in sources:
-        Show(source, view)
-    fixed_camera()
-    animation.UpdateAnimationUsingDataTimeSteps()
-    steps = []
-    for repeat in range(REPEATS + 1):
-        for t in times:
-            start = time.perf_counter()
-            animation.AnimationTime = t
-            Render(view)
-            elapsed = 1000.0 * (time.perf_counter() - start)
-            if repeat > 0:
-                steps.append(elapsed)
-    for source in sources:
-        Hide(source, view)
-    return median(steps)
-
-
-def read_only(sources):
-    """The readers alone (no representation, no render): one UpdatePipeline per step."""
-    steps = []
-    for repeat in range(REPEATS + 1):
-        for t in times:
-            start = time.perf_counter()
-            for source in sources:
-                source.UpdatePipeline(t)
-            if repeat > 0:
-                steps.append(1000.0 * (time.perf_counter() - start))
-    return median(steps)
-
-
+animation = GetAnimationScene()
 isr_reader = ISRSceneReader(FileName=scene_path)
 isr_reader.Prefetch = 1
-isr_ms = play([isr_reader])
-isr_read_ms = read_only([isr_reader])
-Delete(isr_reader)
 pvd_readers = [PVDReader(FileName=path) for path in series]
-pvd_ms = play(pvd_readers)
-pvd_read_ms = read_only(pvd_readers)
+# One view per reader, each shown once and kept: what a user playing a series has.
+players = {}
+for name, sources in (("isr", [isr_reader]), ("pvd", pvd_readers)):
+    view = make_view()
+    for source in sources:
+        display = Show(source, view)
+        display.ColorArrayName = ["POINTS", ""]
+    players[name] = (view, sources)
+animation.UpdateAnimationUsingDataTimeSteps()
+
+
+def play(name):
+    """One pass over the series in the reader's view; milliseconds per step."""
+    view, sources = players[name]
+    steps = []
+    for t in times:
+        start = time.perf_counter()
+        animation.AnimationTime = t
+        Render(view)
+        steps.append(1000.0 * (time.perf_counter() - start))
+    return steps
+
+
+def read(name):
+    """The readers alone (no render): one UpdatePipeline per step, including ParaView's data
+    information pass over the arrays."""
+    view, sources = players[name]
+    steps = []
+    for t in times:
+        start = time.perf_counter()
+        for source in sources:
+            source.UpdatePipeline(t)
+        steps.append(1000.0 * (time.perf_counter() - start))
+    return steps
+
+
+# Interleaved passes (ISR, .pvd, ISR, ...) after one warm-up pass each, so that neither reader
+# gains from running later in the process (JIT-compiled shaders, warm caches).
+play("isr"), play("pvd")
+results = {"isr": [], "pvd": []}
+reads = {"isr": [], "pvd": []}
+for repeat in range(REPEATS):
+    for name in ("isr", "pvd"):
+        results[name] += play(name)
+        reads[name] += read(name)
+isr_ms, pvd_ms = median(results["isr"]), median(results["pvd"])
+isr_read_ms, pvd_read_ms = median(reads["isr"]), median(reads["pvd"])
 report("step_ms_isr", isr_ms, "ms")
 report("step_ms_pvd", pvd_ms, "ms")
 report("speedup_vs_pvd", pvd_ms / isr_ms, "x")
