@@ -1,4 +1,5 @@
 set(classes
+  vtkISRCameraViews
   vtkISRFrameTimes
   vtkISRInteractorStyle
   vtkISRSceneView

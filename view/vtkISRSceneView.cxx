@@ -1,5 +1,6 @@
 #include "vtkISRSceneView.h"
 
+#include "vtkISRCameraViews.h"
 #include "vtkISRColorMapping.h"
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
@@ -15,7 +16,6 @@
 #include "vtkDataArraySelection.h"
 #include "vtkExecutive.h"
 #include "vtkLookupTable.h"
-#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
@@ -271,42 +271,6 @@ struct vtkISRSceneView::Internals
       this->Renderer->SetPass(vtkISRRenderSteps::Make(
         this->UseShadowCube ? this->ShadowCube.Get() : nullptr, this->UseSSAO ? this->SSAO.Get() : nullptr));
     this->PassesDirty = false;
-  }
-
-  /**
-   * Moves the camera along its view direction so that the box just fits the frustum (8% margin):
-   * vtkRenderer::ResetCamera fits the bounding sphere, which leaves an elongated vessel small.
-   */
-  void Fit(const std::array<double, 6>& bounds)
-  {
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    this->Renderer->ResetCamera(bounds.data());
-    if (camera->GetParallelProjection())
-      return;
-    double focal[3], direction[3], up[3], right[3];
-    camera->GetFocalPoint(focal);
-    camera->GetDirectionOfProjection(direction);
-    camera->GetViewUp(up);
-    vtkMath::Cross(direction, up, right);
-    vtkMath::Normalize(right);
-    vtkMath::Cross(right, direction, up);
-    const double tangent = std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle() / 2));
-    const double aspect = std::max(1e-3, this->Renderer->GetTiledAspectRatio());
-    double distance = 0;
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      double offset[3];
-      for (int i = 0; i < 3; ++i)
-        offset[i] = bounds[2 * i + ((corner >> i) & 1)] - focal[i];
-      const double u = std::abs(vtkMath::Dot(offset, right)), v = std::abs(vtkMath::Dot(offset, up));
-      const double towardCamera = -vtkMath::Dot(offset, direction);
-      distance = std::max({ distance, u / (tangent * aspect) + towardCamera, v / tangent + towardCamera });
-    }
-    distance *= 1.08;
-    if (!(distance > 0))
-      return;
-    camera->SetPosition(focal[0] - distance * direction[0], focal[1] - distance * direction[1],
-      focal[2] - distance * direction[2]);
   }
 
   void Detach()
@@ -754,51 +718,17 @@ void vtkISRSceneView::SetCameraView(double azimuth, double elevation, double zoo
   Internals& in = *this->Internal;
   if (!in.Renderer)
     return;
-  const auto bounds = in.SeriesBounds();
-  // The longest axis (the vessel's) lies horizontally; the view looks along y, or along z when y
-  // is the longest.
-  int longest = 0;
-  for (int i = 1; i < 3; ++i)
-    if (bounds[2 * i + 1] - bounds[2 * i] > bounds[2 * longest + 1] - bounds[2 * longest])
-      longest = i;
-  const int look = longest == 1 ? 2 : 1;
-  const int up = 3 - longest - look;
-  vtkCamera* camera = in.Renderer->GetActiveCamera();
-  double centre[3], position[3], viewUp[3] = { 0, 0, 0 };
-  for (int i = 0; i < 3; ++i)
-    centre[i] = position[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
-  position[look] -= 1.0;
-  viewUp[up] = 1.0;
-  camera->SetParallelProjection(false);
-  camera->SetFocalPoint(centre);
-  camera->SetPosition(position);
-  camera->SetViewUp(viewUp);
-  camera->Azimuth(azimuth);
-  camera->Elevation(elevation);
-  camera->OrthogonalizeViewUp();
-  // With the shadow cube the walls are part of the picture.
-  in.Fit(in.GrownBounds(0.0));
-  if (zoom > 0 && zoom != 1.0)
-    camera->Dolly(zoom);
+  // With the shadow cube the walls are part of the picture: the fit includes them.
+  vtkISRCameraViews::Default(in.Renderer, in.SeriesBounds(), in.GrownBounds(0.0), azimuth, elevation, zoom);
   in.Renderer->ResetCameraClippingRange(in.ClippingBounds().data());
 }
 
 void vtkISRSceneView::ViewAlongAxis(int axis, bool positive)
 {
   Internals& in = *this->Internal;
-  if (!in.Renderer || axis < 0 || axis > 2)
+  if (!in.Renderer)
     return;
-  const auto bounds = in.SeriesBounds();
-  vtkCamera* camera = in.Renderer->GetActiveCamera();
-  double centre[3], position[3], viewUp[3] = { 0, 0, 0 };
-  for (int i = 0; i < 3; ++i)
-    centre[i] = position[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
-  position[axis] += positive ? -1.0 : 1.0;
-  viewUp[axis == 0 ? 2 : 0] = 1.0;
-  camera->SetFocalPoint(centre);
-  camera->SetPosition(position);
-  camera->SetViewUp(viewUp);
-  in.Fit(bounds);
+  vtkISRCameraViews::AlongAxis(in.Renderer, in.SeriesBounds(), axis, positive);
   in.Renderer->ResetCameraClippingRange(in.ClippingBounds().data());
 }
 
