@@ -61,16 +61,15 @@ public:
   vtkISRSSAOPass* GetSSAOPass();
   vtkISRShadowCubePass* GetShadowCubePass();
 
+  /// ParaView's update, then every rank renders while the shadow cube is on (see the .cxx).
+  void Update() override;
+
 protected:
   vtkISRPVRenderView();
   ~vtkISRPVRenderView() override;
 
   void AboutToRenderOnLocalProcess(bool interactive) override;
 
-public:
-  void Update() override;
-
-protected:
 private:
   vtkISRPVRenderView(const vtkISRPVRenderView&) = delete;
   void operator=(const vtkISRPVRenderView&) = delete;
