@@ -54,8 +54,8 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
       view->LoadColorMapFile(file);
     view->Open(options.Scene.empty() ? DemoScene() : options.Scene);
     view->Apply(options);
+    // Reader errors come from the update; WritePNG renders the one frame.
     view->Update();
-    window->Render();
     if (!view->GetErrors().empty())
     {
       std::string text;

@@ -11,7 +11,6 @@
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
-#include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkDataArraySelection.h"
 #include "vtkExecutive.h"

@@ -82,9 +82,9 @@ vtkISRPVRenderView::vtkISRPVRenderView()
   // Every rank bakes when one must (the combination is collective), and the union of the
   // coverage maps is the whole model's shadow.
   this->ShadowCube->SetBakeSynchronizer(
-    [](bool stale)
+    [this](bool stale)
     {
-      vtkMultiProcessController* controller = Parallel();
+      vtkMultiProcessController* controller = this->RenderingTogether ? Parallel() : nullptr;
       if (!controller)
         return stale;
       int local = stale ? 1 : 0, any = 0;
@@ -92,9 +92,9 @@ vtkISRPVRenderView::vtkISRPVRenderView()
       return any != 0;
     });
   this->ShadowCube->SetCoverageCombiner(
-    [](std::vector<unsigned char>& maps)
+    [this](std::vector<unsigned char>& maps)
     {
-      vtkMultiProcessController* controller = Parallel();
+      vtkMultiProcessController* controller = this->RenderingTogether ? Parallel() : nullptr;
       if (!controller)
         return;
       std::vector<unsigned char> all(maps.size());
@@ -138,12 +138,12 @@ bool vtkISRPVRenderView::SceneBounds(double bounds[6])
         SeriesBoundsOf(actor->GetMapper()->GetInputDataObject(0, 0), series))
       box.AddBounds(series);
   }
-  // Every rank must draw the same box: the union over the ranks.
+  // Every rank must draw the same box: the union over the ranks, when they render together.
   double local[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
     -VTK_DOUBLE_MAX };
   if (box.IsValid())
     box.GetBounds(local);
-  if (vtkMultiProcessController* controller = Parallel())
+  if (vtkMultiProcessController* controller = this->RenderingTogether ? Parallel() : nullptr)
   {
     double minima[3] = { local[0], local[2], local[4] }, maxima[3] = { local[1], local[3], local[5] };
     double globalMinima[3], globalMaxima[3];
@@ -172,6 +172,11 @@ void vtkISRPVRenderView::Update()
 void vtkISRPVRenderView::AboutToRenderOnLocalProcess(bool interactive)
 {
   this->Superclass::AboutToRenderOnLocalProcess(interactive);
+  // Collective calls only when every rank renders this frame: ParaView also renders on the first
+  // rank alone (for example an image capture of geometry delivered to it), and a collective
+  // there waits for ranks that never come (seen as a hang of the parallel test).
+  this->RenderingTogether = interactive ? this->GetUseDistributedRenderingForLODRender()
+                                        : this->GetUseDistributedRenderingForRender();
   if (!this->ISRSSAO && !this->ISRShadowCube)
     return;
   double bounds[6];

@@ -81,6 +81,7 @@ private:
   double ISRSSAORadius = 0.0;
   double ISRSSAORelativeRadius = 0.05;
   bool ISRShadowCube = false;
+  bool RenderingTogether = false; ///< every rank renders the current frame (distributed rendering)
   vtkNew<vtkISRSSAOPass> SSAO;
   vtkNew<vtkISRShadowCubePass> ShadowCube;
   vtkSmartPointer<vtkRenderPass> Steps;
