@@ -46,6 +46,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../..")
 # VTK comes from Debian's ParaView 5.11 (never libvtk9-dev, which conflicts with paraview-dev).
 find_package(ParaView REQUIRED)
 find_package(VTK REQUIRED COMPONENTS
+  ChartsCore
   CommonCore
   CommonDataModel
   CommonExecutionModel
@@ -65,10 +66,12 @@ find_package(VTK REQUIRED COMPONENTS
   IOXMLParser
   InteractionStyle
   RenderingAnnotation
+  RenderingContextOpenGL2
   RenderingCore
   RenderingFreeType
   RenderingOpenGL2
   TestingRendering
+  ViewsContext2D
   opengl)
 
 # Shared, like VTK's own modules: the app, the tools and the ParaView plugin then share one copy of

@@ -47,6 +47,7 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
     window->AddRenderer(renderer);
     vtkNew<vtkISRSceneView> view;
     view->SetRenderer(renderer);
+    // One frame: nothing to prefetch or spread, so no GPU pool (vtkISRSceneView default).
     view->SetReaderSettings(options.CacheBudgetMB, 0, options.IOThreads);
     for (const auto& warning : view->GetColorMapWarnings())
       std::cerr << "isr-viewer: warning: " << warning << "\n";

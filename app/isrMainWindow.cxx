@@ -5,6 +5,7 @@
 #include "isrTouchNavigation.h"
 
 #include "vtkISRInteractorStyle.h"
+#include "vtkISRResidencyPool.h"
 #include "vtkISRSSAOPass.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneView.h"
@@ -67,6 +68,7 @@ isrMainWindow::isrMainWindow(const vtkISRViewOptions& options, QWidget* parent)
   this->Window->AddRenderer(this->Renderer);
   this->Window->GetInteractor()->SetInteractorStyle(this->Style);
   this->SceneView->SetRenderer(this->Renderer);
+  this->GPUTimes.Attach(this->Renderer);
   for (const auto& warning : this->SceneView->GetColorMapWarnings())
     qWarning("isr-viewer: %s", warning.c_str());
   for (const auto& file : this->Options.ColorMapFiles)
@@ -113,6 +115,19 @@ isrMainWindow::isrMainWindow(const vtkISRViewOptions& options, QWidget* parent)
   this->BuildMenus();
 
   qApp->installEventFilter(this);
+  this->UploadTimer = new QTimer(this);
+  this->UploadTimer->setSingleShot(true);
+  connect(this->UploadTimer, &QTimer::timeout, this, [this] { this->Render(); });
+  // Prefetched data arrives on IO threads while the window is idle: look now and then.
+  this->UploadPoll = new QTimer(this);
+  connect(this->UploadPoll, &QTimer::timeout, this,
+    [this]
+    {
+      if (this->SceneView->GetGPUPool() && this->SceneView->GetResidencyPool()->WantsFrame() &&
+          !this->UploadTimer->isActive())
+        this->Render();
+    });
+  this->UploadPoll->start(100);
   this->PlayTimer = new QTimer(this);
   connect(this->PlayTimer, &QTimer::timeout, this, [this] { this->StepBy(1); });
 }
@@ -154,6 +169,7 @@ bool isrMainWindow::eventFilter(QObject* watched, QEvent* event)
 isrMainWindow::~isrMainWindow()
 {
   qApp->removeEventFilter(this);
+  this->GPUTimes.Detach();
   this->SaveSettings();
 }
 
@@ -279,10 +295,12 @@ bool isrMainWindow::OpenScene(const QString& path, bool showErrors)
     const std::string file = path.isEmpty() ? isrHeadless::DemoScene() : path.toStdString();
     this->SceneView->SetReaderSettings(
       this->Options.CacheBudgetMB, this->Options.PrefetchWindow, this->Options.IOThreads);
+    this->ApplyResidencySettings();
     this->SceneView->Open(file);
     this->PlayTimer->stop();
     this->PlayButton->setText(tr("Play"));
     this->FrameTimes.Clear();
+    this->GPUTimes.Clear();
     // The command line's picture applies to the scene it names; a later Open starts plain.
     this->SceneView->Apply(this->Options);
     this->Options.HasCamera = false;
@@ -420,7 +438,11 @@ void isrMainWindow::Render()
     this->statusBar()->showMessage(QString::fromStdString(this->SceneView->GetErrors().back()));
     this->SceneView->ClearErrors();
   }
-  this->Overlay->SetInput(this->FrameTimes.Summary().c_str());
+  std::string summary = this->FrameTimes.Summary();
+  if (this->GPUTimes.IsSupported() && this->GPUTimes.GetTimes().GetCount() > 0)
+    summary += "   GPU p50 " + vtkISRFrameTimes::Format(this->GPUTimes.GetTimes().GetPercentile(50)) +
+               " p99 " + vtkISRFrameTimes::Format(this->GPUTimes.GetTimes().GetPercentile(99));
+  this->Overlay->SetInput(summary.c_str());
   this->Window->Render();
 }
 
@@ -432,6 +454,18 @@ void isrMainWindow::OnRenderStart()
 void isrMainWindow::OnRenderEnd()
 {
   this->FrameTimes.Add(1000.0 * (vtkTimerLog::GetUniversalTime() - this->RenderStartSeconds));
+  // The window renders on demand; the pool's uploads need frames to progress (and the full
+  // meshes to replace the proxies), so it gets them while it has work.
+  if (this->SceneView->GetGPUPool() && this->SceneView->GetResidencyPool()->WantsFrame())
+    this->UploadTimer->start(0);
+}
+
+void isrMainWindow::ApplyResidencySettings()
+{
+  this->SceneView->SetGPUPool(this->Options.GPUPool);
+  this->SceneView->GetResidencyPool()->SetFrameBudgetBytes(
+    static_cast<std::uint64_t>(this->Options.UploadBudgetMB * 1024.0 * 1024.0));
+  this->SceneView->GetResidencyPool()->SetWindow(this->Options.PrefetchWindow);
 }
 
 void isrMainWindow::SaveScreenshot(const QString& requested)
@@ -463,6 +497,7 @@ void isrMainWindow::ShowSettingsDialog()
   ssao->SetIntensity(this->Options.SSAOIntensity);
   ssao->SetBlurRadius(this->Options.SSAOBlur);
   this->SceneView->GetShadowCubePass()->SetDepthResolution(this->Options.ShadowResolution);
+  this->ApplyResidencySettings();
   this->statusBar()->showMessage(tr("Cache and thread settings apply to the next scene opened"), 5000);
   this->PopulateScenePanel();
   this->Render();

@@ -12,6 +12,7 @@
 #define isrMainWindow_h
 
 #include "vtkISRFrameTimes.h"
+#include "vtkISRGPUFrameTimes.h"
 #include "vtkISRViewOptions.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
@@ -70,6 +71,7 @@ public:
   QCheckBox* GetShadowCubeBox() const { return this->ShadowCubeBox; }
   isrRangeSlider* GetCutoffSlider() const { return this->CutoffSlider; }
   const vtkISRFrameTimes& GetFrameTimes() const { return this->FrameTimes; }
+  const vtkISRGPUFrameTimes& GetGPUFrameTimes() const { return this->GPUTimes; }
   ///@}
 
 public slots:
@@ -94,6 +96,7 @@ private:
   void UpdateTimeLabel();
   void OnRenderStart();
   void OnRenderEnd();
+  void ApplyResidencySettings();
   void ShowSettingsDialog();
   // isrMainWindowPanels.cxx: the scene panel and its wiring.
   QWidget* BuildScenePanel();
@@ -114,6 +117,7 @@ private:
   vtkNew<vtkTextActor> Overlay;
   isrTouchNavigation* Touch = nullptr;
   vtkISRFrameTimes FrameTimes;
+  vtkISRGPUFrameTimes GPUTimes; ///< detached in the destructor, while the window is alive
   double RenderStartSeconds = 0.0;
 
   QSlider* TimeSlider = nullptr;
@@ -121,6 +125,8 @@ private:
   QDoubleSpinBox* SpeedBox = nullptr;
   QLabel* TimeLabel = nullptr;
   QTimer* PlayTimer = nullptr;
+  QTimer* UploadTimer = nullptr; ///< one more frame for the GPU pool's uploads
+  QTimer* UploadPoll = nullptr;  ///< looks for prefetched data while the window is idle
   QMenu* RecentMenu = nullptr;
   QAction* OverlayAction = nullptr;
   QStringList Recent;

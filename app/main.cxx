@@ -10,6 +10,7 @@
 #include <QSurfaceFormat>
 
 #include <iostream>
+#include <malloc.h>
 
 int main(int argc, char* argv[])
 {
@@ -27,6 +28,11 @@ int main(int argc, char* argv[])
   if (!options.Screenshot.empty())
     return isrHeadless::Run(options);
 
+  // Freed large blocks stay in the heap: each time step's chunk copies and (on Mesa's software
+  // renderer) GPU buffers reuse memory instead of faulting fresh pages in, which cost more than
+  // the copies themselves here (docs/performance.md, `scrub`).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication application(argc, argv);
   QApplication::setOrganizationName("isr-viewer");

@@ -7,6 +7,8 @@
 #include "vtkCellArray.h"
 #include "vtkFloatArray.h"
 #include "vtkHardwareSelector.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -31,6 +33,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkISRShadowCubePass);
+vtkInformationKeyMacro(vtkISRShadowCubePass, PREPARING, Integer);
 
 namespace
 {
@@ -206,6 +209,8 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
+    if (prop->GetPropertyKeys() && prop->GetPropertyKeys()->Has(PREPARING()))
+      continue;
     signature.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(prop)));
     signature.push_back(prop->GetVisibility());
     signature.push_back(static_cast<double>(prop->GetRedrawMTime()));

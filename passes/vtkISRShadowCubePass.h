@@ -43,10 +43,18 @@
 class vtkActor;
 class vtkRenderer;
 
+class vtkInformationIntegerKey;
+
 class VTKISRPASSES_EXPORT vtkISRShadowCubePass : public vtkImageProcessingPass
 {
 public:
   static vtkISRShadowCubePass* New();
+
+  /// Set in a prop's PropertyKeys while it is drawn only to prepare it (the GPU residency pool
+  /// draws uploaded pieces once with a degenerate transform, so VTK builds their shaders ahead of
+  /// the frame that shows them): such a prop does not count as a change of the model, so it
+  /// triggers no re-bake.
+  static vtkInformationIntegerKey* PREPARING();
   vtkTypeMacro(vtkISRShadowCubePass, vtkImageProcessingPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 

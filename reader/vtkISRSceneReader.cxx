@@ -517,6 +517,15 @@ int vtkISRSceneReader::RequestData(
     {
       for (const int e : mine)
       {
+        // Proxies are a small fraction of a step and stand in for it until its meshes are on
+        // the GPU: they go first.
+        if (this->PrefetchProxies && !proxy && scene.HasProxies())
+        {
+          wanted.push_back(in.MeshRequest(scene, variant, e, t, true));
+          for (const int a : attributes)
+            if (scene.ElementHasAttribute(e, a))
+              wanted.push_back(in.AttributeRequest(scene, variant, e, t, true, a));
+        }
         wanted.push_back(in.MeshRequest(scene, variant, e, t, proxy));
         for (const int a : attributes)
           if (scene.ElementHasAttribute(e, a))
@@ -537,6 +546,7 @@ void vtkISRSceneReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AllowOutsidePaths: " << this->AllowOutsidePaths << "\n";
   os << indent << "CacheBudgetMB: " << this->CacheBudgetMB << "\n";
   os << indent << "IOThreads: " << this->IOThreads << "\n";
-  os << indent << "Prefetch: " << this->Prefetch << " (window " << this->PrefetchWindow << ")\n";
+  os << indent << "Prefetch: " << this->Prefetch << " (window " << this->PrefetchWindow << ", proxies "
+     << this->PrefetchProxies << ")\n";
   os << indent << "CurrentTimeStep: " << this->CurrentTimeStep << "\n";
 }

@@ -77,6 +77,11 @@ public:
   vtkSetMacro(Prefetch, bool);
   vtkGetMacro(Prefetch, bool);
   vtkBooleanMacro(Prefetch, bool);
+  /// Also prefetch the proxies of the prefetched steps (when the full meshes are delivered), for
+  /// a GPU pool that shows them while a step's full meshes upload (vtkISRResidencyPool).
+  vtkSetMacro(PrefetchProxies, bool);
+  vtkGetMacro(PrefetchProxies, bool);
+  vtkBooleanMacro(PrefetchProxies, bool);
   /// Test and benchmark only: a simulated disk bandwidth for the cache's loads (0: off).
   vtkSetMacro(ThrottleMBPerSecond, double);
   vtkGetMacro(ThrottleMBPerSecond, double);
@@ -132,6 +137,7 @@ protected:
   int IOThreads = 2;
   int PrefetchWindow = 2;
   bool Prefetch = true;
+  bool PrefetchProxies = false;
   double ThrottleMBPerSecond = 0.0;
   int CurrentTimeStep = -1;
   vtkDataArraySelection* ElementSelection;

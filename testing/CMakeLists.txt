@@ -63,7 +63,7 @@ target_compile_definitions(isrRenderTests PRIVATE
 gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
 # isr-viewer's command line, headless screenshots against baselines.
-add_executable(isrViewerCliTests TestViewerCli.cxx TestViewOptions.cxx)
+add_executable(isrViewerCliTests TestViewerCli.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE
   ISR::Core ISR::View VTK::CommonCore VTK::CommonDataModel VTK::IOImage GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
@@ -85,7 +85,8 @@ foreach(test_function
     loadsTheDemoScene sliderChangesTheTimeStep togglesChangeThePipeline grabKeepsThePointUnderTheCursor
     grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
     pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
-    droppingASceneFileOpensIt screenshotWritesTheRenderArea settingsPersistUnderTheOptionNames)
+    droppingASceneFileOpensIt screenshotWritesTheRenderArea gpuPoolReplacesProxiesWithoutInput
+    settingsPersistUnderTheOptionNames)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
   set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 endforeach()

@@ -4,6 +4,7 @@
 #include "isrRangeSlider.h"
 
 #include "vtkISRInteractorStyle.h"
+#include "vtkISRResidencyPool.h"
 #include "vtkISRSSAOPass.h"
 #include "vtkISRSceneReader.h"
 #include "vtkISRSceneView.h"
@@ -494,6 +495,24 @@ private slots:
       for (int x = 0; x < image.width(); x += 4)
         coloured += qGray(image.pixel(x, y)) < 235 ? 1 : 0;
     QVERIFY2(coloured > image.width() * image.height() / 16 / 10, "the screenshot is empty");
+  }
+
+  void gpuPoolReplacesProxiesWithoutInput()
+  {
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    QVERIFY2(view->GetGPUPool(), "the pool is the app's default");
+    vtkISRResidencyPool* pool = view->GetResidencyPool();
+    // A small fixed budget: the step takes several frames, and the first shows its proxies.
+    pool->SetUploadFraction(0.0);
+    pool->SetFrameBudgetBytes(256 << 10);
+    this->Window->GetTimeSlider()->setValue(17); // a jump: nothing prefetched there
+    this->Window->Render();                      // one frame, before any event is processed
+    QCOMPARE(int(pool->GetShown()), int(vtkISRResidencyPool::Shown::Proxy));
+    // Nobody touches the window: it renders by itself until the full meshes are shown.
+    QTRY_VERIFY_WITH_TIMEOUT(view->IsShownInFull(), 20000);
+    QVERIFY(pool->GetNumberOfVisiblePieceActors() >= view->GetNumberOfElements());
+    pool->SetUploadFraction(0.3);
+    pool->SetFrameBudgetBytes(64 << 20);
   }
 
   void settingsPersistUnderTheOptionNames()

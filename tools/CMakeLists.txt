@@ -9,6 +9,8 @@ add_executable(isr
   isrBenchShadowCube.cxx
   isrBenchSoak.cxx
   isrBenchParaView.cxx
+  isrBenchScrub.cxx
+  isrBenchPlot.cxx
   isrConvert.cxx
   isrDemo.cxx
   isrInfo.cxx
@@ -20,6 +22,7 @@ target_link_libraries(isr PRIVATE
   ISR::Passes
   ISR::Reader
   ISR::View
+  VTK::ChartsCore
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::FiltersCore
@@ -33,8 +36,11 @@ target_link_libraries(isr PRIVATE
   VTK::RenderingCore
   VTK::RenderingFreeType
   VTK::RenderingOpenGL2
-  VTK::InteractionStyle)
-vtk_module_autoinit(TARGETS isr MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+  VTK::InteractionStyle
+  VTK::RenderingContextOpenGL2
+  VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS isr MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
+  VTK::RenderingContextOpenGL2)
 install(TARGETS isr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 target_compile_definitions(isr PRIVATE ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(FILES paraview/isr_bench_paraview.py DESTINATION "${CMAKE_INSTALL_DATADIR}/isr")

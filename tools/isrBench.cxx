@@ -81,7 +81,8 @@ int isrBench(int argc, char** argv)
     argc, argv, { "size", "repeats", "workdir", "images", "changes" }, { "json", "keep", "help" });
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
     { "cache", &isrBenchCache }, { "ssao", &isrBenchSSAO }, { "shadowcube", &isrBenchShadowCube },
-    { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak }, { "paraview", &isrBenchParaView } };
+    { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak }, { "paraview", &isrBenchParaView },
+    { "scrub", &isrBenchScrub } };
   if (args.Flag("help") || args.Positional.size() != 1 || !suites.count(args.Positional[0]))
   {
     std::cerr << "usage: isr bench SUITE [--json] [--size small|medium|large] [--repeats N] [--workdir DIR] "

@@ -36,6 +36,18 @@ double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step);
 /// Median wall time in milliseconds of `repeats` runs of `run` (after one warm-up run).
 double isrMedianMs(int repeats, const std::function<void()>& run);
 
+/// One curve of a frame-time distribution plot.
+struct isrPlotSeries
+{
+  std::string Name;
+  std::vector<double> Milliseconds;
+  unsigned char Color[3] = { 0, 0, 0 };
+  bool Dashed = false;
+};
+/// Fraction of frames within a frame time, per series, as a PNG (the thesis's figure 3.4).
+void isrWritePercentilePlot(
+  const std::string& path, const std::string& title, const std::vector<isrPlotSeries>& series);
+
 int isrBenchRead(const isrBenchContext& context);
 int isrBenchCache(const isrBenchContext& context);
 int isrBenchSSAO(const isrBenchContext& context);
@@ -43,5 +55,6 @@ int isrBenchShadowCube(const isrBenchContext& context);
 int isrBenchCutoff(const isrBenchContext& context);
 int isrBenchSoak(const isrBenchContext& context);
 int isrBenchParaView(const isrBenchContext& context);
+int isrBenchScrub(const isrBenchContext& context);
 
 #endif

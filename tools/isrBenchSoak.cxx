@@ -6,6 +6,7 @@
 #include "vtkISRCache.h"
 #include "vtkISRDemoScene.h"
 #include "vtkISRRandom.h"
+#include "vtkISRResidencyPool.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneReader.h"
 #include "vtkISRSceneView.h"
@@ -56,6 +57,7 @@ int isrBenchSoak(const isrBenchContext& context)
   vtkNew<vtkISRSceneView> view;
   view->SetRenderer(renderer);
   view->SetReaderSettings(budgetMB, 2, 2);
+  view->SetGPUPool(true); // as in isr-viewer: every change also goes through the residency pool
   view->Open(path);
   std::shared_ptr<vtkISRCache> cache = view->GetReader()->GetCache();
 
@@ -96,8 +98,9 @@ int isrBenchSoak(const isrBenchContext& context)
     {
       ++errors;
     }
-    errors += view->GetErrors().size();
+    errors += view->GetErrors().size() + view->GetResidencyPool()->GetErrors().size();
     view->ClearErrors();
+    view->GetResidencyPool()->ClearErrors();
     const auto stats = cache->GetStatistics();
     peakRatio = std::max(peakRatio,
       static_cast<double>(stats.ResidentBytes) / static_cast<double>(stats.BudgetBytes + stats.PinnedBytes));

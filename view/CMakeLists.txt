@@ -1,10 +1,17 @@
 set(classes
   vtkISRCameraViews
+  vtkISRErrorCollector
   vtkISRFrameTimes
+  vtkISRGPUFrameTimes
   vtkISRInteractorStyle
+  vtkISRResidencyPool
+  vtkISRResidentMapper
   vtkISRSceneView
   vtkISRScreenshot
+  vtkISRUploadBudget
+  vtkISRUploadScheduler
   vtkISRViewOptions)
 
 vtk_module_add_module(ISR::View
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkISRSceneViewInternals.h)

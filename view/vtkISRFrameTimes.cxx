@@ -50,6 +50,13 @@ double vtkISRFrameTimes::GetMaximum() const
   return this->Samples.empty() ? 0.0 : *std::max_element(this->Samples.begin(), this->Samples.end());
 }
 
+std::string vtkISRFrameTimes::Format(double milliseconds)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f", milliseconds);
+  return text;
+}
+
 std::string vtkISRFrameTimes::Summary() const
 {
   char text[96];

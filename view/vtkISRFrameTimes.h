@@ -32,6 +32,8 @@ public:
   double GetMaximum() const;
   /// "12.3 ms  p50 11.0  p99 30.2": the overlay's text.
   std::string Summary() const;
+  /// A time with one decimal ("12.3").
+  static std::string Format(double milliseconds);
 
 private:
   std::size_t Capacity;

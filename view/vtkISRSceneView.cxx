@@ -1,293 +1,15 @@
 #include "vtkISRSceneView.h"
+#include "vtkISRSceneViewInternals.h"
 
-#include "vtkISRCameraViews.h"
-#include "vtkISRColorMapping.h"
-#include "vtkISRRenderSteps.h"
-#include "vtkISRSSAOPass.h"
-#include "vtkISRScene.h"
-#include "vtkISRSceneReader.h"
-#include "vtkISRShadowCubePass.h"
-#include "vtkISRViewOptions.h"
-
-#include "vtkActor.h"
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
-#include "vtkDataArraySelection.h"
-#include "vtkExecutive.h"
-#include "vtkLookupTable.h"
-#include "vtkObjectFactory.h"
-#include "vtkPartitionedDataSet.h"
-#include "vtkPartitionedDataSetCollection.h"
-#include "vtkPointData.h"
-#include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
-#include "vtkRenderStepsPass.h"
-#include "vtkRenderer.h"
-#include "vtkScalarBarActor.h"
-#include "vtkTextProperty.h"
-
-#include <algorithm>
-#include <cmath>
-#include <stdexcept>
+// The state and the per-frame logic are in vtkISRSceneViewInternals.h.
 
 vtkStandardNewMacro(vtkISRSceneView);
-
-namespace
-{
-/// The message of a VTK error or warning event without its "ERROR: In file, line" preamble.
-std::string MessageOf(const char* text)
-{
-  std::string message = text ? text : "";
-  const auto newline = message.find('\n');
-  if (newline != std::string::npos)
-  {
-    const auto object = message.find("): ", newline);
-    message = object != std::string::npos ? message.substr(object + 3) : message.substr(newline + 1);
-  }
-  while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
-    message.pop_back();
-  return message;
-}
-
-void CollectError(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-  auto* errors = static_cast<std::vector<std::string>*>(clientData);
-  const std::string message = MessageOf(static_cast<const char*>(callData));
-  // The executive's echo of a reader failure adds nothing to the reader's own message.
-  if (message.find("returned failure for request") != std::string::npos || message.empty())
-    return;
-  if (std::find(errors->begin(), errors->end(), message) == errors->end())
-    errors->push_back(message);
-}
-
-std::string Joined(const std::vector<std::string>& lines)
-{
-  std::string text;
-  for (const auto& line : lines)
-    text += (text.empty() ? "" : "\n") + line;
-  return text;
-}
-}
-
-struct vtkISRSceneView::Internals
-{
-  vtkSmartPointer<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkISRSceneReader> Reader;
-  std::vector<std::string> Errors;
-  vtkNew<vtkCallbackCommand> ErrorObserver;
-  vtkNew<vtkCallbackCommand> ClippingObserver;
-  unsigned long ClippingTag = 0;
-  std::string FileName;
-  double CacheBudgetMB = 0.0;
-  int PrefetchWindow = 2;
-  int IOThreads = 2;
-
-  std::vector<vtkSmartPointer<vtkActor>> Actors;
-  std::vector<bool> Visible;
-  std::vector<bool> ColorMapped;
-  std::vector<std::string> AppliedColoring; // per actor: what vtkISRColorMapping::Apply last got
-  vtkNew<vtkPolyData> Empty;
-  int TimeStep = 0;
-
-  vtkISRColorMaps::Registry Registry;
-  std::vector<std::string> ColorMapWarnings;
-  std::string Attribute;
-  std::string ColorMap = "cool-to-warm";
-  std::string Scale = "linear";
-  RangeMode Mode = RangeMode::Series;
-  std::array<double, 2> ManualRange{ { 0.0, 1.0 } };
-  bool HasCutoff = false;
-  std::array<double, 2> Cutoff{ { -1e300, 1e300 } };
-  vtkNew<vtkScalarBarActor> ScalarBar;
-  bool ScalarBarWanted = true;
-  std::string ScalarBarKey;
-
-  vtkNew<vtkISRSSAOPass> SSAO;
-  vtkNew<vtkISRShadowCubePass> ShadowCube;
-  bool UseSSAO = false;
-  bool UseShadowCube = false;
-  bool PassesDirty = true;
-
-  const vtkISRScene* Scene() const { return this->Reader ? this->Reader->GetScene() : nullptr; }
-
-  std::array<double, 6> SeriesBounds() const
-  {
-    std::array<double, 6> bounds{ { -1, 1, -1, 1, -1, 1 } };
-    if (this->Reader)
-      this->Reader->GetSeriesBounds(bounds.data());
-    return bounds;
-  }
-
-  /// The series bounds grown to hold the shadow cube's walls: near and far planes never cut them.
-  std::array<double, 6> ClippingBounds() const
-  {
-    return this->GrownBounds(this->UseShadowCube ? 0.05 : 0.02);
-  }
-
-  /// The series bounds plus the shadow cube's padding (when it is on) plus `extra`, as fractions
-  /// of the diagonal.
-  std::array<double, 6> GrownBounds(double extra) const
-  {
-    auto bounds = this->SeriesBounds();
-    double diagonal = 0;
-    for (int i = 0; i < 3; ++i)
-      diagonal += (bounds[2 * i + 1] - bounds[2 * i]) * (bounds[2 * i + 1] - bounds[2 * i]);
-    const double margin =
-      ((this->UseShadowCube ? this->ShadowCube->GetPadding() : 0.0) + extra) * std::sqrt(diagonal);
-    for (int i = 0; i < 3; ++i)
-    {
-      bounds[2 * i] -= margin;
-      bounds[2 * i + 1] += margin;
-    }
-    return bounds;
-  }
-
-  static void ResetClipping(vtkObject*, unsigned long, void* clientData, void*)
-  {
-    auto* self = static_cast<Internals*>(clientData);
-    if (self->Renderer && self->Reader)
-    {
-      auto bounds = self->ClippingBounds();
-      self->Renderer->ResetCameraClippingRange(bounds.data());
-    }
-  }
-
-  std::array<double, 2> ColorRange() const
-  {
-    std::array<double, 2> range{ { 0.0, 1.0 } };
-    if (this->Attribute.empty() || !this->Reader)
-      return range;
-    if (this->Mode == RangeMode::Manual)
-      return this->ManualRange;
-    bool known = this->Mode == RangeMode::Current &&
-                 this->Reader->GetTimeStepRange(this->Attribute.c_str(), range.data());
-    if (!known)
-      known = this->Reader->GetSeriesRange(this->Attribute.c_str(), range.data());
-    if (!known || !(range[0] < range[1]))
-      range = { { range[0], range[0] + 1.0 } };
-    return range;
-  }
-
-  vtkISRColorMapping::Settings ColorSettings() const
-  {
-    vtkISRColorMapping::Settings settings;
-    settings.Attribute = this->Attribute;
-    settings.ColorMap = *this->Registry.FindColorMap(this->ColorMap);
-    settings.Scale = *this->Registry.FindScale(this->Scale);
-    settings.Range = this->ColorRange();
-    settings.Cutoff = this->HasCutoff ? this->Cutoff : std::array<double, 2>{ { -1e300, 1e300 } };
-    return settings;
-  }
-
-  void UpdateSelections()
-  {
-    const vtkISRScene* scene = this->Scene();
-    vtkDataArraySelection* elements = this->Reader->GetElementSelection();
-    for (std::size_t e = 0; e < scene->Elements.size(); ++e)
-    {
-      const char* name = scene->Elements[e].Name.c_str();
-      if (elements->ArrayIsEnabled(name) != static_cast<int>(this->Visible[e]))
-        this->Visible[e] ? elements->EnableArray(name) : elements->DisableArray(name);
-    }
-    vtkDataArraySelection* attributes = this->Reader->GetAttributeSelection();
-    for (const auto& attribute : scene->Attributes)
-    {
-      const bool wanted = attribute.Name == this->Attribute;
-      const char* name = attribute.Name.c_str();
-      if (attributes->ArrayIsEnabled(name) != static_cast<int>(wanted))
-        wanted ? attributes->EnableArray(name) : attributes->DisableArray(name);
-    }
-  }
-
-  void UpdateActors()
-  {
-    const vtkISRScene* scene = this->Scene();
-    vtkPartitionedDataSetCollection* output = this->Reader->GetOutput();
-    const auto settings = this->ColorSettings();
-    const std::string coloring = settings.Attribute + "|" + this->ColorMap + "|" + this->Scale;
-    const int attribute = this->Attribute.empty() ? -1 : scene->FindAttribute(this->Attribute);
-    bool anyMapped = false;
-    unsigned int block = 0;
-    for (std::size_t e = 0; e < this->Actors.size(); ++e)
-    {
-      vtkActor* actor = this->Actors[e];
-      vtkPolyData* data = nullptr;
-      if (this->Visible[e] && output && block < output->GetNumberOfPartitionedDataSets())
-      {
-        vtkPartitionedDataSet* partitions = output->GetPartitionedDataSet(block++);
-        if (partitions && partitions->GetNumberOfPartitions() > 0)
-          data = vtkPolyData::SafeDownCast(partitions->GetPartition(0));
-      }
-      auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-      if (mapper->GetInput() != (data ? data : this->Empty.Get()))
-        mapper->SetInputData(data ? data : this->Empty.Get());
-      actor->SetVisibility(data != nullptr && data->GetNumberOfCells() > 0);
-
-      const bool mapped = attribute >= 0 && this->ColorMapped[e] &&
-                          scene->ElementHasAttribute(static_cast<int>(e), attribute) && data &&
-                          data->GetPointData()->GetArray(this->Attribute.c_str());
-      const std::string key = mapped ? coloring : std::string();
-      if (key != this->AppliedColoring[e])
-      {
-        auto applied = settings;
-        applied.Enabled = mapped;
-        vtkISRColorMapping::Apply(actor, applied);
-        this->AppliedColoring[e] = key;
-      }
-      else if (mapped)
-      {
-        vtkISRColorMapping::SetRange(actor, settings.Range[0], settings.Range[1]);
-        vtkISRColorMapping::SetCutoff(actor, settings.Cutoff[0], settings.Cutoff[1]);
-      }
-      anyMapped = anyMapped || (mapped && actor->GetVisibility());
-    }
-
-    const bool bar = anyMapped && this->ScalarBarWanted;
-    this->ScalarBar->SetVisibility(bar);
-    const std::string barKey =
-      coloring + "|" + std::to_string(settings.Range[0]) + "|" + std::to_string(settings.Range[1]);
-    if (bar && barKey != this->ScalarBarKey)
-    {
-      this->ScalarBar->SetLookupTable(vtkISRColorMapping::MakeLookupTable(settings));
-      const auto& unit = scene->Attributes[attribute].Unit;
-      this->ScalarBar->SetTitle((this->Attribute + (unit.empty() ? "" : " (" + unit + ")")).c_str());
-      this->ScalarBarKey = barKey;
-    }
-  }
-
-  void UpdatePasses()
-  {
-    if (!this->Renderer)
-      return;
-    auto bounds = this->SeriesBounds();
-    this->ShadowCube->SetBounds(bounds.data());
-    if (!this->PassesDirty)
-      return;
-    if (!this->UseSSAO && !this->UseShadowCube)
-      this->Renderer->SetPass(nullptr);
-    else
-      this->Renderer->SetPass(vtkISRRenderSteps::Make(
-        this->UseShadowCube ? this->ShadowCube.Get() : nullptr, this->UseSSAO ? this->SSAO.Get() : nullptr));
-    this->PassesDirty = false;
-  }
-
-  void Detach()
-  {
-    for (auto& actor : this->Actors)
-      if (this->Renderer)
-        this->Renderer->RemoveActor(actor);
-    this->Actors.clear();
-  }
-};
 
 vtkISRSceneView::vtkISRSceneView()
   : Internal(new Internals)
 {
   this->Internal->Registry.LoadDirectory(
     vtkISRColorMaps::Registry::UserDirectory(), this->Internal->ColorMapWarnings);
-  this->Internal->ErrorObserver->SetCallback(CollectError);
-  this->Internal->ErrorObserver->SetClientData(&this->Internal->Errors);
   this->Internal->ClippingObserver->SetCallback(Internals::ResetClipping);
   this->Internal->ClippingObserver->SetClientData(this->Internal.get());
   // Stronger than the pass's defaults: stent struts and neointima folds are small against the
@@ -333,8 +55,11 @@ void vtkISRSceneView::SetRenderer(vtkRenderer* renderer)
     in.Renderer->SetPass(nullptr);
   }
   in.Renderer = renderer;
+  in.Pool->SetRenderer(renderer);
+  in.Pool->SetStyler([&in](int e, vtkActor* actor) { in.StylePiece(e, actor); });
   if (renderer)
   {
+    in.AttachActors();
     renderer->AddActor2D(in.ScalarBar);
     in.ClippingTag = renderer->AddObserver(vtkCommand::StartEvent, in.ClippingObserver);
     in.PassesDirty = true;
@@ -357,36 +82,33 @@ void vtkISRSceneView::SetReaderSettings(double cacheBudgetMB, int prefetchWindow
 void vtkISRSceneView::Open(const std::string& path)
 {
   Internals& in = *this->Internal;
-  std::vector<std::string> errors;
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetCallback(CollectError);
-  observer->SetClientData(&errors);
   auto reader = vtkSmartPointer<vtkISRSceneReader>::New();
-  reader->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  vtkISRErrorCollector errors; // after reader: forgets it before it goes
+  errors.Observe(reader);
+  errors.Observe(reader->GetExecutive());
   reader->SetFileName(path.c_str());
   reader->SetCacheBudgetMB(in.CacheBudgetMB);
   reader->SetPrefetchWindow(in.PrefetchWindow);
   reader->SetIOThreads(in.IOThreads);
   reader->UpdateInformation();
   const vtkISRScene* scene = reader->GetScene();
-  if (!errors.empty() || !scene)
-    throw std::runtime_error(errors.empty() ? path + ": cannot open the scene" : Joined(errors));
+  if (!errors.Empty() || !scene)
+    throw std::runtime_error(errors.Empty() ? path + ": cannot open the scene" : errors.Joined());
   // The first step of every element shows that the meshes are there and readable; a scene whose
   // first picture would be broken is refused while the previous one is still shown.
   reader->GetAttributeSelection()->DisableAllArrays();
   reader->UpdateTimeStep(scene->TimeSteps.front().Time);
-  if (!errors.empty())
-    throw std::runtime_error(Joined(errors));
+  if (!errors.Empty())
+    throw std::runtime_error(errors.Joined());
 
-  reader->RemoveObserver(observer);
-  reader->GetExecutive()->RemoveObserver(observer);
-  reader->AddObserver(vtkCommand::ErrorEvent, in.ErrorObserver);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, in.ErrorObserver);
+  errors.ForgetAll();
+  in.Errors.ForgetAll();
+  in.Errors.Clear();
+  in.Errors.Observe(reader);
+  in.Errors.Observe(reader->GetExecutive());
   in.Detach();
   in.Reader = reader;
   in.FileName = path;
-  in.Errors.clear();
   in.TimeStep = 0;
   const std::size_t count = scene->Elements.size();
   in.Visible.assign(count, true);
@@ -407,9 +129,9 @@ void vtkISRSceneView::Open(const std::string& path)
     actor->GetProperty()->SetSpecular(element.Specular);
     actor->GetProperty()->SetSpecularPower(element.SpecularPower);
     in.Actors.push_back(actor);
-    if (in.Renderer)
-      in.Renderer->AddActor(actor);
   }
+  in.AttachActors();
+  in.ConnectPool();
   this->Update();
   this->ResetCamera();
   this->Modified();
@@ -627,7 +349,11 @@ void vtkISRSceneView::SetCutoff(double low, double high)
   // The real-time path: uniforms on the mapped actors now, no pipeline work.
   for (std::size_t e = 0; e < in.Actors.size(); ++e)
     if (!in.AppliedColoring[e].empty())
+    {
       vtkISRColorMapping::SetCutoff(in.Actors[e], low, high);
+      in.Pool->ForEachActor(
+        static_cast<int>(e), [=](vtkActor* actor) { vtkISRColorMapping::SetCutoff(actor, low, high); });
+    }
 }
 
 void vtkISRSceneView::ClearCutoff()
@@ -774,17 +500,46 @@ void vtkISRSceneView::Update()
   in.UpdateSelections();
   in.Reader->UpdateTimeStep(scene->TimeSteps[in.TimeStep].Time);
   in.UpdateActors();
+  if (in.UsePool)
+    in.UpdatePool();
   in.UpdatePasses();
+}
+
+void vtkISRSceneView::SetGPUPool(bool on)
+{
+  Internals& in = *this->Internal;
+  if (on == in.UsePool)
+    return;
+  in.UsePool = on;
+  in.AttachActors();
+  in.ConnectPool();
+  this->Modified();
+}
+
+bool vtkISRSceneView::GetGPUPool() const
+{
+  return this->Internal->UsePool;
+}
+
+vtkISRResidencyPool* vtkISRSceneView::GetResidencyPool() const
+{
+  return this->Internal->Pool;
+}
+
+bool vtkISRSceneView::IsShownInFull() const
+{
+  const Internals& in = *this->Internal;
+  return !in.UsePool || in.Pool->GetShown() == vtkISRResidencyPool::Shown::Full;
 }
 
 const std::vector<std::string>& vtkISRSceneView::GetErrors() const
 {
-  return this->Internal->Errors;
+  return this->Internal->Errors.GetMessages();
 }
 
 void vtkISRSceneView::ClearErrors()
 {
-  this->Internal->Errors.clear();
+  this->Internal->Errors.Clear();
 }
 
 void vtkISRSceneView::PrintSelf(ostream& os, vtkIndent indent)

@@ -39,6 +39,7 @@
 #include <vector>
 
 class vtkActor;
+class vtkISRResidencyPool;
 class vtkISRSceneReader;
 class vtkISRShadowCubePass;
 class vtkISRSSAOPass;
@@ -66,6 +67,17 @@ public:
 
   /// Reader settings used by the next Open (cache budget, prefetch window, IO threads).
   void SetReaderSettings(double cacheBudgetMB, int prefetchWindow, int ioThreads);
+
+  ///@{
+  /// The GPU residency pool (vtkISRResidencyPool): time steps around the current one stay on the
+  /// GPU, uploads are spread over frames, proxies stand in for a step still uploading. Off: each
+  /// step's data is set on one mapper per element, and uploaded in the frame that shows it.
+  void SetGPUPool(bool on);
+  bool GetGPUPool() const;
+  vtkISRResidencyPool* GetResidencyPool() const;
+  /// False while the pool shows proxies (or nothing) for the current step.
+  bool IsShownInFull() const;
+  ///@}
 
   /// Opens a scene; throws std::runtime_error (naming the file) and keeps the previous one.
   void Open(const std::string& path);

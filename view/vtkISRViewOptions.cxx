@@ -217,8 +217,10 @@ std::vector<Options::Option> MakeTable()
   table.push_back(
     Integer("prefetch-window", "time steps read ahead while playing", true, &Options::PrefetchWindow, 0, 64));
   table.push_back(Integer("io-threads", "threads reading time steps", true, &Options::IOThreads, 1, 16));
-  table.push_back(
-    Real("upload-budget", "MB", "GPU upload budget per frame", true, &Options::UploadBudgetMB, 1.0, 4096.0));
+  table.push_back(Flag("gpu-pool", "keep neighbouring time steps on the GPU, uploads spread over frames",
+    true, &Options::GPUPool));
+  table.push_back(Real("upload-budget", "MB", "the most the GPU pool uploads in one frame", true,
+    &Options::UploadBudgetMB, 1.0, 4096.0));
   table.push_back(
     Integer("shadow-resolution", "shadow map side in texels", true, &Options::ShadowResolution, 64, 8192));
   table.push_back(Real("ssao-radius", "R", "SSAO radius in scene units (0: 5% of the scene)", true,

@@ -44,7 +44,8 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   double CacheBudgetMB = 0.0; ///< 0: a quarter of the memory
   int PrefetchWindow = 2;
   int IOThreads = 2;
-  double UploadBudgetMB = 64.0; ///< per frame; used by the GPU residency pool
+  bool GPUPool = true;          ///< vtkISRResidencyPool: neighbouring steps resident, spread uploads
+  double UploadBudgetMB = 64.0; ///< the most the pool uploads in one frame (its budget adapts below)
   int ShadowResolution = 1024;
   double SSAORadius = 0.0; ///< world units; 0: relative to the scene
   int SSAOKernelSize = 32;

@@ -152,6 +152,29 @@ vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyData(
   return output;
 }
 
+vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyDataSlice(
+  vtkPolyData* whole, const std::shared_ptr<vtkISRBinFile>& mesh, std::uint64_t first, std::uint64_t count)
+{
+  const std::uint64_t triangles = mesh->GetTriangleCount();
+  if (first > triangles || count > triangles - first || !whole ||
+      static_cast<std::uint64_t>(whole->GetNumberOfPoints()) != mesh->GetVertexCount())
+  {
+    throw std::runtime_error(mesh->GetPath() + ": triangle range " + std::to_string(first) + "+" +
+                             std::to_string(count) + " outside the mesh's " + std::to_string(triangles) +
+                             " triangles");
+  }
+  auto offsetsTable = TriangleOffsets(count);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(WrapInt32(offsetsTable, offsetsTable->data(), count + 1),
+    WrapInt32(mesh->GetIndicesOwner(), reinterpret_cast<const std::int32_t*>(mesh->GetIndices()) + 3 * first,
+      3 * count));
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->SetPoints(whole->GetPoints());
+  output->GetPointData()->ShallowCopy(whole->GetPointData());
+  output->SetPolys(polys);
+  return output;
+}
+
 vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyDataSubset(const std::shared_ptr<vtkISRBinFile>& mesh,
   const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes, std::uint64_t first, std::uint64_t count)
 {

@@ -49,6 +49,15 @@ VTKISRCORE_EXPORT vtkSmartPointer<vtkPolyData> MakePolyData(const std::shared_pt
 VTKISRCORE_EXPORT vtkSmartPointer<vtkPolyData> MakePolyDataSubset(const std::shared_ptr<vtkISRBinFile>& mesh,
   const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes, std::uint64_t first, std::uint64_t count);
 
+/**
+ * Polydata of the triangles [first, first + count) of `whole` (made by MakePolyData from `mesh`)
+ * that shares whole's points and point arrays (the same objects: VTK's buffer cache uploads them
+ * once for every slice) and wraps that range of the mesh's indices in place. Nothing is copied;
+ * the slices of a mesh drawn together draw the mesh.
+ */
+VTKISRCORE_EXPORT vtkSmartPointer<vtkPolyData> MakePolyDataSlice(
+  vtkPolyData* whole, const std::shared_ptr<vtkISRBinFile>& mesh, std::uint64_t first, std::uint64_t count);
+
 /// Wraps one attribute file as a point array named after its attribute.
 VTKISRCORE_EXPORT vtkSmartPointer<vtkFloatArray> MakeAttributeArray(
   const std::shared_ptr<vtkISRBinFile>& attribute);

@@ -1,0 +1,670 @@
+#include "vtkISRResidencyPool.h"
+
+#include "vtkISRCache.h"
+#include "vtkISRPrefetchPlan.h"
+#include "vtkISRResidentMapper.h"
+#include "vtkISRScene.h"
+#include "vtkISRShadowCubePass.h"
+#include "vtkISRUploadBudget.h"
+#include "vtkISRZeroCopy.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+
+vtkStandardNewMacro(vtkISRResidencyPool);
+
+namespace
+{
+using Key = std::tuple<int, int, int>; // step, element, chunk
+
+struct GLPiece
+{
+  int Element = 0;
+  bool Warm = false; ///< drawn once (its shaders are built)
+  vtkSmartPointer<vtkActor> Actor;
+  vtkSmartPointer<vtkISRResidentMapper> Mapper;
+};
+
+/// The files of one element at one step: the mesh and its attributes, pinned.
+struct ElementFiles
+{
+  std::shared_ptr<vtkISRBinFile> Mesh;
+  std::vector<std::shared_ptr<vtkISRBinFile>> Attributes;
+  vtkSmartPointer<vtkPolyData> Whole; ///< the slices' shared points and point arrays
+};
+
+vtkISRCache::Request Request(
+  const vtkISRScene& scene, int variant, int element, int step, bool proxy, int attribute)
+{
+  vtkISRCache::Request request;
+  const std::string mesh =
+    proxy ? scene.ProxyPath(variant, element, step) : scene.MeshPath(variant, element, step);
+  if (attribute < 0)
+  {
+    request.Id = { variant, element, step, proxy ? vtkISRCache::Kind::Proxy : vtkISRCache::Kind::Mesh, -1 };
+    request.Path = mesh;
+  }
+  else
+  {
+    request.Id = { variant, element, step,
+      proxy ? vtkISRCache::Kind::ProxyAttribute : vtkISRCache::Kind::Attribute, attribute };
+    request.Path = vtkISRScene::AttributePath(mesh, scene.Attributes[attribute].Name);
+  }
+  return request;
+}
+
+/// What the first draw of a new mapper costs (VTK generates its shaders: 2.4 to 6.7 ms here,
+/// docs/performance.md `scrub`), as the bytes a buffer build takes as long for.
+constexpr std::uint64_t PieceOverheadBytes = 256 << 10;
+
+/// Indices per chunk of a large mesh. Small enough that a frame's budget holds several, large
+/// enough that the per-mapper cost (PieceOverheadBytes) stays small against the chunk's.
+constexpr std::uint64_t ChunkIndexBytes = 2 << 20;
+
+/// Puts a piece where it draws no fragment (every vertex on one point) and marks it for the
+/// passes, or back. Drawn parked once, a piece has its shaders built before it is shown.
+void Park(vtkActor* actor, bool parked)
+{
+  actor->SetScale(parked ? 1e-30 : 1.0);
+  vtkInformation* keys = actor->GetPropertyKeys();
+  if (parked)
+  {
+    if (!keys)
+    {
+      vtkNew<vtkInformation> fresh;
+      actor->SetPropertyKeys(fresh);
+      keys = fresh;
+    }
+    keys->Set(vtkISRShadowCubePass::PREPARING(), 1);
+  }
+  else if (keys && keys->Has(vtkISRShadowCubePass::PREPARING()))
+    keys->Remove(vtkISRShadowCubePass::PREPARING());
+}
+
+/// Bytes VTK uploads for a mesh: positions and normals, one float per attribute, 32-bit indices.
+std::uint64_t UploadBytes(std::uint64_t vertices, std::uint64_t triangles, std::size_t attributes)
+{
+  return vertices * (24 + 4 * attributes) + triangles * 12;
+}
+}
+
+struct vtkISRResidencyPool::Internals
+{
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkNew<vtkCallbackCommand> FrameObserver;
+  vtkNew<vtkCallbackCommand> EndObserver;
+  unsigned long FrameTag = 0;
+  unsigned long EndTag = 0;
+  vtkISRUploadBudget Budget;
+  std::chrono::steady_clock::time_point WorkDone;
+  bool Timing = false;
+  int LastCurrent = -1;
+  std::uint64_t EffectiveBudget = 0;
+  const vtkISRScene* Scene = nullptr;
+  std::shared_ptr<vtkISRCache> Cache;
+  Content What;
+  Styler Style;
+  std::uint64_t FrameBudget = 64ull << 20; // the cap (the upload-budget setting)
+  int ShiftScale = vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE;
+
+  std::map<Key, GLPiece> Pieces;
+  struct Split
+  {
+    int Chunks = 1;
+    bool Compact = false; ///< chunks with their own vertices (copies), not slices
+  };
+  std::map<int, std::map<int, Split>> Chunks;         // step -> element -> how its mesh is split
+  std::map<int, std::map<int, ElementFiles>> Sources; // pinned files of steps being uploaded
+  std::map<int, std::vector<vtkISRCache::Pin>> SourcePins;
+  std::set<int> Failed;
+  std::set<int> ProxyFailed;
+  std::vector<GLPiece> Proxies;
+  std::vector<vtkISRCache::Pin> ProxyPins;
+  int ProxyStep = -1;
+
+  std::vector<vtkISRCache::Request> Requests(int step, bool proxy, int element) const
+  {
+    std::vector<vtkISRCache::Request> requests{ Request(
+      *this->Scene, this->What.Variant, element, step, proxy, -1) };
+    for (const int a : this->What.Attributes)
+      if (this->Scene->ElementHasAttribute(element, a))
+        requests.push_back(Request(*this->Scene, this->What.Variant, element, step, proxy, a));
+    return requests;
+  }
+
+  /// Whether the files of the elements a step was offered with are still in memory.
+  bool OfferedInMemory(int step) const
+  {
+    auto offered = this->Chunks.find(step);
+    if (offered == this->Chunks.end())
+      return false;
+    for (const auto& [e, chunks] : offered->second)
+      for (const auto& request : this->Requests(step, false, e))
+        if (!this->Cache->IsResident(request.Id))
+          return false;
+    return true;
+  }
+
+  /// Pins the files of a step (only when all are in memory: TryGet would schedule loads).
+  /// `allowMissing`: an element whose files are not in memory is left empty (the current step,
+  /// which the reader has just read: what is missing could not be read, and the reader said so).
+  bool Pin(
+    int step, bool allowMissing, std::map<int, ElementFiles>& files, std::vector<vtkISRCache::Pin>& pins)
+  {
+    for (const int e : this->What.Elements)
+    {
+      const auto requests = this->Requests(step, false, e);
+      const bool there = std::all_of(requests.begin(), requests.end(),
+        [this](const vtkISRCache::Request& request) { return this->Cache->IsResident(request.Id); });
+      if (!there && !allowMissing)
+        return false;
+      if (!there)
+        continue;
+      ElementFiles element;
+      for (const auto& request : requests)
+      {
+        vtkISRCache::Pin pin = this->Cache->TryGet(request);
+        if (!pin)
+          return false; // evicted in between
+        (request.Id.Attribute < 0 ? element.Mesh
+                                  : (element.Attributes.emplace_back(), element.Attributes.back())) =
+          pin.GetFile();
+        pins.push_back(std::move(pin));
+      }
+      files[e] = std::move(element);
+    }
+    return true;
+  }
+
+  GLPiece MakePiece(int element, vtkPolyData* data)
+  {
+    GLPiece piece;
+    piece.Element = element;
+    piece.Mapper = vtkSmartPointer<vtkISRResidentMapper>::New();
+    piece.Mapper->SetInputData(data);
+    piece.Mapper->ScalarVisibilityOff();
+    piece.Mapper->SetStatic(true);
+    piece.Mapper->SetVBOShiftScaleMethod(this->ShiftScale);
+    piece.Actor = vtkSmartPointer<vtkActor>::New();
+    piece.Actor->SetMapper(piece.Mapper);
+    piece.Actor->SetVisibility(false);
+    if (this->Style)
+      this->Style(element, piece.Actor);
+    this->Renderer->AddActor(piece.Actor);
+    piece.Mapper->PrepareBuffers(this->Renderer, piece.Actor);
+    return piece;
+  }
+
+  void ReleasePiece(GLPiece& piece)
+  {
+    // Removing the prop releases its buffers (vtkRenderer::RemoveActor).
+    if (this->Renderer)
+      this->Renderer->RemoveActor(piece.Actor);
+  }
+
+  void ReleaseProxies()
+  {
+    for (auto& piece : this->Proxies)
+      this->ReleasePiece(piece);
+    this->Proxies.clear();
+    this->ProxyPins.clear();
+    this->ProxyStep = -1;
+  }
+
+  /// The current step's proxies, read if need be and uploaded now: they are a small fraction of
+  /// a step (the demo's are 1/64). False (and the error recorded) when they cannot be read.
+  bool ShowProxies(int step, std::vector<std::string>& errors)
+  {
+    if (this->ProxyStep == step)
+      return true;
+    if (this->ProxyFailed.count(step))
+      return false;
+    this->ReleaseProxies();
+    try
+    {
+      std::vector<vtkISRCache::Pin> pins;
+      for (const int e : this->What.Elements)
+      {
+        ElementFiles files;
+        for (const auto& request : this->Requests(step, true, e))
+        {
+          pins.push_back(this->Cache->Get(request));
+          (request.Id.Attribute < 0 ? files.Mesh
+                                    : (files.Attributes.emplace_back(), files.Attributes.back())) =
+            pins.back().GetFile();
+        }
+        this->Proxies.push_back(
+          this->MakePiece(e, vtkISRZeroCopy::MakePolyData(files.Mesh, files.Attributes)));
+      }
+      this->ProxyPins = std::move(pins);
+    }
+    catch (const std::exception& ex)
+    {
+      if (std::find(errors.begin(), errors.end(), ex.what()) == errors.end())
+        errors.push_back(ex.what());
+      this->ProxyFailed.insert(step);
+      this->ReleaseProxies();
+      return false;
+    }
+    this->ProxyStep = step;
+    return true;
+  }
+};
+
+vtkISRResidencyPool::vtkISRResidencyPool()
+  : Internal(new Internals)
+{
+  this->Internal->FrameObserver->SetClientData(this);
+  this->Internal->FrameObserver->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void*) { static_cast<vtkISRResidencyPool*>(self)->Frame(); });
+  this->Internal->EndObserver->SetClientData(this);
+  this->Internal->EndObserver->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*)
+    {
+      auto* self = static_cast<vtkISRResidencyPool*>(data);
+      Internals& in = *self->Internal;
+      if (!in.Timing)
+        return;
+      in.Timing = false;
+      const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - in.WorkDone).count();
+      in.Budget.AddFrame(self->LastFrameMilliseconds, ms, self->LastFrameBytes);
+    });
+  this->Scheduler.SetFrameBudget(this->Internal->FrameBudget);
+}
+
+vtkISRResidencyPool::~vtkISRResidencyPool()
+{
+  this->SetRenderer(nullptr);
+}
+
+void vtkISRResidencyPool::SetRenderer(vtkRenderer* renderer)
+{
+  Internals& in = *this->Internal;
+  if (in.Renderer == renderer)
+    return;
+  this->Reset();
+  if (in.Renderer)
+  {
+    in.Renderer->RemoveObserver(in.FrameTag);
+    in.Renderer->RemoveObserver(in.EndTag);
+  }
+  in.Renderer = renderer;
+  if (renderer)
+  {
+    in.FrameTag = renderer->AddObserver(vtkCommand::StartEvent, in.FrameObserver);
+    in.EndTag = renderer->AddObserver(vtkCommand::EndEvent, in.EndObserver);
+  }
+  this->Modified();
+}
+
+void vtkISRResidencyPool::SetScene(
+  const vtkISRScene* scene, const std::shared_ptr<vtkISRCache>& cache, const double* seriesBounds)
+{
+  this->Reset();
+  Internals& in = *this->Internal;
+  in.Scene = scene;
+  in.Cache = cache;
+  in.ShiftScale = vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE;
+  if (scene)
+  {
+    // Positions are stored as 32-bit floats, which are as precise at any scale: only data far
+    // from the origin relative to its size (VTK's criterion, distance/diagonal > 1000) loses
+    // precision in the shader's transform, and a translation alone restores it. VTK's default
+    // also shifts and scales for large or small diagonals (stents in metres or micrometres),
+    // which repacks every vertex on the CPU and gains nothing for floats.
+    double diagonal2 = 0, distance2 = 0;
+    for (int i = 0; seriesBounds && i < 3; ++i)
+    {
+      const double size = seriesBounds[2 * i + 1] - seriesBounds[2 * i];
+      const double centre = 0.5 * (seriesBounds[2 * i + 1] + seriesBounds[2 * i]);
+      diagonal2 += size * size;
+      distance2 += centre * centre;
+    }
+    if (diagonal2 > 0 && distance2 / diagonal2 > 1.0e6)
+      in.ShiftScale = vtkOpenGLVertexBufferObject::AUTO_SHIFT;
+  }
+  this->Current = -1;
+  this->Modified();
+}
+
+void vtkISRResidencyPool::SetContent(const Content& content)
+{
+  if (content != this->Internal->What)
+  {
+    this->Reset();
+    this->Internal->What = content;
+    this->Modified();
+  }
+}
+
+void vtkISRResidencyPool::SetStyler(Styler styler)
+{
+  this->Internal->Style = std::move(styler);
+}
+
+void vtkISRResidencyPool::Restyle()
+{
+  Internals& in = *this->Internal;
+  if (!in.Style)
+    return;
+  for (auto& [key, piece] : in.Pieces)
+    in.Style(piece.Element, piece.Actor);
+  for (auto& piece : in.Proxies)
+    in.Style(piece.Element, piece.Actor);
+}
+
+void vtkISRResidencyPool::ForEachActor(int element, const std::function<void(vtkActor*)>& function) const
+{
+  for (const auto& [key, piece] : this->Internal->Pieces)
+    if (piece.Element == element)
+      function(piece.Actor);
+  for (const auto& piece : this->Internal->Proxies)
+    if (piece.Element == element)
+      function(piece.Actor);
+}
+
+void vtkISRResidencyPool::SetCurrent(int timeStep, int direction)
+{
+  this->Current = timeStep;
+  this->Direction = direction;
+}
+
+void vtkISRResidencyPool::SetFrameBudgetBytes(std::uint64_t bytes)
+{
+  this->Internal->FrameBudget = bytes;
+  this->Scheduler.SetFrameBudget(bytes);
+}
+
+std::uint64_t vtkISRResidencyPool::GetFrameBudgetBytes() const
+{
+  return this->Internal->FrameBudget;
+}
+
+int vtkISRResidencyPool::GetNumberOfPieceActors(int timeStep) const
+{
+  int count = timeStep < 0 ? static_cast<int>(this->Internal->Proxies.size()) : 0;
+  for (const auto& [key, piece] : this->Internal->Pieces)
+    count += timeStep < 0 || std::get<0>(key) == timeStep ? 1 : 0;
+  return count;
+}
+
+int vtkISRResidencyPool::GetNumberOfVisiblePieceActors() const
+{
+  auto shown = [](const GLPiece& piece)
+  {
+    vtkInformation* keys = piece.Actor->GetPropertyKeys();
+    return piece.Actor->GetVisibility() && !(keys && keys->Has(vtkISRShadowCubePass::PREPARING())) ? 1 : 0;
+  };
+  int count = 0;
+  for (const auto& [key, piece] : this->Internal->Pieces)
+    count += shown(piece);
+  for (const auto& piece : this->Internal->Proxies)
+    count += shown(piece);
+  return count;
+}
+
+void vtkISRResidencyPool::Reset()
+{
+  Internals& in = *this->Internal;
+  for (auto& [key, piece] : in.Pieces)
+    in.ReleasePiece(piece);
+  in.Pieces.clear();
+  in.Chunks.clear();
+  in.Sources.clear();
+  in.SourcePins.clear();
+  in.Failed.clear();
+  in.ProxyFailed.clear();
+  in.ReleaseProxies();
+  in.Budget.Clear();
+  in.Timing = false;
+  in.LastCurrent = -1;
+  this->Scheduler.Reset();
+  this->Scheduler.TakeReleases();
+  this->LastShown = Shown::Nothing;
+}
+
+void vtkISRResidencyPool::Frame()
+{
+  Internals& in = *this->Internal;
+  const auto start = std::chrono::steady_clock::now();
+  this->LastFrameBytes = 0;
+  this->LastFramePieces = 0;
+  if (!in.Renderer || !in.Scene || !in.Cache || this->Current < 0 || in.Renderer->GetSelector())
+    return;
+  const vtkISRScene& scene = *in.Scene;
+  const int steps = static_cast<int>(scene.TimeSteps.size());
+  if (this->Current >= steps)
+    return;
+
+  if (this->Current != in.LastCurrent && in.LastCurrent >= 0)
+    in.Budget.StepChanged();
+  in.LastCurrent = this->Current;
+
+  // The wanted steps: the current one, then the neighbours the CPU cache prefetches.
+  std::uint64_t stepBytes = this->Scheduler.GetStepBytes(this->Current);
+  for (const int step : this->Scheduler.GetKnownSteps())
+    stepBytes = std::max(stepBytes, this->Scheduler.GetStepBytes(step));
+  std::vector<int> wanted{ this->Current };
+  for (const int t : vtkISRPrefetchPlan::Plan(
+         this->Current, this->Direction, steps, this->Window, stepBytes, in.Cache->GetBudgetBytes()))
+    wanted.push_back(t);
+  this->Scheduler.SetWanted(wanted);
+  if (this->CapacityBytes > 0)
+    this->Scheduler.SetCapacity(this->CapacityBytes);
+  else
+    this->Scheduler.SetCapacity(
+      stepBytes > 0 ? stepBytes * static_cast<std::uint64_t>(2 * this->Window + 3) : 0);
+
+  for (const int step : wanted)
+  {
+    if (this->Scheduler.GetState(step) != vtkISRUploadScheduler::State::Unknown || in.Failed.count(step))
+      continue;
+    std::map<int, ElementFiles> files;
+    std::vector<vtkISRCache::Pin> pins;
+    if (!in.Pin(step, step == this->Current, files, pins))
+      continue;
+    std::vector<vtkISRUploadScheduler::Piece> pieces;
+    in.Chunks[step].clear();
+    for (const int e : in.What.Elements)
+    {
+      // Slices of a mesh share its vertex buffers: the first slice uploads them (and its share
+      // of the indices), the others only their indices. A mesh whose vertices alone are more
+      // than a chunk is split into compact chunks instead (each with a copy of the vertices it
+      // uses): slices would put its whole vertex buffer into one frame, and the renderer runs the
+      // vertex stage over the index range each slice spans.
+      const ElementFiles& element = files[e];
+      if (!element.Mesh)
+        continue;
+      const std::uint64_t triangles = element.Mesh->GetTriangleCount();
+      const std::uint64_t vertexBytes =
+        UploadBytes(element.Mesh->GetVertexCount(), 0, element.Attributes.size());
+      const std::uint64_t indexBytes = UploadBytes(0, triangles, 0);
+      Internals::Split split;
+      split.Compact = vertexBytes > 2 * ChunkIndexBytes;
+      const std::uint64_t splitBytes = split.Compact ? vertexBytes + indexBytes : indexBytes;
+      split.Chunks = static_cast<int>(std::max<std::uint64_t>(
+        1, std::min<std::uint64_t>((splitBytes + ChunkIndexBytes - 1) / ChunkIndexBytes, triangles)));
+      in.Chunks[step][e] = split;
+      for (int c = 0; c < split.Chunks; ++c)
+        pieces.push_back({ e, c,
+          (split.Compact ? splitBytes / split.Chunks
+                         : (c == 0 ? vertexBytes : 0) + indexBytes / split.Chunks) +
+            PieceOverheadBytes });
+    }
+    this->Scheduler.Offer(step, pieces);
+  }
+  // This frame's budget (vtkISRUploadBudget), or the fixed one.
+  for (const int step : this->Scheduler.GetKnownSteps())
+    stepBytes = std::max(stepBytes, this->Scheduler.GetStepBytes(step));
+  in.EffectiveBudget = this->UploadFraction > 0 ? in.Budget.Budget(stepBytes, 2 * PieceOverheadBytes,
+                                                    in.FrameBudget, this->UploadFraction)
+                                                : in.FrameBudget;
+  this->Scheduler.SetFrameBudget(in.EffectiveBudget);
+
+  // A step not started whose data the cache let go will not be completed.
+  for (const int step : this->Scheduler.GetKnownSteps())
+    if (this->Scheduler.GetState(step) == vtkISRUploadScheduler::State::Pending && !in.OfferedInMemory(step))
+      this->Scheduler.Cancel(step);
+
+  int urgent = -1;
+  bool proxies = false;
+  if (!this->Scheduler.IsResident(this->Current))
+  {
+    proxies = this->UseProxies && scene.HasProxies() && in.ShowProxies(this->Current, this->Errors);
+    if (!proxies)
+      urgent = this->Current;
+  }
+
+  for (const auto& id : this->Scheduler.Plan(urgent))
+  {
+    try
+    {
+      if (!in.Sources.count(id.TimeStep))
+      {
+        std::map<int, ElementFiles> files;
+        std::vector<vtkISRCache::Pin> pins;
+        if (!in.Pin(id.TimeStep, true, files, pins))
+          throw std::logic_error("evicted");
+        in.Sources[id.TimeStep] = std::move(files);
+        in.SourcePins[id.TimeStep] = std::move(pins);
+      }
+      ElementFiles& files = in.Sources[id.TimeStep][id.Element];
+      if (!files.Mesh)
+        throw std::logic_error("evicted");
+      const Internals::Split split = in.Chunks[id.TimeStep][id.Element];
+      const std::uint64_t triangles = files.Mesh->GetTriangleCount();
+      const std::uint64_t first = triangles * id.Chunk / split.Chunks;
+      const std::uint64_t count = triangles * (id.Chunk + 1) / split.Chunks - first;
+      vtkSmartPointer<vtkPolyData> data;
+      if (split.Compact)
+        data = vtkISRZeroCopy::MakePolyDataSubset(files.Mesh, files.Attributes, first, count);
+      else
+      {
+        if (!files.Whole)
+          files.Whole = vtkISRZeroCopy::MakePolyData(files.Mesh, files.Attributes);
+        data = split.Chunks > 1 ? vtkISRZeroCopy::MakePolyDataSlice(files.Whole, files.Mesh, first, count)
+                                : files.Whole;
+      }
+      in.Pieces[{ id.TimeStep, id.Element, id.Chunk }] = in.MakePiece(id.Element, data);
+      this->Scheduler.MarkUploaded(id);
+      ++this->LastFramePieces;
+      const std::uint64_t bytes = UploadBytes(
+        split.Compact || id.Chunk == 0 ? static_cast<std::uint64_t>(data->GetNumberOfPoints()) : 0,
+        static_cast<std::uint64_t>(data->GetNumberOfCells()), files.Attributes.size());
+      this->LastFrameBytes += bytes;
+    }
+    catch (const std::logic_error&)
+    {
+      this->Scheduler.Cancel(id.TimeStep); // the CPU data went before the upload started
+    }
+    catch (const std::exception& ex)
+    {
+      this->Errors.push_back(ex.what());
+      in.Failed.insert(id.TimeStep);
+      this->Scheduler.Cancel(id.TimeStep);
+    }
+  }
+
+  for (const auto& id : this->Scheduler.TakeReleases())
+  {
+    auto found = in.Pieces.find({ id.TimeStep, id.Element, id.Chunk });
+    if (found != in.Pieces.end())
+    {
+      in.ReleasePiece(found->second);
+      in.Pieces.erase(found);
+    }
+  }
+  for (auto it = in.Sources.begin(); it != in.Sources.end();)
+  {
+    const auto state = this->Scheduler.GetState(it->first);
+    if (state == vtkISRUploadScheduler::State::Resident || state == vtkISRUploadScheduler::State::Unknown)
+    {
+      in.SourcePins.erase(it->first);
+      it = in.Sources.erase(it);
+    }
+    else
+      ++it;
+  }
+  for (auto it = in.Chunks.begin(); it != in.Chunks.end();)
+    it = this->Scheduler.GetState(it->first) == vtkISRUploadScheduler::State::Unknown ? in.Chunks.erase(it)
+                                                                                      : std::next(it);
+
+  const bool full = this->Scheduler.IsResident(this->Current);
+  for (auto& [key, piece] : in.Pieces)
+  {
+    const bool drawable = piece.Mapper->GetInput()->GetNumberOfCells() > 0;
+    const bool show = full && std::get<0>(key) == this->Current && drawable;
+    // A piece built in this frame and not shown draws parked, so the frame that shows it has
+    // nothing left to build.
+    const bool park = !show && !piece.Warm && drawable;
+    Park(piece.Actor, park);
+    piece.Actor->SetVisibility(show || park);
+    piece.Warm = piece.Warm || show || park;
+  }
+  if (full)
+    in.ReleaseProxies(); // never drawn once the full meshes are there
+  for (auto& piece : in.Proxies)
+    piece.Actor->SetVisibility(!full && piece.Mapper->GetInput()->GetNumberOfCells() > 0);
+  this->Scheduler.Touch(this->Current);
+  this->LastShown = full ? Shown::Full : (proxies ? Shown::Proxy : Shown::Nothing);
+  in.WorkDone = std::chrono::steady_clock::now();
+  in.Timing = true;
+  this->LastFrameMilliseconds = std::chrono::duration<double, std::milli>(in.WorkDone - start).count();
+}
+
+bool vtkISRResidencyPool::WantsFrame() const
+{
+  const Internals& in = *this->Internal;
+  if (!in.Renderer || !in.Scene || !in.Cache || this->Current < 0)
+    return false;
+  if (this->LastFramePieces > 0 || this->LastShown != Shown::Full)
+    return true;
+  for (const auto& [key, piece] : in.Pieces)
+    if (!piece.Warm)
+      return true;
+  for (const int step : this->Scheduler.GetWanted())
+  {
+    if (this->Scheduler.GetState(step) != vtkISRUploadScheduler::State::Unknown || in.Failed.count(step))
+      continue;
+    bool there = true;
+    for (const int e : in.What.Elements)
+      for (const auto& request : in.Requests(step, false, e))
+        there = there && in.Cache->IsResident(request.Id);
+    if (there)
+      return true;
+  }
+  return false;
+}
+
+std::uint64_t vtkISRResidencyPool::GetEffectiveFrameBudgetBytes() const
+{
+  return this->Internal->EffectiveBudget;
+}
+
+void vtkISRResidencyPool::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Current: " << this->Current << "\n";
+  os << indent << "Window: " << this->Window << "\n";
+  os << indent << "FrameBudgetBytes: " << this->Internal->FrameBudget << "\n";
+  os << indent << "CapacityBytes: " << this->CapacityBytes << "\n";
+  os << indent << "UseProxies: " << this->UseProxies << "\n";
+  os << indent << "UploadFraction: " << this->UploadFraction << "\n";
+  os << indent << "Pieces: " << this->Internal->Pieces.size() << "\n";
+}

@@ -1,0 +1,329 @@
+/**
+ * The state of a vtkISRSceneView (private: included by its implementation files only). The
+ * per-frame logic that needs all of it lives here too: selections for the reader, the element
+ * actors and their colour mapping, the GPU pool's content and styling, the passes.
+ */
+#ifndef vtkISRSceneViewInternals_h
+#define vtkISRSceneViewInternals_h
+
+#include "vtkISRSceneView.h"
+
+#include "vtkISRCameraViews.h"
+#include "vtkISRColorMapping.h"
+#include "vtkISRErrorCollector.h"
+#include "vtkISRRenderSteps.h"
+#include "vtkISRResidencyPool.h"
+#include "vtkISRSSAOPass.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneReader.h"
+#include "vtkISRShadowCubePass.h"
+#include "vtkISRViewOptions.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArraySelection.h"
+#include "vtkExecutive.h"
+#include "vtkLookupTable.h"
+#include "vtkObjectFactory.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderer.h"
+#include "vtkScalarBarActor.h"
+#include "vtkTextProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+struct vtkISRSceneView::Internals
+{
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkISRSceneReader> Reader;
+  vtkISRErrorCollector Errors; // after Reader: forgets it before it goes
+  vtkNew<vtkCallbackCommand> ClippingObserver;
+  unsigned long ClippingTag = 0;
+  std::string FileName;
+  double CacheBudgetMB = 0.0;
+  int PrefetchWindow = 2;
+  int IOThreads = 2;
+
+  std::vector<vtkSmartPointer<vtkActor>> Actors;
+  std::vector<bool> Visible;
+  std::vector<bool> ColorMapped;
+  std::vector<std::string> AppliedColoring; // per actor: what vtkISRColorMapping::Apply last got
+  vtkNew<vtkPolyData> Empty;
+  int TimeStep = 0;
+
+  vtkISRColorMaps::Registry Registry;
+  std::vector<std::string> ColorMapWarnings;
+  std::string Attribute;
+  std::string ColorMap = "cool-to-warm";
+  std::string Scale = "linear";
+  RangeMode Mode = RangeMode::Series;
+  std::array<double, 2> ManualRange{ { 0.0, 1.0 } };
+  bool HasCutoff = false;
+  std::array<double, 2> Cutoff{ { -1e300, 1e300 } };
+  vtkNew<vtkScalarBarActor> ScalarBar;
+  bool ScalarBarWanted = true;
+  std::string ScalarBarKey;
+
+  vtkNew<vtkISRResidencyPool> Pool;
+  bool UsePool = false;
+  int PoolStep = -1;
+  int PoolDirection = 0;
+  std::string PoolStyle; // what the pool's pieces were last styled with
+
+  vtkNew<vtkISRSSAOPass> SSAO;
+  vtkNew<vtkISRShadowCubePass> ShadowCube;
+  bool UseSSAO = false;
+  bool UseShadowCube = false;
+  bool PassesDirty = true;
+
+  const vtkISRScene* Scene() const { return this->Reader ? this->Reader->GetScene() : nullptr; }
+
+  std::array<double, 6> SeriesBounds() const
+  {
+    std::array<double, 6> bounds{ { -1, 1, -1, 1, -1, 1 } };
+    if (this->Reader)
+      this->Reader->GetSeriesBounds(bounds.data());
+    return bounds;
+  }
+
+  /// The series bounds grown to hold the shadow cube's walls: near and far planes never cut them.
+  std::array<double, 6> ClippingBounds() const
+  {
+    return this->GrownBounds(this->UseShadowCube ? 0.05 : 0.02);
+  }
+
+  /// The series bounds plus the shadow cube's padding (when it is on) plus `extra`, as fractions
+  /// of the diagonal.
+  std::array<double, 6> GrownBounds(double extra) const
+  {
+    auto bounds = this->SeriesBounds();
+    double diagonal = 0;
+    for (int i = 0; i < 3; ++i)
+      diagonal += (bounds[2 * i + 1] - bounds[2 * i]) * (bounds[2 * i + 1] - bounds[2 * i]);
+    const double margin =
+      ((this->UseShadowCube ? this->ShadowCube->GetPadding() : 0.0) + extra) * std::sqrt(diagonal);
+    for (int i = 0; i < 3; ++i)
+    {
+      bounds[2 * i] -= margin;
+      bounds[2 * i + 1] += margin;
+    }
+    return bounds;
+  }
+
+  static void ResetClipping(vtkObject*, unsigned long, void* clientData, void*)
+  {
+    auto* self = static_cast<Internals*>(clientData);
+    if (self->Renderer && self->Reader)
+    {
+      auto bounds = self->ClippingBounds();
+      self->Renderer->ResetCameraClippingRange(bounds.data());
+    }
+  }
+
+  std::array<double, 2> ColorRange() const
+  {
+    std::array<double, 2> range{ { 0.0, 1.0 } };
+    if (this->Attribute.empty() || !this->Reader)
+      return range;
+    if (this->Mode == RangeMode::Manual)
+      return this->ManualRange;
+    bool known = this->Mode == RangeMode::Current &&
+                 this->Reader->GetTimeStepRange(this->Attribute.c_str(), range.data());
+    if (!known)
+      known = this->Reader->GetSeriesRange(this->Attribute.c_str(), range.data());
+    if (!known || !(range[0] < range[1]))
+      range = { { range[0], range[0] + 1.0 } };
+    return range;
+  }
+
+  vtkISRColorMapping::Settings ColorSettings() const
+  {
+    vtkISRColorMapping::Settings settings;
+    settings.Attribute = this->Attribute;
+    settings.ColorMap = *this->Registry.FindColorMap(this->ColorMap);
+    settings.Scale = *this->Registry.FindScale(this->Scale);
+    settings.Range = this->ColorRange();
+    settings.Cutoff = this->HasCutoff ? this->Cutoff : std::array<double, 2>{ { -1e300, 1e300 } };
+    return settings;
+  }
+
+  void UpdateSelections()
+  {
+    const vtkISRScene* scene = this->Scene();
+    vtkDataArraySelection* elements = this->Reader->GetElementSelection();
+    for (std::size_t e = 0; e < scene->Elements.size(); ++e)
+    {
+      const char* name = scene->Elements[e].Name.c_str();
+      if (elements->ArrayIsEnabled(name) != static_cast<int>(this->Visible[e]))
+        this->Visible[e] ? elements->EnableArray(name) : elements->DisableArray(name);
+    }
+    vtkDataArraySelection* attributes = this->Reader->GetAttributeSelection();
+    for (const auto& attribute : scene->Attributes)
+    {
+      const bool wanted = attribute.Name == this->Attribute;
+      const char* name = attribute.Name.c_str();
+      if (attributes->ArrayIsEnabled(name) != static_cast<int>(wanted))
+        wanted ? attributes->EnableArray(name) : attributes->DisableArray(name);
+    }
+  }
+
+  void UpdateActors()
+  {
+    const vtkISRScene* scene = this->Scene();
+    vtkPartitionedDataSetCollection* output = this->Reader->GetOutput();
+    const auto settings = this->ColorSettings();
+    const std::string coloring = settings.Attribute + "|" + this->ColorMap + "|" + this->Scale;
+    const int attribute = this->Attribute.empty() ? -1 : scene->FindAttribute(this->Attribute);
+    bool anyMapped = false;
+    unsigned int block = 0;
+    for (std::size_t e = 0; e < this->Actors.size(); ++e)
+    {
+      vtkActor* actor = this->Actors[e];
+      vtkPolyData* data = nullptr;
+      if (this->Visible[e] && output && block < output->GetNumberOfPartitionedDataSets())
+      {
+        vtkPartitionedDataSet* partitions = output->GetPartitionedDataSet(block++);
+        if (partitions && partitions->GetNumberOfPartitions() > 0)
+          data = vtkPolyData::SafeDownCast(partitions->GetPartition(0));
+      }
+      auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+      if (mapper->GetInput() != (data ? data : this->Empty.Get()))
+        mapper->SetInputData(data ? data : this->Empty.Get());
+      actor->SetVisibility(data != nullptr && data->GetNumberOfCells() > 0);
+
+      const bool mapped = attribute >= 0 && this->ColorMapped[e] &&
+                          scene->ElementHasAttribute(static_cast<int>(e), attribute) && data &&
+                          data->GetPointData()->GetArray(this->Attribute.c_str());
+      const std::string key = mapped ? coloring : std::string();
+      if (key != this->AppliedColoring[e])
+      {
+        auto applied = settings;
+        applied.Enabled = mapped;
+        vtkISRColorMapping::Apply(actor, applied);
+        this->AppliedColoring[e] = key;
+      }
+      else if (mapped)
+      {
+        vtkISRColorMapping::SetRange(actor, settings.Range[0], settings.Range[1]);
+        vtkISRColorMapping::SetCutoff(actor, settings.Cutoff[0], settings.Cutoff[1]);
+      }
+      anyMapped = anyMapped || (mapped && actor->GetVisibility());
+    }
+
+    const bool bar = anyMapped && this->ScalarBarWanted;
+    this->ScalarBar->SetVisibility(bar);
+    const std::string barKey =
+      coloring + "|" + std::to_string(settings.Range[0]) + "|" + std::to_string(settings.Range[1]);
+    if (bar && barKey != this->ScalarBarKey)
+    {
+      this->ScalarBar->SetLookupTable(vtkISRColorMapping::MakeLookupTable(settings));
+      const auto& unit = scene->Attributes[attribute].Unit;
+      this->ScalarBar->SetTitle((this->Attribute + (unit.empty() ? "" : " (" + unit + ")")).c_str());
+      this->ScalarBarKey = barKey;
+    }
+  }
+
+  /// A pool piece of element `e` looks like the element's actor (its material and colouring).
+  void StylePiece(int e, vtkActor* piece)
+  {
+    vtkProperty* from = this->Actors[e]->GetProperty();
+    piece->GetProperty()->SetColor(from->GetColor());
+    piece->GetProperty()->SetSpecular(from->GetSpecular());
+    piece->GetProperty()->SetSpecularPower(from->GetSpecularPower());
+    auto settings = this->ColorSettings();
+    settings.Enabled = !this->AppliedColoring[e].empty();
+    vtkISRColorMapping::Apply(piece, settings);
+  }
+
+  void UpdatePool()
+  {
+    const vtkISRScene* scene = this->Scene();
+    vtkISRResidencyPool::Content content;
+    content.Variant =
+      std::max(0, scene->FindVariant(this->Reader->GetVariant() ? this->Reader->GetVariant() : ""));
+    for (std::size_t e = 0; e < this->Visible.size(); ++e)
+      if (this->Visible[e])
+        content.Elements.push_back(static_cast<int>(e));
+    if (!this->Attribute.empty())
+      content.Attributes.push_back(scene->FindAttribute(this->Attribute));
+    this->Pool->SetContent(content);
+    if (this->PoolStep >= 0 && this->PoolStep != this->TimeStep)
+      this->PoolDirection = this->TimeStep > this->PoolStep ? 1 : -1;
+    this->PoolStep = this->TimeStep;
+    this->Pool->SetCurrent(this->TimeStep, this->PoolDirection);
+    std::string style;
+    for (const auto& key : this->AppliedColoring)
+      style += key + ";";
+    if (style != this->PoolStyle)
+    {
+      this->Pool->Restyle();
+      this->PoolStyle = style;
+    }
+    const auto settings = this->ColorSettings();
+    for (std::size_t e = 0; e < this->Actors.size(); ++e)
+      if (!this->AppliedColoring[e].empty())
+        this->Pool->ForEachActor(static_cast<int>(e),
+          [&](vtkActor* actor)
+          {
+            vtkISRColorMapping::SetRange(actor, settings.Range[0], settings.Range[1]);
+            vtkISRColorMapping::SetCutoff(actor, settings.Cutoff[0], settings.Cutoff[1]);
+          });
+  }
+
+  /// The element actors draw (pool off) or only hold the elements' settings (pool on).
+  void AttachActors()
+  {
+    for (auto& actor : this->Actors)
+      if (this->Renderer)
+        this->UsePool ? this->Renderer->RemoveActor(actor) : this->Renderer->AddActor(actor);
+  }
+
+  void UpdatePasses()
+  {
+    if (!this->Renderer)
+      return;
+    auto bounds = this->SeriesBounds();
+    this->ShadowCube->SetBounds(bounds.data());
+    if (!this->PassesDirty)
+      return;
+    if (!this->UseSSAO && !this->UseShadowCube)
+      this->Renderer->SetPass(nullptr);
+    else
+      this->Renderer->SetPass(vtkISRRenderSteps::Make(
+        this->UseShadowCube ? this->ShadowCube.Get() : nullptr, this->UseSSAO ? this->SSAO.Get() : nullptr));
+    this->PassesDirty = false;
+  }
+
+  void Detach()
+  {
+    for (auto& actor : this->Actors)
+      if (this->Renderer)
+        this->Renderer->RemoveActor(actor);
+    this->Actors.clear();
+    this->Pool->SetScene(nullptr, nullptr, nullptr);
+  }
+
+  void ConnectPool()
+  {
+    auto bounds = this->SeriesBounds();
+    const bool on = this->UsePool && this->Reader;
+    this->Pool->SetScene(
+      on ? this->Scene() : nullptr, on ? this->Reader->GetCache() : nullptr, bounds.data());
+    if (this->Reader)
+      this->Reader->SetPrefetchProxies(this->UsePool);
+    this->PoolStep = -1;
+    this->PoolDirection = 0;
+    this->PoolStyle.clear();
+  }
+};
+
+#endif
