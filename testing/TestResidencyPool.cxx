@@ -14,6 +14,7 @@
 #include "vtkActor.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -285,4 +286,19 @@ TEST_F(ResidencyPool, TheSwapFromProxiesToFullMeshesKeepsPositionAndColour)
     EXPECT_NEAR(proxy.Box[i], full.Box[i], 3) << "the outline moved by more than 3 pixels";
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(proxy.Mean[c], full.Mean[c], 12.0) << "the colours changed with the swap";
+}
+
+TEST(ResidencyPoolCoordinates, KeepsVTKsFastPathUnlessTheDataIsFarFromTheOrigin)
+{
+  using VBO = vtkOpenGLVertexBufferObject;
+  // A stent in millimetres, in metres and in micrometres: floats need no help at any scale.
+  const double millimetres[6] = { -2, 2, -2, 2, 0, 20 };
+  const double metres[6] = { -0.002, 0.002, -0.002, 0.002, 0, 0.02 };
+  const double micrometres[6] = { -2000, 2000, -2000, 2000, 0, 20000 };
+  for (const double* bounds : { millimetres, metres, micrometres })
+    EXPECT_EQ(vtkISRResidencyPool::ChooseShiftScale(bounds), VBO::DISABLE_SHIFT_SCALE);
+  // The same stent 1 km away (scanner coordinates): a translation restores the precision.
+  const double far[6] = { 1e6 - 2, 1e6 + 2, -2, 2, 0, 20 };
+  EXPECT_EQ(vtkISRResidencyPool::ChooseShiftScale(far), VBO::AUTO_SHIFT);
+  EXPECT_EQ(vtkISRResidencyPool::ChooseShiftScale(nullptr), VBO::DISABLE_SHIFT_SCALE);
 }

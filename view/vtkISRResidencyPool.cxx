@@ -320,25 +320,7 @@ void vtkISRResidencyPool::SetScene(
   Internals& in = *this->Internal;
   in.Scene = scene;
   in.Cache = cache;
-  in.ShiftScale = vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE;
-  if (scene)
-  {
-    // Positions are stored as 32-bit floats, which are as precise at any scale: only data far
-    // from the origin relative to its size (VTK's criterion, distance/diagonal > 1000) loses
-    // precision in the shader's transform, and a translation alone restores it. VTK's default
-    // also shifts and scales for large or small diagonals (stents in metres or micrometres),
-    // which repacks every vertex on the CPU and gains nothing for floats.
-    double diagonal2 = 0, distance2 = 0;
-    for (int i = 0; seriesBounds && i < 3; ++i)
-    {
-      const double size = seriesBounds[2 * i + 1] - seriesBounds[2 * i];
-      const double centre = 0.5 * (seriesBounds[2 * i + 1] + seriesBounds[2 * i]);
-      diagonal2 += size * size;
-      distance2 += centre * centre;
-    }
-    if (diagonal2 > 0 && distance2 / diagonal2 > 1.0e6)
-      in.ShiftScale = vtkOpenGLVertexBufferObject::AUTO_SHIFT;
-  }
+  in.ShiftScale = ChooseShiftScale(scene ? seriesBounds : nullptr);
   this->Current = -1;
   this->Modified();
 }
@@ -394,6 +376,25 @@ void vtkISRResidencyPool::SetFrameBudgetBytes(std::uint64_t bytes)
 std::uint64_t vtkISRResidencyPool::GetFrameBudgetBytes() const
 {
   return this->Internal->FrameBudget;
+}
+
+int vtkISRResidencyPool::ChooseShiftScale(const double* bounds)
+{
+  // Positions are stored as 32-bit floats, which are as precise at any scale: only data far
+  // from the origin relative to its size (VTK's criterion, distance/diagonal > 1000) loses
+  // precision in the shader's transform, and a translation alone restores it. VTK's default
+  // also shifts and scales for large or small diagonals (stents in metres or micrometres),
+  // which repacks every vertex on the CPU and gains nothing for floats.
+  double diagonal2 = 0, distance2 = 0;
+  for (int i = 0; bounds && i < 3; ++i)
+  {
+    const double size = bounds[2 * i + 1] - bounds[2 * i];
+    const double centre = 0.5 * (bounds[2 * i + 1] + bounds[2 * i]);
+    diagonal2 += size * size;
+    distance2 += centre * centre;
+  }
+  return diagonal2 > 0 && distance2 / diagonal2 > 1.0e6 ? vtkOpenGLVertexBufferObject::AUTO_SHIFT
+                                                        : vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE;
 }
 
 int vtkISRResidencyPool::GetNumberOfPieceActors(int timeStep) const

@@ -144,6 +144,10 @@ public:
   /// Releases every piece and proxy.
   void Reset();
 
+  /// The coordinate shift/scale method (vtkOpenGLVertexBufferObject) for data with these bounds:
+  /// none, or a translation only when the data is far from the origin for its size.
+  static int ChooseShiftScale(const double* bounds);
+
 protected:
   vtkISRResidencyPool();
   ~vtkISRResidencyPool() override;
