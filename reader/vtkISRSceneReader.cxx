@@ -4,6 +4,7 @@
 #include "vtkISRCache.h"
 #include "vtkISRPrefetchPlan.h"
 #include "vtkISRScene.h"
+#include "vtkISRSceneRequests.h"
 #include "vtkISRSceneVerify.h"
 #include "vtkISRZeroCopy.h"
 
@@ -82,24 +83,6 @@ struct vtkISRSceneReader::Internals
   std::map<int, std::pair<BlockSource, vtkSmartPointer<vtkPolyData>>> Blocks; // by element
   int LastTimeStep = -1;
   std::map<std::string, std::array<double, 2>> StepRanges; // of the last execution
-
-  vtkISRCache::Request MeshRequest(const vtkISRScene& scene, int v, int e, int t, bool proxy) const
-  {
-    vtkISRCache::Request request;
-    request.Id = { v, e, t, proxy ? vtkISRCache::Kind::Proxy : vtkISRCache::Kind::Mesh, -1 };
-    request.Path = proxy ? scene.ProxyPath(v, e, t) : scene.MeshPath(v, e, t);
-    return request;
-  }
-
-  vtkISRCache::Request AttributeRequest(
-    const vtkISRScene& scene, int v, int e, int t, bool proxy, int a) const
-  {
-    vtkISRCache::Request request;
-    request.Id = { v, e, t, proxy ? vtkISRCache::Kind::ProxyAttribute : vtkISRCache::Kind::Attribute, a };
-    request.Path = vtkISRScene::AttributePath(
-      proxy ? scene.ProxyPath(v, e, t) : scene.MeshPath(v, e, t), scene.Attributes[a].Name);
-    return request;
-  }
 };
 
 vtkISRSceneReader::vtkISRSceneReader()
@@ -415,12 +398,12 @@ int vtkISRSceneReader::RequestData(
     const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count };
     try
     {
-      auto meshPin = cache->Get(in.MeshRequest(scene, variant, e, step, proxy));
+      auto meshPin = cache->Get(vtkISRSceneRequests::Make(scene, variant, e, step, proxy));
       std::vector<std::shared_ptr<vtkISRBinFile>> files;
       std::vector<vtkISRCache::Pin> attributePins;
       for (const int a : own)
       {
-        attributePins.push_back(cache->Get(in.AttributeRequest(scene, variant, e, step, proxy, a)));
+        attributePins.push_back(cache->Get(vtkISRSceneRequests::Make(scene, variant, e, step, proxy, a)));
         files.push_back(attributePins.back().GetFile());
         if (files.back()->IsAttribute())
         {
@@ -519,17 +502,14 @@ int vtkISRSceneReader::RequestData(
       {
         // Proxies are a small fraction of a step and stand in for it until its meshes are on
         // the GPU: they go first.
-        if (this->PrefetchProxies && !proxy && scene.HasProxies())
+        auto add = [&](bool proxies)
         {
-          wanted.push_back(in.MeshRequest(scene, variant, e, t, true));
-          for (const int a : attributes)
-            if (scene.ElementHasAttribute(e, a))
-              wanted.push_back(in.AttributeRequest(scene, variant, e, t, true, a));
-        }
-        wanted.push_back(in.MeshRequest(scene, variant, e, t, proxy));
-        for (const int a : attributes)
-          if (scene.ElementHasAttribute(e, a))
-            wanted.push_back(in.AttributeRequest(scene, variant, e, t, proxy, a));
+          for (auto& request : vtkISRSceneRequests::ForElement(scene, variant, e, t, proxies, attributes))
+            wanted.push_back(std::move(request));
+        };
+        if (this->PrefetchProxies && !proxy && scene.HasProxies())
+          add(true);
+        add(proxy);
       }
     }
   }

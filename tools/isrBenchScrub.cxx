@@ -47,11 +47,11 @@ double Percentile(std::vector<double> values, double p)
 struct Run
 {
   std::vector<double> FrameMs;
-  int FramesToFullRes = 0;      ///< worst over the step changes: 1 = the first frame shows it
-  double UploadMsMax = 0;       ///< the pool's own work in one frame (buffer builds)
-  std::vector<double> BudgetMB; ///< the pool's budget per frame
-  std::vector<double> GPUMs;    ///< timer-query time of the renderer's frames
-  int FullFrames = 0;           ///< frames that showed the current step in full
+  int FramesToFullRes = 0;           ///< worst over the step changes: 1 = the first frame shows it
+  double UploadMsMax = 0;            ///< the pool's own work in one frame (buffer builds)
+  std::vector<double> BudgetMB;      ///< the pool's budget per frame
+  double GPUp50Ms = 0, GPUp99Ms = 0; ///< timer-query time of the renderer's frames (0: none)
+  int FullFrames = 0;                ///< frames that showed the current step in full
 };
 
 struct Stage
@@ -130,9 +130,8 @@ struct Stage
     }
     if (waiting)
       run.FramesToFullRes = std::max(run.FramesToFullRes, frames); // never shown in full
-    for (std::size_t i = 0; i < this->GPU.GetTimes().GetCount(); ++i)
-      run.GPUMs.push_back(
-        this->GPU.GetTimes().GetPercentile(100.0 * (i + 1) / this->GPU.GetTimes().GetCount()));
+    run.GPUp50Ms = this->GPU.GetTimes().GetPercentile(50);
+    run.GPUp99Ms = this->GPU.GetTimes().GetPercentile(99);
     return run;
   }
 };
@@ -266,10 +265,10 @@ int isrBenchScrub(const isrBenchContext& context)
         context.Report(suite, tag + "_max_ms", Percentile(run->FrameMs, 100), "ms");
         context.Report(suite, tag + "_p99_over_p50", Percentile(run->FrameMs, 99) / p50, "ratio");
         context.Report(suite, tag + "_max_over_p50", Percentile(run->FrameMs, 100) / p50, "ratio");
-        if (!run->GPUMs.empty())
+        if (run->GPUp50Ms > 0)
         {
-          context.Report(suite, tag + "_gpu_p50_ms", Percentile(run->GPUMs, 50), "ms");
-          context.Report(suite, tag + "_gpu_p99_ms", Percentile(run->GPUMs, 99), "ms");
+          context.Report(suite, tag + "_gpu_p50_ms", run->GPUp50Ms, "ms");
+          context.Report(suite, tag + "_gpu_p99_ms", run->GPUp99Ms, "ms");
         }
       }
       if (every == 10)

@@ -4,6 +4,7 @@
 #include "vtkISRPrefetchPlan.h"
 #include "vtkISRResidentMapper.h"
 #include "vtkISRScene.h"
+#include "vtkISRSceneRequests.h"
 #include "vtkISRShadowCubePass.h"
 #include "vtkISRUploadBudget.h"
 #include "vtkISRZeroCopy.h"
@@ -46,27 +47,15 @@ struct ElementFiles
   std::shared_ptr<vtkISRBinFile> Mesh;
   std::vector<std::shared_ptr<vtkISRBinFile>> Attributes;
   vtkSmartPointer<vtkPolyData> Whole; ///< the slices' shared points and point arrays
-};
 
-vtkISRCache::Request Request(
-  const vtkISRScene& scene, int variant, int element, int step, bool proxy, int attribute)
-{
-  vtkISRCache::Request request;
-  const std::string mesh =
-    proxy ? scene.ProxyPath(variant, element, step) : scene.MeshPath(variant, element, step);
-  if (attribute < 0)
+  void Add(const vtkISRCache::Request& request, const std::shared_ptr<vtkISRBinFile>& file)
   {
-    request.Id = { variant, element, step, proxy ? vtkISRCache::Kind::Proxy : vtkISRCache::Kind::Mesh, -1 };
-    request.Path = mesh;
+    if (request.Id.Attribute < 0)
+      this->Mesh = file;
+    else
+      this->Attributes.push_back(file);
   }
-  else
-  {
-    request.Id = { variant, element, step,
-      proxy ? vtkISRCache::Kind::ProxyAttribute : vtkISRCache::Kind::Attribute, attribute };
-    request.Path = vtkISRScene::AttributePath(mesh, scene.Attributes[attribute].Name);
-  }
-  return request;
-}
+};
 
 /// What the first draw of a new mapper costs (VTK generates its shaders: 2.4 to 6.7 ms here,
 /// docs/performance.md `scrub`), as the bytes a buffer build takes as long for.
@@ -139,12 +128,8 @@ struct vtkISRResidencyPool::Internals
 
   std::vector<vtkISRCache::Request> Requests(int step, bool proxy, int element) const
   {
-    std::vector<vtkISRCache::Request> requests{ Request(
-      *this->Scene, this->What.Variant, element, step, proxy, -1) };
-    for (const int a : this->What.Attributes)
-      if (this->Scene->ElementHasAttribute(element, a))
-        requests.push_back(Request(*this->Scene, this->What.Variant, element, step, proxy, a));
-    return requests;
+    return vtkISRSceneRequests::ForElement(
+      *this->Scene, this->What.Variant, element, step, proxy, this->What.Attributes);
   }
 
   /// Whether the files of the elements a step was offered with are still in memory.
@@ -181,9 +166,7 @@ struct vtkISRResidencyPool::Internals
         vtkISRCache::Pin pin = this->Cache->TryGet(request);
         if (!pin)
           return false; // evicted in between
-        (request.Id.Attribute < 0 ? element.Mesh
-                                  : (element.Attributes.emplace_back(), element.Attributes.back())) =
-          pin.GetFile();
+        element.Add(request, pin.GetFile());
         pins.push_back(std::move(pin));
       }
       files[e] = std::move(element);
@@ -244,9 +227,7 @@ struct vtkISRResidencyPool::Internals
         for (const auto& request : this->Requests(step, true, e))
         {
           pins.push_back(this->Cache->Get(request));
-          (request.Id.Attribute < 0 ? files.Mesh
-                                    : (files.Attributes.emplace_back(), files.Attributes.back())) =
-            pins.back().GetFile();
+          files.Add(request, pins.back().GetFile());
         }
         this->Proxies.push_back(
           this->MakePiece(e, vtkISRZeroCopy::MakePolyData(files.Mesh, files.Attributes)));
@@ -457,10 +438,17 @@ void vtkISRResidencyPool::Frame()
     in.Budget.StepChanged();
   in.LastCurrent = this->Current;
 
+  // What one step uploads: the largest known (the steps offered so far).
+  auto largestStepBytes = [this]
+  {
+    std::uint64_t bytes = 0;
+    for (const int step : this->Scheduler.GetKnownSteps())
+      bytes = std::max(bytes, this->Scheduler.GetStepBytes(step));
+    return bytes;
+  };
+
   // The wanted steps: the current one, then the neighbours the CPU cache prefetches.
-  std::uint64_t stepBytes = this->Scheduler.GetStepBytes(this->Current);
-  for (const int step : this->Scheduler.GetKnownSteps())
-    stepBytes = std::max(stepBytes, this->Scheduler.GetStepBytes(step));
+  std::uint64_t stepBytes = largestStepBytes();
   std::vector<int> wanted{ this->Current };
   for (const int t : vtkISRPrefetchPlan::Plan(
          this->Current, this->Direction, steps, this->Window, stepBytes, in.Cache->GetBudgetBytes()))
@@ -511,8 +499,7 @@ void vtkISRResidencyPool::Frame()
     this->Scheduler.Offer(step, pieces);
   }
   // This frame's budget (vtkISRUploadBudget), or the fixed one.
-  for (const int step : this->Scheduler.GetKnownSteps())
-    stepBytes = std::max(stepBytes, this->Scheduler.GetStepBytes(step));
+  stepBytes = largestStepBytes(); // with the steps just offered
   in.EffectiveBudget = this->UploadFraction > 0 ? in.Budget.Budget(stepBytes, 2 * PieceOverheadBytes,
                                                     in.FrameBudget, this->UploadFraction)
                                                 : in.FrameBudget;

@@ -17,13 +17,6 @@ vtkStandardNewMacro(vtkISRResidentMapper);
 vtkISRResidentMapper::vtkISRResidentMapper() = default;
 vtkISRResidentMapper::~vtkISRResidentMapper() = default;
 
-vtkMTimeType vtkISRResidentMapper::InputTime() const
-{
-  auto* self = const_cast<vtkISRResidentMapper*>(this);
-  vtkPolyData* input = self->GetInput();
-  return input ? input->GetMTime() : 0;
-}
-
 bool vtkISRResidentMapper::PrepareBuffers(vtkRenderer* renderer, vtkActor* actor)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer ? renderer->GetRenderWindow() : nullptr);
@@ -49,7 +42,6 @@ void vtkISRResidentMapper::BuildBufferObjects(vtkRenderer* renderer, vtkActor* a
 {
   this->Superclass::BuildBufferObjects(renderer, actor);
   ++this->BuildCount;
-  this->BuiltInputTime = this->InputTime();
 }
 
 const int* vtkISRResidentMapper::TrianglesOnly(vtkPolyData* poly)

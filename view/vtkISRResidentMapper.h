@@ -37,9 +37,6 @@ public:
   /// window must have a current OpenGL context (e.g. inside a render). Returns whether it built.
   bool PrepareBuffers(vtkRenderer* renderer, vtkActor* actor);
 
-  /// Whether the last PrepareBuffers() or draw built buffers for the current input.
-  bool HasBuffers() const { return this->BuildCount > 0 && this->BuiltInputTime >= this->InputTime(); }
-
   /// Number of buffer builds (tests: a prepared piece does not build again when drawn).
   int GetBuildCount() const { return this->BuildCount; }
 
@@ -59,7 +56,6 @@ private:
   vtkISRResidentMapper(const vtkISRResidentMapper&) = delete;
   void operator=(const vtkISRResidentMapper&) = delete;
 
-  vtkMTimeType InputTime() const;
   /// The connectivity of `poly` when it is triangles only in 32-bit storage, else null.
   const int* TrianglesOnly(vtkPolyData* poly);
   vtkMTimeType CheckedTime = 0;
@@ -69,7 +65,6 @@ private:
 
   bool Preparing = false;
   int BuildCount = 0;
-  vtkMTimeType BuiltInputTime = 0;
 };
 
 #endif

@@ -11,6 +11,7 @@ set(classes
   vtkISRMeshBuffer
   vtkISRPrefetchPlan
   vtkISRScene
+  vtkISRSceneRequests
   vtkISRSceneVerify
   vtkISRZeroCopy)
 
