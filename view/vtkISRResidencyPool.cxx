@@ -57,8 +57,8 @@ struct ElementFiles
   }
 };
 
-/// What the first draw of a new mapper costs (VTK generates its shaders: 2.4 to 6.7 ms here,
-/// docs/performance.md `scrub`), as the bytes a buffer build takes as long for.
+/// The fixed part of a new mapper's cost (VTK generates its shaders on the first draw: 0.2 to
+/// 2.4 ms for small meshes here during development), as bytes counted against the budget.
 constexpr std::uint64_t PieceOverheadBytes = 256 << 10;
 
 /// Indices per chunk of a large mesh. Small enough that a frame's budget holds several, large
