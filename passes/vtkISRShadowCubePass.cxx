@@ -5,6 +5,8 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCompositeDataDisplayAttributes.h"
+#include "vtkCompositePolyDataMapper2.h"
 #include "vtkFloatArray.h"
 #include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
@@ -15,6 +17,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLTexture.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -119,6 +122,37 @@ vtkSmartPointer<vtkPolyData> MakeWalls(const std::array<double, 6>& box)
   data->GetPointData()->SetNormals(normals);
   return data;
 }
+
+/**
+ * The times of what a prop's depth depends on: its own settings and transform, its mapper's
+ * input data and clipping planes, a composite mapper's block visibilities, and the custom
+ * shader uniforms (the colour mapping's cutoffs discard fragments). Not the mapper's own time
+ * (nor its lookup table's): ParaView modifies the mapper on every render, which would re-bake
+ * every frame, and nothing else on a mapper changes the depth.
+ */
+void AppendShapeTimes(vtkProp* prop, std::vector<double>& signature)
+{
+  auto* actor = vtkActor::SafeDownCast(prop);
+  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+  if (!mapper)
+  {
+    signature.push_back(static_cast<double>(prop->GetRedrawMTime()));
+    return;
+  }
+  signature.push_back(static_cast<double>(actor->GetMTime()));
+  vtkDataObject* input = mapper->GetNumberOfInputPorts() > 0 ? mapper->GetInputDataObject(0, 0) : nullptr;
+  signature.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(input)));
+  signature.push_back(input ? static_cast<double>(input->GetMTime()) : 0.0);
+  vtkPlaneCollection* planes = mapper->GetClippingPlanes();
+  signature.push_back(planes ? static_cast<double>(planes->GetMTime()) : 0.0);
+  if (auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(mapper))
+    if (vtkCompositeDataDisplayAttributes* blocks = composite->GetCompositeDataDisplayAttributes())
+      signature.push_back(static_cast<double>(blocks->GetMTime()));
+  vtkShaderProperty* shaders = actor->GetShaderProperty();
+  signature.push_back(static_cast<double>(shaders->GetMTime()));
+  signature.push_back(static_cast<double>(shaders->GetFragmentCustomUniforms()->GetMTime()));
+  signature.push_back(static_cast<double>(shaders->GetVertexCustomUniforms()->GetMTime()));
+}
 }
 
 struct vtkISRShadowCubePass::Resources
@@ -213,7 +247,7 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
       continue;
     signature.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(prop)));
     signature.push_back(prop->GetVisibility());
-    signature.push_back(static_cast<double>(prop->GetRedrawMTime()));
+    AppendShapeTimes(prop, signature);
   }
   bool fresh = gl.Depth.Ensure(
     window, this->DepthResolution, this->DepthResolution, vtkISRPassUtilities::Texture::Depth32F);
@@ -269,6 +303,12 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     state->vtkglDepthMask(GL_TRUE);
     state->vtkglClearDepth(1.0);
     state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+    // Set here, not inherited: with the depth test off (ParaView leaves it so after its
+    // overlays) nothing would be written, and every map after the first frame would be empty.
+    vtkOpenGLState::ScopedglEnableDisable bakeDepthTest(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglDepthFunc bakeDepthFunc(state);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
     // The props themselves, not the delegate: other passes in the chain (SSAO) are not needed
     // for depth, and the walls are not props, so they cannot shadow themselves.
     for (int i = 0; i < s->GetPropArrayCount(); ++i)

@@ -61,6 +61,12 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Memory for cached time steps in MB (0: a quarter of the memory).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ReportSeriesRanges" command="SetReportSeriesRanges" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Attribute ranges are the scene's whole-series ranges (so colour maps keep their
+          meaning from step to step); off: each time step's own ranges.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Prefetch" command="SetPrefetch" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>

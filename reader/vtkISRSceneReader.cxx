@@ -16,6 +16,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationInformationVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
@@ -458,7 +459,10 @@ int vtkISRSceneReader::RequestData(
   {
     vtkNew<vtkPartitionedDataSet> partitioned;
     if (blocks[i])
+    {
+      this->SetReportedRanges(blocks[i]);
       partitioned->SetPartition(0, blocks[i]);
+    }
     output->SetPartitionedDataSet(static_cast<unsigned int>(i), partitioned);
     const std::string& name = scene.Elements[elements[i]].Name;
     output->GetMetaData(static_cast<unsigned int>(i))->Set(vtkCompositeDataSet::NAME(), name.c_str());
@@ -517,6 +521,35 @@ int vtkISRSceneReader::RequestData(
   return 1;
 }
 
+void vtkISRSceneReader::SetReportedRanges(vtkDataSet* block) const
+{
+  // vtkDataArray::GetRange answers from these keys when they are present (it caches its own
+  // results there), so the series range is what every consumer of the range sees.
+  vtkPointData* point = block->GetPointData();
+  for (int k = 0; k < point->GetNumberOfArrays(); ++k)
+  {
+    vtkDataArray* array = point->GetArray(k);
+    double range[2];
+    if (!array || array->GetNumberOfComponents() != 1 || array == point->GetNormals())
+      continue;
+    vtkInformation* info = array->GetInformation();
+    if (!this->ReportSeriesRanges || !this->GetSeriesRange(array->GetName(), range))
+    {
+      info->Remove(vtkDataArray::PER_COMPONENT());
+      info->Remove(vtkDataArray::PER_FINITE_COMPONENT());
+      continue;
+    }
+    for (vtkInformationInformationVectorKey* key :
+      { vtkDataArray::PER_COMPONENT(), vtkDataArray::PER_FINITE_COMPONENT() })
+    {
+      vtkNew<vtkInformationVector> components;
+      components->SetNumberOfInformationObjects(1);
+      components->GetInformationObject(0)->Set(vtkDataArray::COMPONENT_RANGE(), range, 2);
+      info->Set(key, components);
+    }
+  }
+}
+
 void vtkISRSceneReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -528,5 +561,6 @@ void vtkISRSceneReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IOThreads: " << this->IOThreads << "\n";
   os << indent << "Prefetch: " << this->Prefetch << " (window " << this->PrefetchWindow << ", proxies "
      << this->PrefetchProxies << ")\n";
+  os << indent << "ReportSeriesRanges: " << this->ReportSeriesRanges << "\n";
   os << indent << "CurrentTimeStep: " << this->CurrentTimeStep << "\n";
 }

@@ -35,6 +35,7 @@
 #include <memory>
 
 class vtkDataArraySelection;
+class vtkDataSet;
 class vtkStringArray;
 class vtkInformationDoubleVectorKey;
 class vtkISRCache;
@@ -83,6 +84,13 @@ public:
   vtkGetMacro(PrefetchProxies, bool);
   vtkBooleanMacro(PrefetchProxies, bool);
   /// Test and benchmark only: a simulated disk bandwidth for the cache's loads (0: off).
+  /// The attribute arrays report the scene file's whole-series range as their range
+  /// (vtkDataArray::GetRange, and so ParaView's data information and colour-map rescaling),
+  /// so colours mean the same at every time step. Off by default: the arrays' own ranges.
+  vtkSetMacro(ReportSeriesRanges, bool);
+  vtkGetMacro(ReportSeriesRanges, bool);
+  vtkBooleanMacro(ReportSeriesRanges, bool);
+
   vtkSetMacro(ThrottleMBPerSecond, double);
   vtkGetMacro(ThrottleMBPerSecond, double);
   ///@}
@@ -138,6 +146,7 @@ protected:
   int PrefetchWindow = 2;
   bool Prefetch = true;
   bool PrefetchProxies = false;
+  bool ReportSeriesRanges = false;
   double ThrottleMBPerSecond = 0.0;
   int CurrentTimeStep = -1;
   vtkDataArraySelection* ElementSelection;
@@ -145,6 +154,7 @@ protected:
   vtkStringArray* VariantNames;
 
 private:
+  void SetReportedRanges(vtkDataSet* block) const;
   vtkISRSceneReader(const vtkISRSceneReader&) = delete;
   void operator=(const vtkISRSceneReader&) = delete;
 

@@ -106,21 +106,32 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(plugin_arguments "${plugin_file}" "$<TARGET_FILE:isr>" "${plugin_work}" "${CMAKE_CURRENT_SOURCE_DIR}/baselines")
   # OpenMPI refuses root without the two variables (CI runs as root).
   set(plugin_environment "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # Every ParaView process retries refused X connections (testing/isrXDisplayRetry.c says why).
+  add_library(isrXDisplayRetry SHARED isrXDisplayRetry.c)
+  target_link_libraries(isrXDisplayRetry PRIVATE ${CMAKE_DL_LIBS})
+  set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
   foreach(case reader images client-server serial-reference)
     add_test(NAME ParaView.${case}
-      COMMAND ${own_display} "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case} ${plugin_arguments})
+      COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
+        ${plugin_arguments})
   endforeach()
   # Only the .pvd case reads VTK XML files, through Debian's Expat: the same fix as our
-  # executables (docs/architecture.md), preloaded into pvpython only (not into Xvfb, pvserver or
-  # pvbatch, which then lose or crash their X connection).
+  # executables (docs/architecture.md), preloaded into pvpython only.
   add_test(NAME ParaView.pvd
-    COMMAND ${own_display} env "LD_PRELOAD=$<TARGET_FILE:isrExpatFix>" "${ISR_PVPYTHON}" --dr "${plugin_script}" pvd
-      ${plugin_arguments})
+    COMMAND ${own_display} env "LD_PRELOAD=$<TARGET_FILE:isrExpatFix>:${x_retry}" "${ISR_PVPYTHON}" --dr
+      "${plugin_script}" pvd ${plugin_arguments})
   add_test(NAME ParaView.parallel
-    COMMAND ${own_display} "${ISR_MPIEXEC}" -n 2 "${ISR_PVBATCH}" --dr "${plugin_script}" parallel ${plugin_arguments})
+    COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_MPIEXEC}" -x LD_PRELOAD -n 2 "${ISR_PVBATCH}" --dr
+      "${plugin_script}" parallel ${plugin_arguments})
+  # The second rank's display probe refused: ParaView renders on the first rank alone.
+  add_test(NAME ParaView.parallel-rank0-alone
+    COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" ISR_TEST_REFUSE_PROBE_ON_RANK=1 "${ISR_MPIEXEC}"
+      -x LD_PRELOAD -x ISR_TEST_REFUSE_PROBE_ON_RANK -n 2 "${ISR_PVBATCH}" --dr "${plugin_script}" parallel-alone
+      ${plugin_arguments})
   set_tests_properties(ParaView.reader ParaView.images ParaView.client-server ParaView.pvd
-    ParaView.serial-reference ParaView.parallel PROPERTIES
+    ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone PROPERTIES
     ENVIRONMENT "${plugin_environment}" RUN_SERIAL TRUE TIMEOUT 300)
   set_tests_properties(ParaView.serial-reference PROPERTIES FIXTURES_SETUP isr_paraview_serial)
-  set_tests_properties(ParaView.parallel PROPERTIES FIXTURES_REQUIRED isr_paraview_serial)
+  set_tests_properties(ParaView.parallel ParaView.parallel-rank0-alone PROPERTIES
+    FIXTURES_REQUIRED isr_paraview_serial)
 endif()

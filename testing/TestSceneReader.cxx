@@ -184,6 +184,23 @@ TEST(SceneReader, ReadsExactlyTheSelectedFiles)
   EXPECT_GE(series[1], current[1]);
   EXPECT_FALSE(reader->GetTimeStepRange("nonexistent", current));
 
+  // The arrays' own ranges, or the series' when asked to report them (what ParaView reads).
+  double reported[2];
+  Block(output, 1)->GetPointData()->GetArray("wss")->GetRange(reported);
+  EXPECT_EQ(reported[0], static_cast<float>(current[0]));
+  EXPECT_EQ(reported[1], static_cast<float>(current[1]));
+  reader->ReportSeriesRangesOn();
+  reader->Update();
+  Block(output, 1)->GetPointData()->GetArray("wss")->GetRange(reported);
+  EXPECT_EQ(reported[0], series[0]);
+  EXPECT_EQ(reported[1], series[1]);
+  Block(output, 1)->GetPointData()->GetArray("wss")->GetFiniteRange(reported);
+  EXPECT_EQ(reported[1], series[1]);
+  reader->ReportSeriesRangesOff();
+  reader->Update();
+  Block(output, 1)->GetPointData()->GetArray("wss")->GetRange(reported);
+  EXPECT_EQ(reported[1], static_cast<float>(current[1]));
+
   // Proxies instead of full meshes.
   const vtkIdType fullPoints = Block(output, 1)->GetNumberOfPoints();
   reader->UseProxiesOn();

@@ -10,20 +10,27 @@
 #include "vtkISRSSAOPass.h"
 #include "vtkISRSceneReader.h"
 
-#include "vtkLight.h"
 #include "vtkISRShadowCubePass.h"
+#include "vtkLight.h"
 
+#include "vtkCameraPass.h"
 #include "vtkFloatArray.h"
 #include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
+#include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkScalarsToColors.h"
 #include "vtkSelection.h"
 #include "vtkSelectionNode.h"
 #include "vtkSphereSource.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtk_glew.h"
 
 #include <gtest/gtest.h>
 
@@ -205,6 +212,111 @@ TEST(ShadowCubePass, ComposesWithSSAOInEitherOrder)
       << (cubeOutside ? "cube outside" : "SSAO outside");
     EXPECT_EQ(cube->GetBakeCount() >= 1, true);
   }
+}
+
+namespace
+{
+/// A lit sphere at the origin in the cube, seen from a corner; the floor wall's pixel under it.
+struct FloorScene
+{
+  Scene View{ 320, 320 };
+  vtkNew<vtkSphereSource> Sphere;
+  vtkActor* Ball = nullptr;
+  vtkNew<vtkISRShadowCubePass> Cube;
+
+  FloorScene()
+  {
+    this->Sphere->Update();
+    this->Ball = this->View.Add(this->Sphere->GetOutput());
+    vtkCamera* camera = this->View.Renderer->GetActiveCamera();
+    camera->SetPosition(3, 2.5, 2.8);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 0, 1);
+    const double bounds[6] = { -2, 2, -2, 2, -2, 2 };
+    this->Cube->SetBounds(bounds);
+    this->Cube->SetShadowStrength(1.0);
+    this->View.Renderer->SetPass(vtkISRRenderSteps::Make(this->Cube));
+    const double view[6] = { -2.5, 2.5, -2.5, 2.5, -2.5, 2.5 };
+    this->View.Renderer->ResetCamera(view);
+  }
+  /// The sum of the pixel's channels (-1: the point is not on the screen).
+  int FloorUnderTheBall()
+  {
+    const auto pixels = this->View.Pixels();
+    int x, y;
+    this->View.ToDisplay(0, 0, this->Cube->GetBox()[4], x, y);
+    if (x < 0 || y < 0 || x >= 320 || y >= 320)
+      return -1;
+    const std::size_t i = 3 * (static_cast<std::size_t>(y) * 320 + x);
+    return pixels[i] + pixels[i + 1] + pixels[i + 2];
+  }
+};
+}
+
+namespace
+{
+/// Turns the depth test off, then renders its delegate: the state ParaView's frames start in.
+class DepthTestOffPass : public vtkRenderPass
+{
+public:
+  static DepthTestOffPass* New();
+  vtkTypeMacro(DepthTestOffPass, vtkRenderPass);
+  vtkSmartPointer<vtkRenderPass> Delegate;
+  void Render(const vtkRenderState* s) override
+  {
+    static_cast<vtkOpenGLRenderWindow*>(s->GetRenderer()->GetRenderWindow())
+      ->GetState()
+      ->vtkglDisable(GL_DEPTH_TEST);
+    this->Delegate->Render(s);
+    this->NumberOfRenderedProps = this->Delegate->GetNumberOfRenderedProps();
+  }
+};
+vtkStandardNewMacro(DepthTestOffPass);
+}
+
+TEST(ShadowCubePass, BakesWithTheDepthTestOffAtTheStartOfAFrame)
+{
+  // ParaView starts its frames with the depth test off (after its overlays): a bake that
+  // inherited it wrote no depth, and every map after the first frame was empty.
+  FloorScene scene;
+  const int shadowed = scene.FloorUnderTheBall();
+  scene.Cube->SetShadowStrength(0.0);
+  const int lit = scene.FloorUnderTheBall();
+  ASSERT_LT(shadowed, lit - 60) << "no shadow to begin with";
+  scene.Cube->SetShadowStrength(1.0);
+  vtkNew<DepthTestOffPass> depthTestOff;
+  depthTestOff->Delegate = vtkISRRenderSteps::MakeWithoutCamera(scene.Cube);
+  vtkNew<vtkCameraPass> camera;
+  camera->SetDelegatePass(depthTestOff);
+  scene.View.Renderer->SetPass(camera);
+  const int bakes = scene.Cube->GetBakeCount();
+  scene.Ball->SetPosition(0.01, 0, 0); // re-bake
+  const int rebaked = scene.FloorUnderTheBall();
+  EXPECT_EQ(scene.Cube->GetBakeCount(), bakes + 1);
+  EXPECT_NEAR(rebaked, shadowed, 30);
+}
+
+TEST(ShadowCubePass, ReBakesForShapeChangesOnly)
+{
+  FloorScene scene;
+  scene.FloorUnderTheBall();
+  int bakes = scene.Cube->GetBakeCount();
+  // What ParaView does on every render: its mapper and lookup table modified, nothing moved.
+  scene.Ball->GetMapper()->Modified();
+  scene.Ball->GetMapper()->GetLookupTable()->Modified();
+  scene.FloorUnderTheBall();
+  EXPECT_EQ(scene.Cube->GetBakeCount(), bakes);
+  // New data, a cutoff (fragments discarded in the bake too), a transform: each re-bakes.
+  scene.Sphere->SetThetaResolution(12);
+  scene.Sphere->Update();
+  scene.FloorUnderTheBall();
+  EXPECT_EQ(scene.Cube->GetBakeCount(), ++bakes);
+  vtkISRColorMapping::SetCutoff(scene.Ball, -1.0, 1.0);
+  scene.FloorUnderTheBall();
+  EXPECT_EQ(scene.Cube->GetBakeCount(), ++bakes);
+  scene.Ball->SetScale(0.5);
+  scene.FloorUnderTheBall();
+  EXPECT_EQ(scene.Cube->GetBakeCount(), ++bakes);
 }
 
 TEST(ShadowCubePass, CutOffPartsCastNoShadow)

@@ -5,16 +5,20 @@
 #include "vtkISRShadowCubePass.h"
 
 #include "vtkActor.h"
-#include "vtkActorCollection.h"
+#include "vtkCameraPass.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkMapper.h"
+#include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLFXAAPass.h"
+#include "vtkPVDefaultPass.h"
 #include "vtkPVSynchronizedRenderer.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderPass.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -116,6 +120,7 @@ void vtkISRPVRenderView::InstallPasses()
   vtkPVSynchronizedRenderer* renderers = this->SynchronizedRenderers;
   if (!renderers)
     return;
+  this->RenderWithoutCompositing(false);
   // Before compositing, on every rank.
   this->Steps = this->ISRShadowCube ? vtkISRRenderSteps::MakeWithoutCamera(this->ShadowCube) : nullptr;
   renderers->SetRenderPass(this->Steps);
@@ -124,18 +129,71 @@ void vtkISRPVRenderView::InstallPasses()
   renderers->SetUseDepthBuffer(this->ISRSSAO);
 }
 
+void vtkISRPVRenderView::RenderWithoutCompositing(bool alone)
+{
+  // In a parallel run the renderer's chain always contains IceT's compositing pass, even for a
+  // frame that ParaView renders on the first rank alone (geometry collected there: the ranks'
+  // display probe failed, for example). IceT's first use is collective, so that frame would
+  // wait for ranks that never come (ParaView's own RenderView hangs there). Such a frame gets
+  // the same passes without the compositor; the next frame rendered together gets IceT's back.
+  if (alone == this->RenderingAlone)
+    return;
+  vtkRenderer* renderer = this->GetRenderer();
+  if (alone)
+  {
+    this->CompositedChain = renderer->GetPass();
+    this->CompositedSSAODelegate = this->SSAO->GetDelegatePass();
+    if (!this->AloneCamera)
+    {
+      this->AloneCamera = vtkSmartPointer<vtkCameraPass>::New();
+      this->AloneScene = vtkSmartPointer<vtkPVDefaultPass>::New();
+    }
+    static_cast<vtkCameraPass*>(this->AloneCamera.Get())
+      ->SetDelegatePass(this->Steps ? this->Steps.Get() : this->AloneScene.Get());
+    vtkRenderPass* chain = this->AloneCamera;
+    if (this->ISRSSAO)
+    {
+      this->SSAO->SetDelegatePass(chain);
+      chain = this->SSAO;
+    }
+    // As ParaView's own chain without compositing has it (IceT's applies it on the image).
+    if (this->UseFXAA && !this->GetMakingSelection())
+    {
+      this->AloneFXAA->SetFXAAOptions(this->FXAAOptions);
+      this->AloneFXAA->SetDelegatePass(chain);
+      chain = this->AloneFXAA;
+    }
+    renderer->SetPass(chain);
+  }
+  else
+  {
+    this->SSAO->SetDelegatePass(this->CompositedSSAODelegate);
+    renderer->SetPass(this->CompositedChain);
+    this->CompositedChain = nullptr;
+    this->CompositedSSAODelegate = nullptr;
+  }
+  this->RenderingAlone = alone;
+}
+
 bool vtkISRPVRenderView::SceneBounds(double bounds[6])
 {
+  // The visible props' own bounds, not ParaView's GeometryBounds: those include every visible
+  // prop's, the cube's box prop among them, so the box would grow by its padding on every
+  // update (seen as the walls moving out after the first frame).
   vtkBoundingBox box;
-  if (this->GeometryBounds.IsValid())
-    box.AddBox(this->GeometryBounds);
-  vtkActorCollection* actors = this->GetRenderer()->GetActors();
-  actors->InitTraversal();
-  while (vtkActor* actor = actors->GetNextActor())
+  vtkPropCollection* props = this->GetRenderer()->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
   {
+    if (prop == this->BoxProp || !prop->GetVisibility() || !prop->GetUseBounds())
+      continue;
+    if (const double* bounds = prop->GetBounds())
+      if (vtkMath::AreBoundsInitialized(bounds))
+        box.AddBounds(bounds);
+    auto* actor = vtkActor::SafeDownCast(prop);
     double series[6];
-    if (actor->GetVisibility() && actor->GetMapper() &&
-        SeriesBoundsOf(actor->GetMapper()->GetInputDataObject(0, 0), series))
+    if (actor && actor->GetMapper() && SeriesBoundsOf(actor->GetMapper()->GetInputDataObject(0, 0), series))
       box.AddBounds(series);
   }
   // Every rank must draw the same box: the union over the ranks, when they render together.
@@ -177,6 +235,7 @@ void vtkISRPVRenderView::AboutToRenderOnLocalProcess(bool interactive)
   // there waits for ranks that never come (seen as a hang of the parallel test).
   this->RenderingTogether = interactive ? this->GetUseDistributedRenderingForLODRender()
                                         : this->GetUseDistributedRenderingForRender();
+  this->RenderWithoutCompositing(Parallel() && !this->RenderingTogether);
   if (!this->ISRSSAO && !this->ISRShadowCube)
     return;
   double bounds[6];

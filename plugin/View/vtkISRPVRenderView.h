@@ -24,6 +24,7 @@
 #include "vtkPVRenderView.h"
 #include "vtkSmartPointer.h"
 
+class vtkOpenGLFXAAPass;
 class vtkProp;
 class vtkRenderPass;
 class vtkISRSSAOPass;
@@ -75,6 +76,7 @@ private:
   void operator=(const vtkISRPVRenderView&) = delete;
 
   void InstallPasses();
+  void RenderWithoutCompositing(bool local);
   bool SceneBounds(double bounds[6]);
 
   bool ISRSSAO = false;
@@ -85,6 +87,16 @@ private:
   vtkNew<vtkISRSSAOPass> SSAO;
   vtkNew<vtkISRShadowCubePass> ShadowCube;
   vtkSmartPointer<vtkRenderPass> Steps;
+  ///@{
+  /// The chain for a frame that the first rank renders alone in a parallel run (see the .cxx),
+  /// and what it replaced.
+  bool RenderingAlone = false;
+  vtkSmartPointer<vtkRenderPass> AloneCamera;
+  vtkSmartPointer<vtkRenderPass> AloneScene;
+  vtkNew<vtkOpenGLFXAAPass> AloneFXAA;
+  vtkSmartPointer<vtkRenderPass> CompositedChain;
+  vtkSmartPointer<vtkRenderPass> CompositedSSAODelegate;
+  ///@}
   vtkSmartPointer<vtkProp> BoxProp; ///< the cube's box as bounds (see the .cxx)
 };
 

@@ -4,7 +4,8 @@ usage: pvpython|pvbatch --dr isr_plugin_test.py CASE PLUGIN ISR_EXECUTABLE WORKD
 
 CASE: reader (the scene reader against the scene file's own counts), images (ISR View
 screenshots against baselines), parallel (under mpiexec -n 2: pieces on both ranks, their union
-against the serial data, the image against the serial baseline), client-server (a pvserver on
+against the serial data, the image against the serial baseline), parallel-alone (the same with
+ParaView rendering on the first rank alone, after the second rank's display probe is refused), client-server (a pvserver on
 a loopback port, started and stopped here), pvd (isr convert of a .pvd series of .vtp files,
 opened both ways). Every failure raises; the exit code is then non-zero.
 """
@@ -164,9 +165,19 @@ def case_reader():
     wss = info.GetPointDataInformation().GetArrayInformation("wss")
     check(wss is not None, "wss missing")
     check(info.GetPointDataInformation().GetArrayInformation("thickness") is None, "thickness was not deselected")
-    low, high = wss.GetComponentRange(0)
+    # Ranges: the scene file's whole-series range by default (the same colours at every step),
+    # the step's own with ReportSeriesRanges off.
     series = [a for a in document["attributes"] if a["name"] == "wss"][0]["range"]
-    check(series[0] - 1e-6 <= low <= high <= series[1] + 1e-6, "wss %s outside the series range %s" % ((low, high), series))
+    low, high = wss.GetComponentRange(0)
+    check(abs(low - series[0]) <= 1e-6 and abs(high - series[1]) <= 1e-6,
+          "wss reports %s, not the series range %s" % ((low, high), series))
+    reader.ReportSeriesRanges = 0
+    reader.UpdatePipeline(times[0])
+    own = reader.GetDataInformation().GetPointDataInformation().GetArrayInformation("wss").GetComponentRange(0)
+    check(series[0] - 1e-6 <= own[0] <= own[1] <= series[1] + 1e-6 and (own[0] > series[0] + 1e-6 or own[1] < series[1] - 1e-6),
+          "step 0's own wss range %s: expected inside and narrower than the series range %s" % (own, series))
+    reader.ReportSeriesRanges = 1
+    reader.UpdatePipeline(times[-1])
 
     # The BIN reader on one mesh of the scene.
     mesh = os.path.join(os.path.dirname(scene), "full", "lumen", "lumen_0000.bin")
@@ -188,6 +199,9 @@ def case_reader():
     ColorBy(display, ("POINTS", "wss"))
     lut = GetColorTransferFunction("wss")
     lut.ApplyPreset("ISR viridis", True)
+    points = lut.RGBPoints
+    check(abs(points[0] - series[0]) <= 1e-6 and abs(points[-4] - series[1]) <= 1e-6,
+          "the wss colour map spans %s, not the series range %s" % ((points[0], points[-4]), series))
     print("reader: ok")
 
 
@@ -209,6 +223,11 @@ def case_images():
     expect_baseline(cube, "paraview_shadowcube")
     both = isr_view(reader, True, True)
     expect_baseline(both, "paraview_both")
+    # Later frames reuse the baked maps: the first Render of a session resets the camera
+    # (paraview.simple), the next frame is back at the fixed camera and must look the same.
+    Render(cube)
+    fixed_camera(cube)
+    expect_baseline(cube, "paraview_shadowcube")
     print("images: ok")
 
 
@@ -246,7 +265,35 @@ def case_parallel():
     both = isr_view(reader, True, True)
     # The serial baseline, with a margin for compositing (depth precision at piece boundaries).
     expect_baseline(both, "paraview_both", mean_limit=2.0, fraction_limit=0.01)
+    # Later frames too (the maps are reused, the box must not move): a camera reset by the
+    # session's first Render, then back at the fixed camera.
+    Render(both)
+    fixed_camera(both)
+    expect_baseline(both, "paraview_both", mean_limit=2.0, fraction_limit=0.01)
     print("parallel: ok")
+
+
+def case_parallel_alone():
+    """Run with the second rank's display probe refused (ISR_TEST_REFUSE_PROBE_ON_RANK=1, see
+    testing/isrXDisplayRetry.c), which is what a refused X connection does: ParaView turns
+    parallel rendering off for the session and the first rank renders the geometry collected
+    onto it alone. The ISR View must render there (not wait for the other rank) and be right."""
+    controller = servermanager.vtkProcessModule.GetProcessModule().GetGlobalController()
+    check(controller.GetNumberOfProcesses() == 2, "run under mpiexec -n 2")
+    scene, document = demo_scene("demo-parallel")
+    reader = open_scene(scene)
+    reader.Variant = "clipped"
+    last = document["timesteps"][-1]["time"]
+    animation = GetAnimationScene()
+    animation.UpdateAnimationUsingDataTimeSteps()
+    animation.AnimationTime = last
+    both = isr_view(reader, True, True)
+    check(not both.GetClientSideObject().GetRemoteRenderingAvailable(),
+          "parallel rendering is still available: the probe was not refused (is isrXDisplayRetry preloaded?)")
+    Render(both)  # a first frame, then the screenshot's: both rendered by the first rank alone
+    fixed_camera(both)  # paraview.simple resets the camera on a session's first Render
+    expect_baseline(both, "paraview_both", mean_limit=2.0, fraction_limit=0.01)
+    print("parallel-alone: ok")
 
 
 def case_serial_reference():
@@ -357,6 +404,6 @@ def case_pvd():
 
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
-{"reader": case_reader, "images": case_images, "parallel": case_parallel, "serial-reference": case_serial_reference,
+{"reader": case_reader, "images": case_images, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))
