@@ -146,6 +146,7 @@ private:
   QSpinBox* SSAOKernel = nullptr;
   QCheckBox* ShadowCubeBox = nullptr;
   QDoubleSpinBox* ShadowStrength = nullptr;
+  QCheckBox* ShadowColorsBox = nullptr;
 };
 
 #endif

@@ -133,11 +133,13 @@ QWidget* isrMainWindow::BuildScenePanel()
   this->ShadowStrength = new QDoubleSpinBox(passes);
   this->ShadowStrength->setRange(0.0, 1.0);
   this->ShadowStrength->setSingleStep(0.05);
+  this->ShadowColorsBox = new QCheckBox(tr("Shadows in element colours"), passes);
   passForm->addRow(this->SSAOBox);
   passForm->addRow(tr("Intensity"), this->SSAOIntensity);
   passForm->addRow(tr("Samples"), this->SSAOKernel);
   passForm->addRow(this->ShadowCubeBox);
   passForm->addRow(tr("Strength"), this->ShadowStrength);
+  passForm->addRow(this->ShadowColorsBox);
   layout->addWidget(passes);
   layout->addStretch(1);
 
@@ -153,6 +155,13 @@ QWidget* isrMainWindow::BuildScenePanel()
     {
       this->Options.ShadowCube = on;
       this->SceneView->SetShadowCube(on);
+      this->Render();
+    });
+  connect(this->ShadowColorsBox, &QCheckBox::toggled, this,
+    [this](bool on)
+    {
+      this->Options.ShadowElementColors = on;
+      this->SceneView->GetShadowCubePass()->SetElementColors(on);
       this->Render();
     });
   connect(this->SSAOIntensity, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
@@ -223,6 +232,7 @@ void isrMainWindow::PopulateScenePanel()
   this->SSAOIntensity->setValue(this->SceneView->GetSSAOPass()->GetIntensity());
   this->SSAOKernel->setValue(this->SceneView->GetSSAOPass()->GetKernelSize());
   this->ShadowStrength->setValue(this->SceneView->GetShadowCubePass()->GetShadowStrength());
+  this->ShadowColorsBox->setChecked(this->SceneView->GetShadowCubePass()->GetElementColors());
 
   const int steps = this->SceneView->GetNumberOfTimeSteps();
   {

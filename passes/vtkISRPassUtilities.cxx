@@ -51,6 +51,11 @@ bool Texture::Ensure(vtkOpenGLRenderWindow* window, int width, int height, Forma
       this->Object->SetMagnificationFilter(vtkTextureObject::Linear);
       this->Object->Allocate2D(width, height, 1, VTK_UNSIGNED_CHAR);
       break;
+    case RGBA8Linear:
+      this->Object->SetMinificationFilter(vtkTextureObject::Linear);
+      this->Object->SetMagnificationFilter(vtkTextureObject::Linear);
+      this->Object->Allocate2D(width, height, 4, VTK_UNSIGNED_CHAR);
+      break;
     case Depth32F:
       this->Object->SetMinificationFilter(vtkTextureObject::Nearest);
       this->Object->SetMagnificationFilter(vtkTextureObject::Nearest);

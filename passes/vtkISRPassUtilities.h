@@ -35,6 +35,7 @@ public:
     RGBA8,
     RGB16F,
     R8,
+    RGBA8Linear, ///< colours sampled between texels
     Depth32F
   };
   /// Allocates or resizes; returns true when the storage is new.

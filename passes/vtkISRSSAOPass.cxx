@@ -461,11 +461,18 @@ bool vtkISRSSAOPass::PostReplaceShaderValues(
   else if (declares("vec3 normalVC =") || declares("vec3 normalVC;"))
     normal = "vec4(normalVC * 0.5 + 0.5, 1.0)";
   else if (declares("normalVCVSOutput"))
-    normal = "vec4(normalVCVSOutput * 0.5 + 0.5, 1.0)"; // normalised, front-facing by now (VTK 9.2)
+    // Normalised and front-facing by now (VTK 9.2) when the prop is lit; zero (no normal: no
+    // occlusion) rather than NaN when the mapper declares it without computing it.
+    normal =
+      "(dot(normalVCVSOutput, normalVCVSOutput) > 1e-6 ? vec4(normalize(normalVCVSOutput) * 0.5 + 0.5, "
+      "1.0) : vec4(0.0))";
   else if (declares("vertexVC"))
     normal = "vec4(normalize(cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))) * 0.5 + 0.5, 1.0)";
-  vtkShaderProgram::Substitute(
-    fragmentShader, "//VTK::ISRSSAO::Impl", "gl_FragData[1] = " + normal + ";", false);
+  // A prop that knows its normal better (the shadow cube's unlit walls) defines ISR_SSAO_NORMAL.
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::ISRSSAO::Impl",
+    "\n#ifdef ISR_SSAO_NORMAL\n  gl_FragData[1] = ISR_SSAO_NORMAL;\n#else\n  gl_FragData[1] = " + normal +
+      ";\n#endif\n",
+    false);
   return true;
 }
 

@@ -11,9 +11,12 @@
 #include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerKey.h"
+#include "vtkInformationObjectBaseVectorKey.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLTexture.h"
@@ -48,32 +51,48 @@ const char* WallVertexDeclaration = "//VTK::PositionVC::Dec\nout vec4 isrWallPos
 const char* WallVertexImplementation = "//VTK::PositionVC::Impl\n  isrWallPosition = vertexMC;\n";
 // The map is a property texture (the mapper declares and binds `isrShadowMap`); the other
 // isr* uniforms are custom uniforms, declared by the mapper from their values.
-const char* WallFragmentDeclaration = "//VTK::PositionVC::Dec\nin vec4 isrWallPosition;\n";
+// The walls are unlit, so VTK computes no view-space normal for them (nor sets the normal
+// matrix): they give the SSAO pass their own, the inward normal of the fragment's wall, from
+// the view-space directions of the world axes (isrAxisX/Y/Z, custom uniforms).
+const char* WallFragmentDeclaration = "//VTK::PositionVC::Dec\nin vec4 isrWallPosition;\n"
+                                      "#define ISR_SSAO_NORMAL vec4(isrWallNormalVC * 0.5 + 0.5, 1.0)\n";
+// Which wall the fragment lies on (its box coordinate nearest 0 or 1), and the wall's inward
+// normal in view space, before the lighting code: an enclosing SSAO pass reads the normal there.
+const char* WallFragmentNormal = R"(//VTK::Normal::Impl
+  vec3 isrBoxCoord = (isrWallPosition.xyz - isrBoxMin) / (isrBoxMax - isrBoxMin);
+  vec3 isrDistance = min(isrBoxCoord, 1.0 - isrBoxCoord); // 0 along the axis of the wall
+  int isrWallAxis = isrDistance.x <= isrDistance.y && isrDistance.x <= isrDistance.z ? 0 : (isrDistance.y <= isrDistance.z ? 1 : 2);
+  vec3 isrWallNormalVC = isrWallAxis == 0 ? isrAxisX : (isrWallAxis == 1 ? isrAxisY : isrAxisZ);
+  if (isrBoxCoord[isrWallAxis] > 0.5)
+    isrWallNormalVC = -isrWallNormalVC;
+)";
 // The maps hold coverage (1 where the model projects), filtered linearly: one fetch gives the
 // 2x2 percentage-closer result, soft over one texel. The walls cover much of the screen, so the
 // comparison against depth is made once per texel at bake time, not per wall fragment.
 const char* WallFragmentImplementation = R"(//VTK::Light::Impl
   {
-    vec3 boxCoord = (isrWallPosition.xyz - isrBoxMin) / (isrBoxMax - isrBoxMin);
-    vec3 distance = min(boxCoord, 1.0 - boxCoord); // 0 along the axis of the fragment's wall
-    float covered;
+    vec4 map;
     float shade;
-    if (distance.x <= distance.y && distance.x <= distance.z)
+    if (isrWallAxis == 0)
     {
-      covered = texture(isrShadowMapX, boxCoord.yz).r;
+      map = texture(isrShadowMapX, isrBoxCoord.yz);
       shade = isrWallShade.x;
     }
-    else if (distance.y <= distance.z)
+    else if (isrWallAxis == 1)
     {
-      covered = texture(isrShadowMapY, boxCoord.zx).r;
+      map = texture(isrShadowMapY, isrBoxCoord.zx);
       shade = isrWallShade.y;
     }
     else
     {
-      covered = texture(isrShadowMapZ, boxCoord.xy).r;
+      map = texture(isrShadowMapZ, isrBoxCoord.xy);
       shade = isrWallShade.z;
     }
-    fragOutput0.rgb = mix(fragOutput0.rgb * shade, isrShadowColor, isrShadowStrength * covered);
+    // Mono maps are R8 (coverage in red); element maps RGBA, colour premultiplied by coverage
+    // (cleared to transparent black), so filtering at an edge keeps the element's colour.
+    float covered = isrElementColors > 0.5 ? map.a : map.r;
+    vec3 shadow = isrElementColors > 0.5 ? map.rgb / max(map.a, 1.0 / 255.0) : isrShadowColor;
+    fragOutput0.rgb = mix(fragOutput0.rgb * shade, shadow, isrShadowStrength * covered);
   }
 )";
 
@@ -82,6 +101,14 @@ const char* WallFragmentImplementation = R"(//VTK::Light::Impl
 const char* CoverageDeclarations = "uniform sampler2D depthMap;\n";
 const char* CoverageImplementation = "  float covered = texture(depthMap, texCoord).r < 0.9999 ? 1.0 : 0.0;\n"
                                      "  gl_FragData[0] = vec4(covered, covered, covered, 1.0);\n";
+
+// Per element: the prop's colour where its depth map is covered, at that depth (the nearest
+// prop along the axis wins the depth test).
+const char* ElementDeclarations = "uniform sampler2D depthMap;\nuniform vec3 elementColor;\n";
+const char* ElementImplementation = "  float depth = texture(depthMap, texCoord).r;\n"
+                                    "  if (depth >= 0.9999) discard;\n"
+                                    "  gl_FragDepth = depth;\n"
+                                    "  gl_FragData[0] = vec4(elementColor, 1.0);\n";
 
 /// The six faces of the box, outward, with flat normals (each face its own vertices).
 vtkSmartPointer<vtkPolyData> MakeWalls(const std::array<double, 6>& box)
@@ -161,6 +188,8 @@ struct vtkISRShadowCubePass::Resources
   vtkISRPassUtilities::Texture Depth;   // one depth target, reused for each axis
   vtkISRPassUtilities::Texture Maps[3]; // coverage per axis, R8, linear
   std::unique_ptr<vtkOpenGLQuadHelper> CoverageQuad;
+  std::unique_ptr<vtkOpenGLQuadHelper> ElementQuad;
+  vtkISRPassUtilities::Texture NearestDepth; // per element: the nearest prop's depth so far
   vtkNew<vtkOpenGLTexture> MapTextures[3];
   vtkNew<vtkCamera> MapCamera;
   vtkNew<vtkActor> Walls;
@@ -191,6 +220,7 @@ vtkISRShadowCubePass::vtkISRShadowCubePass()
     shaders->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true, WallVertexDeclaration, false);
     shaders->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true, WallVertexImplementation, false);
     shaders->AddFragmentShaderReplacement("//VTK::PositionVC::Dec", true, WallFragmentDeclaration, false);
+    shaders->AddFragmentShaderReplacement("//VTK::Normal::Impl", true, WallFragmentNormal, false);
     shaders->AddFragmentShaderReplacement("//VTK::Light::Impl", true, WallFragmentImplementation, false);
   }
 }
@@ -240,6 +270,7 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
   // What the maps depend on: the box, the resolution, and every prop's redraw time and visibility.
   std::vector<double> signature(this->Box.begin(), this->Box.end());
   signature.push_back(this->DepthResolution);
+  signature.push_back(this->ElementColors);
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
@@ -251,10 +282,14 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
   }
   bool fresh = gl.Depth.Ensure(
     window, this->DepthResolution, this->DepthResolution, vtkISRPassUtilities::Texture::Depth32F);
+  using vtkISRPassUtilities::Texture;
   for (auto& map : gl.Maps)
-    fresh =
-      map.Ensure(window, this->DepthResolution, this->DepthResolution, vtkISRPassUtilities::Texture::R8) ||
-      fresh;
+    fresh = map.Ensure(window, this->DepthResolution, this->DepthResolution,
+              this->ElementColors ? Texture::RGBA8Linear : Texture::R8) ||
+            fresh;
+  if (this->ElementColors)
+    fresh = gl.NearestDepth.Ensure(window, this->DepthResolution, this->DepthResolution, Texture::Depth32F) ||
+            fresh;
   bool needed = fresh || signature != gl.BakedSignature;
   // In a parallel view every rank bakes when any rank must: the combination below is collective.
   if (this->BakeSynchronizer)
@@ -263,6 +298,9 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     return;
   gl.BakedSignature = signature;
   ++this->BakeCount;
+  const GLenum mapFormat = this->ElementColors ? GL_RGBA : GL_RED;
+  const std::size_t mapBytes =
+    static_cast<std::size_t>(this->DepthResolution) * this->DepthResolution * (this->ElementColors ? 4 : 1);
 
   vtkSmartPointer<vtkCamera> userCamera = renderer->GetActiveCamera();
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
@@ -294,67 +332,26 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     camera->SetClippingRange(0.5 * extentAxis, 1.5 * extentAxis);
     renderer->SetActiveCamera(camera);
 
-    gl.FrameBuffer->RemoveColorAttachment(0);
-    gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
-    gl.FrameBuffer->DeactivateDrawBuffers();
-    gl.FrameBuffer->DeactivateReadBuffer();
-    state->vtkglViewport(0, 0, this->DepthResolution, this->DepthResolution);
-    state->vtkglDisable(GL_SCISSOR_TEST);
-    state->vtkglDepthMask(GL_TRUE);
-    state->vtkglClearDepth(1.0);
-    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
-    // Set here, not inherited: with the depth test off (ParaView leaves it so after its
-    // overlays) nothing would be written, and every map after the first frame would be empty.
-    vtkOpenGLState::ScopedglEnableDisable bakeDepthTest(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthFunc bakeDepthFunc(state);
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_LEQUAL);
-    // The props themselves, not the delegate: other passes in the chain (SSAO) are not needed
-    // for depth, and the walls are not props, so they cannot shadow themselves.
-    for (int i = 0; i < s->GetPropArrayCount(); ++i)
-    {
-      vtkProp* prop = s->GetPropArray()[i];
-      if (prop->GetVisibility())
-        prop->RenderOpaqueGeometry(renderer);
-    }
-
-    // Coverage of this axis from its depth.
-    gl.FrameBuffer->RemoveDepthAttachment();
-    gl.FrameBuffer->AddColorAttachment(0, gl.Maps[axis].Get());
-    gl.FrameBuffer->ActivateDrawBuffers(1);
-    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable blending(state, GL_BLEND);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_BLEND);
-    if (vtkShaderProgram* program = vtkISRPassUtilities::ReadyQuad(
-          window, gl.CoverageQuad, CoverageDeclarations, CoverageImplementation))
-    {
-      gl.Depth.Get()->Activate();
-      program->SetUniformi("depthMap", gl.Depth.Get()->GetTextureUnit());
-      gl.CoverageQuad->Render();
-      gl.Depth.Get()->Deactivate();
-    }
+    this->BakeAxis(s, axis);
     if (this->CoverageCombiner)
     {
-      const std::size_t texels = static_cast<std::size_t>(this->DepthResolution) * this->DepthResolution;
-      gl.Combined.resize(3 * texels);
+      gl.Combined.resize(3 * mapBytes);
       gl.FrameBuffer->ActivateReadBuffer(0);
       glPixelStorei(GL_PACK_ALIGNMENT, 1);
-      glReadPixels(0, 0, this->DepthResolution, this->DepthResolution, GL_RED, GL_UNSIGNED_BYTE,
-        gl.Combined.data() + axis * texels);
+      glReadPixels(0, 0, this->DepthResolution, this->DepthResolution, mapFormat, GL_UNSIGNED_BYTE,
+        gl.Combined.data() + axis * mapBytes);
     }
   }
   if (this->CoverageCombiner)
   {
     // Each rank baked its own piece: the union of the coverages is the whole model's shadow.
     this->CoverageCombiner(gl.Combined);
-    const std::size_t texels = static_cast<std::size_t>(this->DepthResolution) * this->DepthResolution;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int axis = 0; axis < 3; ++axis)
     {
       gl.Maps[axis].Get()->Bind();
-      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, this->DepthResolution, this->DepthResolution, GL_RED,
-        GL_UNSIGNED_BYTE, gl.Combined.data() + axis * texels);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, this->DepthResolution, this->DepthResolution, mapFormat,
+        GL_UNSIGNED_BYTE, gl.Combined.data() + axis * mapBytes);
       gl.Maps[axis].Get()->Deactivate();
     }
   }
@@ -368,9 +365,121 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
   userCamera->Modified();
 }
 
-void vtkISRShadowCubePass::RenderWalls(vtkRenderer* renderer)
+void vtkISRShadowCubePass::BakeAxis(const vtkRenderState* s, int axis)
 {
+  vtkRenderer* renderer = s->GetRenderer();
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
   Resources& gl = *this->GL;
+  state->vtkglViewport(0, 0, this->DepthResolution, this->DepthResolution);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  vtkOpenGLState::ScopedglEnableDisable blending(state, GL_BLEND);
+  vtkOpenGLState::ScopedglClearColor clearColor(state);
+  state->vtkglDisable(GL_BLEND);
+  // The depth of the props (or of one), seen along the axis. The props themselves, not the
+  // delegate: other passes in the chain (SSAO) are not needed for depth, and the walls are not
+  // props, so they cannot shadow themselves. The depth test is set here, not inherited: with it
+  // off (ParaView leaves it so after its overlays) nothing would be written, and every map after
+  // the first frame would be empty.
+  auto renderDepth = [&](vtkProp* only)
+  {
+    gl.FrameBuffer->RemoveColorAttachment(0);
+    gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
+    gl.FrameBuffer->DeactivateDrawBuffers();
+    gl.FrameBuffer->DeactivateReadBuffer();
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglClearDepth(1.0);
+    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
+    int rendered = 0;
+    for (int i = 0; i < s->GetPropArrayCount(); ++i)
+    {
+      vtkProp* prop = s->GetPropArray()[i];
+      if (prop->GetVisibility() && (!only || prop == only))
+        rendered += prop->RenderOpaqueGeometry(renderer);
+    }
+    return rendered;
+  };
+  auto drawQuad = [&](std::unique_ptr<vtkOpenGLQuadHelper>& quad, const char* declarations,
+                    const char* implementation, const double* color)
+  {
+    if (vtkShaderProgram* program =
+          vtkISRPassUtilities::ReadyQuad(window, quad, declarations, implementation))
+    {
+      gl.Depth.Get()->Activate();
+      program->SetUniformi("depthMap", gl.Depth.Get()->GetTextureUnit());
+      if (color)
+      {
+        const float rgb[3] = { static_cast<float>(color[0]), static_cast<float>(color[1]),
+          static_cast<float>(color[2]) };
+        program->SetUniform3f("elementColor", rgb);
+      }
+      quad->Render();
+      gl.Depth.Get()->Deactivate();
+    }
+  };
+  if (!this->ElementColors)
+  {
+    renderDepth(nullptr);
+    gl.FrameBuffer->RemoveDepthAttachment();
+    gl.FrameBuffer->AddColorAttachment(0, gl.Maps[axis].Get());
+    gl.FrameBuffer->ActivateDrawBuffers(1);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    drawQuad(gl.CoverageQuad, CoverageDeclarations, CoverageImplementation, nullptr);
+    return;
+  }
+  // Each prop's depth on its own, then its colour where it is nearer the map's side than the
+  // props before it (the map's own depth buffer keeps the nearest).
+  auto attachMap = [&]()
+  {
+    gl.FrameBuffer->AddColorAttachment(0, gl.Maps[axis].Get());
+    gl.FrameBuffer->AddDepthAttachment(gl.NearestDepth.Get());
+    gl.FrameBuffer->ActivateDrawBuffers(1);
+  };
+  attachMap();
+  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglClearDepth(1.0);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (!prop->GetVisibility() || (prop->GetPropertyKeys() && prop->GetPropertyKeys()->Has(PREPARING())))
+      continue;
+    if (renderDepth(prop) == 0)
+      continue;
+    attachMap();
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LESS);
+    auto* actor = vtkActor::SafeDownCast(prop);
+    drawQuad(gl.ElementQuad, ElementDeclarations, ElementImplementation,
+      actor ? actor->GetProperty()->GetDiffuseColor() : this->ShadowColor);
+  }
+}
+
+void vtkISRShadowCubePass::RenderWalls(const vtkRenderState* s)
+{
+  vtkRenderer* renderer = s->GetRenderer();
+  Resources& gl = *this->GL;
+  // The walls are drawn through the same passes' shader hooks as the props (an enclosing SSAO
+  // pass's G-buffer has a normal output; a shader that did not write it left garbage there,
+  // seen as black blotches on the walls).
+  vtkActor* walls = gl.Walls;
+  if (!walls->GetPropertyKeys())
+    walls->SetPropertyKeys(vtk::TakeSmartPointer(vtkInformation::New()));
+  walls->GetPropertyKeys()->Remove(vtkOpenGLRenderPass::RenderPasses());
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkInformation* keys = s->GetPropArray()[i]->GetPropertyKeys();
+    if (keys && keys->Has(vtkOpenGLRenderPass::RenderPasses()))
+    {
+      walls->GetPropertyKeys()->CopyEntry(keys, vtkOpenGLRenderPass::RenderPasses());
+      break;
+    }
+  }
   // New geometry only when the box changes: new input data would be uploaded again.
   if (gl.WallBox != this->Box)
   {
@@ -404,6 +513,16 @@ void vtkISRShadowCubePass::RenderWalls(vtkRenderer* renderer)
   uniforms->SetUniformf("isrShadowStrength", static_cast<float>(this->ShadowStrength));
   uniforms->SetUniform3f("isrShadowColor", shadowColor);
   uniforms->SetUniform3f("isrWallShade", shade);
+  uniforms->SetUniformf("isrElementColors", this->ElementColors ? 1.0f : 0.0f);
+  // World axes in view space: the columns of the view rotation (the walls' matrix is identity).
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
+  static const char* axes[3] = { "isrAxisX", "isrAxisY", "isrAxisZ" };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const float direction[3] = { static_cast<float>(view->GetElement(0, axis)),
+      static_cast<float>(view->GetElement(1, axis)), static_cast<float>(view->GetElement(2, axis)) };
+    uniforms->SetUniform3f(axes[axis], direction);
+  }
   wall->RenderOpaqueGeometry(renderer);
 }
 
@@ -432,7 +551,7 @@ void vtkISRShadowCubePass::Render(const vtkRenderState* s)
   this->Bake(s);
   this->DelegatePass->Render(s);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  this->RenderWalls(renderer);
+  this->RenderWalls(s);
   if (this->Outline)
     this->RenderOutline(renderer);
 }
@@ -499,6 +618,8 @@ void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
   Resources& gl = *this->GL;
   gl.FrameBuffer->ReleaseGraphicsResources(window);
   gl.CoverageQuad.reset();
+  gl.ElementQuad.reset();
+  gl.NearestDepth.Release(window);
   gl.Depth.Release(window);
   for (auto& map : gl.Maps)
     map.Release(window);
@@ -516,5 +637,6 @@ void vtkISRShadowCubePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Padding: " << this->Padding << "\n";
   os << indent << "DepthResolution: " << this->DepthResolution << "\n";
   os << indent << "ShadowStrength: " << this->ShadowStrength << "\n";
+  os << indent << "ElementColors: " << this->ElementColors << "\n";
   os << indent << "BakeCount: " << this->BakeCount << "\n";
 }

@@ -82,6 +82,13 @@ public:
   vtkGetVector3Macro(WallColor, double);
 
   /// A thin outline of the edges of the walls that are drawn (default on).
+  /// Each prop's shadow in its own colour (its property's diffuse colour) instead of
+  /// ShadowColor; where projections overlap, the prop nearest the map's side (the +axis side)
+  /// shows. Costs one depth render per prop and axis instead of one per axis. Default off.
+  vtkSetMacro(ElementColors, bool);
+  vtkGetMacro(ElementColors, bool);
+  vtkBooleanMacro(ElementColors, bool);
+
   vtkSetMacro(Outline, bool);
   vtkGetMacro(Outline, bool);
   vtkBooleanMacro(Outline, bool);
@@ -120,8 +127,9 @@ private:
 
   bool ComputeBox(vtkRenderer* renderer);
   void Bake(const vtkRenderState* s);
-  void RenderWalls(vtkRenderer* renderer);
+  void RenderWalls(const vtkRenderState* s);
   void RenderOutline(vtkRenderer* renderer);
+  void BakeAxis(const vtkRenderState* s, int axis);
 
   bool HasBounds = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
@@ -131,6 +139,7 @@ private:
   double ShadowColor[3] = { 0.25, 0.27, 0.32 };
   double WallColor[3] = { 0.95, 0.95, 0.96 };
   bool Outline = true;
+  bool ElementColors = false;
   int BakeCount = 0;
   std::function<bool(bool)> BakeSynchronizer;
   std::function<void(std::vector<unsigned char>&)> CoverageCombiner;

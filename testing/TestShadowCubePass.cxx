@@ -34,6 +34,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 using isrRenderTest::Scene;
@@ -317,6 +318,61 @@ TEST(ShadowCubePass, ReBakesForShapeChangesOnly)
   scene.Ball->SetScale(0.5);
   scene.FloorUnderTheBall();
   EXPECT_EQ(scene.Cube->GetBakeCount(), ++bakes);
+}
+
+TEST(ShadowCubePass, ElementColorsShadowEachPropInItsColour)
+{
+  // A red sphere above a blue one (z) and a green one beside them (x): on the floor, under the
+  // pair, the upper (red: nearer the map's +z side) shows; the green one's shadow is green.
+  Scene scene(400, 400);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(0.5);
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(32);
+  sphere->Update();
+  const double placements[3][6] = { { -1, 0, 1, 1, 0, 0 }, { -1, 0, -1, 0, 0, 1 }, { 1, 0, 0, 0, 1, 0 } };
+  for (const auto& placement : placements)
+  {
+    vtkActor* ball = scene.Add(sphere->GetOutput());
+    ball->SetPosition(placement[0], placement[1], placement[2]);
+    ball->GetProperty()->SetColor(placement[3], placement[4], placement[5]);
+  }
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(3, -6, 7); // from above the front: the floor (z minimum) is a far wall
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  vtkNew<vtkISRShadowCubePass> cube;
+  const double bounds[6] = { -2, 2, -2, 2, -2, 2 };
+  cube->SetBounds(bounds);
+  cube->SetPadding(0.0);
+  cube->SetShadowStrength(1.0);
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  const double view[6] = { -2, 2, -2, 2, -2, 2 };
+  scene.Renderer->ResetCamera(view);
+  auto colourAt = [&](const std::vector<unsigned char>& pixels, double x, double y)
+  {
+    int px, py;
+    scene.ToDisplay(x, y, -2.0, px, py);
+    const std::size_t i = 3 * (static_cast<std::size_t>(py) * 400 + px);
+    return std::array<int, 3>{ { pixels[i], pixels[i + 1], pixels[i + 2] } };
+  };
+  // Floor points under the balls (in view past them) and one outside every shadow.
+  const double underPair[2] = { -1.0, 0.0 }, underGreen[2] = { 1.0, 0.0 }, bare[2] = { 0.0, 1.5 };
+  const auto mono = scene.Pixels();
+  cube->ElementColorsOn();
+  const auto coloured = scene.Pixels();
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+  const auto red = colourAt(coloured, underPair[0], underPair[1]);
+  EXPECT_GT(red[0], red[1] + 100) << red[0] << " " << red[1] << " " << red[2];
+  EXPECT_GT(red[0], red[2] + 100);
+  const auto green = colourAt(coloured, underGreen[0], underGreen[1]);
+  EXPECT_GT(green[1], green[0] + 100) << green[0] << " " << green[1] << " " << green[2];
+  EXPECT_GT(green[1], green[2] + 100);
+  // Mono: the same places are grey shadow; a bare floor point is the same in both.
+  const auto grey = colourAt(mono, underPair[0], underPair[1]);
+  EXPECT_LT(std::abs(grey[0] - grey[2]), 30);
+  EXPECT_LT(grey[0], 160);
+  EXPECT_EQ(colourAt(mono, bare[0], bare[1]), colourAt(coloured, bare[0], bare[1]));
 }
 
 TEST(ShadowCubePass, CutOffPartsCastNoShadow)

@@ -149,6 +149,14 @@ TEST_F(ViewerCli, ShadowCubeMatchesBaseline)
     { "--variant", "clipped", "--timestep", "1", "--shadow-cube", "--camera", "35,25,1" });
 }
 
+TEST_F(ViewerCli, SSAOWithTheShadowCubeFromTheFrontMatchesBaseline)
+{
+  // The default view, perpendicular to the clip plane, sees the side walls at grazing angles:
+  // there the walls once wrote no SSAO normal and came out blotched black. Shadows per element.
+  ExpectBaseline("viewer_ssao_shadowcube_front",
+    { "--variant", "clipped", "--timestep", "-1", "--ssao", "--shadow-cube", "--shadow-element-colors" });
+}
+
 TEST_F(ViewerCli, ColourMappingWithCutoffsMatchesBaseline)
 {
   ExpectBaseline(

@@ -485,6 +485,7 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
   ssao->SetIntensity(options.SSAOIntensity);
   ssao->SetBlurRadius(options.SSAOBlur);
   this->GetShadowCubePass()->SetDepthResolution(options.ShadowResolution);
+  this->GetShadowCubePass()->SetElementColors(options.ShadowElementColors);
   if (options.HasCamera)
     this->SetCameraView(options.Camera[0], options.Camera[1], options.Camera[2]);
   else

@@ -186,6 +186,8 @@ std::vector<Options::Option> MakeTable()
     [](const Options& o) { return Number(o.Cutoff[0]) + "," + Number(o.Cutoff[1]); } });
   table.push_back(Flag("ssao", "screen-space ambient occlusion", true, &Options::SSAO));
   table.push_back(Flag("shadow-cube", "the shadow projection cube", true, &Options::ShadowCube));
+  table.push_back(
+    Flag("shadow-element-colors", "shadows in each element's colour", true, &Options::ShadowElementColors));
   table.push_back({ "camera", "AZ,EL,ZOOM", "camera from the default view: degrees, degrees, factor", false,
     [](Options& o, const std::string& v) -> std::string
     {

@@ -34,6 +34,7 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   std::array<double, 2> Cutoff{ { 0.0, 0.0 } };
   bool SSAO = false;
   bool ShadowCube = false;
+  bool ShadowElementColors = false; ///< each element's shadow in its own colour
   bool HasCamera = false;
   std::array<double, 3> Camera{ { 0.0, 0.0, 1.0 } }; ///< azimuth, elevation (degrees), zoom
   std::array<int, 2> Size{ { 1280, 720 } };

@@ -48,6 +48,11 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>How dark the shadows are.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ISRShadowCubeElementColors" command="SetISRShadowCubeElementColors"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Each shadow in the colour of its representation (its solid colour), not grey.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="ISR Depth Cues">
         <Property name="ISRSSAO"/>
         <Property name="ISRSSAORadius"/>
@@ -59,6 +64,7 @@
         <Property name="ISRShadowCubePadding"/>
         <Property name="ISRShadowCubeResolution"/>
         <Property name="ISRShadowCubeStrength"/>
+        <Property name="ISRShadowCubeElementColors"/>
       </PropertyGroup>
     </RenderViewProxy>
   </ProxyGroup>

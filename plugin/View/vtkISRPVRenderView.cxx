@@ -334,6 +334,12 @@ void vtkISRPVRenderView::SetISRShadowCubeStrength(double strength)
   this->Modified();
 }
 
+void vtkISRPVRenderView::SetISRShadowCubeElementColors(bool on)
+{
+  this->ShadowCube->SetElementColors(on);
+  this->Modified();
+}
+
 vtkISRSSAOPass* vtkISRPVRenderView::GetSSAOPass()
 {
   return this->SSAO;

@@ -56,6 +56,7 @@ public:
   void SetISRShadowCubePadding(double padding);
   void SetISRShadowCubeResolution(int texels);
   void SetISRShadowCubeStrength(double strength);
+  void SetISRShadowCubeElementColors(bool on);
   ///@}
 
   /// The passes (tests).

@@ -228,6 +228,12 @@ def case_images():
     Render(cube)
     fixed_camera(cube)
     expect_baseline(cube, "paraview_shadowcube")
+    # Shadows in the representation's colour instead of grey.
+    cube.ISRShadowCubeElementColors = 1
+    coloured = os.path.join(WORKDIR, "paraview_shadowcube_colours.png")
+    SaveScreenshot(coloured, cube, ImageResolution=[480, 270], TransparentBackground=0)
+    mean, fraction = difference(coloured, os.path.join(BASELINES, "paraview_shadowcube.png"))
+    check(mean > 0.5 and fraction > 0.01, "element colours change nothing (mean %.3f, %.4f)" % (mean, fraction))
     print("images: ok")
 
 
