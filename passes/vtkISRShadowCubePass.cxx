@@ -46,53 +46,44 @@ namespace
 // For each axis, the two in-plane axes (u to the right, v up on its depth map).
 constexpr int PlaneAxes[3][2] = { { 1, 2 }, { 2, 0 }, { 0, 1 } };
 
-// World positions (the box has an identity matrix); a fragment's wall is the box face it lies on.
-const char* WallVertexDeclaration = "//VTK::PositionVC::Dec\nout vec4 isrWallPosition;\n";
-const char* WallVertexImplementation = "//VTK::PositionVC::Impl\n  isrWallPosition = vertexMC;\n";
-// The map is a property texture (the mapper declares and binds `isrShadowMap`); the other
-// isr* uniforms are custom uniforms, declared by the mapper from their values.
-// The walls are unlit, so VTK computes no view-space normal for them (nor sets the normal
-// matrix): they give the SSAO pass their own, the inward normal of the fragment's wall, from
-// the view-space directions of the world axes (isrAxisX/Y/Z, custom uniforms).
-const char* WallFragmentDeclaration = "//VTK::PositionVC::Dec\nin vec4 isrWallPosition;\n"
-                                      "#define ISR_SSAO_NORMAL vec4(isrWallNormalVC * 0.5 + 0.5, 1.0)\n";
-// Which wall the fragment lies on (its box coordinate nearest 0 or 1), and the wall's inward
-// normal in view space, before the lighting code: an enclosing SSAO pass reads the normal there.
-const char* WallFragmentNormal = R"(//VTK::Normal::Impl
-  vec3 isrBoxCoord = (isrWallPosition.xyz - isrBoxMin) / (isrBoxMax - isrBoxMin);
-  vec3 isrDistance = min(isrBoxCoord, 1.0 - isrBoxCoord); // 0 along the axis of the wall
-  int isrWallAxis = isrDistance.x <= isrDistance.y && isrDistance.x <= isrDistance.z ? 0 : (isrDistance.y <= isrDistance.z ? 1 : 2);
-  vec3 isrWallNormalVC = isrWallAxis == 0 ? isrAxisX : (isrWallAxis == 1 ? isrAxisY : isrAxisZ);
-  if (isrBoxCoord[isrWallAxis] > 0.5)
-    isrWallNormalVC = -isrWallNormalVC;
+// Each face has its own four vertices, in order (MakeWalls): the face of a vertex is its index
+// / 4 (axis * 2 + side). Per vertex, not per fragment (the walls cover much of the screen): the
+// face's map coordinates (its box coordinates in the face's plane, interpolated across it), its
+// row in the map atlas and its shade. isrBoxMin/isrBoxMax/isrWallShade are vertex uniforms.
+const char* WallVertexDeclaration =
+  "//VTK::PositionVC::Dec\nflat out int isrFace;\nflat out float isrAtlasRow;\n"
+  "flat out float isrShade;\nout vec2 isrMapUV;\n";
+const char* WallVertexImplementation = R"(//VTK::PositionVC::Impl
+  isrFace = gl_VertexID / 4;
+  int isrAxis = isrFace / 2;
+  vec3 isrBoxCoord = (vertexMC.xyz - isrBoxMin) / (isrBoxMax - isrBoxMin);
+  isrMapUV = isrAxis == 0 ? isrBoxCoord.yz : (isrAxis == 1 ? isrBoxCoord.zx : isrBoxCoord.xy);
+  isrAtlasRow = float(isrAxis);
+  isrShade = isrWallShade[isrAxis];
 )";
-// The maps hold coverage (1 where the model projects), filtered linearly: one fetch gives the
-// 2x2 percentage-closer result, soft over one texel. The walls cover much of the screen, so the
-// comparison against depth is made once per texel at bake time, not per wall fragment.
+// The atlas is a property texture (the mapper declares and binds `isrShadowMaps`); the other
+// isr* uniforms are custom uniforms, declared by the mapper from their values. The walls are
+// unlit, so VTK computes no view-space normal for them (nor sets the normal matrix): they give
+// an enclosing SSAO pass their own, the face's inward normal, from the view-space directions of
+// the world axes (isrAxisX/Y/Z).
+const char* WallFragmentDeclaration =
+  "//VTK::PositionVC::Dec\nflat in int isrFace;\nflat in float isrAtlasRow;\nflat in float isrShade;\n"
+  "in vec2 isrMapUV;\n"
+  "#define ISR_SSAO_NORMAL vec4((isrFace % 2 == 0 ? 1.0 : -1.0) * (isrFace < 2 ? isrAxisX : "
+  "(isrFace < 4 ? isrAxisY : isrAxisZ)) * 0.5 + 0.5, 1.0)\n";
+// The three maps are the rows of one atlas: one fetch and no branch (llvmpipe ran the fetch of
+// every branch). They hold coverage (1 where the model projects), filtered linearly: one fetch
+// gives the 2x2 percentage-closer result, soft over one texel; the comparison against depth is
+// made once per texel at bake time. Clamped half a texel inside the row: no bleeding between rows.
 const char* WallFragmentImplementation = R"(//VTK::Light::Impl
   {
-    vec4 map;
-    float shade;
-    if (isrWallAxis == 0)
-    {
-      map = texture(isrShadowMapX, isrBoxCoord.yz);
-      shade = isrWallShade.x;
-    }
-    else if (isrWallAxis == 1)
-    {
-      map = texture(isrShadowMapY, isrBoxCoord.zx);
-      shade = isrWallShade.y;
-    }
-    else
-    {
-      map = texture(isrShadowMapZ, isrBoxCoord.xy);
-      shade = isrWallShade.z;
-    }
+    float v = clamp(isrMapUV.y, isrHalfTexel, 1.0 - isrHalfTexel);
+    vec4 map = texture(isrShadowMaps, vec2(isrMapUV.x, (isrAtlasRow + v) / 3.0));
     // Mono maps are R8 (coverage in red); element maps RGBA, colour premultiplied by coverage
     // (cleared to transparent black), so filtering at an edge keeps the element's colour.
     float covered = isrElementColors > 0.5 ? map.a : map.r;
     vec3 shadow = isrElementColors > 0.5 ? map.rgb / max(map.a, 1.0 / 255.0) : isrShadowColor;
-    fragOutput0.rgb = mix(fragOutput0.rgb * shade, shadow, isrShadowStrength * covered);
+    fragOutput0.rgb = mix(fragOutput0.rgb * isrShade, shadow, isrShadowStrength * covered);
   }
 )";
 
@@ -185,12 +176,12 @@ void AppendShapeTimes(vtkProp* prop, std::vector<double>& signature)
 struct vtkISRShadowCubePass::Resources
 {
   vtkNew<vtkOpenGLFramebufferObject> FrameBuffer;
-  vtkISRPassUtilities::Texture Depth;   // one depth target, reused for each axis
-  vtkISRPassUtilities::Texture Maps[3]; // coverage per axis, R8, linear
+  vtkISRPassUtilities::Texture Depth; // one depth target, reused for each axis
+  vtkISRPassUtilities::Texture Atlas; // the axes' maps as rows: R8 (RGBA8 per element), linear
   std::unique_ptr<vtkOpenGLQuadHelper> CoverageQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> ElementQuad;
   vtkISRPassUtilities::Texture NearestDepth; // per element: the nearest prop's depth so far
-  vtkNew<vtkOpenGLTexture> MapTextures[3];
+  vtkNew<vtkOpenGLTexture> AtlasTexture;
   vtkNew<vtkCamera> MapCamera;
   vtkNew<vtkActor> Walls;
   vtkNew<vtkPolyDataMapper> WallMapper;
@@ -220,7 +211,6 @@ vtkISRShadowCubePass::vtkISRShadowCubePass()
     shaders->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true, WallVertexDeclaration, false);
     shaders->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true, WallVertexImplementation, false);
     shaders->AddFragmentShaderReplacement("//VTK::PositionVC::Dec", true, WallFragmentDeclaration, false);
-    shaders->AddFragmentShaderReplacement("//VTK::Normal::Impl", true, WallFragmentNormal, false);
     shaders->AddFragmentShaderReplacement("//VTK::Light::Impl", true, WallFragmentImplementation, false);
   }
 }
@@ -283,13 +273,13 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
   bool fresh = gl.Depth.Ensure(
     window, this->DepthResolution, this->DepthResolution, vtkISRPassUtilities::Texture::Depth32F);
   using vtkISRPassUtilities::Texture;
-  for (auto& map : gl.Maps)
-    fresh = map.Ensure(window, this->DepthResolution, this->DepthResolution,
-              this->ElementColors ? Texture::RGBA8Linear : Texture::R8) ||
-            fresh;
+  fresh = gl.Atlas.Ensure(window, this->DepthResolution, 3 * this->DepthResolution,
+            this->ElementColors ? Texture::RGBA8Linear : Texture::R8) ||
+          fresh;
   if (this->ElementColors)
-    fresh = gl.NearestDepth.Ensure(window, this->DepthResolution, this->DepthResolution, Texture::Depth32F) ||
-            fresh;
+    fresh =
+      gl.NearestDepth.Ensure(window, this->DepthResolution, 3 * this->DepthResolution, Texture::Depth32F) ||
+      fresh;
   bool needed = fresh || signature != gl.BakedSignature;
   // In a parallel view every rank bakes when any rank must: the combination below is collective.
   if (this->BakeSynchronizer)
@@ -298,9 +288,9 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     return;
   gl.BakedSignature = signature;
   ++this->BakeCount;
-  const GLenum mapFormat = this->ElementColors ? GL_RGBA : GL_RED;
-  const std::size_t mapBytes =
-    static_cast<std::size_t>(this->DepthResolution) * this->DepthResolution * (this->ElementColors ? 4 : 1);
+  const GLenum atlasFormat = this->ElementColors ? GL_RGBA : GL_RED;
+  const std::size_t atlasBytes = static_cast<std::size_t>(this->DepthResolution) * 3 * this->DepthResolution *
+                                 (this->ElementColors ? 4 : 1);
 
   vtkSmartPointer<vtkCamera> userCamera = renderer->GetActiveCamera();
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
@@ -309,6 +299,20 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
   gl.FrameBuffer->SetContext(window);
   gl.FrameBuffer->SaveCurrentBindingsAndBuffers();
   gl.FrameBuffer->Bind();
+  if (this->ElementColors)
+  {
+    // The colours start transparent and the nearest depth far; each axis fills its row.
+    vtkOpenGLState::ScopedglClearColor clearColor(state);
+    gl.FrameBuffer->AddColorAttachment(0, gl.Atlas.Get());
+    gl.FrameBuffer->AddDepthAttachment(gl.NearestDepth.Get());
+    gl.FrameBuffer->ActivateDrawBuffers(1);
+    state->vtkglViewport(0, 0, this->DepthResolution, 3 * this->DepthResolution);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglClearDepth(1.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
   const double centre[3] = { 0.5 * (this->Box[0] + this->Box[1]), 0.5 * (this->Box[2] + this->Box[3]),
     0.5 * (this->Box[4] + this->Box[5]) };
   for (int axis = 0; axis < 3; ++axis)
@@ -333,27 +337,23 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     renderer->SetActiveCamera(camera);
 
     this->BakeAxis(s, axis);
-    if (this->CoverageCombiner)
-    {
-      gl.Combined.resize(3 * mapBytes);
-      gl.FrameBuffer->ActivateReadBuffer(0);
-      glPixelStorei(GL_PACK_ALIGNMENT, 1);
-      glReadPixels(0, 0, this->DepthResolution, this->DepthResolution, mapFormat, GL_UNSIGNED_BYTE,
-        gl.Combined.data() + axis * mapBytes);
-    }
   }
   if (this->CoverageCombiner)
   {
     // Each rank baked its own piece: the union of the coverages is the whole model's shadow.
+    gl.Combined.resize(atlasBytes);
+    gl.FrameBuffer->RemoveDepthAttachment();
+    gl.FrameBuffer->AddColorAttachment(0, gl.Atlas.Get());
+    gl.FrameBuffer->ActivateReadBuffer(0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, this->DepthResolution, 3 * this->DepthResolution, atlasFormat, GL_UNSIGNED_BYTE,
+      gl.Combined.data());
     this->CoverageCombiner(gl.Combined);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      gl.Maps[axis].Get()->Bind();
-      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, this->DepthResolution, this->DepthResolution, mapFormat,
-        GL_UNSIGNED_BYTE, gl.Combined.data() + axis * mapBytes);
-      gl.Maps[axis].Get()->Deactivate();
-    }
+    gl.Atlas.Get()->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, this->DepthResolution, 3 * this->DepthResolution, atlasFormat,
+      GL_UNSIGNED_BYTE, gl.Combined.data());
+    gl.Atlas.Get()->Deactivate();
   }
   gl.FrameBuffer->RemoveColorAttachment(0);
   gl.FrameBuffer->UnBind();
@@ -389,6 +389,7 @@ void vtkISRShadowCubePass::BakeAxis(const vtkRenderState* s, int axis)
     gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
     gl.FrameBuffer->DeactivateDrawBuffers();
     gl.FrameBuffer->DeactivateReadBuffer();
+    state->vtkglViewport(0, 0, this->DepthResolution, this->DepthResolution);
     state->vtkglDepthMask(GL_TRUE);
     state->vtkglClearDepth(1.0);
     state->vtkglClear(GL_DEPTH_BUFFER_BIT);
@@ -421,29 +422,22 @@ void vtkISRShadowCubePass::BakeAxis(const vtkRenderState* s, int axis)
       gl.Depth.Get()->Deactivate();
     }
   };
+  // The axis's row of the atlas.
+  auto rowViewport = [&]()
+  { state->vtkglViewport(0, axis * this->DepthResolution, this->DepthResolution, this->DepthResolution); };
   if (!this->ElementColors)
   {
     renderDepth(nullptr);
     gl.FrameBuffer->RemoveDepthAttachment();
-    gl.FrameBuffer->AddColorAttachment(0, gl.Maps[axis].Get());
+    gl.FrameBuffer->AddColorAttachment(0, gl.Atlas.Get());
     gl.FrameBuffer->ActivateDrawBuffers(1);
+    rowViewport();
     state->vtkglDisable(GL_DEPTH_TEST);
     drawQuad(gl.CoverageQuad, CoverageDeclarations, CoverageImplementation, nullptr);
     return;
   }
   // Each prop's depth on its own, then its colour where it is nearer the map's side than the
   // props before it (the map's own depth buffer keeps the nearest).
-  auto attachMap = [&]()
-  {
-    gl.FrameBuffer->AddColorAttachment(0, gl.Maps[axis].Get());
-    gl.FrameBuffer->AddDepthAttachment(gl.NearestDepth.Get());
-    gl.FrameBuffer->ActivateDrawBuffers(1);
-  };
-  attachMap();
-  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
-  state->vtkglDepthMask(GL_TRUE);
-  state->vtkglClearDepth(1.0);
-  state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
@@ -451,7 +445,10 @@ void vtkISRShadowCubePass::BakeAxis(const vtkRenderState* s, int axis)
       continue;
     if (renderDepth(prop) == 0)
       continue;
-    attachMap();
+    gl.FrameBuffer->AddColorAttachment(0, gl.Atlas.Get());
+    gl.FrameBuffer->AddDepthAttachment(gl.NearestDepth.Get());
+    gl.FrameBuffer->ActivateDrawBuffers(1);
+    rowViewport();
     state->vtkglEnable(GL_DEPTH_TEST);
     state->vtkglDepthFunc(GL_LESS);
     auto* actor = vtkActor::SafeDownCast(prop);
@@ -488,16 +485,12 @@ void vtkISRShadowCubePass::RenderWalls(const vtkRenderState* s)
   }
   vtkActor* wall = gl.Walls;
   wall->GetProperty()->SetColor(this->WallColor);
-  static const char* names[3] = { "isrShadowMapX", "isrShadowMapY", "isrShadowMapZ" };
-  // Only when the maps are new: SetTexture modifies the property, which makes the mapper check
+  // Only when the atlas is new: SetTexture modifies the property, which makes the mapper check
   // (and rebuild) its shader.
-  for (int axis = 0; axis < 3; ++axis)
+  if (gl.AtlasTexture->GetTextureObject() != gl.Atlas.Get())
   {
-    if (gl.MapTextures[axis]->GetTextureObject() != gl.Maps[axis].Get())
-    {
-      gl.MapTextures[axis]->SetTextureObject(gl.Maps[axis].Get());
-      wall->GetProperty()->SetTexture(names[axis], gl.MapTextures[axis]);
-    }
+    gl.AtlasTexture->SetTextureObject(gl.Atlas.Get());
+    wall->GetProperty()->SetTexture("isrShadowMaps", gl.AtlasTexture);
   }
   const float boxMin[3] = { static_cast<float>(this->Box[0]), static_cast<float>(this->Box[2]),
     static_cast<float>(this->Box[4]) };
@@ -507,12 +500,14 @@ void vtkISRShadowCubePass::RenderWalls(const vtkRenderState* s)
     static_cast<float>(this->ShadowColor[1]), static_cast<float>(this->ShadowColor[2]) };
   // A fixed shade per wall pair (the floor darkest) reads as a lit box without lighting.
   const float shade[3] = { 0.97f, 1.0f, 0.92f };
+  vtkUniforms* vertexUniforms = wall->GetShaderProperty()->GetVertexCustomUniforms();
+  vertexUniforms->SetUniform3f("isrBoxMin", boxMin);
+  vertexUniforms->SetUniform3f("isrBoxMax", boxMax);
+  vertexUniforms->SetUniform3f("isrWallShade", shade);
   vtkUniforms* uniforms = wall->GetShaderProperty()->GetFragmentCustomUniforms();
-  uniforms->SetUniform3f("isrBoxMin", boxMin);
-  uniforms->SetUniform3f("isrBoxMax", boxMax);
   uniforms->SetUniformf("isrShadowStrength", static_cast<float>(this->ShadowStrength));
   uniforms->SetUniform3f("isrShadowColor", shadowColor);
-  uniforms->SetUniform3f("isrWallShade", shade);
+  uniforms->SetUniformf("isrHalfTexel", 0.5f / static_cast<float>(this->DepthResolution));
   uniforms->SetUniformf("isrElementColors", this->ElementColors ? 1.0f : 0.0f);
   // World axes in view space: the columns of the view rotation (the walls' matrix is identity).
   vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
@@ -621,12 +616,10 @@ void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
   gl.ElementQuad.reset();
   gl.NearestDepth.Release(window);
   gl.Depth.Release(window);
-  for (auto& map : gl.Maps)
-    map.Release(window);
+  gl.Atlas.Release(window);
   gl.Walls->ReleaseGraphicsResources(window);
   gl.OutlineActor->ReleaseGraphicsResources(window);
-  for (auto& texture : gl.MapTextures)
-    texture->ReleaseGraphicsResources(window);
+  gl.AtlasTexture->ReleaseGraphicsResources(window);
   gl.BakedSignature.clear();
 }
 

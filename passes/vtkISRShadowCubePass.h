@@ -12,22 +12,26 @@
  *   props' bounds, plus Padding (a fraction of the diagonal). It is drawn as three pairs of
  *   outward-facing quads with front-face culling: whatever the view direction, only the three
  *   walls facing away from the camera remain.
- * - Three depth maps (DepthResolution squared, default 1024) are rendered by the delegate with an
+ * - Three depth maps (DepthResolution squared, default 1024) are rendered from the props with an
  *   orthographic camera along each axis, explicit aspect ratio for the face, and the walls
- *   excluded (they are not renderer props). They are re-baked only when the visible props' redraw
- *   time, their visibility or the box change, not when the camera moves.
- * - Each wall pair samples only its axis's map, in its own shader (a replacement on the walls'
- *   actor; nothing else is touched). At bake time each depth map becomes a coverage map (depth
- *   below the far plane, with a bias against acne), sampled with linear filtering: one fetch per
+ *   excluded (they are not renderer props). They are re-baked only when what the props' depth
+ *   depends on changes (data, transform, visibility, clipping, cutoff uniforms) or the box does,
+ *   not when the camera moves (nor when ParaView touches a mapper on every render).
+ * - At bake time each depth map becomes a coverage map (depth below the far plane, with a bias
+ *   against acne), one row of an atlas (DepthResolution x 3 DepthResolution). Each wall samples
+ *   its axis's row in its own shader (a replacement on the walls' actor; nothing else is
+ *   touched), with the face, row and map coordinates decided per vertex: one linear fetch per
  *   wall fragment gives 2x2 percentage-closer filtering, soft edges over one texel. The colour
- *   goes towards ShadowColor by ShadowStrength.
+ *   goes towards ShadowColor by ShadowStrength, or towards each prop's own colour
+ *   (ElementColors, the thesis's per-element variant).
  *
  * Put it in the opaque slot (vtkISRRenderSteps), alone or with vtkISRSSAOPass in either order.
  * During hardware selection the props go to the selector (as vtkRenderer would hand them) and the
  * walls are not drawn. A thin outline marks the edges of the drawn walls (Outline, default on).
  * In parallel views each rank bakes its piece and the coverage maps are combined across ranks
  * (SetCoverageCombiner), so every rank draws the whole model's shadows and compositing shows no
- * seams. Not yet: shadows in each element's own colour (the thesis's per-element variant).
+ * seams. The walls go through the same passes' shader hooks as the props and give an enclosing
+ * SSAO pass their own normal (VTK computes none for unlit actors).
  */
 #ifndef vtkISRShadowCubePass_h
 #define vtkISRShadowCubePass_h
@@ -69,8 +73,8 @@ public:
   vtkSetClampMacro(Padding, double, 0.0, 2.0);
   vtkGetMacro(Padding, double);
 
-  /// Side of each square depth map in texels.
-  vtkSetClampMacro(DepthResolution, int, 64, 8192);
+  /// Side of each square depth map in texels (at most 4096: the atlas is three maps high).
+  vtkSetClampMacro(DepthResolution, int, 64, 4096);
   vtkGetMacro(DepthResolution, int);
 
   /// 0: no shadow, 1: ShadowColor where the model projects.
@@ -81,7 +85,6 @@ public:
   vtkSetVector3Macro(WallColor, double);
   vtkGetVector3Macro(WallColor, double);
 
-  /// A thin outline of the edges of the walls that are drawn (default on).
   /// Each prop's shadow in its own colour (its property's diffuse colour) instead of
   /// ShadowColor; where projections overlap, the prop nearest the map's side (the +axis side)
   /// shows. Costs one depth render per prop and axis instead of one per axis. Default off.
@@ -89,6 +92,7 @@ public:
   vtkGetMacro(ElementColors, bool);
   vtkBooleanMacro(ElementColors, bool);
 
+  /// A thin outline of the edges of the walls that are drawn (default on).
   vtkSetMacro(Outline, bool);
   vtkGetMacro(Outline, bool);
   vtkBooleanMacro(Outline, bool);
@@ -97,8 +101,9 @@ public:
   /**
    * Parallel views (one piece of the model per rank, composited afterwards): every frame the
    * synchronizer gets this rank's "the maps are stale" and returns whether any rank's are (all
-   * ranks must then bake); after a bake the combiner gets the three coverage maps (3 x
-   * DepthResolution^2 bytes, 0 or 255) and must leave their union over the ranks in it. Without
+   * ranks must then bake); after a bake the combiner gets the atlas of the three maps (3 x
+   * DepthResolution^2 texels, one byte each, 0 or 255; four, RGBA, with ElementColors) and must
+   * leave their union over the ranks in it (a maximum per byte). Without
    * them each rank's walls would show only its own piece's shadow.
    */
   void SetBakeSynchronizer(std::function<bool(bool)> synchronizer)

@@ -146,6 +146,15 @@ int isrBenchShadowCube(const isrBenchContext& context)
     }
   }
   const int rebakes = cube->GetBakeCount() - bakesBefore;
+  // The same with each element's shadow in its colour: one depth render per element and axis.
+  std::vector<double> stepElementMs;
+  cube->ElementColorsOn();
+  stage.Renderer->SetPass(withCube);
+  for (int i = 0; i < frames; ++i)
+  {
+    stage.ShowStep(i + 1);
+    stepElementMs.push_back(FrameMs(stage.Window));
+  }
 
   if (!context.ImageDirectory.empty())
   {
@@ -157,10 +166,17 @@ int isrBenchShadowCube(const isrBenchContext& context)
     stage.Window->Render();
     grab->Update();
     vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName((context.ImageDirectory + "/shadowcube.png").c_str());
+    writer->SetFileName((context.ImageDirectory + "/shadowcube_elements.png").c_str());
     writer->SetInputConnection(grab->GetOutputPort());
     writer->Write();
+    cube->ElementColorsOff();
+    stage.Window->Render();
+    grab->Modified();
+    grab->Update();
+    writer->SetFileName((context.ImageDirectory + "/shadowcube.png").c_str());
+    writer->Write();
   }
+  cube->ElementColorsOff();
 
   const double camPlain = Median(plainMs), camCube = Median(cubeMs);
   const double stepPlain = Median(stepPlainMs), stepCube = Median(stepCubeMs);
@@ -172,5 +188,6 @@ int isrBenchShadowCube(const isrBenchContext& context)
   context.Report(suite, "frame_ms_with_rebake", stepCube, "ms");
   context.Report(suite, "bake_ms", stepCube - stepPlain, "ms");
   context.Report(suite, "rebakes_per_step", static_cast<double>(rebakes) / frames, "bakes");
+  context.Report(suite, "bake_ms_element_colors", Median(stepElementMs) - stepPlain, "ms");
   return 0;
 }

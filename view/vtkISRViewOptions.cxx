@@ -224,7 +224,7 @@ std::vector<Options::Option> MakeTable()
   table.push_back(Real("upload-budget", "MB", "the most the GPU pool uploads in one frame", true,
     &Options::UploadBudgetMB, 1.0, 4096.0));
   table.push_back(
-    Integer("shadow-resolution", "shadow map side in texels", true, &Options::ShadowResolution, 64, 8192));
+    Integer("shadow-resolution", "shadow map side in texels", true, &Options::ShadowResolution, 64, 4096));
   table.push_back(Real("ssao-radius", "R", "SSAO radius in scene units (0: 5% of the scene)", true,
     &Options::SSAORadius, 0.0, 1e9));
   table.push_back(

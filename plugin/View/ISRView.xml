@@ -41,7 +41,7 @@
         <Documentation>Space between the model and the walls, as a fraction of the diagonal.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ISRShadowCubeResolution" command="SetISRShadowCubeResolution" number_of_elements="1" default_values="1024">
-        <IntRangeDomain name="range" min="64" max="8192"/>
+        <IntRangeDomain name="range" min="64" max="4096"/>
         <Documentation>Side of each shadow map in texels.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ISRShadowCubeStrength" command="SetISRShadowCubeStrength" number_of_elements="1" default_values="0.6">

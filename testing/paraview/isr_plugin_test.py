@@ -392,6 +392,7 @@ def case_pvd():
     pvd = PVDReader(FileName=series)
     pvd.UpdatePipelineInformation()
     isr = ISRSceneReader(FileName=os.path.join(converted, "scene.isr"))
+    isr.ReportSeriesRanges = 0  # the data's own ranges, as the .vtp files have them
     isr.UpdatePipelineInformation()
     check(list(pvd.TimestepValues) == list(isr.TimestepValues), "times %s vs %s" % (pvd.TimestepValues, isr.TimestepValues))
     for t in pvd.TimestepValues:
