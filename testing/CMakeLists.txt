@@ -12,7 +12,7 @@ add_executable(isrCoreTests
   TestSceneReader.cxx
   TestDemoScene.cxx)
 target_link_libraries(isrCoreTests PRIVATE
-  -Wl,--no-as-needed isrExpatFix
+  -Wl,--no-as-needed isrExpatFix isrXDisplayRetry
   ISR::Core
   ISR::Reader
   VTK::CommonCore
@@ -40,7 +40,7 @@ gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
 # Rendering: passes measured on synthetic scenes and compared with baselines (testing/baselines).
 add_executable(isrRenderTests TestColorMapping.cxx TestSSAOPass.cxx TestShadowCubePass.cxx)
 target_link_libraries(isrRenderTests PRIVATE
-  -Wl,--no-as-needed isrExpatFix
+  -Wl,--no-as-needed isrExpatFix isrXDisplayRetry
   ISR::Core
   ISR::Passes
   ISR::Reader
@@ -64,7 +64,7 @@ gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL T
 
 # isr-viewer's command line, headless screenshots against baselines.
 add_executable(isrViewerCliTests TestViewerCli.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
-target_link_libraries(isrViewerCliTests PRIVATE
+target_link_libraries(isrViewerCliTests PRIVATE -Wl,--no-as-needed isrXDisplayRetry
   ISR::Core ISR::View VTK::CommonCore VTK::CommonDataModel VTK::IOImage GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
@@ -77,7 +77,7 @@ gtest_discover_tests(isrViewerCliTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIA
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(isrViewerAppTests TestViewerApp.cxx)
 set_target_properties(isrViewerAppTests PROPERTIES AUTOMOC ON)
-target_link_libraries(isrViewerAppTests PRIVATE -Wl,--no-as-needed isrExpatFix isrViewerApp Qt5::Test
+target_link_libraries(isrViewerAppTests PRIVATE -Wl,--no-as-needed isrExpatFix isrXDisplayRetry isrViewerApp Qt5::Test
   VTK::RenderingCore VTK::CommonCore)
 vtk_module_autoinit(TARGETS isrViewerAppTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
@@ -106,10 +106,10 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(plugin_arguments "${plugin_file}" "$<TARGET_FILE:isr>" "${plugin_work}" "${CMAKE_CURRENT_SOURCE_DIR}/baselines")
   # OpenMPI refuses root without the two variables (CI runs as root).
   set(plugin_environment "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-  # Every ParaView process retries refused X connections (testing/isrXDisplayRetry.c says why).
-  add_library(isrXDisplayRetry SHARED isrXDisplayRetry.c)
-  target_link_libraries(isrXDisplayRetry PRIVATE ${CMAKE_DL_LIBS})
+  # Every ParaView process retries refused X connections (vtkISR/isrXDisplayRetry.c says why).
   set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
+  add_library(isrRefuseDisplayProbe SHARED isrRefuseDisplayProbe.c)
+  target_link_libraries(isrRefuseDisplayProbe PRIVATE ${CMAKE_DL_LIBS})
   foreach(case reader images client-server serial-reference)
     add_test(NAME ParaView.${case}
       COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
@@ -125,11 +125,17 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
       "${plugin_script}" parallel ${plugin_arguments})
   # The second rank's display probe refused: ParaView renders on the first rank alone.
   add_test(NAME ParaView.parallel-rank0-alone
-    COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" ISR_TEST_REFUSE_PROBE_ON_RANK=1 "${ISR_MPIEXEC}"
+    COMMAND ${own_display} env "LD_PRELOAD=$<TARGET_FILE:isrRefuseDisplayProbe>:${x_retry}" ISR_TEST_REFUSE_PROBE_ON_RANK=1 "${ISR_MPIEXEC}"
       -x LD_PRELOAD -x ISR_TEST_REFUSE_PROBE_ON_RANK -n 2 "${ISR_PVBATCH}" --dr "${plugin_script}" parallel-alone
       ${plugin_arguments})
+  # The GUI: File > Open's reader and the ISR View in the GUI's layout (testing/paraview/isr_gui_test.py).
+  find_program(ISR_PARAVIEW paraview REQUIRED)
+  add_test(NAME ParaView.gui
+    COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "ISR_TEST_PLUGIN=${plugin_file}" "ISR_TEST_ISR=$<TARGET_FILE:isr>"
+      "ISR_TEST_WORKDIR=${plugin_work}" "ISR_TEST_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/baselines" "${ISR_PARAVIEW}" --dr
+      "--script=${CMAKE_CURRENT_SOURCE_DIR}/paraview/isr_gui_test.py")
   set_tests_properties(ParaView.reader ParaView.images ParaView.client-server ParaView.pvd
-    ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone PROPERTIES
+    ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone ParaView.gui PROPERTIES
     ENVIRONMENT "${plugin_environment}" RUN_SERIAL TRUE TIMEOUT 300)
   set_tests_properties(ParaView.serial-reference PROPERTIES FIXTURES_SETUP isr_paraview_serial)
   set_tests_properties(ParaView.parallel ParaView.parallel-rank0-alone PROPERTIES

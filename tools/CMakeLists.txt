@@ -17,7 +17,7 @@ add_executable(isr
   isrMeshImport.cxx
   isrVerify.cxx)
 target_link_libraries(isr PRIVATE
-  -Wl,--no-as-needed isrExpatFix
+  -Wl,--no-as-needed isrExpatFix isrXDisplayRetry
   ISR::Core
   ISR::Passes
   ISR::Reader

@@ -1,0 +1,95 @@
+"""The ISR plugin in the ParaView GUI, run by ctest: paraview --dr --script=THIS.
+
+The GUI's Python shell runs the script at start-up (this ParaView build does not run Python test
+scripts given with --test-script) and passes it no arguments: ISR_TEST_PLUGIN, ISR_TEST_ISR, ISR_TEST_WORKDIR and
+ISR_TEST_BASELINES (set by ctest) say where things are. The scene is opened the way File > Open
+does (the reader factory picks the reader by extension), shown in an ISR View in the GUI's
+layout (a Qt render widget), and the screenshot must match the pvpython baseline.
+"""
+import os
+import subprocess
+import sys
+import traceback
+
+from paraview.simple import *
+
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def main():
+    PLUGIN, ISR = os.environ["ISR_TEST_PLUGIN"], os.environ["ISR_TEST_ISR"]
+    WORKDIR, BASELINES = os.environ["ISR_TEST_WORKDIR"], os.environ["ISR_TEST_BASELINES"]
+    LoadPlugin(PLUGIN, remote=False, ns=globals())
+    folder = os.path.join(WORKDIR, "demo-gui")
+    subprocess.run([ISR, "demo", folder, "--size", "small", "--timesteps", "4"], check=True, stdout=subprocess.DEVNULL)
+    scene = os.path.join(folder, "scene.isr")
+
+    factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+    check(factory.CanReadFile(scene, servermanager.ActiveConnection.Session), "no reader for %s" % scene)
+    check(factory.GetReaderName() == "ISRSceneReader", "File > Open would use %s" % factory.GetReaderName())
+    reader = OpenDataFile(scene)
+    check(reader is not None and reader.GetXMLName() == "ISRSceneReader", "OpenDataFile gave %s" % reader)
+    reader.Variant = "clipped"
+    animation = GetAnimationScene()
+    animation.UpdateAnimationUsingDataTimeSteps()
+    animation.AnimationTime = reader.TimestepValues[-1]
+
+    view = CreateView("ISRView")
+    AssignViewToLayout(view=view, layout=GetLayout())
+    view.ViewSize = [480, 270]
+    view.Background = [1.0, 1.0, 1.0]
+    view.UseColorPaletteForBackground = 0
+    view.OrientationAxesVisibility = 0
+    display = Show(reader, view)
+    display.ColorArrayName = ["POINTS", ""]
+    display.DiffuseColor = [0.85, 0.55, 0.5]
+    view.ISRSSAO = 1
+    view.ISRShadowCube = 1
+    Render(view)  # the session's first Render resets the camera; the fixed one comes after
+    view.CameraPosition = [5.0, -17.0, 10.5]
+    view.CameraFocalPoint = [0.0, 0.0, 8.0]
+    view.CameraViewUp = [1.0, 0.0, 0.0]
+    view.CameraViewAngle = 30.0
+    shot = os.path.join(WORKDIR, "paraview_gui_both.png")
+    SaveScreenshot(shot, view, ImageResolution=[480, 270], TransparentBackground=0)
+
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    def pixels(path):
+        png = vtkPNGReader()
+        png.SetFileName(path)
+        png.Update()
+        image = png.GetOutput()
+        scalars = image.GetPointData().GetScalars()
+        return image.GetDimensions()[:2], scalars.GetNumberOfComponents(), bytes(memoryview(scalars))
+
+
+    (size_a, comp_a, a), (size_b, comp_b, b) = pixels(shot), pixels(os.path.join(BASELINES, "paraview_both.png"))
+    check(size_a == size_b, "the GUI's screenshot is %s, the baseline %s" % (size_a, size_b))
+    count = size_a[0] * size_a[1]
+    total = above = 0
+    for i in range(count):
+        largest = max(abs(a[i * comp_a + c] - b[i * comp_b + c]) for c in range(3))
+        total += sum(abs(a[i * comp_a + c] - b[i * comp_b + c]) for c in range(3))
+        above += largest > 24
+    mean, fraction = total / (3.0 * count), above / float(count)
+    # The GUI takes print() for its output window: the log goes to the process's own stdout.
+    sys.__stdout__.write("paraview_gui_both: mean %.3f, above 24: %.4f\n" % (mean, fraction))
+    # The pvpython baseline's threshold (the same passes and camera; only the GUI's window differs).
+    check(mean <= 1.5 and fraction <= 0.005, "the GUI's ISR View differs from the baseline: mean %.3f, %.4f above 24" % (mean, fraction))
+    sys.__stdout__.write("gui: ok\n")
+
+
+# The GUI keeps running after a script: the exit code is the result (a traceback on failure).
+try:
+    main()
+    sys.__stdout__.flush()
+    os._exit(0)
+except BaseException:
+    traceback.print_exc(file=sys.__stderr__)
+    sys.__stderr__.flush()
+    os._exit(1)
