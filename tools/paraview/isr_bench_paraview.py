@@ -115,6 +115,13 @@ for repeat in range(REPEATS):
     for name in ("isr", "pvd"):
         results[name] += play(name)
         reads[name] += read(name)
+# The floor of a step: a frame of the same view with nothing changed (any step renders one).
+static = []
+view = players["isr"][0]
+for i in range(5 * REPEATS):
+    start = time.perf_counter()
+    view.StillRender()
+    static.append(1000.0 * (time.perf_counter() - start))
 isr_ms, pvd_ms = median(results["isr"]), median(results["pvd"])
 isr_read_ms, pvd_read_ms = median(reads["isr"]), median(reads["pvd"])
 report("step_ms_isr", isr_ms, "ms")
@@ -123,3 +130,6 @@ report("speedup_vs_pvd", pvd_ms / isr_ms, "x")
 report("read_ms_isr", isr_read_ms, "ms")
 report("read_ms_pvd", pvd_read_ms, "ms")
 report("read_speedup_vs_pvd", pvd_read_ms / isr_read_ms, "x")
+# speedup_vs_pvd cannot exceed pvd_ms / frame_ms_static, whatever the reader does.
+report("frame_ms_static", median(static), "ms")
+report("speedup_bound_by_frame", pvd_ms / median(static), "x")
