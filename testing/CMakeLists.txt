@@ -132,7 +132,8 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   find_program(ISR_PARAVIEW paraview REQUIRED)
   add_test(NAME ParaView.gui
     COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "ISR_TEST_PLUGIN=${plugin_file}" "ISR_TEST_ISR=$<TARGET_FILE:isr>"
-      "ISR_TEST_WORKDIR=${plugin_work}" "ISR_TEST_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/baselines" "${ISR_PARAVIEW}" --dr
+      "ISR_TEST_WORKDIR=${plugin_work}" "ISR_TEST_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/baselines"
+      "ISR_TEST_SCRIPTS=${CMAKE_CURRENT_SOURCE_DIR}/paraview" "${ISR_PARAVIEW}" --dr
       "--script=${CMAKE_CURRENT_SOURCE_DIR}/paraview/isr_gui_test.py")
   set_tests_properties(ParaView.reader ParaView.images ParaView.client-server ParaView.pvd
     ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone ParaView.gui PROPERTIES

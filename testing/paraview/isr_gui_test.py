@@ -1,8 +1,9 @@
 """The ISR plugin in the ParaView GUI, run by ctest: paraview --dr --script=THIS.
 
 The GUI's Python shell runs the script at start-up (this ParaView build does not run Python test
-scripts given with --test-script) and passes it no arguments: ISR_TEST_PLUGIN, ISR_TEST_ISR, ISR_TEST_WORKDIR and
-ISR_TEST_BASELINES (set by ctest) say where things are. The scene is opened the way File > Open
+scripts given with --test-script) and passes it no arguments: ISR_TEST_PLUGIN, ISR_TEST_ISR,
+ISR_TEST_WORKDIR, ISR_TEST_BASELINES and ISR_TEST_SCRIPTS (this folder: __file__ is not set in
+the GUI's shell), set by ctest, say where things are. The scene is opened the way File > Open
 does (the reader factory picks the reader by extension), shown in an ISR View in the GUI's
 layout (a Qt render widget), and the screenshot must match the pvpython baseline.
 """
@@ -14,13 +15,14 @@ import traceback
 from paraview.simple import *
 
 
-
 def check(condition, message):
     if not condition:
         raise AssertionError(message)
 
 
 def main():
+    sys.path.insert(0, os.environ["ISR_TEST_SCRIPTS"])
+    from isr_images import difference
     PLUGIN, ISR = os.environ["ISR_TEST_PLUGIN"], os.environ["ISR_TEST_ISR"]
     WORKDIR, BASELINES = os.environ["ISR_TEST_WORKDIR"], os.environ["ISR_TEST_BASELINES"]
     LoadPlugin(PLUGIN, remote=False, ns=globals())
@@ -57,26 +59,7 @@ def main():
     shot = os.path.join(WORKDIR, "paraview_gui_both.png")
     SaveScreenshot(shot, view, ImageResolution=[480, 270], TransparentBackground=0)
 
-    from vtkmodules.vtkIOImage import vtkPNGReader
-
-    def pixels(path):
-        png = vtkPNGReader()
-        png.SetFileName(path)
-        png.Update()
-        image = png.GetOutput()
-        scalars = image.GetPointData().GetScalars()
-        return image.GetDimensions()[:2], scalars.GetNumberOfComponents(), bytes(memoryview(scalars))
-
-
-    (size_a, comp_a, a), (size_b, comp_b, b) = pixels(shot), pixels(os.path.join(BASELINES, "paraview_both.png"))
-    check(size_a == size_b, "the GUI's screenshot is %s, the baseline %s" % (size_a, size_b))
-    count = size_a[0] * size_a[1]
-    total = above = 0
-    for i in range(count):
-        largest = max(abs(a[i * comp_a + c] - b[i * comp_b + c]) for c in range(3))
-        total += sum(abs(a[i * comp_a + c] - b[i * comp_b + c]) for c in range(3))
-        above += largest > 24
-    mean, fraction = total / (3.0 * count), above / float(count)
+    mean, fraction = difference(shot, os.path.join(BASELINES, "paraview_both.png"))
     # The GUI takes print() for its output window: the log goes to the process's own stdout.
     sys.__stdout__.write("paraview_gui_both: mean %.3f, above 24: %.4f\n" % (mean, fraction))
     # The pvpython baseline's threshold (the same passes and camera; only the GUI's window differs).

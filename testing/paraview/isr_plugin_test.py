@@ -19,6 +19,9 @@ import time
 from paraview.simple import *
 from paraview import servermanager
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from isr_images import difference  # noqa: E402
+
 CASE, PLUGIN, ISR, WORKDIR, BASELINES = sys.argv[1:6]
 MISSING = []  # baselines to create: every image is written first, then the case fails
 os.makedirs(WORKDIR, exist_ok=True)
@@ -80,36 +83,6 @@ def isr_view(reader, ssao, cube):
     view.ISRShadowCube = 1 if cube else 0
     fixed_camera(view)
     return view
-
-
-def read_png(path):
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    scalars = image.GetPointData().GetScalars()
-    components = scalars.GetNumberOfComponents()
-    raw = bytes(memoryview(scalars))
-    return image.GetDimensions()[:2], components, raw
-
-
-def difference(actual_path, expected_path):
-    """(mean absolute difference per channel, fraction of pixels off by more than 24)."""
-    (size_a, comp_a, a) = read_png(actual_path)
-    (size_b, comp_b, b) = read_png(expected_path)
-    check(size_a == size_b, "%s is %s, the baseline %s" % (actual_path, size_a, size_b))
-    pixels = size_a[0] * size_a[1]
-    total, above = 0, 0
-    for i in range(pixels):
-        largest = 0
-        for c in range(3):
-            d = abs(a[i * comp_a + c] - b[i * comp_b + c])
-            total += d
-            largest = max(largest, d)
-        if largest > 24:
-            above += 1
-    return total / (3.0 * pixels), above / float(pixels)
 
 
 def expect_baseline(view, name, mean_limit=1.5, fraction_limit=0.005):
