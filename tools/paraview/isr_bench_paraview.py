@@ -58,12 +58,15 @@ def make_view():
     view = CreateView("RenderView")
     view.ViewSize = [1280, 720]
     view.OrientationAxesVisibility = 0
+    return view
+
+
+def set_camera(view):
     # The same camera for both readers: the frame time depends on the pixels covered.
     view.CameraFocalPoint = [0.0, 0.0, 8.0]
     view.CameraPosition = [6.0, -28.0, 12.0]
     view.CameraViewUp = [1.0, 0.0, 0.0]
     view.CameraViewAngle = 30.0
-    return view
 
 
 animation = GetAnimationScene()
@@ -79,6 +82,12 @@ for name, sources in (("isr", [isr_reader]), ("pvd", pvd_readers)):
         display.ColorArrayName = ["POINTS", ""]
     players[name] = (view, sources)
 animation.UpdateAnimationUsingDataTimeSteps()
+# paraview.simple resets the camera on a session's first Render (which was the ISR view's, so
+# the two views had different cameras): render each view once, then set the camera.
+for view, _ in players.values():
+    Render(view)
+for view, _ in players.values():
+    set_camera(view)
 
 
 def play(name):
