@@ -67,6 +67,13 @@
         <Documentation>Attribute ranges are the scene's whole-series ranges (so colour maps keep their
           meaning from step to step); off: each time step's own ranges.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MultiBlockOutput" command="SetMultiBlockOutput" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Deliver a multiblock data set (one block per element) instead of a partitioned
+          dataset collection: ParaView's geometry filter copies every partitioned dataset it renders
+          on every time step, and passes multiblock blocks through.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Prefetch" command="SetPrefetch" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>

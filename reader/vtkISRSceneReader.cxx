@@ -19,6 +19,7 @@
 #include "vtkInformationInformationVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
@@ -160,6 +161,8 @@ std::shared_ptr<vtkISRCache> vtkISRSceneReader::GetCache()
     options.BudgetBytes = budget;
     options.Threads = this->IOThreads;
     options.ThrottleBytesPerSecond = static_cast<std::uint64_t>(this->ThrottleMBPerSecond * 1024 * 1024);
+    // Pipeline consumers ask for array ranges (ParaView on every step): found on the IO threads.
+    options.ComputeRanges = true;
     in.Cache = std::make_shared<vtkISRCache>(options);
     in.OwnCache = true;
     in.CacheThreads = this->IOThreads;
@@ -303,6 +306,52 @@ int vtkISRSceneReader::RequestInformation(
   return 1;
 }
 
+int vtkISRSceneReader::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObjectTree");
+  return 1;
+}
+
+int vtkISRSceneReader::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  vtkDataObject* output = info->Get(vtkDataObject::DATA_OBJECT());
+  const bool wanted = this->MultiBlockOutput
+                        ? vtkMultiBlockDataSet::SafeDownCast(output) != nullptr
+                        : vtkPartitionedDataSetCollection::SafeDownCast(output) != nullptr;
+  if (!wanted)
+  {
+    vtkSmartPointer<vtkDataObject> created;
+    if (this->MultiBlockOutput)
+      created = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    else
+      created = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
+    info->Set(vtkDataObject::DATA_OBJECT(), created);
+  }
+  return 1;
+}
+
+namespace
+{
+/// The collection as a multiblock data set: the same polydata, names and field data.
+void ToMultiBlock(vtkPartitionedDataSetCollection* collection, vtkMultiBlockDataSet* blocks)
+{
+  blocks->Initialize();
+  const unsigned int count = collection->GetNumberOfPartitionedDataSets();
+  blocks->SetNumberOfBlocks(count);
+  for (unsigned int i = 0; i < count; ++i)
+  {
+    vtkPartitionedDataSet* partitioned = collection->GetPartitionedDataSet(i);
+    blocks->SetBlock(
+      i, partitioned && partitioned->GetNumberOfPartitions() > 0 ? partitioned->GetPartition(0) : nullptr);
+    blocks->GetMetaData(i)->Set(
+      vtkCompositeDataSet::NAME(), collection->GetMetaData(i)->Get(vtkCompositeDataSet::NAME()));
+  }
+  blocks->GetFieldData()->ShallowCopy(collection->GetFieldData());
+}
+}
+
 int vtkISRSceneReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -314,7 +363,15 @@ int vtkISRSceneReader::RequestData(
   const vtkISRScene& scene = *this->Scene;
   Internals& in = *this->Internal;
   vtkInformation* info = outputVector->GetInformationObject(0);
-  auto* output = vtkPartitionedDataSetCollection::GetData(info);
+  auto* blocksOutput = vtkMultiBlockDataSet::GetData(info);
+  vtkSmartPointer<vtkPartitionedDataSetCollection> output = vtkPartitionedDataSetCollection::GetData(info);
+  if (blocksOutput)
+    output = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
+  if (!output)
+  {
+    vtkErrorMacro(<< "The output is neither a vtkPartitionedDataSetCollection nor a vtkMultiBlockDataSet.");
+    return 0;
+  }
 
   int variant = 0;
   if (this->Variant && *this->Variant)
@@ -484,7 +541,10 @@ int vtkISRSceneReader::RequestData(
   stepArray->SetName("ISRTimeStep");
   stepArray->InsertNextValue(step);
   output->GetFieldData()->AddArray(stepArray);
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), scene.TimeSteps[step].Time);
+  if (blocksOutput)
+    ToMultiBlock(output, blocksOutput);
+  vtkDataObject::GetData(info)->GetInformation()->Set(
+    vtkDataObject::DATA_TIME_STEP(), scene.TimeSteps[step].Time);
 
   // The new pins replace the old ones only now: data shown before stays pinned until replaced.
   in.Pins.swap(pins);
@@ -533,10 +593,20 @@ void vtkISRSceneReader::SetReportedRanges(vtkDataSet* block) const
     if (!array || array->GetNumberOfComponents() != 1 || array == point->GetNormals())
       continue;
     vtkInformation* info = array->GetInformation();
-    if (!this->ReportSeriesRanges || !this->GetSeriesRange(array->GetName(), range))
+    const bool known = this->GetSeriesRange(array->GetName(), range);
+    if (!this->ReportSeriesRanges || !known)
     {
-      info->Remove(vtkDataArray::PER_COMPONENT());
-      info->Remove(vtkDataArray::PER_FINITE_COMPONENT());
+      // The array's own range is cached from its file (vtkISRZeroCopy); remove only a series
+      // range set here before (then the array's own is computed on demand).
+      vtkInformationVector* cached = info->Get(vtkDataArray::PER_COMPONENT());
+      const double* reported = cached && cached->GetNumberOfInformationObjects() == 1
+                                 ? cached->GetInformationObject(0)->Get(vtkDataArray::COMPONENT_RANGE())
+                                 : nullptr;
+      if (known && reported && reported[0] == range[0] && reported[1] == range[1])
+      {
+        info->Remove(vtkDataArray::PER_COMPONENT());
+        info->Remove(vtkDataArray::PER_FINITE_COMPONENT());
+      }
       continue;
     }
     for (vtkInformationInformationVectorKey* key :
@@ -562,5 +632,6 @@ void vtkISRSceneReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Prefetch: " << this->Prefetch << " (window " << this->PrefetchWindow << ", proxies "
      << this->PrefetchProxies << ")\n";
   os << indent << "ReportSeriesRanges: " << this->ReportSeriesRanges << "\n";
+  os << indent << "MultiBlockOutput: " << this->MultiBlockOutput << "\n";
   os << indent << "CurrentTimeStep: " << this->CurrentTimeStep << "\n";
 }

@@ -8,6 +8,12 @@
  * one VTK 9 and ParaView 5.11 build their composite handling on (assembly-based block selection,
  * per-partition parallel distribution); every front end of this project uses it.
  *
+ * MultiBlockOutput: a vtkMultiBlockDataSet with one polydata block per element instead (the same
+ * polydata objects, names and field data; an element this piece has no share of is a null block).
+ * ParaView's plugin turns it on: ParaView's geometry filter merges every vtkPartitionedDataSet it
+ * renders with vtkAppendPolyData, a deep copy of the whole scene on every time step (and of its
+ * array ranges with it), where it passes multiblock leaves through.
+ *
  * RequestInformation reports TIME_STEPS and TIME_RANGE from the scene file alone: with cached
  * limits opening a scene opens no mesh file; without, only the 256-byte headers are read, in
  * parallel. SERIES_BOUNDS() (and the field array `ISRSeriesBounds`) carry the bounds of the whole
@@ -91,6 +97,11 @@ public:
   vtkGetMacro(ReportSeriesRanges, bool);
   vtkBooleanMacro(ReportSeriesRanges, bool);
 
+  /// Output a vtkMultiBlockDataSet (one polydata block per element) instead of the collection.
+  vtkSetMacro(MultiBlockOutput, bool);
+  vtkGetMacro(MultiBlockOutput, bool);
+  vtkBooleanMacro(MultiBlockOutput, bool);
+
   vtkSetMacro(ThrottleMBPerSecond, double);
   vtkGetMacro(ThrottleMBPerSecond, double);
   ///@}
@@ -134,6 +145,8 @@ protected:
   vtkISRSceneReader();
   ~vtkISRSceneReader() override;
 
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -147,6 +160,7 @@ protected:
   bool Prefetch = true;
   bool PrefetchProxies = false;
   bool ReportSeriesRanges = false;
+  bool MultiBlockOutput = false;
   double ThrottleMBPerSecond = 0.0;
   int CurrentTimeStep = -1;
   vtkDataArraySelection* ElementSelection;

@@ -7,9 +7,11 @@
 #include "vtkISRZeroCopy.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkDataArraySelection.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -18,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -373,6 +376,86 @@ TEST(ZeroCopy, PolyDataUsesTheMappingInPlace)
   }
   EXPECT_TRUE(mapping.expired());
   EXPECT_EQ(vtkISRZeroCopy::GetLentCount(), lentBefore);
+}
+
+TEST(ZeroCopy, ArraysCarryTheRangesVTKWouldCompute)
+{
+  // Enough vertices for several chunks of Open()'s finite check, values of both signs.
+  ScratchDirectory dir;
+  const std::uint64_t vertices = 40000;
+  std::vector<float> positions(3 * vertices), normals(3 * vertices), values(vertices);
+  std::vector<std::uint32_t> indices;
+  std::uint32_t state = 12345;
+  auto next = [&state](float low, float high)
+  {
+    state = state * 1664525u + 1013904223u;
+    return low + (high - low) * static_cast<float>(state >> 8) / static_cast<float>(1u << 24);
+  };
+  for (std::uint64_t i = 0; i < 3 * vertices; ++i)
+  {
+    positions[i] = next(-5.0f, 7.0f);
+    normals[i] = next(-1.0f, 1.0f);
+  }
+  for (auto& value : values)
+    value = next(-3.0f, 9.0f);
+  for (std::uint32_t i = 0; i + 2 < vertices; i += 3)
+    indices.insert(indices.end(), { i, i + 1, i + 2 });
+  vtkISRBinWriter::MeshView view;
+  view.Positions = positions.data();
+  view.Normals = normals.data();
+  view.VertexCount = vertices;
+  view.Indices = indices.data();
+  view.TriangleCount = indices.size() / 3;
+  vtkISRBinWriter::WriteMesh(dir / "mesh.bin", view);
+  vtkISRBinWriter::WriteAttribute(dir / "mesh.wss.bin", "wss", values.data(), values.size());
+
+  for (const auto mode : { vtkISRMappedFile::Mode::Map, vtkISRMappedFile::Mode::Read })
+  {
+    vtkISRBinFile::OpenOptions options;
+    options.Mode = mode;
+    options.ComputeRanges = true;
+    auto polydata = vtkISRZeroCopy::MakePolyData(
+      vtkISRBinFile::Open(dir / "mesh.bin", options), { vtkISRBinFile::Open(dir / "mesh.wss.bin", options) });
+    for (vtkDataArray* array : { polydata->GetPoints()->GetData(), polydata->GetPointData()->GetNormals(),
+           polydata->GetPointData()->GetArray("wss") })
+    {
+      const int components = array->GetNumberOfComponents();
+      // Cached before anyone asked, and what VTK computes from the same values.
+      ASSERT_TRUE(array->GetInformation()->Has(vtkDataArray::PER_COMPONENT())) << array->GetName();
+      ASSERT_TRUE(array->GetInformation()->Has(vtkDataArray::PER_FINITE_COMPONENT())) << array->GetName();
+      if (components > 1)
+      {
+        ASSERT_TRUE(array->GetInformation()->Has(vtkDataArray::L2_NORM_RANGE())) << array->GetName();
+      }
+      vtkNew<vtkFloatArray> fresh;
+      fresh->SetNumberOfComponents(components);
+      fresh->SetNumberOfTuples(array->GetNumberOfTuples());
+      std::memcpy(fresh->GetVoidPointer(0), array->GetVoidPointer(0),
+        sizeof(float) * components * static_cast<std::size_t>(array->GetNumberOfTuples()));
+      for (int c = -1; c < components; ++c)
+      {
+        double cached[2], computed[2];
+        array->GetRange(cached, c);
+        fresh->GetRange(computed, c);
+        EXPECT_EQ(cached[0], computed[0]) << array->GetName() << " component " << c;
+        EXPECT_EQ(cached[1], computed[1]) << array->GetName() << " component " << c;
+        array->GetFiniteRange(cached, c);
+        fresh->GetFiniteRange(computed, c);
+        EXPECT_EQ(cached[0], computed[0]) << array->GetName() << " finite, component " << c;
+        EXPECT_EQ(cached[1], computed[1]) << array->GetName() << " finite, component " << c;
+      }
+    }
+  }
+  // Without the finite check, or by default, the ranges are unknown: VTK computes them when asked.
+  vtkISRBinFile::OpenOptions unchecked;
+  unchecked.CheckFinite = false;
+  unchecked.ComputeRanges = true;
+  for (const auto& options : { unchecked, vtkISRBinFile::OpenOptions{} })
+  {
+    auto polydata = vtkISRZeroCopy::MakePolyData(vtkISRBinFile::Open(dir / "mesh.bin", options));
+    EXPECT_FALSE(
+      polydata->GetPointData()->GetNormals()->GetInformation()->Has(vtkDataArray::PER_COMPONENT()));
+  }
 }
 
 TEST(ZeroCopy, AttributeLengthMismatchIsRejected)

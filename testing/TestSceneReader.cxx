@@ -16,6 +16,7 @@
 #include "vtkDataAssembly.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
@@ -271,6 +272,70 @@ TEST(SceneReader, PiecesUnionEqualsSerialOutput)
     for (const std::size_t size : sizes)
       EXPECT_NEAR(static_cast<double>(size), static_cast<double>(expected.size()) / pieces, 1.0) << pieces;
   }
+}
+
+TEST(SceneReader, MultiBlockOutputHoldsTheCollectionsPolyData)
+{
+  ScratchDirectory dir;
+  const std::string path = MakeDemo(dir, 3);
+  vtkNew<vtkISRSceneReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->PrefetchOff();
+  reader->Update();
+  auto* collection = reader->GetOutput();
+  ASSERT_NE(collection, nullptr);
+  const unsigned int count = collection->GetNumberOfPartitionedDataSets();
+  ASSERT_EQ(count, 3u);
+  std::vector<vtkSmartPointer<vtkPolyData>> polyData;
+  std::vector<std::string> names;
+  for (unsigned int i = 0; i < count; ++i)
+  {
+    polyData.emplace_back(Block(collection, i));
+    names.push_back(BlockName(collection, i));
+    ASSERT_NE(polyData.back(), nullptr);
+  }
+
+  // The same step as a multiblock data set: the same polydata objects (no copy), names, fields.
+  reader->MultiBlockOutputOn();
+  reader->Update();
+  auto* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  ASSERT_NE(blocks, nullptr) << reader->GetOutputDataObject(0)->GetClassName();
+  ASSERT_EQ(blocks->GetNumberOfBlocks(), count);
+  for (unsigned int i = 0; i < count; ++i)
+  {
+    EXPECT_EQ(blocks->GetBlock(i), polyData[i].Get()) << i;
+    EXPECT_EQ(std::string(blocks->GetMetaData(i)->Get(vtkCompositeDataSet::NAME())), names[i]);
+  }
+  EXPECT_NE(blocks->GetFieldData()->GetArray("ISRSeriesBounds"), nullptr);
+  ASSERT_NE(blocks->GetFieldData()->GetArray("ISRTimeStep"), nullptr);
+  EXPECT_EQ(blocks->GetFieldData()->GetArray("ISRTimeStep")->GetTuple1(0), 0.0);
+
+  // Another time step arrives in the multiblock output with its time.
+  const double time = reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), 2);
+  SetTime(reader, time);
+  blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  ASSERT_NE(blocks, nullptr);
+  EXPECT_EQ(blocks->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), time);
+  EXPECT_EQ(blocks->GetFieldData()->GetArray("ISRTimeStep")->GetTuple1(0), 2.0);
+  EXPECT_NE(blocks->GetBlock(0), polyData[0].Get()) << "a new step, new polydata";
+
+  // A piece without a share of an element has a null block in its place.
+  vtkNew<vtkISRSceneReader> pieceReader;
+  pieceReader->SetFileName(path.c_str());
+  pieceReader->PrefetchOff();
+  pieceReader->MultiBlockOutputOn();
+  pieceReader->UpdatePiece(0, 7, 0);
+  blocks = vtkMultiBlockDataSet::SafeDownCast(pieceReader->GetOutputDataObject(0));
+  ASSERT_NE(blocks, nullptr);
+  ASSERT_EQ(blocks->GetNumberOfBlocks(), 3u);
+  EXPECT_NE(blocks->GetBlock(0), nullptr);
+  EXPECT_EQ(blocks->GetBlock(2), nullptr);
+
+  // And back to the collection.
+  reader->MultiBlockOutputOff();
+  reader->Update();
+  ASSERT_NE(reader->GetOutput(), nullptr);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPartitionedDataSets(), count);
 }
 
 TEST(SceneReader, OpensAScenesWithoutCachedLimits)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <future>
+#include <limits>
 #include <stdexcept>
 
 #include <fcntl.h>
@@ -84,26 +85,95 @@ std::uint64_t FindNonFinite(const float* values, std::uint64_t count)
   return count;
 }
 
+/// Per-component extremes and the extreme squared magnitudes of tuples, computed as VTK does
+/// (vtkDataArrayPrivate: magnitudes in double, components summed in order) so the results match.
+class RangeAccumulator
+{
+public:
+  explicit RangeAccumulator(int components)
+    : Components(components)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Low[c] = std::numeric_limits<float>::max();
+      this->High[c] = std::numeric_limits<float>::lowest();
+    }
+  }
+
+  /// `count` floats, a multiple of the components.
+  void Add(const float* values, std::uint64_t count)
+  {
+    if (this->Components == 1)
+    {
+      float low = this->Low[0], high = this->High[0];
+      for (std::uint64_t i = 0; i < count; ++i)
+      {
+        low = values[i] < low ? values[i] : low;
+        high = values[i] > high ? values[i] : high;
+      }
+      this->Low[0] = low;
+      this->High[0] = high;
+      return;
+    }
+    for (std::uint64_t i = 0; i + 3 <= count; i += 3)
+    {
+      double squared = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const float v = values[i + c];
+        this->Low[c] = v < this->Low[c] ? v : this->Low[c];
+        this->High[c] = v > this->High[c] ? v : this->High[c];
+        squared += static_cast<double>(v) * static_cast<double>(v);
+      }
+      this->LowSquared = std::min(this->LowSquared, squared);
+      this->HighSquared = std::max(this->HighSquared, squared);
+    }
+  }
+
+  vtkISRBinFile::ArrayRanges Result() const
+  {
+    vtkISRBinFile::ArrayRanges ranges;
+    ranges.Known = true;
+    ranges.Components = this->Components;
+    for (int c = 0; c < this->Components; ++c)
+    {
+      ranges.Component[c][0] = this->Low[c];
+      ranges.Component[c][1] = this->High[c];
+    }
+    ranges.Magnitude[0] = this->Components == 1 ? ranges.Component[0][0] : std::sqrt(this->LowSquared);
+    ranges.Magnitude[1] = this->Components == 1 ? ranges.Component[0][1] : std::sqrt(this->HighSquared);
+    return ranges;
+  }
+
+private:
+  int Components;
+  float Low[3], High[3];
+  double LowSquared = std::numeric_limits<double>::max(), HighSquared = 0.0;
+};
+
 /**
- * Fails when an array of `count` vertices of `components` floats has a non-finite value. A
+ * Fails when an array of `count` vertices of `components` floats has a non-finite value, and
+ * returns the array's ranges otherwise (unknown for an empty array). A
  * mapped file is read through the descriptor in cache-sized chunks instead of through the
  * mapping: touching mapped pages faults them in one by one, which costs several times the
  * read (docs/performance.md), and the mapping stays untouched until OpenGL reads it.
  */
-void CheckFinite(const std::string& path, const vtkISRBinFile& file, int fd, std::uint32_t slot,
-  const char* array, int components)
+vtkISRBinFile::ArrayRanges CheckFinite(const std::string& path, const vtkISRBinFile& file, int fd,
+  std::uint32_t slot, const char* array, int components, bool computeRanges)
 {
   const auto& ref = file.GetHeader().Arrays[slot];
   const std::uint64_t total = ref.Size / 4;
   if (total == 0)
   {
-    return;
+    return {};
   }
+  RangeAccumulator ranges(components);
   std::uint64_t bad = total;
   const std::uint8_t* data = file.GetMapping()->GetData() + ref.Offset;
   if (file.GetMapping()->IsMapped())
   {
-    constexpr std::uint64_t chunk = 64 * 1024; // floats (256 KiB)
+    // Whole tuples per chunk (about 256 KiB of floats), for the ranges.
+    const std::uint64_t chunk = (64 * 1024 / components) * components;
     std::vector<float> buffer(static_cast<std::size_t>(std::min(chunk, total)));
     for (std::uint64_t first = 0; first < total && bad == total; first += chunk)
     {
@@ -115,17 +185,26 @@ void CheckFinite(const std::string& path, const vtkISRBinFile& file, int fd, std
       {
         bad = first + local;
       }
+      else if (computeRanges)
+      {
+        ranges.Add(buffer.data(), n);
+      }
     }
   }
   else
   {
     bad = FindNonFinite(reinterpret_cast<const float*>(data), total);
+    if (bad == total && computeRanges)
+    {
+      ranges.Add(reinterpret_cast<const float*>(data), total);
+    }
   }
   if (bad < total)
   {
     Fail(path, std::string(array) + " array: non-finite value at vertex " + FormatCount(bad / components) +
                  (components == 1 ? std::string() : " component " + FormatCount(bad % components)));
   }
+  return computeRanges ? ranges.Result() : vtkISRBinFile::ArrayRanges{};
 }
 
 /// Files from this size on check their floats on a second thread (a thread costs ~50 us).
@@ -157,16 +236,20 @@ std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path, cons
   result->File = vtkISRMappedFile::FromDescriptor(file.Fd, path, size, options.Mode);
   // A NaN position or normal is not an error OpenGL reports: the triangle just vanishes or is lit
   // black. A wrong picture is worse than a refused file.
-  auto checkFinite = [&path, &result, fd = file.Fd]()
+  auto checkFinite = [&path, &result, fd = file.Fd, ranges = options.ComputeRanges]()
   {
     if (result->IsMesh())
     {
-      CheckFinite(path, *result, fd, vtkISRBinFormat::SlotPositions, "positions", 3);
-      CheckFinite(path, *result, fd, vtkISRBinFormat::SlotNormals, "normals", 3);
+      for (const auto slot : { vtkISRBinFormat::SlotPositions, vtkISRBinFormat::SlotNormals })
+      {
+        result->Ranges[slot] = CheckFinite(path, *result, fd, slot,
+          slot == vtkISRBinFormat::SlotPositions ? "positions" : "normals", 3, ranges);
+      }
     }
     else
     {
-      CheckFinite(path, *result, fd, vtkISRBinFormat::SlotValues, "values", 1);
+      result->Ranges[vtkISRBinFormat::SlotValues] =
+        CheckFinite(path, *result, fd, vtkISRBinFormat::SlotValues, "values", 1, ranges);
     }
   };
   const bool checkIndices = options.CheckIndices && result->IsMesh();

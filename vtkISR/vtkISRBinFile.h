@@ -29,6 +29,9 @@ public:
     bool CheckIndices = true;
     /// Positions, normals and values must be finite (NaN or infinity: the file is refused).
     bool CheckFinite = true;
+    /// Also find the arrays' ranges in that pass (GetRanges()). Off by default: it costs about
+    /// as much again as the check (docs/performance.md, `read`); a cache's IO threads turn it on.
+    bool ComputeRanges = false;
   };
 
   static std::shared_ptr<vtkISRBinFile> Open(const std::string& path);
@@ -57,6 +60,25 @@ public:
   const float* GetNormals() const;
   const float* GetValues() const;
 
+  /**
+   * What vtkDataArray::GetRange computes for an array (per component and, for several
+   * components, of the tuples' magnitude), found in the pass in which Open() checks the array for
+   * finite values: known only when it did (OpenOptions::CheckFinite and ComputeRanges) and the
+   * array is not empty.
+   * Every value is then finite, so the finite ranges are the same. Found on the thread that opens
+   * the file (a cache's IO thread), so that consumers of the ranges (ParaView's data information
+   * on every time step) do not compute them again.
+   */
+  struct ArrayRanges
+  {
+    bool Known = false;
+    int Components = 0;
+    double Component[3][2] = {};
+    double Magnitude[2] = {};
+  };
+  /// Ranges of the positions, normals or values (vtkISRBinFormat slots).
+  const ArrayRanges& GetRanges(std::uint32_t slot) const { return this->Ranges[slot]; }
+
   /// Bytes of all arrays (what a cache accounts for this file).
   std::uint64_t GetPayloadBytes() const;
 
@@ -77,6 +99,7 @@ private:
   std::shared_ptr<vtkISRMappedFile> File;
   std::shared_ptr<std::uint8_t> OwnedIndices;
   vtkISRBinFormat::Header Header{};
+  ArrayRanges Ranges[vtkISRBinFormat::SlotCount];
 };
 
 #endif

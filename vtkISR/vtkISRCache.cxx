@@ -222,6 +222,7 @@ struct vtkISRCache::Pin::Impl
         {
           vtkISRBinFile::OpenOptions open;
           open.Mode = settings.LoadMode;
+          open.ComputeRanges = settings.ComputeRanges;
           file = vtkISRBinFile::Open(path, open);
         }
         catch (const std::exception& e)

@@ -81,6 +81,10 @@ public:
     vtkISRMappedFile::Mode LoadMode = vtkISRMappedFile::Mode::Read;
     /// Test and benchmark only: simulate a disk of this many bytes per second (0: off).
     std::uint64_t ThrottleBytesPerSecond = 0;
+    /// Loaded files know their arrays' ranges (vtkISRBinFile::OpenOptions::ComputeRanges), found
+    /// on the IO threads, so that VTK consumers asking for ranges (ParaView's data information,
+    /// on every time step) do not scan the arrays on the main thread.
+    bool ComputeRanges = false;
   };
 
   struct Statistics

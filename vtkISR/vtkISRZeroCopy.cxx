@@ -2,6 +2,10 @@
 
 #include "vtkCellArray.h"
 #include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationInformationVectorKey.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -63,6 +67,34 @@ void LendTo(ArrayT* array, const std::shared_ptr<const void>& owner, const Value
   array->SetArrayFreeFunction(&GiveBack);
 }
 
+/// Stores the ranges the file's Open() found as the array's cached ranges (the keys
+/// vtkDataArray::GetRange and GetFiniteRange answer from), so nobody scans the array for them.
+void SetKnownRanges(vtkFloatArray* array, const vtkISRBinFile& file, std::uint32_t slot)
+{
+  const vtkISRBinFile::ArrayRanges& ranges = file.GetRanges(slot);
+  if (!ranges.Known || ranges.Components != array->GetNumberOfComponents())
+  {
+    return;
+  }
+  vtkInformation* info = array->GetInformation();
+  for (vtkInformationInformationVectorKey* key :
+    { vtkDataArray::PER_COMPONENT(), vtkDataArray::PER_FINITE_COMPONENT() })
+  {
+    vtkNew<vtkInformationVector> components;
+    components->SetNumberOfInformationObjects(ranges.Components);
+    for (int c = 0; c < ranges.Components; ++c)
+    {
+      components->GetInformationObject(c)->Set(vtkDataArray::COMPONENT_RANGE(), ranges.Component[c], 2);
+    }
+    info->Set(key, components);
+  }
+  if (ranges.Components > 1)
+  {
+    info->Set(vtkDataArray::L2_NORM_RANGE(), ranges.Magnitude, 2);
+    info->Set(vtkDataArray::L2_NORM_FINITE_RANGE(), ranges.Magnitude, 2);
+  }
+}
+
 /// Triangle offsets 0, 3, 6, ... are the same for every mesh: share one growing table.
 std::shared_ptr<const std::vector<std::int32_t>> TriangleOffsets(std::uint64_t triangles)
 {
@@ -104,8 +136,10 @@ vtkSmartPointer<vtkFloatArray> vtkISRZeroCopy::MakeAttributeArray(
   const std::shared_ptr<vtkISRBinFile>& attribute)
 {
   const std::string name = attribute->GetAttributeName();
-  return WrapFloats(
-    attribute->GetMapping(), attribute->GetValues(), attribute->GetVertexCount(), 1, name.c_str());
+  auto values =
+    WrapFloats(attribute->GetMapping(), attribute->GetValues(), attribute->GetVertexCount(), 1, name.c_str());
+  SetKnownRanges(values, *attribute, vtkISRBinFormat::SlotValues);
+  return values;
 }
 
 vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyData(
@@ -122,6 +156,8 @@ vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyData(
   auto positions = WrapFloats(mapping, mesh->GetPositions(), vertices, 3, "Points");
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(positions);
+  // After SetData, which resets the array's cached ranges.
+  SetKnownRanges(positions, *mesh, vtkISRBinFormat::SlotPositions);
 
   auto offsetsTable = TriangleOffsets(triangles);
   auto offsets = WrapInt32(offsetsTable, offsetsTable->data(), triangles + 1);
@@ -133,7 +169,9 @@ vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyData(
   auto output = vtkSmartPointer<vtkPolyData>::New();
   output->SetPoints(points);
   output->SetPolys(polys);
-  output->GetPointData()->SetNormals(WrapFloats(mapping, mesh->GetNormals(), vertices, 3, "Normals"));
+  auto normals = WrapFloats(mapping, mesh->GetNormals(), vertices, 3, "Normals");
+  SetKnownRanges(normals, *mesh, vtkISRBinFormat::SlotNormals);
+  output->GetPointData()->SetNormals(normals);
 
   for (const auto& attribute : attributes)
   {

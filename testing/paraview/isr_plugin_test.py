@@ -127,6 +127,18 @@ def case_reader():
             for name in ["Normals", "wss", "thickness"]:
                 check(name in arrays, "%s step %d: no point array %s in %s" % (variant, step, name, arrays))
 
+    # A multiblock data set by default, a partitioned dataset collection on request: the same data.
+    last = document["variants"][-1], len(times) - 1
+    for multiblock, kind in ((1, "vtkMultiBlockDataSet"), (0, "vtkPartitionedDataSetCollection")):
+        reader.MultiBlockOutput = multiblock
+        reader.UpdatePipeline(times[-1])
+        info = reader.GetDataInformation()
+        composite = info.DataInformation.GetCompositeDataClassName()
+        check(composite == kind, "output %s, expected %s" % (composite, kind))
+        points, cells = expected_counts(document, last[0], document["element_names"], last[1])
+        check(info.GetNumberOfPoints() == points and info.GetNumberOfCells() == cells, kind + " counts")
+    reader.MultiBlockOutput = 1
+
     # Element and attribute selection reach the reader.
     reader.Variant = "full"
     reader.Elements = ["lumen"]
@@ -162,6 +174,15 @@ def case_reader():
     # Coloured by the first selected attribute without being told (its active scalars).
     colored = Show(reader)
     check(colored.ColorArrayName[1] == "wss", "shown coloured by %s, not wss" % (colored.ColorArrayName,))
+    # What is rendered is the reader's own arrays (the point of the multiblock output): ParaView's
+    # geometry filter passes the blocks through instead of copying them on every time step.
+    Render()
+    rendered = colored.GetClientSideObject().GetRenderedDataObject(0)
+    produced = reader.GetClientSideObject().GetOutputDataObject(0)
+    check(rendered.GetNumberOfBlocks() == produced.GetNumberOfBlocks(), "rendered blocks")
+    for i in range(produced.GetNumberOfBlocks()):
+        check(rendered.GetBlock(i).GetPointData().GetArray("wss") is produced.GetBlock(i).GetPointData().GetArray("wss"),
+              "block %d: the rendered wss array is a copy" % i)
     Hide(reader)
 
     # The presets.

@@ -1,10 +1,12 @@
 """`isr bench paraview`: stepping through time in ParaView, the ISR reader against .pvd/.vtp.
 
 Run by `isr bench paraview` as: pvpython isr_bench_paraview.py PLUGIN ISR WORKDIR SIZE REPEATS JSON
-Prints the suite's figures as JSON lines (or a table). Each reader feeds a render view of its
-own (1280x720, the same camera); a step is the change of the animation time up to the finished
-frame, as when a user plays the series. After one warm-up pass each, the two are played in turn
-REPEATS times; the median over all steps is reported.
+Prints the suite's figures as JSON lines (or a table). Each reader is played in a pvpython process
+of its own with one render view (1280x720, the same camera): ParaView's animation scene updates
+and renders every view of a session on each time change, so two views in one process would each
+pay for the other's reader. A step is the change of the animation time up to the finished frame,
+as when a user plays the series. Each process plays one warm-up pass, then the measured one; the
+processes alternate (ISR, .pvd, ISR, ...) REPEATS times and the median over all steps is reported.
 """
 import json
 import os
@@ -14,17 +16,7 @@ import time
 
 from paraview.simple import *
 
-PLUGIN, ISR, WORKDIR, SIZE, REPEATS, AS_JSON = sys.argv[1:7]
-REPEATS = int(REPEATS)
-AS_JSON = AS_JSON == "1"
-LoadPlugin(PLUGIN, remote=False, ns=globals())
-
-
-def report(metric, value, unit):
-    if AS_JSON:
-        print(json.dumps({"suite": "paraview", "metric": metric, "value": value, "unit": unit}), flush=True)
-    else:
-        print("%-12s%-28s%14.3f %s" % ("paraview", metric, value, unit), flush=True)
+PLAYER_MARK = "isr-bench-player:"
 
 
 def median(values):
@@ -32,27 +24,12 @@ def median(values):
     return values[len(values) // 2]
 
 
-demo = os.path.join(WORKDIR, "demo")
-subprocess.run([ISR, "demo", demo, "--size", SIZE, "--timesteps", "20"], check=True, stdout=subprocess.DEVNULL)
-scene_path = os.path.join(demo, "scene.isr")
-with open(scene_path) as f:
-    scene = json.load(f)
-elements = [e["name"] if isinstance(e, dict) else e for e in scene["elements"]]
-times = [t["time"] for t in scene["timesteps"]]
+def scene_contents(scene_path):
+    with open(scene_path) as f:
+        scene = json.load(f)
+    elements = [e["name"] if isinstance(e, dict) else e for e in scene["elements"]]
+    return elements, [t["time"] for t in scene["timesteps"]]
 
-# The same meshes as .vtp series, one .pvd per element (what a ParaView user has today).
-writer_source = ISRSceneReader(FileName=scene_path)
-writer_source.UpdatePipelineInformation()
-series = []
-for element in elements:
-    writer_source.Elements = [element]
-    surface = ExtractSurface(Input=MergeBlocks(Input=writer_source))
-    path = os.path.join(WORKDIR, "pvd", element + ".pvd")
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    SaveData(path, proxy=surface, WriteTimeSteps=1)
-    series.append(path)
-    Delete(surface)
-writer_source.Elements = elements
 
 def make_view():
     view = CreateView("RenderView")
@@ -69,76 +46,120 @@ def set_camera(view):
     view.CameraViewAngle = 30.0
 
 
-animation = GetAnimationScene()
-isr_reader = ISRSceneReader(FileName=scene_path)
-isr_reader.Prefetch = 1
-pvd_readers = [PVDReader(FileName=path) for path in series]
-# One view per reader, each shown once and kept: what a user playing a series has.
-players = {}
-for name, sources in (("isr", [isr_reader]), ("pvd", pvd_readers)):
+def player(name, plugin, workdir):
+    """One reader in this process's only view: a warm-up pass, then the measured passes.
+    Prints the milliseconds of every step, read and still frame as one JSON line."""
+    LoadPlugin(plugin, remote=False, ns=globals())
+    scene_path = os.path.join(workdir, "demo", "scene.isr")
+    elements, times = scene_contents(scene_path)
+    if name == "isr":
+        reader = ISRSceneReader(FileName=scene_path)
+        reader.Prefetch = 1
+        sources = [reader]
+    else:
+        sources = [PVDReader(FileName=os.path.join(workdir, "pvd", e + ".pvd")) for e in elements]
     view = make_view()
     for source in sources:
         display = Show(source, view)
         display.ColorArrayName = ["POINTS", ""]
-    players[name] = (view, sources)
-animation.UpdateAnimationUsingDataTimeSteps()
-# paraview.simple resets the camera on a session's first Render (which was the ISR view's, so
-# the two views had different cameras): render each view once, then set the camera.
-for view, _ in players.values():
+    animation = GetAnimationScene()
+    animation.UpdateAnimationUsingDataTimeSteps()
+    # paraview.simple resets the camera on a session's first Render: render, then set it.
     Render(view)
-for view, _ in players.values():
     set_camera(view)
 
+    window = view.GetRenderWindow()
 
-def play(name):
-    """One pass over the series in the reader's view; milliseconds per step."""
-    view, sources = players[name]
-    steps = []
-    for t in times:
+    def play():
+        # The animation scene's tick updates the view and renders it (no further Render needed:
+        # a second one would count every frame twice); the step ends when the GPU has finished.
+        steps = []
+        for t in times:
+            start = time.perf_counter()
+            animation.AnimationTime = t
+            window.WaitForCompletion()
+            steps.append(1000.0 * (time.perf_counter() - start))
+        return steps
+
+    def read():
+        # The readers alone (no render): one UpdatePipeline per step, including ParaView's data
+        # information pass over the arrays.
+        steps = []
+        for t in times:
+            start = time.perf_counter()
+            for source in sources:
+                source.UpdatePipeline(t)
+            steps.append(1000.0 * (time.perf_counter() - start))
+        return steps
+
+    play()
+    result = {"steps": play(), "reads": read()}
+    # The floor of a step: a frame of the same view with nothing changed (any step renders one).
+    static = []
+    for i in range(5):
         start = time.perf_counter()
-        animation.AnimationTime = t
-        Render(view)
-        steps.append(1000.0 * (time.perf_counter() - start))
-    return steps
+        view.StillRender()
+        window.WaitForCompletion()
+        static.append(1000.0 * (time.perf_counter() - start))
+    result["static"] = static
+    print(PLAYER_MARK + json.dumps(result), flush=True)
 
 
-def read(name):
-    """The readers alone (no render): one UpdatePipeline per step, including ParaView's data
-    information pass over the arrays."""
-    view, sources = players[name]
-    steps = []
-    for t in times:
-        start = time.perf_counter()
-        for source in sources:
-            source.UpdatePipeline(t)
-        steps.append(1000.0 * (time.perf_counter() - start))
-    return steps
+def run_player(name, plugin, workdir):
+    output = subprocess.run(["pvpython", "--force-offscreen-rendering", os.path.abspath(__file__), "--player", name, plugin, workdir],
+                            check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout
+    for line in output.splitlines():
+        if line.startswith(PLAYER_MARK):
+            return json.loads(line[len(PLAYER_MARK):])
+    raise RuntimeError("the %s player printed no result:\n%s" % (name, output))
 
 
-# Interleaved passes (ISR, .pvd, ISR, ...) after one warm-up pass each, so that neither reader
-# gains from running later in the process (JIT-compiled shaders, warm caches).
-play("isr"), play("pvd")
-results = {"isr": [], "pvd": []}
-reads = {"isr": [], "pvd": []}
-for repeat in range(REPEATS):
-    for name in ("isr", "pvd"):
-        results[name] += play(name)
-        reads[name] += read(name)
-# The floor of a step: a frame of the same view with nothing changed (any step renders one).
-static = []
-view = players["isr"][0]
-for i in range(5 * REPEATS):
-    start = time.perf_counter()
-    view.StillRender()
-    static.append(1000.0 * (time.perf_counter() - start))
-isr_ms, pvd_ms = median(results["isr"]), median(results["pvd"])
-isr_read_ms, pvd_read_ms = median(reads["isr"]), median(reads["pvd"])
-report("step_ms_isr", isr_ms, "ms")
-report("step_ms_pvd", pvd_ms, "ms")
-report("speedup_vs_pvd", pvd_ms / isr_ms, "x")
-report("read_ms_isr", isr_read_ms, "ms")
-report("read_ms_pvd", pvd_read_ms, "ms")
-report("read_speedup_vs_pvd", pvd_read_ms / isr_read_ms, "x")
-# speedup_vs_pvd cannot exceed pvd_ms / frame_ms_static, whatever the reader does.
-report("frame_ms_static", median(static), "ms")
-report("speedup_bound_by_frame", pvd_ms / median(static), "x")
+def driver(plugin, isr, workdir, size, repeats, as_json):
+    def report(metric, value, unit):
+        if as_json:
+            print(json.dumps({"suite": "paraview", "metric": metric, "value": value, "unit": unit}), flush=True)
+        else:
+            print("%-12s%-28s%14.3f %s" % ("paraview", metric, value, unit), flush=True)
+
+    LoadPlugin(plugin, remote=False, ns=globals())
+    demo = os.path.join(workdir, "demo")
+    subprocess.run([isr, "demo", demo, "--size", size, "--timesteps", "20"], check=True,
+                   stdout=subprocess.DEVNULL)
+    scene_path = os.path.join(demo, "scene.isr")
+    elements, times = scene_contents(scene_path)
+    # The same meshes as .vtp series, one .pvd per element (what a ParaView user has today).
+    writer_source = ISRSceneReader(FileName=scene_path)
+    writer_source.UpdatePipelineInformation()
+    for element in elements:
+        writer_source.Elements = [element]
+        surface = ExtractSurface(Input=MergeBlocks(Input=writer_source))
+        path = os.path.join(workdir, "pvd", element + ".pvd")
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        SaveData(path, proxy=surface, WriteTimeSteps=1)
+        Delete(surface)
+
+    results = {"isr": {"steps": [], "reads": [], "static": []}, "pvd": {"steps": [], "reads": [], "static": []}}
+    for repeat in range(repeats):
+        for name in ("isr", "pvd"):
+            for key, values in run_player(name, plugin, workdir).items():
+                results[name][key] += values
+    isr_ms, pvd_ms = median(results["isr"]["steps"]), median(results["pvd"]["steps"])
+    isr_read_ms, pvd_read_ms = median(results["isr"]["reads"]), median(results["pvd"]["reads"])
+    static_isr, static_pvd = median(results["isr"]["static"]), median(results["pvd"]["static"])
+    report("step_ms_isr", isr_ms, "ms")
+    report("step_ms_pvd", pvd_ms, "ms")
+    report("speedup_vs_pvd", pvd_ms / isr_ms, "x")
+    report("read_ms_isr", isr_read_ms, "ms")
+    report("read_ms_pvd", pvd_read_ms, "ms")
+    report("read_speedup_vs_pvd", pvd_read_ms / isr_read_ms, "x")
+    # speedup_vs_pvd cannot exceed step_ms_pvd / frame_ms_static, whatever the reader does.
+    report("frame_ms_static", static_isr, "ms")
+    report("frame_ms_static_pvd", static_pvd, "ms")
+    report("speedup_bound_by_frame", pvd_ms / static_isr, "x")
+
+
+if sys.argv[1] == "--player":
+    player(*sys.argv[2:5])
+else:
+    PLUGIN, ISR, WORKDIR, SIZE, REPEATS, AS_JSON = sys.argv[1:7]
+    driver(PLUGIN, ISR, WORKDIR, SIZE, int(REPEATS), AS_JSON == "1")
