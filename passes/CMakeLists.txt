@@ -1,5 +1,6 @@
 set(classes
   vtkISRColorMapping
+  vtkISRCutoffMapper
   vtkISRPassUtilities
   vtkISRRenderSteps
   vtkISRSSAOPass

@@ -81,6 +81,10 @@ void vtkISRColorMapping::Apply(vtkActor* actor, const Settings& settings)
     shaders->ClearFragmentShaderReplacement("//VTK::Color::Impl", true);
     shaders->ClearFragmentShaderReplacement("//VTK::TCoord::Impl", true);
     actor->GetProperty()->RemoveTexture(TextureName);
+    // No cutoff uniforms without the shader that applies them (GetCutoff() reports none).
+    vtkUniforms* uniforms = shaders->GetFragmentCustomUniforms();
+    uniforms->RemoveUniform("isrCutoffLow");
+    uniforms->RemoveUniform("isrCutoffHigh");
     if (mapper)
       mapper->RemoveVertexAttributeMapping(VertexAttribute);
     return;
@@ -107,6 +111,17 @@ void vtkISRColorMapping::Apply(vtkActor* actor, const Settings& settings)
 void vtkISRColorMapping::SetCutoff(vtkActor* actor, double low, double high)
 {
   SetCutoffUniforms(actor, low, high);
+}
+
+bool vtkISRColorMapping::GetCutoff(vtkActor* actor, float& low, float& high)
+{
+  vtkUniforms* uniforms = actor->GetShaderProperty()->GetFragmentCustomUniforms();
+  return uniforms->GetUniformf("isrCutoffLow", low) && uniforms->GetUniformf("isrCutoffHigh", high);
+}
+
+const char* vtkISRColorMapping::GetValueAttributeName()
+{
+  return VertexAttribute;
 }
 
 void vtkISRColorMapping::SetRange(vtkActor* actor, double low, double high)

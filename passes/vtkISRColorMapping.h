@@ -48,6 +48,12 @@ VTKISRPASSES_EXPORT void Apply(vtkActor* actor, const Settings& settings);
 
 /// Moves only the cutoffs (two uniforms), the real-time path.
 VTKISRPASSES_EXPORT void SetCutoff(vtkActor* actor, double low, double high);
+/// The cutoff the shader of `actor` applies, as the float uniforms it compares with; false when
+/// the actor has no colour mapping (vtkISRCutoffMapper culls triangles by it).
+VTKISRPASSES_EXPORT bool GetCutoff(vtkActor* actor, float& low, float& high);
+/// The vertex attribute the attribute's values reach the shader as (the mapper's mapping of it
+/// names the point array).
+VTKISRPASSES_EXPORT const char* GetValueAttributeName();
 /// Moves only the colour range (two uniforms): a new range recompiles nothing.
 VTKISRPASSES_EXPORT void SetRange(vtkActor* actor, double low, double high);
 

@@ -4,6 +4,7 @@
 
 #include "vtkISRColorMapping.h"
 #include "vtkISRColorMaps.h"
+#include "vtkISRCutoffMapper.h"
 #include "vtkISRDemoScene.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneReader.h"
@@ -70,17 +71,34 @@ int isrBenchCutoff(const isrBenchContext& context)
   window->SetSize(1280, 720);
   window->AddRenderer(renderer);
   renderer->SetBackground(1, 1, 1);
-  vtkNew<vtkPolyDataMapper> mapper;
+  // The app's mapper for the shader cutoff: it also skips the triangles a cutoff hides entirely.
+  vtkNew<vtkISRCutoffMapper> cutoffMapper;
+  cutoffMapper->SetInputData(lumen);
   vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
+  actor->SetMapper(cutoffMapper);
   renderer->AddActor(actor);
 
-  // Cutoffs sweeping a window of low shear stress, as a user dragging the slider.
+  // A user dragging the upper cutoff of a window of low shear stress, [low, low + f (high - low)]:
+  // "wide" sweeps f over 0.1 to 0.7 of the series range, "low band" over 0.1 to 0.3 (the issue's
+  // case: a small part of the range, where restenosis grows).
   const int frames = std::max(9, context.Repeats * 2);
-  auto cutoffAt = [&](int i)
+  struct Sweep
   {
-    const double f = 0.1 + 0.6 * i / frames;
+    const char* Suffix;
+    double From, To;
+  };
+  const Sweep sweeps[] = { { "", 0.1, 0.7 }, { "_low_band", 0.1, 0.3 } };
+  auto cutoffAt = [&](const Sweep& sweep, int i)
+  {
+    const double f = sweep.From + (sweep.To - sweep.From) * i / frames;
     return std::array<double, 2>{ { low, low + f * (high - low) } };
+  };
+  auto frame = [&window]()
+  {
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    return Ms(start);
   };
 
   // Shader cutoffs: two uniforms per change.
@@ -90,35 +108,53 @@ int isrBenchCutoff(const isrBenchContext& context)
   settings.ColorMap = *registry.FindColorMap("cool-to-warm");
   settings.Scale = *registry.FindScale("linear");
   settings.Range = { { low, high } };
-  mapper->SetInputData(lumen);
   vtkISRColorMapping::Apply(actor, settings);
   renderer->ResetCamera();
-  window->Render();
-  window->WaitForCompletion();
-  std::vector<double> shader;
-  for (int i = 0; i < frames; ++i)
+  frame();
+  // Culled (as the app draws) and with the per-fragment discard alone. A first frame per sweep
+  // also builds the culling's sorted index buffers (once per mesh and attribute).
+  struct Result
   {
-    const auto start = std::chrono::steady_clock::now();
-    const auto cutoff = cutoffAt(i);
-    vtkISRColorMapping::SetCutoff(actor, cutoff[0], cutoff[1]);
-    window->Render();
-    window->WaitForCompletion();
-    shader.push_back(Ms(start));
+    double CutoffMs, DiscardMs, DrawnFraction, ThresholdMs;
+  };
+  std::vector<Result> results(std::size(sweeps));
+  for (std::size_t k = 0; k < std::size(sweeps); ++k)
+  {
+    for (const bool cull : { false, true })
+    {
+      cutoffMapper->SetCullCutOffTriangles(cull);
+      vtkISRColorMapping::SetCutoff(actor, cutoffAt(sweeps[k], 0)[0], cutoffAt(sweeps[k], 0)[1]);
+      frame();
+      std::vector<double> times;
+      double drawn = 0;
+      for (int i = 0; i < frames; ++i)
+      {
+        const auto cutoff = cutoffAt(sweeps[k], i);
+        const auto start = std::chrono::steady_clock::now();
+        vtkISRColorMapping::SetCutoff(actor, cutoff[0], cutoff[1]);
+        window->Render();
+        window->WaitForCompletion();
+        times.push_back(Ms(start));
+        drawn += static_cast<double>(cutoffMapper->GetLastDrawnTriangles());
+      }
+      (cull ? results[k].CutoffMs : results[k].DiscardMs) = Median(times);
+      if (cull)
+        results[k].DrawnFraction = drawn / frames / static_cast<double>(lumen->GetNumberOfPolys());
+    }
   }
 
-  // The floor: a frame of the same colour-mapped surface with nothing changed.
+  // A frame of the whole colour-mapped surface with nothing changed.
+  vtkISRColorMapping::SetCutoff(actor, low, high);
   std::vector<double> still;
   for (int i = 0; i < frames; ++i)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    window->Render();
-    window->WaitForCompletion();
-    still.push_back(Ms(start));
-  }
+    still.push_back(frame());
 
-  // vtkThreshold: a pipeline execution, a new surface and its upload per change.
+  // vtkThreshold: a pipeline execution, a new surface and its upload per change, drawn by VTK's
+  // mapper (what a ParaView user does).
   settings.Enabled = false;
   vtkISRColorMapping::Apply(actor, settings);
+  vtkNew<vtkPolyDataMapper> mapper;
+  actor->SetMapper(mapper);
   vtkNew<vtkThreshold> threshold;
   threshold->SetInputData(lumen);
   threshold->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "wss");
@@ -131,21 +167,31 @@ int isrBenchCutoff(const isrBenchContext& context)
   mapper->SetScalarRange(low, high);
   mapper->ScalarVisibilityOn();
   window->Render();
-  std::vector<double> filtered;
-  for (int i = 0; i < frames; ++i)
+  for (std::size_t k = 0; k < std::size(sweeps); ++k)
   {
-    const auto start = std::chrono::steady_clock::now();
-    const auto cutoff = cutoffAt(i);
-    threshold->SetLowerThreshold(cutoff[0]);
-    threshold->SetUpperThreshold(cutoff[1]);
-    window->Render();
-    window->WaitForCompletion();
-    filtered.push_back(Ms(start));
+    std::vector<double> times;
+    for (int i = 0; i < frames; ++i)
+    {
+      const auto cutoff = cutoffAt(sweeps[k], i);
+      const auto start = std::chrono::steady_clock::now();
+      threshold->SetLowerThreshold(cutoff[0]);
+      threshold->SetUpperThreshold(cutoff[1]);
+      window->Render();
+      window->WaitForCompletion();
+      times.push_back(Ms(start));
+    }
+    results[k].ThresholdMs = Median(times);
   }
-  const double cutoffMs = Median(shader), thresholdMs = Median(filtered);
+
   context.Report(suite, "frame_ms_unchanged", Median(still), "ms");
-  context.Report(suite, "cutoff_ms", cutoffMs, "ms");
-  context.Report(suite, "threshold_ms", thresholdMs, "ms");
-  context.Report(suite, "speedup_vs_threshold", thresholdMs / cutoffMs, "x");
+  for (std::size_t k = 0; k < std::size(sweeps); ++k)
+  {
+    const std::string suffix = sweeps[k].Suffix;
+    context.Report(suite, "cutoff_ms" + suffix, results[k].CutoffMs, "ms");
+    context.Report(suite, "cutoff_ms_discard_only" + suffix, results[k].DiscardMs, "ms");
+    context.Report(suite, "drawn_triangles_fraction" + suffix, results[k].DrawnFraction, "");
+    context.Report(suite, "threshold_ms" + suffix, results[k].ThresholdMs, "ms");
+    context.Report(suite, "speedup_vs_threshold" + suffix, results[k].ThresholdMs / results[k].CutoffMs, "x");
+  }
   return 0;
 }

@@ -14,23 +14,25 @@
  * of VTK's per-cell repacking into a new vector, and its bounds from its points rather than from
  * a walk over its cells. Anything else takes VTK's own path.
  *
+ * It culls the triangles a colour-mapping cutoff hides, as its superclass vtkISRCutoffMapper does.
+ *
  * The buffers are valid for one actor: VTK rebuilds them when the actor's property or the
  * input changes, so the pool gives each piece its own actor and never changes either.
  */
 #ifndef vtkISRResidentMapper_h
 #define vtkISRResidentMapper_h
 
+#include "vtkISRCutoffMapper.h"
 #include "vtkISRViewModule.h"
-#include "vtkOpenGLPolyDataMapper.h"
 
 class vtkActor;
 class vtkRenderer;
 
-class VTKISRVIEW_EXPORT vtkISRResidentMapper : public vtkOpenGLPolyDataMapper
+class VTKISRVIEW_EXPORT vtkISRResidentMapper : public vtkISRCutoffMapper
 {
 public:
   static vtkISRResidentMapper* New();
-  vtkTypeMacro(vtkISRResidentMapper, vtkOpenGLPolyDataMapper);
+  vtkTypeMacro(vtkISRResidentMapper, vtkISRCutoffMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Builds (uploads) the buffers `actor` will draw with, if they are not current. The renderer's

@@ -1,4 +1,6 @@
 #include "vtkISRSceneView.h"
+
+#include "vtkISRCutoffMapper.h"
 #include "vtkISRSceneViewInternals.h"
 
 // The state and the per-frame logic are in vtkISRSceneViewInternals.h.
@@ -120,7 +122,8 @@ void vtkISRSceneView::Open(const std::string& path)
   for (std::size_t e = 0; e < count; ++e)
   {
     const auto& element = scene->Elements[e];
-    vtkNew<vtkPolyDataMapper> mapper;
+    // Element actors draw with the pool off (and stand for the element's state with it on).
+    vtkNew<vtkISRCutoffMapper> mapper;
     mapper->ScalarVisibilityOff();
     mapper->SetInputData(in.Empty);
     auto actor = vtkSmartPointer<vtkActor>::New();

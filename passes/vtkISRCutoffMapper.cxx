@@ -1,0 +1,226 @@
+#include "vtkISRCutoffMapper.h"
+
+#include "vtkISRColorMapping.h"
+
+#include "vtkActor.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+
+vtkStandardNewMacro(vtkISRCutoffMapper);
+
+vtkISRCutoffMapper::vtkISRCutoffMapper() = default;
+vtkISRCutoffMapper::~vtkISRCutoffMapper() = default;
+
+vtkDataArray* vtkISRCutoffMapper::CulledValues(
+  vtkRenderer* renderer, vtkActor* actor, float& low, float& high)
+{
+  vtkPolyData* input = this->CurrentInput;
+  vtkProperty* property = actor->GetProperty();
+  if (!this->CullCutOffTriangles || !input || renderer->GetSelector() || this->HaveCellScalars ||
+      this->HaveCellNormals || property->GetRepresentation() != VTK_SURFACE ||
+      property->GetEdgeVisibility() || property->GetVertexVisibility() || input->GetNumberOfVerts() ||
+      input->GetNumberOfLines() || input->GetNumberOfStrips() ||
+      !vtkISRColorMapping::GetCutoff(actor, low, high))
+  {
+    return nullptr;
+  }
+  const auto mapping = this->ExtraAttributes.find(vtkISRColorMapping::GetValueAttributeName());
+  if (mapping == this->ExtraAttributes.end() ||
+      mapping->second.FieldAssociation != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    return nullptr;
+  }
+  vtkDataArray* values = input->GetPointData()->GetArray(mapping->second.DataArrayName.c_str());
+  // The sorted buffers index the points as VTK's do: one vertex per point.
+  if (!values || values->GetNumberOfComponents() != 1 ||
+      values->GetNumberOfTuples() != input->GetNumberOfPoints() ||
+      this->VBOs->GetNumberOfTuples("vertexMC") != static_cast<int>(input->GetNumberOfPoints()) ||
+      this->Primitives[PrimitiveTris].IBO->IndexCount !=
+        3 * static_cast<std::size_t>(input->GetNumberOfPolys()))
+  {
+    return nullptr;
+  }
+  // A cutoff around the whole range hides nothing: no need for the sorted copies.
+  double range[2];
+  values->GetRange(range);
+  if (low <= range[0] && high >= range[1])
+  {
+    return nullptr;
+  }
+  return values;
+}
+
+bool vtkISRCutoffMapper::UpdateOrders(vtkDataArray* values)
+{
+  vtkPolyData* input = this->CurrentInput;
+  vtkCellArray* polys = input->GetPolys();
+  const vtkMTimeType time = std::max(polys->GetMTime(), values->GetMTime());
+  if (input == this->OrderedInput && values == this->OrderedValues && time == this->OrderedTime)
+  {
+    return !this->SortedMinima.empty();
+  }
+  this->OrderedInput = input;
+  this->OrderedValues = values;
+  this->OrderedTime = time;
+  this->SortedMinima.clear();
+  this->SortedMaxima.clear();
+  const vtkIdType triangles = polys->GetNumberOfCells();
+  if (triangles == 0 || polys->IsHomogeneous() != 3)
+  {
+    return false;
+  }
+
+  // Each triangle's vertices and the extremes of its values. A NaN value is never discarded by
+  // the shader (comparisons with NaN are false), so its triangle always stays in both prefixes.
+  std::vector<std::uint32_t> corners(3 * static_cast<std::size_t>(triangles));
+  std::vector<float> minima(triangles), maxima(triangles);
+  auto* floats = vtkFloatArray::SafeDownCast(values);
+  auto value = [floats, values](vtkIdType point)
+  { return floats ? floats->GetValue(point) : static_cast<float>(values->GetComponent(point, 0)); };
+  auto cells = vtk::TakeSmartPointer(polys->NewIterator());
+  vtkIdType t = 0;
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell(), ++t)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(size, ids);
+    float low = std::numeric_limits<float>::infinity(), high = -low;
+    bool nan = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      corners[3 * t + k] = static_cast<std::uint32_t>(ids[k]);
+      const float v = value(ids[k]);
+      nan = nan || std::isnan(v);
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+    minima[t] = nan ? -std::numeric_limits<float>::infinity() : low;
+    maxima[t] = nan ? std::numeric_limits<float>::infinity() : high;
+  }
+
+  // The finite extremes, for the bands.
+  float lowest = std::numeric_limits<float>::infinity(), highest = -lowest;
+  for (vtkIdType i = 0; i < triangles; ++i)
+  {
+    if (std::isfinite(minima[i]))
+      lowest = std::min(lowest, minima[i]);
+    if (std::isfinite(maxima[i]))
+      highest = std::max(highest, maxima[i]);
+  }
+  // Triangles in bands of their key, in mesh order inside a band (a counting sort): neighbours in
+  // the mesh stay close, which the rasteriser's vertex reuse needs (triangles sorted one by one
+  // by value drew slower than in bands). Each triangle's search key is the most inclusive key of
+  // its band, so a prefix never leaves out a triangle that shows.
+  const int bands = this->Bands;
+  auto upload = [&](vtkOpenGLIndexBufferObject* buffer, const std::vector<float>& keys, bool ascending,
+                  std::vector<float>& sorted)
+  {
+    const double scale = highest > lowest ? bands / (static_cast<double>(highest) - lowest) : 0.0;
+    auto band = [&](float key) -> int
+    {
+      if (!std::isfinite(key)) // NaN triangles (infinite keys) come first in both orders
+        return 0;
+      const int b = std::min(bands - 1, static_cast<int>((static_cast<double>(key) - lowest) * scale));
+      return 1 + (ascending ? b : bands - 1 - b);
+    };
+    std::vector<std::size_t> starts(bands + 2, 0);
+    std::vector<float> bandKey(bands + 1,
+      ascending ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity());
+    std::vector<int> bandOf(static_cast<std::size_t>(triangles));
+    for (vtkIdType i = 0; i < triangles; ++i)
+    {
+      const int b = band(keys[i]);
+      bandOf[i] = b;
+      ++starts[b + 1];
+      bandKey[b] = ascending ? std::min(bandKey[b], keys[i]) : std::max(bandKey[b], keys[i]);
+    }
+    std::partial_sum(starts.begin(), starts.end(), starts.begin());
+    std::vector<std::uint32_t> indices(corners.size());
+    sorted.resize(static_cast<std::size_t>(triangles));
+    for (vtkIdType i = 0; i < triangles; ++i)
+    {
+      const std::size_t slot = starts[bandOf[i]]++;
+      sorted[slot] = bandKey[bandOf[i]];
+      std::copy_n(corners.begin() + 3 * i, 3, indices.begin() + 3 * slot);
+    }
+    return buffer->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+  };
+  if (!upload(this->ByMinimum, minima, true, this->SortedMinima) ||
+      !upload(this->ByMaximum, maxima, false, this->SortedMaxima))
+  {
+    this->SortedMinima.clear();
+    this->SortedMaxima.clear();
+    return false;
+  }
+  return true;
+}
+
+void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
+{
+  float low = 0, high = 0;
+  vtkDataArray* values = this->CulledValues(renderer, actor, low, high);
+  vtkOpenGLIndexBufferObject* own = this->Primitives[PrimitiveTris].IBO;
+  if (!values || !this->UpdateOrders(values))
+  {
+    this->LastDrawnTriangles = static_cast<vtkIdType>(own->IndexCount / 3);
+    this->Superclass::RenderPieceDraw(renderer, actor);
+    return;
+  }
+  // Visible fragments need minimum <= high and maximum >= low: each sorted copy has the
+  // triangles meeting one of the two as a prefix.
+  const std::size_t byMinimum = std::partition_point(this->SortedMinima.begin(), this->SortedMinima.end(),
+                                  [high](float key) { return key <= high; }) -
+                                this->SortedMinima.begin();
+  const std::size_t byMaximum = std::partition_point(this->SortedMaxima.begin(), this->SortedMaxima.end(),
+                                  [low](float key) { return key >= low; }) -
+                                this->SortedMaxima.begin();
+  // Drawn in bands, a triangle costs more than in mesh order (less vertex reuse): when a cutoff
+  // hides little, VTK's own buffer with the discard alone is the faster frame.
+  if (static_cast<double>(std::min(byMinimum, byMaximum)) >
+      this->MaximumCulledFraction * static_cast<double>(this->SortedMinima.size()))
+  {
+    this->LastDrawnTriangles = static_cast<vtkIdType>(own->IndexCount / 3);
+    this->Superclass::RenderPieceDraw(renderer, actor);
+    return;
+  }
+  vtkOpenGLIndexBufferObject* chosen = byMinimum <= byMaximum ? this->ByMinimum : this->ByMaximum;
+  chosen->IndexCount = 3 * std::min(byMinimum, byMaximum);
+  this->LastDrawnTriangles = static_cast<vtkIdType>(chosen->IndexCount / 3);
+  // VTK draws Primitives[PrimitiveTris].IBO's first IndexCount indices: the prefix, for this draw.
+  this->Primitives[PrimitiveTris].IBO = chosen;
+  this->Superclass::RenderPieceDraw(renderer, actor);
+  this->Primitives[PrimitiveTris].IBO = own;
+}
+
+void vtkISRCutoffMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->ByMinimum->ReleaseGraphicsResources();
+  this->ByMaximum->ReleaseGraphicsResources();
+  this->OrderedInput = nullptr; // rebuilt (and uploaded) at the next culled draw
+  this->OrderedValues = nullptr;
+  this->SortedMinima.clear();
+  this->SortedMaxima.clear();
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+void vtkISRCutoffMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CullCutOffTriangles: " << this->CullCutOffTriangles << "\n";
+  os << indent << "LastDrawnTriangles: " << this->LastDrawnTriangles << "\n";
+}

@@ -1,0 +1,94 @@
+/**
+ * @class   vtkISRCutoffMapper
+ * @brief   A polydata mapper that does not draw the triangles a colour-mapping cutoff hides.
+ *
+ * vtkISRColorMapping hides the surface outside [CutoffLow, CutoffHigh] per fragment (discard), so
+ * a cutoff change costs one frame and no pipeline execution. That frame still processes every
+ * triangle, and a software rasteriser spends most of a frame on geometry, not on pixels (the
+ * demo's medium lumen: 24 ms at 1280x720, 17 ms at 320x180 on llvmpipe). This mapper also skips
+ * the triangles the discard would hide entirely, still without a pipeline execution:
+ *
+ * The value of a fragment is interpolated from its triangle's three vertex values, so it lies
+ * between their minimum and maximum: a triangle whose maximum is below the low cutoff, or whose
+ * minimum is above the high cutoff, shows no fragment. Two copies of the triangle index buffer
+ * are kept on the GPU, one sorted by the triangles' minimum value (ascending), one by their
+ * maximum (descending). For a cutoff, a binary search over the sorted keys gives the prefix of
+ * the first copy with minimum <= high, and of the second with maximum >= low; the shorter prefix
+ * is drawn. Triangles the chosen copy still draws (the other side's) are discarded per fragment,
+ * exactly as before, so the picture is the same as with the discard alone; only the work differs.
+ *
+ * The sorted copies are built at the first draw with a cutoff that hides part of the value range
+ * (a sort of the triangles and one upload), and again when the polydata or the attribute change.
+ * VTK's own index buffer is drawn whenever the culling does not apply: no cutoff, anything but a
+ * surface of triangles only (edges, points, wireframe), cell data (looked up by primitive id,
+ * which the sorted order would change) and hardware selection (whose ids are primitive ids).
+ *
+ * The SSAO and shadow-cube passes render props through their mappers, so they draw the culled
+ * set too (cut-off parts already cast no shadow).
+ */
+#ifndef vtkISRCutoffMapper_h
+#define vtkISRCutoffMapper_h
+
+#include "vtkISRPassesModule.h"
+#include "vtkNew.h"
+#include "vtkOpenGLPolyDataMapper.h"
+
+#include <vector>
+
+class vtkDataArray;
+class vtkOpenGLIndexBufferObject;
+
+class VTKISRPASSES_EXPORT vtkISRCutoffMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkISRCutoffMapper* New();
+  vtkTypeMacro(vtkISRCutoffMapper, vtkOpenGLPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Skip the triangles a cutoff hides entirely (on by default; off: VTK's draw).
+  vtkSetMacro(CullCutOffTriangles, bool);
+  vtkGetMacro(CullCutOffTriangles, bool);
+  vtkBooleanMacro(CullCutOffTriangles, bool);
+
+  /// Value bands the triangles are ordered by (a cutoff culls all but its boundary bands).
+  vtkSetClampMacro(Bands, int, 1, 4096);
+  vtkGetMacro(Bands, int);
+
+  /// Culled draws are used while they keep at most this fraction of the triangles; above it VTK's
+  /// own draw in mesh order is faster (measured in docs/performance.md, `cutoff`).
+  vtkSetClampMacro(MaximumCulledFraction, double, 0.0, 1.0);
+  vtkGetMacro(MaximumCulledFraction, double);
+
+  /// Triangles the last draw of the surface submitted (tests and benchmarks).
+  vtkGetMacro(LastDrawnTriangles, vtkIdType);
+
+  void RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkISRCutoffMapper();
+  ~vtkISRCutoffMapper() override;
+
+private:
+  vtkISRCutoffMapper(const vtkISRCutoffMapper&) = delete;
+  void operator=(const vtkISRCutoffMapper&) = delete;
+
+  /// The attribute values the cutoff applies to, or null when culling does not apply.
+  vtkDataArray* CulledValues(vtkRenderer* renderer, vtkActor* actor, float& low, float& high);
+  /// Sorts and uploads the two orders for the current input and `values`, if not current.
+  bool UpdateOrders(vtkDataArray* values);
+
+  bool CullCutOffTriangles = true;
+  int Bands = 64;
+  double MaximumCulledFraction = 0.6;
+  vtkIdType LastDrawnTriangles = 0;
+
+  vtkNew<vtkOpenGLIndexBufferObject> ByMinimum, ByMaximum;
+  std::vector<float> SortedMinima;     ///< ascending, one per triangle of ByMinimum
+  std::vector<float> SortedMaxima;     ///< descending, one per triangle of ByMaximum
+  vtkPolyData* OrderedInput = nullptr; ///< identity only, never dereferenced
+  vtkDataArray* OrderedValues = nullptr;
+  vtkMTimeType OrderedTime = 0;
+};
+
+#endif

@@ -1,0 +1,203 @@
+// vtkISRCutoffMapper: the culled draw shows exactly what the per-fragment discard shows, submits
+// only the triangles that can show, and follows changes of the data.
+#include "isrRenderTestUtilities.h"
+
+#include "vtkISRColorMapping.h"
+#include "vtkISRColorMaps.h"
+#include "vtkISRCutoffMapper.h"
+#include "vtkISRRenderSteps.h"
+#include "vtkISRSSAOPass.h"
+
+#include "vtkCellArrayIterator.h"
+#include "vtkFloatArray.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkRenderStepsPass.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using isrRenderTest::Scene;
+
+namespace
+{
+constexpr int Width = 480, Height = 120;
+
+/// A plane filling the window whose value rises and falls three times along x (so the mesh
+/// order is not the value order) and varies a little along y.
+vtkSmartPointer<vtkPolyData> MakeWaves()
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(0, 0, 0);
+  plane->SetPoint1(1, 0, 0);
+  plane->SetPoint2(0, 0.25, 0);
+  plane->SetResolution(96, 8);
+  plane->Update();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(plane->GetOutput());
+  vtkNew<vtkFloatArray> values;
+  values->SetName("value");
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    const double* p = data->GetPoint(i);
+    values->InsertNextValue(static_cast<float>(0.5 + 0.45 * std::sin(6 * M_PI * p[0]) + 0.2 * p[1]));
+  }
+  data->GetPointData()->AddArray(values);
+  // Triangles only, as the BIN readers deliver.
+  vtkNew<vtkCellArray> triangles;
+  auto cells = vtk::TakeSmartPointer(data->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(n, ids);
+    const vtkIdType a[3] = { ids[0], ids[1], ids[2] }, b[3] = { ids[0], ids[2], ids[3] };
+    triangles->InsertNextCell(3, a);
+    triangles->InsertNextCell(3, b);
+  }
+  data->SetPolys(triangles);
+  return data;
+}
+
+struct View
+{
+  Scene Frame{ Width, Height };
+  vtkNew<vtkISRCutoffMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkISRSSAOPass> SSAO;
+
+  View(vtkPolyData* data, bool ssao)
+  {
+    this->Mapper->SetInputData(data);
+    this->Actor->SetMapper(this->Mapper);
+    this->Frame.Renderer->AddActor(this->Actor);
+    if (ssao)
+      this->Frame.Renderer->SetPass(vtkISRRenderSteps::Make(this->SSAO));
+    const vtkISRColorMaps::Registry registry;
+    vtkISRColorMapping::Settings settings;
+    settings.Attribute = "value";
+    settings.ColorMap = *registry.FindColorMap("viridis");
+    settings.Scale = *registry.FindScale("linear");
+    settings.Range = { { 0.0, 1.2 } };
+    vtkISRColorMapping::Apply(this->Actor, settings);
+    vtkCamera* camera = this->Frame.Renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetFocalPoint(0.5, 0.125, 0);
+    camera->SetPosition(0.5, 0.125, 1);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelScale(0.125);
+    this->Frame.Renderer->ResetCameraClippingRange();
+    this->Frame.Renderer->SetBackground(1, 0, 1);
+  }
+
+  std::vector<unsigned char> Render(double low, double high, bool cull)
+  {
+    this->Mapper->SetCullCutOffTriangles(cull);
+    vtkISRColorMapping::SetCutoff(this->Actor, low, high);
+    return this->Frame.Pixels();
+  }
+};
+
+/// What a draw ordered by triangle values submits for [low, high]: the fewer of the triangles
+/// with minimum <= high and those with maximum >= low, computed here from the data (not by the
+/// mapper). `margin` widens both tests (the mapper orders triangles in value bands of that width).
+vtkIdType ExpectedDrawn(vtkPolyData* data, float low, float high, float margin = 0.0f)
+{
+  vtkDataArray* values = data->GetPointData()->GetArray("value");
+  vtkIdType belowHigh = 0, aboveLow = 0;
+  auto cells = vtk::TakeSmartPointer(data->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(n, ids);
+    float minimum = 1e30f, maximum = -1e30f;
+    for (int k = 0; k < 3; ++k)
+    {
+      minimum = std::min(minimum, static_cast<float>(values->GetTuple1(ids[k])));
+      maximum = std::max(maximum, static_cast<float>(values->GetTuple1(ids[k])));
+    }
+    belowHigh += minimum <= high + margin;
+    aboveLow += maximum >= low - margin;
+  }
+  return std::min(belowHigh, aboveLow);
+}
+
+/// The drawn count is at least the exact one and at most the one of triangles within two bands.
+void ExpectDrawn(vtkISRCutoffMapper* mapper, vtkPolyData* data, float low, float high)
+{
+  double range[2];
+  data->GetPointData()->GetArray("value")->GetRange(range);
+  const float band = static_cast<float>((range[1] - range[0]) / mapper->GetBands());
+  const vtkIdType drawn = mapper->GetLastDrawnTriangles();
+  EXPECT_GE(drawn, ExpectedDrawn(data, low, high)) << low << ".." << high;
+  EXPECT_LE(drawn, ExpectedDrawn(data, low, high, 2 * band)) << low << ".." << high;
+}
+}
+
+TEST(CutoffMapper, CulledDrawsShowWhatTheDiscardShows)
+{
+  auto data = MakeWaves();
+  for (const bool ssao : { false, true })
+  {
+    View view(data, ssao);
+    const vtkIdType all = data->GetNumberOfPolys();
+    for (const auto& cutoff : { std::array<double, 2>{ { 0.0, 0.3 } }, std::array<double, 2>{ { 0.75, 2.0 } },
+           std::array<double, 2>{ { 0.4, 0.55 } }, std::array<double, 2>{ { -1.0, 2.0 } },
+           std::array<double, 2>{ { 1.5, 2.0 } } })
+    {
+      const auto discarded = view.Render(cutoff[0], cutoff[1], false);
+      EXPECT_EQ(view.Mapper->GetLastDrawnTriangles(), all);
+      const auto culled = view.Render(cutoff[0], cutoff[1], true);
+      int worst = 0;
+      for (std::size_t i = 0; i < culled.size(); ++i)
+        worst = std::max(worst, std::abs(culled[i] - discarded[i]));
+      // The same triangles show; SSAO samples the same depth, so the same occlusion.
+      EXPECT_LE(worst, 1) << "cutoff " << cutoff[0] << ".." << cutoff[1] << (ssao ? " with SSAO" : "");
+      EXPECT_LE(view.Mapper->GetLastDrawnTriangles(), all);
+    }
+    // Everything cut off: nothing is submitted and nothing shows.
+    const auto empty = view.Render(1.5, 2.0, true);
+    EXPECT_EQ(view.Mapper->GetLastDrawnTriangles(), 0);
+    for (std::size_t i = 0; i < empty.size(); i += 3)
+      ASSERT_TRUE(empty[i] == 255 && empty[i + 1] == 0 && empty[i + 2] == 255) << "pixel " << i / 3;
+  }
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
+TEST(CutoffMapper, SubmitsOnlyTrianglesThatCanShowAndFollowsTheData)
+{
+  auto data = MakeWaves();
+  View view(data, false);
+  // Fine bands and no cost rule: the count follows the triangles' values.
+  view.Mapper->SetBands(4096);
+  view.Mapper->SetMaximumCulledFraction(1.0);
+  for (const auto& cutoff : { std::array<float, 2>{ { 0.0f, 0.3f } }, std::array<float, 2>{ { 0.8f, 2.0f } },
+         std::array<float, 2>{ { 0.9f, 2.0f } } })
+  {
+    view.Render(cutoff[0], cutoff[1], true);
+    ExpectDrawn(view.Mapper, data, cutoff[0], cutoff[1]);
+    EXPECT_LT(view.Mapper->GetLastDrawnTriangles(), data->GetNumberOfPolys() / 2)
+      << "the cutoff should hide most of the plane";
+  }
+  // New values (the same array, modified): the orders are rebuilt from them.
+  vtkDataArray* values = data->GetPointData()->GetArray("value");
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+    values->SetTuple1(i, 1.0 - values->GetTuple1(i));
+  values->Modified();
+  view.Render(0.0f, 0.3f, true);
+  ExpectDrawn(view.Mapper, data, 0.0f, 0.3f);
+
+  // The default cost rule: a cutoff keeping most triangles draws VTK's own buffer, all of them.
+  view.Mapper->SetMaximumCulledFraction(0.6);
+  view.Render(0.05f, 2.0f, true);
+  EXPECT_EQ(view.Mapper->GetLastDrawnTriangles(), data->GetNumberOfPolys());
+  // Colour mapping off: no cutoff, no culling.
+  vtkISRColorMapping::Settings off;
+  off.Enabled = false;
+  vtkISRColorMapping::Apply(view.Actor, off);
+  view.Frame.Pixels();
+  EXPECT_EQ(view.Mapper->GetLastDrawnTriangles(), data->GetNumberOfPolys());
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
