@@ -8,6 +8,7 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
@@ -24,7 +25,29 @@
 vtkStandardNewMacro(vtkISRCutoffMapper);
 
 vtkISRCutoffMapper::vtkISRCutoffMapper() = default;
-vtkISRCutoffMapper::~vtkISRCutoffMapper() = default;
+
+vtkISRCutoffMapper::~vtkISRCutoffMapper()
+{
+  this->ReleaseOrders();
+}
+
+void vtkISRCutoffMapper::ReleaseOrders()
+{
+  // With the context they were made in current: a release can come from outside a render (an
+  // actor removed, a mapper deleted) while another context, or none, is current.
+  if (this->OrdersWindow)
+    this->OrdersWindow->PushContext();
+  this->ByMinimum->ReleaseGraphicsResources();
+  this->ByMaximum->ReleaseGraphicsResources();
+  if (this->OrdersWindow)
+    this->OrdersWindow->PopContext();
+  this->OrdersWindow = nullptr;
+  this->OrderedInput = nullptr; // rebuilt (and uploaded) at the next culled draw
+  this->OrderedPolys = nullptr;
+  this->OrderedValues = nullptr;
+  this->SortedMinima.clear();
+  this->SortedMaxima.clear();
+}
 
 vtkDataArray* vtkISRCutoffMapper::CulledValues(
   vtkRenderer* renderer, vtkActor* actor, float& low, float& high)
@@ -70,13 +93,16 @@ bool vtkISRCutoffMapper::UpdateOrders(vtkDataArray* values)
   vtkPolyData* input = this->CurrentInput;
   vtkCellArray* polys = input->GetPolys();
   const vtkMTimeType time = std::max(polys->GetMTime(), values->GetMTime());
-  if (input == this->OrderedInput && values == this->OrderedValues && time == this->OrderedTime)
+  if (input == this->OrderedInput && polys == this->OrderedPolys && values == this->OrderedValues &&
+      time == this->OrderedTime && this->Bands == this->OrderedBands)
   {
     return !this->SortedMinima.empty();
   }
   this->OrderedInput = input;
+  this->OrderedPolys = polys;
   this->OrderedValues = values;
   this->OrderedTime = time;
+  this->OrderedBands = this->Bands;
   this->SortedMinima.clear();
   this->SortedMaxima.clear();
   const vtkIdType triangles = polys->GetNumberOfCells();
@@ -131,15 +157,21 @@ bool vtkISRCutoffMapper::UpdateOrders(vtkDataArray* values)
                   std::vector<float>& sorted)
   {
     const double scale = highest > lowest ? bands / (static_cast<double>(highest) - lowest) : 0.0;
+    // Slot 0: the infinity a prefix always includes (NaN triangles have it in both orders);
+    // slots 1 to bands: the finite keys; the last slot: the other infinity.
+    const float first =
+      ascending ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
     auto band = [&](float key) -> int
     {
-      if (!std::isfinite(key)) // NaN triangles (infinite keys) come first in both orders
+      if (key == first)
         return 0;
+      if (std::isinf(key))
+        return bands + 1;
       const int b = std::min(bands - 1, static_cast<int>((static_cast<double>(key) - lowest) * scale));
       return 1 + (ascending ? b : bands - 1 - b);
     };
-    std::vector<std::size_t> starts(bands + 2, 0);
-    std::vector<float> bandKey(bands + 1,
+    std::vector<std::size_t> starts(bands + 3, 0);
+    std::vector<float> bandKey(bands + 2,
       ascending ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity());
     std::vector<int> bandOf(static_cast<std::size_t>(triangles));
     for (vtkIdType i = 0; i < triangles; ++i)
@@ -175,6 +207,13 @@ void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
   float low = 0, high = 0;
   vtkDataArray* values = this->CulledValues(renderer, actor, low, high);
   vtkOpenGLIndexBufferObject* own = this->Primitives[PrimitiveTris].IBO;
+  if (!values && !this->SortedMinima.empty() && !vtkISRColorMapping::GetCutoff(actor, low, high))
+  {
+    // No cutoff any more: the sorted copies' GPU memory goes back.
+    this->ReleaseOrders();
+  }
+  if (values && !this->OrdersWindow)
+    this->OrdersWindow = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!values || !this->UpdateOrders(values))
   {
     this->LastDrawnTriangles = static_cast<vtkIdType>(own->IndexCount / 3);
@@ -209,12 +248,7 @@ void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
 
 void vtkISRCutoffMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  this->ByMinimum->ReleaseGraphicsResources();
-  this->ByMaximum->ReleaseGraphicsResources();
-  this->OrderedInput = nullptr; // rebuilt (and uploaded) at the next culled draw
-  this->OrderedValues = nullptr;
-  this->SortedMinima.clear();
-  this->SortedMaxima.clear();
+  this->ReleaseOrders();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

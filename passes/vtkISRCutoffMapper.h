@@ -11,17 +11,23 @@
  * The value of a fragment is interpolated from its triangle's three vertex values, so it lies
  * between their minimum and maximum: a triangle whose maximum is below the low cutoff, or whose
  * minimum is above the high cutoff, shows no fragment. Two copies of the triangle index buffer
- * are kept on the GPU, one sorted by the triangles' minimum value (ascending), one by their
- * maximum (descending). For a cutoff, a binary search over the sorted keys gives the prefix of
- * the first copy with minimum <= high, and of the second with maximum >= low; the shorter prefix
- * is drawn. Triangles the chosen copy still draws (the other side's) are discarded per fragment,
- * exactly as before, so the picture is the same as with the discard alone; only the work differs.
+ * are kept on the GPU, one ordered by the triangles' minimum value (ascending), one by their
+ * maximum (descending), each in value bands (Bands) with the mesh order kept inside a band: the
+ * rasteriser reuses the shaded vertices of neighbouring triangles, and triangles ordered one by
+ * one drew slower than the whole mesh in its own order. For a cutoff, a binary search over the
+ * bands gives the prefix of the first copy that can have minimum <= high, and of the second that
+ * can have maximum >= low; the shorter prefix is drawn, unless it keeps more than
+ * MaximumCulledFraction of the triangles, where VTK's own buffer is the faster draw. Triangles a
+ * prefix still holds are discarded per fragment as before, so the picture is the discard's (up
+ * to the rounding of interpolated values at a cutoff); only the work differs.
  *
- * The sorted copies are built at the first draw with a cutoff that hides part of the value range
- * (a sort of the triangles and one upload), and again when the polydata or the attribute change.
- * VTK's own index buffer is drawn whenever the culling does not apply: no cutoff, anything but a
- * surface of triangles only (edges, points, wireframe), cell data (looked up by primitive id,
- * which the sorted order would change) and hardware selection (whose ids are primitive ids).
+ * The copies are built at the first draw with a cutoff that hides part of the value range (a
+ * counting sort of the triangles and two uploads, 24 bytes a triangle of GPU memory), again when
+ * the polydata, its cells or the attribute change, and released when the actor has no cutoff.
+ * vtkISRResidencyPool's memory accounting does not include them. VTK's own index buffer is drawn
+ * whenever the culling does not apply: no cutoff, anything but a surface of triangles only
+ * (edges, points, wireframe), cell data (looked up by primitive id, which the order would change)
+ * and hardware selection (whose ids are primitive ids).
  *
  * The SSAO and shadow-cube passes render props through their mappers, so they draw the culled
  * set too (cut-off parts already cast no shadow).
@@ -32,11 +38,14 @@
 #include "vtkISRPassesModule.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkWeakPointer.h"
 
 #include <vector>
 
+class vtkCellArray;
 class vtkDataArray;
 class vtkOpenGLIndexBufferObject;
+class vtkOpenGLRenderWindow;
 
 class VTKISRPASSES_EXPORT vtkISRCutoffMapper : public vtkOpenGLPolyDataMapper
 {
@@ -77,6 +86,8 @@ private:
   vtkDataArray* CulledValues(vtkRenderer* renderer, vtkActor* actor, float& low, float& high);
   /// Sorts and uploads the two orders for the current input and `values`, if not current.
   bool UpdateOrders(vtkDataArray* values);
+  /// Frees the sorted copies (in the context they were uploaded in).
+  void ReleaseOrders();
 
   bool CullCutOffTriangles = true;
   int Bands = 64;
@@ -84,11 +95,14 @@ private:
   vtkIdType LastDrawnTriangles = 0;
 
   vtkNew<vtkOpenGLIndexBufferObject> ByMinimum, ByMaximum;
+  vtkWeakPointer<vtkOpenGLRenderWindow> OrdersWindow; ///< where they were uploaded
   std::vector<float> SortedMinima;     ///< ascending, one per triangle of ByMinimum
   std::vector<float> SortedMaxima;     ///< descending, one per triangle of ByMaximum
-  vtkPolyData* OrderedInput = nullptr; ///< identity only, never dereferenced
+  vtkPolyData* OrderedInput = nullptr; ///< identities only, never dereferenced
+  vtkCellArray* OrderedPolys = nullptr;
   vtkDataArray* OrderedValues = nullptr;
   vtkMTimeType OrderedTime = 0;
+  int OrderedBands = 0;
 };
 
 #endif

@@ -4,8 +4,9 @@
       <Documentation short_help="Reads an ISR scene (.isr) through a prefetching cache."
                      long_help="Time steps of an in-stent restenosis scene: elements (stent, vessel layers, neointima) in variants, with per-vertex attributes.">
         The ISR scene reader streams the time steps of a scene from a memory-budgeted cache that
-        reads the neighbouring steps ahead in the playing direction. Each element is a partitioned
-        data set of the output; the attributes are point arrays.
+        reads the neighbouring steps ahead in the playing direction. Each element is a block of the
+        output (a multiblock data set, or a partitioned dataset collection with Multi Block Output
+        off); the attributes are point arrays.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
                             animateable="0" panel_visibility="never">
@@ -66,6 +67,12 @@
         <BooleanDomain name="bool"/>
         <Documentation>Attribute ranges are the scene's whole-series ranges (so colour maps keep their
           meaning from step to step); off: each time step's own ranges.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeArrayRanges" command="SetComputeArrayRanges" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Find the arrays' ranges while the cache loads them, so that ParaView's data
+          information does not scan every array on every time step.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MultiBlockOutput" command="SetMultiBlockOutput" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">

@@ -80,6 +80,7 @@ struct vtkISRSceneReader::Internals
   bool OwnCache = false;
   int CacheThreads = 0;
   double CacheThrottle = 0;
+  bool CacheRanges = false;
   std::string LoadedFile;
   std::vector<vtkISRCache::Pin> Pins;
   std::map<int, std::pair<BlockSource, vtkSmartPointer<vtkPolyData>>> Blocks; // by element
@@ -150,7 +151,8 @@ std::shared_ptr<vtkISRCache> vtkISRSceneReader::GetCache()
   Internals& in = *this->Internal;
   const std::uint64_t budget = static_cast<std::uint64_t>(this->CacheBudgetMB * 1024 * 1024);
   if (in.Cache && in.OwnCache &&
-      (in.CacheThreads != this->IOThreads || in.CacheThrottle != this->ThrottleMBPerSecond))
+      (in.CacheThreads != this->IOThreads || in.CacheThrottle != this->ThrottleMBPerSecond ||
+        in.CacheRanges != this->ComputeArrayRanges))
   {
     in.Pins.clear();
     in.Cache.reset(); // settings that need new threads: a new cache
@@ -161,10 +163,10 @@ std::shared_ptr<vtkISRCache> vtkISRSceneReader::GetCache()
     options.BudgetBytes = budget;
     options.Threads = this->IOThreads;
     options.ThrottleBytesPerSecond = static_cast<std::uint64_t>(this->ThrottleMBPerSecond * 1024 * 1024);
-    // Pipeline consumers ask for array ranges (ParaView on every step): found on the IO threads.
-    options.ComputeRanges = true;
+    options.ComputeRanges = this->ComputeArrayRanges;
     in.Cache = std::make_shared<vtkISRCache>(options);
     in.OwnCache = true;
+    in.CacheRanges = this->ComputeArrayRanges;
     in.CacheThreads = this->IOThreads;
     in.CacheThrottle = this->ThrottleMBPerSecond;
   }
@@ -596,8 +598,8 @@ void vtkISRSceneReader::SetReportedRanges(vtkDataSet* block) const
     const bool known = this->GetSeriesRange(array->GetName(), range);
     if (!this->ReportSeriesRanges || !known)
     {
-      // The array's own range is cached from its file (vtkISRZeroCopy); remove only a series
-      // range set here before (then the array's own is computed on demand).
+      // The array may carry its own range, found when its file was loaded (vtkISRZeroCopy);
+      // remove only a series range set here before (then the array's own is computed on demand).
       vtkInformationVector* cached = info->Get(vtkDataArray::PER_COMPONENT());
       const double* reported = cached && cached->GetNumberOfInformationObjects() == 1
                                  ? cached->GetInformationObject(0)->Get(vtkDataArray::COMPONENT_RANGE())
@@ -633,5 +635,6 @@ void vtkISRSceneReader::PrintSelf(ostream& os, vtkIndent indent)
      << this->PrefetchProxies << ")\n";
   os << indent << "ReportSeriesRanges: " << this->ReportSeriesRanges << "\n";
   os << indent << "MultiBlockOutput: " << this->MultiBlockOutput << "\n";
+  os << indent << "ComputeArrayRanges: " << this->ComputeArrayRanges << "\n";
   os << indent << "CurrentTimeStep: " << this->CurrentTimeStep << "\n";
 }

@@ -97,6 +97,14 @@ public:
   vtkGetMacro(ReportSeriesRanges, bool);
   vtkBooleanMacro(ReportSeriesRanges, bool);
 
+  /// The reader's own cache finds every array's range on its IO threads (in the pass that checks
+  /// the values are finite) and the arrays carry them as their cached ranges, so a consumer
+  /// asking for ranges (ParaView's data information, on every time step) does not scan them.
+  /// Off by default: it costs the IO threads several times that check (docs/performance.md).
+  vtkSetMacro(ComputeArrayRanges, bool);
+  vtkGetMacro(ComputeArrayRanges, bool);
+  vtkBooleanMacro(ComputeArrayRanges, bool);
+
   /// Output a vtkMultiBlockDataSet (one polydata block per element) instead of the collection.
   vtkSetMacro(MultiBlockOutput, bool);
   vtkGetMacro(MultiBlockOutput, bool);
@@ -161,6 +169,7 @@ protected:
   bool PrefetchProxies = false;
   bool ReportSeriesRanges = false;
   bool MultiBlockOutput = false;
+  bool ComputeArrayRanges = false;
   double ThrottleMBPerSecond = 0.0;
   int CurrentTimeStep = -1;
   vtkDataArraySelection* ElementSelection;

@@ -93,6 +93,53 @@ TEST(Cache, GetLoadsAndHits)
   EXPECT_EQ(cache.GetStatistics().PinnedBytes, 0u);
 }
 
+TEST(Cache, LoadsFindTheArrayRangesWhenAsked)
+{
+  // A mesh large enough for Open() to check its floats on a second thread (from 4 MiB), loaded by
+  // the IO threads: the ranges written there are read here after the load (ThreadSanitizer).
+  ScratchDirectory dir;
+  const std::uint64_t vertices = 200000;
+  std::vector<float> positions(3 * vertices), normals(3 * vertices, 0.0f);
+  std::vector<std::uint32_t> indices;
+  for (std::uint64_t i = 0; i < vertices; ++i)
+  {
+    positions[3 * i] = static_cast<float>(i % 1000) - 500.0f;
+    positions[3 * i + 1] = static_cast<float>(i / 1000);
+    positions[3 * i + 2] = 1.0f;
+    normals[3 * i + 2] = 1.0f;
+  }
+  for (std::uint32_t i = 0; i + 2 < vertices; i += 3)
+    indices.insert(indices.end(), { i, i + 1, i + 2 });
+  vtkISRBinWriter::MeshView view;
+  view.Positions = positions.data();
+  view.Normals = normals.data();
+  view.VertexCount = vertices;
+  view.Indices = indices.data();
+  view.TriangleCount = indices.size() / 3;
+  vtkISRBinWriter::WriteMesh(dir / "mesh.bin", view);
+  vtkISRCache::Request request;
+  request.Id.What = vtkISRCache::Kind::Mesh;
+  request.Path = dir / "mesh.bin";
+  for (const bool ranges : { true, false })
+  {
+    vtkISRCache::Options options = Budget(1000, 2);
+    options.ComputeRanges = ranges;
+    vtkISRCache cache(options);
+    cache.Prefetch({ request });
+    auto pin = cache.Get(request);
+    ASSERT_TRUE(pin);
+    const auto& found = pin.GetFile()->GetRanges(vtkISRBinFormat::SlotPositions);
+    ASSERT_EQ(found.Known, ranges);
+    if (!ranges)
+      continue;
+    EXPECT_EQ(found.Component[0][0], -500.0);
+    EXPECT_EQ(found.Component[0][1], 499.0);
+    EXPECT_EQ(found.Component[1][1], static_cast<double>((vertices - 1) / 1000));
+    EXPECT_EQ(found.Component[2][0], 1.0);
+    EXPECT_EQ(pin.GetFile()->GetRanges(vtkISRBinFormat::SlotNormals).Magnitude[1], 1.0);
+  }
+}
+
 TEST(Cache, EvictsLeastRecentlyUsedWithinBudget)
 {
   ScratchDirectory dir;

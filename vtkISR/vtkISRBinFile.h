@@ -29,8 +29,8 @@ public:
     bool CheckIndices = true;
     /// Positions, normals and values must be finite (NaN or infinity: the file is refused).
     bool CheckFinite = true;
-    /// Also find the arrays' ranges in that pass (GetRanges()). Off by default: it costs about
-    /// as much again as the check (docs/performance.md, `read`); a cache's IO threads turn it on.
+    /// Also find the arrays' ranges in that pass (GetRanges()). Off by default: it costs several
+    /// times the check itself (docs/performance.md, `paraview`); a cache can turn it on.
     bool ComputeRanges = false;
   };
 

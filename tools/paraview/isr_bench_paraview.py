@@ -95,6 +95,9 @@ def player(name, plugin, workdir):
     play()
     result = {"steps": play(), "reads": read()}
     # The floor of a step: a frame of the same view with nothing changed (any step renders one).
+    # read() executed the pipeline again: one render first brings the view up to date.
+    Render(view)
+    window.WaitForCompletion()
     static = []
     for i in range(5):
         start = time.perf_counter()
