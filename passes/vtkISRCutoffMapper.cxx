@@ -4,17 +4,18 @@
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 
 #include <algorithm>
 #include <cmath>
@@ -88,13 +89,21 @@ vtkDataArray* vtkISRCutoffMapper::CulledValues(
   return values;
 }
 
+bool vtkISRCutoffMapper::OrdersCurrent(vtkDataArray* values) const
+{
+  vtkPolyData* input = this->CurrentInput;
+  vtkCellArray* polys = input->GetPolys();
+  return input == this->OrderedInput && polys == this->OrderedPolys && values == this->OrderedValues &&
+         std::max(polys->GetMTime(), values->GetMTime()) == this->OrderedTime &&
+         this->Bands == this->OrderedBands;
+}
+
 bool vtkISRCutoffMapper::UpdateOrders(vtkDataArray* values)
 {
   vtkPolyData* input = this->CurrentInput;
   vtkCellArray* polys = input->GetPolys();
   const vtkMTimeType time = std::max(polys->GetMTime(), values->GetMTime());
-  if (input == this->OrderedInput && polys == this->OrderedPolys && values == this->OrderedValues &&
-      time == this->OrderedTime && this->Bands == this->OrderedBands)
+  if (this->OrdersCurrent(values))
   {
     return !this->SortedMinima.empty();
   }
@@ -111,32 +120,44 @@ bool vtkISRCutoffMapper::UpdateOrders(vtkDataArray* values)
     return false;
   }
 
-  // Each triangle's vertices and the extremes of its values. A NaN value is never discarded by
-  // the shader (comparisons with NaN are false), so its triangle always stays in both prefixes.
+  // Each triangle's vertices and the extremes of its values, straight from the connectivity
+  // (all cells are triangles) and the values (a large mesh has millions of triangles). A NaN value
+  // is never discarded by the shader (comparisons with NaN are false), so its triangle always
+  // stays in both prefixes.
   std::vector<std::uint32_t> corners(3 * static_cast<std::size_t>(triangles));
-  std::vector<float> minima(triangles), maxima(triangles);
-  auto* floats = vtkFloatArray::SafeDownCast(values);
-  auto value = [floats, values](vtkIdType point)
-  { return floats ? floats->GetValue(point) : static_cast<float>(values->GetComponent(point, 0)); };
-  auto cells = vtk::TakeSmartPointer(polys->NewIterator());
-  vtkIdType t = 0;
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell(), ++t)
+  if (polys->IsStorage64Bit())
   {
-    vtkIdType size;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(size, ids);
-    float low = std::numeric_limits<float>::infinity(), high = -low;
-    bool nan = false;
-    for (int k = 0; k < 3; ++k)
-    {
-      corners[3 * t + k] = static_cast<std::uint32_t>(ids[k]);
-      const float v = value(ids[k]);
-      nan = nan || std::isnan(v);
-      low = std::min(low, v);
-      high = std::max(high, v);
-    }
-    minima[t] = nan ? -std::numeric_limits<float>::infinity() : low;
-    maxima[t] = nan ? std::numeric_limits<float>::infinity() : high;
+    const auto* ids = polys->GetConnectivityArray64()->GetPointer(0);
+    std::transform(ids, ids + corners.size(), corners.begin(),
+      [](vtkTypeInt64 id) { return static_cast<std::uint32_t>(id); });
+  }
+  else
+  {
+    const auto* ids = polys->GetConnectivityArray32()->GetPointer(0);
+    std::transform(ids, ids + corners.size(), corners.begin(),
+      [](vtkTypeInt32 id) { return static_cast<std::uint32_t>(id); });
+  }
+  std::vector<float> converted;
+  const float* pointValues = nullptr;
+  if (auto* floats = vtkFloatArray::SafeDownCast(values))
+  {
+    pointValues = floats->GetPointer(0);
+  }
+  else
+  {
+    converted.resize(static_cast<std::size_t>(values->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+      converted[i] = static_cast<float>(values->GetComponent(i, 0));
+    pointValues = converted.data();
+  }
+  std::vector<float> minima(triangles), maxima(triangles);
+  for (vtkIdType t = 0; t < triangles; ++t)
+  {
+    const float a = pointValues[corners[3 * t]], b = pointValues[corners[3 * t + 1]],
+                c = pointValues[corners[3 * t + 2]];
+    const bool nan = std::isnan(a) || std::isnan(b) || std::isnan(c);
+    minima[t] = nan ? -std::numeric_limits<float>::infinity() : std::min({ a, b, c });
+    maxima[t] = nan ? std::numeric_limits<float>::infinity() : std::max({ a, b, c });
   }
 
   // The finite extremes, for the bands.
@@ -212,6 +233,19 @@ void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
     // No cutoff any more: the sorted copies' GPU memory goes back.
     this->ReleaseOrders();
   }
+  if (values)
+  {
+    // A piece shown only briefly (scrubbing through time steps) is not worth the build: the
+    // orders are built once the same input has been drawn BuildAfterDraws times.
+    if (this->CurrentInput != this->SettlingInput)
+    {
+      this->SettlingInput = this->CurrentInput;
+      this->SettlingDraws = 0;
+    }
+    ++this->SettlingDraws;
+    if (this->SettlingDraws < this->BuildAfterDraws && !this->OrdersCurrent(values))
+      values = nullptr;
+  }
   if (values && !this->OrdersWindow)
     this->OrdersWindow = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   if (!values || !this->UpdateOrders(values))
@@ -256,5 +290,7 @@ void vtkISRCutoffMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CullCutOffTriangles: " << this->CullCutOffTriangles << "\n";
+  os << indent << "Bands: " << this->Bands << ", MaximumCulledFraction: " << this->MaximumCulledFraction
+     << ", BuildAfterDraws: " << this->BuildAfterDraws << "\n";
   os << indent << "LastDrawnTriangles: " << this->LastDrawnTriangles << "\n";
 }

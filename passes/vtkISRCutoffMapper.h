@@ -68,6 +68,12 @@ public:
   vtkSetClampMacro(MaximumCulledFraction, double, 0.0, 1.0);
   vtkGetMacro(MaximumCulledFraction, double);
 
+  /// The orders are built at the BuildAfterDraws-th draw of the same input with a cutoff (the
+  /// draws before it use VTK's buffer): pieces shown briefly while scrubbing through time are not
+  /// worth the build (28 ms for the medium demo's lumen, 330 ms for the large one, here).
+  vtkSetClampMacro(BuildAfterDraws, int, 1, 1 << 20);
+  vtkGetMacro(BuildAfterDraws, int);
+
   /// Triangles the last draw of the surface submitted (tests and benchmarks).
   vtkGetMacro(LastDrawnTriangles, vtkIdType);
 
@@ -84,6 +90,7 @@ private:
 
   /// The attribute values the cutoff applies to, or null when culling does not apply.
   vtkDataArray* CulledValues(vtkRenderer* renderer, vtkActor* actor, float& low, float& high);
+  bool OrdersCurrent(vtkDataArray* values) const;
   /// Sorts and uploads the two orders for the current input and `values`, if not current.
   bool UpdateOrders(vtkDataArray* values);
   /// Frees the sorted copies (in the context they were uploaded in).
@@ -92,13 +99,16 @@ private:
   bool CullCutOffTriangles = true;
   int Bands = 64;
   double MaximumCulledFraction = 0.6;
+  int BuildAfterDraws = 10;
+  vtkPolyData* SettlingInput = nullptr; ///< identity only
+  int SettlingDraws = 0;
   vtkIdType LastDrawnTriangles = 0;
 
   vtkNew<vtkOpenGLIndexBufferObject> ByMinimum, ByMaximum;
   vtkWeakPointer<vtkOpenGLRenderWindow> OrdersWindow; ///< where they were uploaded
-  std::vector<float> SortedMinima;     ///< ascending, one per triangle of ByMinimum
-  std::vector<float> SortedMaxima;     ///< descending, one per triangle of ByMaximum
-  vtkPolyData* OrderedInput = nullptr; ///< identities only, never dereferenced
+  std::vector<float> SortedMinima;                    ///< ascending, one per triangle of ByMinimum
+  std::vector<float> SortedMaxima;                    ///< descending, one per triangle of ByMaximum
+  vtkPolyData* OrderedInput = nullptr;                ///< identities only, never dereferenced
   vtkCellArray* OrderedPolys = nullptr;
   vtkDataArray* OrderedValues = nullptr;
   vtkMTimeType OrderedTime = 0;

@@ -70,6 +70,7 @@ struct View
   View(vtkPolyData* data, bool ssao)
   {
     this->Mapper->SetInputData(data);
+    this->Mapper->SetBuildAfterDraws(1); // culled from the first draw (the delay has its own test)
     this->Actor->SetMapper(this->Mapper);
     this->Frame.Renderer->AddActor(this->Actor);
     if (ssao)
@@ -199,5 +200,27 @@ TEST(CutoffMapper, SubmitsOnlyTrianglesThatCanShowAndFollowsTheData)
   vtkISRColorMapping::Apply(view.Actor, off);
   view.Frame.Pixels();
   EXPECT_EQ(view.Mapper->GetLastDrawnTriangles(), data->GetNumberOfPolys());
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
+TEST(CutoffMapper, BuildsTheOrdersOnlyForAPieceThatStays)
+{
+  auto data = MakeWaves();
+  View view(data, false);
+  view.Mapper->SetBuildAfterDraws(3);
+  // The first two draws of this input use VTK's buffer (all triangles), the third culls.
+  for (int draw = 1; draw <= 3; ++draw)
+  {
+    view.Render(0.0, 0.3, true);
+    if (draw < 3)
+      EXPECT_EQ(view.Mapper->GetLastDrawnTriangles(), data->GetNumberOfPolys()) << "draw " << draw;
+    else
+      EXPECT_LT(view.Mapper->GetLastDrawnTriangles(), data->GetNumberOfPolys() / 2) << "draw " << draw;
+  }
+  // Another input (the next time step) starts again; the first one's orders were for it only.
+  auto next = MakeWaves();
+  view.Mapper->SetInputData(next);
+  view.Render(0.0, 0.3, true);
+  EXPECT_EQ(view.Mapper->GetLastDrawnTriangles(), next->GetNumberOfPolys());
   EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
 }

@@ -124,7 +124,9 @@ int isrBenchCutoff(const isrBenchContext& context)
     {
       cutoffMapper->SetCullCutOffTriangles(cull);
       vtkISRColorMapping::SetCutoff(actor, cutoffAt(sweeps[k], 0)[0], cutoffAt(sweeps[k], 0)[1]);
-      frame();
+      // A user dragging a cutoff on a time step shown for a while: the orders are built.
+      for (int i = 0; i < cutoffMapper->GetBuildAfterDraws(); ++i)
+        frame();
       std::vector<double> times;
       double drawn = 0;
       for (int i = 0; i < frames; ++i)
