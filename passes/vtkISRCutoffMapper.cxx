@@ -25,6 +25,15 @@
 
 vtkStandardNewMacro(vtkISRCutoffMapper);
 
+namespace
+{
+/// What the orders are built from changes with the cells and the values.
+vtkMTimeType OrderedDataTime(vtkCellArray* polys, vtkDataArray* values)
+{
+  return std::max(polys->GetMTime(), values->GetMTime());
+}
+}
+
 vtkISRCutoffMapper::vtkISRCutoffMapper() = default;
 
 vtkISRCutoffMapper::~vtkISRCutoffMapper()
@@ -94,15 +103,13 @@ bool vtkISRCutoffMapper::OrdersCurrent(vtkDataArray* values) const
   vtkPolyData* input = this->CurrentInput;
   vtkCellArray* polys = input->GetPolys();
   return input == this->OrderedInput && polys == this->OrderedPolys && values == this->OrderedValues &&
-         std::max(polys->GetMTime(), values->GetMTime()) == this->OrderedTime &&
-         this->Bands == this->OrderedBands;
+         OrderedDataTime(polys, values) == this->OrderedTime && this->Bands == this->OrderedBands;
 }
 
 bool vtkISRCutoffMapper::UpdateOrders(vtkDataArray* values)
 {
   vtkPolyData* input = this->CurrentInput;
   vtkCellArray* polys = input->GetPolys();
-  const vtkMTimeType time = std::max(polys->GetMTime(), values->GetMTime());
   if (this->OrdersCurrent(values))
   {
     return !this->SortedMinima.empty();
@@ -110,7 +117,7 @@ bool vtkISRCutoffMapper::UpdateOrders(vtkDataArray* values)
   this->OrderedInput = input;
   this->OrderedPolys = polys;
   this->OrderedValues = values;
-  this->OrderedTime = time;
+  this->OrderedTime = OrderedDataTime(polys, values);
   this->OrderedBands = this->Bands;
   this->SortedMinima.clear();
   this->SortedMaxima.clear();

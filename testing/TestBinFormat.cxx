@@ -384,7 +384,6 @@ TEST(ZeroCopy, ArraysCarryTheRangesVTKWouldCompute)
   ScratchDirectory dir;
   const std::uint64_t vertices = 40000;
   std::vector<float> positions(3 * vertices), normals(3 * vertices), values(vertices);
-  std::vector<std::uint32_t> indices;
   std::uint32_t state = 12345;
   auto next = [&state](float low, float high)
   {
@@ -398,15 +397,7 @@ TEST(ZeroCopy, ArraysCarryTheRangesVTKWouldCompute)
   }
   for (auto& value : values)
     value = next(-3.0f, 9.0f);
-  for (std::uint32_t i = 0; i + 2 < vertices; i += 3)
-    indices.insert(indices.end(), { i, i + 1, i + 2 });
-  vtkISRBinWriter::MeshView view;
-  view.Positions = positions.data();
-  view.Normals = normals.data();
-  view.VertexCount = vertices;
-  view.Indices = indices.data();
-  view.TriangleCount = indices.size() / 3;
-  vtkISRBinWriter::WriteMesh(dir / "mesh.bin", view);
+  isrTest::WriteTriplesMesh(dir / "mesh.bin", positions, normals);
   vtkISRBinWriter::WriteAttribute(dir / "mesh.wss.bin", "wss", values.data(), values.size());
 
   for (const auto mode : { vtkISRMappedFile::Mode::Map, vtkISRMappedFile::Mode::Read })

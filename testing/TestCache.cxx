@@ -100,7 +100,6 @@ TEST(Cache, LoadsFindTheArrayRangesWhenAsked)
   ScratchDirectory dir;
   const std::uint64_t vertices = 200000;
   std::vector<float> positions(3 * vertices), normals(3 * vertices, 0.0f);
-  std::vector<std::uint32_t> indices;
   for (std::uint64_t i = 0; i < vertices; ++i)
   {
     positions[3 * i] = static_cast<float>(i % 1000) - 500.0f;
@@ -108,15 +107,7 @@ TEST(Cache, LoadsFindTheArrayRangesWhenAsked)
     positions[3 * i + 2] = 1.0f;
     normals[3 * i + 2] = 1.0f;
   }
-  for (std::uint32_t i = 0; i + 2 < vertices; i += 3)
-    indices.insert(indices.end(), { i, i + 1, i + 2 });
-  vtkISRBinWriter::MeshView view;
-  view.Positions = positions.data();
-  view.Normals = normals.data();
-  view.VertexCount = vertices;
-  view.Indices = indices.data();
-  view.TriangleCount = indices.size() / 3;
-  vtkISRBinWriter::WriteMesh(dir / "mesh.bin", view);
+  isrTest::WriteTriplesMesh(dir / "mesh.bin", positions, normals);
   vtkISRCache::Request request;
   request.Id.What = vtkISRCache::Kind::Mesh;
   request.Path = dir / "mesh.bin";

@@ -5,6 +5,7 @@
 #define isrTestUtilities_h
 
 #include "vtkISRBinFormat.h"
+#include "vtkISRBinWriter.h"
 #include "vtkISRChecksum.h"
 #include "vtkISRMeshBuffer.h"
 
@@ -79,6 +80,24 @@ inline void PatchHeader(
 }
 
 /// A closed tetrahedron-like test mesh: a unit octahedron (6 vertices, 8 triangles).
+/// Writes a mesh of `positions` and `normals` (3 floats a vertex) whose triangles are the
+/// consecutive vertex triples (0 1 2, 3 4 5, ...): a large mesh without a topology to build.
+inline void WriteTriplesMesh(
+  const std::string& path, const std::vector<float>& positions, const std::vector<float>& normals)
+{
+  const std::uint64_t vertices = positions.size() / 3;
+  std::vector<std::uint32_t> indices;
+  for (std::uint32_t i = 0; i + 2 < vertices; i += 3)
+    indices.insert(indices.end(), { i, i + 1, i + 2 });
+  vtkISRBinWriter::MeshView view;
+  view.Positions = positions.data();
+  view.Normals = normals.data();
+  view.VertexCount = vertices;
+  view.Indices = indices.data();
+  view.TriangleCount = indices.size() / 3;
+  vtkISRBinWriter::WriteMesh(path, view);
+}
+
 inline vtkISRMeshBuffer MakeOctahedron(double scale = 1.0)
 {
   vtkISRMeshBuffer mesh;
