@@ -1,6 +1,8 @@
 set(classes
   vtkISRColorMapping
+  vtkISRCutoffLayersPass
   vtkISRCutoffMapper
+  vtkISRFrameKey
   vtkISRPassUtilities
   vtkISRRenderSteps
   vtkISRSSAOPass

@@ -1,6 +1,7 @@
 #include "vtkISRCutoffMapper.h"
 
 #include "vtkISRColorMapping.h"
+#include "vtkISRCutoffLayersPass.h"
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
@@ -68,7 +69,7 @@ vtkDataArray* vtkISRCutoffMapper::CulledValues(
       this->HaveCellNormals || property->GetRepresentation() != VTK_SURFACE ||
       property->GetEdgeVisibility() || property->GetVertexVisibility() || input->GetNumberOfVerts() ||
       input->GetNumberOfLines() || input->GetNumberOfStrips() ||
-      !vtkISRColorMapping::GetCutoff(actor, low, high))
+      !vtkISRColorMapping::GetCutoff(actor, low, high) || vtkISRCutoffLayersPass::IsCapturing(actor))
   {
     return nullptr;
   }

@@ -36,6 +36,7 @@ public:
     RGB16F,
     R8,
     RGBA8Linear, ///< colours sampled between texels
+    RGBA32F,     ///< exact floats, sampled without filtering
     Depth32F
   };
   /// Allocates or resizes; returns true when the storage is new.

@@ -9,8 +9,6 @@
 #include "vtkISRSSAOPass.h"
 
 #include "vtkCellArrayIterator.h"
-#include "vtkFloatArray.h"
-#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkRenderStepsPass.h"
 
@@ -23,42 +21,6 @@ using isrRenderTest::Scene;
 namespace
 {
 constexpr int Width = 480, Height = 120;
-
-/// A plane filling the window whose value rises and falls three times along x (so the mesh
-/// order is not the value order) and varies a little along y.
-vtkSmartPointer<vtkPolyData> MakeWaves()
-{
-  vtkNew<vtkPlaneSource> plane;
-  plane->SetOrigin(0, 0, 0);
-  plane->SetPoint1(1, 0, 0);
-  plane->SetPoint2(0, 0.25, 0);
-  plane->SetResolution(96, 8);
-  plane->Update();
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->DeepCopy(plane->GetOutput());
-  vtkNew<vtkFloatArray> values;
-  values->SetName("value");
-  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
-  {
-    const double* p = data->GetPoint(i);
-    values->InsertNextValue(static_cast<float>(0.5 + 0.45 * std::sin(6 * M_PI * p[0]) + 0.2 * p[1]));
-  }
-  data->GetPointData()->AddArray(values);
-  // Triangles only, as the BIN readers deliver.
-  vtkNew<vtkCellArray> triangles;
-  auto cells = vtk::TakeSmartPointer(data->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(n, ids);
-    const vtkIdType a[3] = { ids[0], ids[1], ids[2] }, b[3] = { ids[0], ids[2], ids[3] };
-    triangles->InsertNextCell(3, a);
-    triangles->InsertNextCell(3, b);
-  }
-  data->SetPolys(triangles);
-  return data;
-}
 
 struct View
 {
@@ -139,7 +101,7 @@ void ExpectDrawn(vtkISRCutoffMapper* mapper, vtkPolyData* data, float low, float
 
 TEST(CutoffMapper, CulledDrawsShowWhatTheDiscardShows)
 {
-  auto data = MakeWaves();
+  auto data = isrRenderTest::MakeWaves();
   for (const bool ssao : { false, true })
   {
     View view(data, ssao);
@@ -169,7 +131,7 @@ TEST(CutoffMapper, CulledDrawsShowWhatTheDiscardShows)
 
 TEST(CutoffMapper, SubmitsOnlyTrianglesThatCanShowAndFollowsTheData)
 {
-  auto data = MakeWaves();
+  auto data = isrRenderTest::MakeWaves();
   View view(data, false);
   // Fine bands and no cost rule: the count follows the triangles' values.
   view.Mapper->SetBands(4096);
@@ -205,7 +167,7 @@ TEST(CutoffMapper, SubmitsOnlyTrianglesThatCanShowAndFollowsTheData)
 
 TEST(CutoffMapper, BuildsTheOrdersOnlyForAPieceThatStays)
 {
-  auto data = MakeWaves();
+  auto data = isrRenderTest::MakeWaves();
   View view(data, false);
   view.Mapper->SetBuildAfterDraws(3);
   // The first two draws of this input use VTK's buffer (all triangles), the third culls.
@@ -218,7 +180,7 @@ TEST(CutoffMapper, BuildsTheOrdersOnlyForAPieceThatStays)
       EXPECT_LT(view.Mapper->GetLastDrawnTriangles(), data->GetNumberOfPolys() / 2) << "draw " << draw;
   }
   // Another input (the next time step) starts again; the first one's orders were for it only.
-  auto next = MakeWaves();
+  auto next = isrRenderTest::MakeWaves();
   view.Mapper->SetInputData(next);
   view.Render(0.0, 0.3, true);
   EXPECT_EQ(view.Mapper->GetLastDrawnTriangles(), next->GetNumberOfPolys());

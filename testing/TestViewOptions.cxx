@@ -69,11 +69,11 @@ TEST(ViewOptions, SettingsRoundTripThroughText)
 {
   // What QSettings stores is Format(); reading it back with Set() must give the same option.
   vtkISRViewOptions changed;
-  ASSERT_EQ(
-    Parse(changed, { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3",
-                     "--upload-budget", "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25",
-                     "--ssao-kernel-size", "64", "--ssao-intensity", "1.5", "--ssao-blur", "3", "--ssao",
-                     "--shadow-cube", "--shadow-element-colors", "--frame-times=false", "--gpu-pool=false" }),
+  ASSERT_EQ(Parse(changed, { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3",
+                             "--upload-budget", "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25",
+                             "--ssao-kernel-size", "64", "--ssao-intensity", "1.5", "--ssao-blur", "3",
+                             "--ssao", "--shadow-cube", "--shadow-element-colors", "--frame-times=false",
+                             "--gpu-pool=false", "--cutoff-layers=false" }),
     "");
   std::set<std::string> names;
   int settings = 0;

@@ -3,6 +3,7 @@
 #include "isrMainWindow.h"
 #include "isrRangeSlider.h"
 
+#include "vtkISRCutoffLayersPass.h"
 #include "vtkISRInteractorStyle.h"
 #include "vtkISRResidencyPool.h"
 #include "vtkISRSSAOPass.h"
@@ -19,6 +20,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
@@ -211,9 +213,15 @@ private slots:
   void togglesChangeThePipeline()
   {
     vtkISRSceneView* view = this->Window->GetSceneView();
-    QCOMPARE(this->Renderer()->GetPass(), nullptr);
+    // The opaque step: the cutoff layers by default, SSAO (outermost) when it is on.
+    auto opaqueStep = [this]() -> vtkRenderPass*
+    {
+      auto* steps = vtkRenderStepsPass::SafeDownCast(this->Renderer()->GetPass());
+      return steps ? steps->GetOpaquePass() : nullptr;
+    };
+    QCOMPARE(opaqueStep(), static_cast<vtkRenderPass*>(view->GetCutoffLayersPass()));
     this->Window->GetSSAOBox()->setChecked(true);
-    QVERIFY(this->Renderer()->GetPass() != nullptr);
+    QCOMPARE(opaqueStep(), static_cast<vtkRenderPass*>(view->GetSSAOPass()));
     QVERIFY(view->GetSSAO());
     const int bakes = view->GetShadowCubePass()->GetBakeCount();
     this->Window->GetShadowCubeBox()->setChecked(true);
@@ -221,7 +229,7 @@ private slots:
     QVERIFY(view->GetShadowCubePass()->GetBakeCount() > bakes);
     this->Window->GetSSAOBox()->setChecked(false);
     this->Window->GetShadowCubeBox()->setChecked(false);
-    QCOMPARE(this->Renderer()->GetPass(), nullptr);
+    QCOMPARE(opaqueStep(), static_cast<vtkRenderPass*>(view->GetCutoffLayersPass()));
 
     // Hiding an element hides its actor and stops reading it.
     const int wall = ElementIndex(view, "wall");
@@ -263,6 +271,15 @@ private slots:
     QVERIFY(view->GetElementActor(lumen)->GetShaderProperty()->GetFragmentCustomUniforms()->GetUniformf(
       "isrCutoffLow", uniform));
     QVERIFY(std::abs(uniform - cutoff[0]) <= 1e-5 * std::abs(cutoff[0]) + 1e-6);
+    // Moving it on a scene that stays: the frame is composited from the captured layers.
+    this->RenderNow();
+    for (const double f : { 0.3, 0.35, 0.4, 0.45, 0.5 })
+    {
+      view->SetCutoff(range[0] + f * (range[1] - range[0]), range[1]);
+      this->RenderNow();
+    }
+    QVERIFY(view->GetCutoffLayersPass()->GetLastFrameComposited());
+    QCOMPARE(view->GetCutoffLayersPass()->GetCaptures(), 1);
     this->Window->GetAttributeBox()->setCurrentIndex(0);
     this->RenderNow();
     QVERIFY(view->GetElementActor(lumen)->GetProperty()->GetTexture("isrColormap") == nullptr);

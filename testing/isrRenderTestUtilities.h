@@ -11,12 +11,16 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -87,6 +91,42 @@ struct Scene
     py = static_cast<int>(d[1] + 0.5);
   }
 };
+
+/// A plane over [0, width] x [0, 0.25] at height `z` whose value rises and falls three times along
+/// x (so the mesh order is not the value order; `phase` shifts the waves) and varies a little
+/// along y: triangles only, as the BIN readers deliver.
+inline vtkSmartPointer<vtkPolyData> MakeWaves(double z = 0.0, double phase = 0.0, double width = 1.0)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(0, 0, z);
+  plane->SetPoint1(width, 0, z);
+  plane->SetPoint2(0, 0.25, z);
+  plane->SetResolution(96, 8);
+  plane->Update();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(plane->GetOutput());
+  vtkNew<vtkFloatArray> values;
+  values->SetName("value");
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    const double* p = data->GetPoint(i);
+    values->InsertNextValue(static_cast<float>(0.5 + 0.45 * std::sin(6 * M_PI * p[0] + phase) + 0.2 * p[1]));
+  }
+  data->GetPointData()->AddArray(values);
+  vtkNew<vtkCellArray> triangles;
+  auto cells = vtk::TakeSmartPointer(data->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(n, ids);
+    const vtkIdType a[3] = { ids[0], ids[1], ids[2] }, b[3] = { ids[0], ids[2], ids[3] };
+    triangles->InsertNextCell(3, a);
+    triangles->InsertNextCell(3, b);
+  }
+  data->SetPolys(triangles);
+  return data;
+}
 
 /// Per-pixel brightness ratio with/without an effect: the effect's multiplicative factor.
 inline double Ratio(

@@ -2,10 +2,13 @@
 // versus vtkThreshold + re-render (what a ParaView user does today), on the demo's lumen.
 #include "isrBench.h"
 
+#include "vtkISRCameraViews.h"
 #include "vtkISRColorMapping.h"
 #include "vtkISRColorMaps.h"
+#include "vtkISRCutoffLayersPass.h"
 #include "vtkISRCutoffMapper.h"
 #include "vtkISRDemoScene.h"
+#include "vtkISRRenderSteps.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneReader.h"
 
@@ -20,6 +23,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -27,6 +31,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <stdexcept>
 
 namespace
@@ -109,27 +114,66 @@ int isrBenchCutoff(const isrBenchContext& context)
   settings.Scale = *registry.FindScale("linear");
   settings.Range = { { low, high } };
   vtkISRColorMapping::Apply(actor, settings);
-  renderer->ResetCamera();
+  // The app's first view of the scene: the vessel side on, fitted to the window.
+  vtkISRCameraViews::Box bounds;
+  lumen->GetBounds(bounds.data());
+  vtkISRCameraViews::Default(renderer, bounds, bounds, 0.0, 0.0, 1.0);
+  renderer->ResetCameraClippingRange(bounds.data());
   frame();
-  // Culled (as the app draws) and with the per-fragment discard alone. A first frame per sweep
-  // also builds the culling's sorted index buffers (once per mesh and attribute).
+  // Three ways to draw a cutoff change, each over the same sweep: the app's (the mapper culls,
+  // the layers pass composites), the culling mapper alone (the app with SSAO or shadows) and
+  // the per-fragment discard alone. A user drags a cutoff on a time step shown for a while:
+  // the mapper's orders are built before the sweep (BuildAfterDraws frames), and the layers are
+  // captured over the first frames of the drag (one layer a frame), reported apart
+  // (`capture_frames`, `capture_frame_ms`: mean, `capture_frame_ms_max`).
+  vtkNew<vtkISRCutoffLayersPass> layers;
+  vtkNew<vtkRenderStepsPass> plainSteps;
+  const vtkSmartPointer<vtkRenderStepsPass> layeredSteps = vtkISRRenderSteps::Make(layers);
+  enum Mode
+  {
+    Layers,
+    CulledOnly,
+    DiscardOnly
+  };
   struct Result
   {
-    double CutoffMs, DiscardMs, DrawnFraction, ThresholdMs;
+    double Ms[3], CaptureMs, CaptureMaxMs, DrawnFraction, ComposedFraction, ThresholdMs;
+    int Layers, CaptureFrames;
   };
   std::vector<Result> results(std::size(sweeps));
   for (std::size_t k = 0; k < std::size(sweeps); ++k)
   {
-    for (const bool cull : { false, true })
+    for (const Mode mode : { DiscardOnly, CulledOnly, Layers })
     {
-      cutoffMapper->SetCullCutOffTriangles(cull);
+      cutoffMapper->SetCullCutOffTriangles(mode != DiscardOnly);
+      renderer->SetPass(mode == Layers ? static_cast<vtkRenderPass*>(layeredSteps) : plainSteps);
       vtkISRColorMapping::SetCutoff(actor, cutoffAt(sweeps[k], 0)[0], cutoffAt(sweeps[k], 0)[1]);
-      // A user dragging a cutoff on a time step shown for a while: the orders are built.
+      // As after a camera move: the layers of an earlier sweep are not reused.
+      renderer->GetActiveCamera()->Modified();
       for (int i = 0; i < cutoffMapper->GetBuildAfterDraws(); ++i)
         frame();
+      if (mode == Layers)
+      {
+        // The drag starts with small moves until the layers are captured.
+        std::vector<double> capture;
+        const auto from = cutoffAt(sweeps[k], 0);
+        while (!layers->GetLastFrameComposited() && capture.size() < 64)
+        {
+          const auto start = std::chrono::steady_clock::now();
+          vtkISRColorMapping::SetCutoff(actor, from[0], from[1] + 1e-3 * (capture.size() + 1) * (high - low));
+          window->Render();
+          window->WaitForCompletion();
+          capture.push_back(Ms(start));
+        }
+        results[k].CaptureFrames = static_cast<int>(capture.size());
+        results[k].CaptureMs = std::accumulate(capture.begin(), capture.end(), 0.0) / capture.size();
+        results[k].CaptureMaxMs = *std::max_element(capture.begin(), capture.end());
+        results[k].Layers = layers->GetCapturedLayers();
+      }
       std::vector<double> times;
       double drawn = 0;
-      for (int i = 0; i < frames; ++i)
+      int composed = 0;
+      for (int i = 1; i <= frames; ++i)
       {
         const auto cutoff = cutoffAt(sweeps[k], i);
         const auto start = std::chrono::steady_clock::now();
@@ -138,12 +182,17 @@ int isrBenchCutoff(const isrBenchContext& context)
         window->WaitForCompletion();
         times.push_back(Ms(start));
         drawn += static_cast<double>(cutoffMapper->GetLastDrawnTriangles());
+        composed += layers->GetLastFrameComposited() ? 1 : 0;
       }
-      (cull ? results[k].CutoffMs : results[k].DiscardMs) = Median(times);
-      if (cull)
-        results[k].DrawnFraction = drawn / frames / static_cast<double>(lumen->GetNumberOfPolys());
+      results[k].Ms[mode] = Median(times);
+      if (mode == CulledOnly)
+        results[k].DrawnFraction =
+          drawn / static_cast<double>(times.size()) / static_cast<double>(lumen->GetNumberOfPolys());
+      if (mode == Layers)
+        results[k].ComposedFraction = composed / static_cast<double>(times.size());
     }
   }
+  renderer->SetPass(plainSteps);
 
   // A frame of the whole colour-mapped surface with nothing changed.
   vtkISRColorMapping::SetCutoff(actor, low, high);
@@ -172,7 +221,7 @@ int isrBenchCutoff(const isrBenchContext& context)
   for (std::size_t k = 0; k < std::size(sweeps); ++k)
   {
     std::vector<double> times;
-    for (int i = 0; i < frames; ++i)
+    for (int i = 1; i <= frames; ++i)
     {
       const auto cutoff = cutoffAt(sweeps[k], i);
       const auto start = std::chrono::steady_clock::now();
@@ -189,11 +238,19 @@ int isrBenchCutoff(const isrBenchContext& context)
   for (std::size_t k = 0; k < std::size(sweeps); ++k)
   {
     const std::string suffix = sweeps[k].Suffix;
-    context.Report(suite, "cutoff_ms" + suffix, results[k].CutoffMs, "ms");
-    context.Report(suite, "cutoff_ms_discard_only" + suffix, results[k].DiscardMs, "ms");
-    context.Report(suite, "drawn_triangles_fraction" + suffix, results[k].DrawnFraction, "");
-    context.Report(suite, "threshold_ms" + suffix, results[k].ThresholdMs, "ms");
-    context.Report(suite, "speedup_vs_threshold" + suffix, results[k].ThresholdMs / results[k].CutoffMs, "x");
+    const Result& r = results[k];
+    context.Report(suite, "cutoff_ms" + suffix, r.Ms[Layers], "ms");
+    context.Report(suite, "captured_layers" + suffix, r.Layers, "");
+    context.Report(suite, "capture_frames" + suffix, r.CaptureFrames, "");
+    context.Report(suite, "capture_frame_ms" + suffix, r.CaptureMs, "ms");
+    context.Report(suite, "capture_frame_ms_max" + suffix, r.CaptureMaxMs, "ms");
+    context.Report(suite, "composited_fraction" + suffix, r.ComposedFraction, "");
+    context.Report(suite, "cutoff_ms_culled_only" + suffix, r.Ms[CulledOnly], "ms");
+    context.Report(suite, "cutoff_ms_discard_only" + suffix, r.Ms[DiscardOnly], "ms");
+    context.Report(suite, "drawn_triangles_fraction" + suffix, r.DrawnFraction, "");
+    context.Report(suite, "threshold_ms" + suffix, r.ThresholdMs, "ms");
+    context.Report(suite, "speedup_vs_threshold" + suffix, r.ThresholdMs / r.Ms[Layers], "x");
+    context.Report(suite, "speedup_vs_threshold_culled_only" + suffix, r.ThresholdMs / r.Ms[CulledOnly], "x");
   }
   return 0;
 }

@@ -426,6 +426,26 @@ bool vtkISRSceneView::GetShadowCube() const
   return this->Internal->UseShadowCube;
 }
 
+void vtkISRSceneView::SetCutoffLayers(bool on)
+{
+  if (on != this->Internal->UseCutoffLayers)
+  {
+    this->Internal->UseCutoffLayers = on;
+    this->Internal->PassesDirty = true;
+    this->Modified();
+  }
+}
+
+bool vtkISRSceneView::GetCutoffLayers() const
+{
+  return this->Internal->UseCutoffLayers;
+}
+
+vtkISRCutoffLayersPass* vtkISRSceneView::GetCutoffLayersPass() const
+{
+  return this->Internal->CutoffLayers;
+}
+
 vtkISRSSAOPass* vtkISRSceneView::GetSSAOPass() const
 {
   return this->Internal->SSAO;
@@ -482,6 +502,7 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
   }
   this->SetSSAO(options.SSAO);
   this->SetShadowCube(options.ShadowCube);
+  this->SetCutoffLayers(options.CutoffLayers);
   vtkISRSSAOPass* ssao = this->GetSSAOPass();
   ssao->SetRadius(options.SSAORadius);
   ssao->SetKernelSize(options.SSAOKernelSize);
@@ -555,5 +576,6 @@ void vtkISRSceneView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Variant: " << this->GetVariant() << "\n";
   os << indent << "Attribute: " << in.Attribute << "\n";
   os << indent << "ColorMap: " << in.ColorMap << ", Scale: " << in.Scale << "\n";
-  os << indent << "SSAO: " << in.UseSSAO << ", ShadowCube: " << in.UseShadowCube << "\n";
+  os << indent << "SSAO: " << in.UseSSAO << ", ShadowCube: " << in.UseShadowCube
+     << ", CutoffLayers: " << in.UseCutoffLayers << "\n";
 }

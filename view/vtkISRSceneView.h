@@ -42,6 +42,7 @@ class vtkActor;
 class vtkISRResidencyPool;
 class vtkISRSceneReader;
 class vtkISRShadowCubePass;
+class vtkISRCutoffLayersPass;
 class vtkISRSSAOPass;
 class vtkRenderer;
 class vtkISRScene;
@@ -146,6 +147,11 @@ public:
   bool GetShadowCube() const;
   vtkISRSSAOPass* GetSSAOPass() const;
   vtkISRShadowCubePass* GetShadowCubePass() const;
+  /// Cutoff changes composited from depth-peeled layers (vtkISRCutoffLayersPass, default on);
+  /// used while neither SSAO nor the shadow cube is.
+  void SetCutoffLayers(bool on);
+  bool GetCutoffLayers() const;
+  vtkISRCutoffLayersPass* GetCutoffLayersPass() const;
   ///@}
 
   ///@{

@@ -10,6 +10,7 @@
 
 #include "vtkISRCameraViews.h"
 #include "vtkISRColorMapping.h"
+#include "vtkISRCutoffLayersPass.h"
 #include "vtkISRErrorCollector.h"
 #include "vtkISRRenderSteps.h"
 #include "vtkISRResidencyPool.h"
@@ -81,6 +82,8 @@ struct vtkISRSceneView::Internals
 
   vtkNew<vtkISRSSAOPass> SSAO;
   vtkNew<vtkISRShadowCubePass> ShadowCube;
+  vtkNew<vtkISRCutoffLayersPass> CutoffLayers;
+  bool UseCutoffLayers = true;
   bool UseSSAO = false;
   bool UseShadowCube = false;
   bool PassesDirty = true;
@@ -295,8 +298,9 @@ struct vtkISRSceneView::Internals
     this->ShadowCube->SetBounds(bounds.data());
     if (!this->PassesDirty)
       return;
+    // The layers hold what the props draw, not the G-buffers of SSAO and the shadow cube.
     if (!this->UseSSAO && !this->UseShadowCube)
-      this->Renderer->SetPass(nullptr);
+      this->Renderer->SetPass(this->UseCutoffLayers ? vtkISRRenderSteps::Make(this->CutoffLayers) : nullptr);
     else
       this->Renderer->SetPass(vtkISRRenderSteps::Make(
         this->UseShadowCube ? this->ShadowCube.Get() : nullptr, this->UseSSAO ? this->SSAO.Get() : nullptr));

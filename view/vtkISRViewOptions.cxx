@@ -225,6 +225,9 @@ std::vector<Options::Option> MakeTable()
     &Options::UploadBudgetMB, 1.0, 4096.0));
   table.push_back(
     Integer("shadow-resolution", "shadow map side in texels", true, &Options::ShadowResolution, 64, 4096));
+  table.push_back(Flag("cutoff-layers",
+    "move cutoffs at the cost of a full-screen pass (layers captured once; not with SSAO or shadows)", true,
+    &Options::CutoffLayers));
   table.push_back(Real("ssao-radius", "R", "SSAO radius in scene units (0: 5% of the scene)", true,
     &Options::SSAORadius, 0.0, 1e9));
   table.push_back(

@@ -52,7 +52,8 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   int SSAOKernelSize = 32;
   double SSAOIntensity = 2.0;
   int SSAOBlur = 2;
-  bool FrameTimes = true; ///< the frame-time overlay
+  bool CutoffLayers = true; ///< cutoff changes composited from depth-peeled layers
+  bool FrameTimes = true;   ///< the frame-time overlay
 
   struct Option
   {

@@ -1,0 +1,219 @@
+// vtkISRCutoffLayersPass: a cutoff change composited from the captured layers shows what the
+// per-fragment discard shows; anything else that changes renders through the delegate again.
+#include "isrRenderTestUtilities.h"
+
+#include "vtkISRColorMapping.h"
+#include "vtkISRColorMaps.h"
+#include "vtkISRCutoffLayersPass.h"
+#include "vtkISRCutoffMapper.h"
+#include "vtkISRRenderSteps.h"
+
+#include "vtkRenderStepsPass.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+namespace
+{
+constexpr int Width = 480, Height = 120;
+using Cutoffs = std::array<double, 4>; // front low, front high, middle low, middle high
+
+/// Three planes seen face on: two colour-mapped planes with their own cutoffs (waves in opposite
+/// phase; the second covers the left 60 % of the frame only, so pixels hold three fragments or
+/// two) in front of a plane in its material colour (which hides a fourth), and a 2D text actor over them
+/// (drawn by the opaque pass but not peeled).
+struct LayeredView
+{
+  isrRenderTest::Scene Frame{ Width, Height };
+  vtkSmartPointer<vtkPolyData> Front = isrRenderTest::MakeWaves(0.0),
+                               Middle = isrRenderTest::MakeWaves(-0.05, M_PI, 0.6);
+  vtkNew<vtkISRCutoffMapper> FrontMapper, MiddleMapper;
+  vtkNew<vtkActor> FrontActor, MiddleActor;
+  vtkNew<vtkTextActor> Label;
+  vtkNew<vtkTransform> BackTransform;
+  vtkNew<vtkTransformPolyDataFilter> BackShift;
+  vtkNew<vtkISRCutoffLayersPass> Layers;
+  vtkSmartPointer<vtkRenderStepsPass> Layered = vtkISRRenderSteps::Make(this->Layers);
+  vtkNew<vtkRenderStepsPass> Plain;
+
+  LayeredView()
+  {
+    const vtkISRColorMaps::Registry registry;
+    vtkISRColorMapping::Settings settings;
+    settings.Attribute = "value";
+    settings.ColorMap = *registry.FindColorMap("viridis");
+    settings.Scale = *registry.FindScale("linear");
+    settings.Range = { { 0.0, 1.2 } };
+    const std::pair<vtkISRCutoffMapper*, vtkActor*> mapped[] = { { this->FrontMapper, this->FrontActor },
+      { this->MiddleMapper, this->MiddleActor } };
+    this->FrontMapper->SetInputData(this->Front);
+    this->MiddleMapper->SetInputData(this->Middle);
+    for (const auto& [mapper, actor] : mapped)
+    {
+      mapper->SetBuildAfterDraws(1); // culled from the first draw: the capture must draw all
+      actor->SetMapper(mapper);
+      this->Frame.Renderer->AddActor(actor);
+      vtkISRColorMapping::Apply(actor, settings);
+    }
+    // Through a pipeline: a change upstream reaches the mapper only when something updates it.
+    this->BackShift->SetInputData(isrRenderTest::MakeWaves(-0.1));
+    this->BackShift->SetTransform(this->BackTransform);
+    this->Frame.Add(isrRenderTest::MakeWaves(-0.1), 0.9, 0.5, 0.1)
+      ->GetMapper()
+      ->SetInputConnection(this->BackShift->GetOutputPort());
+    // Behind a surface without a cutoff: never shows, and needs no layer.
+    this->Frame.Add(isrRenderTest::MakeWaves(-0.15), 0.1, 0.9, 0.1);
+    this->Label->SetInput("ISR");
+    this->Label->GetTextProperty()->SetFontSize(24);
+    this->Label->GetTextProperty()->SetColor(0, 0, 0);
+    this->Label->SetDisplayPosition(10, 10);
+    this->Frame.Renderer->AddActor2D(this->Label);
+    vtkCamera* camera = this->Frame.Renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetFocalPoint(0.5, 0.125, 0);
+    camera->SetPosition(0.5, 0.125, 1);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelScale(0.125);
+    this->Frame.Renderer->ResetCameraClippingRange();
+    this->Frame.Renderer->SetBackground(1, 0, 1);
+    this->Frame.Renderer->SetPass(this->Layered);
+  }
+
+  void SetCutoffs(const Cutoffs& c)
+  {
+    vtkISRColorMapping::SetCutoff(this->FrontActor, c[0], c[1]);
+    vtkISRColorMapping::SetCutoff(this->MiddleActor, c[2], c[3]);
+  }
+
+  std::vector<unsigned char> Render(const Cutoffs& c)
+  {
+    this->SetCutoffs(c);
+    return this->Frame.Pixels();
+  }
+
+  /// The same frame without the layers pass: the discard alone.
+  std::vector<unsigned char> Reference()
+  {
+    this->Frame.Renderer->SetPass(this->Plain);
+    auto pixels = this->Frame.Pixels();
+    this->Frame.Renderer->SetPass(this->Layered);
+    return pixels;
+  }
+};
+
+int WorstDifference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+{
+  int worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::abs(a[i] - b[i]));
+  return worst;
+}
+
+/// Pixels whose colour is the plane in material colour (0.9, 0.5, 0.1, lit face on).
+int MaterialPixels(const std::vector<unsigned char>& pixels)
+{
+  int count = 0;
+  for (std::size_t i = 0; i < pixels.size(); i += 3)
+    count += std::abs(pixels[i] - 230) < 12 && std::abs(pixels[i + 1] - 128) < 12 && pixels[i + 2] < 40;
+  return count;
+}
+}
+
+TEST(CutoffLayers, CompositesWhatTheDiscardShows)
+{
+  LayeredView view;
+  // The first frame and a frame with the same cutoffs draw through the delegate.
+  view.Render({ 0.0, 0.3, 0.0, 0.3 });
+  EXPECT_FALSE(view.Layers->GetLastFrameComposited());
+  view.Render({ 0.0, 0.3, 0.0, 0.3 });
+  EXPECT_FALSE(view.Layers->GetLastFrameComposited());
+  EXPECT_EQ(view.Layers->GetCaptures(), 0);
+  // A drag: narrow first (the mappers cull most triangles then), wider later, one side moved
+  // alone, everything hidden, nothing hidden. One layer is captured a frame (the default): three
+  // frames capture the three layers and draw as without the pass, the fourth finds no fourth
+  // layer and is the first composited.
+  const Cutoffs drag[] = { { 0.0, 0.35, 0.0, 0.3 }, { 0.0, 0.4, 0.0, 0.3 }, { 0.0, 0.45, 0.1, 0.3 },
+    { 0.0, 0.6, 0.2, 0.5 }, { 0.3, 0.9, 0.2, 0.5 }, { 0.3, 0.9, 0.7, 2.0 }, { 2.0, 3.0, 2.0, 3.0 },
+    { -1.0, 2.0, 0.4, 0.45 }, { -1.0, 2.0, -1.0, 2.0 } };
+  ASSERT_EQ(view.Layers->GetLayersPerFrame(), 1);
+  for (std::size_t i = 0; i < std::size(drag); ++i)
+  {
+    const Cutoffs& c = drag[i];
+    const auto layered = view.Render(c);
+    EXPECT_EQ(view.Layers->GetLastFrameComposited(), i >= 3) << "frame " << i;
+    const auto reference = view.Reference();
+    EXPECT_LE(WorstDifference(layered, reference), 1) << c[0] << ".." << c[1] << ", " << c[2] << ".." << c[3];
+  }
+  // One capture for the whole drag, of at most three fragments a pixel (the layers end at the
+  // plane without a cutoff).
+  EXPECT_EQ(view.Layers->GetCaptures(), 1);
+  EXPECT_EQ(view.Layers->GetCapturedLayers(), 3);
+  // Both mapped planes cut off: the back plane fills the frame (but for the label).
+  const auto back = view.Render({ 2.0, 3.0, 2.0, 3.0 });
+  EXPECT_GT(MaterialPixels(back), Width * Height * 9 / 10);
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
+TEST(CutoffLayers, AnyOtherChangeRendersThroughTheDelegate)
+{
+  LayeredView view;
+  view.Layers->SetLayersPerFrame(8); // the whole capture in the frame of the change
+  const Cutoffs first = { 0.0, 0.4, 0.0, 0.4 }, second = { 0.0, 0.6, 0.1, 0.6 };
+  view.Render(first);
+  view.Render(second);
+  ASSERT_TRUE(view.Layers->GetLastFrameComposited());
+  const std::function<void()> changes[] = {
+    [&] { view.Frame.Renderer->GetActiveCamera()->SetParallelScale(0.1); },
+    [&] { vtkISRColorMapping::SetRange(view.FrontActor, 0.0, 0.8); },
+    [&]
+    {
+      vtkDataArray* values = view.Front->GetPointData()->GetArray("value");
+      for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+        values->SetTuple1(i, 1.0 - values->GetTuple1(i));
+      values->Modified();
+    },
+    [&] { view.MiddleActor->SetVisibility(false); },
+    [&] { view.FrontActor->GetProperty()->SetAmbient(0.5); },
+    [&] { view.BackTransform->Translate(0.3, 0.1, 0.0); },
+  };
+  int captures = view.Layers->GetCaptures();
+  for (std::size_t k = 0; k < std::size(changes); ++k)
+  {
+    changes[k]();
+    // The same cutoffs: the old layers would show the scene before the change.
+    const auto changed = view.Render(second);
+    EXPECT_FALSE(view.Layers->GetLastFrameComposited()) << "change " << k;
+    EXPECT_LE(WorstDifference(changed, view.Reference()), 1) << "change " << k;
+    // The next cutoff change captures the new scene.
+    const auto moved = view.Render(k % 2 ? first : Cutoffs{ 0.0, 0.5, 0.1, 0.5 });
+    EXPECT_TRUE(view.Layers->GetLastFrameComposited()) << "change " << k;
+    EXPECT_EQ(view.Layers->GetCaptures(), ++captures) << "change " << k;
+    EXPECT_LE(WorstDifference(moved, view.Reference()), 1) << "change " << k;
+  }
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
+TEST(CutoffLayers, MoreFragmentsThanLayersRenderThroughTheDelegate)
+{
+  LayeredView view;
+  view.Layers->SetMaximumLayers(2);
+  view.Render({ 0.0, 0.3, 0.0, 0.3 });
+  // Three frames capture two layers and the probe that finds a third; the rest draw as without.
+  for (const Cutoffs& c : { Cutoffs{ 0.0, 0.5, 0.0, 0.5 }, Cutoffs{ 2.0, 3.0, 2.0, 3.0 },
+         Cutoffs{ 0.0, 0.6, 0.0, 0.5 }, Cutoffs{ 0.1, 0.6, 0.0, 0.5 }, Cutoffs{ 0.2, 0.6, 0.0, 0.5 } })
+  {
+    const auto pixels = view.Render(c);
+    EXPECT_FALSE(view.Layers->GetLastFrameComposited());
+    EXPECT_LE(WorstDifference(pixels, view.Reference()), 1);
+  }
+  // Tried once for this scene, not at every cutoff change.
+  EXPECT_EQ(view.Layers->GetCaptures(), 1);
+  // The back plane shows where both planes in front are cut off, as without the pass.
+  EXPECT_GT(MaterialPixels(view.Render({ 2.0, 3.0, 2.0, 3.0 })), Width * Height * 9 / 10);
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
