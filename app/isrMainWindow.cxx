@@ -63,6 +63,12 @@ isrMainWindow::isrMainWindow(const vtkISRViewOptions& options, QWidget* parent)
   this->RenderWidget = new QVTKOpenGLNativeWidget(this);
   this->Window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   this->RenderWidget->setRenderWindow(this->Window);
+  // One sample a pixel and FXAA: the passes (SSAO, shadow cube, cutoff layers) draw into
+  // single-sampled images, so a multisampled window antialiased only the frames drawn without
+  // them (and the cutoff layers would not be used); FXAA treats every frame alike, and costs a
+  // software rasteriser less than 8x MSAA.
+  this->Window->SetMultiSamples(0);
+  this->Renderer->UseFXAAOn();
   this->RenderWidget->setMinimumSize(320, 240);
   this->Renderer->SetBackground(1.0, 1.0, 1.0);
   this->Window->AddRenderer(this->Renderer);

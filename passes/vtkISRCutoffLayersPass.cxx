@@ -5,6 +5,7 @@
 #include "vtkISRPassUtilities.h"
 
 #include "vtkActor.h"
+#include "vtkCommand.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -13,6 +14,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -23,6 +25,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -30,16 +33,18 @@ namespace
 {
 constexpr int MaximumSlots = 32; // actors with a cutoff, plus slot 0: no cutoff, always shown
 
-// Polydata actors, but for mappers that write gl_FragDepth themselves (imposters: their peel
-// test would compare the wrong depth) and composite data (whose blocks' changes the key does not
-// see): those are drawn after the composite like any prop that is not peeled.
+// Opaque polydata actors, but for imposter mappers, composite data (whose blocks' changes the
+// key does not see), actors forced opaque with an opacity below one (the ordinary frame blends
+// them) and mappers observed at UpdateShaderEvent (their observers may set any uniform, which
+// the key cannot see): those are drawn after the composite like any prop that is not peeled.
 bool IsPeelable(vtkProp* prop)
 {
   auto* actor = vtkActor::SafeDownCast(prop);
   vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
   return mapper && mapper->IsA("vtkOpenGLPolyDataMapper") && !mapper->IsA("vtkOpenGLSphereMapper") &&
          !mapper->IsA("vtkOpenGLStickMapper") && !mapper->IsA("vtkOpenGLPointGaussianMapper") &&
-         vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0)) && prop->HasOpaqueGeometry();
+         vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0)) && prop->HasOpaqueGeometry() &&
+         actor->GetProperty()->GetOpacity() >= 1.0 && !mapper->HasObserver(vtkCommand::UpdateShaderEvent);
 }
 
 const char* PeelDeclarations = R"(//VTK::DepthPeeling::Dec
@@ -47,16 +52,22 @@ uniform sampler2D isrPeelDepth;
 uniform sampler2D isrPeelEnd;
 uniform int isrPeelFirst;
 uniform float isrLayerSlot;
+uniform float isrDrawOrder;
 )";
 
-// The depth buffer of the layer in front: its fragment, and every fragment in front of it, was
-// captured already (where it holds none, the cleared 1.0 peels away all). Behind a fragment
-// without a cutoff nothing can ever show: the pixel's layers end there (and stay empty after).
+// Layers follow fragments in the order the ordinary frame's depth test ranks them: nearer
+// first, and at equal depth the later drawn actor first (GL_LEQUAL keeps the last). The layer in
+// front's fragment, and every fragment before it, was captured already (where it holds none, the
+// cleared depth 1.0 peels away all). Behind a fragment without a cutoff nothing can ever show:
+// the pixel's layers end there (and stay empty after). Fragments of one actor at one depth are
+// peeled together.
 const char* PeelTest = R"(//VTK::DepthPeeling::PreColor
   if (isrPeelFirst == 0)
   {
     ivec2 isrPixel = ivec2(gl_FragCoord.xy);
-    if (gl_FragCoord.z <= texelFetch(isrPeelDepth, isrPixel, 0).r || texelFetch(isrPeelEnd, isrPixel, 0).r > 0.5)
+    float isrFrontDepth = texelFetch(isrPeelDepth, isrPixel, 0).r;
+    vec4 isrFront = texelFetch(isrPeelEnd, isrPixel, 0);
+    if (isrFront.r > 0.5 || ISR_DEPTH < isrFrontDepth || (ISR_DEPTH == isrFrontDepth && isrDrawOrder >= isrFront.g))
     {
       discard;
     }
@@ -69,9 +80,9 @@ const char* PeelTest = R"(//VTK::DepthPeeling::PreColor
 const char* PeelOutput = R"(//VTK::Coincident::Impl
   {
     vec3 isrRGB = floor(clamp(gl_FragData[0].rgb, 0.0, 1.0) * 255.0 + 0.5);
-    gl_FragData[1] = vec4(ISR_VALUE, isrLayerSlot, gl_FragCoord.z,
+    gl_FragData[1] = vec4(ISR_VALUE, isrLayerSlot, ISR_DEPTH,
       isrRGB.r * 65536.0 + isrRGB.g * 256.0 + isrRGB.b + 1.0);
-    gl_FragData[2] = vec4(isrLayerSlot == 0.0 ? 1.0 : 0.0);
+    gl_FragData[2] = vec4(isrLayerSlot == 0.0 ? 1.0 : 0.0, isrDrawOrder, 0.0, 1.0);
   }
 )";
 
@@ -112,7 +123,7 @@ struct vtkISRCutoffLayersPass::Internals
   int StackSize[3] = { 0, 0, 0 };
   vtkISRPassUtilities::Texture Color;    ///< VTK's colour output, not kept
   vtkISRPassUtilities::Texture Depth[2]; ///< this layer's and the one in front's
-  vtkISRPassUtilities::Texture End[2];   ///< likewise: 1 where the fragment has no cutoff
+  vtkISRPassUtilities::Texture End[2];   ///< likewise: (1 if no cutoff, draw order)
   vtkNew<vtkOpenGLFramebufferObject> FrameBuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   unsigned int Query = 0;
@@ -132,6 +143,7 @@ struct vtkISRCutoffLayersPass::Internals
   bool Capturing = false;
   vtkTextureObject* PeelDepth = nullptr; ///< the layer in front's depth; null for the first
   vtkTextureObject* PeelEnd = nullptr;
+  bool PeelFirst = true;
   int NextLayer = 0; ///< of a capture spanning frames; 0: none under way
   int CaptureMaximum = 0;
 
@@ -164,6 +176,10 @@ struct vtkISRCutoffLayersPass::Internals
     this->Low.assign(1, 0.0f);
     this->High.assign(1, 0.0f);
     this->Key.clear();
+    // Image-based lighting reads state the key does not follow (environment orientation and
+    // image, spherical harmonics).
+    if (s->GetRenderer()->GetUseImageBasedLighting())
+      return false;
     vtkISRFrameKey::AppendView(this->Key, s->GetRenderer(), viewport);
     for (int i = 0; i < s->GetPropArrayCount(); ++i)
     {
@@ -175,20 +191,31 @@ struct vtkISRCutoffLayersPass::Internals
       }
       auto* actor = static_cast<vtkActor*>(prop);
       this->Peeled.push_back(prop);
+      // Created now, not by the capture's PreRender: it would modify the actor, and the key.
+      if (!actor->GetPropertyKeys())
+        actor->SetPropertyKeys(vtkSmartPointer<vtkInformation>::New());
       vtkISRFrameKey::AppendActor(this->Key, actor, { "isrCutoffLow", "isrCutoffHigh" });
       float low, high;
-      if (!vtkISRColorMapping::GetCutoff(actor, low, high))
-      {
-        this->Slots.push_back(0);
-        continue;
-      }
-      if (static_cast<int>(this->Low.size()) == MaximumSlots)
+      const bool cut = vtkISRColorMapping::GetCutoff(actor, low, high);
+      if (cut && static_cast<int>(this->Low.size()) == MaximumSlots)
         return false;
-      this->Slots.push_back(static_cast<int>(this->Low.size()));
-      this->Low.push_back(low);
-      this->High.push_back(high);
+      this->Slots.push_back(cut ? static_cast<int>(this->Low.size()) : 0);
+      this->Key.push_back(static_cast<std::uint64_t>(this->Slots.back())); // baked into the layers
+      if (cut)
+      {
+        this->Low.push_back(low);
+        this->High.push_back(high);
+      }
     }
     return !this->Peeled.empty();
+  }
+
+  /// Forgets the layers (not their storage).
+  void Reset()
+  {
+    this->Valid = this->Incomplete = false;
+    this->NextLayer = 0;
+    this->LastKey.clear();
   }
 
   void Release(vtkWindow* window)
@@ -209,9 +236,7 @@ struct vtkISRCutoffLayersPass::Internals
       glDeleteQueries(1, &this->Query);
       this->Query = 0;
     }
-    this->Valid = false;
-    this->NextLayer = 0;
-    this->LastKey.clear();
+    this->Reset();
   }
 };
 
@@ -256,25 +281,25 @@ void vtkISRCutoffLayersPass::Render(const vtkRenderState* s)
   Internals& in = *this->Internal;
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
-  int viewport[4];
+  int viewport[4], samples = 0;
   window->GetState()->vtkglGetIntegerv(GL_VIEWPORT, viewport);
-  if (renderer->GetSelector() || !in.Describe(s, viewport))
+  window->GetState()->vtkglGetIntegerv(GL_SAMPLES, &samples);
+  // Layers hold one sample a pixel and 8-bit colours as a linear framebuffer stores them: a
+  // multisampled or sRGB target would show composited frames unlike the others.
+  if (renderer->GetSelector() || samples > 0 || window->GetUseSRGBColorSpace() || !in.Describe(s, viewport))
   {
-    in.Valid = false;
-    in.NextLayer = 0;
-    in.LastKey.clear();
+    in.Reset();
     this->RenderDelegateDirectly(s);
     return;
   }
   const bool cutoffsMoved = in.Low != in.LastLow || in.High != in.LastHigh;
   in.LastLow = in.Low;
   in.LastHigh = in.High;
-  if (in.Key != in.LastKey)
+  if (in.Key != in.LastKey || (in.Valid && !in.Stack->GetHandle()))
   {
     // Something besides a cutoff changed: layers of the old scene would show a wrong picture.
+    in.Reset();
     in.LastKey = in.Key;
-    in.Valid = in.Incomplete = false;
-    in.NextLayer = 0;
     this->RenderDelegateDirectly(s);
     return;
   }
@@ -289,10 +314,17 @@ void vtkISRCutoffLayersPass::Render(const vtkRenderState* s)
     if (in.NextLayer == 0)
       ++this->Captures;
     const CaptureState state = this->Capture(s, viewport);
-    // Rendering passes on props modifies them (their keys): the scene the layers hold is the one
-    // after the capture.
+    // The props' renders may have brought something up to date (a texture's pipeline): then the
+    // layers mix two scenes, and the capture starts again.
+    const vtkISRFrameKey::Key before = in.Key;
     in.Describe(s, viewport);
-    in.LastKey = in.Key;
+    if (in.Key != before)
+    {
+      in.Reset();
+      in.LastKey = in.Key;
+      this->RenderDelegateDirectly(s);
+      return;
+    }
     in.Valid = state == CaptureState::Complete;
     in.Incomplete = state == CaptureState::Incomplete;
     if (!in.Valid)
@@ -334,8 +366,8 @@ vtkISRCutoffLayersPass::CaptureState vtkISRCutoffLayersPass::Capture(
   in.Color.Ensure(window, width, height, vtkISRPassUtilities::Texture::RGBA8);
   in.Depth[0].Ensure(window, width, height, vtkISRPassUtilities::Texture::Depth32F);
   in.Depth[1].Ensure(window, width, height, vtkISRPassUtilities::Texture::Depth32F);
-  in.End[0].Ensure(window, width, height, vtkISRPassUtilities::Texture::R8);
-  in.End[1].Ensure(window, width, height, vtkISRPassUtilities::Texture::R8);
+  in.End[0].Ensure(window, width, height, vtkISRPassUtilities::Texture::RGBA32F);
+  in.End[1].Ensure(window, width, height, vtkISRPassUtilities::Texture::RGBA32F);
   if (!in.Query)
     glGenQueries(1, &in.Query);
 
@@ -368,6 +400,9 @@ vtkISRCutoffLayersPass::CaptureState vtkISRCutoffLayersPass::Capture(
     in.FrameBuffer->AddDepthAttachment(in.Depth[k % 2].Get());
     in.FrameBuffer->ActivateDrawBuffers(3);
     in.FrameBuffer->StartNonOrtho(width, height);
+    // The renderer's viewport may not start at the window's corner; the layers do.
+    state->vtkglViewport(0, 0, width, height);
+    state->vtkglScissor(0, 0, width, height);
     state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     state->vtkglClearColor(0.0, 0.0, 0.0, 0.0); // packed colour 0: no fragment
     state->vtkglDepthMask(GL_TRUE);
@@ -375,23 +410,20 @@ vtkISRCutoffLayersPass::CaptureState vtkISRCutoffLayersPass::Capture(
     state->vtkglClear(k < maximum ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT);
     if (k == maximum)
       state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    in.PeelDepth = k > 0 ? in.Depth[(k + 1) % 2].Get() : nullptr;
-    in.PeelEnd = k > 0 ? in.End[(k + 1) % 2].Get() : nullptr;
-    if (in.PeelDepth)
-    {
-      in.PeelDepth->Activate();
-      in.PeelEnd->Activate();
-    }
+    // The first layer binds them too (not read): a sampler left on another unit could alias a
+    // texture of another type.
+    in.PeelFirst = k == 0;
+    in.PeelDepth = in.Depth[(k + 1) % 2].Get();
+    in.PeelEnd = in.End[(k + 1) % 2].Get();
+    in.PeelDepth->Activate();
+    in.PeelEnd->Activate();
     glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
     this->DelegatePass->Render(&peel);
     glEndQuery(GL_ANY_SAMPLES_PASSED);
     GLuint anySample = 0;
     glGetQueryObjectuiv(in.Query, GL_QUERY_RESULT, &anySample);
-    if (in.PeelDepth)
-    {
-      in.PeelDepth->Deactivate();
-      in.PeelEnd->Deactivate();
-    }
+    in.PeelDepth->Deactivate();
+    in.PeelEnd->Deactivate();
     if (!anySample)
     {
       result = CaptureState::Complete;
@@ -468,6 +500,19 @@ bool vtkISRCutoffLayersPass::PreReplaceShaderValues(
   return true;
 }
 
+bool vtkISRCutoffLayersPass::PostReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper*, vtkProp*)
+{
+  // A shader that writes its own depth (VTK's coincident-topology shift, points as spheres,
+  // lines as tubes) is depth-tested with it: the peel compares and stores that depth.
+  // (An assignment: the template names gl_FragDepth in a comment.)
+  static const std::regex writesDepth("gl_FragDepth\\s*=[^=]");
+  const bool ownDepth = std::regex_search(fragmentShader, writesDepth);
+  vtkShaderProgram::Substitute(
+    fragmentShader, "ISR_DEPTH", ownDepth ? "gl_FragDepth" : "gl_FragCoord.z", true);
+  return true;
+}
+
 bool vtkISRCutoffLayersPass::SetShaderParameters(
   vtkShaderProgram* program, vtkAbstractMapper*, vtkProp* prop, vtkOpenGLVertexArrayObject*)
 {
@@ -475,14 +520,12 @@ bool vtkISRCutoffLayersPass::SetShaderParameters(
   if (!in.Capturing)
     return true;
   const auto found = std::find(in.Peeled.begin(), in.Peeled.end(), prop);
-  const int slot = found == in.Peeled.end() ? 0 : in.Slots[found - in.Peeled.begin()];
-  program->SetUniformf("isrLayerSlot", static_cast<float>(slot));
-  program->SetUniformi("isrPeelFirst", in.PeelDepth ? 0 : 1);
-  if (in.PeelDepth)
-  {
-    program->SetUniformi("isrPeelDepth", in.PeelDepth->GetTextureUnit());
-    program->SetUniformi("isrPeelEnd", in.PeelEnd->GetTextureUnit());
-  }
+  const auto order = found - in.Peeled.begin(); // the opaque pass draws them in this order
+  program->SetUniformf("isrLayerSlot", static_cast<float>(found == in.Peeled.end() ? 0 : in.Slots[order]));
+  program->SetUniformf("isrDrawOrder", static_cast<float>(order));
+  program->SetUniformi("isrPeelFirst", in.PeelFirst ? 1 : 0);
+  program->SetUniformi("isrPeelDepth", in.PeelDepth->GetTextureUnit());
+  program->SetUniformi("isrPeelEnd", in.PeelEnd->GetTextureUnit());
   // Every fragment is captured: the composite applies the cutoff.
   if (program->IsUniformUsed("isrCutoffLow"))
   {

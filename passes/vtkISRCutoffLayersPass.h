@@ -14,18 +14,30 @@
  * first layer whose value passes its cutoff (the same float comparison the discard makes) gives
  * the colour and the depth (translucent and overlay passes after it depth-test as usual).
  *
- * When: the layers are captured at the first frame in which only cutoffs changed since the last
- * frame (a scene key covers the camera, lights, viewport, props, their mappers, inputs,
- * properties, textures and custom uniforms, except the cutoff uniforms), and used until the key
- * changes. Frames that change anything else render through the delegate as without this pass,
- * so camera moves and time steps cost what they cost before. Capturing draws the scene once per
- * layer plus once to find the scene has no more layers (an occlusion query); when a pixel has
- * more than MaximumLayers fragments, or the scene holds what cannot be peeled (translucent
- * geometry, props that are not polydata actors, hardware selection), the delegate renders.
+ * Order: layers rank fragments as the ordinary frame's depth test does (GL_LEQUAL): nearer
+ * first, and at equal depth the later drawn actor first, so coincident surfaces of different
+ * actors show as without the pass. The depth compared and stored is the one the shader writes
+ * when it writes one (VTK's coincident-topology offsets). A pixel's layers end at its first
+ * fragment without a cutoff: nothing behind it can show.
  *
- * Limits: fragments at exactly the depth of a fragment of the layer in front are peeled away
- * with it (coincident surfaces). Meant for the opaque slot of vtkISRRenderSteps without the SSAO
- * and shadow-cube passes, whose G-buffers need the props' own draws.
+ * When: the capture starts at the first frame in which only cutoffs changed since the last frame
+ * (vtkISRFrameKey covers the camera, lights, viewport, the props, their mappers, inputs,
+ * properties, textures and custom uniforms, except the cutoff uniforms), and draws
+ * LayersPerFrame layers a frame on top of the ordinary frame, plus a last one that finds no
+ * more (an occlusion query); from then on frames are composited until the key changes. Frames
+ * that change anything else render through the delegate as without this pass, so camera moves
+ * and time steps cost what they cost before. Props the layers cannot hold (2D actors, imposter
+ * mappers, composite data, translucent actors) are drawn after the composite as usual, depth-
+ * tested against it. The delegate renders the whole frame when a pixel needs more than
+ * MaximumLayers layers, during hardware selection, into multisampled or sRGB framebuffers
+ * (composited frames would look unlike the others), with image-based lighting, or with more
+ * than 31 actors with cutoffs.
+ *
+ * Limits and costs: fragments of one actor at exactly one depth are peeled together (a mesh
+ * overlapping itself). Memory: 16 bytes a pixel and layer plus 44 a pixel, allocated at the
+ * first capture (159 MB for 8 layers at 1280x720). Meant for the opaque slot of
+ * vtkISRRenderSteps without the SSAO and shadow-cube passes, whose G-buffers need the props' own
+ * draws.
  */
 #ifndef vtkISRCutoffLayersPass_h
 #define vtkISRCutoffLayersPass_h
@@ -67,6 +79,8 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
   bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
   bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     vtkOpenGLVertexArrayObject* vao) override;

@@ -6,6 +6,8 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMapper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPolyData.h"
@@ -14,6 +16,7 @@
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProperty.h"
 #include "vtkTexture.h"
+#include "vtkTransform.h"
 #include "vtkUniforms.h"
 
 #include <algorithm>
@@ -25,6 +28,23 @@ namespace
 std::uint64_t Identity(const void* object)
 {
   return reinterpret_cast<std::uintptr_t>(object);
+}
+
+std::uint64_t Bits(double value)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+// A texture fed by a pipeline is brought up to date by its own render, which a composited frame
+// does not run: it is updated here.
+void AppendTexture(vtkISRFrameKey::Key& key, std::size_t name, vtkTexture* texture)
+{
+  if (texture->GetNumberOfInputConnections(0) > 0)
+    texture->Update();
+  vtkDataObject* image = texture->GetInputDataObject(0, 0);
+  key.insert(key.end(), { name, Identity(texture), texture->GetMTime(), image ? image->GetMTime() : 0 });
 }
 
 void AppendUniforms(vtkISRFrameKey::Key& key, vtkUniforms* uniforms, const std::vector<std::string>& ignored)
@@ -63,6 +83,24 @@ void vtkISRFrameKey::AppendView(Key& key, vtkRenderer* renderer, const int viewp
                           static_cast<std::uint64_t>(renderer->GetUseImageBasedLighting()),
                           Identity(renderer->GetEnvironmentTexture()), Identity(camera), camera->GetMTime(),
                           renderer->GetLights()->GetMTime() });
+  // The window's context (layers of a context that was replaced are gone) and VTK's global
+  // coincident-topology settings (static: they modify no object).
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  double polygon[2], line[2], point;
+  vtkMapper::GetResolveCoincidentTopologyPolygonOffsetParameters(polygon[0], polygon[1]);
+  vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(line[0], line[1]);
+  vtkMapper::GetResolveCoincidentTopologyPointOffsetParameter(point);
+  key.insert(
+    key.end(), { Identity(window), window ? window->GetContextCreationTime() : 0,
+                 static_cast<std::uint64_t>(vtkMapper::GetResolveCoincidentTopology()), Bits(polygon[0]),
+                 Bits(polygon[1]), Bits(line[0]), Bits(line[1]), Bits(point),
+                 Bits(vtkMapper::GetResolveCoincidentTopologyZShift()),
+                 static_cast<std::uint64_t>(vtkMapper::GetResolveCoincidentTopologyPolygonOffsetFaces()) });
+  if (auto* opengl = vtkOpenGLRenderer::SafeDownCast(renderer))
+  {
+    vtkTransform* transform = opengl->GetUserLightTransform();
+    key.insert(key.end(), { Identity(transform), transform ? transform->GetMTime() : 0 });
+  }
   vtkCollectionSimpleIterator it;
   vtkLightCollection* lights = renderer->GetLights();
   lights->InitTraversal(it);
@@ -90,11 +128,10 @@ void vtkISRFrameKey::AppendActor(
       key.insert(key.end(), { Identity(plane), plane->GetMTime() });
   }
   AppendUniforms(key, shaders->GetVertexCustomUniforms(), {});
+  AppendUniforms(key, shaders->GetGeometryCustomUniforms(), {});
   AppendUniforms(key, shaders->GetFragmentCustomUniforms(), ignoredFragmentUniforms);
+  if (vtkTexture* texture = actor->GetTexture())
+    AppendTexture(key, 0, texture);
   for (const auto& named : actor->GetProperty()->GetAllTextures())
-  {
-    vtkDataObject* image = named.second->GetInputDataObject(0, 0);
-    key.insert(key.end(), { std::hash<std::string>()(named.first), Identity(named.second),
-                            named.second->GetMTime(), image ? image->GetMTime() : 0 });
-  }
+    AppendTexture(key, std::hash<std::string>()(named.first), named.second);
 }

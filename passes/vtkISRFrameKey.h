@@ -24,13 +24,15 @@ namespace vtkISRFrameKey
 {
 using Key = std::vector<std::uint64_t>;
 
-/// The viewport, the active camera, the lights and the renderer's lighting settings.
+/// The viewport, the window's context, the active camera, the lights (and the user light
+/// transform), the renderer's lighting settings and VTK's global coincident-topology settings.
 VTKISRPASSES_EXPORT void AppendView(Key& key, vtkRenderer* renderer, const int viewport[4]);
 
 /**
  * The actor, its property and textures, its shader property (replacements and custom uniforms
  * but `ignoredFragmentUniforms`), its mapper with its lookup table and clipping planes, and its
- * polydata input, which is first brought up to date as the actor's render would.
+ * polydata input; the input and textures fed by pipelines are first brought up to date, as the
+ * actor's render would.
  */
 VTKISRPASSES_EXPORT void AppendActor(
   Key& key, vtkActor* actor, const std::vector<std::string>& ignoredFragmentUniforms);

@@ -217,3 +217,132 @@ TEST(CutoffLayers, MoreFragmentsThanLayersRenderThroughTheDelegate)
   EXPECT_GT(MaterialPixels(view.Render({ 2.0, 3.0, 2.0, 3.0 })), Width * Height * 9 / 10);
   EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
 }
+
+TEST(CutoffLayers, LaterPassesAndOffsetViewportsSeeTheCompositedDepth)
+{
+  LayeredView view;
+  view.Layers->SetLayersPerFrame(8);
+  // A translucent plane between the two mapped ones shows only where the front one is cut off:
+  // the translucent pass depth-tests against the depth the composite writes.
+  vtkActor* veil = view.Frame.Add(isrRenderTest::MakeWaves(-0.025), 0.1, 0.2, 0.9);
+  veil->GetProperty()->SetOpacity(0.5);
+  // The renderer does not start at the window's corner.
+  view.Frame.Renderer->SetViewport(0.2, 0.25, 1.0, 1.0);
+  view.Render({ 0.0, 0.3, 0.0, 0.3 });
+  for (const Cutoffs& c : { Cutoffs{ 0.0, 0.4, 0.0, 0.3 }, Cutoffs{ 0.0, 0.6, 0.2, 0.5 },
+         Cutoffs{ 0.3, 0.9, 0.7, 2.0 }, Cutoffs{ 2.0, 3.0, 0.0, 2.0 } })
+  {
+    const auto layered = view.Render(c);
+    EXPECT_TRUE(view.Layers->GetLastFrameComposited());
+    EXPECT_LE(WorstDifference(layered, view.Reference()), 1)
+      << c[0] << ".." << c[1] << ", " << c[2] << ".." << c[3];
+  }
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
+TEST(CutoffLayers, PeelsByTheDepthItsShadersWrite)
+{
+  // Coincident-topology offsets make VTK's shaders write gl_FragDepth; a large one on the middle
+  // plane puts it in front of the front plane (the depth test uses it, gl_FragCoord does not).
+  vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+  {
+    LayeredView view;
+    view.Layers->SetLayersPerFrame(8);
+    view.MiddleMapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(0.0, -20000.0);
+    view.Render({ 0.0, 0.3, 0.0, 0.3 });
+    for (const Cutoffs& c :
+      { Cutoffs{ 0.0, 0.4, 0.0, 0.35 }, Cutoffs{ 0.0, 0.6, 0.2, 0.5 }, Cutoffs{ 0.3, 0.9, 0.7, 2.0 } })
+    {
+      const auto layered = view.Render(c);
+      EXPECT_TRUE(view.Layers->GetLastFrameComposited());
+      EXPECT_LE(WorstDifference(layered, view.Reference()), 1)
+        << c[0] << ".." << c[1] << ", " << c[2] << ".." << c[3];
+    }
+    EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+  }
+  vtkMapper::SetResolveCoincidentTopologyToDefault();
+}
+
+TEST(CutoffLayers, ChangesDuringACaptureStartItAgain)
+{
+  LayeredView view;
+  view.Render({ 0.0, 0.3, 0.0, 0.3 });
+  view.Render({ 0.0, 0.4, 0.0, 0.3 }); // the capture's first layer
+  EXPECT_EQ(view.Layers->GetCaptures(), 1);
+  vtkISRColorMapping::SetRange(view.MiddleActor, 0.0, 0.6); // mid-capture
+  EXPECT_LE(WorstDifference(view.Render({ 0.0, 0.4, 0.0, 0.3 }), view.Reference()), 1);
+  EXPECT_FALSE(view.Layers->GetLastFrameComposited());
+  // A new capture of the new scene: four frames (three layers and the empty fourth).
+  for (int frame = 0; frame < 4; ++frame)
+  {
+    const Cutoffs c = { 0.0, 0.45 + 0.05 * frame, 0.0, 0.3 };
+    const auto pixels = view.Render(c);
+    EXPECT_EQ(view.Layers->GetLastFrameComposited(), frame == 3) << "frame " << frame;
+    EXPECT_LE(WorstDifference(pixels, view.Reference()), 1) << "frame " << frame;
+  }
+  EXPECT_EQ(view.Layers->GetCaptures(), 2);
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
+TEST(CutoffLayers, MultisampledFramesRenderThroughTheDelegate)
+{
+  LayeredView view;
+  view.Frame.Window->SetMultiSamples(4);
+  view.Render({ 0.0, 0.3, 0.0, 0.3 });
+  for (const Cutoffs& c : { Cutoffs{ 0.0, 0.4, 0.0, 0.3 }, Cutoffs{ 0.0, 0.6, 0.2, 0.5 } })
+  {
+    view.Render(c);
+    EXPECT_FALSE(view.Layers->GetLastFrameComposited());
+  }
+  EXPECT_EQ(view.Layers->GetCaptures(), 0);
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
+TEST(CutoffLayers, CoincidentSurfacesShowAsWithoutThePass)
+{
+  // A plane in its material colour, then a colour-mapped plane at the same depth, over a third
+  // behind them. The ordinary frame's depth test (GL_LEQUAL) shows the later one where it is not
+  // cut off and the earlier one where it is; the layers must keep both.
+  isrRenderTest::Scene frame(Width, Height);
+  frame.Add(isrRenderTest::MakeWaves(0.0), 0.9, 0.5, 0.1);
+  vtkNew<vtkISRCutoffMapper> mapper;
+  mapper->SetInputData(isrRenderTest::MakeWaves(0.0, 1.0));
+  vtkNew<vtkActor> mapped;
+  mapped->SetMapper(mapper);
+  frame.Renderer->AddActor(mapped);
+  frame.Add(isrRenderTest::MakeWaves(-0.1), 0.1, 0.9, 0.1);
+  const vtkISRColorMaps::Registry registry;
+  vtkISRColorMapping::Settings settings;
+  settings.Attribute = "value";
+  settings.ColorMap = *registry.FindColorMap("viridis");
+  settings.Scale = *registry.FindScale("linear");
+  settings.Range = { { 0.0, 1.2 } };
+  vtkISRColorMapping::Apply(mapped, settings);
+  vtkCamera* camera = frame.Renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(0.5, 0.125, 0);
+  camera->SetPosition(0.5, 0.125, 1);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(0.125);
+  frame.Renderer->ResetCameraClippingRange();
+  vtkNew<vtkISRCutoffLayersPass> layers;
+  layers->SetLayersPerFrame(8);
+  vtkSmartPointer<vtkRenderStepsPass> layered = vtkISRRenderSteps::Make(layers);
+  vtkNew<vtkRenderStepsPass> plain;
+  frame.Renderer->SetPass(layered);
+  vtkISRColorMapping::SetCutoff(mapped, 0.0, 0.3);
+  frame.Pixels();
+  for (const double high : { 0.4, 0.6, 0.8 })
+  {
+    vtkISRColorMapping::SetCutoff(mapped, 0.0, high);
+    const auto composited = frame.Pixels();
+    EXPECT_TRUE(layers->GetLastFrameComposited());
+    frame.Renderer->SetPass(plain);
+    const auto reference = frame.Pixels();
+    frame.Renderer->SetPass(layered);
+    EXPECT_LE(WorstDifference(composited, reference), 1) << "cutoff 0.." << high;
+    // Where the mapped plane is cut off the first plane shows, not the one behind.
+    EXPECT_GT(MaterialPixels(reference), Width * Height / 20) << "cutoff 0.." << high;
+  }
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}

@@ -28,6 +28,7 @@
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkThreshold.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <chrono>
@@ -39,6 +40,14 @@ namespace
 double Ms(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<unsigned char> Pixels(vtkRenderWindow* window)
+{
+  vtkNew<vtkUnsignedCharArray> rgb;
+  const int* size = window->GetSize();
+  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, rgb);
+  return std::vector<unsigned char>(rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
 }
 
 double Median(std::vector<double> values)
@@ -138,7 +147,7 @@ int isrBenchCutoff(const isrBenchContext& context)
   struct Result
   {
     double Ms[3], CaptureMs, CaptureMaxMs, DrawnFraction, ComposedFraction, ThresholdMs;
-    int Layers, CaptureFrames;
+    int Layers, CaptureFrames, CompositeDifference;
   };
   std::vector<Result> results(std::size(sweeps));
   for (std::size_t k = 0; k < std::size(sweeps); ++k)
@@ -185,6 +194,18 @@ int isrBenchCutoff(const isrBenchContext& context)
         composed += layers->GetLastFrameComposited() ? 1 : 0;
       }
       results[k].Ms[mode] = Median(times);
+      if (mode == Layers)
+      {
+        // The last composited frame against the same cutoff drawn without the layers.
+        const std::vector<unsigned char> composited = Pixels(window);
+        renderer->SetPass(plainSteps);
+        window->Render();
+        const std::vector<unsigned char> drawn = Pixels(window);
+        int worst = 0;
+        for (std::size_t i = 0; i < drawn.size(); ++i)
+          worst = std::max(worst, std::abs(composited[i] - drawn[i]));
+        results[k].CompositeDifference = worst;
+      }
       if (mode == CulledOnly)
         results[k].DrawnFraction =
           drawn / static_cast<double>(times.size()) / static_cast<double>(lumen->GetNumberOfPolys());
@@ -245,6 +266,7 @@ int isrBenchCutoff(const isrBenchContext& context)
     context.Report(suite, "capture_frame_ms" + suffix, r.CaptureMs, "ms");
     context.Report(suite, "capture_frame_ms_max" + suffix, r.CaptureMaxMs, "ms");
     context.Report(suite, "composited_fraction" + suffix, r.ComposedFraction, "");
+    context.Report(suite, "composite_max_difference" + suffix, r.CompositeDifference, "1/255");
     context.Report(suite, "cutoff_ms_culled_only" + suffix, r.Ms[CulledOnly], "ms");
     context.Report(suite, "cutoff_ms_discard_only" + suffix, r.Ms[DiscardOnly], "ms");
     context.Report(suite, "drawn_triangles_fraction" + suffix, r.DrawnFraction, "");

@@ -34,6 +34,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarBarActor.h"
 #include "vtkTextProperty.h"
@@ -299,8 +300,15 @@ struct vtkISRSceneView::Internals
     if (!this->PassesDirty)
       return;
     // The layers hold what the props draw, not the G-buffers of SSAO and the shadow cube.
+    const bool layers = this->UseCutoffLayers && !this->UseSSAO && !this->UseShadowCube;
+    if (vtkRenderWindow* window = layers ? nullptr : this->Renderer->GetRenderWindow())
+    {
+      // Its layers take 16 bytes a pixel and layer (in the window's context).
+      window->MakeCurrent();
+      this->CutoffLayers->ReleaseGraphicsResources(window);
+    }
     if (!this->UseSSAO && !this->UseShadowCube)
-      this->Renderer->SetPass(this->UseCutoffLayers ? vtkISRRenderSteps::Make(this->CutoffLayers) : nullptr);
+      this->Renderer->SetPass(layers ? vtkISRRenderSteps::Make(this->CutoffLayers) : nullptr);
     else
       this->Renderer->SetPass(vtkISRRenderSteps::Make(
         this->UseShadowCube ? this->ShadowCube.Get() : nullptr, this->UseSSAO ? this->SSAO.Get() : nullptr));
