@@ -43,12 +43,6 @@ struct LayeredView
 
   LayeredView()
   {
-    const vtkISRColorMaps::Registry registry;
-    vtkISRColorMapping::Settings settings;
-    settings.Attribute = "value";
-    settings.ColorMap = *registry.FindColorMap("viridis");
-    settings.Scale = *registry.FindScale("linear");
-    settings.Range = { { 0.0, 1.2 } };
     const std::pair<vtkISRCutoffMapper*, vtkActor*> mapped[] = { { this->FrontMapper, this->FrontActor },
       { this->MiddleMapper, this->MiddleActor } };
     this->FrontMapper->SetInputData(this->Front);
@@ -58,7 +52,7 @@ struct LayeredView
       mapper->SetBuildAfterDraws(1); // culled from the first draw: the capture must draw all
       actor->SetMapper(mapper);
       this->Frame.Renderer->AddActor(actor);
-      vtkISRColorMapping::Apply(actor, settings);
+      isrRenderTest::MapValues(actor, 0.0, 1.2);
     }
     // Through a pipeline: a change upstream reaches the mapper only when something updates it.
     this->BackShift->SetInputData(isrRenderTest::MakeWaves(-0.1));
@@ -73,13 +67,7 @@ struct LayeredView
     this->Label->GetTextProperty()->SetColor(0, 0, 0);
     this->Label->SetDisplayPosition(10, 10);
     this->Frame.Renderer->AddActor2D(this->Label);
-    vtkCamera* camera = this->Frame.Renderer->GetActiveCamera();
-    camera->ParallelProjectionOn();
-    camera->SetFocalPoint(0.5, 0.125, 0);
-    camera->SetPosition(0.5, 0.125, 1);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetParallelScale(0.125);
-    this->Frame.Renderer->ResetCameraClippingRange();
+    isrRenderTest::LookAtWaves(this->Frame.Renderer);
     this->Frame.Renderer->SetBackground(1, 0, 1);
     this->Frame.Renderer->SetPass(this->Layered);
   }
@@ -311,20 +299,8 @@ TEST(CutoffLayers, CoincidentSurfacesShowAsWithoutThePass)
   mapped->SetMapper(mapper);
   frame.Renderer->AddActor(mapped);
   frame.Add(isrRenderTest::MakeWaves(-0.1), 0.1, 0.9, 0.1);
-  const vtkISRColorMaps::Registry registry;
-  vtkISRColorMapping::Settings settings;
-  settings.Attribute = "value";
-  settings.ColorMap = *registry.FindColorMap("viridis");
-  settings.Scale = *registry.FindScale("linear");
-  settings.Range = { { 0.0, 1.2 } };
-  vtkISRColorMapping::Apply(mapped, settings);
-  vtkCamera* camera = frame.Renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  camera->SetFocalPoint(0.5, 0.125, 0);
-  camera->SetPosition(0.5, 0.125, 1);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelScale(0.125);
-  frame.Renderer->ResetCameraClippingRange();
+  isrRenderTest::MapValues(mapped, 0.0, 1.2);
+  isrRenderTest::LookAtWaves(frame.Renderer);
   vtkNew<vtkISRCutoffLayersPass> layers;
   layers->SetLayersPerFrame(8);
   vtkSmartPointer<vtkRenderStepsPass> layered = vtkISRRenderSteps::Make(layers);

@@ -37,20 +37,8 @@ struct View
     this->Frame.Renderer->AddActor(this->Actor);
     if (ssao)
       this->Frame.Renderer->SetPass(vtkISRRenderSteps::Make(this->SSAO));
-    const vtkISRColorMaps::Registry registry;
-    vtkISRColorMapping::Settings settings;
-    settings.Attribute = "value";
-    settings.ColorMap = *registry.FindColorMap("viridis");
-    settings.Scale = *registry.FindScale("linear");
-    settings.Range = { { 0.0, 1.2 } };
-    vtkISRColorMapping::Apply(this->Actor, settings);
-    vtkCamera* camera = this->Frame.Renderer->GetActiveCamera();
-    camera->ParallelProjectionOn();
-    camera->SetFocalPoint(0.5, 0.125, 0);
-    camera->SetPosition(0.5, 0.125, 1);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetParallelScale(0.125);
-    this->Frame.Renderer->ResetCameraClippingRange();
+    isrRenderTest::MapValues(this->Actor, 0.0, 1.2);
+    isrRenderTest::LookAtWaves(this->Frame.Renderer);
     this->Frame.Renderer->SetBackground(1, 0, 1);
   }
 

@@ -5,6 +5,8 @@
 #ifndef isrRenderTestUtilities_h
 #define isrRenderTestUtilities_h
 
+#include "vtkISRColorMapping.h"
+#include "vtkISRColorMaps.h"
 #include "vtkISRDemoScene.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneReader.h"
@@ -126,6 +128,30 @@ inline vtkSmartPointer<vtkPolyData> MakeWaves(double z = 0.0, double phase = 0.0
   }
   data->SetPolys(triangles);
   return data;
+}
+
+/// Colour-maps the point array "value" of `actor` (viridis, linear scale over [low, high]).
+inline void MapValues(vtkActor* actor, double low, double high)
+{
+  const vtkISRColorMaps::Registry registry;
+  vtkISRColorMapping::Settings settings;
+  settings.Attribute = "value";
+  settings.ColorMap = *registry.FindColorMap("viridis");
+  settings.Scale = *registry.FindScale("linear");
+  settings.Range = { { low, high } };
+  vtkISRColorMapping::Apply(actor, settings);
+}
+
+/// A parallel camera facing the plane of MakeWaves, which then fills a 4:1 window.
+inline void LookAtWaves(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(0.5, 0.125, 0);
+  camera->SetPosition(0.5, 0.125, 1);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(0.125);
+  renderer->ResetCameraClippingRange();
 }
 
 /// Per-pixel brightness ratio with/without an effect: the effect's multiplicative factor.
