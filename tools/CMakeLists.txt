@@ -3,6 +3,7 @@ add_executable(isr
   isrBench.cxx
   isrBenchCache.cxx
   isrBenchCutoff.cxx
+  isrBenchCutoffView.cxx
   isrColormapsCommand.cxx
   isrBenchRead.cxx
   isrBenchSSAO.cxx

@@ -53,6 +53,8 @@ int isrBenchCache(const isrBenchContext& context);
 int isrBenchSSAO(const isrBenchContext& context);
 int isrBenchShadowCube(const isrBenchContext& context);
 int isrBenchCutoff(const isrBenchContext& context);
+/// The cutoff suite's drag in isr-viewer's own view (vtkISRSceneView) of the scene at `path`.
+void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& path, int frames);
 int isrBenchSoak(const isrBenchContext& context);
 int isrBenchParaView(const isrBenchContext& context);
 int isrBenchScrub(const isrBenchContext& context);

@@ -255,6 +255,7 @@ int isrBenchCutoff(const isrBenchContext& context)
     results[k].ThresholdMs = Median(times);
   }
 
+  isrBenchCutoffSceneView(context, path, frames);
   context.Report(suite, "frame_ms_unchanged", Median(still), "ms");
   for (std::size_t k = 0; k < std::size(sweeps); ++k)
   {
