@@ -25,7 +25,6 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -45,6 +44,20 @@ bool IsPeelable(vtkProp* prop)
          !mapper->IsA("vtkOpenGLStickMapper") && !mapper->IsA("vtkOpenGLPointGaussianMapper") &&
          vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0)) && prop->HasOpaqueGeometry() &&
          actor->GetProperty()->GetOpacity() >= 1.0 && !mapper->HasObserver(vtkCommand::UpdateShaderEvent);
+}
+
+// Whether GLSL `source` assigns gl_FragDepth (VTK's template also names it in a comment).
+bool WritesDepth(const std::string& source)
+{
+  const std::string name = "gl_FragDepth";
+  for (auto at = source.find(name); at != std::string::npos; at = source.find(name, at + 1))
+  {
+    auto next = source.find_first_not_of(" \t\n", at + name.size());
+    if (next != std::string::npos && source[next] == '=' &&
+        (next + 1 == source.size() || source[next + 1] != '='))
+      return true;
+  }
+  return false;
 }
 
 const char* PeelDeclarations = R"(//VTK::DepthPeeling::Dec
@@ -505,9 +518,7 @@ bool vtkISRCutoffLayersPass::PostReplaceShaderValues(
 {
   // A shader that writes its own depth (VTK's coincident-topology shift, points as spheres,
   // lines as tubes) is depth-tested with it: the peel compares and stores that depth.
-  // (An assignment: the template names gl_FragDepth in a comment.)
-  static const std::regex writesDepth("gl_FragDepth\\s*=[^=]");
-  const bool ownDepth = std::regex_search(fragmentShader, writesDepth);
+  const bool ownDepth = WritesDepth(fragmentShader);
   vtkShaderProgram::Substitute(
     fragmentShader, "ISR_DEPTH", ownDepth ? "gl_FragDepth" : "gl_FragCoord.z", true);
   return true;

@@ -326,6 +326,31 @@ TEST(BenchSoak, ShortSoakStaysInsideTheBudgetWithoutErrors)
   EXPECT_LE(peak, 1.0);
 }
 
+TEST(BenchCutoff, CompositedFramesShowWhatTheDiscardShows)
+{
+  // `isr bench cutoff` on the small demo: its timings are not asserted, its picture checks
+  // (the last composited frame of each drag against the same cutoff drawn without the layers,
+  // on the lumen and in isr-viewer's view of the clipped scene) and its frame counts are.
+  const auto run = isrTest::RunIsr({ "bench", "cutoff", "--json", "--size", "small" });
+  ASSERT_EQ(run.ExitCode, 0) << run.Output;
+  auto figure = [&](const std::string& metric)
+  {
+    const std::string key = "\"metric\":\"" + metric + "\",\"value\":";
+    const auto at = run.Output.find(key);
+    EXPECT_NE(at, std::string::npos) << metric << "\n" << run.Output;
+    return at == std::string::npos ? -1.0 : std::stod(run.Output.substr(at + key.size()));
+  };
+  for (const std::string suffix : { "", "_low_band", "_app" })
+  {
+    EXPECT_EQ(figure("composited_fraction" + suffix), 1.0) << suffix;
+    const double difference = figure("composite_max_difference" + suffix);
+    EXPECT_GE(difference, 0.0) << suffix;
+    EXPECT_LE(difference, 1.0) << suffix;
+    EXPECT_GE(figure("captured_layers" + suffix), 1.0) << suffix;
+    EXPECT_EQ(figure("capture_frames" + suffix), figure("captured_layers" + suffix) + 1) << suffix;
+  }
+}
+
 TEST_F(ViewerCli, ColormapFilesFromTheCommandLine)
 {
   const std::string maps = Scratch->Path + "/maps.json";
