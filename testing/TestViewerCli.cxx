@@ -305,19 +305,26 @@ TEST_F(ViewerCli, BadInputCorpusFailsWithAClearMessage)
   EXPECT_EQ(good.ExitCode, 0) << good.Output;
 }
 
+namespace
+{
+/// A figure of `isr bench --json` output, or -1 (and a failure) when it is missing.
+double BenchFigure(const std::string& output, const std::string& metric)
+{
+  const std::string key = "\"metric\":\"" + metric + "\",\"value\":";
+  const auto at = output.find(key);
+  EXPECT_NE(at, std::string::npos) << metric << "\n" << output;
+  return at == std::string::npos ? -1.0 : std::stod(output.substr(at + key.size()));
+}
+
+}
+
 TEST(BenchSoak, ShortSoakStaysInsideTheBudgetWithoutErrors)
 {
   // A short version of `isr bench soak` (docs/performance.md has the 10,000-change run): the
   // memory figures are exact, not timings, so they can be asserted.
   const auto run = isrTest::RunIsr({ "bench", "soak", "--json", "--size", "small", "--changes", "300" });
   ASSERT_EQ(run.ExitCode, 0) << run.Output;
-  auto figure = [&](const std::string& metric)
-  {
-    const std::string key = "\"metric\":\"" + metric + "\",\"value\":";
-    const auto at = run.Output.find(key);
-    EXPECT_NE(at, std::string::npos) << metric << "\n" << run.Output;
-    return at == std::string::npos ? -1.0 : std::stod(run.Output.substr(at + key.size()));
-  };
+  auto figure = [&](const std::string& metric) { return BenchFigure(run.Output, metric); };
   EXPECT_EQ(figure("changes"), 300);
   EXPECT_EQ(figure("errors"), 0);
   EXPECT_GT(figure("evictions"), 0) << "the budget should be small enough to evict";
@@ -333,13 +340,7 @@ TEST(BenchCutoff, CompositedFramesShowWhatTheDiscardShows)
   // on the lumen and in isr-viewer's view of the clipped scene) and its frame counts are.
   const auto run = isrTest::RunIsr({ "bench", "cutoff", "--json", "--size", "small" });
   ASSERT_EQ(run.ExitCode, 0) << run.Output;
-  auto figure = [&](const std::string& metric)
-  {
-    const std::string key = "\"metric\":\"" + metric + "\",\"value\":";
-    const auto at = run.Output.find(key);
-    EXPECT_NE(at, std::string::npos) << metric << "\n" << run.Output;
-    return at == std::string::npos ? -1.0 : std::stod(run.Output.substr(at + key.size()));
-  };
+  auto figure = [&](const std::string& metric) { return BenchFigure(run.Output, metric); };
   for (const std::string suffix : { "", "_low_band", "_app" })
   {
     EXPECT_EQ(figure("composited_fraction" + suffix), 1.0) << suffix;
