@@ -53,6 +53,9 @@ int isrBenchCache(const isrBenchContext& context);
 int isrBenchSSAO(const isrBenchContext& context);
 int isrBenchShadowCube(const isrBenchContext& context);
 int isrBenchCutoff(const isrBenchContext& context);
+class vtkRenderWindow;
+/// RGB of the window's last frame, rows bottom to top.
+std::vector<unsigned char> isrBenchPixels(vtkRenderWindow* window);
 /// The cutoff suite's drag in isr-viewer's own view (vtkISRSceneView) of the scene at `path`.
 void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& path, int frames);
 int isrBenchSoak(const isrBenchContext& context);

@@ -28,7 +28,6 @@
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkThreshold.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <chrono>
@@ -40,14 +39,6 @@ namespace
 double Ms(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::vector<unsigned char> Pixels(vtkRenderWindow* window)
-{
-  vtkNew<vtkUnsignedCharArray> rgb;
-  const int* size = window->GetSize();
-  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, rgb);
-  return std::vector<unsigned char>(rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
 }
 
 double Median(std::vector<double> values)
@@ -197,10 +188,10 @@ int isrBenchCutoff(const isrBenchContext& context)
       if (mode == Layers)
       {
         // The last composited frame against the same cutoff drawn without the layers.
-        const std::vector<unsigned char> composited = Pixels(window);
+        const std::vector<unsigned char> composited = isrBenchPixels(window);
         renderer->SetPass(plainSteps);
         window->Render();
-        const std::vector<unsigned char> drawn = Pixels(window);
+        const std::vector<unsigned char> drawn = isrBenchPixels(window);
         int worst = 0;
         for (std::size_t i = 0; i < drawn.size(); ++i)
           worst = std::max(worst, std::abs(composited[i] - drawn[i]));

@@ -19,15 +19,12 @@
 #include <cstdlib>
 #include <numeric>
 
-namespace
-{
-std::vector<unsigned char> Pixels(vtkRenderWindow* window)
+std::vector<unsigned char> isrBenchPixels(vtkRenderWindow* window)
 {
   vtkNew<vtkUnsignedCharArray> rgb;
   const int* size = window->GetSize();
   window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, rgb);
   return std::vector<unsigned char>(rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
-}
 }
 
 void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& path, int frames)
@@ -90,7 +87,7 @@ void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& 
     composedFrames += layers->GetLastFrameComposited() ? 1 : 0;
   }
   // The last composited frame against the same cutoff drawn without the layers.
-  const std::vector<unsigned char> layered = Pixels(window);
+  const std::vector<unsigned char> layered = isrBenchPixels(window);
   if (!context.ImageDirectory.empty())
   {
     vtkNew<vtkWindowToImageFilter> grab;
@@ -102,7 +99,7 @@ void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& 
   }
   view->SetCutoffLayers(false);
   render();
-  const std::vector<unsigned char> drawn = Pixels(window);
+  const std::vector<unsigned char> drawn = isrBenchPixels(window);
   int worst = 0;
   for (std::size_t i = 0; i < drawn.size(); ++i)
     worst = std::max(worst, std::abs(layered[i] - drawn[i]));
