@@ -231,7 +231,8 @@ struct vtkISRCutoffLayersPass::Internals
     this->LastKey.clear();
   }
 
-  void Release(vtkWindow* window)
+  /// Frees the GPU storage; the state between frames stays.
+  void ReleaseStorage(vtkWindow* window)
   {
     if (this->Stack)
       this->Stack->ReleaseGraphicsResources(window);
@@ -249,6 +250,11 @@ struct vtkISRCutoffLayersPass::Internals
       glDeleteQueries(1, &this->Query);
       this->Query = 0;
     }
+  }
+
+  void Release(vtkWindow* window)
+  {
+    this->ReleaseStorage(window);
     this->Reset();
   }
 };
@@ -261,6 +267,17 @@ vtkISRCutoffLayersPass::vtkISRCutoffLayersPass()
 }
 
 vtkISRCutoffLayersPass::~vtkISRCutoffLayersPass() = default;
+
+std::size_t vtkISRCutoffLayersPass::GetStorageBytes() const
+{
+  const Internals& in = *this->Internal;
+  if (!in.Stack)
+    return 0;
+  // The stack's RGBA32F slices, and per pixel the colour (RGBA8), two depths and two ends (RGBA32F).
+  const std::size_t pixels =
+    static_cast<std::size_t>(in.StackSize[0]) * static_cast<std::size_t>(in.StackSize[1]);
+  return pixels * (16 * static_cast<std::size_t>(in.StackSize[2]) + 4 + 2 * 4 + 2 * 16);
+}
 
 bool vtkISRCutoffLayersPass::IsCapturing(vtkProp* prop)
 {
@@ -340,6 +357,11 @@ void vtkISRCutoffLayersPass::Render(const vtkRenderState* s)
     }
     in.Valid = state == CaptureState::Complete;
     in.Incomplete = state == CaptureState::Incomplete;
+    // Layers that will not be composited are freed: besides their memory, on llvmpipe every later
+    // frame drew about three times slower while they were kept (measured: the fallback frames of
+    // docs/performance.md, `cutoff`, looking down the vessel).
+    if (in.Incomplete)
+      in.ReleaseStorage(window);
     if (!in.Valid)
     {
       // Still capturing (LayersPerFrame layers a frame) or too many layers: drawn as without.

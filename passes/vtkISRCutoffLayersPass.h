@@ -45,6 +45,7 @@
 #include "vtkISRPassesModule.h"
 #include "vtkImageProcessingPass.h"
 
+#include <cstddef>
 #include <memory>
 
 class vtkProp;
@@ -71,6 +72,8 @@ public:
   vtkGetMacro(CapturedLayers, int);
   /// Captures made so far.
   vtkGetMacro(Captures, int);
+  /// GPU memory the layers hold now (0 when none are allocated).
+  std::size_t GetStorageBytes() const;
 
   /// True while this pass captures layers on `prop`: vtkISRCutoffMapper draws every triangle then.
   static bool IsCapturing(vtkProp* prop);

@@ -141,6 +141,8 @@ TEST(CutoffLayers, CompositesWhatTheDiscardShows)
   // plane without a cutoff).
   EXPECT_EQ(view.Layers->GetCaptures(), 1);
   EXPECT_EQ(view.Layers->GetCapturedLayers(), 3);
+  // The default 8 layers of 16 bytes a pixel, and 44 bytes a pixel besides.
+  EXPECT_EQ(view.Layers->GetStorageBytes(), static_cast<std::size_t>(Width) * Height * (8 * 16 + 44));
   // Both mapped planes cut off: the back plane fills the frame (but for the label).
   const auto back = view.Render({ 2.0, 3.0, 2.0, 3.0 });
   EXPECT_GT(MaterialPixels(back), Width * Height * 9 / 10);
@@ -199,8 +201,9 @@ TEST(CutoffLayers, MoreFragmentsThanLayersRenderThroughTheDelegate)
     EXPECT_FALSE(view.Layers->GetLastFrameComposited());
     EXPECT_LE(WorstDifference(pixels, view.Reference()), 1);
   }
-  // Tried once for this scene, not at every cutoff change.
+  // Tried once for this scene, not at every cutoff change; layers that cannot be used are freed.
   EXPECT_EQ(view.Layers->GetCaptures(), 1);
+  EXPECT_EQ(view.Layers->GetStorageBytes(), 0u);
   // The back plane shows where both planes in front are cut off, as without the pass.
   EXPECT_GT(MaterialPixels(view.Render({ 2.0, 3.0, 2.0, 3.0 })), Width * Height * 9 / 10);
   EXPECT_EQ(isrRenderTest::GLErrors(), 0u);

@@ -280,6 +280,13 @@ private slots:
     }
     QVERIFY(view->GetCutoffLayersPass()->GetLastFrameComposited());
     QCOMPARE(view->GetCutoffLayersPass()->GetCaptures(), 1);
+    QVERIFY(view->GetCutoffLayersPass()->GetStorageBytes() > 0);
+    // SSAO takes the opaque slot: the layers' memory goes back.
+    this->Window->GetSSAOBox()->setChecked(true);
+    this->RenderNow();
+    QCOMPARE(view->GetCutoffLayersPass()->GetStorageBytes(), std::size_t(0));
+    this->Window->GetSSAOBox()->setChecked(false);
+    this->RenderNow();
     this->Window->GetAttributeBox()->setCurrentIndex(0);
     this->RenderNow();
     QVERIFY(view->GetElementActor(lumen)->GetProperty()->GetTexture("isrColormap") == nullptr);

@@ -78,7 +78,7 @@ double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step)
 int isrBench(int argc, char** argv)
 {
   const isrArguments args(
-    argc, argv, { "size", "repeats", "workdir", "images", "changes" }, { "json", "keep", "help" });
+    argc, argv, { "size", "repeats", "workdir", "images", "changes", "view" }, { "json", "keep", "help" });
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
     { "cache", &isrBenchCache }, { "ssao", &isrBenchSSAO }, { "shadowcube", &isrBenchShadowCube },
     { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak }, { "paraview", &isrBenchParaView },
@@ -86,7 +86,7 @@ int isrBench(int argc, char** argv)
   if (args.Flag("help") || args.Positional.size() != 1 || !suites.count(args.Positional[0]))
   {
     std::cerr << "usage: isr bench SUITE [--json] [--size small|medium|large] [--repeats N] [--workdir DIR] "
-                 "[--keep] [--changes N]\n"
+                 "[--keep] [--changes N] [--view app|axis]\n"
                  "suites:";
     for (const auto& suite : suites)
       std::cerr << " " << suite.first;
@@ -97,6 +97,9 @@ int isrBench(int argc, char** argv)
   context.Json = args.Flag("json");
   context.Size = args.Get("size");
   context.ImageDirectory = args.Get("images"); // empty: each suite's own default
+  context.View = args.Has("view") ? args.Get("view") : "app";
+  if (context.View != "app" && context.View != "axis")
+    throw std::runtime_error("--view: \"" + context.View + "\" is not app or axis");
   context.Repeats = static_cast<int>(args.GetInteger("repeats", 5, 1, 1000));
   context.Changes = static_cast<int>(args.GetInteger("changes", 0, 1, 10000000));
   namespace fs = std::filesystem;

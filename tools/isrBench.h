@@ -20,6 +20,7 @@ struct isrBenchContext
   int Changes = 0;            ///< soak: number of changes; 0: the suite's default
   std::string WorkDirectory;  ///< scratch space, removed afterwards unless --keep
   std::string ImageDirectory; ///< where suites that take screenshots write them (--images)
+  std::string View = "app";   ///< cutoff: "app" (isr-viewer's first view) or "axis" (VTK's ResetCamera)
 
   /// Prints one figure: {"suite":..,"metric":..,"value":..,"unit":..}.
   void Report(

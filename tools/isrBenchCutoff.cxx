@@ -117,7 +117,12 @@ int isrBenchCutoff(const isrBenchContext& context)
   // The app's first view of the scene: the vessel side on, fitted to the window.
   vtkISRCameraViews::Box bounds;
   lumen->GetBounds(bounds.data());
-  vtkISRCameraViews::Default(renderer, bounds, bounds, 0.0, 0.0, 1.0);
+  // --view axis: VTK's ResetCamera, looking down the vessel (the earlier sessions' view, where
+  // the lumen needs more layers than the default MaximumLayers).
+  if (context.View == "axis")
+    renderer->ResetCamera();
+  else
+    vtkISRCameraViews::Default(renderer, bounds, bounds, 0.0, 0.0, 1.0);
   renderer->ResetCameraClippingRange(bounds.data());
   frame();
   // Three ways to draw a cutoff change, each over the same sweep: the app's (the mapper culls,
