@@ -23,7 +23,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -154,7 +153,7 @@ struct vtkISRCutoffLayersPass::Internals
 
   // During a capture.
   bool Capturing = false;
-  vtkTextureObject* PeelDepth = nullptr; ///< the layer in front's depth; null for the first
+  vtkTextureObject* PeelDepth = nullptr; ///< the layer in front's depth (bound for the first too)
   vtkTextureObject* PeelEnd = nullptr;
   bool PeelFirst = true;
   int NextLayer = 0; ///< of a capture spanning frames; 0: none under way

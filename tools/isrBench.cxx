@@ -35,6 +35,12 @@ void isrBenchContext::Report(
   }
 }
 
+double isrMedian(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
 double isrMedianMs(int repeats, const std::function<void()>& run)
 {
   run();
@@ -46,8 +52,7 @@ double isrMedianMs(int repeats, const std::function<void()>& run)
     times.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  return isrMedian(times);
 }
 
 std::string isrBenchDemo(const isrBenchContext& context, int steps, const char* fallbackSize, bool proxies)

@@ -34,6 +34,8 @@ std::string isrBenchDemo(const isrBenchContext& context, int steps, const char* 
 /// What one time step of a variant costs the cache: every mesh and every attribute file.
 double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step);
 
+/// The median of `values` (the upper one of an even count).
+double isrMedian(std::vector<double> values);
 /// Median wall time in milliseconds of `repeats` runs of `run` (after one warm-up run).
 double isrMedianMs(int repeats, const std::function<void()>& run);
 

@@ -40,12 +40,6 @@ double Ms(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
-
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
 }
 
 int isrBenchCutoff(const isrBenchContext& context)
@@ -189,7 +183,7 @@ int isrBenchCutoff(const isrBenchContext& context)
         drawn += static_cast<double>(cutoffMapper->GetLastDrawnTriangles());
         composed += layers->GetLastFrameComposited() ? 1 : 0;
       }
-      results[k].Ms[mode] = Median(times);
+      results[k].Ms[mode] = isrMedian(times);
       if (mode == Layers)
       {
         // The last composited frame against the same cutoff drawn without the layers.
@@ -248,11 +242,11 @@ int isrBenchCutoff(const isrBenchContext& context)
       window->WaitForCompletion();
       times.push_back(Ms(start));
     }
-    results[k].ThresholdMs = Median(times);
+    results[k].ThresholdMs = isrMedian(times);
   }
 
   isrBenchCutoffSceneView(context, path, frames);
-  context.Report(suite, "frame_ms_unchanged", Median(still), "ms");
+  context.Report(suite, "frame_ms_unchanged", isrMedian(still), "ms");
   for (std::size_t k = 0; k < std::size(sweeps); ++k)
   {
     const std::string suffix = sweeps[k].Suffix;

@@ -104,12 +104,7 @@ void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& 
   for (std::size_t i = 0; i < drawn.size(); ++i)
     worst = std::max(worst, std::abs(layered[i] - drawn[i]));
 
-  auto median = [](std::vector<double> v)
-  {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
-  const double cutoffMs = median(composited), ordinaryMs = median(ordinary);
+  const double cutoffMs = isrMedian(composited), ordinaryMs = isrMedian(ordinary);
   context.Report(suite, "cutoff_ms_app", cutoffMs, "ms");
   context.Report(suite, "cutoff_ms_app_without_layers", ordinaryMs, "ms");
   context.Report(suite, "speedup_vs_without_layers_app", ordinaryMs / cutoffMs, "x");
