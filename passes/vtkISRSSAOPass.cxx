@@ -91,7 +91,7 @@ const char* AOImplementation = R"(
   vec3 normal = encoded.xyz * 2.0 - 1.0;
   float ao = 1.0;
   // alpha 0: no normal was written here (background, translucent or non-polydata props)
-  if (depth < 1.0 && encoded.a > 0.5)
+  if (depth < 1.0 && encoded.a > 0.5 && radius > 0.0)
   {
     normal = normalize(normal);
     vec3 origin = viewPosition(texCoord, depth);
@@ -121,18 +121,18 @@ const char* AOImplementation = R"(
   gl_FragData[0] = vec4(ao, ao, ao, 1.0);
 )";
 
-// One direction of the separable Gaussian; the composite uses the same sum vertically. Linear
-// filtering between two texels gives their weighted mean in one fetch, so five fetches cover a
-// radius of four; the loop bound is constant (llvmpipe runs dynamic loops slowly).
+// One direction of the separable blur; the second pass runs the same sum vertically. Linear
+// filtering between two texels gives their weighted mean in one fetch, so seven fetches cover a
+// radius of six; the loop bound is constant (llvmpipe runs dynamic loops slowly).
 const char* BlurDeclarations = R"(
 uniform sampler2D texAO;
 uniform vec2 step;
 uniform float centerWeight;
-uniform vec2 taps[2]; // (offset in texels, weight)
+uniform vec2 taps[3]; // (offset in texels, weight)
 float blurredAO()
 {
   float sum = centerWeight * texture(texAO, texCoord).r;
-  for (int i = 0; i < 2; ++i)
+  for (int i = 0; i < 3; ++i)
   {
     vec2 offset = step * taps[i].x;
     sum += taps[i].y * (texture(texAO, texCoord + offset).r + texture(texAO, texCoord - offset).r);
@@ -150,35 +150,44 @@ const char* CombineDeclarations = R"(
 uniform sampler2D texColor;
 uniform sampler2D texDepth;
 uniform sampler2D texAO;
+uniform float aoWeight; // 0: the occlusion could not be computed, the colour shows as it is
 )";
 
-// Premultiplied "over": geometry replaces what is below, an uncovered pixel (alpha 0) keeps it.
+// Replaces the target: the G-buffer started as a copy of it (RenderGBuffer). The background
+// keeps its colour: the upsampled occlusion of a silhouette must not darken it.
 const char* CombineImplementation = R"(
   vec4 color = texture(texColor, texCoord);
-  float ao = texture(texAO, texCoord).r;
+  float depth = texture(texDepth, texCoord).r;
+  float ao = depth < 1.0 ? mix(1.0, texture(texAO, texCoord).r, aoWeight) : 1.0;
   gl_FragData[0] = vec4(color.rgb * ao, color.a);
-  gl_FragDepth = texture(texDepth, texCoord).r;
+  gl_FragDepth = depth;
 )";
 
-/// Centre weight, then (offset, weight) of the two linear-filtered tap pairs of a Gaussian.
-std::array<float, 5> GaussianTaps(int radius)
+/**
+ * Centre weight, then (offset, weight) of the three linear-filtered tap pairs of the blur of
+ * `radius` (0: none). The kernel is [1 2 2 2 1] / 8, whose response is zero at periods of 4 and 2
+ * texels, so the 4x4 noise tile cancels exactly on smooth surfaces (a Gaussian alone leaves it as
+ * a grid), convolved with a Gaussian of sigma radius / 2: half-width radius + 2, at most 6.
+ */
+std::array<float, 7> BlurTaps(int radius)
 {
-  std::array<float, 5> taps{ { 1.0f, 1.0f, 0.0f, 2.0f, 0.0f } };
+  std::array<float, 7> taps{ { 1.0f, 1.0f, 0.0f, 3.0f, 0.0f, 5.0f, 0.0f } };
   if (radius <= 0)
     return taps;
-  // sigma of half the radius: the tails at +-radius keep ~13 % of the centre weight.
+  radius = std::min(radius, 4);
+  const double tile[5] = { 0.125, 0.25, 0.25, 0.25, 0.125 }; // offsets -2..2
   const double sigma = std::max(0.5, 0.5 * radius);
-  double w[5] = { 0, 0, 0, 0, 0 };
-  double total = 0.0;
-  for (int i = 0; i <= radius; ++i)
-  {
-    w[i] = std::exp(-0.5 * i * i / (sigma * sigma));
-    total += (i == 0 ? 1.0 : 2.0) * w[i];
-  }
-  for (double& weight : w)
-    weight /= total;
+  std::vector<double> gauss(2 * radius + 1);
+  double gaussTotal = 0;
+  for (int i = -radius; i <= radius; ++i)
+    gaussTotal += gauss[i + radius] = std::exp(-0.5 * i * i / (sigma * sigma));
+  double w[7] = { 0, 0, 0, 0, 0, 0, 0 }; // one side of the symmetric convolution, offsets 0..6
+  for (int i = -radius; i <= radius; ++i)
+    for (int j = -2; j <= 2; ++j)
+      if (i + j >= 0)
+        w[i + j] += gauss[i + radius] / gaussTotal * tile[j + 2];
   taps[0] = static_cast<float>(w[0]);
-  for (int pair = 0; pair < 2; ++pair)
+  for (int pair = 0; pair < 3; ++pair)
   {
     const int a = 1 + 2 * pair, b = a + 1;
     const double weight = w[a] + w[b];
@@ -194,6 +203,7 @@ struct vtkISRSSAOPass::Resources
   vtkNew<vtkOpenGLFramebufferObject> FrameBuffer;
   vtkISRPassUtilities::Texture Color, Normal, Depth, AO, AOHalfBlurred, AOBlurred, Noise;
   std::unique_ptr<vtkOpenGLQuadHelper> AOQuad, BlurQuad, CombineQuad;
+  int Width = 0, Height = 0, X = 0, Y = 0; ///< the viewport (tiled) the pass renders
   int AOWidth = 0, AOHeight = 0;
   int CompiledKernelSize = 0;
   bool CompiledNormalsFromDepth = false;
@@ -240,17 +250,38 @@ std::vector<float> vtkISRSSAOPass::GenerateNoise(std::uint64_t seed)
   return noise;
 }
 
+void vtkISRSSAOPass::SetBounds(const double bounds[6])
+{
+  if (this->HasBounds && std::equal(bounds, bounds + 6, this->Bounds))
+    return;
+  std::copy(bounds, bounds + 6, this->Bounds);
+  this->HasBounds = true;
+  this->Modified();
+}
+
+void vtkISRSSAOPass::ClearBounds()
+{
+  if (this->HasBounds)
+  {
+    this->HasBounds = false;
+    this->Modified();
+  }
+}
+
 double vtkISRSSAOPass::ComputeRadius(vtkRenderer* renderer)
 {
   if (this->Radius > 0.0)
     return this->Radius;
   double bounds[6];
-  renderer->ComputeVisiblePropBounds(bounds);
-  if (!(bounds[0] <= bounds[1]))
-    return 1.0;
+  if (this->HasBounds)
+    std::copy(this->Bounds, this->Bounds + 6, bounds);
+  else
+    renderer->ComputeVisiblePropBounds(bounds);
+  if (!(bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5]))
+    return 0.0;
   const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
                                     std::pow(bounds[5] - bounds[4], 2));
-  return diagonal > 0 ? this->RelativeRadius * diagonal : 1.0;
+  return std::isfinite(diagonal) ? this->RelativeRadius * diagonal : 0.0;
 }
 
 void vtkISRSSAOPass::Render(const vtkRenderState* s)
@@ -272,35 +303,57 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   }
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
-  int width, height, x, y;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
-  Resources& gl = *this->GL;
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+  vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
+  vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglScissor scissorSaver(state);
 
+  this->AllocateTargets(renderer);
+  this->RenderGBuffer(s);
+  const bool occluded = this->ComputeOcclusion(renderer);
+  if (occluded)
+    this->BlurOcclusion(window);
+  this->GL->FrameBuffer->UnBind();
+  this->GL->FrameBuffer->RestorePreviousBindingsAndBuffers();
+  this->Composite(renderer, occluded);
+}
+
+void vtkISRSSAOPass::AllocateTargets(vtkRenderer* renderer)
+{
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  Resources& gl = *this->GL;
+  renderer->GetTiledSizeAndOrigin(&gl.Width, &gl.Height, &gl.X, &gl.Y);
   using vtkISRPassUtilities::Texture;
-  gl.Color.Ensure(window, width, height, Texture::RGBA8);
-  gl.Normal.Ensure(window, width, height, Texture::RGBA8);
-  gl.Depth.Ensure(window, width, height, Texture::Depth32F);
+  gl.Color.Ensure(window, gl.Width, gl.Height, Texture::RGBA8);
+  gl.Normal.Ensure(window, gl.Width, gl.Height, Texture::RGBA8);
+  gl.Depth.Ensure(window, gl.Width, gl.Height, Texture::Depth32F);
   // Occlusion is low-frequency: computed and blurred at ResolutionScale, upsampled bilinearly.
-  gl.AOWidth = std::max(1, static_cast<int>(std::lround(width * this->ResolutionScale)));
-  gl.AOHeight = std::max(1, static_cast<int>(std::lround(height * this->ResolutionScale)));
+  gl.AOWidth = std::max(1, static_cast<int>(std::lround(gl.Width * this->ResolutionScale)));
+  gl.AOHeight = std::max(1, static_cast<int>(std::lround(gl.Height * this->ResolutionScale)));
   gl.AO.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
   gl.AOHalfBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
   gl.AOBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
   if (!gl.Noise.Get())
     gl.Noise.CreateNoise(window, NoiseSize, GenerateNoise());
   gl.FrameBuffer->SetContext(window);
+}
 
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
-  vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
-
-  // 1. The G-buffer. With normals from depth the delegate renders unchanged (it may be a
-  // compositing pass that draws an image, not props).
+void vtkISRSSAOPass::RenderGBuffer(const vtkRenderState* s)
+{
+  vtkRenderer* renderer = s->GetRenderer();
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
+  Resources& gl = *this->GL;
+  // With normals from depth the delegate renders unchanged (it may be a compositing pass that
+  // draws an image, not props).
   const bool geometryNormals = !this->NormalsFromDepth;
   if (geometryNormals)
     this->PreRender(s);
+  unsigned int target = 0, targetBuffer = 0;
+  state->GetCurrentDrawFramebufferState(target, targetBuffer);
   gl.FrameBuffer->SaveCurrentBindingsAndBuffers();
   gl.FrameBuffer->Bind();
   gl.FrameBuffer->AddColorAttachment(0, gl.Color.Get());
@@ -308,11 +361,22 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
     gl.FrameBuffer->AddColorAttachment(1, gl.Normal.Get());
   gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
   gl.FrameBuffer->ActivateDrawBuffers(geometryNormals ? 2 : 1);
-  gl.FrameBuffer->StartNonOrtho(width, height);
-  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  gl.FrameBuffer->StartNonOrtho(gl.Width, gl.Height);
+  // The colour starts as what the target holds, so whatever the delegate does with the
+  // background (leave it: the opaque slot, where the renderer cleared the target; clear it with
+  // the background colour at alpha 0: a camera or compositing pass) the composite can replace
+  // the target with the G-buffer and never blend onto a stale frame.
+  state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, target);
+  state->vtkglReadBuffer(targetBuffer);
+  state->vtkglBlitFramebuffer(gl.X, gl.Y, gl.X + gl.Width, gl.Y + gl.Height, 0, 0, gl.Width, gl.Height,
+    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl.FrameBuffer->Bind();
+  const float noNormal[4] = { 0, 0, 0, 0 };
+  if (geometryNormals)
+    glClearBufferfv(GL_COLOR, 1, noNormal);
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglClearDepth(1.0);
-  state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  state->vtkglClear(GL_DEPTH_BUFFER_BIT);
   gl.RenderingDelegate = true;
   this->DelegatePass->Render(s);
   gl.RenderingDelegate = false;
@@ -323,8 +387,13 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
     gl.FrameBuffer->ActivateDrawBuffers(1);
     this->PostRender(s);
   }
+}
 
-  // 2. Occlusion.
+bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
+{
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
+  Resources& gl = *this->GL;
   vtkNew<vtkMatrix4x4> projection, inverse;
   projection->DeepCopy(
     renderer->GetActiveCamera()->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1));
@@ -352,9 +421,9 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   if (!program)
   {
     vtkErrorMacro("Cannot build the SSAO shader.");
-    gl.FrameBuffer->RestorePreviousBindingsAndBuffers();
-    return;
+    return false;
   }
+  const bool geometryNormals = !this->NormalsFromDepth;
   gl.Depth.Get()->Activate();
   if (geometryNormals)
     gl.Normal.Get()->Activate();
@@ -382,56 +451,64 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   gl.Noise.Get()->Deactivate();
   if (geometryNormals)
     gl.Normal.Get()->Deactivate();
+  gl.Depth.Get()->Deactivate();
+  return true;
+}
 
-  // 3. The separable Gaussian: horizontal, then vertical.
-  const std::array<float, 5> taps = GaussianTaps(this->BlurRadius);
-  program = vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, BlurDeclarations, BlurImplementation);
-  if (program)
+void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
+{
+  Resources& gl = *this->GL;
+  vtkShaderProgram* program =
+    vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, BlurDeclarations, BlurImplementation);
+  if (!program)
+    return;
+  const std::array<float, 7> taps = BlurTaps(this->BlurRadius);
+  program->SetUniformf("centerWeight", taps[0]);
+  program->SetUniform2fv("taps", 3, reinterpret_cast<const float(*)[2]>(taps.data() + 1));
+  const float horizontal[2] = { 1.0f / gl.AOWidth, 0.0f }, vertical[2] = { 0.0f, 1.0f / gl.AOHeight };
+  const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = {
+    { gl.AO.Get(), gl.AOHalfBlurred.Get() }, { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() }
+  };
+  for (int direction = 0; direction < 2; ++direction)
   {
-    program->SetUniformf("centerWeight", taps[0]);
-    program->SetUniform2fv("taps", 2, reinterpret_cast<const float(*)[2]>(taps.data() + 1));
-    const float horizontal[2] = { 1.0f / gl.AOWidth, 0.0f }, vertical[2] = { 0.0f, 1.0f / gl.AOHeight };
-    const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = {
-      { gl.AO.Get(), gl.AOHalfBlurred.Get() }, { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() }
-    };
-    for (int direction = 0; direction < 2; ++direction)
-    {
-      steps[direction].first->Activate();
-      program->SetUniformi("texAO", steps[direction].first->GetTextureUnit());
-      program->SetUniform2f("step", direction == 0 ? horizontal : vertical);
-      gl.FrameBuffer->AddColorAttachment(0, steps[direction].second);
-      gl.BlurQuad->Render();
-      steps[direction].first->Deactivate();
-    }
+    steps[direction].first->Activate();
+    program->SetUniformi("texAO", steps[direction].first->GetTextureUnit());
+    program->SetUniform2f("step", direction == 0 ? horizontal : vertical);
+    gl.FrameBuffer->AddColorAttachment(0, steps[direction].second);
+    gl.BlurQuad->Render();
+    steps[direction].first->Deactivate();
   }
-  gl.FrameBuffer->UnBind();
-  gl.FrameBuffer->RestorePreviousBindingsAndBuffers();
+}
 
-  // 4. Vertical blur, multiply and depth, onto the framebuffer the pass was called with.
-  const std::string combine = CombineDeclarations;
-  program = vtkISRPassUtilities::ReadyQuad(window, gl.CombineQuad, combine, CombineImplementation);
+void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded)
+{
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
+  Resources& gl = *this->GL;
+  vtkShaderProgram* program =
+    vtkISRPassUtilities::ReadyQuad(window, gl.CombineQuad, CombineDeclarations, CombineImplementation);
   if (!program)
   {
     vtkErrorMacro("Cannot build the SSAO composite shader.");
-    gl.Depth.Get()->Deactivate();
     return;
   }
   gl.Color.Get()->Activate();
+  gl.Depth.Get()->Activate();
   gl.AOBlurred.Get()->Activate();
   program->SetUniformi("texColor", gl.Color.Get()->GetTextureUnit());
   program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
   program->SetUniformi("texAO", gl.AOBlurred.Get()->GetTextureUnit());
-  state->vtkglViewport(x, y, width, height);
-  state->vtkglScissor(x, y, width, height);
+  program->SetUniformf("aoWeight", occluded ? 1.0f : 0.0f);
+  state->vtkglViewport(gl.X, gl.Y, gl.Width, gl.Height);
+  state->vtkglScissor(gl.X, gl.Y, gl.Width, gl.Height);
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDepthFunc(GL_ALWAYS);
   state->vtkglDepthMask(GL_TRUE);
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglDisable(GL_BLEND);
   gl.CombineQuad->Render();
   gl.AOBlurred.Get()->Deactivate();
-  gl.Color.Get()->Deactivate();
   gl.Depth.Get()->Deactivate();
+  gl.Color.Get()->Deactivate();
 }
 
 bool vtkISRSSAOPass::PreReplaceShaderValues(

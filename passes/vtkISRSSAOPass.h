@@ -19,12 +19,20 @@
  *    the tangent frame by Gram-Schmidt; each sample projected to the screen, compared with the
  *    depth there (plus a bias), weighted by the range check smoothstep(0, 1, r / |z - z_s|) so
  *    that only local geometry occludes.
- * 3. A separable Gaussian blur (two 1-D passes, linear-filtered taps) sized to the 4-pixel noise
- *    tile removes the noise pattern. Steps 2 and 3 run at ResolutionScale (default half) of the
- *    viewport: occlusion is low-frequency, and this is where the pass saves most of its time
- *    against VTK's (docs/performance.md).
- * 4. The composite multiplies the colour by the upsampled occlusion and writes gl_FragDepth, so
- *    later translucent and overlay passes still depth-test.
+ * 3. A separable blur (two 1-D passes, linear-filtered taps): [1 2 2 2 1] / 8, which cancels the
+ *    4-texel noise tile exactly on smooth surfaces (no grid), convolved with a Gaussian of sigma
+ *    BlurRadius / 2. Steps 2 and 3 run at ResolutionScale (default half) of the viewport:
+ *    occlusion is low-frequency, and this is where the pass saves most of its time against
+ *    VTK's (docs/performance.md).
+ * 4. The composite replaces the target with the colour times the upsampled occlusion (the
+ *    G-buffer's colour started as a copy of the target, so the background is whatever the
+ *    renderer or the delegate put there, never blended twice) and writes gl_FragDepth, so later
+ *    translucent and overlay passes still depth-test.
+ *
+ * Invariants: the radius is relative to the diagonal of the scene's bounds (SetBounds) or of the
+ * visible props, the bias relative to the radius plus the footprint of a pixel at the fragment's
+ * depth, and positions come from the depth buffer through the inverse projection: the same
+ * model scaled or moved anywhere gives the same occlusion (TestDepthCueInvariance).
  *
  * Kernel and noise come from a fixed seed: images are deterministic. Radius, bias, intensity and
  * blur are uniforms; only a new kernel size compiles a new shader. During hardware selection the
@@ -66,11 +74,14 @@ public:
 
   ///@{
   /// Hemisphere radius in world units; 0 (default): RelativeRadius times the diagonal of the
-  /// visible props' bounds, so the default suits any scene scale.
+  /// bounds given with SetBounds() (a scene's series bounds, so that the radius stays the same
+  /// at every time step), else of the visible props' bounds. The default thus suits any scale.
   vtkSetMacro(Radius, double);
   vtkGetMacro(Radius, double);
   vtkSetClampMacro(RelativeRadius, double, 0.0, 1.0);
   vtkGetMacro(RelativeRadius, double);
+  void SetBounds(const double bounds[6]);
+  void ClearBounds();
   ///@}
 
   /// Depth bias as a fraction of the radius (against self-occlusion of flat surfaces).
@@ -81,7 +92,8 @@ public:
   vtkSetClampMacro(KernelSize, int, 8, 128);
   vtkGetMacro(KernelSize, int);
 
-  /// Gaussian blur half-width in pixels (0: off; default 2, the half noise tile; at most 4).
+  /// Blur half-width in occlusion texels beyond the noise tile's filter (0: no blur at all, the
+  /// tile shows; default 2; at most 4).
   vtkSetClampMacro(BlurRadius, int, 0, 4);
   vtkGetMacro(BlurRadius, int);
 
@@ -123,8 +135,18 @@ private:
   vtkISRSSAOPass(const vtkISRSSAOPass&) = delete;
   void operator=(const vtkISRSSAOPass&) = delete;
 
+  ///@{
+  /// The steps of Render(), in order; each owns its targets and GL state.
+  void AllocateTargets(vtkRenderer* renderer);
+  void RenderGBuffer(const vtkRenderState* s);
+  bool ComputeOcclusion(vtkRenderer* renderer);
+  void BlurOcclusion(vtkOpenGLRenderWindow* window);
+  void Composite(vtkRenderer* renderer, bool occluded);
+  ///@}
   double ComputeRadius(vtkRenderer* renderer);
 
+  bool HasBounds = false;
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Radius = 0.0;
   double RelativeRadius = 0.03;
   double Bias = 0.025;

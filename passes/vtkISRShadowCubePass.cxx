@@ -7,6 +7,7 @@
 #include "vtkCellArray.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePolyDataMapper2.h"
+#include "vtkDataObject.h"
 #include "vtkFloatArray.h"
 #include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
@@ -46,18 +47,24 @@ namespace
 // For each axis, the two in-plane axes (u to the right, v up on its depth map).
 constexpr int PlaneAxes[3][2] = { { 1, 2 }, { 2, 0 }, { 0, 1 } };
 
+constexpr const char* WallMapCoordinates = "isrWallUV";
+// The box's least extent along an axis, as a fraction of the model's diagonal.
+constexpr double MinimumThickness = 1e-3;
+
 // Each face has its own four vertices, in order (MakeWalls): the face of a vertex is its index
 // / 4 (axis * 2 + side). Per vertex, not per fragment (the walls cover much of the screen): the
-// face's map coordinates (its box coordinates in the face's plane, interpolated across it), its
-// row in the map atlas and its shade. isrBoxMin/isrBoxMax/isrWallShade are vertex uniforms.
+// face's map coordinates, its row in the map atlas and its shade (isrWallShade, a vertex
+// uniform). The map coordinates are a vertex attribute, the corners' 0 and 1 (isrWallUV), not
+// derived from vertexMC: that is the position as uploaded, which VTK shifts and scales when the
+// box is large, small or far from the origin for its size, and then the walls sampled their maps
+// outside [0, 1] (every wall dark, or none).
 const char* WallVertexDeclaration =
-  "//VTK::PositionVC::Dec\nflat out int isrFace;\nflat out float isrAtlasRow;\n"
+  "//VTK::PositionVC::Dec\nin vec2 isrWallUV;\nflat out int isrFace;\nflat out float isrAtlasRow;\n"
   "flat out float isrShade;\nout vec2 isrMapUV;\n";
 const char* WallVertexImplementation = R"(//VTK::PositionVC::Impl
   isrFace = gl_VertexID / 4;
   int isrAxis = isrFace / 2;
-  vec3 isrBoxCoord = (vertexMC.xyz - isrBoxMin) / (isrBoxMax - isrBoxMin);
-  isrMapUV = isrAxis == 0 ? isrBoxCoord.yz : (isrAxis == 1 ? isrBoxCoord.zx : isrBoxCoord.xy);
+  isrMapUV = isrWallUV;
   isrAtlasRow = float(isrAxis);
   isrShade = isrWallShade[isrAxis];
 )";
@@ -87,27 +94,32 @@ const char* WallFragmentImplementation = R"(//VTK::Light::Impl
   }
 )";
 
-// Depth to coverage, with a bias that keeps the cleared far plane from counting (the acne of
-// this projection: depths that round to the far plane).
+// Depth to coverage: the box lies well inside the maps' depth range (Bake), so any depth below
+// the cleared 1.0 is the model, whatever its size or place.
 const char* CoverageDeclarations = "uniform sampler2D depthMap;\n";
-const char* CoverageImplementation = "  float covered = texture(depthMap, texCoord).r < 0.9999 ? 1.0 : 0.0;\n"
+const char* CoverageImplementation = "  float covered = texture(depthMap, texCoord).r < 1.0 ? 1.0 : 0.0;\n"
                                      "  gl_FragData[0] = vec4(covered, covered, covered, 1.0);\n";
 
 // Per element: the prop's colour where its depth map is covered, at that depth (the nearest
 // prop along the axis wins the depth test).
 const char* ElementDeclarations = "uniform sampler2D depthMap;\nuniform vec3 elementColor;\n";
 const char* ElementImplementation = "  float depth = texture(depthMap, texCoord).r;\n"
-                                    "  if (depth >= 0.9999) discard;\n"
+                                    "  if (depth >= 1.0) discard;\n"
                                     "  gl_FragDepth = depth;\n"
                                     "  gl_FragData[0] = vec4(elementColor, 1.0);\n";
 
-/// The six faces of the box, outward, with flat normals (each face its own vertices).
+/// The six faces of the box, outward, with flat normals and map coordinates (each face its own
+/// vertices).
 vtkSmartPointer<vtkPolyData> MakeWalls(const std::array<double, 6>& box)
 {
   auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble(); // VTK shifts (and scales) doubles before its float upload
   auto normals = vtkSmartPointer<vtkFloatArray>::New();
   normals->SetNumberOfComponents(3);
   normals->SetName("Normals");
+  auto mapCoordinates = vtkSmartPointer<vtkFloatArray>::New();
+  mapCoordinates->SetNumberOfComponents(2);
+  mapCoordinates->SetName(WallMapCoordinates);
   auto quads = vtkSmartPointer<vtkCellArray>::New();
   for (int axis = 0; axis < 3; ++axis)
     for (const int side : { 0, 1 })
@@ -127,6 +139,8 @@ vtkSmartPointer<vtkPolyData> MakeWalls(const std::array<double, 6>& box)
         float n[3] = { 0, 0, 0 };
         n[axis] = static_cast<float>(sign);
         normals->InsertNextTuple(n);
+        const float uv[2] = { static_cast<float>(corners[k][0]), static_cast<float>(corners[k][1]) };
+        mapCoordinates->InsertNextTuple(uv);
       }
       // Counter-clockwise seen from outside: (u, v) order is counter-clockwise seen from +axis.
       if (side == 1)
@@ -138,6 +152,7 @@ vtkSmartPointer<vtkPolyData> MakeWalls(const std::array<double, 6>& box)
   data->SetPoints(points);
   data->SetPolys(quads);
   data->GetPointData()->SetNormals(normals);
+  data->GetPointData()->AddArray(mapCoordinates);
   return data;
 }
 
@@ -204,6 +219,8 @@ vtkISRShadowCubePass::vtkISRShadowCubePass()
   {
     vtkActor* wall = this->GL->Walls;
     wall->SetMapper(this->GL->WallMapper);
+    this->GL->WallMapper->MapDataArrayToVertexAttribute(
+      WallMapCoordinates, WallMapCoordinates, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
     wall->GetProperty()->FrontfaceCullingOn();
     // Unlit: the walls cover much of the screen; the shader shades each wall pair instead.
     wall->GetProperty()->LightingOff();
@@ -241,11 +258,16 @@ bool vtkISRShadowCubePass::ComputeBox(vtkRenderer* renderer)
     return false;
   const double diagonal =
     std::sqrt(std::pow(b[1] - b[0], 2) + std::pow(b[3] - b[2], 2) + std::pow(b[5] - b[4], 2));
-  const double pad = std::max(this->Padding * diagonal, 1e-6 * std::max(1.0, diagonal));
+  if (!(diagonal > 0) || !std::isfinite(diagonal))
+    return false; // a point casts no shadow
+  // Everything relative to the diagonal: the padding, and a least thickness that keeps a flat
+  // model's box (and its maps' cameras) from collapsing when the padding is 0.
   for (int i = 0; i < 3; ++i)
   {
-    this->Box[2 * i] = b[2 * i] - pad;
-    this->Box[2 * i + 1] = b[2 * i + 1] + pad;
+    const double pad = std::max(this->Padding * diagonal, 0.5 * MinimumThickness * diagonal -
+                                                            0.5 * (b[2 * i + 1] - b[2 * i]));
+    this->Box[2 * i] = b[2 * i] - std::max(pad, 0.0);
+    this->Box[2 * i + 1] = b[2 * i + 1] + std::max(pad, 0.0);
   }
   return true;
 }
@@ -323,7 +345,7 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     const double extentV = this->Box[2 * v + 1] - this->Box[2 * v];
     vtkCamera* camera = gl.MapCamera;
     double position[3] = { centre[0], centre[1], centre[2] };
-    position[axis] += extentAxis; // one extent outside the box, looking down -axis
+    position[axis] += extentAxis; // half an extent outside the box, looking down -axis
     double up[3] = { 0, 0, 0 };
     up[v] = 1.0;
     camera->SetFocalPoint(centre);
@@ -333,7 +355,9 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     camera->SetParallelScale(0.5 * extentV);
     camera->SetUseExplicitAspectRatio(true);
     camera->SetExplicitAspectRatio(extentU / extentV);
-    camera->SetClippingRange(0.5 * extentAxis, 1.5 * extentAxis);
+    // The box spans depths 1/6 to 5/6 of the map (orthographic: depth is linear in distance),
+    // so a model touching a wall is inside the range and the cleared 1.0 is only ever "no model".
+    camera->SetClippingRange(0.25 * extentAxis, 1.75 * extentAxis);
     renderer->SetActiveCamera(camera);
 
     this->BakeAxis(s, axis);
@@ -492,17 +516,11 @@ void vtkISRShadowCubePass::RenderWalls(const vtkRenderState* s)
     gl.AtlasTexture->SetTextureObject(gl.Atlas.Get());
     wall->GetProperty()->SetTexture("isrShadowMaps", gl.AtlasTexture);
   }
-  const float boxMin[3] = { static_cast<float>(this->Box[0]), static_cast<float>(this->Box[2]),
-    static_cast<float>(this->Box[4]) };
-  const float boxMax[3] = { static_cast<float>(this->Box[1]), static_cast<float>(this->Box[3]),
-    static_cast<float>(this->Box[5]) };
   const float shadowColor[3] = { static_cast<float>(this->ShadowColor[0]),
     static_cast<float>(this->ShadowColor[1]), static_cast<float>(this->ShadowColor[2]) };
   // A fixed shade per wall pair (the floor darkest) reads as a lit box without lighting.
   const float shade[3] = { 0.97f, 1.0f, 0.92f };
   vtkUniforms* vertexUniforms = wall->GetShaderProperty()->GetVertexCustomUniforms();
-  vertexUniforms->SetUniform3f("isrBoxMin", boxMin);
-  vertexUniforms->SetUniform3f("isrBoxMax", boxMax);
   vertexUniforms->SetUniform3f("isrWallShade", shade);
   vtkUniforms* uniforms = wall->GetShaderProperty()->GetFragmentCustomUniforms();
   uniforms->SetUniformf("isrShadowStrength", static_cast<float>(this->ShadowStrength));

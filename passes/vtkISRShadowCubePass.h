@@ -25,6 +25,15 @@
  *   goes towards ShadowColor by ShadowStrength, or towards each prop's own colour
  *   (ElementColors, the thesis's per-element variant).
  *
+ * Invariants (what is relative to what), so the same model scaled or moved anywhere gives the
+ * same picture (TestDepthCueInvariance): the padding and a least box thickness are fractions of
+ * the bounds' diagonal; the map cameras sit half a box extent outside the box with the box in
+ * the middle of their depth range, so "covered" is any depth below the cleared far value; the
+ * walls' map coordinates are per-vertex attributes (0 and 1 at the corners), never positions,
+ * which VTK shifts and scales in the vertex buffer when a box is large, small or far from the
+ * origin. Each map is the orthographic projection of the props' triangles sampled at its texel
+ * centres, the rasteriser's rule (TestDepthCueInvariance compares it with the CPU's).
+ *
  * Put it in the opaque slot (vtkISRRenderSteps), alone or with vtkISRSSAOPass in either order.
  * During hardware selection the props go to the selector (as vtkRenderer would hand them) and the
  * walls are not drawn. A thin outline marks the edges of the drawn walls (Outline, default on).
@@ -69,7 +78,8 @@ public:
   void SetBounds(const double bounds[6]);
   void ClearBounds();
 
-  /// Space between the model and the walls, as a fraction of the bounds' diagonal.
+  /// Space between the model and the walls, as a fraction of the bounds' diagonal (a flat model's
+  /// box is at least a thousandth of the diagonal thick whatever the padding).
   vtkSetClampMacro(Padding, double, 0.0, 2.0);
   vtkGetMacro(Padding, double);
 

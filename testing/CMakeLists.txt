@@ -38,7 +38,7 @@ target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_
 gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
 
 # Rendering: passes measured on synthetic scenes and compared with baselines (testing/baselines).
-add_executable(isrRenderTests TestColorMapping.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestShadowCubePass.cxx)
+add_executable(isrRenderTests TestColorMapping.cxx TestDepthCueInvariance.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestShadowCubePass.cxx)
 target_link_libraries(isrRenderTests PRIVATE
   -Wl,--no-as-needed isrExpatFix isrXDisplayRetry
   ISR::Core

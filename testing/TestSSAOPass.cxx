@@ -1,5 +1,6 @@
 // vtkISRSSAOPass: measured occlusion on synthetic scenes, robustness, and baseline images.
 #include "isrRenderTestUtilities.h"
+#include "isrTestShapes.h"
 #include "isrTestUtilities.h"
 
 #include "vtkISRDemoScene.h"
@@ -8,6 +9,8 @@
 #include "vtkISRSceneReader.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCameraPass.h"
+#include "vtkDefaultPass.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
@@ -303,4 +306,153 @@ TEST_F(SSAOImages, ParallelCameraAndResize)
   this->View.Window->Render();
   this->View.Window->SetSize(360, 360);
   ExpectMatches(this->View.Window, "ssao_demo_parallel_resized");
+}
+
+namespace
+{
+/// The inside of a bowl (a hemisphere of radius 1 below z = 0, smooth normals): a smooth
+/// concave surface with some occlusion everywhere.
+vtkSmartPointer<vtkPolyData> MakeBowl()
+{
+  constexpr double Pi = 3.14159265358979323846;
+  auto bowl = isrTestShapes::Grid(192, 96,
+    [](double u, double v) -> isrTestShapes::Point
+    {
+      const double theta = 0.5 * Pi * std::max(v, 1e-3), phi = 2 * Pi * u;
+      return { std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta) };
+    });
+  return isrTestShapes::Placed(bowl, isrTestShapes::Placement{});
+}
+
+/**
+ * How much the line spectrum of `ao` (a square window of side `n` at (x0, y0), along x or y)
+ * peaks at a period of `period` pixels: the mean magnitude of that frequency over the window's
+ * lines, over the median magnitude of the frequencies between periods of 2 and n / 16 (the
+ * noise floor). Each line loses its mean and is Hann-windowed first.
+ */
+double SpectralPeak(const std::vector<double>& ao, int width, int x0, int y0, int n, bool alongX, int period)
+{
+  constexpr double Pi = 3.14159265358979323846;
+  std::vector<double> magnitude(n / 2 + 1, 0.0);
+  for (int line = 0; line < n; ++line)
+  {
+    std::vector<double> values(n);
+    double mean = 0;
+    for (int k = 0; k < n; ++k)
+    {
+      const int x = alongX ? x0 + k : x0 + line, y = alongX ? y0 + line : y0 + k;
+      mean += values[k] = ao[static_cast<std::size_t>(y) * width + x];
+    }
+    mean /= n;
+    for (int f = 1; f <= n / 2; ++f)
+    {
+      double re = 0, im = 0;
+      for (int k = 0; k < n; ++k)
+      {
+        const double hann = 0.5 - 0.5 * std::cos(2 * Pi * k / (n - 1));
+        re += (values[k] - mean) * hann * std::cos(2 * Pi * f * k / n);
+        im -= (values[k] - mean) * hann * std::sin(2 * Pi * f * k / n);
+      }
+      magnitude[f] += std::sqrt(re * re + im * im) / n;
+    }
+  }
+  std::vector<double> floor;
+  for (int f = n / 16; f <= n / 2; ++f)
+    if (f % (n / 8) > 2 && f % (n / 8) < n / 8 - 2) // away from the harmonics of period 8
+      floor.push_back(magnitude[f]);
+  std::nth_element(floor.begin(), floor.begin() + floor.size() / 2, floor.end());
+  return magnitude[n / period] / std::max(floor[floor.size() / 2], 1e-12);
+}
+}
+
+// The 4x4 noise tile must not show as a grid on smooth surfaces at the default settings: the
+// spectrum of the occlusion of a smooth bowl has no peak at periods of 2, 4 or 8 pixels (the
+// tile at half and at full resolution) above 3 times the noise floor, along either axis.
+TEST(SSAOPass, NoiseTileLeavesNoGridOnSmoothSurfaces)
+{
+  Scene scene(512, 512);
+  scene.Add(MakeBowl());
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, -0.5);
+  camera->SetPosition(0, 0, 2.5);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  scene.Renderer->ResetCameraClippingRange();
+  vtkNew<vtkISRSSAOPass> pass;
+  pass->SetIntensity(2.0); // as the front ends use it
+  pass->SetRadius(1.0);    // the bowl's radius: partial occlusion over its whole inside
+  scene.Renderer->SetPass(nullptr);
+  const auto without = scene.Pixels();
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(pass));
+  const auto with = scene.Pixels();
+  std::vector<double> ao(512 * 512);
+  for (int y = 0; y < 512; ++y)
+    for (int x = 0; x < 512; ++x)
+      ao[static_cast<std::size_t>(y) * 512 + x] = isrRenderTest::Ratio(with, without, 512, x, y);
+  // A window on the bowl's side wall, where the occlusion is partial.
+  const int n = 128, x0 = 256 - n / 2, y0 = 256 + 40;
+  double mean = 0;
+  for (int y = y0; y < y0 + n; ++y)
+    for (int x = x0; x < x0 + n; ++x)
+      mean += ao[static_cast<std::size_t>(y) * 512 + x] / (n * n);
+  EXPECT_LT(mean, 0.97) << "no occlusion in the window: nothing to measure";
+  for (const bool alongX : { true, false })
+    for (const int period : { 2, 4, 8 })
+    {
+      const double peak = SpectralPeak(ao, 512, x0, y0, n, alongX, period);
+      std::cerr << "period " << period << (alongX ? " along x" : " along y") << ": " << peak
+                << " times the noise floor\n";
+      EXPECT_LT(peak, 3.0) << "period " << period << (alongX ? " along x" : " along y");
+    }
+}
+
+// ParaView's arrangement (the pass after compositing, its delegate a camera pass that clears
+// the target with the background at alpha 0) and the opaque slot: on dark, mid-grey and white
+// backgrounds, over frames that rotate the model, every pixel outside the model keeps the
+// background colour (no accumulation, no trail of earlier frames).
+TEST(SSAOPass, BackgroundStaysTheBackgroundOverManyFrames)
+{
+  for (const bool afterCompositing : { true, false })
+    for (const double grey : { 0.0, 0.1, 0.32, 0.5, 1.0 })
+    {
+      Scene scene(200, 150);
+      scene.Renderer->SetBackground(grey, grey, 0.9 * grey);
+      scene.Add(MakeCrease());
+      LookAtCrease(scene.Renderer);
+      scene.Renderer->GetActiveCamera()->Dolly(0.4);
+      vtkNew<vtkISRSSAOPass> pass;
+      pass->SetRadius(0.5);
+      if (afterCompositing)
+      {
+        vtkNew<vtkCameraPass> camera;
+        vtkNew<vtkDefaultPass> scenePass;
+        camera->SetDelegatePass(scenePass);
+        pass->SetDelegatePass(camera);
+        pass->NormalsFromDepthOn();
+        scene.Renderer->SetPass(pass);
+      }
+      else
+        scene.Renderer->SetPass(vtkISRRenderSteps::Make(pass));
+      const unsigned char expected[3] = { static_cast<unsigned char>(std::lround(255 * grey)),
+        static_cast<unsigned char>(std::lround(255 * grey)), static_cast<unsigned char>(std::lround(255 * 0.9 * grey)) };
+      for (int frame = 0; frame < 6; ++frame)
+      {
+        scene.Renderer->GetActiveCamera()->Azimuth(20);
+        scene.Renderer->ResetCameraClippingRange();
+        const auto pixels = scene.Pixels();
+        std::vector<float> depth(200 * 150);
+        scene.Window->GetZbufferData(0, 0, 199, 149, depth.data());
+        std::size_t wrong = 0, background = 0;
+        for (std::size_t i = 0; i < depth.size(); ++i)
+          if (depth[i] >= 1.0f)
+          {
+            ++background;
+            for (int c = 0; c < 3; ++c)
+              wrong += std::abs(int(pixels[3 * i + c]) - int(expected[c])) > 1 ? 1 : 0;
+          }
+        ASSERT_GT(background, 1000u);
+        EXPECT_EQ(wrong, 0u) << (afterCompositing ? "after compositing" : "opaque slot") << ", background "
+                             << grey << ", frame " << frame;
+      }
+    }
 }
