@@ -484,7 +484,12 @@ void isrMainWindow::SaveScreenshot(const QString& requested)
   if (path.isEmpty())
     return;
   this->SceneView->Update();
-  if (!vtkISRScreenshot::WritePNG(this->Window, path.toStdString()))
+  // A saved image is a figure: the frame-time overlay is for the screen only.
+  const bool overlay = this->Overlay->GetVisibility();
+  this->Overlay->SetVisibility(false);
+  const bool written = vtkISRScreenshot::WritePNG(this->Window, path.toStdString());
+  this->Overlay->SetVisibility(overlay);
+  if (!written)
     QMessageBox::critical(this, tr("Cannot save the screenshot"), tr("%1: cannot write the PNG").arg(path));
   else
     this->statusBar()->showMessage(tr("Saved %1").arg(path), 5000);

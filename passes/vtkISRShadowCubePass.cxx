@@ -594,7 +594,11 @@ void vtkISRShadowCubePass::RenderOutline(vtkRenderer* renderer)
   if (drawn != gl.OutlineWalls || gl.OutlineBox != this->Box)
   {
     auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataTypeToDouble();
     auto lines = vtkSmartPointer<vtkCellArray>::New();
+    double inset[3];
+    for (int axis = 0; axis < 3; ++axis)
+      inset[axis] = 1e-4 * (this->Box[2 * axis + 1] - this->Box[2 * axis]);
     for (int axis = 0; axis < 3; ++axis)
     {
       const int u = PlaneAxes[axis][0], v = PlaneAxes[axis][1];
@@ -607,9 +611,12 @@ void vtkISRShadowCubePass::RenderOutline(vtkRenderer* renderer)
         for (int k = 0; k < 5; ++k)
         {
           double p[3];
-          p[axis] = this->Box[2 * axis + side];
-          p[u] = this->Box[2 * u + corners[k][0]];
-          p[v] = this->Box[2 * v + corners[k][1]];
+          // A ten-thousandth of the box inside it: the walls seen are the inner sides of the far
+          // walls, so the line lies just in front of them at any scale and never depth-fights
+          // them (far from the origin it did, and came and went with the rounding).
+          p[axis] = this->Box[2 * axis + side] + (side ? -inset[axis] : inset[axis]);
+          p[u] = this->Box[2 * u + corners[k][0]] + (corners[k][0] ? -inset[u] : inset[u]);
+          p[v] = this->Box[2 * v + corners[k][1]] + (corners[k][1] ? -inset[v] : inset[v]);
           ids[k] = points->InsertNextPoint(p);
         }
         lines->InsertNextCell(5, ids);

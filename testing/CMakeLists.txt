@@ -64,9 +64,10 @@ target_compile_definitions(isrRenderTests PRIVATE
 gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
 # isr-viewer's command line, headless screenshots against baselines.
-add_executable(isrViewerCliTests TestViewerCli.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
+add_executable(isrViewerCliTests TestViewerCli.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE -Wl,--no-as-needed isrXDisplayRetry
-  ISR::Core ISR::View VTK::CommonCore VTK::CommonDataModel VTK::IOImage GTest::gtest_main)
+  ISR::Core ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
+  VTK::IOXML GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
   ISR_VIEWER_EXECUTABLE="$<TARGET_FILE:isr-viewer>" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
@@ -79,7 +80,9 @@ find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(isrViewerAppTests TestViewerApp.cxx)
 set_target_properties(isrViewerAppTests PROPERTIES AUTOMOC ON)
 target_link_libraries(isrViewerAppTests PRIVATE -Wl,--no-as-needed isrExpatFix isrXDisplayRetry isrViewerApp Qt5::Test
-  VTK::RenderingCore VTK::CommonCore)
+  VTK::RenderingCore VTK::CommonCore VTK::FiltersCore VTK::FiltersSources VTK::IOXML)
+target_compile_definitions(isrViewerAppTests PRIVATE ISR_EXECUTABLE="$<TARGET_FILE:isr>")
+add_dependencies(isrViewerAppTests isr)
 vtk_module_autoinit(TARGETS isrViewerAppTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
 foreach(test_function
@@ -87,7 +90,7 @@ foreach(test_function
     grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
     pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
     droppingASceneFileOpensIt screenshotWritesTheRenderArea gpuPoolReplacesProxiesWithoutInput
-    settingsPersistUnderTheOptionNames)
+    settingsPersistUnderTheOptionNames depthCuesHoldOnAnyScaleAndPlace resetShowsAFlatMeshFaceOn)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
   set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 endforeach()
@@ -111,7 +114,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
   add_library(isrRefuseDisplayProbe SHARED isrRefuseDisplayProbe.c)
   target_link_libraries(isrRefuseDisplayProbe PRIVATE ${CMAKE_DL_LIBS})
-  foreach(case reader images client-server serial-reference)
+  foreach(case reader images invariance client-server serial-reference)
     add_test(NAME ParaView.${case}
       COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
         ${plugin_arguments})
@@ -136,7 +139,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
       "ISR_TEST_WORKDIR=${plugin_work}" "ISR_TEST_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/baselines"
       "ISR_TEST_SCRIPTS=${CMAKE_CURRENT_SOURCE_DIR}/paraview" "${ISR_PARAVIEW}" --dr
       "--script=${CMAKE_CURRENT_SOURCE_DIR}/paraview/isr_gui_test.py")
-  set_tests_properties(ParaView.reader ParaView.images ParaView.client-server ParaView.pvd
+  set_tests_properties(ParaView.reader ParaView.images ParaView.invariance ParaView.client-server ParaView.pvd
     ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone ParaView.gui PROPERTIES
     ENVIRONMENT "${plugin_environment}" RUN_SERIAL TRUE TIMEOUT 300)
   set_tests_properties(ParaView.serial-reference PROPERTIES FIXTURES_SETUP isr_paraview_serial)

@@ -2,6 +2,7 @@
 // 10^4 of its diagonals from the origin gives the same picture (SSAO, the shadow cube, both), and
 // the shadow on each wall is the model's orthographic projection, compared with a projection of
 // the triangles rasterised on the CPU into the map's grid.
+#include "isrImageDifference.h"
 #include "isrRenderTestUtilities.h"
 #include "isrTestShapes.h"
 
@@ -101,8 +102,7 @@ const Model Models[] = {
   { "OpenTube", isrTestShapes::OpenTube },
 };
 
-// The placements against scale 1 at the origin. 32-bit positions 10^4 diagonals away are exact
-// to 6e-4 of the diagonal (a third of a pixel here), so edges may move by a pixel.
+// The placements compared with scale 1 at the origin.
 const Placement Placements[] = { { 1e-4, 0 }, { 1e-2, 0 }, { 1e2, 0 }, { 1e4, 0 }, { 1, 3000 }, { 1e-3, 3000 },
   { 1e3, 1e4 }, { 1e-4, 1e4 } };
 
@@ -110,9 +110,10 @@ class DepthCueInvariance : public ::testing::TestWithParam<int>
 {
 };
 
-// Mean absolute difference at most 0.5 (of 255) per channel, and at most 0.5 % of the pixels off by
-// more than 24: edge pixels may move by one (the precision above); a shadow or occlusion that
-// moves, vanishes or floods a wall differs on 5 % to 50 % of the pixels.
+// Compared allowing a one-pixel shift (isrImageDifference: 32-bit positions 10^4 diagonals away
+// are exact to 6e-4 of the diagonal, a third of a pixel here): mean at most 0.25 (of 255) per
+// channel and at most 0.1 % of the pixels off by more than 24. A shadow or occlusion that moves,
+// vanishes or floods a wall differs on 1 % to 50 % of the pixels.
 TEST_P(DepthCueInvariance, SamePictureAtEveryScaleAndPlace)
 {
   const Model& model = Models[GetParam()];
@@ -122,26 +123,11 @@ TEST_P(DepthCueInvariance, SamePictureAtEveryScaleAndPlace)
     const auto expected = Render(reference, Placement{}, cue);
     for (const Placement& placement : Placements)
     {
-      const auto actual = Render(reference, placement, cue);
-      ASSERT_EQ(actual.size(), expected.size());
-      double sum = 0;
-      std::size_t above = 0;
-      for (std::size_t i = 0; i < actual.size(); i += 3)
-      {
-        int largest = 0;
-        for (int c = 0; c < 3; ++c)
-        {
-          const int d = std::abs(int(actual[i + c]) - int(expected[i + c]));
-          sum += d;
-          largest = std::max(largest, d);
-        }
-        above += largest > 24;
-      }
-      const double mean = sum / actual.size(), fraction = 3.0 * above / actual.size();
-      std::cerr << model.Name << ", " << CueName(cue) << ", " << placement.Name() << ": mean " << mean
-                << ", above 24: " << 100 * fraction << " %\n";
-      EXPECT_LE(mean, 0.5) << model.Name << ", " << CueName(cue) << ", " << placement.Name();
-      EXPECT_LE(fraction, 0.005) << model.Name << ", " << CueName(cue) << ", " << placement.Name();
+      const auto difference = isrImageDifference::Compare(Render(reference, placement, cue), expected, 320, 240);
+      std::cerr << model.Name << ", " << CueName(cue) << ", " << placement.Name() << ": mean "
+                << difference.Mean << ", above 24: " << 100 * difference.FractionAbove24 << " %\n";
+      EXPECT_LE(difference.Mean, 0.25) << model.Name << ", " << CueName(cue) << ", " << placement.Name();
+      EXPECT_LE(difference.FractionAbove24, 0.001) << model.Name << ", " << CueName(cue) << ", " << placement.Name();
     }
   }
 }

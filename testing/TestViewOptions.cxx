@@ -72,7 +72,7 @@ TEST(ViewOptions, SettingsRoundTripThroughText)
   ASSERT_EQ(Parse(changed, { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3",
                              "--upload-budget", "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25",
                              "--ssao-kernel-size", "64", "--ssao-intensity", "1.5", "--ssao-blur", "3",
-                             "--ssao", "--shadow-cube", "--shadow-element-colors", "--frame-times=false",
+                             "--ssao", "--shadow-cube", "--shadow-element-colors", "--frame-times",
                              "--gpu-pool=false", "--cutoff-layers=false" }),
     "");
   std::set<std::string> names;

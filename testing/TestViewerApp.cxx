@@ -1,6 +1,8 @@
 // isr-viewer's window under Qt Test: loading, the timeline, toggles, and navigation with synthetic
 // mouse and touch events measured against VTK's own picking and projection.
 #include "isrMainWindow.h"
+#include "isrImageDifference.h"
+#include "isrTestShapes.h"
 #include "isrRangeSlider.h"
 
 #include "vtkISRCutoffLayersPass.h"
@@ -26,6 +28,7 @@
 #include "vtkShaderProperty.h"
 #include "vtkSmartPointer.h"
 #include "vtkUniforms.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -557,6 +560,73 @@ private slots:
     QCOMPARE(settings.value("io-threads").toString(), QString("2"));
     QVERIFY(settings.contains("cache-budget"));
     settings.clear();
+  }
+
+  /// A model converted the way a user brings their own mesh in: a .vtp, then `isr convert`.
+  QString Convert(vtkPolyData* model, const isrTestShapes::Placement& placement, const QString& name)
+  {
+    const std::string vtp = this->Scratch.filePath(name + ".vtp").toStdString();
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(vtp.c_str());
+    writer->SetInputData(isrTestShapes::Placed(model, placement));
+    writer->Write();
+    const std::string out = this->Scratch.filePath(name).toStdString();
+    const std::string command = "'" ISR_EXECUTABLE "' convert '" + vtp + "' -o '" + out + "' > /dev/null 2>&1";
+    if (std::system(command.c_str()) != 0)
+      qFatal("isr convert failed: %s", command.c_str());
+    return QString::fromStdString(out + "/scene.isr");
+  }
+
+  /// Opens `scene`, presses r (reset view) in the render area and returns the rendered frame.
+  QImage OpenResetAndGrab(const QString& scene)
+  {
+    if (!this->Window->OpenScene(scene, false))
+      qFatal("cannot open %s: %s", qPrintable(scene), qPrintable(this->Window->LastError()));
+    QTest::keyClick(this->Widget(), Qt::Key_R);
+    this->RenderNow();
+    if (!QTest::qWaitFor([this] { return this->Window->GetSceneView()->IsShownInFull(); }, 20000))
+      qFatal("%s is not shown in full after 20 s", qPrintable(scene));
+    const QString path = this->Scratch.filePath("grab.png");
+    this->Window->SaveScreenshot(path);
+    return QImage(path).convertToFormat(QImage::Format_RGB888);
+  }
+
+  void depthCuesHoldOnAnyScaleAndPlace()
+  {
+    // The panel's check boxes, as a user turns the cues on; they stay on for the next scene.
+    this->Window->GetSSAOBox()->setChecked(true);
+    this->Window->GetShadowCubeBox()->setChecked(true);
+    auto model = isrTestShapes::SphereOnSlabWithPost();
+    const QImage reference = this->OpenResetAndGrab(this->Convert(model, { 1, 0 }, "near"));
+    const QImage far = this->OpenResetAndGrab(this->Convert(model, { 1e-3, 3000 }, "far"));
+    QCOMPARE(far.size(), reference.size());
+    auto rgb = [](const QImage& image)
+    {
+      std::vector<unsigned char> bytes;
+      for (int y = image.height() - 1; y >= 0; --y)
+        bytes.insert(bytes.end(), image.constScanLine(y), image.constScanLine(y) + 3 * image.width());
+      return bytes;
+    };
+    // As the command-line test compares (TestViewerInvariance).
+    const auto difference = isrImageDifference::Compare(rgb(far), rgb(reference), far.width(), far.height());
+    QVERIFY2(difference.Mean <= 0.25, qPrintable(QString("mean difference %1").arg(difference.Mean)));
+    QVERIFY2(difference.FractionAbove24 <= 0.001,
+      qPrintable(QString("%1 % of the pixels differ").arg(100 * difference.FractionAbove24)));
+    this->Window->GetSSAOBox()->setChecked(false);
+    this->Window->GetShadowCubeBox()->setChecked(false);
+  }
+
+  void resetShowsAFlatMeshFaceOn()
+  {
+    this->Renderer()->GetActiveCamera()->Elevation(40); // away from any default
+    const QImage image = this->OpenResetAndGrab(this->Convert(isrTestShapes::FlatSheetWithHole(), { 1e-4, 0 }, "sheet"));
+    QVERIFY(!image.isNull());
+    // The sheet lies on z = 0: face on is a view along z (the screenshot test of the picture is
+    // TestViewerInvariance.DefaultViewSeesAFlatMeshFaceOn).
+    double direction[3];
+    this->Renderer()->GetActiveCamera()->GetDirectionOfProjection(direction);
+    QVERIFY2(std::abs(direction[2]) > 0.999, qPrintable(QString("looking along (%1, %2, %3)")
+                                                          .arg(direction[0]).arg(direction[1]).arg(direction[2])));
   }
 
   void cleanupTestCase() { this->Window.reset(); }

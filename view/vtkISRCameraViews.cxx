@@ -7,6 +7,23 @@
 #include <algorithm>
 #include <cmath>
 
+namespace
+{
+/// The centre of `bounds` (into both outputs) and their diagonal, 1 for a point: the camera is
+/// first placed a diagonal from the centre, which gives its direction at any scale (Fit then
+/// sets the distance).
+double CentreAndDiagonal(const vtkISRCameraViews::Box& bounds, double centre[3], double position[3])
+{
+  double diagonal = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    centre[i] = position[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
+    diagonal += (bounds[2 * i + 1] - bounds[2 * i]) * (bounds[2 * i + 1] - bounds[2 * i]);
+  }
+  return diagonal > 0 ? std::sqrt(diagonal) : 1.0;
+}
+}
+
 void vtkISRCameraViews::Fit(vtkRenderer* renderer, const Box& box, double margin)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -41,21 +58,47 @@ void vtkISRCameraViews::Fit(vtkRenderer* renderer, const Box& box, double margin
     focal[2] - distance * direction[2]);
 }
 
+vtkISRCameraViews::DefaultDirection vtkISRCameraViews::DefaultDirectionOf(const Box& bounds)
+{
+  // Axes by extent, longest first; extents within a thousandth of the diagonal count as equal
+  // and keep the axes' order, so that float rounding of a model far from the origin (a ring as
+  // wide as high) cannot turn the view.
+  double extent[3], diagonal = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    extent[i] = bounds[2 * i + 1] - bounds[2 * i];
+    diagonal += extent[i] * extent[i];
+  }
+  const double tie = 1e-3 * std::sqrt(diagonal);
+  int order[3] = { 0, 1, 2 };
+  std::stable_sort(order, order + 3, [&](int a, int b) { return extent[a] > extent[b] + tie; });
+  const int longest = order[0];
+  const double middle = extent[order[1]], thinnest = extent[order[2]];
+  DefaultDirection view;
+  if (thinnest < FlatRatio * middle)
+  {
+    // Flat: face on, from the side of +thinnest (an unrolled map on z = 0 seen from above).
+    view.Look = order[2];
+    view.Positive = false;
+  }
+  else
+  {
+    view.Look = longest == 1 ? 2 : 1;
+    view.Positive = true;
+  }
+  view.Up = 3 - longest - view.Look;
+  return view;
+}
+
 void vtkISRCameraViews::Default(
   vtkRenderer* renderer, const Box& bounds, const Box& fitBox, double azimuth, double elevation, double zoom)
 {
-  int longest = 0;
-  for (int i = 1; i < 3; ++i)
-    if (bounds[2 * i + 1] - bounds[2 * i] > bounds[2 * longest + 1] - bounds[2 * longest])
-      longest = i;
-  const int look = longest == 1 ? 2 : 1;
-  const int up = 3 - longest - look;
+  const DefaultDirection view = DefaultDirectionOf(bounds);
   vtkCamera* camera = renderer->GetActiveCamera();
   double centre[3], position[3], viewUp[3] = { 0, 0, 0 };
-  for (int i = 0; i < 3; ++i)
-    centre[i] = position[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
-  position[look] -= 1.0;
-  viewUp[up] = 1.0;
+  const double diagonal = CentreAndDiagonal(bounds, centre, position);
+  position[view.Look] -= (view.Positive ? 1.0 : -1.0) * diagonal;
+  viewUp[view.Up] = 1.0;
   camera->SetParallelProjection(false);
   camera->SetFocalPoint(centre);
   camera->SetPosition(position);
@@ -74,9 +117,8 @@ void vtkISRCameraViews::AlongAxis(vtkRenderer* renderer, const Box& bounds, int 
     return;
   vtkCamera* camera = renderer->GetActiveCamera();
   double centre[3], position[3], viewUp[3] = { 0, 0, 0 };
-  for (int i = 0; i < 3; ++i)
-    centre[i] = position[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
-  position[axis] += positive ? -1.0 : 1.0;
+  const double diagonal = CentreAndDiagonal(bounds, centre, position);
+  position[axis] += (positive ? -1.0 : 1.0) * diagonal;
   viewUp[axis == 0 ? 2 : 0] = 1.0;
   camera->SetFocalPoint(centre);
   camera->SetPosition(position);

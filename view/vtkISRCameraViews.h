@@ -23,8 +23,26 @@ using Box = std::array<double, 6>;
 /// what ResetCamera does (parallel).
 VTKISRVIEW_EXPORT void Fit(vtkRenderer* renderer, const Box& box, double margin = 1.08);
 
-/// The longest axis of `bounds` horizontal, looking along y (or z when y is the longest), then
-/// azimuth and elevation in degrees about the centre, a fit of `fitBox`, and a dolly by `zoom`.
+/// A flat model: its thinnest extent is under this fraction of the middle one.
+constexpr double FlatRatio = 0.25;
+
+/// The default view's direction: along +Look (Positive) or -Look, with Up up.
+struct DefaultDirection
+{
+  int Look = 1;
+  bool Positive = true;
+  int Up = 2;
+};
+
+/**
+ * The longest axis of `bounds` horizontal, and the view along the thinnest axis from its + side
+ * when the model is flat (an unrolled map is seen face on), else along +y (+z when y is the
+ * longest), which looks at a vessel from its side. Relative to the bounds only: any scale.
+ */
+VTKISRVIEW_EXPORT DefaultDirection DefaultDirectionOf(const Box& bounds);
+
+/// DefaultDirectionOf(bounds), then azimuth and elevation in degrees about the centre, a fit of
+/// `fitBox`, and a dolly by `zoom`.
 VTKISRVIEW_EXPORT void Default(
   vtkRenderer* renderer, const Box& bounds, const Box& fitBox, double azimuth, double elevation, double zoom);
 

@@ -295,8 +295,11 @@ struct vtkISRSceneView::Internals
   {
     if (!this->Renderer)
       return;
+    // Both passes size themselves from the whole series' bounds: the same radius and box at every
+    // step, and no pool piece parked at the origin while it uploads counts as part of the model.
     auto bounds = this->SeriesBounds();
     this->ShadowCube->SetBounds(bounds.data());
+    this->SSAO->SetBounds(bounds.data());
     if (!this->PassesDirty)
       return;
     // The layers hold what the props draw, not the G-buffers of SSAO and the shadow cube.

@@ -53,7 +53,7 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   double SSAOIntensity = 2.0;
   int SSAOBlur = 2;
   bool CutoffLayers = true; ///< cutoff changes composited from depth-peeled layers
-  bool FrameTimes = true;   ///< the frame-time overlay
+  bool FrameTimes = false;  ///< the frame-time overlay (never in saved images)
 
   struct Option
   {

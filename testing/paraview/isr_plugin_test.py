@@ -403,8 +403,56 @@ def case_pvd():
     print("pvd: ok")
 
 
+def look_at_bounds(view, bounds):
+    """The same view of any placement: a fixed direction, a fixed multiple of the diagonal."""
+    b = bounds
+    diagonal = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
+    centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    direction = [-0.55, -0.75, -0.45]
+    n = sum(c * c for c in direction) ** 0.5
+    view.CameraFocalPoint = centre
+    view.CameraPosition = [centre[i] - 2.6 * diagonal * direction[i] / n for i in range(3)]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewAngle = 30.0
+    view.OrientationAxesVisibility = 0
+
+
+def case_invariance():
+    """The ISR View with SSAO and the shadow cube on the same model scaled and moved far from the
+    origin (a .vtp from another tool through isr convert): the same picture, a one-pixel shift
+    allowed (isr_images.shift_tolerant_difference), within mean 0.5 and 0.25 % of the pixels."""
+    from isr_shapes import sphere_on_slab_with_post, write_placed
+    from isr_images import shift_tolerant_difference
+    model = sphere_on_slab_with_post()
+    shots = []
+    for k, (scale, offset) in enumerate([(1.0, 0.0), (1e-3, 3000.0), (1e3, 1e4), (1e-4, 0.0)]):
+        vtp = os.path.join(WORKDIR, "placed%d.vtp" % k)
+        write_placed(model, scale, offset, vtp)
+        out = os.path.join(WORKDIR, "placed%d" % k)
+        subprocess.run([ISR, "convert", vtp, "-o", out, "--element", "model"], check=True, stdout=subprocess.DEVNULL)
+        reader = open_scene(os.path.join(out, "scene.isr"))
+        view = isr_view(reader, True, True)
+        view.Background = [0.32, 0.34, 0.43]
+        reader.UpdatePipeline()
+        look_at_bounds(view, reader.GetDataInformation().GetBounds())
+        Render(view)
+        look_at_bounds(view, reader.GetDataInformation().GetBounds())
+        shot = os.path.join(WORKDIR, "invariance%d.png" % k)
+        SaveScreenshot(shot, view, ImageResolution=[480, 270], TransparentBackground=0)
+        shots.append((scale, offset, shot))
+        Delete(view)
+        Delete(reader)
+    for scale, offset, shot in shots[1:]:
+        mean, fraction = shift_tolerant_difference(shot, shots[0][2])
+        print("scale %g, %g diagonals away: mean %.3f, above 24: %.4f" % (scale, offset, mean, fraction))
+        check(mean <= 0.5 and fraction <= 0.0025,
+              "scale %g, %g diagonals away differs from scale 1 at the origin: mean %.3f, %.4f of the pixels"
+              % (scale, offset, mean, fraction))
+    print("invariance: ok")
+
+
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
-{"reader": case_reader, "images": case_images, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+{"reader": case_reader, "images": case_images, "invariance": case_invariance, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))
