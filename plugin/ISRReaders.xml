@@ -8,7 +8,7 @@
         output (a multiblock data set, or a partitioned dataset collection with Multi Block Output
         off); the attributes are point arrays.
       </Documentation>
-      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+      <StringVectorProperty name="FileName" label="File Name" command="SetFileName" number_of_elements="1"
                             animateable="0" panel_visibility="never">
         <FileListDomain name="files"/>
         <Documentation>The scene file (.isr).</Documentation>
@@ -20,7 +20,7 @@
       <StringVectorProperty name="VariantNames" command="GetVariantNames" information_only="1">
         <StringArrayHelper/>
       </StringVectorProperty>
-      <StringVectorProperty name="Variant" command="SetVariant" number_of_elements="1" default_values="">
+      <StringVectorProperty name="Variant" label="Variant" command="SetVariant" number_of_elements="1" default_values="">
         <StringListDomain name="list">
           <RequiredProperties>
             <Property name="VariantNames" function="ArrayList"/>
@@ -30,7 +30,7 @@
       </StringVectorProperty>
       <StringVectorProperty name="ElementInfo" command="GetElementSelection" number_of_elements_per_command="2"
                             information_only="1" si_class="vtkSIDataArraySelectionProperty"/>
-      <StringVectorProperty name="Elements" command="GetElementSelection" information_property="ElementInfo"
+      <StringVectorProperty name="Elements" label="Elements" command="GetElementSelection" information_property="ElementInfo"
                             number_of_elements_per_command="2" element_types="2 0" repeat_command="1"
                             si_class="vtkSIDataArraySelectionProperty">
         <ArraySelectionDomain name="array_list">
@@ -42,7 +42,7 @@
       </StringVectorProperty>
       <StringVectorProperty name="AttributeInfo" command="GetAttributeSelection" number_of_elements_per_command="2"
                             information_only="1" si_class="vtkSIDataArraySelectionProperty"/>
-      <StringVectorProperty name="Attributes" command="GetAttributeSelection" information_property="AttributeInfo"
+      <StringVectorProperty name="Attributes" label="Attributes" command="GetAttributeSelection" information_property="AttributeInfo"
                             number_of_elements_per_command="2" element_types="2 0" repeat_command="1"
                             si_class="vtkSIDataArraySelectionProperty">
         <ArraySelectionDomain name="array_list">
@@ -52,46 +52,46 @@
         </ArraySelectionDomain>
         <Documentation>The per-vertex attributes to read.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="UseProxies" command="SetUseProxies" number_of_elements="1" default_values="0"
+      <IntVectorProperty name="UseProxies" label="Use Proxies" command="SetUseProxies" number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Read the scene's low-polygon proxies instead of the full meshes.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="CacheBudgetMB" command="SetCacheBudgetMB" number_of_elements="1"
+      <DoubleVectorProperty name="CacheBudgetMB" label="Cache Budget (MB)" command="SetCacheBudgetMB" number_of_elements="1"
                             default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Memory for cached time steps in MB (0: a quarter of the memory).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ReportSeriesRanges" command="SetReportSeriesRanges" number_of_elements="1"
+      <IntVectorProperty name="ReportSeriesRanges" label="Report Series Ranges" command="SetReportSeriesRanges" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Attribute ranges are the scene's whole-series ranges (so colour maps keep their
           meaning from step to step); off: each time step's own ranges.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ComputeArrayRanges" command="SetComputeArrayRanges" number_of_elements="1"
+      <IntVectorProperty name="ComputeArrayRanges" label="Compute Array Ranges" command="SetComputeArrayRanges" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Find the arrays' ranges while the cache loads them, so that ParaView's data
           information does not scan every array on every time step.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MultiBlockOutput" command="SetMultiBlockOutput" number_of_elements="1"
+      <IntVectorProperty name="MultiBlockOutput" label="Multi-Block Output" command="SetMultiBlockOutput" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Deliver a multiblock data set (one block per element) instead of a partitioned
           dataset collection: ParaView's geometry filter copies every partitioned dataset it renders
           on every time step, and passes multiblock blocks through.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Prefetch" command="SetPrefetch" number_of_elements="1" default_values="1"
+      <IntVectorProperty name="Prefetch" label="Prefetch" command="SetPrefetch" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Read the neighbouring time steps ahead, in the playing direction.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="PrefetchWindow" command="SetPrefetchWindow" number_of_elements="1"
+      <IntVectorProperty name="PrefetchWindow" label="Prefetch Window" command="SetPrefetchWindow" number_of_elements="1"
                          default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="64"/>
         <Documentation>How many time steps to read ahead.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="IOThreads" command="SetIOThreads" number_of_elements="1" default_values="2"
+      <IntVectorProperty name="IOThreads" label="IO Threads" command="SetIOThreads" number_of_elements="1" default_values="2"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>Threads reading files.</Documentation>
@@ -106,14 +106,14 @@
                      long_help="One mesh of the ISR BIN format (docs/bin-format.md) with the attribute files next to it.">
         Positions, normals, triangles and per-vertex attributes, used in place from a memory map.
       </Documentation>
-      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+      <StringVectorProperty name="FileName" label="File Name" command="SetFileName" number_of_elements="1"
                             animateable="0" panel_visibility="never">
         <FileListDomain name="files"/>
         <Documentation>The mesh file (.bin).</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="AttributeInfo" command="GetAttributeSelection" number_of_elements_per_command="2"
                             information_only="1" si_class="vtkSIDataArraySelectionProperty"/>
-      <StringVectorProperty name="Attributes" command="GetAttributeSelection" information_property="AttributeInfo"
+      <StringVectorProperty name="Attributes" label="Attributes" command="GetAttributeSelection" information_property="AttributeInfo"
                             number_of_elements_per_command="2" element_types="2 0" repeat_command="1"
                             si_class="vtkSIDataArraySelectionProperty">
         <ArraySelectionDomain name="array_list">
@@ -123,7 +123,7 @@
         </ArraySelectionDomain>
         <Documentation>The attribute files (mesh.NAME.bin) to read.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="UseMemoryMap" command="SetUseMemoryMap" number_of_elements="1" default_values="1"
+      <IntVectorProperty name="UseMemoryMap" label="Use Memory Map" command="SetUseMemoryMap" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Map the file (off: read it into memory, for file systems that cannot map).</Documentation>

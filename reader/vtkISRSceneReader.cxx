@@ -132,6 +132,15 @@ int vtkISRSceneReader::CanReadFile(const char* fileName)
 {
   if (!fileName)
     return 0;
+  const std::string name = fileName;
+  if (name.size() > 4)
+  {
+    std::string extension = name.substr(name.size() - 4);
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (extension == ".isr")
+      return 1;
+  }
   std::ifstream in(fileName, std::ios::binary);
   char head[512] = {};
   in.read(head, sizeof(head) - 1);
@@ -451,25 +460,36 @@ int vtkISRSceneReader::RequestData(
       whole = first == 0 && count == triangles[i];
     }
     mine.push_back(e);
-    std::vector<int> own;
-    for (const int a : attributes)
-      if (scene.ElementHasAttribute(e, a))
-        own.push_back(a);
-    const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count };
     try
     {
       auto meshPin = cache->Get(vtkISRSceneRequests::Make(scene, variant, e, step, proxy));
+      // An attribute that cannot be read drops that array (with an error naming its file), not
+      // the element: the mesh and the other attributes still show.
+      std::vector<int> own;
       std::vector<std::shared_ptr<vtkISRBinFile>> files;
       std::vector<vtkISRCache::Pin> attributePins;
-      for (const int a : own)
+      for (const int a : attributes)
       {
-        attributePins.push_back(cache->Get(vtkISRSceneRequests::Make(scene, variant, e, step, proxy, a)));
-        files.push_back(attributePins.back().GetFile());
-        if (files.back()->IsAttribute())
+        if (!scene.ElementHasAttribute(e, a))
+          continue;
+        try
         {
-          const std::string problem = files.back()->AttributeNameProblem(scene.Attributes[a].Name);
-          if (!problem.empty())
-            throw std::runtime_error(problem);
+          auto pin = cache->Get(vtkISRSceneRequests::Make(scene, variant, e, step, proxy, a));
+          if (pin.GetFile()->IsAttribute())
+          {
+            const std::string problem = pin.GetFile()->AttributeNameProblem(scene.Attributes[a].Name);
+            if (!problem.empty())
+              throw std::runtime_error(problem);
+          }
+          files.push_back(pin.GetFile());
+          attributePins.push_back(std::move(pin));
+          own.push_back(a);
+        }
+        catch (const std::exception& ex)
+        {
+          vtkErrorMacro(<< ex.what() << " (" << scene.Elements[e].Name << " is shown without "
+                        << scene.Attributes[a].Name << " at this time step)");
+          continue;
         }
         const double* range = files.back()->GetHeader().ValueRange;
         auto inserted =
@@ -478,6 +498,7 @@ int vtkISRSceneReader::RequestData(
           inserted.first->second = { { std::min(inserted.first->second[0], range[0]),
             std::max(inserted.first->second[1], range[1]) } };
       }
+      const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count };
       auto previous = in.Blocks.find(e);
       if (previous != in.Blocks.end() && previous->second.first == source)
         blocks[i] = previous->second.second;

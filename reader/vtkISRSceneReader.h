@@ -145,6 +145,8 @@ public:
   /// Whole-series bounds of the selected variant, in the output information.
   static vtkInformationDoubleVectorKey* SERIES_BOUNDS();
 
+  /// 1 for a file named *.isr, whatever it holds (so that a bad scene file gets this reader's
+  /// precise error, not "no reader found"), and for any file that names the "isr-scene" format.
   static int CanReadFile(const char* fileName);
 
   vtkMTimeType GetMTime() override;

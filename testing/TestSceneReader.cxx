@@ -400,3 +400,55 @@ TEST(SceneReader, BadFilesAreNamedAndTheRestStaysUsable)
   EXPECT_NE(otherErrors.Messages.find(bad + ": missing \"format\""), std::string::npos)
     << otherErrors.Messages;
 }
+
+TEST(SceneReader, AnUnreadableAttributeDropsTheArrayNotTheMesh)
+{
+  ScratchDirectory dir;
+  const std::string path = MakeDemo(dir, 3);
+  const vtkISRScene scene = vtkISRScene::Load(path);
+  const int lumen = scene.FindElement("lumen");
+  ASSERT_GE(lumen, 0);
+  const std::string missing = vtkISRScene::AttributePath(scene.MeshPath(0, lumen, 1), "wss");
+  std::filesystem::remove(missing);
+  vtkNew<vtkISRSceneReader> reader;
+  reader->SetFileName(path.c_str());
+  isrTest::ErrorObserver errors(reader);
+  SetTime(reader, scene.TimeSteps[1].Time);
+  EXPECT_NE(errors.Messages.find(missing), std::string::npos) << errors.Messages;
+  vtkPolyData* block = Block(reader->GetOutput(), static_cast<unsigned int>(lumen));
+  ASSERT_NE(block, nullptr) << "the lumen was dropped with its wss file";
+  EXPECT_EQ(block->GetNumberOfCells(), static_cast<vtkIdType>(scene.GetLimits(0, lumen, 1).Triangles));
+  EXPECT_EQ(block->GetPointData()->GetArray("wss"), nullptr);
+  EXPECT_NE(block->GetPointData()->GetArray("thickness"), nullptr);
+  EXPECT_STREQ(block->GetPointData()->GetScalars()->GetName(), "thickness");
+
+  // The file back: the next read of that step has the array again.
+  errors.Messages.clear();
+  isrTest::WriteBytes(missing, isrTest::ReadBytes(vtkISRScene::AttributePath(scene.MeshPath(0, lumen, 0), "wss")));
+  SetTime(reader, scene.TimeSteps[0].Time);
+  SetTime(reader, scene.TimeSteps[1].Time);
+  block = Block(reader->GetOutput(), static_cast<unsigned int>(lumen));
+  ASSERT_NE(block, nullptr);
+  EXPECT_NE(block->GetPointData()->GetArray("wss"), nullptr) << errors.Messages;
+}
+
+TEST(SceneReader, ClaimsEveryIsrFileSoThatABadOneGetsItsOwnError)
+{
+  ScratchDirectory dir;
+  const std::string empty = dir / "empty.isr", corrupt = dir / "corrupt.ISR", other = dir / "notes.txt",
+                    renamed = dir / "scene.json";
+  isrTest::WriteBytes(empty, {});
+  isrTest::WriteBytes(corrupt, { '{', '"', 'f' });
+  isrTest::WriteBytes(other, { 'h', 'i' });
+  const std::string text = "{\"format\": \"isr-scene\"}";
+  isrTest::WriteBytes(renamed, std::vector<char>(text.begin(), text.end()));
+  EXPECT_EQ(vtkISRSceneReader::CanReadFile(empty.c_str()), 1);
+  EXPECT_EQ(vtkISRSceneReader::CanReadFile(corrupt.c_str()), 1);
+  EXPECT_EQ(vtkISRSceneReader::CanReadFile(renamed.c_str()), 1);
+  EXPECT_EQ(vtkISRSceneReader::CanReadFile(other.c_str()), 0);
+  vtkNew<vtkISRSceneReader> reader;
+  reader->SetFileName(corrupt.c_str());
+  isrTest::ErrorObserver errors(reader);
+  reader->UpdateInformation();
+  EXPECT_NE(errors.Messages.find(corrupt + ":"), std::string::npos) << errors.Messages;
+}

@@ -7,48 +7,48 @@
         after parallel compositing (no seams between pieces), and the shadow projection cube, the
         model's orthographic shadows on three far walls of a box around the whole series.
       </Documentation>
-      <IntVectorProperty name="ISRSSAO" command="SetISRSSAO" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="ISRSSAO" label="Ambient Occlusion (SSAO)" command="SetISRSSAO" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Screen-space ambient occlusion.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ISRSSAORadius" command="SetISRSSAORadius" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="ISRSSAORadius" label="SSAO Radius" command="SetISRSSAORadius" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Occlusion radius in world units (0: a fraction of the scene's diagonal).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="ISRSSAORelativeRadius" command="SetISRSSAORelativeRadius" number_of_elements="1"
+      <DoubleVectorProperty name="ISRSSAORelativeRadius" label="SSAO Relative Radius" command="SetISRSSAORelativeRadius" number_of_elements="1"
                             default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>With a radius of 0: the radius as a fraction of the scene's diagonal.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ISRSSAOKernelSize" command="SetISRSSAOKernelSize" number_of_elements="1" default_values="32">
+      <IntVectorProperty name="ISRSSAOKernelSize" label="SSAO Kernel Size" command="SetISRSSAOKernelSize" number_of_elements="1" default_values="32">
         <IntRangeDomain name="range" min="8" max="128"/>
         <Documentation>Samples per pixel.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ISRSSAOBlur" command="SetISRSSAOBlur" number_of_elements="1" default_values="2">
+      <IntVectorProperty name="ISRSSAOBlur" label="SSAO Blur" command="SetISRSSAOBlur" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="4"/>
         <Documentation>Blur radius in pixels (0: off).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ISRSSAOIntensity" command="SetISRSSAOIntensity" number_of_elements="1" default_values="2">
+      <DoubleVectorProperty name="ISRSSAOIntensity" label="SSAO Intensity" command="SetISRSSAOIntensity" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0" max="4"/>
         <Documentation>Strength of the occlusion.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ISRShadowCube" command="SetISRShadowCube" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="ISRShadowCube" label="Shadow Cube" command="SetISRShadowCube" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>The shadow projection cube.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ISRShadowCubePadding" command="SetISRShadowCubePadding" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="ISRShadowCubePadding" label="Shadow Cube Padding" command="SetISRShadowCubePadding" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="2"/>
         <Documentation>Space between the model and the walls, as a fraction of the diagonal.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ISRShadowCubeResolution" command="SetISRShadowCubeResolution" number_of_elements="1" default_values="1024">
+      <IntVectorProperty name="ISRShadowCubeResolution" label="Shadow Map Resolution" command="SetISRShadowCubeResolution" number_of_elements="1" default_values="1024">
         <IntRangeDomain name="range" min="64" max="4096"/>
         <Documentation>Side of each shadow map in texels.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ISRShadowCubeStrength" command="SetISRShadowCubeStrength" number_of_elements="1" default_values="0.6">
+      <DoubleVectorProperty name="ISRShadowCubeStrength" label="Shadow Strength" command="SetISRShadowCubeStrength" number_of_elements="1" default_values="0.6">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>How dark the shadows are.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ISRShadowCubeElementColors" command="SetISRShadowCubeElementColors"
+      <IntVectorProperty name="ISRShadowCubeElementColors" label="Shadow Cube Element Colors" command="SetISRShadowCubeElementColors"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Each shadow in the colour of its representation (its solid colour), not grey.</Documentation>

@@ -49,8 +49,8 @@ def main():
     display = Show(reader, view)
     display.ColorArrayName = ["POINTS", ""]
     display.DiffuseColor = [0.85, 0.55, 0.5]
-    view.ISRSSAO = 1
-    view.ISRShadowCube = 1
+    view.AmbientOcclusionSSAO = 1
+    view.ShadowCube = 1
     Render(view)  # the session's first Render resets the camera; the fixed one comes after
     view.CameraPosition = [5.0, -17.0, 10.5]
     view.CameraFocalPoint = [0.0, 0.0, 8.0]

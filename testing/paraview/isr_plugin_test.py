@@ -79,8 +79,8 @@ def isr_view(reader, ssao, cube):
     display = Show(reader, view)
     display.ColorArrayName = ["POINTS", ""]
     display.DiffuseColor = [0.85, 0.55, 0.5]
-    view.ISRSSAO = 1 if ssao else 0
-    view.ISRShadowCube = 1 if cube else 0
+    view.AmbientOcclusionSSAO = 1 if ssao else 0
+    view.ShadowCube = 1 if cube else 0
     fixed_camera(view)
     return view
 
@@ -196,6 +196,25 @@ def case_reader():
     points = lut.RGBPoints
     check(abs(points[0] - series[0]) <= 1e-6 and abs(points[-4] - series[1]) <= 1e-6,
           "the wss colour map spans %s, not the series range %s" % ((points[0], points[-4]), series))
+    # Every property reads as a ParaView user expects, in the GUI and in Python.
+    view = CreateView("ISRView")
+    expected_labels = {
+        reader: {"Variant": "Variant", "UseProxies": "Use Proxies", "CacheBudgetMB": "Cache Budget (MB)",
+                 "MultiBlockOutput": "Multi-Block Output", "PrefetchWindow": "Prefetch Window",
+                 "IOThreads": "IO Threads", "ReportSeriesRanges": "Report Series Ranges"},
+        view: {"ISRSSAO": "Ambient Occlusion (SSAO)", "ISRSSAORadius": "SSAO Radius",
+               "ISRSSAORelativeRadius": "SSAO Relative Radius", "ISRSSAOKernelSize": "SSAO Kernel Size",
+               "ISRSSAOBlur": "SSAO Blur", "ISRSSAOIntensity": "SSAO Intensity", "ISRShadowCube": "Shadow Cube",
+               "ISRShadowCubePadding": "Shadow Cube Padding", "ISRShadowCubeResolution": "Shadow Map Resolution",
+               "ISRShadowCubeStrength": "Shadow Strength", "ISRShadowCubeElementColors": "Shadow Cube Element Colors"},
+    }
+    for proxy, labels in expected_labels.items():
+        for name, label in labels.items():
+            actual = proxy.SMProxy.GetProperty(name).GetXMLLabel()
+            check(actual == label, "%s is labelled %r, not %r" % (name, actual, label))
+    check(view.AmbientOcclusionSSAO == 1 and hasattr(view, "ShadowCubeElementColors") and hasattr(reader, "IOThreads"),
+          "Python names of the labelled properties")
+    Delete(view)
     print("reader: ok")
 
 
@@ -223,7 +242,7 @@ def case_images():
     fixed_camera(cube)
     expect_baseline(cube, "paraview_shadowcube")
     # Shadows in the representation's colour instead of grey.
-    cube.ISRShadowCubeElementColors = 1
+    cube.ShadowCubeElementColors = 1
     coloured = os.path.join(WORKDIR, "paraview_shadowcube_colours.png")
     SaveScreenshot(coloured, cube, ImageResolution=[480, 270], TransparentBackground=0)
     mean, fraction = difference(coloured, os.path.join(BASELINES, "paraview_shadowcube.png"))
@@ -451,8 +470,81 @@ def case_invariance():
     print("invariance: ok")
 
 
+def background_mismatch(isr_shot, plain_shot):
+    """Fraction of the plain RenderView's background pixels (those of its corner's colour, and
+    whose neighbours are too: the anti-aliased silhouette is left out) that the ISR View shows
+    otherwise (more than 2 off in a channel)."""
+    import numpy
+    from isr_images import read_png
+
+    def pixels(path):
+        (width, height), components, data = read_png(path)
+        return numpy.frombuffer(data, dtype=numpy.uint8).reshape(height, width, components)[:, :, :3].astype(int)
+
+    a, b = pixels(isr_shot), pixels(plain_shot)
+    check(a.shape == b.shape, "sizes differ")
+    is_background = (b == b[0, 0]).all(axis=2)
+    padded = numpy.pad(is_background, 1, mode="edge")
+    inner = numpy.ones_like(is_background)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            inner &= padded[1 + dy:1 + dy + is_background.shape[0], 1 + dx:1 + dx + is_background.shape[1]]
+    check(inner.sum() > 1000, "the plain view shows almost no background")
+    wrong = (numpy.abs(a - b[0, 0]).max(axis=2) > 2) & inner
+    return float(wrong.sum()) / float(inner.sum())
+
+
+def case_backgrounds():
+    """SSAO (on by default) never accumulates the background: on dark, mid-grey and white
+    backgrounds and ParaView's own palette, over frames that rotate the model (orientation axes
+    shown), the ISR View's background is the RenderView's. Serial, and under mpiexec -n 2."""
+    controller = servermanager.vtkProcessModule.GetProcessModule().GetGlobalController()
+    scene, document = demo_scene("demo-parallel")
+    reader = open_scene(scene)
+    reader.Variant = "clipped"
+    last = document["timesteps"][-1]["time"]
+    animation = GetAnimationScene()
+    animation.UpdateAnimationUsingDataTimeSteps()
+    animation.AnimationTime = last
+    tag = "parallel" if controller.GetNumberOfProcesses() > 1 else "serial"
+    for name, colour in (("black", [0, 0, 0]), ("dark", [0.1, 0.1, 0.1]), ("grey", [0.5, 0.5, 0.5]),
+                         ("white", [1, 1, 1]), ("palette", None)):
+        shots = []
+        for kind in ("RenderView", "ISRView"):
+            view = CreateView(kind)
+            view.ViewSize = [320, 200]
+            view.OrientationAxesVisibility = 1
+            if colour is None:
+                view.UseColorPaletteForBackground = 1
+            else:
+                view.UseColorPaletteForBackground = 0
+                view.Background = colour
+            display = Show(reader, view)
+            display.ColorArrayName = ["POINTS", ""]
+            Render(view)  # paraview.simple resets the camera on a view's first Render
+            fixed_camera(view)
+            view.OrientationAxesVisibility = 1
+            if kind == "ISRView":
+                check(view.AmbientOcclusionSSAO == 1, "SSAO is not on by default in the ISR View")
+            frames = []
+            for frame in range(4):
+                view.GetActiveCamera().Azimuth(25)
+                Render(view)
+                shot = os.path.join(WORKDIR, "background-%s-%s-%s-%d.png" % (tag, name, kind, frame))
+                SaveScreenshot(shot, view, ImageResolution=[320, 200], TransparentBackground=0)
+                frames.append(shot)
+            shots.append(frames)
+            Delete(view)
+        for frame, (plain, isr) in enumerate(zip(*shots)):
+            wrong = background_mismatch(isr, plain)
+            print("%s %s frame %d: %.4f of the background differs" % (tag, name, frame, wrong))
+            check(wrong <= 0.001, "%s background, frame %d: %.2f %% of the background pixels differ from the RenderView's"
+                  % (name, frame, 100 * wrong))
+    print("backgrounds: ok")
+
+
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
-{"reader": case_reader, "images": case_images, "invariance": case_invariance, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+{"reader": case_reader, "images": case_images, "invariance": case_invariance, "backgrounds": case_backgrounds, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))
