@@ -16,6 +16,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLPolyDataMapper.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -89,7 +90,8 @@ const char* WallFragmentImplementation = R"(//VTK::Light::Impl
     // Mono maps are R8 (coverage in red); element maps RGBA, colour premultiplied by coverage
     // (cleared to transparent black), so filtering at an edge keeps the element's colour.
     float covered = isrElementColors > 0.5 ? map.a : map.r;
-    vec3 shadow = isrElementColors > 0.5 ? map.rgb / max(map.a, 1.0 / 255.0) : isrShadowColor;
+    // An element's shadow is its colour darkened, so that light elements still cast a shadow.
+    vec3 shadow = isrElementColors > 0.5 ? 0.6 * map.rgb / max(map.a, 1.0 / 255.0) : isrShadowColor;
     fragOutput0.rgb = mix(fragOutput0.rgb * isrShade, shadow, isrShadowStrength * covered);
   }
 )";
@@ -99,14 +101,6 @@ const char* WallFragmentImplementation = R"(//VTK::Light::Impl
 const char* CoverageDeclarations = "uniform sampler2D depthMap;\n";
 const char* CoverageImplementation = "  float covered = texture(depthMap, texCoord).r < 1.0 ? 1.0 : 0.0;\n"
                                      "  gl_FragData[0] = vec4(covered, covered, covered, 1.0);\n";
-
-// Per element: the prop's colour where its depth map is covered, at that depth (the nearest
-// prop along the axis wins the depth test).
-const char* ElementDeclarations = "uniform sampler2D depthMap;\nuniform vec3 elementColor;\n";
-const char* ElementImplementation = "  float depth = texture(depthMap, texCoord).r;\n"
-                                    "  if (depth >= 1.0) discard;\n"
-                                    "  gl_FragDepth = depth;\n"
-                                    "  gl_FragData[0] = vec4(elementColor, 1.0);\n";
 
 /// The six faces of the box, outward, with flat normals and map coordinates (each face its own
 /// vertices).
@@ -194,8 +188,8 @@ struct vtkISRShadowCubePass::Resources
   vtkISRPassUtilities::Texture Depth; // one depth target, reused for each axis
   vtkISRPassUtilities::Texture Atlas; // the axes' maps as rows: R8 (RGBA8 per element), linear
   std::unique_ptr<vtkOpenGLQuadHelper> CoverageQuad;
-  std::unique_ptr<vtkOpenGLQuadHelper> ElementQuad;
-  vtkISRPassUtilities::Texture NearestDepth; // per element: the nearest prop's depth so far
+  vtkISRPassUtilities::Texture NearestDepth; // element colours: the nearest prop's depth so far
+  bool BakingColors = false;                 // the props are drawn for the element colours
   vtkNew<vtkOpenGLTexture> AtlasTexture;
   vtkNew<vtkCamera> MapCamera;
   vtkNew<vtkActor> Walls;
@@ -337,6 +331,13 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
   }
   const double centre[3] = { 0.5 * (this->Box[0] + this->Box[1]), 0.5 * (this->Box[2] + this->Box[3]),
     0.5 * (this->Box[4] + this->Box[5]) };
+  if (this->ElementColors)
+  {
+    // The props go through this pass's shader hooks (their colour instead of lighting) while
+    // the maps are drawn.
+    gl.BakingColors = true;
+    this->PreRender(s);
+  }
   for (int axis = 0; axis < 3; ++axis)
   {
     const int u = PlaneAxes[axis][0], v = PlaneAxes[axis][1];
@@ -361,6 +362,11 @@ void vtkISRShadowCubePass::Bake(const vtkRenderState* s)
     renderer->SetActiveCamera(camera);
 
     this->BakeAxis(s, axis);
+  }
+  if (this->ElementColors)
+  {
+    gl.BakingColors = false;
+    this->PostRender(s);
   }
   if (this->CoverageCombiner)
   {
@@ -395,90 +401,79 @@ void vtkISRShadowCubePass::BakeAxis(const vtkRenderState* s, int axis)
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
   Resources& gl = *this->GL;
-  state->vtkglViewport(0, 0, this->DepthResolution, this->DepthResolution);
   state->vtkglDisable(GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
   vtkOpenGLState::ScopedglEnableDisable blending(state, GL_BLEND);
-  vtkOpenGLState::ScopedglClearColor clearColor(state);
   state->vtkglDisable(GL_BLEND);
-  // The depth of the props (or of one), seen along the axis. The props themselves, not the
-  // delegate: other passes in the chain (SSAO) are not needed for depth, and the walls are not
-  // props, so they cannot shadow themselves. The depth test is set here, not inherited: with it
-  // off (ParaView leaves it so after its overlays) nothing would be written, and every map after
-  // the first frame would be empty.
-  auto renderDepth = [&](vtkProp* only)
+  // The props themselves, not the delegate: other passes in the chain (SSAO) are not needed
+  // here, and the walls are not props, so they cannot shadow themselves. The depth test is set
+  // here, not inherited: with it off (ParaView leaves it so after its overlays) nothing would be
+  // written, and every map after the first frame would be empty.
+  auto renderProps = [&]()
   {
-    gl.FrameBuffer->RemoveColorAttachment(0);
-    gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
-    gl.FrameBuffer->DeactivateDrawBuffers();
-    gl.FrameBuffer->DeactivateReadBuffer();
-    state->vtkglViewport(0, 0, this->DepthResolution, this->DepthResolution);
-    state->vtkglDepthMask(GL_TRUE);
-    state->vtkglClearDepth(1.0);
-    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
     state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_LEQUAL);
-    int rendered = 0;
+    state->vtkglDepthMask(GL_TRUE);
     for (int i = 0; i < s->GetPropArrayCount(); ++i)
     {
       vtkProp* prop = s->GetPropArray()[i];
-      if (prop->GetVisibility() && (!only || prop == only))
-        rendered += prop->RenderOpaqueGeometry(renderer);
-    }
-    return rendered;
-  };
-  auto drawQuad = [&](std::unique_ptr<vtkOpenGLQuadHelper>& quad, const char* declarations,
-                    const char* implementation, const double* color)
-  {
-    if (vtkShaderProgram* program =
-          vtkISRPassUtilities::ReadyQuad(window, quad, declarations, implementation))
-    {
-      gl.Depth.Get()->Activate();
-      program->SetUniformi("depthMap", gl.Depth.Get()->GetTextureUnit());
-      if (color)
-      {
-        const float rgb[3] = { static_cast<float>(color[0]), static_cast<float>(color[1]),
-          static_cast<float>(color[2]) };
-        program->SetUniform3f("elementColor", rgb);
-      }
-      quad->Render();
-      gl.Depth.Get()->Deactivate();
+      if (prop->GetVisibility() && !(prop->GetPropertyKeys() && prop->GetPropertyKeys()->Has(PREPARING())))
+        prop->RenderOpaqueGeometry(renderer);
     }
   };
-  // The axis's row of the atlas.
-  auto rowViewport = [&]()
-  { state->vtkglViewport(0, axis * this->DepthResolution, this->DepthResolution, this->DepthResolution); };
-  if (!this->ElementColors)
+  if (this->ElementColors)
   {
-    renderDepth(nullptr);
-    gl.FrameBuffer->RemoveDepthAttachment();
-    gl.FrameBuffer->AddColorAttachment(0, gl.Atlas.Get());
-    gl.FrameBuffer->ActivateDrawBuffers(1);
-    rowViewport();
-    state->vtkglDisable(GL_DEPTH_TEST);
-    drawQuad(gl.CoverageQuad, CoverageDeclarations, CoverageImplementation, nullptr);
-    return;
-  }
-  // Each prop's depth on its own, then its colour where it is nearer the map's side than the
-  // props before it (the map's own depth buffer keeps the nearest).
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    vtkProp* prop = s->GetPropArray()[i];
-    if (!prop->GetVisibility() || (prop->GetPropertyKeys() && prop->GetPropertyKeys()->Has(PREPARING())))
-      continue;
-    if (renderDepth(prop) == 0)
-      continue;
+    // Every prop once, in its own colours (PostReplaceShaderValues), into the axis's row of the
+    // atlas: the depth test keeps what is nearest the map's side.
     gl.FrameBuffer->AddColorAttachment(0, gl.Atlas.Get());
     gl.FrameBuffer->AddDepthAttachment(gl.NearestDepth.Get());
     gl.FrameBuffer->ActivateDrawBuffers(1);
-    rowViewport();
-    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglViewport(0, axis * this->DepthResolution, this->DepthResolution, this->DepthResolution);
     state->vtkglDepthFunc(GL_LESS);
-    auto* actor = vtkActor::SafeDownCast(prop);
-    drawQuad(gl.ElementQuad, ElementDeclarations, ElementImplementation,
-      actor ? actor->GetProperty()->GetDiffuseColor() : this->ShadowColor);
+    renderProps();
+    return;
   }
+  // The props' depth seen along the axis, then coverage into the axis's row of the atlas.
+  gl.FrameBuffer->RemoveColorAttachment(0);
+  gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
+  gl.FrameBuffer->DeactivateDrawBuffers();
+  gl.FrameBuffer->DeactivateReadBuffer();
+  state->vtkglViewport(0, 0, this->DepthResolution, this->DepthResolution);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglClearDepth(1.0);
+  state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  state->vtkglDepthFunc(GL_LEQUAL);
+  renderProps();
+  gl.FrameBuffer->RemoveDepthAttachment();
+  gl.FrameBuffer->AddColorAttachment(0, gl.Atlas.Get());
+  gl.FrameBuffer->ActivateDrawBuffers(1);
+  state->vtkglViewport(0, axis * this->DepthResolution, this->DepthResolution, this->DepthResolution);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  if (vtkShaderProgram* program =
+        vtkISRPassUtilities::ReadyQuad(window, gl.CoverageQuad, CoverageDeclarations, CoverageImplementation))
+  {
+    gl.Depth.Get()->Activate();
+    program->SetUniformi("depthMap", gl.Depth.Get()->GetTextureUnit());
+    gl.CoverageQuad->Render();
+    gl.Depth.Get()->Deactivate();
+  }
+}
+
+bool vtkISRShadowCubePass::PreReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (this->GL->BakingColors && vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+    vtkShaderProgram::Substitute(
+      fragmentShader, "//VTK::Light::Impl", "//VTK::Light::Impl\n  //VTK::ISRShadowColor::Impl\n", false);
+  return true;
+}
+
+bool vtkISRShadowCubePass::PostReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper*, vtkProp*)
+{
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::ISRShadowColor::Impl",
+    this->GL->BakingColors ? "gl_FragData[0] = vec4(diffuseColor, 1.0);" : "", false);
+  return true;
 }
 
 void vtkISRShadowCubePass::RenderWalls(const vtkRenderState* s)
@@ -638,7 +633,6 @@ void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
   Resources& gl = *this->GL;
   gl.FrameBuffer->ReleaseGraphicsResources(window);
   gl.CoverageQuad.reset();
-  gl.ElementQuad.reset();
   gl.NearestDepth.Release(window);
   gl.Depth.Release(window);
   gl.Atlas.Release(window);

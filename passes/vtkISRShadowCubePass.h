@@ -74,6 +74,12 @@ public:
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
+  /// While the element colours are baked, the props write their base colour (see ElementColors).
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+
   /// Fixed bounds for the box (e.g. the whole series'); without them the visible props' bounds.
   void SetBounds(const double bounds[6]);
   void ClearBounds();
@@ -95,9 +101,10 @@ public:
   vtkSetVector3Macro(WallColor, double);
   vtkGetVector3Macro(WallColor, double);
 
-  /// Each prop's shadow in its own colour (its property's diffuse colour) instead of
-  /// ShadowColor; where projections overlap, the prop nearest the map's side (the +axis side)
-  /// shows. Costs one depth render per prop and axis instead of one per axis. Default off.
+  /// Each part's shadow in its own base colour, darkened (the colour its mapper computes before
+  /// lighting: the material, a composite mapper's block colour, scalar or ISR colour mapping)
+  /// instead of ShadowColor; where projections overlap, what is nearest the map's side (the
+  /// +axis side) shows. The same one render per axis. Default off.
   vtkSetMacro(ElementColors, bool);
   vtkGetMacro(ElementColors, bool);
   vtkBooleanMacro(ElementColors, bool);
