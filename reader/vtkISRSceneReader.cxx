@@ -345,6 +345,24 @@ int vtkISRSceneReader::RequestDataObject(
 
 namespace
 {
+/// The element's material from the scene as field data of its block (ISRElementColor: RGB;
+/// ISRElementSpecular: specular, specular power), for front ends that colour blocks (the
+/// ParaView ISR View uses them as the blocks' default colours).
+void AddElementMaterial(vtkPolyData* block, const vtkISRScene::Element& element)
+{
+  vtkNew<vtkDoubleArray> color;
+  color->SetName("ISRElementColor");
+  color->SetNumberOfComponents(3);
+  color->InsertNextTuple(element.Color.data());
+  block->GetFieldData()->AddArray(color);
+  vtkNew<vtkDoubleArray> specular;
+  specular->SetName("ISRElementSpecular");
+  specular->SetNumberOfComponents(2);
+  const double values[2] = { element.Specular, element.SpecularPower };
+  specular->InsertNextTuple(values);
+  block->GetFieldData()->AddArray(specular);
+}
+
 /// The collection as a multiblock data set: the same polydata, names and field data.
 void ToMultiBlock(vtkPartitionedDataSetCollection* collection, vtkMultiBlockDataSet* blocks)
 {
@@ -506,6 +524,7 @@ int vtkISRSceneReader::RequestData(
       {
         blocks[i] = whole ? vtkISRZeroCopy::MakePolyData(meshPin.GetFile(), files)
                           : vtkISRZeroCopy::MakePolyDataSubset(meshPin.GetFile(), files, first, count);
+        AddElementMaterial(blocks[i], scene.Elements[e]);
         // The first selected attribute is the active scalars: ParaView (and any VTK mapper
         // with scalar visibility) colours by it without being told.
         vtkPointData* point = blocks[i]->GetPointData();

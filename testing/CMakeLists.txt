@@ -114,7 +114,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
   add_library(isrRefuseDisplayProbe SHARED isrRefuseDisplayProbe.c)
   target_link_libraries(isrRefuseDisplayProbe PRIVATE ${CMAKE_DL_LIBS})
-  foreach(case reader images invariance backgrounds client-server serial-reference)
+  foreach(case reader images invariance backgrounds materials client-server serial-reference)
     add_test(NAME ParaView.${case}
       COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
         ${plugin_arguments})
@@ -142,7 +142,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
       "ISR_TEST_WORKDIR=${plugin_work}" "ISR_TEST_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/baselines"
       "ISR_TEST_SCRIPTS=${CMAKE_CURRENT_SOURCE_DIR}/paraview" "${ISR_PARAVIEW}" --dr
       "--script=${CMAKE_CURRENT_SOURCE_DIR}/paraview/isr_gui_test.py")
-  set_tests_properties(ParaView.reader ParaView.images ParaView.invariance ParaView.backgrounds
+  set_tests_properties(ParaView.reader ParaView.images ParaView.invariance ParaView.backgrounds ParaView.materials
     ParaView.parallel-backgrounds ParaView.client-server ParaView.pvd
     ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone ParaView.gui PROPERTIES
     ENVIRONMENT "${plugin_environment}" RUN_SERIAL TRUE TIMEOUT 300)

@@ -1,10 +1,12 @@
 #include "vtkISRPVRenderView.h"
 
+#include "vtkISRElementMaterials.h"
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
 #include "vtkISRShadowCubePass.h"
 
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCameraPass.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataIterator.h"
@@ -111,9 +113,19 @@ vtkISRPVRenderView::vtkISRPVRenderView()
   this->BoxProp->SetVisibility(0);
   this->GetRenderer()->AddViewProp(this->BoxProp);
   this->InstallPasses();
+  // Before each render (after ParaView has given the mappers the new data and its block colours).
+  this->Materials = std::make_unique<vtkISRElementMaterials>();
+  vtkNew<vtkCallbackCommand> materials;
+  materials->SetClientData(this);
+  materials->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<vtkISRPVRenderView*>(self)->Materials->Apply(static_cast<vtkISRPVRenderView*>(self)); });
+  this->MaterialsObserver = this->GetRenderer()->AddObserver(vtkCommand::StartEvent, materials);
 }
 
-vtkISRPVRenderView::~vtkISRPVRenderView() = default;
+vtkISRPVRenderView::~vtkISRPVRenderView()
+{
+  this->GetRenderer()->RemoveObserver(this->MaterialsObserver);
+}
 
 void vtkISRPVRenderView::InstallPasses()
 {

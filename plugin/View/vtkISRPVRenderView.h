@@ -11,6 +11,8 @@
  *   then sees every rank's geometry. Normals come from the depth buffer there
  *   (vtkISRSSAOPass::NormalsFromDepth), and the radius from the view's global bounds, so serial
  *   and parallel images agree.
+ * - The scene's element colours are the blocks' default colours (vtkISRElementMaterials), set
+ *   before each render where no colour was chosen.
  * - The shadow cube before compositing, on every rank (the render-pass slot): each rank bakes
  *   its piece, the coverage maps are combined with an all-reduce (maximum) so every rank's walls
  *   carry the whole model's shadow, and the box is the view's global bounds (or the scene's
@@ -24,6 +26,9 @@
 #include "vtkPVRenderView.h"
 #include "vtkSmartPointer.h"
 
+#include <memory>
+
+class vtkISRElementMaterials;
 class vtkOpenGLFXAAPass;
 class vtkProp;
 class vtkRenderPass;
@@ -99,6 +104,8 @@ private:
   vtkSmartPointer<vtkRenderPass> CompositedSSAODelegate;
   ///@}
   vtkSmartPointer<vtkProp> BoxProp; ///< the cube's box as bounds (see the .cxx)
+  std::unique_ptr<vtkISRElementMaterials> Materials; ///< element colours as default block colours
+  unsigned long MaterialsObserver = 0;
 };
 
 #endif

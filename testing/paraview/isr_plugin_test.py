@@ -494,6 +494,85 @@ def background_mismatch(isr_shot, plain_shot):
     return float(wrong.sum()) / float(inner.sum())
 
 
+def mean_colour(path):
+    """The mean colour of the pixels that are not the corner's (the background)."""
+    import numpy
+    from isr_images import read_png
+    (width, height), components, data = read_png(path)
+    image = numpy.frombuffer(data, dtype=numpy.uint8).reshape(height, width, components)[:, :, :3].astype(float)
+    model = (image != image[0, 0]).any(axis=2)
+    check(model.sum() > 500, "%s shows almost nothing" % path)
+    return image[model].mean(axis=0)
+
+
+def case_materials():
+    """The scene's element colours are the blocks' default colours in the ISR View; a colour the
+    user gives a block wins, and colouring by an array shows the array."""
+    scene, document = demo_scene()
+    colours = {e["name"]: e["color"] for e in document["elements"]}
+    reader = open_scene(scene)
+    reader.Variant = "clipped"
+    reader.UpdatePipeline(document["timesteps"][-1]["time"])
+
+    def shot(name, element=None, colour_by=None, block_colour=None, kind="ISRView"):
+        reader.Elements = [element] if element else document["element_names"]
+        view = CreateView(kind)
+        view.ViewSize = [320, 200]
+        view.Background = [1, 1, 1]
+        view.UseColorPaletteForBackground = 0
+        view.OrientationAxesVisibility = 0
+        if kind == "ISRView":
+            view.AmbientOcclusionSSAO = 0
+        display = Show(reader, view)
+        if colour_by:
+            ColorBy(display, ("POINTS", colour_by))
+        else:
+            display.ColorArrayName = ["POINTS", ""]
+        if block_colour:
+            display.BlockColors = block_colour
+        if kind == "RenderView":  # the ISR View's default specular (below)
+            least = min(document["elements"], key=lambda e: e["specular"])
+            display.Specular = least["specular"]
+            display.SpecularPower = least["specular_power"]
+        Render(view)
+        fixed_camera(view)
+        path = os.path.join(WORKDIR, "materials-%s.png" % name)
+        SaveScreenshot(path, view, ImageResolution=[320, 200], TransparentBackground=0)
+        Delete(view)
+        return path
+
+    def direction(rgb):
+        n = sum(c * c for c in rgb) ** 0.5
+        return [c / n for c in rgb]
+
+    for element in ("lumen", "wall"):
+        seen = direction(mean_colour(shot(element, element)))
+        expected = direction(colours[element])
+        cosine = sum(a * b for a, b in zip(seen, expected))
+        print("%s: colour direction %s, the scene's %s (cosine %.4f)" % (element, seen, expected, cosine))
+        check(cosine > 0.995, "%s is not shown in its scene colour %s: %s" % (element, colours[element], seen))
+    # The user's colour for a block wins.
+    seen = direction(mean_colour(shot("lumen-green", "lumen", block_colour=["/Root/lumen", "0", "1", "0"])))
+    check(seen[1] > 0.99, "the lumen coloured green by the user shows %s" % seen)
+    # Specular: one per representation in VTK, the least shiny element's; the user's value wins.
+    reader.Elements = document["element_names"]
+    view = CreateView("ISRView")
+    display = Show(reader, view)
+    Render(view)
+    least = min(e["specular"] for e in document["elements"])
+    representation = display.GetClientSideObject().GetActiveRepresentation()
+    check(abs(representation.GetSpecular() - least) < 1e-9, "specular %g, expected %g" % (representation.GetSpecular(), least))
+    display.Specular = 0.7
+    Render(view)
+    check(abs(representation.GetSpecular() - 0.7) < 1e-9, "the user's specular 0.7 became %g" % representation.GetSpecular())
+    Delete(view)
+    # Colouring by an array shows the array, as in ParaView's own RenderView.
+    from isr_images import difference
+    mean, fraction = difference(shot("wss-isr", None, "wss"), shot("wss-plain", None, "wss", kind="RenderView"))
+    check(mean < 1.0, "coloured by wss, the ISR View differs from the RenderView by %.3f" % mean)
+    print("materials: ok")
+
+
 def case_backgrounds():
     """SSAO (on by default) never accumulates the background: on dark, mid-grey and white
     backgrounds and ParaView's own palette, over frames that rotate the model (orientation axes
@@ -545,6 +624,6 @@ def case_backgrounds():
 
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
-{"reader": case_reader, "images": case_images, "invariance": case_invariance, "backgrounds": case_backgrounds, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+{"reader": case_reader, "images": case_images, "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))
