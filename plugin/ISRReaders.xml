@@ -1,6 +1,8 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
-    <SourceProxy name="ISRSceneReader" class="vtkISRSceneReader" label="ISR Scene Reader">
+    <!-- ISRSceneReaderProxy: vtkSMISRSceneReaderProxy, a source proxy that titles scalar bars
+         with the scene's units. -->
+    <ISRSceneReaderProxy name="ISRSceneReader" class="vtkISRSceneReader" label="ISR Scene Reader">
       <Documentation short_help="Reads an ISR scene (.isr) through a prefetching cache."
                      long_help="Time steps of an in-stent restenosis scene: elements (stent, vessel layers, neointima) in variants, with per-vertex attributes.">
         The ISR scene reader streams the time steps of a scene from a memory-budgeted cache that
@@ -19,6 +21,14 @@
       </DoubleVectorProperty>
       <StringVectorProperty name="VariantNames" command="GetVariantNames" information_only="1">
         <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="AttributeUnits" command="GetAttributeUnits" information_only="1">
+        <StringArrayHelper/>
+        <Documentation>The attributes' units, as name, unit pairs (scalar bar titles).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TimeLabelAnnotation" command="GetTimeLabel" information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>"Time (UNIT)" with the scene's time unit: ParaView's time label.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="Variant" label="Variant" command="SetVariant" number_of_elements="1" default_values="">
         <StringListDomain name="list">
@@ -99,7 +109,7 @@
       <Hints>
         <ReaderFactory extensions="isr" file_description="ISR Scene Files"/>
       </Hints>
-    </SourceProxy>
+    </ISRSceneReaderProxy>
 
     <SourceProxy name="ISRBinReader" class="vtkISRBinReader" label="ISR BIN Reader">
       <Documentation short_help="Reads one ISR BIN mesh and its attribute files."

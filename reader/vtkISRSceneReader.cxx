@@ -92,6 +92,7 @@ vtkISRSceneReader::vtkISRSceneReader()
   : ElementSelection(vtkDataArraySelection::New())
   , AttributeSelection(vtkDataArraySelection::New())
   , VariantNames(vtkStringArray::New())
+  , AttributeUnits(vtkStringArray::New())
   , Internal(new Internals)
 {
   this->SetNumberOfInputPorts(0);
@@ -105,6 +106,7 @@ vtkISRSceneReader::~vtkISRSceneReader()
   this->ElementSelection->Delete();
   this->AttributeSelection->Delete();
   this->VariantNames->Delete();
+  this->AttributeUnits->Delete();
 }
 
 void vtkISRSceneReader::SetFileName(const char* fileName)
@@ -198,6 +200,25 @@ vtkStringArray* vtkISRSceneReader::GetVariantNames()
     for (const auto& variant : this->Scene->Variants)
       this->VariantNames->InsertNextValue(variant);
   return this->VariantNames;
+}
+
+vtkStringArray* vtkISRSceneReader::GetAttributeUnits()
+{
+  this->AttributeUnits->Initialize();
+  if (this->Scene)
+    for (const auto& attribute : this->Scene->Attributes)
+      if (!attribute.Unit.empty())
+      {
+        this->AttributeUnits->InsertNextValue(attribute.Name);
+        this->AttributeUnits->InsertNextValue(attribute.Unit);
+      }
+  return this->AttributeUnits;
+}
+
+const char* vtkISRSceneReader::GetTimeLabel()
+{
+  this->TimeLabel = this->Scene && !this->Scene->TimeUnit.empty() ? "Time (" + this->Scene->TimeUnit + ")" : "Time";
+  return this->TimeLabel.c_str();
 }
 
 const char* vtkISRSceneReader::GetVariantName(int index) const
@@ -525,6 +546,10 @@ int vtkISRSceneReader::RequestData(
         blocks[i] = whole ? vtkISRZeroCopy::MakePolyData(meshPin.GetFile(), files)
                           : vtkISRZeroCopy::MakePolyDataSubset(meshPin.GetFile(), files, first, count);
         AddElementMaterial(blocks[i], scene.Elements[e]);
+        for (const int a : own)
+          if (vtkDataArray* array = blocks[i]->GetPointData()->GetArray(scene.Attributes[a].Name.c_str()))
+            if (!scene.Attributes[a].Unit.empty())
+              array->GetInformation()->Set(vtkDataArray::UNITS_LABEL(), scene.Attributes[a].Unit.c_str());
         // The first selected attribute is the active scalars: ParaView (and any VTK mapper
         // with scalar visibility) colours by it without being told.
         vtkPointData* point = blocks[i]->GetPointData();

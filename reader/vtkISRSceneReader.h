@@ -39,6 +39,7 @@
 #include "vtkPartitionedDataSetCollectionAlgorithm.h"
 
 #include <memory>
+#include <string>
 
 class vtkDataArraySelection;
 class vtkDataSet;
@@ -127,6 +128,11 @@ public:
   /// The variant names (ParaView's drop-down reads them through a string array).
   vtkStringArray* GetVariantNames();
 
+  /// The attributes with a unit, as name, unit pairs (ParaView's scalar bar titles read them).
+  vtkStringArray* GetAttributeUnits();
+  /// "Time (UNIT)" with the scene's time unit, else "Time" (ParaView's time label).
+  const char* GetTimeLabel();
+
   /// Whole-series bounds of the selected variant; false when unknown.
   bool GetSeriesBounds(double bounds[6]) const;
 
@@ -177,6 +183,8 @@ protected:
   vtkDataArraySelection* ElementSelection;
   vtkDataArraySelection* AttributeSelection;
   vtkStringArray* VariantNames;
+  vtkStringArray* AttributeUnits;
+  std::string TimeLabel;
 
 private:
   void SetReportedRanges(vtkDataSet* block) const;

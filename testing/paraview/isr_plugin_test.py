@@ -215,6 +215,48 @@ def case_reader():
     check(view.AmbientOcclusionSSAO == 1 and hasattr(view, "ShadowCubeElementColors") and hasattr(reader, "IOThreads"),
           "Python names of the labelled properties")
     Delete(view)
+
+    # Units: in the arrays' information, in the scalar bar's title, and the time unit in
+    # ParaView's time label.
+    from paraview.vtk import vtkDataArray
+    reader.Variant = "full"
+    reader.Elements = document["element_names"]
+    reader.Attributes = ["wss", "thickness"]
+    reader.UpdatePipeline(times[-1])
+    units = {a["name"]: a["unit"] for a in document["attributes"]}
+    lumen = reader.GetClientSideObject().GetOutputDataObject(0).GetBlock(document["element_names"].index("lumen"))
+    label = lumen.GetPointData().GetArray("wss").GetInformation().Get(vtkDataArray.UNITS_LABEL())
+    check(label == units["wss"], "wss carries the unit %r, not %r" % (label, units["wss"]))
+    view = CreateView("ISRView")
+    display = Show(reader, view)
+    ColorBy(display, ("POINTS", "wss"))
+    display.SetScalarBarVisibility(view, True)
+    bar = GetScalarBar(GetColorTransferFunction("wss"), view)
+    check(bar.Title == "wss (%s)" % units["wss"], "the scalar bar says %r" % bar.Title)
+    time_label = GetTimeKeeper().SMProxy.GetProperty("TimeLabel").GetElement(0)
+    check(time_label == "Time (%s)" % document["time_unit"], "the time label is %r" % time_label)
+    Delete(view)
+
+    # A bad scene file opened as a user opens files: the ISR reader is chosen, and its own error
+    # names the file and the problem (not ParaView's "No reader found").
+    from paraview.vtk.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+    bad_folder = os.path.join(os.path.dirname(BASELINES), "bad-input", "scene")
+    empty = os.path.join(WORKDIR, "empty.isr")
+    open(empty, "w").close()
+    for path in [empty] + [os.path.join(bad_folder, name) for name in ("not-json.isr", "truncated.isr", "wrong-format.isr")]:
+        messages = vtkStringOutputWindow()
+        previous = vtkOutputWindow.GetInstance()
+        vtkOutputWindow.SetInstance(messages)
+        try:
+            opened = OpenDataFile(path)
+            check(opened is not None and opened.GetXMLName() == "ISRSceneReader",
+                  "%s: opened with %s" % (path, opened.GetXMLName() if opened else None))
+            opened.UpdatePipelineInformation()
+        finally:
+            vtkOutputWindow.SetInstance(previous)
+        text = messages.GetOutput()
+        check(path + ":" in text, "%s: no error naming the file in %r" % (path, text[:400]))
+        Delete(opened)
     print("reader: ok")
 
 
