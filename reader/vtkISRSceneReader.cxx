@@ -3,6 +3,7 @@
 #include "vtkISRBinFile.h"
 #include "vtkISRCache.h"
 #include "vtkISRPrefetchPlan.h"
+#include "vtkISRPiecePartition.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneRequests.h"
 #include "vtkISRSceneVerify.h"
@@ -452,7 +453,8 @@ int vtkISRSceneReader::RequestData(
     if (this->AttributeSelection->ArrayIsEnabled(scene.Attributes[a].Name.c_str()))
       attributes.push_back(a);
 
-  // Triangles of each selected element, for the piece shares.
+  // This piece's share of each selected element's triangles (vtkISRPiecePartition).
+  std::vector<vtkISRPiecePartition::Range> shares(elements.size());
   std::vector<std::uint64_t> triangles(elements.size(), 0);
   if (pieces > 1)
   {
@@ -469,35 +471,21 @@ int vtkISRSceneReader::RequestData(
         vtkErrorMacro(<< e.what());
       }
     }
+    shares = vtkISRPiecePartition::Share(triangles, piece, pieces);
   }
-  std::uint64_t total = 0;
-  for (const auto t : triangles)
-    total += t;
-  const std::uint64_t shareBegin = total * static_cast<std::uint64_t>(piece) / pieces;
-  const std::uint64_t shareEnd = total * static_cast<std::uint64_t>(piece + 1) / pieces;
 
   std::shared_ptr<vtkISRCache> cache = this->GetCache();
   std::vector<vtkISRCache::Pin> pins;
   std::vector<int> mine; // elements this piece has a share of, for prefetching
   std::vector<vtkSmartPointer<vtkPolyData>> blocks(elements.size());
   std::map<std::string, std::array<double, 2>> stepRanges;
-  std::uint64_t offset = 0;
   for (std::size_t i = 0; i < elements.size(); ++i)
   {
     const int e = elements[i];
-    std::uint64_t first = 0, count = 0;
-    bool whole = pieces == 1;
-    if (!whole)
-    {
-      const std::uint64_t begin = std::max(shareBegin, offset),
-                          end = std::min(shareEnd, offset + triangles[i]);
-      offset += triangles[i];
-      if (begin >= end)
-        continue;
-      first = begin - (offset - triangles[i]);
-      count = end - begin;
-      whole = first == 0 && count == triangles[i];
-    }
+    const std::uint64_t first = shares[i].First, count = shares[i].Count;
+    if (pieces > 1 && count == 0)
+      continue;
+    const bool whole = pieces == 1 || shares[i].IsWhole(triangles[i]);
     mine.push_back(e);
     try
     {

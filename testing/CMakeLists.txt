@@ -8,6 +8,7 @@ add_executable(isrCoreTests
   TestColorMaps.cxx
   TestConvert.cxx
   TestJson.cxx
+  TestPiecePartition.cxx
   TestScene.cxx
   TestSceneReader.cxx
   TestDemoScene.cxx)

@@ -9,6 +9,7 @@ set(classes
   vtkISRJson
   vtkISRMappedFile
   vtkISRMeshBuffer
+  vtkISRPiecePartition
   vtkISRPrefetchPlan
   vtkISRScene
   vtkISRSceneRequests
