@@ -9,10 +9,19 @@
 #include "vtkISRResidencyPool.h"
 #include "vtkISRResidentMapper.h"
 #include "vtkISRSceneReader.h"
+#include "vtkISRScene.h"
 #include "vtkISRSceneView.h"
+#include "vtkISRShadowCubePass.h"
 
 #include "vtkActor.h"
+#include "vtkDataArraySelection.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMapper.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkNew.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPointData.h"
@@ -301,4 +310,65 @@ TEST(ResidencyPoolCoordinates, KeepsVTKsFastPathUnlessTheDataIsFarFromTheOrigin)
   const double far[6] = { 1e6 - 2, 1e6 + 2, -2, 2, 0, 20 };
   EXPECT_EQ(vtkISRResidencyPool::ChooseShiftScale(far), VBO::AUTO_SHIFT);
   EXPECT_EQ(vtkISRResidencyPool::ChooseShiftScale(nullptr), VBO::DISABLE_SHIFT_SCALE);
+}
+
+// Parallel runs: each rank's pool draws exactly the triangles its reader's piece delivers
+// (vtkISRPiecePartition), and the pieces together draw the whole step once.
+TEST_F(ResidencyPool, EachPieceDrawsWhatTheReadersPieceDelivers)
+{
+  vtkISRSceneReader* reader = this->View->GetReader();
+  const vtkISRScene* scene = this->View->GetScene();
+  double bounds[6];
+  reader->GetSeriesBounds(bounds);
+  vtkISRResidencyPool::Content content;
+  content.Variant = scene->FindVariant("full");
+  for (int e = 0; e < static_cast<int>(scene->Elements.size()); ++e)
+    content.Elements.push_back(e);
+  content.NumberOfPieces = 3;
+  std::vector<vtkIdType> total(scene->Elements.size(), 0);
+  for (int piece = 0; piece < 3; ++piece)
+  {
+    vtkNew<vtkRenderer> renderer;
+    this->Window->AddRenderer(renderer);
+    vtkNew<vtkISRResidencyPool> pool;
+    pool->SetRenderer(renderer);
+    pool->SetScene(scene, reader->GetCache(), bounds);
+    content.Piece = piece;
+    pool->SetContent(content);
+    pool->SetUploadFraction(0.0);
+    pool->SetCurrent(2, 0);
+    for (int frame = 0; frame < 100 && pool->GetShown() != Shown::Full; ++frame)
+      this->Window->Render();
+    ASSERT_EQ(pool->GetShown(), Shown::Full) << "piece " << piece;
+    vtkNew<vtkISRSceneReader> pieceReader;
+    pieceReader->SetFileName(Path.c_str());
+    pieceReader->SetVariant("full");
+    pieceReader->GetAttributeSelection()->DisableAllArrays();
+    pieceReader->UpdateInformation();
+    pieceReader->GetOutputInformation(0)->Set(
+      vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), scene->TimeSteps[2].Time);
+    pieceReader->UpdatePiece(piece, 3, 0);
+    for (int e = 0; e < static_cast<int>(scene->Elements.size()); ++e)
+    {
+      vtkIdType drawn = 0;
+      pool->ForEachActor(e,
+        [&](vtkActor* actor)
+        {
+          vtkInformation* keys = actor->GetPropertyKeys();
+          const bool parked = keys && keys->Has(vtkISRShadowCubePass::PREPARING());
+          if (actor->GetVisibility() && !parked)
+            drawn += vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())->GetNumberOfCells();
+        });
+      vtkPartitionedDataSet* partitioned = pieceReader->GetOutput()->GetPartitionedDataSet(e);
+      const vtkIdType delivered = partitioned && partitioned->GetNumberOfPartitions() > 0
+        ? vtkPolyData::SafeDownCast(partitioned->GetPartition(0))->GetNumberOfCells()
+        : 0;
+      EXPECT_EQ(drawn, delivered) << "piece " << piece << ", element " << e;
+      total[e] += drawn;
+    }
+    pool->SetRenderer(nullptr);
+    this->Window->RemoveRenderer(renderer);
+  }
+  for (int e = 0; e < static_cast<int>(scene->Elements.size()); ++e)
+    EXPECT_EQ(total[e], static_cast<vtkIdType>(scene->GetLimits(content.Variant, e, 2).Triangles)) << e;
 }

@@ -1,6 +1,7 @@
 #include "vtkISRResidencyPool.h"
 
 #include "vtkISRCache.h"
+#include "vtkISRPiecePartition.h"
 #include "vtkISRPrefetchPlan.h"
 #include "vtkISRResidentMapper.h"
 #include "vtkISRScene.h"
@@ -24,7 +25,6 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <stdexcept>
 #include <tuple>
 
 vtkStandardNewMacro(vtkISRResidencyPool);
@@ -114,6 +114,7 @@ struct vtkISRResidencyPool::Internals
   std::map<Key, GLPiece> Pieces;
   struct Split
   {
+    std::uint64_t First = 0, Count = 0; ///< this piece's triangles of the mesh (Content.Piece)
     int Chunks = 1;
     bool Compact = false; ///< chunks with their own vertices (copies), not slices
   };
@@ -172,6 +173,23 @@ struct vtkISRResidencyPool::Internals
       files[e] = std::move(element);
     }
     return true;
+  }
+
+  /// This piece's share of each shown element at `step` (vtkISRPiecePartition, as the reader
+  /// cuts): the triangle counts of the scene's cached limits where it has them, as the reader
+  /// uses, else of the files.
+  std::vector<vtkISRPiecePartition::Range> Shares(int step, const std::map<int, ElementFiles>& files) const
+  {
+    std::vector<std::uint64_t> triangles;
+    for (const int e : this->What.Elements)
+    {
+      const auto found = files.find(e);
+      std::uint64_t count = found != files.end() && found->second.Mesh ? found->second.Mesh->GetTriangleCount() : 0;
+      if (this->What.NumberOfPieces > 1 && this->Scene->HasCachedLimits())
+        count = this->Scene->GetLimits(this->What.Variant, e, step).Triangles;
+      triangles.push_back(count);
+    }
+    return vtkISRPiecePartition::Share(triangles, this->What.Piece, this->What.NumberOfPieces);
   }
 
   GLPiece MakePiece(int element, vtkPolyData* data)
@@ -429,37 +447,60 @@ void vtkISRResidencyPool::Frame()
   this->LastFramePieces = 0;
   if (!in.Renderer || !in.Scene || !in.Cache || this->Current < 0 || in.Renderer->GetSelector())
     return;
-  const vtkISRScene& scene = *in.Scene;
-  const int steps = static_cast<int>(scene.TimeSteps.size());
-  if (this->Current >= steps)
+  if (this->Current >= static_cast<int>(in.Scene->TimeSteps.size()))
     return;
-
   if (this->Current != in.LastCurrent && in.LastCurrent >= 0)
     in.Budget.StepChanged();
   in.LastCurrent = this->Current;
 
-  // What one step uploads: the largest known (the steps offered so far).
-  auto largestStepBytes = [this]
+  this->OfferSteps(this->PlanWantedSteps());
+  this->PlanFrameBudget();
+  // The current step's stand-in while it is not resident: its proxies, else its upload now.
+  int urgent = -1;
+  bool proxies = false;
+  if (!this->Scheduler.IsResident(this->Current))
   {
-    std::uint64_t bytes = 0;
-    for (const int step : this->Scheduler.GetKnownSteps())
-      bytes = std::max(bytes, this->Scheduler.GetStepBytes(step));
-    return bytes;
-  };
+    proxies = this->UseProxies && in.Scene->HasProxies() && in.ShowProxies(this->Current, this->Errors);
+    if (!proxies)
+      urgent = this->Current;
+  }
+  for (const auto& id : this->Scheduler.Plan(urgent))
+    this->BuildPiece(id);
+  this->ReleaseFinished();
+  this->ShowCurrent(proxies);
+  in.WorkDone = std::chrono::steady_clock::now();
+  in.Timing = true;
+  this->LastFrameMilliseconds = std::chrono::duration<double, std::milli>(in.WorkDone - start).count();
+}
 
-  // The wanted steps: the current one, then the neighbours the CPU cache prefetches.
-  std::uint64_t stepBytes = largestStepBytes();
+std::vector<int> vtkISRResidencyPool::PlanWantedSteps()
+{
+  Internals& in = *this->Internal;
+  // The current step, then the neighbours the CPU cache prefetches; room for 2 x window + 3
+  // steps of the largest size offered so far.
+  const std::uint64_t stepBytes = this->LargestStepBytes();
   std::vector<int> wanted{ this->Current };
-  for (const int t : vtkISRPrefetchPlan::Plan(
-         this->Current, this->Direction, steps, this->Window, stepBytes, in.Cache->GetBudgetBytes()))
+  for (const int t : vtkISRPrefetchPlan::Plan(this->Current, this->Direction,
+         static_cast<int>(in.Scene->TimeSteps.size()), this->Window, stepBytes, in.Cache->GetBudgetBytes()))
     wanted.push_back(t);
   this->Scheduler.SetWanted(wanted);
-  if (this->CapacityBytes > 0)
-    this->Scheduler.SetCapacity(this->CapacityBytes);
-  else
-    this->Scheduler.SetCapacity(
-      stepBytes > 0 ? stepBytes * static_cast<std::uint64_t>(2 * this->Window + 3) : 0);
+  this->Scheduler.SetCapacity(this->CapacityBytes > 0
+      ? this->CapacityBytes
+      : (stepBytes > 0 ? stepBytes * static_cast<std::uint64_t>(2 * this->Window + 3) : 0));
+  return wanted;
+}
 
+std::uint64_t vtkISRResidencyPool::LargestStepBytes() const
+{
+  std::uint64_t bytes = 0;
+  for (const int step : this->Scheduler.GetKnownSteps())
+    bytes = std::max(bytes, this->Scheduler.GetStepBytes(step));
+  return bytes;
+}
+
+void vtkISRResidencyPool::OfferSteps(const std::vector<int>& wanted)
+{
+  Internals& in = *this->Internal;
   for (const int step : wanted)
   {
     if (this->Scheduler.GetState(step) != vtkISRUploadScheduler::State::Unknown || in.Failed.count(step))
@@ -468,27 +509,32 @@ void vtkISRResidencyPool::Frame()
     std::vector<vtkISRCache::Pin> pins;
     if (!in.Pin(step, step == this->Current, files, pins))
       continue;
+    const auto shares = in.Shares(step, files);
     std::vector<vtkISRUploadScheduler::Piece> pieces;
     in.Chunks[step].clear();
-    for (const int e : in.What.Elements)
+    for (std::size_t i = 0; i < in.What.Elements.size(); ++i)
     {
+      const int e = in.What.Elements[i];
+      const ElementFiles& element = files[e];
+      if (!element.Mesh || shares[i].Count == 0)
+        continue;
       // Slices of a mesh share its vertex buffers: the first slice uploads them (and its share
       // of the indices), the others only their indices. A mesh whose vertices alone are more
-      // than a chunk is split into compact chunks instead (each with a copy of the vertices it
-      // uses): slices would put its whole vertex buffer into one frame, and the renderer runs the
-      // vertex stage over the index range each slice spans.
-      const ElementFiles& element = files[e];
-      if (!element.Mesh)
-        continue;
-      const std::uint64_t triangles = element.Mesh->GetTriangleCount();
-      const std::uint64_t vertexBytes =
-        UploadBytes(element.Mesh->GetVertexCount(), 0, element.Attributes.size());
-      const std::uint64_t indexBytes = UploadBytes(0, triangles, 0);
+      // than a chunk, or a part of one (a parallel piece), is split into compact chunks instead
+      // (each with a copy of the vertices it uses): slices would put its whole vertex buffer
+      // into one frame, and the renderer runs the vertex stage over the index range each spans.
       Internals::Split split;
-      split.Compact = vertexBytes > 2 * ChunkIndexBytes;
+      split.First = shares[i].First;
+      split.Count = shares[i].Count;
+      const std::uint64_t vertexBytes = UploadBytes(
+        element.Mesh->GetVertexCount() * split.Count / std::max<std::uint64_t>(1, element.Mesh->GetTriangleCount()),
+        0, element.Attributes.size());
+      const std::uint64_t indexBytes = UploadBytes(0, split.Count, 0);
+      split.Compact =
+        vertexBytes > 2 * ChunkIndexBytes || !shares[i].IsWhole(element.Mesh->GetTriangleCount());
       const std::uint64_t splitBytes = split.Compact ? vertexBytes + indexBytes : indexBytes;
       split.Chunks = static_cast<int>(std::max<std::uint64_t>(
-        1, std::min<std::uint64_t>((splitBytes + ChunkIndexBytes - 1) / ChunkIndexBytes, triangles)));
+        1, std::min<std::uint64_t>((splitBytes + ChunkIndexBytes - 1) / ChunkIndexBytes, split.Count)));
       in.Chunks[step][e] = split;
       for (int c = 0; c < split.Chunks; ++c)
         pieces.push_back({ e, c,
@@ -498,77 +544,78 @@ void vtkISRResidencyPool::Frame()
     }
     this->Scheduler.Offer(step, pieces);
   }
+}
+
+void vtkISRResidencyPool::PlanFrameBudget()
+{
+  Internals& in = *this->Internal;
   // This frame's budget (vtkISRUploadBudget), or the fixed one.
-  stepBytes = largestStepBytes(); // with the steps just offered
-  in.EffectiveBudget = this->UploadFraction > 0 ? in.Budget.Budget(stepBytes, 2 * PieceOverheadBytes,
-                                                    in.FrameBudget, this->UploadFraction)
+  in.EffectiveBudget = this->UploadFraction > 0 ? in.Budget.Budget(this->LargestStepBytes(),
+                                                    2 * PieceOverheadBytes, in.FrameBudget, this->UploadFraction)
                                                 : in.FrameBudget;
   this->Scheduler.SetFrameBudget(in.EffectiveBudget);
-
   // A step not started whose data the cache let go will not be completed.
   for (const int step : this->Scheduler.GetKnownSteps())
     if (this->Scheduler.GetState(step) == vtkISRUploadScheduler::State::Pending && !in.OfferedInMemory(step))
       this->Scheduler.Cancel(step);
+}
 
-  int urgent = -1;
-  bool proxies = false;
-  if (!this->Scheduler.IsResident(this->Current))
+void vtkISRResidencyPool::BuildPiece(const vtkISRUploadScheduler::PieceId& id)
+{
+  Internals& in = *this->Internal;
+  if (!in.Sources.count(id.TimeStep))
   {
-    proxies = this->UseProxies && scene.HasProxies() && in.ShowProxies(this->Current, this->Errors);
-    if (!proxies)
-      urgent = this->Current;
-  }
-
-  for (const auto& id : this->Scheduler.Plan(urgent))
-  {
-    try
-    {
-      if (!in.Sources.count(id.TimeStep))
-      {
-        std::map<int, ElementFiles> files;
-        std::vector<vtkISRCache::Pin> pins;
-        if (!in.Pin(id.TimeStep, true, files, pins))
-          throw std::logic_error("evicted");
-        in.Sources[id.TimeStep] = std::move(files);
-        in.SourcePins[id.TimeStep] = std::move(pins);
-      }
-      ElementFiles& files = in.Sources[id.TimeStep][id.Element];
-      if (!files.Mesh)
-        throw std::logic_error("evicted");
-      const Internals::Split split = in.Chunks[id.TimeStep][id.Element];
-      const std::uint64_t triangles = files.Mesh->GetTriangleCount();
-      const std::uint64_t first = triangles * id.Chunk / split.Chunks;
-      const std::uint64_t count = triangles * (id.Chunk + 1) / split.Chunks - first;
-      vtkSmartPointer<vtkPolyData> data;
-      if (split.Compact)
-        data = vtkISRZeroCopy::MakePolyDataSubset(files.Mesh, files.Attributes, first, count);
-      else
-      {
-        if (!files.Whole)
-          files.Whole = vtkISRZeroCopy::MakePolyData(files.Mesh, files.Attributes);
-        data = split.Chunks > 1 ? vtkISRZeroCopy::MakePolyDataSlice(files.Whole, files.Mesh, first, count)
-                                : files.Whole;
-      }
-      in.Pieces[{ id.TimeStep, id.Element, id.Chunk }] = in.MakePiece(id.Element, data);
-      this->Scheduler.MarkUploaded(id);
-      ++this->LastFramePieces;
-      const std::uint64_t bytes = UploadBytes(
-        split.Compact || id.Chunk == 0 ? static_cast<std::uint64_t>(data->GetNumberOfPoints()) : 0,
-        static_cast<std::uint64_t>(data->GetNumberOfCells()), files.Attributes.size());
-      this->LastFrameBytes += bytes;
-    }
-    catch (const std::logic_error&)
+    std::map<int, ElementFiles> files;
+    std::vector<vtkISRCache::Pin> pins;
+    if (!in.Pin(id.TimeStep, true, files, pins))
     {
       this->Scheduler.Cancel(id.TimeStep); // the CPU data went before the upload started
+      return;
     }
-    catch (const std::exception& ex)
+    in.Sources[id.TimeStep] = std::move(files);
+    in.SourcePins[id.TimeStep] = std::move(pins);
+  }
+  ElementFiles& files = in.Sources[id.TimeStep][id.Element];
+  if (!files.Mesh)
+  {
+    this->Scheduler.Cancel(id.TimeStep);
+    return;
+  }
+  const Internals::Split split = in.Chunks[id.TimeStep][id.Element];
+  const std::uint64_t first = split.First + split.Count * id.Chunk / split.Chunks;
+  const std::uint64_t count = split.First + split.Count * (id.Chunk + 1) / split.Chunks - first;
+  vtkSmartPointer<vtkPolyData> data;
+  try
+  {
+    if (split.Compact)
+      data = vtkISRZeroCopy::MakePolyDataSubset(files.Mesh, files.Attributes, first, count);
+    else
     {
-      this->Errors.push_back(ex.what());
-      in.Failed.insert(id.TimeStep);
-      this->Scheduler.Cancel(id.TimeStep);
+      if (!files.Whole)
+        files.Whole = vtkISRZeroCopy::MakePolyData(files.Mesh, files.Attributes);
+      data = split.Chunks > 1 ? vtkISRZeroCopy::MakePolyDataSlice(files.Whole, files.Mesh, first, count)
+                              : files.Whole;
     }
   }
+  catch (const std::exception& ex)
+  {
+    // The file could not be turned into VTK data (it names itself): the step is not shown.
+    this->Errors.push_back(ex.what());
+    in.Failed.insert(id.TimeStep);
+    this->Scheduler.Cancel(id.TimeStep);
+    return;
+  }
+  in.Pieces[{ id.TimeStep, id.Element, id.Chunk }] = in.MakePiece(id.Element, data);
+  this->Scheduler.MarkUploaded(id);
+  ++this->LastFramePieces;
+  this->LastFrameBytes += UploadBytes(
+    split.Compact || id.Chunk == 0 ? static_cast<std::uint64_t>(data->GetNumberOfPoints()) : 0,
+    static_cast<std::uint64_t>(data->GetNumberOfCells()), files.Attributes.size());
+}
 
+void vtkISRResidencyPool::ReleaseFinished()
+{
+  Internals& in = *this->Internal;
   for (const auto& id : this->Scheduler.TakeReleases())
   {
     auto found = in.Pieces.find({ id.TimeStep, id.Element, id.Chunk });
@@ -578,6 +625,7 @@ void vtkISRResidencyPool::Frame()
       in.Pieces.erase(found);
     }
   }
+  // A step's CPU data stays pinned only while it is partly uploaded.
   for (auto it = in.Sources.begin(); it != in.Sources.end();)
   {
     const auto state = this->Scheduler.GetState(it->first);
@@ -592,7 +640,11 @@ void vtkISRResidencyPool::Frame()
   for (auto it = in.Chunks.begin(); it != in.Chunks.end();)
     it = this->Scheduler.GetState(it->first) == vtkISRUploadScheduler::State::Unknown ? in.Chunks.erase(it)
                                                                                       : std::next(it);
+}
 
+void vtkISRResidencyPool::ShowCurrent(bool proxies)
+{
+  Internals& in = *this->Internal;
   const bool full = this->Scheduler.IsResident(this->Current);
   for (auto& [key, piece] : in.Pieces)
   {
@@ -611,9 +663,6 @@ void vtkISRResidencyPool::Frame()
     piece.Actor->SetVisibility(!full && piece.Mapper->GetInput()->GetNumberOfCells() > 0);
   this->Scheduler.Touch(this->Current);
   this->LastShown = full ? Shown::Full : (proxies ? Shown::Proxy : Shown::Nothing);
-  in.WorkDone = std::chrono::steady_clock::now();
-  in.Timing = true;
-  this->LastFrameMilliseconds = std::chrono::duration<double, std::milli>(in.WorkDone - start).count();
 }
 
 bool vtkISRResidencyPool::WantsFrame() const

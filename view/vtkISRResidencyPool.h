@@ -59,10 +59,13 @@ public:
     int Variant = 0;
     std::vector<int> Elements;   ///< shown elements, scene order
     std::vector<int> Attributes; ///< attribute indices to load with the meshes
+    int Piece = 0;               ///< of NumberOfPieces: this rank's triangles (vtkISRPiecePartition)
+    int NumberOfPieces = 1;
     bool operator==(const Content& other) const
     {
       return this->Variant == other.Variant && this->Elements == other.Elements &&
-             this->Attributes == other.Attributes;
+             this->Attributes == other.Attributes && this->Piece == other.Piece &&
+             this->NumberOfPieces == other.NumberOfPieces;
     }
     bool operator!=(const Content& other) const { return !(*this == other); }
   };
@@ -155,6 +158,17 @@ protected:
 private:
   vtkISRResidencyPool(const vtkISRResidencyPool&) = delete;
   void operator=(const vtkISRResidencyPool&) = delete;
+
+  ///@{
+  /// The phases of Frame(), in order: decide, offer, budget, build, release, show.
+  std::vector<int> PlanWantedSteps();
+  void OfferSteps(const std::vector<int>& wanted);
+  void PlanFrameBudget();
+  void BuildPiece(const vtkISRUploadScheduler::PieceId& id);
+  void ReleaseFinished();
+  void ShowCurrent(bool proxies);
+  std::uint64_t LargestStepBytes() const;
+  ///@}
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
