@@ -2,6 +2,7 @@
 #include "isrHeadless.h"
 #include "isrMainWindow.h"
 
+#include "vtkISRHeapPolicy.h"
 #include "vtkISRViewOptions.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -10,7 +11,6 @@
 #include <QSurfaceFormat>
 
 #include <iostream>
-#include <malloc.h>
 
 int main(int argc, char* argv[])
 {
@@ -28,11 +28,7 @@ int main(int argc, char* argv[])
   if (!options.Screenshot.empty())
     return isrHeadless::Run(options);
 
-  // Freed large blocks stay in the heap: each time step's chunk copies and (on Mesa's software
-  // renderer) GPU buffers reuse memory instead of faulting fresh pages in, which cost more than
-  // the copies themselves here (docs/performance.md, `scrub`).
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  vtkISRHeapPolicy::KeepFreedMemory();
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication application(argc, argv);
   QApplication::setOrganizationName("isr-viewer");

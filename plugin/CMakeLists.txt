@@ -5,7 +5,7 @@ paraview_add_plugin(ISRViewer
   VERSION "${PROJECT_VERSION}"
   MODULES ISR::Reader ISR::ParaViewView
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/View/vtk.module"
-  SERVER_MANAGER_XML ISRReaders.xml View/ISRView.xml
+  SERVER_MANAGER_XML ISRReaders.xml View/ISRView.xml View/ISRSurface.xml
   SOURCES isrParaViewPresets.cxx
   INITIALIZERS isr_paraview_register_presets
   EXTRA_INCLUDES "${CMAKE_CURRENT_SOURCE_DIR}/isrParaViewPresets.h"

@@ -108,6 +108,9 @@
       </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="isr" file_description="ISR Scene Files"/>
+        <!-- Drawn from GPU-resident time steps by default (vtkISRPlaybackRepresentation). -->
+        <RepresentationType view="RenderView" type="ISR Surface"/>
+        <RepresentationType view="ISRView" type="ISR Surface"/>
       </Hints>
     </ISRSceneReaderProxy>
 

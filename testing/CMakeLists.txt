@@ -68,7 +68,7 @@ gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL T
 add_executable(isrViewerCliTests TestViewerCli.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE -Wl,--no-as-needed isrXDisplayRetry
   ISR::Core ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
-  VTK::IOXML GTest::gtest_main)
+  VTK::IOXML VTK::opengl GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
   ISR_VIEWER_EXECUTABLE="$<TARGET_FILE:isr-viewer>" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
@@ -115,7 +115,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
   add_library(isrRefuseDisplayProbe SHARED isrRefuseDisplayProbe.c)
   target_link_libraries(isrRefuseDisplayProbe PRIVATE ${CMAKE_DL_LIBS})
-  foreach(case reader images invariance backgrounds materials client-server serial-reference)
+  foreach(case reader images invariance backgrounds materials playback client-server serial-reference)
     add_test(NAME ParaView.${case}
       COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
         ${plugin_arguments})
@@ -143,7 +143,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
       "ISR_TEST_WORKDIR=${plugin_work}" "ISR_TEST_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/baselines"
       "ISR_TEST_SCRIPTS=${CMAKE_CURRENT_SOURCE_DIR}/paraview" "${ISR_PARAVIEW}" --dr
       "--script=${CMAKE_CURRENT_SOURCE_DIR}/paraview/isr_gui_test.py")
-  set_tests_properties(ParaView.reader ParaView.images ParaView.invariance ParaView.backgrounds ParaView.materials
+  set_tests_properties(ParaView.reader ParaView.images ParaView.invariance ParaView.backgrounds ParaView.materials ParaView.playback
     ParaView.parallel-backgrounds ParaView.client-server ParaView.pvd
     ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone ParaView.gui PROPERTIES
     ENVIRONMENT "${plugin_environment}" RUN_SERIAL TRUE TIMEOUT 300)

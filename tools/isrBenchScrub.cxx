@@ -5,6 +5,7 @@
 
 #include "vtkISRDemoScene.h"
 #include "vtkISRGPUFrameTimes.h"
+#include "vtkISRHeapPolicy.h"
 #include "vtkISRResidencyPool.h"
 #include "vtkISRResidentMapper.h"
 #include "vtkISRSceneReader.h"
@@ -23,7 +24,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <malloc.h>
 #include <stdexcept>
 
 namespace
@@ -220,9 +220,8 @@ void Breakdown(const isrBenchContext& context, const std::string& suite, Stage& 
 
 int isrBenchScrub(const isrBenchContext& context)
 {
-  // As isr-viewer does (app/main.cxx): freed large blocks stay in the heap for the next step.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  vtkISRHeapPolicy::KeepFreedMemory(); // as isr-viewer runs
+
   const std::string suite = "scrub";
   std::vector<isrPlotSeries> curves;
   std::vector<std::string> sizes{ "medium", "large" };

@@ -3,6 +3,7 @@ set(classes
   vtkISRErrorCollector
   vtkISRFrameTimes
   vtkISRGPUFrameTimes
+  vtkISRHeapPolicy
   vtkISRInteractorStyle
   vtkISRResidencyPool
   vtkISRResidentMapper

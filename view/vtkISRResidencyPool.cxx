@@ -70,6 +70,9 @@ constexpr std::uint64_t ChunkIndexBytes = 2 << 20;
 void Park(vtkActor* actor, bool parked)
 {
   actor->SetScale(parked ? 1e-30 : 1.0);
+  // A parked piece sits at the origin: not part of any bounds (the shadow cube's, SSAO's, a
+  // camera reset's), which would otherwise reach out to the origin for data far from it.
+  actor->SetUseBounds(!parked);
   vtkInformation* keys = actor->GetPropertyKeys();
   if (parked)
   {
@@ -439,12 +442,29 @@ void vtkISRResidencyPool::Reset()
   this->LastShown = Shown::Nothing;
 }
 
+void vtkISRResidencyPool::SetSuspended(bool suspended)
+{
+  if (suspended == this->Suspended)
+    return;
+  this->Suspended = suspended;
+  if (suspended)
+  {
+    for (auto& [key, piece] : this->Internal->Pieces)
+      piece.Actor->SetVisibility(false);
+    for (auto& piece : this->Internal->Proxies)
+      piece.Actor->SetVisibility(false);
+  }
+  this->Modified();
+}
+
 void vtkISRResidencyPool::Frame()
 {
   Internals& in = *this->Internal;
   const auto start = std::chrono::steady_clock::now();
   this->LastFrameBytes = 0;
   this->LastFramePieces = 0;
+  if (this->Suspended)
+    return;
   if (!in.Renderer || !in.Scene || !in.Cache || this->Current < 0 || in.Renderer->GetSelector())
     return;
   if (this->Current >= static_cast<int>(in.Scene->TimeSteps.size()))

@@ -120,6 +120,11 @@ public:
   vtkGetMacro(UseProxies, bool);
   ///@}
 
+  /// Suspended, the pool draws nothing (every piece hidden, kept resident) and uploads nothing:
+  /// for a frame another actor draws instead (ParaView's selection renders).
+  void SetSuspended(bool suspended);
+  bool GetSuspended() const { return this->Suspended; }
+
   /// This frame's work; runs by itself in the renderer's StartEvent (public for tests).
   void Frame();
 
@@ -178,6 +183,7 @@ private:
   int Window = 2;
   std::uint64_t CapacityBytes = 0;
   bool UseProxies = true;
+  bool Suspended = false;
   double UploadFraction = 0.3;
   Shown LastShown = Shown::Nothing;
   std::uint64_t LastFrameBytes = 0;

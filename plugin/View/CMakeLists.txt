@@ -1,5 +1,5 @@
 vtk_module_add_module(ISR::ParaViewView
-  CLASSES vtkISRPVRenderView vtkSMISRSceneReaderProxy
+  CLASSES vtkISRPlaybackRepresentation vtkISRPVRenderView vtkSMISRSceneReaderProxy
   SOURCES vtkISRElementMaterials.cxx
   PRIVATE_HEADERS vtkISRElementMaterials.h)
 

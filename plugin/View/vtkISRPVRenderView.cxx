@@ -119,7 +119,8 @@ vtkISRPVRenderView::vtkISRPVRenderView()
   materials->SetClientData(this);
   materials->SetCallback([](vtkObject*, unsigned long, void* self, void*)
     { static_cast<vtkISRPVRenderView*>(self)->Materials->Apply(static_cast<vtkISRPVRenderView*>(self)); });
-  this->MaterialsObserver = this->GetRenderer()->AddObserver(vtkCommand::StartEvent, materials);
+  // First among the frame's observers: an ISR Surface representation restyles its pieces next.
+  this->MaterialsObserver = this->GetRenderer()->AddObserver(vtkCommand::StartEvent, materials, 2.0f);
 }
 
 vtkISRPVRenderView::~vtkISRPVRenderView()

@@ -331,6 +331,8 @@ def case_parallel():
     Render(both)
     fixed_camera(both)
     expect_baseline(both, "paraview_both", mean_limit=2.0, fraction_limit=0.01)
+    # Each rank's GPU pool drew its piece (ISR Surface, the reader's default representation).
+    check(pool_drawing(GetDisplayProperties(reader, both)), "the GPU pool did not draw in parallel")
     print("parallel: ok")
 
 
@@ -354,6 +356,8 @@ def case_parallel_alone():
     Render(both)  # a first frame, then the screenshot's: both rendered by the first rank alone
     fixed_camera(both)  # paraview.simple resets the camera on a session's first Render
     expect_baseline(both, "paraview_both", mean_limit=2.0, fraction_limit=0.01)
+    # Rendered on the first rank alone from the collected geometry: ParaView's own actor draws.
+    check(not pool_drawing(GetDisplayProperties(reader, both)), "the pool drew a frame rendered on one rank")
     print("parallel-alone: ok")
 
 
@@ -615,6 +619,98 @@ def case_materials():
     print("materials: ok")
 
 
+def pool_drawing(display):
+    """Whether the ISR Surface representation's GPU pool drew the last frame."""
+    display.UpdatePropertyInformation()
+    return display.GetProperty("ISRPoolDrawing").GetElement(0) == 1
+
+
+def case_playback():
+    """The scene reader's default representation is ISR Surface (time steps resident on the GPU):
+    played through the series it shows what ParaView's Surface shows, solid and coloured, with a
+    block hidden and a block coloured by the user, and selection picks the same cells; a colouring
+    the pool cannot draw falls back to ParaView's actor, with the same picture."""
+    from isr_images import shift_tolerant_difference
+    scene, document = demo_scene()
+    reader = open_scene(scene)
+    reader.Variant = "clipped"
+    times = [t["time"] for t in document["timesteps"]]
+    views = {}
+    for kind in ("ISR Surface", "Surface"):
+        view = CreateView("ISRView" if kind == "ISR Surface" else "RenderView")
+        view.ViewSize = [320, 200]
+        view.OrientationAxesVisibility = 0
+        view.UseColorPaletteForBackground = 0
+        view.Background = [1, 1, 1]
+        if kind == "ISR Surface":
+            view.AmbientOcclusionSSAO = 0
+        display = Show(reader, view)
+        if kind == "ISR Surface":
+            check(display.Representation == "ISR Surface", "the default representation is %s" % display.Representation)
+        display.SetRepresentationType(kind)
+        views[kind] = (view, display)
+    plain = CreateView("RenderView")
+    check(Show(reader, plain).Representation == "ISR Surface", "not ISR Surface by default in a RenderView")
+    Delete(plain)
+    animation = GetAnimationScene()
+    animation.UpdateAnimationUsingDataTimeSteps()
+    # The element colours of the ISR View, given to the RenderView's blocks by hand.
+    colours = []
+    for element in document["elements"]:
+        colours += ["/Root/" + element["name"]] + [str(c) for c in element["color"]]
+    views["Surface"][1].BlockColors = colours
+    least = min(document["elements"], key=lambda e: e["specular"])
+    views["Surface"][1].Specular = least["specular"]
+    views["Surface"][1].SpecularPower = least["specular_power"]
+    for kind in views:
+        Render(views[kind][0])
+        fixed_camera(views[kind][0])
+
+    def compare(label, expect_pool=True):
+        shots = []
+        for kind, (view, display) in views.items():
+            shot = os.path.join(WORKDIR, "playback-%s-%s.png" % (label, kind.replace(" ", "")))
+            SaveScreenshot(shot, view, ImageResolution=[320, 200], TransparentBackground=0)
+            shots.append(shot)
+        mean, fraction = shift_tolerant_difference(shots[0], shots[1])
+        drawn = pool_drawing(views["ISR Surface"][1])
+        print("%s: mean %.3f, above 24: %.4f, pool %d" % (label, mean, fraction, drawn))
+        check(mean <= 0.5 and fraction <= 0.002, "%s: ISR Surface differs from Surface (mean %.3f, %.4f)" % (label, mean, fraction))
+        check(drawn == expect_pool, "%s: the pool %s" % (label, "did not draw" if expect_pool else "drew"))
+
+    for step, t in enumerate(times):
+        animation.AnimationTime = t
+        compare("solid-%d" % step)
+    # Coloured by an array, the ISR View drops its default block colours (they would hide it).
+    views["Surface"][1].BlockColors = []
+    for kind, (view, display) in views.items():
+        ColorBy(display, ("POINTS", "wss"))
+        display.LookupTable.RescaleTransferFunction(0.5, 6.0)
+    for step, t in enumerate(reversed(times)):
+        animation.AnimationTime = t
+        compare("wss-%d" % step)
+    for kind, (view, display) in views.items():
+        display.BlockSelectors = ["/Root/lumen", "/Root/wall"]  # the stent hidden
+    compare("wss-no-stent")
+    for kind, (view, display) in views.items():
+        ColorBy(display, ("POINTS", "Normals", "Magnitude"))
+    compare("normals", expect_pool=False)
+    # Selection picks cells of the delivered data in both.
+    counts = []
+    for kind, (view, display) in views.items():
+        SetActiveView(view)
+        SetActiveSource(reader)
+        SelectSurfaceCells(Rectangle=[100, 60, 220, 140], View=view)
+        extracted = ExtractSelection(Input=reader)
+        extracted.UpdatePipeline(times[0])
+        counts.append(extracted.GetDataInformation().GetNumberOfCells())
+        ClearSelection(reader)
+        Delete(extracted)
+    print("selected cells: %s" % counts)
+    check(counts[0] > 0 and counts[0] == counts[1], "selection in ISR Surface %d cells, in Surface %d" % tuple(counts))
+    print("playback: ok")
+
+
 def case_backgrounds():
     """SSAO (on by default) never accumulates the background: on dark, mid-grey and white
     backgrounds and ParaView's own palette, over frames that rotate the model (orientation axes
@@ -666,6 +762,6 @@ def case_backgrounds():
 
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
-{"reader": case_reader, "images": case_images, "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+{"reader": case_reader, "images": case_images, "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))

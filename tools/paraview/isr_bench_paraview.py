@@ -52,7 +52,7 @@ def player(name, plugin, workdir):
     LoadPlugin(plugin, remote=False, ns=globals())
     scene_path = os.path.join(workdir, "demo", "scene.isr")
     elements, times = scene_contents(scene_path)
-    if name == "isr":
+    if name in ("isr", "isr-plain"):
         reader = ISRSceneReader(FileName=scene_path)
         reader.Prefetch = 1
         sources = [reader]
@@ -62,6 +62,10 @@ def player(name, plugin, workdir):
     for source in sources:
         display = Show(source, view)
         display.ColorArrayName = ["POINTS", ""]
+        # "isr": the reader's default representation, ISR Surface (time steps resident on the
+        # GPU); "isr-plain": ParaView's own Surface representation of the same reader.
+        if name == "isr-plain":
+            display.SetRepresentationType("Surface")
     animation = GetAnimationScene()
     animation.UpdateAnimationUsingDataTimeSteps()
     # paraview.simple resets the camera on a session's first Render: render, then set it.
@@ -141,17 +145,33 @@ def driver(plugin, isr, workdir, size, repeats, as_json):
         SaveData(path, proxy=surface, WriteTimeSteps=1)
         Delete(surface)
 
-    results = {"isr": {"steps": [], "reads": [], "static": []}, "pvd": {"steps": [], "reads": [], "static": []}}
+    players = ("isr", "isr-plain", "pvd")
+    results = {name: {"steps": [], "reads": [], "static": [], "ratios": []} for name in players}
     for repeat in range(repeats):
-        for name in ("isr", "pvd"):
-            for key, values in run_player(name, plugin, workdir).items():
+        for name in players:
+            played = run_player(name, plugin, workdir)
+            for key, values in played.items():
                 results[name][key] += values
+            # A process's step over its own still frame: llvmpipe's speed differs between
+            # processes (by up to 2x here), a ratio within one does not.
+            results[name]["ratios"].append(median(played["steps"]) / median(played["static"]))
     isr_ms, pvd_ms = median(results["isr"]["steps"]), median(results["pvd"]["steps"])
     isr_read_ms, pvd_read_ms = median(results["isr"]["reads"]), median(results["pvd"]["reads"])
     static_isr, static_pvd = median(results["isr"]["static"]), median(results["pvd"]["static"])
+    plain_ms = median(results["isr-plain"]["steps"])
+    steps = sorted(results["isr"]["steps"])
+    p99 = steps[min(len(steps) - 1, int(0.99 * len(steps)))]
     report("step_ms_isr", isr_ms, "ms")
+    report("step_ms_isr_plain_surface", plain_ms, "ms")
     report("step_ms_pvd", pvd_ms, "ms")
     report("speedup_vs_pvd", pvd_ms / isr_ms, "x")
+    report("speedup_vs_plain_surface", plain_ms / isr_ms, "x")
+    # The goal: a time step costs little more than a still frame of the same view (<= 1.3), and
+    # steps are even (p99 / p50 <= 1.5).
+    report("step_over_static_frame", median(results["isr"]["ratios"]), "x")
+    report("step_over_static_frame_plain_surface", median(results["isr-plain"]["ratios"]), "x")
+    report("step_over_static_frame_pvd", median(results["pvd"]["ratios"]), "x")
+    report("step_p99_over_p50", p99 / isr_ms, "x")
     report("read_ms_isr", isr_read_ms, "ms")
     report("read_ms_pvd", pvd_read_ms, "ms")
     report("read_speedup_vs_pvd", pvd_read_ms / isr_read_ms, "x")

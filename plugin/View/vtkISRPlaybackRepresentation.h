@@ -1,0 +1,84 @@
+/**
+ * @class   vtkISRPlaybackRepresentation
+ * @brief   ParaView's surface representation of an ISR scene, drawn from GPU-resident time steps:
+ *          "ISR Surface".
+ *
+ * Playing a series in ParaView rebuilds and uploads every block's buffers on every time step
+ * (one vtkCompositePolyDataMapper2, whose input changes), so a step costs far more than a frame.
+ * This representation keeps everything of ParaView's surface representation (its properties,
+ * colouring, lookup tables, block colours and visibilities, selection, the delivered data) and
+ * draws the scene through a vtkISRResidencyPool instead, the GPU pool of isr-viewer: the current
+ * step and its prefetched neighbours stay resident on the GPU, uploaded within a per-frame
+ * budget, so a step change is a switch of which actors are visible.
+ *
+ * When the pool draws (rule, PoolCanDraw()): the representation's input comes straight from a
+ * vtkISRSceneReader on this process (builtin sessions, pvbatch, and the server of a client-server
+ * session when it renders), it shows surfaces, and in a parallel run every rank renders its own
+ * piece (the pool then holds this rank's share, cut as the reader cuts it). Otherwise (a filter
+ * in between, rendering on the client, a parallel frame rendered on one rank, a selection
+ * render) ParaView's own actor draws the delivered data, as the plain Surface representation.
+ *
+ * Each element's pieces share the representation's vtkProperty (copied per element only for a
+ * block colour or opacity) and the mapper's colouring (array, lookup table, scalar mode), so
+ * every change in the GUI applies to them; only the array being coloured by is uploaded. The
+ * proxies of the scene are not used: every frame shows the step ParaView asked for.
+ */
+#ifndef vtkISRPlaybackRepresentation_h
+#define vtkISRPlaybackRepresentation_h
+
+#include "vtkGeometryRepresentationWithFaces.h"
+#include "vtkISRParaViewViewModule.h"
+
+#include <memory>
+
+class vtkISRResidencyPool;
+class vtkISRSceneReader;
+
+class VTKISRPARAVIEWVIEW_EXPORT vtkISRPlaybackRepresentation : public vtkGeometryRepresentationWithFaces
+{
+public:
+  static vtkISRPlaybackRepresentation* New();
+  vtkTypeMacro(vtkISRPlaybackRepresentation, vtkGeometryRepresentationWithFaces);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
+  void SetVisibility(bool visible) override;
+
+  /// The pool (tests and benchmarks: its counts and budget).
+  vtkISRResidencyPool* GetResidencyPool();
+  /// Whether the pool drew the last frame (else ParaView's own actor did).
+  bool GetPoolDrawing() const { return this->PoolDrawing; }
+
+  ///@{
+  /// The most the pool uploads in one frame (MB, default 64) and its share of a frame's time
+  /// (default 0.3; 0: the cap is the budget).
+  void SetUploadBudgetMB(double megabytes);
+  void SetUploadFraction(double fraction);
+  ///@}
+
+protected:
+  vtkISRPlaybackRepresentation();
+  ~vtkISRPlaybackRepresentation() override;
+
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+private:
+  vtkISRPlaybackRepresentation(const vtkISRPlaybackRepresentation&) = delete;
+  void operator=(const vtkISRPlaybackRepresentation&) = delete;
+
+  /// The reader feeding this representation directly, on this process; nullptr otherwise.
+  vtkISRSceneReader* FindReader();
+  bool PoolCanDraw(vtkISRSceneReader* reader);
+  /// Brings the pool up to date for the frame about to be rendered (REQUEST_RENDER).
+  void PrepareFrame();
+  /// The renderer's StartEvent: a selection render draws ParaView's own actor.
+  void OnRenderStart();
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  bool Visible = true;
+  bool PoolDrawing = false;
+};
+
+#endif
