@@ -61,13 +61,23 @@ constexpr double MinimumThickness = 1e-3;
 // outside [0, 1] (every wall dark, or none).
 const char* WallVertexDeclaration =
   "//VTK::PositionVC::Dec\nin vec2 isrWallUV;\nflat out int isrFace;\nflat out float isrAtlasRow;\n"
-  "flat out float isrShade;\nout vec2 isrMapUV;\n";
+  "flat out float isrShade;\nout vec2 isrMapUV;\nflat out vec4 isrEdgeWidth;\n";
+// The outline is drawn by the walls themselves, a band along each drawn face's edges (no lines
+// to depth-fight the walls): the pixels within one pixel of the edge where the face across it is
+// not drawn, within 0.6 on each side where it is. isrDrawnFaces: bit 2 * axis + side of each
+// drawn face.
 const char* WallVertexImplementation = R"(//VTK::PositionVC::Impl
   isrFace = gl_VertexID / 4;
   int isrAxis = isrFace / 2;
   isrMapUV = isrWallUV;
   isrAtlasRow = float(isrAxis);
   isrShade = isrWallShade[isrAxis];
+  {
+    int u = isrAxis == 0 ? 1 : (isrAxis == 1 ? 2 : 0), v = isrAxis == 0 ? 2 : (isrAxis == 1 ? 0 : 1);
+    ivec4 across = ivec4(2 * u, 2 * u + 1, 2 * v, 2 * v + 1); // the faces at u = 0, 1, v = 0, 1
+    for (int k = 0; k < 4; ++k)
+      isrEdgeWidth[k] = isrOutline * (((isrDrawnFaces >> across[k]) & 1) == 1 ? 0.6 : 1.0);
+  }
 )";
 // The atlas is a property texture (the mapper declares and binds `isrShadowMaps`); the other
 // isr* uniforms are custom uniforms, declared by the mapper from their values. The walls are
@@ -76,7 +86,7 @@ const char* WallVertexImplementation = R"(//VTK::PositionVC::Impl
 // the world axes (isrAxisX/Y/Z).
 const char* WallFragmentDeclaration =
   "//VTK::PositionVC::Dec\nflat in int isrFace;\nflat in float isrAtlasRow;\nflat in float isrShade;\n"
-  "in vec2 isrMapUV;\n"
+  "in vec2 isrMapUV;\nflat in vec4 isrEdgeWidth;\n"
   "#define ISR_SSAO_NORMAL vec4((isrFace % 2 == 0 ? 1.0 : -1.0) * (isrFace < 2 ? isrAxisX : "
   "(isrFace < 4 ? isrAxisY : isrAxisZ)) * 0.5 + 0.5, 1.0)\n";
 // The three maps are the rows of one atlas: one fetch and no branch (llvmpipe ran the fetch of
@@ -93,6 +103,12 @@ const char* WallFragmentImplementation = R"(//VTK::Light::Impl
     // An element's shadow is its colour darkened, so that light elements still cast a shadow.
     vec3 shadow = isrElementColors > 0.5 ? 0.6 * map.rgb / max(map.a, 1.0 / 255.0) : isrShadowColor;
     fragOutput0.rgb = mix(fragOutput0.rgb * isrShade, shadow, isrShadowStrength * covered);
+    // Distances to the face's edges in pixels (u = 0, 1, v = 0, 1), against their widths.
+    vec2 perPixel = max(fwidth(isrMapUV), vec2(1e-9));
+    vec4 distance = vec4(isrMapUV.x, 1.0 - isrMapUV.x, isrMapUV.y, 1.0 - isrMapUV.y) / perPixel.xxyy;
+    // Not antialiased: an edge a fraction of a pixel over moves its line by at most a pixel.
+    vec4 line = step(distance, isrEdgeWidth);
+    fragOutput0.rgb = mix(fragOutput0.rgb, isrOutlineColor, max(max(line.x, line.y), max(line.z, line.w)));
   }
 )";
 
@@ -197,19 +213,11 @@ struct vtkISRShadowCubePass::Resources
   std::vector<double> BakedSignature;
   std::vector<unsigned char> Combined; // the three coverage maps on the CPU, for CoverageCombiner
   std::array<double, 6> WallBox{ { 1, -1, 1, -1, 1, -1 } }; // the box the wall geometry was built for
-  vtkNew<vtkActor> OutlineActor;
-  vtkNew<vtkPolyDataMapper> OutlineMapper;
-  int OutlineWalls = -1;
-  std::array<double, 6> OutlineBox{ { 1, -1, 1, -1, 1, -1 } };
 };
 
 vtkISRShadowCubePass::vtkISRShadowCubePass()
   : GL(new Resources)
 {
-  this->GL->OutlineActor->SetMapper(this->GL->OutlineMapper);
-  this->GL->OutlineActor->GetProperty()->LightingOff();
-  this->GL->OutlineActor->GetProperty()->SetColor(0.55, 0.56, 0.6);
-  this->GL->OutlineActor->GetProperty()->SetLineWidth(1.0);
   {
     vtkActor* wall = this->GL->Walls;
     wall->SetMapper(this->GL->WallMapper);
@@ -522,6 +530,10 @@ void vtkISRShadowCubePass::RenderWalls(const vtkRenderState* s)
   uniforms->SetUniform3f("isrShadowColor", shadowColor);
   uniforms->SetUniformf("isrHalfTexel", 0.5f / static_cast<float>(this->DepthResolution));
   uniforms->SetUniformf("isrElementColors", this->ElementColors ? 1.0f : 0.0f);
+  const float outlineColor[3] = { 0.55f, 0.56f, 0.6f };
+  uniforms->SetUniform3f("isrOutlineColor", outlineColor);
+  vertexUniforms->SetUniformi("isrDrawnFaces", this->DrawnFaces(renderer));
+  vertexUniforms->SetUniformf("isrOutline", this->Outline ? 1.0f : 0.0f);
   // World axes in view space: the columns of the view rotation (the walls' matrix is identity).
   vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
   static const char* axes[3] = { "isrAxisX", "isrAxisY", "isrAxisZ" };
@@ -560,71 +572,27 @@ void vtkISRShadowCubePass::Render(const vtkRenderState* s)
   this->DelegatePass->Render(s);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   this->RenderWalls(s);
-  if (this->Outline)
-    this->RenderOutline(renderer);
 }
 
-void vtkISRShadowCubePass::RenderOutline(vtkRenderer* renderer)
+int vtkISRShadowCubePass::DrawnFaces(vtkRenderer* renderer) const
 {
-  Resources& gl = *this->GL;
-  // The edges of the walls that are drawn: for each axis, a wall the camera sees from inside.
-  double eye[3];
-  renderer->GetActiveCamera()->GetPosition(eye);
-  const bool parallel = renderer->GetActiveCamera()->GetParallelProjection();
-  double direction[3];
-  renderer->GetActiveCamera()->GetDirectionOfProjection(direction);
+  // The faces whose inner side faces the camera (front-face culling keeps exactly these).
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double eye[3], direction[3];
+  camera->GetPosition(eye);
+  camera->GetDirectionOfProjection(direction);
+  const bool parallel = camera->GetParallelProjection();
   int drawn = 0; // bit 2 * axis + side
   for (int axis = 0; axis < 3; ++axis)
-  {
     for (int side = 0; side < 2; ++side)
     {
       const double outward = side == 0 ? -1.0 : 1.0;
-      // Back-facing: the outward normal points away from the viewer.
       const double facing =
         parallel ? outward * direction[axis] : outward * (this->Box[2 * axis + side] - eye[axis]);
       if (facing > 0)
         drawn |= 1 << (2 * axis + side);
     }
-  }
-  if (drawn != gl.OutlineWalls || gl.OutlineBox != this->Box)
-  {
-    auto points = vtkSmartPointer<vtkPoints>::New();
-    points->SetDataTypeToDouble();
-    auto lines = vtkSmartPointer<vtkCellArray>::New();
-    double inset[3];
-    for (int axis = 0; axis < 3; ++axis)
-      inset[axis] = 1e-4 * (this->Box[2 * axis + 1] - this->Box[2 * axis]);
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const int u = PlaneAxes[axis][0], v = PlaneAxes[axis][1];
-      for (int side = 0; side < 2; ++side)
-      {
-        if (!(drawn & (1 << (2 * axis + side))))
-          continue;
-        const int corners[5][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 0, 0 } };
-        vtkIdType ids[5];
-        for (int k = 0; k < 5; ++k)
-        {
-          double p[3];
-          // A ten-thousandth of the box inside it: the walls seen are the inner sides of the far
-          // walls, so the line lies just in front of them at any scale and never depth-fights
-          // them (far from the origin it did, and came and went with the rounding).
-          p[axis] = this->Box[2 * axis + side] + (side ? -inset[axis] : inset[axis]);
-          p[u] = this->Box[2 * u + corners[k][0]] + (corners[k][0] ? -inset[u] : inset[u]);
-          p[v] = this->Box[2 * v + corners[k][1]] + (corners[k][1] ? -inset[v] : inset[v]);
-          ids[k] = points->InsertNextPoint(p);
-        }
-        lines->InsertNextCell(5, ids);
-      }
-    }
-    auto outline = vtkSmartPointer<vtkPolyData>::New();
-    outline->SetPoints(points);
-    outline->SetLines(lines);
-    gl.OutlineMapper->SetInputData(outline);
-    gl.OutlineWalls = drawn;
-    gl.OutlineBox = this->Box;
-  }
-  gl.OutlineActor->RenderOpaqueGeometry(renderer);
+  return drawn;
 }
 
 void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
@@ -637,7 +605,6 @@ void vtkISRShadowCubePass::ReleaseGraphicsResources(vtkWindow* window)
   gl.Depth.Release(window);
   gl.Atlas.Release(window);
   gl.Walls->ReleaseGraphicsResources(window);
-  gl.OutlineActor->ReleaseGraphicsResources(window);
   gl.AtlasTexture->ReleaseGraphicsResources(window);
   gl.BakedSignature.clear();
 }

@@ -36,7 +36,9 @@
  *
  * Put it in the opaque slot (vtkISRRenderSteps), alone or with vtkISRSSAOPass in either order.
  * During hardware selection the props go to the selector (as vtkRenderer would hand them) and the
- * walls are not drawn. A thin outline marks the edges of the drawn walls (Outline, default on).
+ * walls are not drawn. A thin outline marks the edges of the drawn walls (Outline, default on),
+ * drawn by the walls' own shader (a band a pixel wide along each face's edges), so it cannot
+ * depth-fight them.
  * In parallel views each rank bakes its piece and the coverage maps are combined across ranks
  * (SetCoverageCombiner), so every rank draws the whole model's shadows and compositing shows no
  * seams. The walls go through the same passes' shader hooks as the props and give an enclosing
@@ -150,7 +152,8 @@ private:
   bool ComputeBox(vtkRenderer* renderer);
   void Bake(const vtkRenderState* s);
   void RenderWalls(const vtkRenderState* s);
-  void RenderOutline(vtkRenderer* renderer);
+  /// The faces the camera sees from inside (bit 2 * axis + side), which the walls draw.
+  int DrawnFaces(vtkRenderer* renderer) const;
   void BakeAxis(const vtkRenderState* s, int axis);
 
   bool HasBounds = false;
