@@ -3,6 +3,7 @@
 #include "vtkISRPassUtilities.h"
 #include "vtkISRRandom.h"
 
+#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkHardwareSelector.h"
 #include "vtkMatrix4x4.h"
@@ -279,8 +280,7 @@ double vtkISRSSAOPass::ComputeRadius(vtkRenderer* renderer)
     renderer->ComputeVisiblePropBounds(bounds);
   if (!(bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5]))
     return 0.0;
-  const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-                                    std::pow(bounds[5] - bounds[4], 2));
+  const double diagonal = vtkBoundingBox(bounds).GetDiagonalLength();
   return std::isfinite(diagonal) ? this->RelativeRadius * diagonal : 0.0;
 }
 

@@ -3,6 +3,7 @@
 #include "vtkISRPassUtilities.h"
 
 #include "vtkActor.h"
+#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCompositeDataDisplayAttributes.h"
@@ -258,8 +259,7 @@ bool vtkISRShadowCubePass::ComputeBox(vtkRenderer* renderer)
     renderer->ComputeVisiblePropBounds(b);
   if (!(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]))
     return false;
-  const double diagonal =
-    std::sqrt(std::pow(b[1] - b[0], 2) + std::pow(b[3] - b[2], 2) + std::pow(b[5] - b[4], 2));
+  const double diagonal = vtkBoundingBox(b).GetDiagonalLength();
   if (!(diagonal > 0) || !std::isfinite(diagonal))
     return false; // a point casts no shadow
   // Everything relative to the diagonal: the padding, and a least thickness that keeps a flat

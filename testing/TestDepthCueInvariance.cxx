@@ -10,12 +10,15 @@
 #include "vtkISRSSAOPass.h"
 #include "vtkISRShadowCubePass.h"
 
+#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkRenderStepsPass.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <functional>
 
 using isrRenderTest::Scene;
@@ -25,6 +28,7 @@ namespace
 {
 enum class Cue
 {
+  None,
   SSAO,
   ShadowCube,
   Both
@@ -37,7 +41,7 @@ const char* CueName(Cue cue)
 
 double Diagonal(const double b[6])
 {
-  return std::sqrt(std::pow(b[1] - b[0], 2) + std::pow(b[3] - b[2], 2) + std::pow(b[5] - b[4], 2));
+  return vtkBoundingBox(b).GetDiagonalLength();
 }
 
 /// The same view of any placement: from a fixed direction, at a fixed multiple of the diagonal.
@@ -72,7 +76,9 @@ std::vector<unsigned char> Render(vtkPolyData* model, const Placement& placement
   vtkNew<vtkISRSSAOPass> ssao;
   vtkNew<vtkISRShadowCubePass> cube;
   ssao->SetIntensity(2.0);
-  if (cue == Cue::SSAO)
+  if (cue == Cue::None)
+    scene.Renderer->SetPass(nullptr);
+  else if (cue == Cue::SSAO)
     scene.Renderer->SetPass(vtkISRRenderSteps::Make(ssao));
   else if (cue == Cue::ShadowCube)
     scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
@@ -85,7 +91,7 @@ std::vector<unsigned char> Render(vtkPolyData* model, const Placement& placement
   const double pad = cube->GetPadding() * Diagonal(bounds);
   for (int i = 0; i < 6; ++i)
     box[i] = bounds[i] + (i % 2 ? pad : -pad);
-  LookAtModel(scene.Renderer, cue == Cue::SSAO ? bounds : box);
+  LookAtModel(scene.Renderer, cue == Cue::SSAO || cue == Cue::None ? bounds : box);
   return scene.Pixels();
 }
 
@@ -93,13 +99,28 @@ struct Model
 {
   const char* Name;
   std::function<vtkSmartPointer<vtkPolyData>()> Make;
+  bool Occludes; ///< parts close to each other that SSAO darkens (a flat sheet has none)
 };
 
+/// The fraction of pixels whose largest channel difference exceeds `levels`.
+double FractionDiffering(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int levels)
+{
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i + 2 < a.size() && i + 2 < b.size(); i += 3)
+  {
+    int largest = 0;
+    for (std::size_t c = 0; c < 3; ++c)
+      largest = std::max(largest, std::abs(int(a[i + c]) - int(b[i + c])));
+    differing += largest > levels ? 1 : 0;
+  }
+  return a.empty() ? 0.0 : 3.0 * differing / a.size();
+}
+
 const Model Models[] = {
-  { "SphereOnSlabWithPost", isrTestShapes::SphereOnSlabWithPost },
-  { "StrutRing", [] { return isrTestShapes::StrutRing(); } },
-  { "FlatSheetWithHole", isrTestShapes::FlatSheetWithHole },
-  { "OpenTube", isrTestShapes::OpenTube },
+  { "SphereOnSlabWithPost", isrTestShapes::SphereOnSlabWithPost, true },
+  { "StrutRing", [] { return isrTestShapes::StrutRing(); }, true },
+  { "FlatSheetWithHole", isrTestShapes::FlatSheetWithHole, false },
+  { "OpenTube", isrTestShapes::OpenTube, false },
 };
 
 // The placements compared with scale 1 at the origin.
@@ -118,9 +139,16 @@ TEST_P(DepthCueInvariance, SamePictureAtEveryScaleAndPlace)
 {
   const Model& model = Models[GetParam()];
   auto reference = model.Make();
+  const auto plain = Render(reference, Placement{}, Cue::None);
   for (const Cue cue : { Cue::SSAO, Cue::ShadowCube, Cue::Both })
   {
     const auto expected = Render(reference, Placement{}, cue);
+    // The cue is there to be compared: the reference differs from the plain frame.
+    if (cue == Cue::SSAO)
+    {
+      if (model.Occludes)
+        EXPECT_GE(FractionDiffering(expected, plain, 3), 0.001) << model.Name << ": SSAO shows nothing";
+    }
     for (const Placement& placement : Placements)
     {
       const auto difference = isrImageDifference::Compare(Render(reference, placement, cue), expected, 320, 240);

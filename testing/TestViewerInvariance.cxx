@@ -49,7 +49,8 @@ Picture ReadPicture(const std::string& path)
 
 isrImageDifference::Result Difference(const Picture& a, const Picture& b)
 {
-  if (a.Width != b.Width || a.Height != b.Height)
+  // A missing or unreadable picture is a difference, never a match.
+  if (a.RGB.empty() || b.RGB.empty() || a.Width != b.Width || a.Height != b.Height)
     return {};
   return isrImageDifference::Compare(a.RGB, b.RGB, a.Width, a.Height);
 }
@@ -92,7 +93,9 @@ protected:
     arguments.push_back(png);
     const auto run = isrTest::RunProgram(ISR_VIEWER_EXECUTABLE, arguments);
     EXPECT_EQ(run.ExitCode, 0) << run.Output;
-    return ReadPicture(png);
+    Picture picture = ReadPicture(png);
+    EXPECT_FALSE(picture.RGB.empty()) << "no screenshot at " << png;
+    return picture;
   }
 
   isrTest::ScratchDirectory Scratch;

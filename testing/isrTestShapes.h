@@ -8,6 +8,7 @@
 #define isrTestShapes_h
 
 #include "vtkAppendPolyData.h"
+#include "vtkBoundingBox.h"
 #include "vtkCellArray.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
@@ -20,6 +21,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -210,10 +212,7 @@ inline vtkSmartPointer<vtkPolyData> Placed(vtkPolyData* model, const Placement& 
   normals->AutoOrientNormalsOff();
   normals->ComputeCellNormalsOff();
   normals->Update();
-  double bounds[6];
-  model->GetBounds(bounds);
-  const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-                                    std::pow(bounds[5] - bounds[4], 2));
+  const double diagonal = vtkBoundingBox(model->GetBounds()).GetDiagonalLength();
   const Point direction = OffsetDirection();
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToFloat();

@@ -1,5 +1,6 @@
 #include "vtkISRCameraViews.h"
 
+#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkMath.h"
 #include "vtkRenderer.h"
@@ -14,13 +15,10 @@ namespace
 /// sets the distance).
 double CentreAndDiagonal(const vtkISRCameraViews::Box& bounds, double centre[3], double position[3])
 {
-  double diagonal = 0;
   for (int i = 0; i < 3; ++i)
-  {
     centre[i] = position[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
-    diagonal += (bounds[2 * i + 1] - bounds[2 * i]) * (bounds[2 * i + 1] - bounds[2 * i]);
-  }
-  return diagonal > 0 ? std::sqrt(diagonal) : 1.0;
+  const double diagonal = vtkBoundingBox(bounds.data()).GetDiagonalLength();
+  return diagonal > 0 ? diagonal : 1.0;
 }
 }
 
@@ -62,16 +60,17 @@ vtkISRCameraViews::DefaultDirection vtkISRCameraViews::DefaultDirectionOf(const 
 {
   // Axes by extent, longest first; extents within a thousandth of the diagonal count as equal
   // and keep the axes' order, so that float rounding of a model far from the origin (a ring as
-  // wide as high) cannot turn the view.
-  double extent[3], diagonal = 0;
+  // wide as high) cannot turn the view. Extents are rounded to that tolerance first, which makes
+  // the comparison a strict weak ordering (a tolerance inside the comparator would not be).
+  const double tie = 1e-3 * vtkBoundingBox(bounds.data()).GetDiagonalLength();
+  double extent[3], rounded[3];
   for (int i = 0; i < 3; ++i)
   {
     extent[i] = bounds[2 * i + 1] - bounds[2 * i];
-    diagonal += extent[i] * extent[i];
+    rounded[i] = tie > 0 ? std::round(extent[i] / tie) : extent[i];
   }
-  const double tie = 1e-3 * std::sqrt(diagonal);
   int order[3] = { 0, 1, 2 };
-  std::stable_sort(order, order + 3, [&](int a, int b) { return extent[a] > extent[b] + tie; });
+  std::stable_sort(order, order + 3, [&](int a, int b) { return rounded[a] > rounded[b]; });
   const int longest = order[0];
   const double middle = extent[order[1]], thinnest = extent[order[2]];
   DefaultDirection view;

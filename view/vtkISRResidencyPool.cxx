@@ -214,8 +214,11 @@ struct vtkISRResidencyPool::Internals
     return piece;
   }
 
+  std::uint64_t ReleasedBuilds = 0; ///< buffer builds of the pieces released so far
+
   void ReleasePiece(GLPiece& piece)
   {
+    this->ReleasedBuilds += static_cast<std::uint64_t>(piece.Mapper->GetBuildCount());
     // Removing the prop releases its buffers (vtkRenderer::RemoveActor).
     if (this->Renderer)
       this->Renderer->RemoveActor(piece.Actor);
@@ -457,6 +460,25 @@ void vtkISRResidencyPool::SetSuspended(bool suspended)
   this->Modified();
 }
 
+void vtkISRResidencyPool::SetHiddenElements(const std::vector<int>& elements)
+{
+  if (elements != this->HiddenElements)
+  {
+    this->HiddenElements = elements;
+    this->Modified();
+  }
+}
+
+std::uint64_t vtkISRResidencyPool::GetBufferBuilds() const
+{
+  std::uint64_t builds = this->Internal->ReleasedBuilds;
+  for (const auto& [key, piece] : this->Internal->Pieces)
+    builds += static_cast<std::uint64_t>(piece.Mapper->GetBuildCount());
+  for (const auto& piece : this->Internal->Proxies)
+    builds += static_cast<std::uint64_t>(piece.Mapper->GetBuildCount());
+  return builds;
+}
+
 void vtkISRResidencyPool::Frame()
 {
   Internals& in = *this->Internal;
@@ -666,10 +688,12 @@ void vtkISRResidencyPool::ShowCurrent(bool proxies)
 {
   Internals& in = *this->Internal;
   const bool full = this->Scheduler.IsResident(this->Current);
+  auto hidden = [this](int element)
+  { return std::find(this->HiddenElements.begin(), this->HiddenElements.end(), element) != this->HiddenElements.end(); };
   for (auto& [key, piece] : in.Pieces)
   {
     const bool drawable = piece.Mapper->GetInput()->GetNumberOfCells() > 0;
-    const bool show = full && std::get<0>(key) == this->Current && drawable;
+    const bool show = full && std::get<0>(key) == this->Current && drawable && !hidden(piece.Element);
     // A piece built in this frame and not shown draws parked, so the frame that shows it has
     // nothing left to build.
     const bool park = !show && !piece.Warm && drawable;
@@ -680,7 +704,7 @@ void vtkISRResidencyPool::ShowCurrent(bool proxies)
   if (full)
     in.ReleaseProxies(); // never drawn once the full meshes are there
   for (auto& piece : in.Proxies)
-    piece.Actor->SetVisibility(!full && piece.Mapper->GetInput()->GetNumberOfCells() > 0);
+    piece.Actor->SetVisibility(!full && piece.Mapper->GetInput()->GetNumberOfCells() > 0 && !hidden(piece.Element));
   this->Scheduler.Touch(this->Current);
   this->LastShown = full ? Shown::Full : (proxies ? Shown::Proxy : Shown::Nothing);
 }

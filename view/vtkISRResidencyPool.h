@@ -120,6 +120,14 @@ public:
   vtkGetMacro(UseProxies, bool);
   ///@}
 
+  /// Elements whose pieces stay hidden (a block the user hid): uploaded and kept like the others,
+  /// so showing them again costs nothing, and without a change of Content.
+  void SetHiddenElements(const std::vector<int>& elements);
+
+  /// Buffer builds of the piece mappers so far (vtkISRResidentMapper::GetBuildCount, summed over
+  /// every piece ever made): a frame that shows resident steps adds none.
+  std::uint64_t GetBufferBuilds() const;
+
   /// Suspended, the pool draws nothing (every piece hidden, kept resident) and uploads nothing:
   /// for a frame another actor draws instead (ParaView's selection renders).
   void SetSuspended(bool suspended);
@@ -184,6 +192,7 @@ private:
   std::uint64_t CapacityBytes = 0;
   bool UseProxies = true;
   bool Suspended = false;
+  std::vector<int> HiddenElements;
   double UploadFraction = 0.3;
   Shown LastShown = Shown::Nothing;
   std::uint64_t LastFrameBytes = 0;

@@ -21,6 +21,7 @@
 #include "vtkISRViewOptions.h"
 
 #include "vtkActor.h"
+#include "vtkBoundingBox.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArraySelection.h"
@@ -110,11 +111,8 @@ struct vtkISRSceneView::Internals
   std::array<double, 6> GrownBounds(double extra) const
   {
     auto bounds = this->SeriesBounds();
-    double diagonal = 0;
-    for (int i = 0; i < 3; ++i)
-      diagonal += (bounds[2 * i + 1] - bounds[2 * i]) * (bounds[2 * i + 1] - bounds[2 * i]);
-    const double margin =
-      ((this->UseShadowCube ? this->ShadowCube->GetPadding() : 0.0) + extra) * std::sqrt(diagonal);
+    const double margin = ((this->UseShadowCube ? this->ShadowCube->GetPadding() : 0.0) + extra) *
+                          vtkBoundingBox(bounds.data()).GetDiagonalLength();
     for (int i = 0; i < 3; ++i)
     {
       bounds[2 * i] -= margin;

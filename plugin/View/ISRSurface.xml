@@ -25,6 +25,11 @@
         <Documentation>1 when the last frame was drawn by the GPU pool (else ParaView's own actor drew
           it: a filter in between, rendering on the client, a parallel frame on one rank).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ISRPoolBufferBuilds" label="GPU Pool Buffer Builds" command="GetPoolBufferBuilds"
+                         information_only="1" panel_visibility="never">
+        <SimpleIntInformationHelper/>
+        <Documentation>Buffer builds of the GPU pool so far: showing resident steps adds none.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="GeometryRepresentation">
@@ -41,6 +46,7 @@
           <Property name="ISRUploadBudgetMB"/>
           <Property name="ISRUploadFraction"/>
           <Property name="ISRPoolDrawing"/>
+          <Property name="ISRPoolBufferBuilds"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>

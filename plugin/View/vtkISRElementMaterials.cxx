@@ -1,15 +1,20 @@
 #include "vtkISRElementMaterials.h"
 
 #include "vtkActor.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkGeometryRepresentation.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPVLODActor.h"
 #include "vtkProperty.h"
 #include "vtkView.h"
+
+#include <vector>
 
 namespace
 {
@@ -23,15 +28,32 @@ bool ElementArray(vtkDataObject* block, const char* name, int components, double
   return true;
 }
 
+/// The children of a composite data set (ParaView delivers multiblocks, or partitioned dataset
+/// collections of partitioned datasets); none for a leaf.
+std::vector<vtkDataObject*> Children(vtkDataObject* data)
+{
+  std::vector<vtkDataObject*> children;
+  if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(data))
+    for (unsigned int i = 0; i < blocks->GetNumberOfBlocks(); ++i)
+      children.push_back(blocks->GetBlock(i));
+  else if (auto* collection = vtkPartitionedDataSetCollection::SafeDownCast(data))
+    for (unsigned int i = 0; i < collection->GetNumberOfPartitionedDataSets(); ++i)
+      children.push_back(collection->GetPartitionedDataSet(i));
+  else if (auto* partitioned = vtkPartitionedDataSet::SafeDownCast(data))
+    for (unsigned int i = 0; i < partitioned->GetNumberOfPartitions(); ++i)
+      children.push_back(partitioned->GetPartitionAsDataObject(i));
+  return children;
+}
+
 /// The least shiny ISRElementSpecular (specular, power) of the leaves under `data`: VTK's
 /// composite mapper has one specular for all blocks, and no element should look shinier than its
 /// material (a stent's 0.9 on tissue would). False when no leaf has one.
 bool Specular(vtkDataObject* data, double specular[2], bool found = false)
 {
-  if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(data))
+  if (vtkCompositeDataSet::SafeDownCast(data))
   {
-    for (unsigned int i = 0; i < blocks->GetNumberOfBlocks(); ++i)
-      found = Specular(blocks->GetBlock(i), specular, found) || found;
+    for (vtkDataObject* child : Children(data))
+      found = Specular(child, specular, found) || found;
     return found;
   }
   double values[2];
@@ -49,9 +71,10 @@ void vtkISRElementMaterials::Apply(vtkView* view)
   std::set<const void*> present;
   for (int i = 0; i < view->GetNumberOfRepresentations(); ++i)
   {
+    // Hidden representations too: their colours must stay known as defaults for when they show.
     auto* representation = vtkGeometryRepresentation::SafeDownCast(view->GetRepresentation(i));
     vtkPVLODActor* actor = representation ? representation->GetActor() : nullptr;
-    if (!actor || !representation->GetVisibility())
+    if (!actor)
       continue;
     present.insert(representation);
     vtkMapper* mapper = actor->GetMapper();
@@ -59,7 +82,10 @@ void vtkISRElementMaterials::Apply(vtkView* view)
     this->ApplyToMapper(mapper, scalarColoring, set);
     this->ApplyToMapper(actor->GetLODMapper(), scalarColoring, set);
     double specular[2];
-    if (mapper && !this->SpecularDone.count(representation) && Specular(mapper->GetInputDataObject(0, 0), specular))
+    // Once per representation, and only over ParaView's default (0): a specular the user set,
+    // before the first render or after, stays.
+    if (mapper && !this->SpecularDone.count(representation) && representation->GetSpecular() == 0.0 &&
+      Specular(mapper->GetInputDataObject(0, 0), specular))
     {
       // The representation's own value (it sets the property from it on every update), and the
       // property for this frame.
@@ -101,10 +127,10 @@ void vtkISRElementMaterials::Visit(vtkDataObject* block, vtkCompositeDataDisplay
   // Ours only if it is still the colour set here; anything else is the user's choice.
   const bool isOurs =
     coloured && mine != before.end() && std::equal(current, current + 3, mine->second.begin());
-  if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(block))
+  if (vtkCompositeDataSet::SafeDownCast(block))
   {
-    for (unsigned int i = 0; i < blocks->GetNumberOfBlocks(); ++i)
-      this->Visit(blocks->GetBlock(i), attributes, chosenAbove || (coloured && !isOurs), scalarColoring, before, now);
+    for (vtkDataObject* child : Children(block))
+      this->Visit(child, attributes, chosenAbove || (coloured && !isOurs), scalarColoring, before, now);
     return;
   }
   std::array<double, 3> color;
@@ -114,7 +140,10 @@ void vtkISRElementMaterials::Visit(vtkDataObject* block, vtkCompositeDataDisplay
   {
     // Coloured by an array (block colours would hide it), or chosen by the user above.
     if (isOurs)
+    {
       attributes->RemoveBlockColor(block);
+      attributes->Modified(); // RemoveBlockColor does not say so, and the mapper must redraw
+    }
     return;
   }
   if (isOurs)

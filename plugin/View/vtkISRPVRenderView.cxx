@@ -6,6 +6,7 @@
 #include "vtkISRShadowCubePass.h"
 
 #include "vtkActor.h"
+#include "vtkBoundingBox.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCameraPass.h"
 #include "vtkCommunicator.h"
@@ -258,9 +259,7 @@ void vtkISRPVRenderView::AboutToRenderOnLocalProcess(bool interactive)
     return;
   }
   this->ShadowCube->SetBounds(bounds);
-  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-                                    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-                                    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const double diagonal = vtkBoundingBox(bounds).GetDiagonalLength();
   // Modified only on change: the shadow cube re-bakes when a prop's time changes.
   auto* box = static_cast<BoxBoundsProp*>(this->BoxProp.Get());
   const double padding = this->ShadowCube->GetPadding() * diagonal;

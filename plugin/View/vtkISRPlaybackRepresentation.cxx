@@ -23,6 +23,7 @@
 #include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <map>
 #include <string>
 #include <tuple>
@@ -60,20 +61,29 @@ struct vtkISRPlaybackRepresentation::Internals
   unsigned long StartTag = 0;
   const vtkISRScene* Scene = nullptr;
   int LastStep = -1;
-  /// Per element: the delivered block (its display attributes), and a copy of the property when
-  /// the block has its own colour or opacity.
+  /// Per shown element: the delivered block (its display attributes).
   std::map<int, vtkDataObject*> Blocks;
+  /// Per element with its own colour or opacity: a copy of the property, kept (a new property
+  /// would make VTK rebuild the piece's buffers) and updated in place.
   std::map<int, vtkSmartPointer<vtkProperty>> OwnProperties;
-  Coloring LastColoring;
-  vtkMTimeType StyleTime = 0;
+  /// What the pieces' style was made from: the style is rebuilt only when it changes.
+  struct Style
+  {
+    vtkMTimeType Property = 0;
+    Coloring Colors;
+    std::map<int, std::array<double, 4>> Blocks; ///< element -> colour (or -1) and opacity (or -1)
+    std::array<double, 16> Matrix{};
+    bool operator==(const Style& o) const
+    {
+      return Property == o.Property && Colors == o.Colors && Blocks == o.Blocks && Matrix == o.Matrix;
+    }
+  } Styled;
 };
 
 vtkISRPlaybackRepresentation::vtkISRPlaybackRepresentation()
   : Internal(new Internals)
 {
   Internals& in = *this->Internal;
-  // As isr-viewer runs (vtkISRHeapPolicy): without it, frames here ran up to twice as slow.
-  vtkISRHeapPolicy::KeepFreedMemory();
   // Every frame shows the step ParaView asked for (an animation or a saved movie): no proxies.
   in.Pool->SetUseProxies(false);
   in.Pool->SetStyler(
@@ -100,11 +110,17 @@ vtkISRPlaybackRepresentation::~vtkISRPlaybackRepresentation()
   if (this->Internal->Renderer)
     this->Internal->Renderer->RemoveObserver(this->Internal->StartTag);
   this->Internal->Pool->SetRenderer(nullptr);
+  this->Internal->Pool->SetStyler(nullptr); // it refers to this representation
 }
 
 vtkISRResidencyPool* vtkISRPlaybackRepresentation::GetResidencyPool()
 {
   return this->Internal->Pool;
+}
+
+int vtkISRPlaybackRepresentation::GetPoolBufferBuilds()
+{
+  return static_cast<int>(this->Internal->Pool->GetBufferBuilds());
 }
 
 void vtkISRPlaybackRepresentation::SetUploadBudgetMB(double megabytes)
@@ -125,6 +141,8 @@ bool vtkISRPlaybackRepresentation::AddToView(vtkView* view)
   if (renderView)
   {
     Internals& in = *this->Internal;
+    if (in.Renderer)
+      in.Renderer->RemoveObserver(in.StartTag);
     in.Renderer = renderView->GetRenderer();
     in.Pool->SetRenderer(in.Renderer);
     // After the view's own observers of the frame start (the ISR View's element colours), before
@@ -160,7 +178,7 @@ int vtkISRPlaybackRepresentation::ProcessViewRequest(
 {
   const int result = this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
   if (result && request == vtkPVView::REQUEST_RENDER())
-    this->PrepareFrame();
+    this->PrepareFrame(inInfo->Has(vtkPVRenderView::USE_LOD()) == 1);
   return result;
 }
 
@@ -175,14 +193,19 @@ vtkISRSceneReader* vtkISRPlaybackRepresentation::FindReader()
   return vtkISRSceneReader::SafeDownCast(upstream);
 }
 
-bool vtkISRPlaybackRepresentation::PoolCanDraw(vtkISRSceneReader* reader)
+bool vtkISRPlaybackRepresentation::PoolCanDraw(vtkISRSceneReader* reader, bool lod)
 {
   Internals& in = *this->Internal;
-  if (!reader || !reader->GetScene() || !in.Renderer || this->Representation != SURFACE)
+  // Surfaces of the full meshes, delivered as ParaView's multiblock (the reader's default),
+  // whose blocks the pool can match to elements.
+  if (!reader || !reader->GetScene() || !in.Renderer || this->Representation != SURFACE ||
+    reader->GetUseProxies() || !vtkMultiBlockDataSet::SafeDownCast(this->Mapper->GetInputDataObject(0, 0)))
     return false;
-  // A parallel frame composited from every rank's piece (not the geometry collected on one).
+  // A parallel frame composited from every rank's piece (not the geometry collected on one);
+  // interactive frames may be rendered otherwise than still ones.
   auto* view = vtkPVRenderView::SafeDownCast(this->GetView());
-  if (Parallel() && !(view && view->GetUseDistributedRenderingForRender()))
+  if (Parallel() &&
+    !(view && (lod ? view->GetUseDistributedRenderingForLODRender() : view->GetUseDistributedRenderingForRender())))
     return false;
   // Colouring by an array the pool has: a point attribute of the scene that the reader reads.
   if (this->Mapper->GetScalarVisibility())
@@ -196,15 +219,18 @@ bool vtkISRPlaybackRepresentation::PoolCanDraw(vtkISRSceneReader* reader)
   return true;
 }
 
-void vtkISRPlaybackRepresentation::PrepareFrame()
+void vtkISRPlaybackRepresentation::PrepareFrame(bool lod)
 {
   Internals& in = *this->Internal;
   vtkISRSceneReader* reader = this->FindReader();
-  this->PoolDrawing = this->PoolCanDraw(reader);
+  this->PoolDrawing = this->PoolCanDraw(reader, lod);
   in.Pool->SetSuspended(!this->PoolDrawing || !this->Visible);
   this->Actor->SetVisibility(this->Visible && !this->PoolDrawing);
   if (!this->PoolDrawing)
     return;
+  // As isr-viewer runs (vtkISRHeapPolicy), in the processes where the pool draws: without it,
+  // frames here ran up to twice as slow.
+  vtkISRHeapPolicy::KeepFreedMemory();
   const vtkISRScene& scene = *reader->GetScene();
   if (&scene != in.Scene)
   {
@@ -214,30 +240,29 @@ void vtkISRPlaybackRepresentation::PrepareFrame()
     in.LastStep = -1;
   }
 
-  // What is shown: the reader's variant and elements, less the blocks the user hid.
+  // What is uploaded: the reader's variant and elements (cut into pieces as the reader cuts
+  // them); the blocks the user hid stay resident, hidden.
   vtkISRResidencyPool::Content content;
   content.Variant = std::max(0, reader->GetVariant() && *reader->GetVariant() ? scene.FindVariant(reader->GetVariant()) : 0);
   auto* blocks = vtkMultiBlockDataSet::SafeDownCast(this->Mapper->GetInputDataObject(0, 0));
-  auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(this->Mapper);
-  vtkCompositeDataDisplayAttributes* attributes = composite ? composite->GetCompositeDataDisplayAttributes() : nullptr;
-  in.Blocks.clear();
+  vtkCompositeDataDisplayAttributes* attributes = this->DisplayAttributes();
   // A block's visibility is its own, else its parent's (ParaView hides the root and shows the
   // selected blocks).
-  const bool rootVisible =
-    !(blocks && attributes && attributes->HasBlockVisibility(blocks)) || attributes->GetBlockVisibility(blocks);
+  const bool rootVisible = !(attributes && attributes->HasBlockVisibility(blocks)) || attributes->GetBlockVisibility(blocks);
+  std::vector<int> hidden;
+  in.Blocks.clear();
   unsigned int block = 0;
   for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
   {
     if (!reader->GetElementSelection()->ArrayIsEnabled(scene.Elements[e].Name.c_str()))
       continue;
-    vtkDataObject* data = blocks && block < blocks->GetNumberOfBlocks() ? blocks->GetBlock(block) : nullptr;
+    vtkDataObject* data = block < blocks->GetNumberOfBlocks() ? blocks->GetBlock(block) : nullptr;
     ++block;
-    const bool visible = data && attributes && attributes->HasBlockVisibility(data)
-      ? attributes->GetBlockVisibility(data)
-      : rootVisible;
-    if (!visible)
-      continue;
     content.Elements.push_back(e);
+    const bool visible =
+      data && attributes && attributes->HasBlockVisibility(data) ? attributes->GetBlockVisibility(data) : rootVisible;
+    if (!visible)
+      hidden.push_back(e);
     in.Blocks[e] = data;
   }
   if (this->Mapper->GetScalarVisibility())
@@ -248,6 +273,7 @@ void vtkISRPlaybackRepresentation::PrepareFrame()
     content.NumberOfPieces = controller->GetNumberOfProcesses();
   }
   in.Pool->SetContent(content);
+  in.Pool->SetHiddenElements(hidden);
   in.Pool->SetWindow(reader->GetPrefetchWindow());
 
   const double time = this->GetUpdateTimeValid() ? this->GetUpdateTime()
@@ -255,6 +281,12 @@ void vtkISRPlaybackRepresentation::PrepareFrame()
   const int step = reader->GetTimeStepIndex(time);
   in.Pool->SetCurrent(step, in.LastStep < 0 || step == in.LastStep ? 0 : (step > in.LastStep ? 1 : -1));
   in.LastStep = step;
+}
+
+vtkCompositeDataDisplayAttributes* vtkISRPlaybackRepresentation::DisplayAttributes()
+{
+  auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(this->Mapper);
+  return composite ? composite->GetCompositeDataDisplayAttributes() : nullptr;
 }
 
 void vtkISRPlaybackRepresentation::OnRenderStart()
@@ -271,36 +303,52 @@ void vtkISRPlaybackRepresentation::OnRenderStart()
   }
   in.Pool->SetSuspended(!this->Visible);
   this->Actor->SetVisibility(false);
+  this->Restyle();
+}
 
-  // Restyle when the colouring, the property, a block's colour or the transform changed.
-  auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(this->Mapper);
-  vtkCompositeDataDisplayAttributes* attributes = composite ? composite->GetCompositeDataDisplayAttributes() : nullptr;
-  const vtkMTimeType time = std::max({ this->Property->GetMTime(), attributes ? attributes->GetMTime() : 0,
-    this->Actor->GetMTime() });
-  const Coloring coloring = ColoringOf(this->Mapper);
-  if (time == in.StyleTime && coloring == in.LastColoring)
-    return;
-  in.StyleTime = time;
-  in.LastColoring = coloring;
-  in.OwnProperties.clear();
+void vtkISRPlaybackRepresentation::Restyle()
+{
+  // What the style depends on, by value: ParaView re-sets its block attributes (and so their
+  // modification time) on every time step, and a restyle for nothing would cost buffer builds.
+  Internals& in = *this->Internal;
+  vtkCompositeDataDisplayAttributes* attributes = this->DisplayAttributes();
+  Internals::Style style;
+  style.Property = this->Property->GetMTime();
+  style.Colors = ColoringOf(this->Mapper);
+  vtkNew<vtkMatrix4x4> matrix;
+  this->Actor->GetMatrix(matrix);
+  std::copy(matrix->GetData(), matrix->GetData() + 16, style.Matrix.begin());
   for (const auto& [element, data] : in.Blocks)
   {
-    if (!attributes || !data || !(attributes->HasBlockColor(data) || attributes->HasBlockOpacity(data)))
-      continue;
-    auto property = vtkSmartPointer<vtkProperty>::New();
-    property->DeepCopy(this->Property);
-    if (attributes->HasBlockColor(data))
-    {
-      double color[3];
-      attributes->GetBlockColor(data, color);
-      // As VTK's composite mapper applies a block colour: the ambient and diffuse colours.
-      property->SetAmbientColor(color);
-      property->SetDiffuseColor(color);
-    }
-    if (attributes->HasBlockOpacity(data))
-      property->SetOpacity(attributes->GetBlockOpacity(data));
-    in.OwnProperties[element] = property;
+    std::array<double, 4> block{ { -1, -1, -1, -1 } };
+    if (attributes && data && attributes->HasBlockColor(data))
+      attributes->GetBlockColor(data, block.data());
+    if (attributes && data && attributes->HasBlockOpacity(data))
+      block[3] = attributes->GetBlockOpacity(data);
+    if (block[0] >= 0 || block[3] >= 0)
+      style.Blocks[element] = block;
   }
+  if (style == in.Styled)
+    return;
+  for (auto it = in.OwnProperties.begin(); it != in.OwnProperties.end();)
+    it = style.Blocks.count(it->first) ? std::next(it) : in.OwnProperties.erase(it);
+  for (const auto& [element, block] : style.Blocks)
+  {
+    auto& property = in.OwnProperties[element];
+    if (!property)
+      property = vtkSmartPointer<vtkProperty>::New();
+    if (style.Property != in.Styled.Property || !in.Styled.Blocks.count(element))
+      property->DeepCopy(this->Property);
+    // As VTK's composite mapper applies a block colour: the ambient and diffuse colours.
+    if (block[0] >= 0)
+    {
+      property->SetAmbientColor(block.data());
+      property->SetDiffuseColor(block.data());
+    }
+    if (block[3] >= 0)
+      property->SetOpacity(block[3]);
+  }
+  in.Styled = style;
   in.Pool->Restyle();
 }
 

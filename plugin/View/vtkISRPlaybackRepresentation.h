@@ -18,10 +18,13 @@
  * in between, rendering on the client, a parallel frame rendered on one rank, a selection
  * render) ParaView's own actor draws the delivered data, as the plain Surface representation.
  *
- * Each element's pieces share the representation's vtkProperty (copied per element only for a
- * block colour or opacity) and the mapper's colouring (array, lookup table, scalar mode), so
- * every change in the GUI applies to them; only the array being coloured by is uploaded. The
- * proxies of the scene are not used: every frame shows the step ParaView asked for.
+ * Each element's pieces share the representation's vtkProperty (a kept copy per element with a
+ * block colour or opacity, as the ISR View's element colours give every element) and the
+ * mapper's colouring (array, lookup table, scalar mode), so every change in the GUI applies to
+ * them; they are restyled only when one of these changes by value (a new property or colouring
+ * makes VTK rebuild a piece's buffers). Hidden blocks stay resident, hidden. Only the array being
+ * coloured by is uploaded. The proxies of the scene are not used: every frame shows the step
+ * ParaView asked for, and the reader's Use Proxies leaves drawing to ParaView's actor.
  */
 #ifndef vtkISRPlaybackRepresentation_h
 #define vtkISRPlaybackRepresentation_h
@@ -31,6 +34,7 @@
 
 #include <memory>
 
+class vtkCompositeDataDisplayAttributes;
 class vtkISRResidencyPool;
 class vtkISRSceneReader;
 
@@ -48,6 +52,8 @@ public:
   vtkISRResidencyPool* GetResidencyPool();
   /// Whether the pool drew the last frame (else ParaView's own actor did).
   bool GetPoolDrawing() const { return this->PoolDrawing; }
+  /// The pool's buffer builds so far (tests: showing resident steps adds none).
+  int GetPoolBufferBuilds();
 
   ///@{
   /// The most the pool uploads in one frame (MB, default 64) and its share of a frame's time
@@ -69,11 +75,15 @@ private:
 
   /// The reader feeding this representation directly, on this process; nullptr otherwise.
   vtkISRSceneReader* FindReader();
-  bool PoolCanDraw(vtkISRSceneReader* reader);
-  /// Brings the pool up to date for the frame about to be rendered (REQUEST_RENDER).
-  void PrepareFrame();
+  bool PoolCanDraw(vtkISRSceneReader* reader, bool lod);
+  /// Brings the pool up to date for the frame about to be rendered (REQUEST_RENDER); `lod`: an
+  /// interactive frame.
+  void PrepareFrame(bool lod);
   /// The renderer's StartEvent: a selection render draws ParaView's own actor.
   void OnRenderStart();
+  /// The pieces' style (property, colouring, block colours, transform), when it changed.
+  void Restyle();
+  vtkCompositeDataDisplayAttributes* DisplayAttributes();
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -6,7 +6,7 @@
 #include "vtk_nlohmannjson.h"
 #include VTK_NLOHMANN_JSON(json.hpp)
 
-#include <set>
+#include <algorithm>
 #include <vector>
 
 vtkStandardNewMacro(vtkSMISRSceneReaderProxy);
@@ -38,10 +38,16 @@ void vtkSMISRSceneReaderProxy::UpdatePipelineInformation()
   for (unsigned int i = 0; i < property->GetNumberOfElements(); ++i)
     units.emplace_back(property->GetElement(i) ? property->GetElement(i) : "");
   const std::string settings = TitleSettings(units);
-  // Each distinct collection once per process: reopening scenes adds nothing.
-  static std::set<std::string> added;
-  if (!settings.empty() && added.insert(settings).second)
-    vtkSMSettings::GetInstance()->AddCollectionFromString(settings, TitlePriority);
+  // The newest scene's titles a little above the earlier ones (of two scenes with different
+  // units for one name, the last opened titles the bars), all below the site's and the user's
+  // settings; nothing new when the same scene is opened again.
+  static std::string last;
+  static int added = 0;
+  if (settings.empty() || settings == last)
+    return;
+  last = settings;
+  vtkSMSettings::GetInstance()->AddCollectionFromString(
+    settings, std::min(TitlePriority + 1e-6 * ++added, 0.99));
 }
 
 void vtkSMISRSceneReaderProxy::PrintSelf(ostream& os, vtkIndent indent)

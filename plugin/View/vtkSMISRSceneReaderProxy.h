@@ -7,7 +7,9 @@
  * information is updated (a scene opened) this proxy adds a settings collection, at a priority
  * below the user's and the site's settings, titling each attribute with a unit "NAME (UNIT)"
  * (from the information property AttributeUnits). Client side: it works in the GUI, pvpython
- * and client-server sessions alike.
+ * and client-server sessions alike. The titles go by array name, so another data set with an
+ * array of the same name in the session gets the same title; of two scenes with different units
+ * for one name, the last opened wins.
  */
 #ifndef vtkSMISRSceneReaderProxy_h
 #define vtkSMISRSceneReaderProxy_h

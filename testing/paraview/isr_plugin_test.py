@@ -689,9 +689,23 @@ def case_playback():
     for step, t in enumerate(reversed(times)):
         animation.AnimationTime = t
         compare("wss-%d" % step)
+    # Steps that are resident cost no buffer build when shown again (nor does ParaView re-setting
+    # its block attributes on every step, in the ISR View with every element in its own colour).
+    isr_display = views["ISR Surface"][1]
+
+    def builds():
+        isr_display.UpdatePropertyInformation()
+        return isr_display.GetProperty("ISRPoolBufferBuilds").GetElement(0)
+
+    before = builds()
+    for t in times[1:3]:
+        animation.AnimationTime = t
+        compare("wss-again-%g" % t)
+    check(builds() == before, "showing resident steps built %d buffers" % (builds() - before))
     for kind, (view, display) in views.items():
         display.BlockSelectors = ["/Root/lumen", "/Root/wall"]  # the stent hidden
     compare("wss-no-stent")
+    check(builds() == before, "hiding a block built %d buffers" % (builds() - before))
     for kind, (view, display) in views.items():
         ColorBy(display, ("POINTS", "Normals", "Magnitude"))
     compare("normals", expect_pool=False)
