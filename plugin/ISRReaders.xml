@@ -136,10 +136,10 @@
         </ArraySelectionDomain>
         <Documentation>The attribute files (mesh.NAME.bin) to read.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="UseMemoryMap" label="Use Memory Map" command="SetUseMemoryMap" number_of_elements="1" default_values="1"
+      <IntVectorProperty name="UseMemoryMap" label="Use Memory Map" command="SetUseMemoryMap" number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Map the file (off: read it into memory, for file systems that cannot map).</Documentation>
+        <Documentation>Map the file instead of reading it into memory (zero-copy). Off by default: a mapped file that another program truncates or rewrites loses its data (it then reads as zeros, with an error naming the file, until read again).</Documentation>
       </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="bin" file_description="ISR BIN Mesh Files"/>

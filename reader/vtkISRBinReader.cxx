@@ -29,8 +29,24 @@ vtkISRBinReader::~vtkISRBinReader()
   this->AttributeSelection->Delete();
 }
 
+bool vtkISRBinReader::FilesChanged()
+{
+  for (const auto& weak : this->ReadFiles)
+  {
+    const std::shared_ptr<vtkISRMappedFile> file = weak.lock();
+    if (file && (file->HasFaulted() || vtkISRFileStamp::OfPath(file->GetPath()) != file->GetStamp()))
+      return true;
+  }
+  return false;
+}
+
 vtkMTimeType vtkISRBinReader::GetMTime()
 {
+  if (this->FilesChanged())
+  {
+    this->ReadFiles.clear();
+    this->Modified();
+  }
   return std::max(this->Superclass::GetMTime(), this->AttributeSelection->GetMTime());
 }
 
@@ -103,26 +119,29 @@ std::vector<std::pair<std::string, std::string>> vtkISRBinReader::FindAttributeF
   return found;
 }
 
-int vtkISRBinReader::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+int vtkISRBinReader::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  if (!this->FileName || !*this->FileName)
+  // A failure here leaves the pipeline's output as it was: cleared, so that data of a file that
+  // has become unreadable (or whose mapping lost its pages) is not shown on.
+  auto fail = [this, outputVector](const std::string& message)
   {
-    vtkErrorMacro(<< "No FileName set.");
+    vtkErrorMacro(<< message);
+    if (vtkPolyData* output = vtkPolyData::GetData(outputVector, 0))
+      output->Initialize();
+    this->ReadFiles.clear();
     return 0;
-  }
+  };
+  if (!this->FileName || !*this->FileName)
+    return fail("No FileName set.");
   try
   {
     const vtkISRBinFormat::Header header = vtkISRBinFile::ReadHeader(this->FileName);
     if (header.Kind != vtkISRBinFormat::KindMesh)
-    {
-      vtkErrorMacro(<< this->FileName << ": kind: an attribute file, not a mesh");
-      return 0;
-    }
+      return fail(std::string(this->FileName) + ": kind: an attribute file, not a mesh");
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    return fail(e.what());
   }
   if (this->ScannedFileName != this->FileName)
   {
@@ -157,11 +176,15 @@ int vtkISRBinReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
       }
     }
     output->ShallowCopy(vtkISRZeroCopy::MakePolyData(mesh, attributes));
+    this->ReadFiles = { mesh->GetMapping() };
+    for (const auto& attribute : attributes)
+      this->ReadFiles.push_back(attribute->GetMapping());
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro(<< e.what());
     output->Initialize();
+    this->ReadFiles.clear();
     return 0;
   }
   return 1;

@@ -6,10 +6,11 @@
  * `mesh.<attribute>.bin` whose header says it is an attribute. They are listed in
  * RequestInformation (headers only) and selected through GetAttributeSelection().
  *
- * Output: triangles in 32-bit vtkCellArray storage over the mapped indices, `Normals` as the
+ * Output: triangles in 32-bit vtkCellArray storage over the file's indices, `Normals` as the
  * active point normals, one float point array per enabled attribute. Positions, normals,
- * indices and values are used in place from a private memory map (vtkISRZeroCopy); the
- * mapping lives as long as any array using it. Errors name the file and the field.
+ * indices and values are used in place from the file's bytes read into memory (vtkISRZeroCopy),
+ * which live as long as any array using them: a file rewritten or truncated afterwards cannot
+ * change or take away data in use. Errors name the file and the field.
  */
 #ifndef vtkISRBinReader_h
 #define vtkISRBinReader_h
@@ -17,10 +18,12 @@
 #include "vtkISRReaderModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 class vtkDataArraySelection;
+class vtkISRMappedFile;
 
 class VTKISRREADER_EXPORT vtkISRBinReader : public vtkPolyDataAlgorithm
 {
@@ -35,7 +38,9 @@ public:
   /// Attributes found next to the mesh; all enabled by default.
   vtkGetObjectMacro(AttributeSelection, vtkDataArraySelection);
 
-  /// Read with pread into an owned buffer instead of mapping (file systems that cannot map).
+  /// Map the files (zero-copy) instead of reading them (default off). A mapped file truncated by
+  /// another program loses its pages: they read as zeros (vtkISRMappingGuard, no crash) and the
+  /// next update reports the file and reads it again.
   vtkSetMacro(UseMemoryMap, bool);
   vtkGetMacro(UseMemoryMap, bool);
   vtkBooleanMacro(UseMemoryMap, bool);
@@ -43,6 +48,7 @@ public:
   /// Quick check used by ParaView's reader factory: the file starts with the BIN magic.
   static int CanReadFile(const char* fileName);
 
+  /// Also modified when a file of the last output changed on disk since it was read.
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -53,7 +59,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
-  bool UseMemoryMap = true;
+  bool UseMemoryMap = false;
   vtkDataArraySelection* AttributeSelection;
 
 private:
@@ -64,6 +70,10 @@ private:
   std::vector<std::pair<std::string, std::string>> FindAttributeFiles() const;
   std::string ScannedFileName;
   std::vector<std::pair<std::string, std::string>> AttributeFiles; ///< (name, path)
+  /// The files of the last output: one that changed on disk (or whose mapping lost its pages)
+  /// since makes the reader modified, so the next update reads it again.
+  std::vector<std::weak_ptr<vtkISRMappedFile>> ReadFiles;
+  bool FilesChanged();
 };
 
 #endif

@@ -49,10 +49,13 @@ struct BlockSource
   bool Proxy;
   std::vector<int> Attributes;
   std::uint64_t First, Count;
+  /// The cache generations of the mesh and attribute files the block was made of: a file that
+  /// changed and was loaded again makes a new block, never one of the old data.
+  std::vector<std::uint64_t> Generations;
   bool operator==(const BlockSource& o) const
   {
     return Variant == o.Variant && Element == o.Element && TimeStep == o.TimeStep && Proxy == o.Proxy &&
-           Attributes == o.Attributes && First == o.First && Count == o.Count;
+           Attributes == o.Attributes && First == o.First && Count == o.Count && Generations == o.Generations;
   }
 };
 
@@ -525,7 +528,10 @@ int vtkISRSceneReader::RequestData(
           inserted.first->second = { { std::min(inserted.first->second[0], range[0]),
             std::max(inserted.first->second[1], range[1]) } };
       }
-      const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count };
+      std::vector<std::uint64_t> generations{ meshPin.GetGeneration() };
+      for (const auto& pin : attributePins)
+        generations.push_back(pin.GetGeneration());
+      const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count, generations };
       auto previous = in.Blocks.find(e);
       if (previous != in.Blocks.end() && previous->second.first == source)
         blocks[i] = previous->second.second;

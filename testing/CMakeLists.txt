@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(isrCoreTests
   TestBadInput.cxx
   TestBinFormat.cxx
+  TestChangingSceneFiles.cxx
   TestCli.cxx
   TestColorMaps.cxx
   TestConvert.cxx
@@ -33,7 +34,7 @@ gtest_discover_tests(isrCoreTests DISCOVERY_TIMEOUT 60)
 
 # The cache and its IO threads: a small executable of its own, so that the ThreadSanitizer build
 # (./test.sh --tsan) builds and runs only what has threads.
-add_executable(isrCacheTests TestCache.cxx)
+add_executable(isrCacheTests TestCache.cxx TestChangingFiles.cxx)
 target_link_libraries(isrCacheTests PRIVATE ISR::Core VTK::CommonCore GTest::gtest_main)
 target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="")
 gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)

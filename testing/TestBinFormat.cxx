@@ -134,14 +134,14 @@ TEST(BinFormat, AttributeRoundTrip)
     EXPECT_EQ(file->GetValues()[i], values[i]);
 }
 
-TEST(BinFormat, ReadModeGivesTheSameArrays)
+TEST(BinFormat, ReadsByDefaultAndMappingGivesTheSameArrays)
 {
   ScratchDirectory dir;
   const std::string path = WriteOctahedron(dir);
+  auto read = vtkISRBinFile::Open(path);
   vtkISRBinFile::OpenOptions options;
-  options.Mode = vtkISRMappedFile::Mode::Read;
-  auto read = vtkISRBinFile::Open(path, options);
-  auto mapped = vtkISRBinFile::Open(path);
+  options.Mode = vtkISRMappedFile::Mode::Map;
+  auto mapped = vtkISRBinFile::Open(path, options);
   EXPECT_FALSE(read->GetMapping()->IsMapped());
   EXPECT_TRUE(mapped->GetMapping()->IsMapped());
   EXPECT_EQ(0, std::memcmp(read->GetPositions(), mapped->GetPositions(), 6 * 3 * sizeof(float)));
@@ -478,6 +478,8 @@ TEST(BinReader, ReadsMeshAndSelectedAttributesZeroCopy)
   vtkISRBinWriter::WriteAttribute(dir / "mesh.proxy.wss.bin", "wss", wss.data(), wss.size());
 
   vtkNew<vtkISRBinReader> reader;
+  EXPECT_FALSE(reader->GetUseMemoryMap()) << "files are read into memory by default";
+  reader->UseMemoryMapOn(); // zero-copy from the mapping, checked below
   reader->SetFileName(path.c_str());
   reader->UpdateInformation();
   ASSERT_EQ(reader->GetAttributeSelection()->GetNumberOfArrays(), 2);

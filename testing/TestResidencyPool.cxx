@@ -3,6 +3,7 @@
 // plain VTK. Counts and states only: no timing.
 #include "isrTestUtilities.h"
 
+#include "vtkISRBinWriter.h"
 #include "vtkISRCache.h"
 #include "vtkISRDemoScene.h"
 #include "vtkISRGPUFrameTimes.h"
@@ -371,4 +372,43 @@ TEST_F(ResidencyPool, EachPieceDrawsWhatTheReadersPieceDelivers)
   }
   for (int e = 0; e < static_cast<int>(scene->Elements.size()); ++e)
     EXPECT_EQ(total[e], static_cast<vtkIdType>(scene->GetLimits(content.Variant, e, 2).Triangles)) << e;
+}
+
+// A neighbour uploaded in advance whose file is then replaced (a user re-running a conversion):
+// when it is shown, the reader reads the new file and the pool builds the step again from it,
+// never drawing the old buffers for the new data.
+TEST_F(ResidencyPool, AResidentStepWhoseFilesChangedIsBuiltAgainFromTheNewFiles)
+{
+  isrTest::ScratchDirectory own;
+  vtkISRDemoScene::Options options;
+  options.TimeSteps = 3;
+  const std::string path = vtkISRDemoScene::Generate(own.Path, options);
+  this->View->Open(path);
+  this->View->SetVariant("full");
+  this->Pool()->SetFrameBudgetBytes(64 * MiB);
+  ASSERT_GT(this->FramesUntilFull(), 0);
+  for (int frame = 0; frame < 30 && !this->Scheduler().IsResident(1); ++frame)
+  {
+    this->View->GetReader()->GetCache()->WaitIdle();
+    this->Frame();
+  }
+  ASSERT_TRUE(this->Scheduler().IsResident(1));
+
+  const vtkISRScene scene = vtkISRScene::Load(path);
+  const int stent = scene.FindElement("stent");
+  const std::string mesh = scene.MeshPath(scene.FindVariant("full"), stent, 1);
+  vtkISRBinWriter::WriteMesh(mesh, isrTest::MakeOctahedron().View()); // renamed over the old file
+  const auto forgotten = this->Scheduler().GetStatistics().ForgottenSteps;
+  this->View->SetTimeStep(1);
+  ASSERT_GT(this->FramesUntilFull(), 0);
+  EXPECT_EQ(this->Scheduler().GetStatistics().ForgottenSteps, forgotten + 1);
+  vtkIdType points = 0;
+  this->Pool()->ForEachActor(stent,
+    [&](vtkActor* actor)
+    {
+      if (actor->GetVisibility())
+        points += vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())->GetNumberOfPoints();
+    });
+  EXPECT_EQ(points, 6) << "the stent drawn is not the new file's octahedron";
+  EXPECT_TRUE(this->View->GetErrors().empty());
 }

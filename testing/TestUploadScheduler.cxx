@@ -161,6 +161,30 @@ TEST(UploadScheduler, AStepWhoseCpuDataWasEvictedIsCancelled)
   EXPECT_EQ(scheduler.Plan().size(), 1u);
 }
 
+TEST(UploadScheduler, AResidentStepWhoseFilesChangedIsForgottenAndUploadedAgain)
+{
+  Scheduler scheduler;
+  scheduler.SetWanted({ 3, 4 });
+  scheduler.Offer(3, Pieces(2, MB));
+  scheduler.Offer(4, Pieces(2, MB));
+  UploadAll(scheduler);
+  ASSERT_TRUE(scheduler.IsResident(3));
+  scheduler.TakeReleases();
+  scheduler.Forget(3);
+  EXPECT_EQ(scheduler.GetState(3), Scheduler::State::Unknown);
+  EXPECT_TRUE(scheduler.IsResident(4));
+  EXPECT_EQ(scheduler.GetResidentBytes(), 2 * MB);
+  const auto releases = scheduler.TakeReleases();
+  ASSERT_EQ(releases.size(), 2u) << "every buffer of the old data is released";
+  EXPECT_TRUE(std::all_of(releases.begin(), releases.end(), [](const auto& id) { return id.TimeStep == 3; }));
+  EXPECT_EQ(scheduler.GetStatistics().ForgottenSteps, 1u);
+  scheduler.Forget(7); // unknown: nothing happens
+  EXPECT_EQ(scheduler.GetStatistics().ForgottenSteps, 1u);
+  EXPECT_TRUE(scheduler.Offer(3, Pieces(2, MB)));
+  EXPECT_EQ(UploadAll(scheduler), 1);
+  EXPECT_TRUE(scheduler.IsResident(3));
+}
+
 TEST(UploadScheduler, LeastRecentlyDrawnUnwantedStepsMakeRoom)
 {
   Scheduler scheduler;

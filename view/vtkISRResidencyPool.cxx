@@ -126,6 +126,10 @@ struct vtkISRResidencyPool::Internals
   std::map<int, std::vector<vtkISRCache::Pin>> SourcePins;
   std::set<int> Failed;
   std::set<int> ProxyFailed;
+  /// Per offered step, the stamp of every file it was built from (Exists false: that file was
+  /// not in memory and its element left out): a file loaded since with another stamp (the file
+  /// changed, or was readable again) makes the pool forget the step and build it again.
+  std::map<int, std::vector<std::pair<vtkISRCache::Key, vtkISRFileStamp>>> Stamps;
   std::vector<GLPiece> Proxies;
   std::vector<vtkISRCache::Pin> ProxyPins;
   int ProxyStep = -1;
@@ -436,6 +440,7 @@ void vtkISRResidencyPool::Reset()
   in.SourcePins.clear();
   in.Failed.clear();
   in.ProxyFailed.clear();
+  in.Stamps.clear();
   in.ReleaseProxies();
   in.Budget.Clear();
   in.Timing = false;
@@ -495,6 +500,7 @@ void vtkISRResidencyPool::Frame()
     in.Budget.StepChanged();
   in.LastCurrent = this->Current;
 
+  this->ForgetChangedCurrent();
   this->OfferSteps(this->PlanWantedSteps());
   this->PlanFrameBudget();
   // The current step's stand-in while it is not resident: its proxies, else its upload now.
@@ -513,6 +519,32 @@ void vtkISRResidencyPool::Frame()
   in.WorkDone = std::chrono::steady_clock::now();
   in.Timing = true;
   this->LastFrameMilliseconds = std::chrono::duration<double, std::milli>(in.WorkDone - start).count();
+}
+
+void vtkISRResidencyPool::ForgetChangedCurrent()
+{
+  Internals& in = *this->Internal;
+  auto recorded = in.Stamps.find(this->Current);
+  if (recorded == in.Stamps.end())
+    return;
+  for (const auto& [key, stamp] : recorded->second)
+  {
+    // Only the cache's resident entries count: one evicted since says nothing about its file
+    // (the reader has just read the current step, so a changed file is in memory again).
+    const vtkISRFileStamp loaded = in.Cache->GetLoadedStamp(key);
+    if (loaded.Exists && loaded != stamp)
+    {
+      this->Scheduler.Forget(this->Current);
+      // Released now: the pieces built again in this frame have the same keys.
+      this->ReleaseHandedBack();
+      in.Sources.erase(this->Current);
+      in.SourcePins.erase(this->Current);
+      in.Chunks.erase(this->Current);
+      in.Failed.erase(this->Current);
+      in.Stamps.erase(recorded);
+      return;
+    }
+  }
 }
 
 std::vector<int> vtkISRResidencyPool::PlanWantedSteps()
@@ -551,6 +583,11 @@ void vtkISRResidencyPool::OfferSteps(const std::vector<int>& wanted)
     std::vector<vtkISRCache::Pin> pins;
     if (!in.Pin(step, step == this->Current, files, pins))
       continue;
+    auto& stamps = in.Stamps[step];
+    stamps.clear();
+    for (const int e : in.What.Elements)
+      for (const auto& request : in.Requests(step, false, e))
+        stamps.emplace_back(request.Id, in.Cache->GetLoadedStamp(request.Id));
     const auto shares = in.Shares(step, files);
     std::vector<vtkISRUploadScheduler::Piece> pieces;
     in.Chunks[step].clear();
@@ -655,7 +692,7 @@ void vtkISRResidencyPool::BuildPiece(const vtkISRUploadScheduler::PieceId& id)
     static_cast<std::uint64_t>(data->GetNumberOfCells()), files.Attributes.size());
 }
 
-void vtkISRResidencyPool::ReleaseFinished()
+void vtkISRResidencyPool::ReleaseHandedBack()
 {
   Internals& in = *this->Internal;
   for (const auto& id : this->Scheduler.TakeReleases())
@@ -667,6 +704,12 @@ void vtkISRResidencyPool::ReleaseFinished()
       in.Pieces.erase(found);
     }
   }
+}
+
+void vtkISRResidencyPool::ReleaseFinished()
+{
+  Internals& in = *this->Internal;
+  this->ReleaseHandedBack();
   // A step's CPU data stays pinned only while it is partly uploaded.
   for (auto it = in.Sources.begin(); it != in.Sources.end();)
   {
@@ -682,6 +725,11 @@ void vtkISRResidencyPool::ReleaseFinished()
   for (auto it = in.Chunks.begin(); it != in.Chunks.end();)
     it = this->Scheduler.GetState(it->first) == vtkISRUploadScheduler::State::Unknown ? in.Chunks.erase(it)
                                                                                       : std::next(it);
+  // A failed step keeps its stamps: a change of its files is what lets it be tried again.
+  for (auto it = in.Stamps.begin(); it != in.Stamps.end();)
+    it = this->Scheduler.GetState(it->first) == vtkISRUploadScheduler::State::Unknown && !in.Failed.count(it->first)
+      ? in.Stamps.erase(it)
+      : std::next(it);
 }
 
 void vtkISRResidencyPool::ShowCurrent(bool proxies)

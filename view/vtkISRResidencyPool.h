@@ -173,7 +173,11 @@ private:
   void operator=(const vtkISRResidencyPool&) = delete;
 
   ///@{
-  /// The phases of Frame(), in order: decide, offer, budget, build, release, show.
+  /// The phases of Frame(), in order: forget changed, decide, offer, budget, build, release, show.
+  /// Frame phase: the current step's files changed since its buffers were built: forget them.
+  void ForgetChangedCurrent();
+  /// Releases the buffers of the pieces the scheduler handed back (TakeReleases).
+  void ReleaseHandedBack();
   std::vector<int> PlanWantedSteps();
   void OfferSteps(const std::vector<int>& wanted);
   void PlanFrameBudget();

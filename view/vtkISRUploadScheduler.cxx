@@ -55,6 +55,15 @@ void vtkISRUploadScheduler::Cancel(int step)
   }
 }
 
+void vtkISRUploadScheduler::Forget(int step)
+{
+  if (this->Steps.count(step))
+  {
+    this->Drop(step, false);
+    ++this->Stats.ForgottenSteps;
+  }
+}
+
 vtkISRUploadScheduler::State vtkISRUploadScheduler::StateOf(const Entry& entry) const
 {
   if (entry.UploadedCount == entry.Pieces.size())

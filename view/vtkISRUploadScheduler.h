@@ -74,6 +74,7 @@ public:
     std::uint64_t CancelledSteps = 0; ///< stale or evicted from the CPU before completion
     std::uint64_t EvictedSteps = 0;   ///< resident steps released to make room
     std::uint64_t ReusedSteps = 0;    ///< a step was wanted again while still resident
+    std::uint64_t ForgottenSteps = 0; ///< steps whose source data changed (Forget)
   };
 
   /// Bytes of pieces per Plan() (0: no limit).
@@ -96,6 +97,10 @@ public:
   /// The step's source data is gone: a pending or partial upload is cancelled (its uploaded
   /// pieces go to TakeReleases()); a resident step is not affected (its buffers are complete).
   void Cancel(int step);
+
+  /// The step's source data changed (its files were rewritten): every uploaded piece of it, even
+  /// of a resident step, goes to TakeReleases() and the step is unknown, to be offered again.
+  void Forget(int step);
 
   /// This frame's pieces, most important first. `urgentStep` (>= 0): that step's remaining
   /// pieces all go, first, outside the budget.

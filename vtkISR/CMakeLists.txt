@@ -6,8 +6,10 @@ set(classes
   vtkISRChecksum
   vtkISRColorMaps
   vtkISRDemoScene
+  vtkISRFileStamp
   vtkISRJson
   vtkISRMappedFile
+  vtkISRMappingGuard
   vtkISRMeshBuffer
   vtkISRPiecePartition
   vtkISRPrefetchPlan

@@ -210,6 +210,15 @@ vtkISRBinFile::ArrayRanges CheckFinite(const std::string& path, const vtkISRBinF
 /// Files from this size on check their floats on a second thread (a thread costs ~50 us).
 constexpr std::uint64_t ParallelCheckBytes = 4 << 20;
 
+/// A mapping that lost its pages while being validated validated zeros, not the file.
+void RefuseFaulted(const vtkISRBinFile& file)
+{
+  if (file.GetMapping()->HasFaulted())
+  {
+    Fail(file.GetPath(), "truncated or rewritten while being read");
+  }
+}
+
 struct Descriptor
 {
   int Fd;
@@ -259,6 +268,7 @@ std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path, cons
     {
       checkFinite();
     }
+    RefuseFaulted(*result);
     return result;
   }
   // A large mesh has its floats checked on a second thread while this one copies and checks the
@@ -316,6 +326,7 @@ std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path, cons
   {
     checkFinite();
   }
+  RefuseFaulted(*result);
   return result;
 }
 

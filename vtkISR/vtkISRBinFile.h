@@ -6,7 +6,8 @@
  * meshes, checks every index against the vertex count in one pass, so that nothing downstream
  * (VTK filters, OpenGL) can read past the positions. Positions, normals and values are read once
  * to check that they are finite (a NaN vertex would silently vanish from the picture), never
- * copied. Errors throw std::runtime_error with "PATH: field: problem".
+ * copied. Errors throw std::runtime_error with "PATH: field: problem", also for a file that
+ * changed while it was opened (vtkISRMappedFile).
  */
 #ifndef vtkISRBinFile_h
 #define vtkISRBinFile_h
@@ -25,7 +26,8 @@ class VTKISRCORE_EXPORT vtkISRBinFile
 public:
   struct OpenOptions
   {
-    vtkISRMappedFile::Mode Mode = vtkISRMappedFile::Mode::Map;
+    /// Read by default: the bytes are then the process's own and cannot change under it.
+    vtkISRMappedFile::Mode Mode = vtkISRMappedFile::Mode::Read;
     bool CheckIndices = true;
     /// Positions, normals and values must be finite (NaN or infinity: the file is refused).
     bool CheckFinite = true;

@@ -35,6 +35,7 @@ struct vtkISRCache::Pin::Impl
   {
     std::shared_ptr<vtkISRBinFile> File;
     std::uint64_t Bytes = 0;
+    std::uint64_t Generation = 0; // unique per load: a reloaded file is a new generation
     int Pins = 0;
     bool FromPrefetch = false; // loaded by a prefetch and not used yet
     std::list<Key>::iterator Lru;
@@ -49,6 +50,8 @@ struct vtkISRCache::Pin::Impl
     bool Skipped = false; // a prefetch that found no room: waiters schedule it again
     int Waiters = 0;
     std::string Error;
+    std::shared_ptr<vtkISRBinFile> File; // what the load delivered, pinned for its waiters
+    std::uint64_t Generation = 0;
     std::vector<Callback> Callbacks;
   };
 
@@ -62,6 +65,15 @@ struct vtkISRCache::Pin::Impl
   std::condition_variable Wake; // interrupts throttled sleeps on shutdown
 
   std::unordered_map<Key, Entry, KeyHash> Entries;
+  /// Entries whose files changed while pinned: out of Entries (a reload takes their key), their
+  /// bytes still resident and pinned until the last pin goes. Generation -> bytes and pins.
+  struct Retired
+  {
+    std::uint64_t Bytes = 0;
+    int Pins = 0;
+  };
+  std::unordered_map<std::uint64_t, Retired> RetiredEntries;
+  std::uint64_t NextGeneration = 1;
   std::list<Key> Lru; // front: most recently used
   std::unordered_map<Key, std::shared_ptr<Job>, KeyHash> Jobs;
   std::deque<std::shared_ptr<Job>> Queue; // front: served next
@@ -76,6 +88,40 @@ struct vtkISRCache::Pin::Impl
   // --- all below with Mutex held ---
 
   void Touch(Entry& entry) { this->Lru.splice(this->Lru.begin(), this->Lru, entry.Lru); }
+
+  /// Whether a resident entry still holds its file's contents: the path's stamp now (taken
+  /// without the lock) is the one of the loaded file, and a mapping did not lose its pages.
+  static bool IsCurrent(const Entry& entry, const vtkISRFileStamp& now)
+  {
+    const auto& mapping = entry.File->GetMapping();
+    return mapping->GetStamp() == now && !mapping->HasFaulted();
+  }
+
+  /// Drops an entry whose file changed: a pinned one keeps its bytes counted until unpinned.
+  void Retire(std::unordered_map<Key, Entry, KeyHash>::iterator found)
+  {
+    Entry& entry = found->second;
+    ++this->Stats.StaleEntries;
+    if (entry.Pins > 0)
+      this->RetiredEntries[entry.Generation] = Retired{ entry.Bytes, entry.Pins };
+    else
+      this->Stats.ResidentBytes -= entry.Bytes;
+    this->Lru.erase(entry.Lru);
+    this->Entries.erase(found);
+    this->Stats.Entries = this->Entries.size();
+  }
+
+  /// The entry of `id` if resident and current; a stale one is retired and not returned.
+  Entry* FindCurrent(const Key& id, const vtkISRFileStamp& now)
+  {
+    auto found = this->Entries.find(id);
+    if (found == this->Entries.end())
+      return nullptr;
+    if (IsCurrent(found->second, now))
+      return &found->second;
+    this->Retire(found);
+    return nullptr;
+  }
 
   /// A hit: counted (first use of a prefetched entry also as a prefetch hit), made the most
   /// recent, pinned.
@@ -216,19 +262,8 @@ struct vtkISRCache::Pin::Impl
         this->NotePeaks();
         const Options settings = this->Settings;
         lock.unlock();
-        std::shared_ptr<vtkISRBinFile> file;
         std::string error;
-        try
-        {
-          vtkISRBinFile::OpenOptions open;
-          open.Mode = settings.LoadMode;
-          open.ComputeRanges = settings.ComputeRanges;
-          file = vtkISRBinFile::Open(path, open);
-        }
-        catch (const std::exception& e)
-        {
-          error = e.what();
-        }
+        std::shared_ptr<vtkISRBinFile> file = Load(path, settings, error);
         lock.lock();
         if (file)
           this->Throttle(file->GetMapping()->GetSize(), lock);
@@ -242,6 +277,7 @@ struct vtkISRCache::Pin::Impl
         {
           Entry entry;
           entry.File = file;
+          entry.Generation = this->NextGeneration++;
           entry.Bytes = file->GetMapping()->GetSize();
           if (file->GetIndicesOwner() != std::static_pointer_cast<const void>(file->GetMapping()) &&
               file->GetIndicesOwner())
@@ -255,6 +291,8 @@ struct vtkISRCache::Pin::Impl
           // Waiters get their pins now, so nothing can evict the entry before they wake.
           if (job->Waiters > 0)
             this->PinEntry(inserted->second, job->Waiters);
+          job->File = file;
+          job->Generation = inserted->second.Generation;
           ++this->Stats.Loads;
           this->Stats.BytesRead += file->GetMapping()->GetSize();
           this->Stats.Entries = this->Entries.size();
@@ -277,14 +315,48 @@ struct vtkISRCache::Pin::Impl
     }
   }
 
-  void Unpin(const Key& key)
+  /// Loads and validates a file; a file that changed while being read is read again, twice at
+  /// most (a writer replacing it is done within that).
+  static std::shared_ptr<vtkISRBinFile> Load(const std::string& path, const Options& settings, std::string& error)
+  {
+    vtkISRBinFile::OpenOptions open;
+    open.Mode = settings.LoadMode;
+    open.ComputeRanges = settings.ComputeRanges;
+    for (int attempt = 0; attempt < 3; ++attempt)
+    {
+      try
+      {
+        return vtkISRBinFile::Open(path, open);
+      }
+      catch (const std::exception& e)
+      {
+        error = e.what();
+      }
+      if (error.find("while being read") == std::string::npos)
+        break;
+    }
+    return nullptr;
+  }
+
+  void Unpin(const Key& key, std::uint64_t generation)
   {
     std::lock_guard<std::mutex> lock(this->Mutex);
     auto found = this->Entries.find(key);
-    if (found == this->Entries.end())
+    if (found != this->Entries.end() && found->second.Generation == generation)
+    {
+      if (--found->second.Pins == 0)
+        this->Stats.PinnedBytes -= found->second.Bytes;
       return;
-    if (--found->second.Pins == 0)
-      this->Stats.PinnedBytes -= found->second.Bytes;
+    }
+    auto retired = this->RetiredEntries.find(generation);
+    if (retired == this->RetiredEntries.end())
+      return;
+    if (--retired->second.Pins == 0)
+    {
+      this->Stats.PinnedBytes -= retired->second.Bytes;
+      this->Stats.ResidentBytes -= retired->second.Bytes;
+      this->RetiredEntries.erase(retired);
+    }
   }
 };
 
@@ -293,6 +365,7 @@ struct vtkISRCache::Pin::Impl
 vtkISRCache::Pin::Pin(Pin&& other) noexcept
   : Owner(std::move(other.Owner))
   , Id(other.Id)
+  , Generation(other.Generation)
   , File(std::move(other.File))
 {
 }
@@ -304,6 +377,7 @@ vtkISRCache::Pin& vtkISRCache::Pin::operator=(Pin&& other) noexcept
     this->Reset();
     this->Owner = std::move(other.Owner);
     this->Id = other.Id;
+    this->Generation = other.Generation;
     this->File = std::move(other.File);
   }
   return *this;
@@ -318,7 +392,7 @@ void vtkISRCache::Pin::Reset()
 {
   if (this->Owner && this->File)
   {
-    this->Owner->Unpin(this->Id);
+    this->Owner->Unpin(this->Id, this->Generation);
   }
   this->Owner.reset();
   this->File.reset();
@@ -377,48 +451,52 @@ vtkISRCache::~vtkISRCache()
 vtkISRCache::Pin vtkISRCache::Get(const Request& request)
 {
   Pin::Impl& s = *this->State;
+  const vtkISRFileStamp now = vtkISRFileStamp::OfPath(request.Path);
   std::unique_lock<std::mutex> lock(s.Mutex);
-  auto found = s.Entries.find(request.Id);
   Pin pin;
-  if (found != s.Entries.end())
-  {
-    s.UseResident(found->second);
-  }
-  else
-  {
-    ++s.Stats.Misses;
-    if (s.Stopping)
-      throw std::runtime_error(request.Path + ": cancelled: the cache is shutting down");
-    std::shared_ptr<Pin::Impl::Job> job;
-    do
-    {
-      // A prefetch that was skipped for lack of room before this request made it urgent is
-      // scheduled again, now urgent.
-      job = s.Schedule(request, true);
-      ++job->Waiters;
-      s.LoadDone.wait(lock, [&] { return job->Done; });
-    } while (job->Skipped && !s.Stopping);
-    if (!job->Error.empty())
-      throw std::runtime_error(job->Error);
-    found = s.Entries.find(request.Id);
-    if (found == s.Entries.end())
-      throw std::runtime_error(request.Path + ": cancelled: the cache is shutting down");
-    found->second.FromPrefetch = false;
-    // The pin was taken for this waiter when the load finished.
-  }
   pin.Owner = this->State;
   pin.Id = request.Id;
-  pin.File = found->second.File;
+  if (Pin::Impl::Entry* entry = s.FindCurrent(request.Id, now))
+  {
+    s.UseResident(*entry);
+    pin.Generation = entry->Generation;
+    pin.File = entry->File;
+    return pin;
+  }
+  ++s.Stats.Misses;
+  if (s.Stopping)
+    throw std::runtime_error(request.Path + ": cancelled: the cache is shutting down");
+  std::shared_ptr<Pin::Impl::Job> job;
+  do
+  {
+    // A prefetch that was skipped for lack of room before this request made it urgent is
+    // scheduled again, now urgent.
+    job = s.Schedule(request, true);
+    ++job->Waiters;
+    s.LoadDone.wait(lock, [&] { return job->Done; });
+  } while (job->Skipped && !s.Stopping);
+  if (!job->Error.empty())
+    throw std::runtime_error(job->Error);
+  if (!job->File)
+    throw std::runtime_error(request.Path + ": cancelled: the cache is shutting down");
+  // The pin was taken for this waiter when the load finished (of the generation it loaded, even
+  // if the file changed again since and the entry was retired).
+  auto found = s.Entries.find(request.Id);
+  if (found != s.Entries.end() && found->second.Generation == job->Generation)
+    found->second.FromPrefetch = false;
+  pin.Generation = job->Generation;
+  pin.File = job->File;
   return pin;
 }
 
 vtkISRCache::Pin vtkISRCache::TryGet(const Request& request, Callback done)
 {
   Pin::Impl& s = *this->State;
+  const vtkISRFileStamp now = vtkISRFileStamp::OfPath(request.Path);
   std::lock_guard<std::mutex> lock(s.Mutex);
-  auto found = s.Entries.find(request.Id);
   Pin pin;
-  if (found == s.Entries.end())
+  Pin::Impl::Entry* entry = s.FindCurrent(request.Id, now);
+  if (!entry)
   {
     ++s.Stats.Misses;
     if (!s.Stopping)
@@ -429,11 +507,19 @@ vtkISRCache::Pin vtkISRCache::TryGet(const Request& request, Callback done)
     }
     return pin;
   }
-  s.UseResident(found->second);
+  s.UseResident(*entry);
   pin.Owner = this->State;
   pin.Id = request.Id;
-  pin.File = found->second.File;
+  pin.Generation = entry->Generation;
+  pin.File = entry->File;
   return pin;
+}
+
+vtkISRFileStamp vtkISRCache::GetLoadedStamp(const Key& key) const
+{
+  std::lock_guard<std::mutex> lock(this->State->Mutex);
+  auto found = this->State->Entries.find(key);
+  return found == this->State->Entries.end() ? vtkISRFileStamp() : found->second.File->GetMapping()->GetStamp();
 }
 
 void vtkISRCache::Prefetch(const std::vector<Request>& requests)

@@ -18,6 +18,14 @@
  * exceed the budget, except for pinned entries and blocking loads that cannot fit otherwise:
  * resident <= budget + pinned, always.
  *
+ * Files that change: an entry holds the contents of its file as loaded (read into memory by
+ * default, so nothing that happens to the file afterwards can reach the data in use). Get() and
+ * TryGet() compare the path's stamp (vtkISRFileStamp: inode, size, times) with the loaded one; a
+ * file replaced, rewritten, truncated or deleted since is dropped and loaded again, never mixed
+ * with the old data. Pins of the old contents keep them valid (and counted) until released; each
+ * load is a new generation (Pin::GetGeneration) so consumers that keep derived data, such as GPU
+ * buffers, can tell. A file that changes while being read is read again (twice at most).
+ *
  * Thread safety: every public method may be called from any thread. Completion callbacks run on
  * an IO thread, outside the cache's lock.
  */
@@ -26,6 +34,7 @@
 
 #include "vtkISRBinFile.h"
 #include "vtkISRCoreModule.h"
+#include "vtkISRFileStamp.h"
 
 #include <cstdint>
 #include <functional>
@@ -105,6 +114,7 @@ public:
     std::uint64_t Entries = 0;
     std::uint64_t BudgetBytes = 0;
     std::uint64_t LoadsInFlight = 0; ///< loads an IO thread is working on right now
+    std::uint64_t StaleEntries = 0;  ///< entries dropped because their file changed
   };
 
   /// A pinned entry: the data stays resident while the Pin lives. Move-only; empty when the data
@@ -121,6 +131,9 @@ public:
 
     explicit operator bool() const { return static_cast<bool>(this->File); }
     const std::shared_ptr<vtkISRBinFile>& GetFile() const { return this->File; }
+    /// Which load of the key this is: a file loaded again after it changed has a new one.
+    std::uint64_t GetGeneration() const { return this->Generation; }
+    const Key& GetKey() const { return this->Id; }
     void Reset();
 
   private:
@@ -128,6 +141,7 @@ public:
     struct Impl;
     std::shared_ptr<Impl> Owner; // keeps the cache's state alive
     Key Id;
+    std::uint64_t Generation = 0;
     std::shared_ptr<vtkISRBinFile> File;
   };
 
@@ -154,8 +168,13 @@ public:
   /// Drops every unpinned entry and cancels queued prefetches.
   void Clear();
 
-  /// True when the entry is resident (no side effects on LRU order or statistics).
+  /// True when the entry is resident (no side effects on LRU order or statistics, and no check
+  /// of its file: Get and TryGet make that).
   bool IsResident(const Key& key) const;
+
+  /// The stamp of the file the resident entry of `key` was loaded from (Exists false when none
+  /// is resident): consumers that keep derived data compare it with the stamp they used.
+  vtkISRFileStamp GetLoadedStamp(const Key& key) const;
 
   void SetBudgetBytes(std::uint64_t bytes);
   std::uint64_t GetBudgetBytes() const;

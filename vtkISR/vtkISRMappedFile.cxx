@@ -1,5 +1,7 @@
 #include "vtkISRMappedFile.h"
 
+#include "vtkISRMappingGuard.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -201,6 +203,7 @@ std::shared_ptr<vtkISRMappedFile> vtkISRMappedFile::FromDescriptor(
   std::shared_ptr<vtkISRMappedFile> result(new vtkISRMappedFile);
   result->Path = path;
   result->Size = size;
+  result->Stamp = vtkISRFileStamp::OfDescriptor(fd);
   if (size == 0)
   {
     return result;
@@ -210,21 +213,50 @@ std::shared_ptr<vtkISRMappedFile> vtkISRMappedFile::FromDescriptor(
     void* address = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE, fd, 0);
     if (address != MAP_FAILED)
     {
-      result->Data = static_cast<std::uint8_t*>(address);
-      result->Mapped = true;
-      return result;
+      result->GuardSlot = vtkISRMappingGuard::Register(address, size, path);
+      if (result->GuardSlot >= 0)
+      {
+        result->Data = static_cast<std::uint8_t*>(address);
+        result->Mapped = true;
+        return result;
+      }
+      // No guard left: an unguarded mapping could kill the process; read instead.
+      ::munmap(address, size);
     }
   }
   result->Owned = AllocateBuffer(size);
   result->Data = result->Owned.get();
-  ReadExactly(fd, path, result->Data, size, 0);
+  // Bytes that changed while being read are a mix of two files: refused, the caller reads again.
+  auto refuseChanged = [&]
+  {
+    const vtkISRFileStamp after = vtkISRFileStamp::OfDescriptor(fd);
+    if (after != result->Stamp)
+      throw std::runtime_error(
+        path + ": changed while being read (" + after.DescribeChangeFrom(result->Stamp) + "); read it again");
+  };
+  try
+  {
+    ReadExactly(fd, path, result->Data, size, 0);
+  }
+  catch (const std::exception&)
+  {
+    refuseChanged(); // a short read of a file truncated meanwhile says so
+    throw;
+  }
+  refuseChanged();
   return result;
+}
+
+bool vtkISRMappedFile::HasFaulted() const
+{
+  return this->Mapped && vtkISRMappingGuard::HasFaulted(this->GuardSlot);
 }
 
 vtkISRMappedFile::~vtkISRMappedFile()
 {
   if (this->Mapped)
   {
+    vtkISRMappingGuard::Unregister(this->GuardSlot);
     ::munmap(this->Data, this->Size);
   }
 }

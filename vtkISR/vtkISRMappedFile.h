@@ -4,7 +4,9 @@
  *
  * The mapping is private and copy-on-write: the file is never modified, and a VTK filter that
  * writes into an array in place changes only its own pages instead of crashing on a read-only
- * page. Shared through std::shared_ptr; VTK arrays that point into it hold a reference through
+ * page. A file truncated under its mapping does not kill the process: vtkISRMappingGuard turns
+ * the fault into zero pages and HasFaulted(), which owners check before trusting the data. Read
+ * mode refuses bytes that changed while being read (the file's stamp before and after differ). Shared through std::shared_ptr; VTK arrays that point into it hold a reference through
  * vtkISRZeroCopy so the mapping outlives every array using it.
  *
  * Owned buffers (the read fallback, and the indices vtkISRBinFile copies while validating) are
@@ -15,6 +17,7 @@
 #define vtkISRMappedFile_h
 
 #include "vtkISRCoreModule.h"
+#include "vtkISRFileStamp.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -26,7 +29,7 @@ class VTKISRCORE_EXPORT vtkISRMappedFile
 public:
   enum class Mode
   {
-    Map,  ///< mmap, falling back to Read when the file system cannot map
+    Map,  ///< mmap (guarded), falling back to Read when the file system cannot map
     Read, ///< one read into an owned buffer
   };
 
@@ -60,6 +63,10 @@ public:
   std::uint64_t GetSize() const { return this->Size; }
   const std::string& GetPath() const { return this->Path; }
   bool IsMapped() const { return this->Mapped; }
+  /// The file's stamp when it was opened: what the bytes are the contents of.
+  const vtkISRFileStamp& GetStamp() const { return this->Stamp; }
+  /// A mapped file truncated or rewritten since: its pages now read as zeros (vtkISRMappingGuard).
+  bool HasFaulted() const;
 
   /// Process-wide count of files opened, for tests and benchmarks that check what was read.
   static std::uint64_t GetOpenCount();
@@ -71,6 +78,8 @@ private:
   std::uint8_t* Data = nullptr;
   std::uint64_t Size = 0;
   bool Mapped = false;
+  int GuardSlot = -1;
+  vtkISRFileStamp Stamp;
   std::shared_ptr<std::uint8_t> Owned;
 };
 
