@@ -466,9 +466,8 @@ void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
   program->SetUniformf("centerWeight", taps[0]);
   program->SetUniform2fv("taps", 3, reinterpret_cast<const float(*)[2]>(taps.data() + 1));
   const float horizontal[2] = { 1.0f / gl.AOWidth, 0.0f }, vertical[2] = { 0.0f, 1.0f / gl.AOHeight };
-  const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = {
-    { gl.AO.Get(), gl.AOHalfBlurred.Get() }, { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() }
-  };
+  const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = { { gl.AO.Get(), gl.AOHalfBlurred.Get() },
+    { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() } };
   for (int direction = 0; direction < 2; ++direction)
   {
     steps[direction].first->Activate();

@@ -266,8 +266,8 @@ bool vtkISRShadowCubePass::ComputeBox(vtkRenderer* renderer)
   // model's box (and its maps' cameras) from collapsing when the padding is 0.
   for (int i = 0; i < 3; ++i)
   {
-    const double pad = std::max(this->Padding * diagonal, 0.5 * MinimumThickness * diagonal -
-                                                            0.5 * (b[2 * i + 1] - b[2 * i]));
+    const double pad =
+      std::max(this->Padding * diagonal, 0.5 * MinimumThickness * diagonal - 0.5 * (b[2 * i + 1] - b[2 * i]));
     this->Box[2 * i] = b[2 * i] - std::max(pad, 0.0);
     this->Box[2 * i + 1] = b[2 * i + 1] + std::max(pad, 0.0);
   }

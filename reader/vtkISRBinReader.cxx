@@ -119,7 +119,8 @@ std::vector<std::pair<std::string, std::string>> vtkISRBinReader::FindAttributeF
   return found;
 }
 
-int vtkISRBinReader::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkISRBinReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   // A failure here leaves the pipeline's output as it was: cleared, so that data of a file that
   // has become unreadable (or whose mapping lost its pages) is not shown on.

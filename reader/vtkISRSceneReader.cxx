@@ -2,8 +2,8 @@
 
 #include "vtkISRBinFile.h"
 #include "vtkISRCache.h"
-#include "vtkISRPrefetchPlan.h"
 #include "vtkISRPiecePartition.h"
+#include "vtkISRPrefetchPlan.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneRequests.h"
 #include "vtkISRSceneVerify.h"
@@ -221,7 +221,8 @@ vtkStringArray* vtkISRSceneReader::GetAttributeUnits()
 
 const char* vtkISRSceneReader::GetTimeLabel()
 {
-  this->TimeLabel = this->Scene && !this->Scene->TimeUnit.empty() ? "Time (" + this->Scene->TimeUnit + ")" : "Time";
+  this->TimeLabel =
+    this->Scene && !this->Scene->TimeUnit.empty() ? "Time (" + this->Scene->TimeUnit + ")" : "Time";
   return this->TimeLabel.c_str();
 }
 
@@ -531,7 +532,8 @@ int vtkISRSceneReader::RequestData(
       std::vector<std::uint64_t> generations{ meshPin.GetGeneration() };
       for (const auto& pin : attributePins)
         generations.push_back(pin.GetGeneration());
-      const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count, generations };
+      const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count,
+        generations };
       auto previous = in.Blocks.find(e);
       if (previous != in.Blocks.end() && previous->second.first == source)
         blocks[i] = previous->second.second;

@@ -12,6 +12,7 @@ add_executable(isrCoreTests
   TestPiecePartition.cxx
   TestScene.cxx
   TestSceneReader.cxx
+  TestStagingFolder.cxx
   TestDemoScene.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix isrXDisplayRetry

@@ -165,11 +165,12 @@ TEST(ChangingSceneFiles, TheSceneReaderSurvivesAnotherProcessChangingItsFilesInA
       const int next = (t + 1) % Steps;
       for (std::size_t f = 0; f < files.size(); ++f)
       {
-        const std::string nextFile = f == 0 ? scene.MeshPath(0, e, next)
-                                            : vtkISRScene::AttributePath(scene.MeshPath(0, e, next),
-                                                scene.Attributes[f - 1].Name);
+        const std::string nextFile =
+          f == 0 ? scene.MeshPath(0, e, next)
+                 : vtkISRScene::AttributePath(scene.MeshPath(0, e, next), scene.Attributes[f - 1].Name);
         isrTest::WriteBytes(files[f] + ".v0", isrTest::ReadBytes(files[f]));
-        isrTest::WriteBytes(files[f] + ".v1", isrTest::ReadBytes(std::filesystem::exists(nextFile) ? nextFile : files[f]));
+        isrTest::WriteBytes(
+          files[f] + ".v1", isrTest::ReadBytes(std::filesystem::exists(nextFile) ? nextFile : files[f]));
         targets.push_back(files[f]);
       }
     }
@@ -189,7 +190,8 @@ TEST(ChangingSceneFiles, TheSceneReaderSurvivesAnotherProcessChangingItsFilesInA
       if (!errors.Messages.empty())
       {
         ++withErrors;
-        EXPECT_NE(errors.Messages.find(dir.Path), std::string::npos) << "an error naming no file: " << errors.Messages;
+        EXPECT_NE(errors.Messages.find(dir.Path), std::string::npos)
+          << "an error naming no file: " << errors.Messages;
       }
       for (const auto& [e, counts] : validCells)
       {

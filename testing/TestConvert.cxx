@@ -28,6 +28,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 using isrTest::RunIsr;
 using isrTest::ScratchDirectory;
@@ -70,6 +71,17 @@ void WriteVtp(vtkPolyData* data, const std::string& path)
   writer->SetInputData(data);
   writer->SetFileName(path.c_str());
   ASSERT_TRUE(writer->Write());
+}
+
+/// Every file under `folder` (relative path) with its bytes.
+std::map<std::string, std::vector<char>> Snapshot(const std::string& folder)
+{
+  std::map<std::string, std::vector<char>> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder))
+    if (entry.is_regular_file())
+      files[std::filesystem::relative(entry.path(), folder).string()] =
+        isrTest::ReadBytes(entry.path().string());
+  return files;
 }
 
 vtkSmartPointer<vtkPolyData> ReadBin(const std::string& path)
@@ -294,6 +306,51 @@ TEST(Convert, MergeRefusesVariantsThatDoNotMatch)
   EXPECT_EQ(attributes.ExitCode, 1);
   EXPECT_NE(attributes.Output.find("same attributes"), std::string::npos) << attributes.Output;
   EXPECT_EQ(isrTest::ReadBytes(dir / "out/scene.isr"), before);
+}
+
+// A conversion into a folder with a scene that runs out of room (here the file size limit, as a
+// full disk does) fails naming the file and leaves the previous scene byte for byte.
+TEST(Convert, AConversionThatRunsOutOfRoomLeavesThePreviousSceneAsItWas)
+{
+  ScratchDirectory dir;
+  WriteVtp(MakeSphereWithArrays(0.0), dir / "small.vtp");
+  ASSERT_EQ(RunIsr({ "convert", dir / "small.vtp", "-o", dir / "out", "--element", "lumen" }).ExitCode, 0);
+  const auto before = Snapshot(dir / "out");
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(400);
+  sphere->SetPhiResolution(400); // about 6 MB of mesh
+  sphere->Update();
+  WriteVtp(sphere->GetOutput(), dir / "large.vtp");
+  // /bin/sh's ulimit -f counts 512-byte blocks: 1 MiB per file.
+  const auto result = isrTest::RunProgram(ISR_EXECUTABLE,
+    { "convert", dir / "large.vtp", "-o", dir / "out", "--element", "lumen" }, "ulimit -f 2048;");
+  EXPECT_EQ(result.ExitCode, 1) << result.Output;
+  EXPECT_NE(result.Output.find("File too large"), std::string::npos) << result.Output;
+  EXPECT_NE(result.Output.find(".bin"), std::string::npos) << "the message names the file: " << result.Output;
+  EXPECT_EQ(Snapshot(dir / "out"), before) << "the previous scene was changed";
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "out"))
+    EXPECT_EQ(entry.path().filename().string().rfind(".isr-staging", 0), std::string::npos)
+      << "left behind: " << entry.path();
+}
+
+// A reader that holds a file (open, or read into memory) keeps the old contents while a
+// conversion replaces the scene: every file is replaced by a rename, never rewritten in place.
+TEST(Convert, AReaderHoldingTheOldFilesKeepsThemWhileAConversionReplacesThem)
+{
+  ScratchDirectory dir;
+  WriteVtp(MakeSphereWithArrays(0.0), dir / "a.vtp");
+  WriteVtp(MakeSphereWithArrays(0.5), dir / "b.vtp");
+  ASSERT_EQ(RunIsr({ "convert", dir / "a.vtp", "-o", dir / "out", "--element", "lumen" }).ExitCode, 0);
+  const vtkISRScene scene = vtkISRScene::Load(dir / "out/scene.isr");
+  const std::string mesh = scene.MeshPath(0, 0, 0);
+  const auto oldBytes = isrTest::ReadBytes(mesh);
+  std::ifstream held(mesh, std::ios::binary);
+  const auto oldScene = std::filesystem::status(dir / "out/scene.isr");
+  ASSERT_EQ(RunIsr({ "convert", dir / "b.vtp", "-o", dir / "out", "--element", "lumen" }).ExitCode, 0);
+  const std::vector<char> heldBytes((std::istreambuf_iterator<char>(held)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(heldBytes, oldBytes) << "the open file changed under its reader";
+  EXPECT_NE(isrTest::ReadBytes(mesh), oldBytes) << "the new conversion is not in place";
+  (void)oldScene;
 }
 
 TEST(Convert, RejectsBadInputsByName)

@@ -124,8 +124,8 @@ const Model Models[] = {
 };
 
 // The placements compared with scale 1 at the origin.
-const Placement Placements[] = { { 1e-4, 0 }, { 1e-2, 0 }, { 1e2, 0 }, { 1e4, 0 }, { 1, 3000 }, { 1e-3, 3000 },
-  { 1e3, 1e4 }, { 1e-4, 1e4 } };
+const Placement Placements[] = { { 1e-4, 0 }, { 1e-2, 0 }, { 1e2, 0 }, { 1e4, 0 }, { 1, 3000 },
+  { 1e-3, 3000 }, { 1e3, 1e4 }, { 1e-4, 1e4 } };
 
 class DepthCueInvariance : public ::testing::TestWithParam<int>
 {
@@ -147,15 +147,19 @@ TEST_P(DepthCueInvariance, SamePictureAtEveryScaleAndPlace)
     if (cue == Cue::SSAO)
     {
       if (model.Occludes)
+      {
         EXPECT_GE(FractionDiffering(expected, plain, 3), 0.001) << model.Name << ": SSAO shows nothing";
+      }
     }
     for (const Placement& placement : Placements)
     {
-      const auto difference = isrImageDifference::Compare(Render(reference, placement, cue), expected, 320, 240);
+      const auto difference =
+        isrImageDifference::Compare(Render(reference, placement, cue), expected, 320, 240);
       std::cerr << model.Name << ", " << CueName(cue) << ", " << placement.Name() << ": mean "
                 << difference.Mean << ", above 24: " << 100 * difference.FractionAbove24 << " %\n";
       EXPECT_LE(difference.Mean, 0.25) << model.Name << ", " << CueName(cue) << ", " << placement.Name();
-      EXPECT_LE(difference.FractionAbove24, 0.001) << model.Name << ", " << CueName(cue) << ", " << placement.Name();
+      EXPECT_LE(difference.FractionAbove24, 0.001)
+        << model.Name << ", " << CueName(cue) << ", " << placement.Name();
     }
   }
 }
@@ -293,8 +297,8 @@ TEST_P(ExactShadows, MapsAreTheOrthographicProjections)
     ASSERT_EQ(this->Maps.size(), 3u * Resolution * Resolution) << placement.Name();
     for (int axis = 0; axis < 3; ++axis)
     {
-      const double iou =
-        IntersectionOverUnion(this->GPUMap(axis), ProjectOnCPU(this->Placed, this->Cube->GetBox(), axis, Resolution));
+      const double iou = IntersectionOverUnion(
+        this->GPUMap(axis), ProjectOnCPU(this->Placed, this->Cube->GetBox(), axis, Resolution));
       std::cerr << model.Name << ", map " << axis << ", " << placement.Name() << ": IoU " << iou << "\n";
       EXPECT_GE(iou, 0.97) << model.Name << ", axis " << axis << ", " << placement.Name();
     }
@@ -354,8 +358,7 @@ TEST_P(ExactShadows, WallsShowTheirProjections)
       const double iou = IntersectionOverUnion(expected, shown);
       std::cerr << model.Name << ", wall " << axis << ", " << placement.Name() << ": IoU " << iou << " over "
                 << expected.size() << " pixels\n";
-      EXPECT_GE(iou, 0.97)
-        << model.Name << ", wall " << axis << ", " << placement.Name();
+      EXPECT_GE(iou, 0.97) << model.Name << ", wall " << axis << ", " << placement.Name();
     }
   }
 }

@@ -9,8 +9,8 @@
 #include "vtkISRGPUFrameTimes.h"
 #include "vtkISRResidencyPool.h"
 #include "vtkISRResidentMapper.h"
-#include "vtkISRSceneReader.h"
 #include "vtkISRScene.h"
+#include "vtkISRSceneReader.h"
 #include "vtkISRSceneView.h"
 #include "vtkISRShadowCubePass.h"
 
@@ -19,15 +19,15 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMapper.h"
-#include "vtkPartitionedDataSet.h"
-#include "vtkPartitionedDataSetCollection.h"
-#include "vtkPolyData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkNew.h"
 #include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -361,9 +361,10 @@ TEST_F(ResidencyPool, EachPieceDrawsWhatTheReadersPieceDelivers)
             drawn += vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())->GetNumberOfCells();
         });
       vtkPartitionedDataSet* partitioned = pieceReader->GetOutput()->GetPartitionedDataSet(e);
-      const vtkIdType delivered = partitioned && partitioned->GetNumberOfPartitions() > 0
-        ? vtkPolyData::SafeDownCast(partitioned->GetPartition(0))->GetNumberOfCells()
-        : 0;
+      const vtkIdType delivered =
+        partitioned && partitioned->GetNumberOfPartitions() > 0
+          ? vtkPolyData::SafeDownCast(partitioned->GetPartition(0))->GetNumberOfCells()
+          : 0;
       EXPECT_EQ(drawn, delivered) << "piece " << piece << ", element " << e;
       total[e] += drawn;
     }

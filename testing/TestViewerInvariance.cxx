@@ -110,7 +110,8 @@ TEST_F(ViewerInvariance, SamePictureAtEveryScaleAndPlace)
 {
   const Placement placements[] = { { 1, 0 }, { 1e-4, 0 }, { 1, 3000 }, { 1e3, 1e4 } };
   const std::vector<std::vector<std::string>> views = { { "--ssao", "--shadow-cube" },
-    { "--shadow-cube", "--shadow-element-colors", "--camera", "30,20,1.3" }, { "--ssao", "--camera", "-40,35,1.6" } };
+    { "--shadow-cube", "--shadow-element-colors", "--camera", "30,20,1.3" },
+    { "--ssao", "--camera", "-40,35,1.6" } };
   for (const char* modelName : { "SphereOnSlabWithPost", "StrutRing" })
   {
     auto model = std::string(modelName) == "StrutRing" ? isrTestShapes::StrutRing()
@@ -124,10 +125,11 @@ TEST_F(ViewerInvariance, SamePictureAtEveryScaleAndPlace)
       for (std::size_t p = 1; p < scenes.size(); ++p)
       {
         const auto difference = Difference(this->Screenshot(scenes[p], views[v], "placed"), reference);
-        std::cerr << modelName << ", view " << v << ", " << placements[p].Name() << ": mean " << difference.Mean
-                  << ", above 24: " << 100 * difference.FractionAbove24 << " %\n";
+        std::cerr << modelName << ", view " << v << ", " << placements[p].Name() << ": mean "
+                  << difference.Mean << ", above 24: " << 100 * difference.FractionAbove24 << " %\n";
         EXPECT_LE(difference.Mean, 0.5) << modelName << ", view " << v << ", " << placements[p].Name();
-        EXPECT_LE(difference.FractionAbove24, 0.0025) << modelName << ", view " << v << ", " << placements[p].Name();
+        EXPECT_LE(difference.FractionAbove24, 0.0025)
+          << modelName << ", view " << v << ", " << placements[p].Name();
       }
     }
   }

@@ -147,7 +147,8 @@ inline vtkSmartPointer<vtkPolyData> StrutRing(double width = 0.04)
     const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
     for (double& c : e1)
       c /= n1;
-    const Point e2 = { e0[1] * e1[2] - e0[2] * e1[1], e0[2] * e1[0] - e0[0] * e1[2], e0[0] * e1[1] - e0[1] * e1[0] };
+    const Point e2 = { e0[1] * e1[2] - e0[2] * e1[1], e0[2] * e1[0] - e0[0] * e1[2],
+      e0[0] * e1[1] - e0[1] * e1[0] };
     vtkPoints* points = bar->GetPoints();
     for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
     {
@@ -164,7 +165,11 @@ inline vtkSmartPointer<vtkPolyData> StrutRing(double width = 0.04)
 /// A flat sheet on z = 0, 3 x 1.2, with a round hole: an unrolled map, open, zero thickness.
 inline vtkSmartPointer<vtkPolyData> FlatSheetWithHole()
 {
-  return Grid(90, 36, [](double u, double v) -> Point { return { 3.0 * u, 1.2 * v, 0.0 }; },
+  return Grid(
+    90, 36,
+    [](double u, double v) -> Point {
+      return { 3.0 * u, 1.2 * v, 0.0 };
+    },
     [](double u, double v)
     {
       const double x = 3.0 * u - 1.0, y = 1.2 * v - 0.6;

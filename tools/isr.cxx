@@ -1,6 +1,7 @@
 // The `isr` command line tool: demo scenes, conversion, inspection, verification, benchmarks.
 #include "isrCommands.h"
 
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -35,6 +36,9 @@ int main(int argc, char** argv)
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
+  // A file size limit (ulimit -f) makes a write fail with EFBIG, reported with the file's name
+  // like a full disk, instead of killing the process with SIGXFSZ halfway through a scene.
+  std::signal(SIGXFSZ, SIG_IGN);
   try
   {
     if (command == "demo")

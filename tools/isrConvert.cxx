@@ -7,6 +7,7 @@
 #include "vtkISRBinWriter.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneVerify.h"
+#include "vtkISRStagingFolder.h"
 
 #include "vtkPolyData.h"
 
@@ -262,18 +263,27 @@ int isrConvert(int argc, char** argv)
   scene.MeshPattern = "{variant}/{element}/{element}_{timestep:04}.bin";
   if (fraction > 0.0)
     scene.ProxyPattern = "{variant}/{element}/{element}_{timestep:04}.proxy.bin";
-  scene.Directory = output;
   scene.Validate();
 
   const std::string scenePath = (fs::path(output) / "scene.isr").string();
+  std::vector<std::string> otherVariants;
   if (fs::exists(scenePath))
   {
     // Refuse an incompatible merge before writing any file (attributes are checked after).
     vtkISRScene probe = scene;
-    MergeInto(scenePath, probe, /*checkAttributes=*/false);
+    for (const auto& variant : MergeInto(scenePath, probe, /*checkAttributes=*/false).Variants)
+      if (variant != scene.Variants[0])
+        otherVariants.push_back(variant);
   }
+  // Everything is written into a staging folder and moved into place at the end, the scene file
+  // last: a conversion that fails (a bad input, a full disk) leaves the folder as it was, and a
+  // viewer that has it open sees the old scene until the new one is complete.
+  vtkISRStagingFolder staging(output);
+  scene.Directory = staging.GetPath();
+  for (const auto& variant : otherVariants)
+    staging.LinkExisting(variant); // their limits are read with the new variant's
   for (const auto& element : scene.Elements)
-    fs::create_directories(fs::path(output) / scene.Variants[0] / element.Name);
+    fs::create_directories(fs::path(staging.GetPath()) / scene.Variants[0] / element.Name);
 
   // One job per distinct input file; static inputs are written once and linked.
   struct Job
@@ -340,7 +350,7 @@ int isrConvert(int argc, char** argv)
       progress(fractionDone);
     });
   if (!firstError.empty())
-    throw std::runtime_error(firstError);
+    throw std::runtime_error(staging.Translate(firstError));
 
   // An element carries an attribute only if every one of its time steps has it.
   for (const auto& [name, range] : ranges.Ranges)
@@ -367,9 +377,11 @@ int isrConvert(int argc, char** argv)
   if (fs::exists(scenePath))
   {
     scene = MergeInto(scenePath, scene, /*checkAttributes=*/true);
+    scene.Directory = staging.GetPath();
   }
   vtkISRSceneVerify::ReadLimits(scene, threads);
-  scene.Save(scenePath);
+  scene.Save((fs::path(staging.GetPath()) / "scene.isr").string());
+  staging.Commit("scene.isr");
   std::cout << scenePath << "\n";
   return 0;
 }

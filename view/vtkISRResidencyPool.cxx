@@ -191,7 +191,8 @@ struct vtkISRResidencyPool::Internals
     for (const int e : this->What.Elements)
     {
       const auto found = files.find(e);
-      std::uint64_t count = found != files.end() && found->second.Mesh ? found->second.Mesh->GetTriangleCount() : 0;
+      std::uint64_t count =
+        found != files.end() && found->second.Mesh ? found->second.Mesh->GetTriangleCount() : 0;
       if (this->What.NumberOfPieces > 1 && this->Scene->HasCachedLimits())
         count = this->Scene->GetLimits(this->What.Variant, e, step).Triangles;
       triangles.push_back(count);
@@ -558,7 +559,8 @@ std::vector<int> vtkISRResidencyPool::PlanWantedSteps()
          static_cast<int>(in.Scene->TimeSteps.size()), this->Window, stepBytes, in.Cache->GetBudgetBytes()))
     wanted.push_back(t);
   this->Scheduler.SetWanted(wanted);
-  this->Scheduler.SetCapacity(this->CapacityBytes > 0
+  this->Scheduler.SetCapacity(
+    this->CapacityBytes > 0
       ? this->CapacityBytes
       : (stepBytes > 0 ? stepBytes * static_cast<std::uint64_t>(2 * this->Window + 3) : 0));
   return wanted;
@@ -605,9 +607,10 @@ void vtkISRResidencyPool::OfferSteps(const std::vector<int>& wanted)
       Internals::Split split;
       split.First = shares[i].First;
       split.Count = shares[i].Count;
-      const std::uint64_t vertexBytes = UploadBytes(
-        element.Mesh->GetVertexCount() * split.Count / std::max<std::uint64_t>(1, element.Mesh->GetTriangleCount()),
-        0, element.Attributes.size());
+      const std::uint64_t vertexBytes =
+        UploadBytes(element.Mesh->GetVertexCount() * split.Count /
+                      std::max<std::uint64_t>(1, element.Mesh->GetTriangleCount()),
+          0, element.Attributes.size());
       const std::uint64_t indexBytes = UploadBytes(0, split.Count, 0);
       split.Compact =
         vertexBytes > 2 * ChunkIndexBytes || !shares[i].IsWhole(element.Mesh->GetTriangleCount());
@@ -629,9 +632,10 @@ void vtkISRResidencyPool::PlanFrameBudget()
 {
   Internals& in = *this->Internal;
   // This frame's budget (vtkISRUploadBudget), or the fixed one.
-  in.EffectiveBudget = this->UploadFraction > 0 ? in.Budget.Budget(this->LargestStepBytes(),
-                                                    2 * PieceOverheadBytes, in.FrameBudget, this->UploadFraction)
-                                                : in.FrameBudget;
+  in.EffectiveBudget = this->UploadFraction > 0
+                         ? in.Budget.Budget(this->LargestStepBytes(), 2 * PieceOverheadBytes, in.FrameBudget,
+                             this->UploadFraction)
+                         : in.FrameBudget;
   this->Scheduler.SetFrameBudget(in.EffectiveBudget);
   // A step not started whose data the cache let go will not be completed.
   for (const int step : this->Scheduler.GetKnownSteps())
@@ -687,9 +691,9 @@ void vtkISRResidencyPool::BuildPiece(const vtkISRUploadScheduler::PieceId& id)
   in.Pieces[{ id.TimeStep, id.Element, id.Chunk }] = in.MakePiece(id.Element, data);
   this->Scheduler.MarkUploaded(id);
   ++this->LastFramePieces;
-  this->LastFrameBytes += UploadBytes(
-    split.Compact || id.Chunk == 0 ? static_cast<std::uint64_t>(data->GetNumberOfPoints()) : 0,
-    static_cast<std::uint64_t>(data->GetNumberOfCells()), files.Attributes.size());
+  this->LastFrameBytes +=
+    UploadBytes(split.Compact || id.Chunk == 0 ? static_cast<std::uint64_t>(data->GetNumberOfPoints()) : 0,
+      static_cast<std::uint64_t>(data->GetNumberOfCells()), files.Attributes.size());
 }
 
 void vtkISRResidencyPool::ReleaseHandedBack()
@@ -727,9 +731,10 @@ void vtkISRResidencyPool::ReleaseFinished()
                                                                                       : std::next(it);
   // A failed step keeps its stamps: a change of its files is what lets it be tried again.
   for (auto it = in.Stamps.begin(); it != in.Stamps.end();)
-    it = this->Scheduler.GetState(it->first) == vtkISRUploadScheduler::State::Unknown && !in.Failed.count(it->first)
-      ? in.Stamps.erase(it)
-      : std::next(it);
+    it = this->Scheduler.GetState(it->first) == vtkISRUploadScheduler::State::Unknown &&
+             !in.Failed.count(it->first)
+           ? in.Stamps.erase(it)
+           : std::next(it);
 }
 
 void vtkISRResidencyPool::ShowCurrent(bool proxies)
@@ -737,7 +742,10 @@ void vtkISRResidencyPool::ShowCurrent(bool proxies)
   Internals& in = *this->Internal;
   const bool full = this->Scheduler.IsResident(this->Current);
   auto hidden = [this](int element)
-  { return std::find(this->HiddenElements.begin(), this->HiddenElements.end(), element) != this->HiddenElements.end(); };
+  {
+    return std::find(this->HiddenElements.begin(), this->HiddenElements.end(), element) !=
+           this->HiddenElements.end();
+  };
   for (auto& [key, piece] : in.Pieces)
   {
     const bool drawable = piece.Mapper->GetInput()->GetNumberOfCells() > 0;
@@ -752,7 +760,8 @@ void vtkISRResidencyPool::ShowCurrent(bool proxies)
   if (full)
     in.ReleaseProxies(); // never drawn once the full meshes are there
   for (auto& piece : in.Proxies)
-    piece.Actor->SetVisibility(!full && piece.Mapper->GetInput()->GetNumberOfCells() > 0 && !hidden(piece.Element));
+    piece.Actor->SetVisibility(
+      !full && piece.Mapper->GetInput()->GetNumberOfCells() > 0 && !hidden(piece.Element));
   this->Scheduler.Touch(this->Current);
   this->LastShown = full ? Shown::Full : (proxies ? Shown::Proxy : Shown::Nothing);
 }

@@ -16,6 +16,7 @@ set(classes
   vtkISRScene
   vtkISRSceneRequests
   vtkISRSceneVerify
+  vtkISRStagingFolder
   vtkISRZeroCopy)
 
 vtk_module_add_module(ISR::Core

@@ -1,5 +1,8 @@
 #include "vtkISRBinWriter.h"
+
 #include "vtkISRChecksum.h"
+#include <atomic>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -67,7 +70,10 @@ void Finish(Header& header, const Payload& payload)
 
 void WriteFile(const std::string& path, const Header& header, const Payload& payload)
 {
-  const std::string temporary = path + ".part";
+  // Unique per process and call: concurrent writers of one path never share a temporary.
+  static std::atomic<std::uint64_t> counter{ 0 };
+  const std::string temporary =
+    path + "." + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)) + ".part";
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (!file)
   {
@@ -87,10 +93,20 @@ void WriteFile(const std::string& path, const Header& header, const Payload& pay
     ok = ok && std::fwrite(payload.Data[slot], 1, ref.Size, file) == ref.Size;
     position = ref.Offset + ref.Size;
   }
-  ok = (std::fclose(file) == 0) && ok;
-  if (!ok || std::rename(temporary.c_str(), path.c_str()) != 0)
+  int error = ok ? 0 : errno;
+  if (std::fclose(file) != 0 && ok)
   {
-    const std::string reason = std::strerror(errno);
+    ok = false;
+    error = errno;
+  }
+  if (ok && std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    ok = false;
+    error = errno;
+  }
+  if (!ok)
+  {
+    const std::string reason = std::strerror(error);
     std::remove(temporary.c_str());
     throw std::runtime_error(path + ": write failed: " + reason);
   }

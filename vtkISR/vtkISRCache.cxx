@@ -317,7 +317,8 @@ struct vtkISRCache::Pin::Impl
 
   /// Loads and validates a file; a file that changed while being read is read again, twice at
   /// most (a writer replacing it is done within that).
-  static std::shared_ptr<vtkISRBinFile> Load(const std::string& path, const Options& settings, std::string& error)
+  static std::shared_ptr<vtkISRBinFile> Load(
+    const std::string& path, const Options& settings, std::string& error)
   {
     vtkISRBinFile::OpenOptions open;
     open.Mode = settings.LoadMode;
@@ -519,7 +520,8 @@ vtkISRFileStamp vtkISRCache::GetLoadedStamp(const Key& key) const
 {
   std::lock_guard<std::mutex> lock(this->State->Mutex);
   auto found = this->State->Entries.find(key);
-  return found == this->State->Entries.end() ? vtkISRFileStamp() : found->second.File->GetMapping()->GetStamp();
+  return found == this->State->Entries.end() ? vtkISRFileStamp()
+                                             : found->second.File->GetMapping()->GetStamp();
 }
 
 void vtkISRCache::Prefetch(const std::vector<Request>& requests)

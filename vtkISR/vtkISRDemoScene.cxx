@@ -4,6 +4,7 @@
 #include "vtkISRMeshBuffer.h"
 #include "vtkISRRandom.h"
 #include "vtkISRScene.h"
+#include "vtkISRStagingFolder.h"
 
 #include <algorithm>
 #include <array>
@@ -559,14 +560,17 @@ std::string vtkISRDemoScene::Generate(const std::string& directory, const Option
     throw std::runtime_error("time steps: must lie in 1..100000");
   }
   vtkISRScene scene = MakeSceneDescription(options, options.Proxies);
-  scene.Directory = directory;
+  // Written into a staging folder and moved into place at the end, the scene file last
+  // (vtkISRStagingFolder): a demo written over an open one replaces it whole or not at all.
+  vtkISRStagingFolder staging(directory);
+  scene.Directory = staging.GetPath();
   scene.ResetLimits();
   const NoiseField noise(options.Seed);
   for (const auto& variant : scene.Variants)
   {
     for (const auto& element : scene.Elements)
     {
-      std::filesystem::create_directories(directory + "/" + variant + "/" + element.Name);
+      std::filesystem::create_directories(scene.Directory + "/" + variant + "/" + element.Name);
     }
   }
 
@@ -658,7 +662,7 @@ std::string vtkISRDemoScene::Generate(const std::string& directory, const Option
   for (auto& thread : pool)
     thread.join();
   if (!firstError.empty())
-    throw std::runtime_error(firstError);
+    throw std::runtime_error(staging.Translate(firstError));
   if (options.Progress)
     options.Progress(1.0);
 
@@ -666,7 +670,7 @@ std::string vtkISRDemoScene::Generate(const std::string& directory, const Option
   scene.Attributes[0].Range = { { wssRange.Low, wssRange.High } };
   scene.Attributes[1].HasRange = true;
   scene.Attributes[1].Range = { { thicknessRange.Low, thicknessRange.High } };
-  const std::string path = directory + "/" + SceneFileName();
-  scene.Save(path);
-  return path;
+  scene.Save(scene.Directory + "/" + SceneFileName());
+  staging.Commit(SceneFileName());
+  return directory + "/" + SceneFileName();
 }

@@ -34,7 +34,8 @@ struct VTKISRCORE_EXPORT vtkISRFileStamp
   bool operator==(const vtkISRFileStamp& other) const
   {
     return this->Exists == other.Exists && this->Device == other.Device && this->Inode == other.Inode &&
-           this->Size == other.Size && this->ModifiedNs == other.ModifiedNs && this->ChangedNs == other.ChangedNs;
+           this->Size == other.Size && this->ModifiedNs == other.ModifiedNs &&
+           this->ChangedNs == other.ChangedNs;
   }
   bool operator!=(const vtkISRFileStamp& other) const { return !(*this == other); }
 

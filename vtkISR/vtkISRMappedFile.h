@@ -6,8 +6,9 @@
  * writes into an array in place changes only its own pages instead of crashing on a read-only
  * page. A file truncated under its mapping does not kill the process: vtkISRMappingGuard turns
  * the fault into zero pages and HasFaulted(), which owners check before trusting the data. Read
- * mode refuses bytes that changed while being read (the file's stamp before and after differ). Shared through std::shared_ptr; VTK arrays that point into it hold a reference through
- * vtkISRZeroCopy so the mapping outlives every array using it.
+ * mode refuses bytes that changed while being read (the file's stamp before and after differ). Shared through
+ * std::shared_ptr; VTK arrays that point into it hold a reference through vtkISRZeroCopy so the mapping
+ * outlives every array using it.
  *
  * Owned buffers (the read fallback, and the indices vtkISRBinFile copies while validating) are
  * 2 MiB aligned and advised as transparent huge pages: on this project's reference machine a

@@ -1,5 +1,7 @@
 #include "vtkISRScene.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <unordered_set>
+
+#include <unistd.h>
 
 namespace
 {
@@ -557,17 +561,29 @@ void vtkISRScene::Save(const std::string& path) const
 {
   this->Validate();
   const std::string text = this->ToJson().Dump();
-  const std::string temporary = path + ".part";
+  // A temporary of this process renamed over the old file: readers see the old or the new
+  // scene, never a part of one; a failed write (a full disk) leaves the old one.
+  const std::string temporary = path + "." + std::to_string(::getpid()) + ".part";
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (!file)
+    Fail(path + ": cannot create: " + std::strerror(errno));
+  bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  int error = ok ? 0 : errno;
+  if (std::fclose(file) != 0 && ok)
   {
-    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-    if (!stream)
-      Fail(path + ": cannot create: " + std::strerror(errno));
-    stream << text;
-    if (!stream.flush())
-      Fail(path + ": write failed");
+    ok = false;
+    error = errno;
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-    Fail(path + ": cannot rename into place: " + std::strerror(errno));
+  if (ok && std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    ok = false;
+    error = errno;
+  }
+  if (!ok)
+  {
+    std::remove(temporary.c_str());
+    Fail(path + ": write failed: " + std::strerror(error));
+  }
 }
 
 int vtkISRScene::FindVariant(const std::string& name) const

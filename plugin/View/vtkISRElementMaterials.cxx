@@ -1,16 +1,16 @@
 #include "vtkISRElementMaterials.h"
 
 #include "vtkActor.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkCompositeDataDisplayAttributes.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkGeometryRepresentation.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPVLODActor.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
-#include "vtkPVLODActor.h"
 #include "vtkProperty.h"
 #include "vtkView.h"
 
@@ -85,7 +85,7 @@ void vtkISRElementMaterials::Apply(vtkView* view)
     // Once per representation, and only over ParaView's default (0): a specular the user set,
     // before the first render or after, stays.
     if (mapper && !this->SpecularDone.count(representation) && representation->GetSpecular() == 0.0 &&
-      Specular(mapper->GetInputDataObject(0, 0), specular))
+        Specular(mapper->GetInputDataObject(0, 0), specular))
     {
       // The representation's own value (it sets the property from it on every update), and the
       // property for this frame.

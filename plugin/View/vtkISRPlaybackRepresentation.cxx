@@ -40,9 +40,9 @@ using Coloring = std::tuple<int, vtkScalarsToColors*, std::string, int, int, int
 Coloring ColoringOf(vtkMapper* mapper)
 {
   const char* array = mapper->GetArrayName();
-  return { mapper->GetScalarVisibility(), mapper->GetLookupTable(), array ? array : "", mapper->GetScalarMode(),
-    mapper->GetColorMode(), mapper->GetInterpolateScalarsBeforeMapping(), mapper->GetUseLookupTableScalarRange(),
-    mapper->GetScalarRange()[0], mapper->GetScalarRange()[1] };
+  return { mapper->GetScalarVisibility(), mapper->GetLookupTable(), array ? array : "",
+    mapper->GetScalarMode(), mapper->GetColorMode(), mapper->GetInterpolateScalarsBeforeMapping(),
+    mapper->GetUseLookupTableScalarRange(), mapper->GetScalarRange()[0], mapper->GetScalarRange()[1] };
 }
 
 /// The parallel run's controller, or nullptr in one process.
@@ -199,13 +199,13 @@ bool vtkISRPlaybackRepresentation::PoolCanDraw(vtkISRSceneReader* reader, bool l
   // Surfaces of the full meshes, delivered as ParaView's multiblock (the reader's default),
   // whose blocks the pool can match to elements.
   if (!reader || !reader->GetScene() || !in.Renderer || this->Representation != SURFACE ||
-    reader->GetUseProxies() || !vtkMultiBlockDataSet::SafeDownCast(this->Mapper->GetInputDataObject(0, 0)))
+      reader->GetUseProxies() || !vtkMultiBlockDataSet::SafeDownCast(this->Mapper->GetInputDataObject(0, 0)))
     return false;
   // A parallel frame composited from every rank's piece (not the geometry collected on one);
   // interactive frames may be rendered otherwise than still ones.
   auto* view = vtkPVRenderView::SafeDownCast(this->GetView());
-  if (Parallel() &&
-    !(view && (lod ? view->GetUseDistributedRenderingForLODRender() : view->GetUseDistributedRenderingForRender())))
+  if (Parallel() && !(view && (lod ? view->GetUseDistributedRenderingForLODRender()
+                                   : view->GetUseDistributedRenderingForRender())))
     return false;
   // Colouring by an array the pool has: a point attribute of the scene that the reader reads.
   if (this->Mapper->GetScalarVisibility())
@@ -213,7 +213,7 @@ bool vtkISRPlaybackRepresentation::PoolCanDraw(vtkISRSceneReader* reader, bool l
     const char* array = this->Mapper->GetArrayName();
     const int attribute = array ? reader->GetScene()->FindAttribute(array) : -1;
     if (attribute < 0 || !reader->GetAttributeSelection()->ArrayIsEnabled(array) ||
-      this->Mapper->GetScalarMode() != VTK_SCALAR_MODE_USE_POINT_FIELD_DATA)
+        this->Mapper->GetScalarMode() != VTK_SCALAR_MODE_USE_POINT_FIELD_DATA)
       return false;
   }
   return true;
@@ -243,12 +243,14 @@ void vtkISRPlaybackRepresentation::PrepareFrame(bool lod)
   // What is uploaded: the reader's variant and elements (cut into pieces as the reader cuts
   // them); the blocks the user hid stay resident, hidden.
   vtkISRResidencyPool::Content content;
-  content.Variant = std::max(0, reader->GetVariant() && *reader->GetVariant() ? scene.FindVariant(reader->GetVariant()) : 0);
+  content.Variant =
+    std::max(0, reader->GetVariant() && *reader->GetVariant() ? scene.FindVariant(reader->GetVariant()) : 0);
   auto* blocks = vtkMultiBlockDataSet::SafeDownCast(this->Mapper->GetInputDataObject(0, 0));
   vtkCompositeDataDisplayAttributes* attributes = this->DisplayAttributes();
   // A block's visibility is its own, else its parent's (ParaView hides the root and shows the
   // selected blocks).
-  const bool rootVisible = !(attributes && attributes->HasBlockVisibility(blocks)) || attributes->GetBlockVisibility(blocks);
+  const bool rootVisible =
+    !(attributes && attributes->HasBlockVisibility(blocks)) || attributes->GetBlockVisibility(blocks);
   std::vector<int> hidden;
   in.Blocks.clear();
   unsigned int block = 0;
@@ -259,8 +261,9 @@ void vtkISRPlaybackRepresentation::PrepareFrame(bool lod)
     vtkDataObject* data = block < blocks->GetNumberOfBlocks() ? blocks->GetBlock(block) : nullptr;
     ++block;
     content.Elements.push_back(e);
-    const bool visible =
-      data && attributes && attributes->HasBlockVisibility(data) ? attributes->GetBlockVisibility(data) : rootVisible;
+    const bool visible = data && attributes && attributes->HasBlockVisibility(data)
+                           ? attributes->GetBlockVisibility(data)
+                           : rootVisible;
     if (!visible)
       hidden.push_back(e);
     in.Blocks[e] = data;
@@ -276,8 +279,9 @@ void vtkISRPlaybackRepresentation::PrepareFrame(bool lod)
   in.Pool->SetHiddenElements(hidden);
   in.Pool->SetWindow(reader->GetPrefetchWindow());
 
-  const double time = this->GetUpdateTimeValid() ? this->GetUpdateTime()
-                                                 : (this->GetView() ? vtkPVView::SafeDownCast(this->GetView())->GetViewTime() : 0.0);
+  const double time = this->GetUpdateTimeValid()
+                        ? this->GetUpdateTime()
+                        : (this->GetView() ? vtkPVView::SafeDownCast(this->GetView())->GetViewTime() : 0.0);
   const int step = reader->GetTimeStepIndex(time);
   in.Pool->SetCurrent(step, in.LastStep < 0 || step == in.LastStep ? 0 : (step > in.LastStep ? 1 : -1));
   in.LastStep = step;
