@@ -1,5 +1,7 @@
 #include "isrMainWindow.h"
 
+#include "vtkISRHeapPolicy.h"
+
 #include "isrHeadless.h"
 #include "isrSettingsDialog.h"
 #include "isrTouchNavigation.h"
@@ -136,6 +138,9 @@ isrMainWindow::isrMainWindow(const vtkISRViewOptions& options, QWidget* parent)
   this->UploadPoll->start(100);
   this->PlayTimer = new QTimer(this);
   connect(this->PlayTimer, &QTimer::timeout, this, [this] { this->StepBy(1); });
+  this->IdleTrim = new QTimer(this);
+  this->IdleTrim->setSingleShot(true);
+  connect(this->IdleTrim, &QTimer::timeout, this, [] { vtkISRHeapPolicy::ReturnFreedMemory(); });
 }
 
 bool isrMainWindow::eventFilter(QObject* watched, QEvent* event)
@@ -460,6 +465,7 @@ void isrMainWindow::OnRenderStart()
 void isrMainWindow::OnRenderEnd()
 {
   this->FrameTimes.Add(1000.0 * (vtkTimerLog::GetUniversalTime() - this->RenderStartSeconds));
+  this->IdleTrim->start(2000);
   // The window renders on demand; the pool's uploads need frames to progress (and the full
   // meshes to replace the proxies), so it gets them while it has work.
   if (this->SceneView->GetGPUPool() && this->SceneView->GetResidencyPool()->WantsFrame())

@@ -127,6 +127,7 @@ private:
   QTimer* PlayTimer = nullptr;
   QTimer* UploadTimer = nullptr; ///< one more frame for the GPU pool's uploads
   QTimer* UploadPoll = nullptr;  ///< looks for prefetched data while the window is idle
+  QTimer* IdleTrim = nullptr;    ///< after two seconds without a frame: the heap's free memory back (vtkISRHeapPolicy)
   QMenu* RecentMenu = nullptr;
   QAction* OverlayAction = nullptr;
   QStringList Recent;

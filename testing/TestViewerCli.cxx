@@ -331,6 +331,12 @@ TEST(BenchSoak, ShortSoakStaysInsideTheBudgetWithoutErrors)
   const double peak = figure("peak_resident_over_budget");
   EXPECT_GT(peak, 0.3);
   EXPECT_LE(peak, 1.0);
+  // The GPU pool on, as isr-viewer runs it, never above its capacity; the file buffers kept for
+  // reuse within a quarter of the cache's budget.
+  EXPECT_EQ(figure("gpu_pool"), 1);
+  EXPECT_GT(figure("pool_gpu_peak_mb"), 0);
+  EXPECT_LE(figure("pool_gpu_peak_over_capacity"), 1.0);
+  EXPECT_LE(figure("buffer_pool_end_mb"), figure("budget_mb") / 4);
 }
 
 TEST(BenchCutoff, CompositedFramesShowWhatTheDiscardShows)

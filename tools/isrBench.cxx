@@ -83,7 +83,7 @@ double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step)
 int isrBench(int argc, char** argv)
 {
   const isrArguments args(
-    argc, argv, { "size", "repeats", "workdir", "images", "changes", "view" }, { "json", "keep", "help" });
+    argc, argv, { "size", "repeats", "workdir", "images", "changes", "view", "pool" }, { "json", "keep", "help" });
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
     { "cache", &isrBenchCache }, { "ssao", &isrBenchSSAO }, { "shadowcube", &isrBenchShadowCube },
     { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak }, { "paraview", &isrBenchParaView },
@@ -91,7 +91,7 @@ int isrBench(int argc, char** argv)
   if (args.Flag("help") || args.Positional.size() != 1 || !suites.count(args.Positional[0]))
   {
     std::cerr << "usage: isr bench SUITE [--json] [--size small|medium|large] [--repeats N] [--workdir DIR] "
-                 "[--keep] [--changes N] [--view app|axis]\n"
+                 "[--keep] [--changes N] [--view app|axis] [--pool on|off]\n"
                  "suites:";
     for (const auto& suite : suites)
       std::cerr << " " << suite.first;
@@ -103,6 +103,10 @@ int isrBench(int argc, char** argv)
   context.Size = args.Get("size");
   context.ImageDirectory = args.Get("images"); // empty: each suite's own default
   context.View = args.Has("view") ? args.Get("view") : "app";
+  const std::string pool = args.Has("pool") ? args.Get("pool") : "on";
+  if (pool != "on" && pool != "off")
+    throw std::runtime_error("--pool: \"" + pool + "\" is not on or off");
+  context.Pool = pool == "on";
   if (context.View != "app" && context.View != "axis")
     throw std::runtime_error("--view: \"" + context.View + "\" is not app or axis");
   context.Repeats = static_cast<int>(args.GetInteger("repeats", 5, 1, 1000));

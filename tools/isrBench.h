@@ -20,6 +20,7 @@ struct isrBenchContext
   int Changes = 0;            ///< soak: number of changes; 0: the suite's default
   std::string WorkDirectory;  ///< scratch space, removed afterwards unless --keep
   std::string ImageDirectory; ///< where suites that take screenshots write them (--images)
+  bool Pool = true;           ///< soak: the GPU residency pool on (as isr-viewer runs) or off (--pool off)
   std::string View = "app";   ///< cutoff: "app" (isr-viewer's first view) or "axis" (VTK's ResetCamera)
 
   /// Prints one figure: {"suite":..,"metric":..,"value":..,"unit":..}.

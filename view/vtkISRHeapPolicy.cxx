@@ -15,3 +15,8 @@ bool vtkISRHeapPolicy::KeepFreedMemory()
   }();
   return applied;
 }
+
+void vtkISRHeapPolicy::ReturnFreedMemory()
+{
+  malloc_trim(0);
+}

@@ -8,7 +8,8 @@
  * the GPU pool its chunk copies that way, and a page fault costs more here than copying the page
  * (docs/performance.md): frames ran up to twice as slow, alternating, in the processes whose heap
  * happened to be laid out so. KeepFreedMemory() raises both thresholds (mmap for blocks above
- * 256 MB, trim above 1 GB): the price is that memory freed by the process stays in its RSS.
+ * 256 MB, trim above 1 GB): the price is that memory freed by the process stays in its RSS
+ * until ReturnFreedMemory() (isr-viewer calls it when idle).
  *
  * isr-viewer and `isr bench scrub` apply it at start; the ParaView plugin when its first ISR
  * Surface representation is created. Left alone when the user set glibc's malloc tunables
@@ -23,6 +24,12 @@ namespace vtkISRHeapPolicy
 {
 /// Applies the policy once per process; returns whether it is in effect.
 VTKISRVIEW_EXPORT bool KeepFreedMemory();
+
+/// Gives the free memory the heap holds back to the system (malloc_trim): what the policy keeps
+/// for the next frames, once there are none for a while. isr-viewer calls it when its window has
+/// been idle for two seconds, so that a viewer left open for a day does not keep every freed
+/// block of the day's fragmentation resident.
+VTKISRVIEW_EXPORT void ReturnFreedMemory();
 }
 
 #endif

@@ -17,6 +17,15 @@
 namespace
 {
 using Clock = std::chrono::steady_clock;
+
+/// The file buffers kept for reuse (vtkISRMappedFile's pool) are memory the process holds on
+/// top of the cache's budget: at most a quarter of it (a few files' worth, enough to recycle
+/// the buffer of each evicted file into the next load), and never more than the pool's default.
+/// The most recently configured cache sets it (one per process in practice).
+void LimitRecycledBuffers(std::uint64_t budget)
+{
+  vtkISRMappedFile::SetBufferPoolCapacity(std::min<std::uint64_t>(256ull << 20, budget / 4));
+}
 }
 
 std::size_t vtkISRCache::KeyHash::operator()(const Key& key) const
@@ -420,6 +429,7 @@ vtkISRCache::vtkISRCache(const Options& options)
 {
   this->State->Settings = options;
   this->State->Budget = options.BudgetBytes ? options.BudgetBytes : DefaultBudget();
+  LimitRecycledBuffers(this->State->Budget);
   this->State->Stats.BudgetBytes = this->State->Budget;
   const int threads = std::max(1, std::min(options.Threads, 64));
   Pin::Impl* state = this->State.get();
@@ -616,6 +626,7 @@ void vtkISRCache::SetBudgetBytes(std::uint64_t bytes)
   std::lock_guard<std::mutex> lock(s.Mutex);
   s.Budget = bytes ? bytes : DefaultBudget();
   s.Stats.BudgetBytes = s.Budget;
+  LimitRecycledBuffers(s.Budget);
   s.MakeRoom(0);
   s.Stats.Entries = s.Entries.size();
 }

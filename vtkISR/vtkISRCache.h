@@ -16,7 +16,8 @@
  * Budget accounting: an entry costs the bytes of its file plus the indices copied on open. A load
  * reserves its bytes (evicting LRU entries) before it reads, so resident + reserved bytes never
  * exceed the budget, except for pinned entries and blocking loads that cannot fit otherwise:
- * resident <= budget + pinned, always.
+ * resident <= budget + pinned, always. The buffers of evicted files kept for reuse
+ * (vtkISRMappedFile) are limited to a quarter of the budget on top.
  *
  * Files that change: an entry holds the contents of its file as loaded (read into memory by
  * default, so nothing that happens to the file afterwards can reach the data in use). Get() and

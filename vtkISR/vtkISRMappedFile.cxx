@@ -20,6 +20,8 @@ namespace
 {
 std::atomic<std::uint64_t> OpenCount{ 0 };
 constexpr std::uint64_t HugePage = 2u << 20;
+/// Buffers from this size on are mapped from the system and recycled (the pool), not malloc'ed.
+constexpr std::uint64_t MappedBufferBytes = 256u << 10;
 
 struct FileDescriptor
 {
@@ -60,6 +62,37 @@ int vtkISRMappedFile::OpenDescriptor(const std::string& path, std::uint64_t& siz
 namespace
 {
 /**
+ * A buffer of `capacity` bytes mapped from the system; from HugePage on, HugePage aligned and
+ * advised as huge pages. Not from malloc: freed, it goes back to the system at once
+ * instead of staying in the heap as free memory, which the heap policy of the rendering
+ * processes (vtkISRHeapPolicy) would keep resident and fragmented.
+ */
+std::uint8_t* MapBuffer(std::uint64_t capacity, std::uint64_t bytes)
+{
+  if (capacity < HugePage)
+  {
+    void* mapped = ::mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapped == MAP_FAILED)
+      throw std::runtime_error("out of memory allocating " + std::to_string(bytes) + " bytes");
+    return static_cast<std::uint8_t*>(mapped);
+  }
+  const std::uint64_t span = capacity + HugePage;
+  void* mapped = ::mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (mapped == MAP_FAILED)
+    throw std::runtime_error("out of memory allocating " + std::to_string(bytes) + " bytes");
+  const auto start = reinterpret_cast<std::uintptr_t>(mapped);
+  const std::uintptr_t aligned = (start + HugePage - 1) / HugePage * HugePage;
+  if (aligned > start)
+    ::munmap(mapped, aligned - start);
+  if (start + span > aligned + capacity)
+    ::munmap(reinterpret_cast<void*>(aligned + capacity), start + span - aligned - capacity);
+  auto* memory = reinterpret_cast<std::uint8_t*>(aligned);
+  // Advice only: where huge pages are off this changes nothing.
+  ::madvise(memory, capacity, MADV_HUGEPAGE);
+  return memory;
+}
+
+/**
  * Recycles large buffers. Fresh memory is expensive to touch (a page fault per page, even with
  * huge pages a fault and a zeroing per 2 MiB), while meshes of neighbouring time steps have
  * nearly the same size: a returned buffer is kept and handed to the next request it fits.
@@ -94,7 +127,7 @@ public:
         return;
       }
     }
-    std::free(memory);
+    ::munmap(memory, capacity);
   }
 
   void SetCapacity(std::uint64_t bytes)
@@ -112,7 +145,7 @@ public:
       }
     }
     for (auto& entry : released)
-      std::free(entry.second);
+      ::munmap(entry.second, entry.first);
   }
 
   std::uint64_t GetFreeBytes()
@@ -138,7 +171,7 @@ BufferPool& Pool()
 
 std::shared_ptr<std::uint8_t> vtkISRMappedFile::AllocateBuffer(std::uint64_t bytes)
 {
-  if (bytes < HugePage)
+  if (bytes < MappedBufferBytes)
   {
     void* memory = std::aligned_alloc(64, (std::max<std::uint64_t>(bytes, 1) + 63) / 64 * 64);
     if (!memory)
@@ -146,16 +179,11 @@ std::shared_ptr<std::uint8_t> vtkISRMappedFile::AllocateBuffer(std::uint64_t byt
     return std::shared_ptr<std::uint8_t>(
       static_cast<std::uint8_t*>(memory), [](std::uint8_t* p) { std::free(p); });
   }
-  std::uint64_t capacity = (bytes + HugePage - 1) / HugePage * HugePage;
+  const std::uint64_t unit = bytes >= HugePage ? HugePage : MappedBufferBytes;
+  std::uint64_t capacity = (bytes + unit - 1) / unit * unit;
   std::uint8_t* memory = Pool().Take(capacity, capacity);
   if (!memory)
-  {
-    memory = static_cast<std::uint8_t*>(std::aligned_alloc(HugePage, capacity));
-    if (!memory)
-      throw std::runtime_error("out of memory allocating " + std::to_string(bytes) + " bytes");
-    // Advice only: where huge pages are off this changes nothing.
-    ::madvise(memory, capacity, MADV_HUGEPAGE);
-  }
+    memory = MapBuffer(capacity, bytes);
   return std::shared_ptr<std::uint8_t>(memory, [capacity](std::uint8_t* p) { Pool().Give(p, capacity); });
 }
 

@@ -10,8 +10,10 @@
  * std::shared_ptr; VTK arrays that point into it hold a reference through vtkISRZeroCopy so the mapping
  * outlives every array using it.
  *
- * Owned buffers (the read fallback, and the indices vtkISRBinFile copies while validating) are
- * 2 MiB aligned and advised as transparent huge pages: on this project's reference machine a
+ * Owned buffers (the read fallback, and the indices vtkISRBinFile copies while validating) from
+ * 256 KiB on are mapped from the system, not malloc'ed (freed, they leave the process instead of
+ * fragmenting the heap), and recycled through a bounded pool; from 2 MiB on they are 2 MiB
+ * aligned and advised as transparent huge pages: on this project's reference machine a
  * first touch of 4 KiB pages costs far more than the copy itself (docs/performance.md).
  */
 #ifndef vtkISRMappedFile_h
@@ -45,8 +47,9 @@ public:
   /// Opens `path` read-only for FromDescriptor(), counting it; throws naming the file.
   static int OpenDescriptor(const std::string& path, std::uint64_t& size);
 
-  /// An uninitialised buffer, 64-byte aligned; from 2 MiB on, 2 MiB aligned, advised as huge
-  /// pages and recycled through a pool when released (see SetBufferPoolCapacity).
+  /// An uninitialised buffer, 64-byte aligned; from 256 KiB on mapped and recycled through a
+  /// pool when released (see SetBufferPoolCapacity), from 2 MiB on 2 MiB aligned and advised as
+  /// huge pages.
   static std::shared_ptr<std::uint8_t> AllocateBuffer(std::uint64_t bytes);
   /// Bytes of released buffers kept for reuse (default 256 MiB); 0 frees them all.
   static void SetBufferPoolCapacity(std::uint64_t bytes);
