@@ -39,7 +39,7 @@ sanitizer_build() { # DIRECTORY OPTION TARGET...
 echo "==> ThreadSanitizer: the cache and its IO threads"
 sanitizer_build "$ISR_ROOT/build-tsan" ISR_SANITIZE_THREAD isrCacheTests
 (cd "$ISR_ROOT/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-  ctest --output-on-failure -R '^(Cache|PrefetchPlan)\.')
+  ctest --output-on-failure -R '^(Cache|PrefetchPlan|ChangingFiles)\.')
 
 echo "==> AddressSanitizer + UndefinedBehaviorSanitizer: every test"
 sanitizer_build "$ISR_ROOT/build-asan" ISR_SANITIZE_ADDRESS isr isr-viewer isrCoreTests isrCacheTests \
