@@ -331,6 +331,11 @@ TEST(Convert, AConversionThatRunsOutOfRoomLeavesThePreviousSceneAsItWas)
   for (const auto& entry : std::filesystem::directory_iterator(dir / "out"))
     EXPECT_EQ(entry.path().filename().string().rfind(".isr-staging", 0), std::string::npos)
       << "left behind: " << entry.path();
+  // Into a new folder: no folder is left (no empty element folders without a scene).
+  const auto fresh = isrTest::RunProgram(ISR_EXECUTABLE,
+    { "convert", dir / "large.vtp", "-o", dir / "fresh/scene", "--element", "lumen" }, "ulimit -f 2048;");
+  EXPECT_EQ(fresh.ExitCode, 1) << fresh.Output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "fresh")) << "a failed conversion left a folder";
 }
 
 // A reader that holds a file (open, or read into memory) keeps the old contents while a

@@ -58,3 +58,21 @@ TEST(StagingFolder, WithoutACommitTheDestinationStaysAsItWas)
   EXPECT_EQ(isrTest::ReadBytes(dir / "out/scene.isr"), std::vector<char>({ 'o', 'l', 'd' }));
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
 }
+
+TEST(StagingFolder, AFailedWriteIntoANewFolderLeavesNoFolder)
+{
+  ScratchDirectory dir;
+  const std::string out = dir / "new/scene";
+  {
+    vtkISRStagingFolder staging(out);
+    EXPECT_TRUE(fs::is_directory(out));
+    isrTest::WriteBytes(staging.GetPath() + "/x.bin", { 'x' });
+  }
+  EXPECT_FALSE(fs::exists(dir / "new")) << "the folders made for the failed write remain";
+  {
+    vtkISRStagingFolder staging(out);
+    isrTest::WriteBytes(staging.GetPath() + "/scene.isr", { 's' });
+    staging.Commit("scene.isr");
+  }
+  EXPECT_TRUE(fs::exists(out + "/scene.isr")) << "a committed write keeps its folders";
+}

@@ -13,6 +13,9 @@ vtkISRStagingFolder::vtkISRStagingFolder(const std::string& destination)
   : Destination(destination)
 {
   std::error_code error;
+  // A destination this creates is removed again by a write that fails: the target as it was.
+  for (fs::path missing = destination; !missing.empty() && !fs::exists(missing); missing = missing.parent_path())
+    this->Created = missing.string();
   fs::create_directories(destination, error);
   if (error)
     throw std::runtime_error(destination + ": cannot create the folder: " + error.message());
@@ -34,6 +37,14 @@ vtkISRStagingFolder::~vtkISRStagingFolder()
 {
   std::error_code ignored;
   fs::remove_all(this->Path, ignored); // symbolic links are removed, not followed
+  if (this->Committed || this->Created.empty())
+    return;
+  // The folders this made, innermost first, each only while empty (fs::remove is not recursive).
+  for (fs::path folder = this->Destination; !folder.empty(); folder = folder.parent_path())
+  {
+    if (!fs::remove(folder, ignored) || folder == fs::path(this->Created))
+      break;
+  }
 }
 
 std::string vtkISRStagingFolder::Translate(std::string message) const
@@ -88,4 +99,5 @@ void vtkISRStagingFolder::Commit(const std::string& last)
     if (error)
       throw std::runtime_error(to.string() + ": cannot move into place: " + error.message());
   }
+  this->Committed = true;
 }

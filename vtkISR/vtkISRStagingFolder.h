@@ -8,7 +8,8 @@
  * the others, so a reader of the destination sees the old scene until every file of the new one
  * is in place, and each file changes by one rename (a reader holding the old file keeps its
  * inode). Without Commit() (an error, a full disk, a file size limit) the destructor removes the
- * staging folder and the destination is as it was: nothing of the failed write remains.
+ * staging folder, and the destination too when this created it: nothing of the failed write
+ * remains.
  *
  * LinkExisting() shows a folder of the destination inside the staging folder (a relative
  * symbolic link, removed with the staging folder, never committed), for work that reads
@@ -47,6 +48,8 @@ public:
 private:
   std::string Destination;
   std::string Path;
+  std::string Created; ///< the outermost folder of the destination this created, if any
+  bool Committed = false;
 };
 
 #endif
