@@ -32,6 +32,7 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
@@ -42,9 +43,11 @@
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
+
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include <stdexcept>
 
@@ -277,7 +280,11 @@ QWidget* isrMainWindow::BuildTimeline()
   };
   button("|<", tr("First time step (Home)"), [this] { this->SetTimeStep(0); });
   button("<", tr("Step back (Left)"), [this] { this->StepBy(-1); });
-  this->PlayButton = button(tr("Play"), tr("Play or pause (Space)"), [this] { this->TogglePlay(); });
+  this->PlayButton = button(tr("Pause"), tr("Play or pause (Space)"), [this] { this->TogglePlay(); });
+  // As wide as its wider label, so that the slider keeps its width when playback starts.
+  this->PlayButton->setFixedWidth(this->PlayButton->sizeHint().width());
+  this->PlayButton->setText(tr("Play"));
+  this->PlayButton->setFixedWidth(std::max(this->PlayButton->width(), this->PlayButton->sizeHint().width()));
   button(">", tr("Step forward (Right)"), [this] { this->StepBy(1); });
   button(">|", tr("Last time step (End)"), [this] { this->SetTimeStep(-1); });
   this->TimeSlider = new QSlider(Qt::Horizontal, bar);
@@ -293,7 +300,7 @@ QWidget* isrMainWindow::BuildTimeline()
     [this](double speed) { this->PlayTimer->setInterval(static_cast<int>(1000.0 / speed)); });
   layout->addWidget(this->SpeedBox);
   this->TimeLabel = new QLabel(bar);
-  this->TimeLabel->setMinimumWidth(170);
+  this->TimeLabel->setFixedWidth(170); // FitTimeLabel() once a scene is open
   layout->addWidget(this->TimeLabel);
 
   return bar;
@@ -429,16 +436,31 @@ void isrMainWindow::TogglePlay()
   }
 }
 
-void isrMainWindow::UpdateTimeLabel()
+QString isrMainWindow::TimeLabelText(int step) const
 {
-  const int step = this->SceneView->GetTimeStep();
   const auto* scene = this->SceneView->GetScene();
   const QString unit = scene ? QString::fromStdString(scene->TimeUnit) : QString();
-  this->TimeLabel->setText(tr("step %1/%2  t = %3 %4")
-                             .arg(step + 1)
-                             .arg(this->SceneView->GetNumberOfTimeSteps())
-                             .arg(this->SceneView->GetTime(step), 0, 'g', 4)
-                             .arg(unit));
+  return tr("step %1/%2  t = %3 %4")
+    .arg(step + 1)
+    .arg(this->SceneView->GetNumberOfTimeSteps())
+    .arg(this->SceneView->GetTime(step), 0, 'g', 4)
+    .arg(unit);
+}
+
+void isrMainWindow::FitTimeLabel()
+{
+  // As wide as the widest label of the scene's steps, so that the slider beside it keeps its
+  // width while stepping and playing.
+  const QFontMetrics metrics(this->TimeLabel->font());
+  int widest = 0;
+  for (int step = 0; step < this->SceneView->GetNumberOfTimeSteps(); ++step)
+    widest = std::max(widest, metrics.horizontalAdvance(this->TimeLabelText(step)));
+  this->TimeLabel->setFixedWidth(std::max(170, widest + 2 * this->TimeLabel->margin() + 8));
+}
+
+void isrMainWindow::UpdateTimeLabel()
+{
+  this->TimeLabel->setText(this->TimeLabelText(this->SceneView->GetTimeStep()));
 }
 
 void isrMainWindow::Render()

@@ -94,6 +94,8 @@ private:
   void UpdateRecentMenu();
   void AddRecent(const QString& path);
   void UpdateTimeLabel();
+  QString TimeLabelText(int step) const;
+  void FitTimeLabel();
   void OnRenderStart();
   void OnRenderEnd();
   void ApplyResidencySettings();
@@ -127,7 +129,8 @@ private:
   QTimer* PlayTimer = nullptr;
   QTimer* UploadTimer = nullptr; ///< one more frame for the GPU pool's uploads
   QTimer* UploadPoll = nullptr;  ///< looks for prefetched data while the window is idle
-  QTimer* IdleTrim = nullptr;    ///< after two seconds without a frame: the heap's free memory back (vtkISRHeapPolicy)
+  QTimer* IdleTrim =
+    nullptr; ///< after two seconds without a frame: the heap's free memory back (vtkISRHeapPolicy)
   QMenu* RecentMenu = nullptr;
   QAction* OverlayAction = nullptr;
   QStringList Recent;

@@ -240,6 +240,7 @@ void isrMainWindow::PopulateScenePanel()
     this->TimeSlider->setRange(0, std::max(steps - 1, 0));
     this->TimeSlider->setValue(this->SceneView->GetTimeStep());
   }
+  this->FitTimeLabel();
   this->UpdateTimeLabel();
   this->Populating = false;
   this->UpdateCutoffSlider();

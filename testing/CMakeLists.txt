@@ -93,7 +93,8 @@ foreach(test_function
     grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
     pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
     droppingASceneFileOpensIt screenshotWritesTheRenderArea gpuPoolReplacesProxiesWithoutInput
-    settingsPersistUnderTheOptionNames depthCuesHoldOnAnyScaleAndPlace resetShowsAFlatMeshFaceOn)
+    settingsPersistUnderTheOptionNames depthCuesHoldOnAnyScaleAndPlace resetShowsAFlatMeshFaceOn
+    timelineKeepsItsWidthsWhilePlayingAndStepping)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
   set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 endforeach()

@@ -1,9 +1,9 @@
 // isr-viewer's window under Qt Test: loading, the timeline, toggles, and navigation with synthetic
 // mouse and touch events measured against VTK's own picking and projection.
-#include "isrMainWindow.h"
 #include "isrImageDifference.h"
-#include "isrTestShapes.h"
+#include "isrMainWindow.h"
 #include "isrRangeSlider.h"
+#include "isrTestShapes.h"
 
 #include "vtkISRCutoffLayersPass.h"
 #include "vtkISRInteractorStyle.h"
@@ -45,6 +45,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QUrl>
 #include <QWheelEvent>
@@ -571,7 +572,8 @@ private slots:
     writer->SetInputData(isrTestShapes::Placed(model, placement));
     writer->Write();
     const std::string out = this->Scratch.filePath(name).toStdString();
-    const std::string command = "'" ISR_EXECUTABLE "' convert '" + vtp + "' -o '" + out + "' > /dev/null 2>&1";
+    const std::string command =
+      "'" ISR_EXECUTABLE "' convert '" + vtp + "' -o '" + out + "' > /dev/null 2>&1";
     if (std::system(command.c_str()) != 0)
       qFatal("isr convert failed: %s", command.c_str());
     return QString::fromStdString(out + "/scene.isr");
@@ -619,14 +621,40 @@ private slots:
   void resetShowsAFlatMeshFaceOn()
   {
     this->Renderer()->GetActiveCamera()->Elevation(40); // away from any default
-    const QImage image = this->OpenResetAndGrab(this->Convert(isrTestShapes::FlatSheetWithHole(), { 1e-4, 0 }, "sheet"));
+    const QImage image =
+      this->OpenResetAndGrab(this->Convert(isrTestShapes::FlatSheetWithHole(), { 1e-4, 0 }, "sheet"));
     QVERIFY(!image.isNull());
     // The sheet lies on z = 0: face on is a view along z (the screenshot test of the picture is
     // TestViewerInvariance.DefaultViewSeesAFlatMeshFaceOn).
     double direction[3];
     this->Renderer()->GetActiveCamera()->GetDirectionOfProjection(direction);
-    QVERIFY2(std::abs(direction[2]) > 0.999, qPrintable(QString("looking along (%1, %2, %3)")
-                                                          .arg(direction[0]).arg(direction[1]).arg(direction[2])));
+    QVERIFY2(std::abs(direction[2]) > 0.999,
+      qPrintable(
+        QString("looking along (%1, %2, %3)").arg(direction[0]).arg(direction[1]).arg(direction[2])));
+  }
+
+  void timelineKeepsItsWidthsWhilePlayingAndStepping()
+  {
+    QSlider* slider = this->Window->GetTimeSlider();
+    slider->setValue(0);
+    QApplication::processEvents();
+    const int width = slider->width();
+    QVERIFY(width > 0);
+    QTest::keyClick(this->Widget(), Qt::Key_Space); // play: the button says Pause
+    QApplication::processEvents();
+    bool pausable = false;
+    for (const QToolButton* button : this->Window->findChildren<QToolButton*>())
+      pausable = pausable || button->text() == "Pause";
+    QVERIFY2(pausable, "playback did not start");
+    QCOMPARE(slider->width(), width);
+    QTest::keyClick(this->Widget(), Qt::Key_Space);
+    QApplication::processEvents();
+    for (const int step : { 9, 19, 0 })
+    {
+      slider->setValue(step); // "step 1/20" to "step 20/20", other times
+      QApplication::processEvents();
+      QCOMPARE(slider->width(), width);
+    }
   }
 
   void cleanupTestCase() { this->Window.reset(); }

@@ -14,7 +14,8 @@ vtkISRStagingFolder::vtkISRStagingFolder(const std::string& destination)
 {
   std::error_code error;
   // A destination this creates is removed again by a write that fails: the target as it was.
-  for (fs::path missing = destination; !missing.empty() && !fs::exists(missing); missing = missing.parent_path())
+  for (fs::path missing = destination; !missing.empty() && !fs::exists(missing);
+       missing = missing.parent_path())
     this->Created = missing.string();
   fs::create_directories(destination, error);
   if (error)
