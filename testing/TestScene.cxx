@@ -74,6 +74,24 @@ TEST(Scene, LoadsAndResolvesPaths)
   EXPECT_EQ(scene.FindElement("wall"), -1);
 }
 
+TEST(Scene, AFolderOpensItsSceneFileOrSaysItHasNone)
+{
+  ScratchDirectory dir;
+  WriteScene(dir, MinimalScene);
+  const vtkISRScene scene = vtkISRScene::Load(dir.Path);
+  EXPECT_EQ(scene.MeshPath(1, 0, 1), dir.Path + "/clipped/stent_0010.bin");
+  std::filesystem::create_directories(dir / "empty");
+  try
+  {
+    vtkISRScene::Load(dir / "empty");
+    FAIL() << "a folder without a scene file loaded";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_EQ(std::string(e.what()), dir / "empty" + ": is a folder with no scene file (scene.isr) in it");
+  }
+}
+
 TEST(Scene, SaveLoadRoundTripWithLimits)
 {
   ScratchDirectory dir;

@@ -263,6 +263,19 @@ TEST_F(ViewerCli, CorruptSceneFailsNamingTheFile)
   EXPECT_EQ(firstStep.ExitCode, 0) << firstStep.Output;
 }
 
+TEST_F(ViewerCli, AFolderOpensItsSceneFileOrSaysItHasNone)
+{
+  const std::string out = Scratch->Path + "/folder.png";
+  const auto run = Viewer({ Scratch->Path + "/demo", "--size", "160x90", "--screenshot", out });
+  EXPECT_EQ(run.ExitCode, 0) << run.Output;
+  EXPECT_TRUE(fs::exists(out));
+  const auto empty = Viewer({ Scratch->Path, "--screenshot", out + ".none.png" });
+  EXPECT_EQ(empty.ExitCode, 1) << empty.Output;
+  EXPECT_NE(empty.Output.find(Scratch->Path + ": is a folder with no scene file (scene.isr) in it"),
+    std::string::npos)
+    << empty.Output;
+}
+
 TEST_F(ViewerCli, HelpListsEveryOption)
 {
   const auto run = Viewer({ "--help" });

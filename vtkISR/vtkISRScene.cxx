@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -197,6 +198,15 @@ vtkISRScene vtkISRScene::Load(const std::string& path)
 
 vtkISRScene vtkISRScene::Load(const std::string& path, const LoadOptions& options)
 {
+  // A folder stands for the scene file in it (what `isr convert -o FOLDER` writes).
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+  {
+    const std::string inside = (std::filesystem::path(path) / "scene.isr").string();
+    if (!std::filesystem::is_regular_file(inside, ignored))
+      Fail(path + ": is a folder with no scene file (scene.isr) in it");
+    return Load(inside, options);
+  }
   std::ifstream stream(path, std::ios::binary);
   if (!stream)
   {
