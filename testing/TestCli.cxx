@@ -46,6 +46,20 @@ TEST(Cli, VerifyListsProblemsAndFails)
   EXPECT_EQ(verify.ExitCode, 1);
   EXPECT_NE(verify.Output.find(broken), std::string::npos) << verify.Output;
   EXPECT_NE(verify.Output.find("1 problem"), std::string::npos) << verify.Output;
+  // The summary on stdout, the problems on stderr.
+  std::string out;
+  if (std::FILE* pipe =
+        ::popen(("'" + std::string(ISR_EXECUTABLE) + "' verify '" + dir / "scene/scene.isr" + "' 2>/dev/null")
+                  .c_str(),
+          "r"))
+  {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;)
+      out.append(buffer, n);
+    ::pclose(pipe);
+  }
+  EXPECT_NE(out.find("1 problem"), std::string::npos) << out;
+  EXPECT_EQ(out.find(broken), std::string::npos) << "a problem on stdout: " << out;
 }
 
 TEST(Cli, BadInputGivesAClearErrorAndNonZeroExit)

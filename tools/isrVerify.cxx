@@ -19,9 +19,10 @@ int isrVerify(int argc, char** argv)
   const vtkISRScene scene = vtkISRScene::Load(args.Positional[0], options);
   const int threads = static_cast<int>(args.GetInteger("threads", 2, 1, 64));
   const vtkISRSceneVerify::Report report = vtkISRSceneVerify::Verify(scene, threads);
+  // Problems are errors (stderr); the summary is the command's result (stdout).
   for (const auto& problem : report.Problems)
-    std::cout << problem << "\n";
-  std::cerr << "isr verify: " << report.FilesChecked << " files, " << report.BytesChecked
+    std::cerr << problem << "\n";
+  std::cout << "isr verify: " << report.FilesChecked << " files, " << report.BytesChecked
             << " bytes checked, " << report.Problems.size() << " problem"
             << (report.Problems.size() == 1 ? "" : "s") << "\n";
   if (!scene.HasCachedLimits())
