@@ -151,6 +151,8 @@ TEST(Scene, RejectsInvalidContentNamingTheField)
     { Replace(MinimalScene, "\"variants\": [\"full\", \"clipped\"]", "\"variants\": []"), "at least one" },
     { Replace(MinimalScene, "\"index\": 10", "\"index\": -1"), "non-negative integer" },
     { Replace(MinimalScene, "\"index\": 10", "\"index\": 1.5"), "non-negative integer" },
+    { Replace(MinimalScene, "\"index\": 10", "\"index\": 1e20"),
+      "timesteps[1].index: 1e+20 is above the largest index or count, 9007199254740992 (2^53)" },
     { Replace(MinimalScene, "\"name\": \"test\",", "\"name\": 5,"), "expected a string" },
     { "[1, 2]", "must be a JSON object" },
     { "{\"format\": \"isr-scene\",", "invalid JSON" },

@@ -50,12 +50,25 @@ double GetNumber(const vtkISRJson& value, const std::string& context)
   return value.AsNumber();
 }
 
+std::string FormatNumber(double number)
+{
+  std::ostringstream text;
+  text << number;
+  return text.str();
+}
+
 std::uint64_t GetCount(const vtkISRJson& value, const std::string& context)
 {
   const double number = GetNumber(value, context);
-  if (number < 0 || number > 9007199254740992.0 || std::floor(number) != number)
+  // 2^53: the largest integer a JSON number (a double) holds exactly.
+  if (number < 0 || std::floor(number) != number)
   {
     Fail(context + ": expected a non-negative integer");
+  }
+  if (number > 9007199254740992.0)
+  {
+    Fail(context + ": " + FormatNumber(number) +
+         " is above the largest index or count, 9007199254740992 (2^53)");
   }
   return static_cast<std::uint64_t>(number);
 }
