@@ -3,6 +3,7 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets)
 # Everything but main() is a library: the app's Qt tests drive the same main window.
 add_library(isrViewerApp STATIC
   isrHeadless.cxx
+  isrHelp.cxx
   isrMainWindow.cxx
   isrMainWindowPanels.cxx
   isrRangeSlider.cxx
@@ -10,6 +11,8 @@ add_library(isrViewerApp STATIC
   isrTouchNavigation.cxx)
 set_target_properties(isrViewerApp PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(isrViewerApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(isrViewerApp PRIVATE ISR_VERSION="${PROJECT_VERSION}"
+  ISR_DOCUMENTATION_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(isrViewerApp PUBLIC
   ISR::Core
   ISR::Passes

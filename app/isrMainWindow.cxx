@@ -3,6 +3,7 @@
 #include "vtkISRHeapPolicy.h"
 
 #include "isrHeadless.h"
+#include "isrHelp.h"
 #include "isrSettingsDialog.h"
 #include "isrTouchNavigation.h"
 
@@ -263,6 +264,8 @@ void isrMainWindow::BuildMenus()
       this->Overlay->SetVisibility(on);
       this->Render();
     });
+
+  isrHelp::AddTo(this->menuBar()->addMenu(tr("&Help")), this);
 }
 
 QWidget* isrMainWindow::BuildTimeline()

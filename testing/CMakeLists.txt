@@ -84,7 +84,8 @@ add_executable(isrViewerAppTests TestViewerApp.cxx)
 set_target_properties(isrViewerAppTests PROPERTIES AUTOMOC ON)
 target_link_libraries(isrViewerAppTests PRIVATE -Wl,--no-as-needed isrExpatFix isrXDisplayRetry isrViewerApp Qt5::Test
   VTK::RenderingCore VTK::CommonCore VTK::FiltersCore VTK::FiltersSources VTK::IOXML)
-target_compile_definitions(isrViewerAppTests PRIVATE ISR_EXECUTABLE="$<TARGET_FILE:isr>")
+target_compile_definitions(isrViewerAppTests PRIVATE ISR_EXECUTABLE="$<TARGET_FILE:isr>"
+  ISR_TEST_VERSION="${PROJECT_VERSION}")
 add_dependencies(isrViewerAppTests isr)
 vtk_module_autoinit(TARGETS isrViewerAppTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
@@ -94,7 +95,7 @@ foreach(test_function
     pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
     droppingASceneFileOpensIt screenshotWritesTheRenderArea gpuPoolReplacesProxiesWithoutInput
     settingsPersistUnderTheOptionNames depthCuesHoldOnAnyScaleAndPlace resetShowsAFlatMeshFaceOn
-    timelineKeepsItsWidthsWhilePlayingAndStepping)
+    timelineKeepsItsWidthsWhilePlayingAndStepping helpMenuShowsTheControlsAndTheVersions)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
   set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 endforeach()

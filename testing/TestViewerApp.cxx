@@ -1,9 +1,11 @@
 // isr-viewer's window under Qt Test: loading, the timeline, toggles, and navigation with synthetic
 // mouse and touch events measured against VTK's own picking and projection.
+#include "isrHelp.h"
 #include "isrImageDifference.h"
 #include "isrMainWindow.h"
 #include "isrRangeSlider.h"
 #include "isrTestShapes.h"
+#include "vtkVersion.h"
 
 #include "vtkISRCutoffLayersPass.h"
 #include "vtkISRInteractorStyle.h"
@@ -36,6 +38,8 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QImage>
+#include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -655,6 +659,25 @@ private slots:
       QApplication::processEvents();
       QCOMPARE(slider->width(), width);
     }
+  }
+
+  void helpMenuShowsTheControlsAndTheVersions()
+  {
+    QStringList entries;
+    for (QAction* menu : this->Window->menuBar()->actions())
+      if (menu->text() == "&Help")
+        for (QAction* entry : menu->menu()->actions())
+          entries << entry->text();
+    QVERIFY2(entries.contains("&Controls") && entries.contains("&Documentation") &&
+               entries.contains("&About ISR Viewer"),
+      qPrintable(entries.join(", ")));
+    // Every control the window has, as the README lists them.
+    for (const char* control :
+      { "Left drag", "Middle drag", "Wheel", "Pinch", "Hold", "Space", "Home, End", "R<", "X, Y, Z" })
+      QVERIFY2(isrHelp::ControlsText().contains(control), control);
+    QVERIFY(isrHelp::AboutText().contains(QStringLiteral("ISR Viewer ") + ISR_TEST_VERSION));
+    QVERIFY(isrHelp::AboutText().contains(vtkVersion::GetVTKVersion()));
+    QVERIFY2(!isrHelp::DocumentationPath().isEmpty(), "the README of this build is not found");
   }
 
   void cleanupTestCase() { this->Window.reset(); }
