@@ -14,5 +14,5 @@ fi
 # No display to open a window on: render the same view offscreen (under Xvfb) into a PNG.
 shot="$ISR_BUILD/isr-viewer-demo.png"
 echo "==> no display: rendering the view into $shot instead of opening a window"
-isr_with_display "$ISR_BUILD/bin/isr-viewer" "$@" --variant clipped --timestep -1 --ssao --screenshot "$shot"
+isr_with_display "$ISR_BUILD/bin/isr-viewer" "$@" --variant clipped --step -1 --ssao --screenshot "$shot"
 echo "==> wrote $shot (run ./run.sh from a desktop session to open the window)"

@@ -326,7 +326,8 @@ bool isrMainWindow::OpenScene(const QString& path, bool showErrors)
     this->SceneView->Apply(this->Options);
     this->Options.HasCamera = false;
     this->Options.HasCutoff = false;
-    this->Options.TimeStep = 0;
+    this->Options.HasTimeStepIndex = false;
+    this->Options.HasStep = false;
     this->Options.Attribute.clear();
     this->Options.Variant.clear();
     this->PopulateScenePanel();

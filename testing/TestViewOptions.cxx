@@ -1,5 +1,6 @@
 // The option table every front end shares, and the frame-time statistics of the overlay.
 #include "vtkISRFrameTimes.h"
+#include "vtkISRScene.h"
 #include "vtkISRViewOptions.h"
 
 #include <gtest/gtest.h>
@@ -21,12 +22,14 @@ TEST(ViewOptions, ParsesTheHeadlessCommandLine)
 {
   vtkISRViewOptions o;
   ASSERT_EQ(
-    Parse(o, { "scene.isr", "--timestep", "-1", "--variant", "clipped", "--attribute", "wss", "--colormap",
+    Parse(o, { "scene.isr", "--step", "-1", "--variant", "clipped", "--attribute", "wss", "--colormap",
                "viridis", "--scale", "log", "--cutoff", "0.5,3", "--ssao", "--shadow-cube", "--camera",
                "30,-15,1.5", "--size=640x360", "--screenshot", "out.png" }),
     "");
   EXPECT_EQ(o.Scene, "scene.isr");
-  EXPECT_EQ(o.TimeStep, -1);
+  EXPECT_TRUE(o.HasStep);
+  EXPECT_EQ(o.Step, -1);
+  EXPECT_FALSE(o.HasTimeStepIndex);
   EXPECT_EQ(o.Variant, "clipped");
   EXPECT_EQ(o.Attribute, "wss");
   EXPECT_EQ(o.ColorMap, "viridis");
@@ -69,11 +72,11 @@ TEST(ViewOptions, SettingsRoundTripThroughText)
 {
   // What QSettings stores is Format(); reading it back with Set() must give the same option.
   vtkISRViewOptions changed;
-  ASSERT_EQ(Parse(changed, { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3",
-                             "--upload-budget", "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25",
-                             "--ssao-kernel-size", "64", "--ssao-intensity", "1.5", "--ssao-blur", "3",
-                             "--ssao", "--shadow-cube", "--shadow-element-colors", "--frame-times",
-                             "--gpu-pool=false", "--cutoff-layers=false" }),
+  ASSERT_EQ(Parse(changed,
+              { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3", "--upload-budget",
+                "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25", "--ssao-kernel-size", "64",
+                "--ssao-intensity", "1.5", "--ssao-blur", "3", "--ssao", "--shadow-cube",
+                "--shadow-element-colors", "--frame-times", "--gpu-pool=false", "--cutoff-layers=false" }),
     "");
   std::set<std::string> names;
   int settings = 0;
@@ -118,4 +121,34 @@ TEST(FrameTimes, TheWindowKeepsTheLatestFramesAndIgnoresNonsense)
   EXPECT_EQ(times.GetMaximum(), 4.0);
   EXPECT_EQ(times.GetLast(), 4.0);
   EXPECT_NE(times.Summary().find("p99 4.0"), std::string::npos) << times.Summary();
+}
+
+// --timestep is the scene's own index (as in its file names), --step the position.
+TEST(ViewOptions, TimestepIsTheScenesIndexAndStepThePosition)
+{
+  vtkISRScene scene;
+  for (int t = 0; t < 20; ++t)
+    scene.TimeSteps.push_back({ 10 * t, 0.5 * t });
+  vtkISRViewOptions o;
+  EXPECT_EQ(o.ResolveTimeStep(scene), 0) << "neither: the first";
+  ASSERT_EQ(Parse(o, { "--timestep", "10" }), "");
+  EXPECT_EQ(o.ResolveTimeStep(scene), 1) << "index 10 is the second step, not the eleventh";
+  vtkISRViewOptions last;
+  ASSERT_EQ(Parse(last, { "--step", "-1" }), "");
+  EXPECT_EQ(last.ResolveTimeStep(scene), 19);
+  vtkISRViewOptions missing;
+  ASSERT_EQ(Parse(missing, { "--timestep", "15" }), "");
+  try
+  {
+    missing.ResolveTimeStep(scene);
+    FAIL() << "an index the scene does not have";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_STREQ(e.what(),
+      "--timestep 15: the scene has no time step of that index (its indices: 0, 10, ..., 190; "
+      "--step K chooses by position)");
+  }
+  vtkISRViewOptions both;
+  EXPECT_NE(Parse(both, { "--timestep", "10", "--step", "2" }).find("give one"), std::string::npos);
 }

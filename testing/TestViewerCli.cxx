@@ -134,13 +134,13 @@ TEST_F(ViewerCli, PlainScreenshotMatchesBaseline)
 
 TEST_F(ViewerCli, ClippedVariantMatchesBaseline)
 {
-  ExpectBaseline("viewer_clipped", { "--variant", "clipped", "--timestep", "-1" });
+  ExpectBaseline("viewer_clipped", { "--variant", "clipped", "--step", "-1" });
 }
 
 TEST_F(ViewerCli, SSAOMatchesBaseline)
 {
   ExpectBaseline(
-    "viewer_ssao", { "--variant", "clipped", "--timestep", "-1", "--ssao", "--camera", "25,20,1.2" });
+    "viewer_ssao", { "--variant", "clipped", "--step", "-1", "--ssao", "--camera", "25,20,1.2" });
 }
 
 TEST_F(ViewerCli, ShadowCubeMatchesBaseline)
@@ -154,14 +154,14 @@ TEST_F(ViewerCli, SSAOWithTheShadowCubeFromTheFrontMatchesBaseline)
   // The default view, perpendicular to the clip plane, sees the side walls at grazing angles:
   // there the walls once wrote no SSAO normal and came out blotched black. Shadows per element.
   ExpectBaseline("viewer_ssao_shadowcube_front",
-    { "--variant", "clipped", "--timestep", "-1", "--ssao", "--shadow-cube", "--shadow-element-colors" });
+    { "--variant", "clipped", "--step", "-1", "--ssao", "--shadow-cube", "--shadow-element-colors" });
 }
 
 TEST_F(ViewerCli, ColourMappingWithCutoffsMatchesBaseline)
 {
   ExpectBaseline(
-    "viewer_colormap_cutoff", { "--variant", "clipped", "--timestep", "-1", "--attribute", "wss",
-                                "--colormap", "viridis", "--scale", "log", "--cutoff", "0.5,3" });
+    "viewer_colormap_cutoff", { "--variant", "clipped", "--step", "-1", "--attribute", "wss", "--colormap",
+                                "viridis", "--scale", "log", "--cutoff", "0.5,3" });
 }
 
 TEST_F(ViewerCli, OptionsChangeThePicture)
@@ -180,12 +180,12 @@ TEST_F(ViewerCli, OptionsChangeThePicture)
     EXPECT_EQ(run.ExitCode, 0) << run.Output;
     return output;
   };
-  const std::string base = shot({ "--timestep", "-1" }, "base");
+  const std::string base = shot({ "--step", "-1" }, "base");
   EXPECT_GT(Compare(base, base).FractionNonWhite, 0.2) << "the scene should fill the frame";
-  for (const auto& [name, arguments] : std::vector<std::pair<std::string, std::vector<std::string>>>{
-         { "ssao", { "--timestep", "-1", "--ssao" } }, { "cube", { "--timestep", "-1", "--shadow-cube" } },
-         { "wss", { "--timestep", "-1", "--attribute", "wss" } }, { "step", { "--timestep", "0" } },
-         { "camera", { "--timestep", "-1", "--camera", "90,0,1" } } })
+  for (const auto& [name, arguments] :
+    std::vector<std::pair<std::string, std::vector<std::string>>>{ { "ssao", { "--step", "-1", "--ssao" } },
+      { "cube", { "--step", "-1", "--shadow-cube" } }, { "wss", { "--step", "-1", "--attribute", "wss" } },
+      { "step", { "--timestep", "0" } }, { "camera", { "--step", "-1", "--camera", "90,0,1" } } })
   {
     const auto difference = Compare(shot(arguments, name), base);
     EXPECT_GT(difference.FractionAbove8, 0.01) << "--" << name << " did not change the picture";
@@ -216,6 +216,15 @@ TEST_F(ViewerCli, BadArgumentsFailWithAClearMessage)
     { { "--timestep" }, "--timestep needs a value" },
     { { "--timestep", "two" }, "--timestep: \"two\"" },
     { { "--range-mode", "auto" }, "--range-mode: \"auto\"" },
+    // The demo's three steps have the indices 0, 1 and 2.
+    { { Scene, "--timestep", "20", "--screenshot", out },
+      "--timestep 20: the scene has no time step of that index (its indices: 0, 1, 2; --step K chooses by "
+      "position)" },
+    { { Scene, "--timestep", "-1", "--screenshot", out }, "--timestep: \"-1\" is not a time step index" },
+    { { Scene, "--step", "3", "--screenshot", out },
+      "--step 3: the scene has 3 time steps (0 to 2, or -3 to -1 from the end)" },
+    { { Scene, "--step", "-4", "--screenshot", out }, "--step -4: the scene has 3 time steps" },
+    { { Scene, "--timestep", "1", "--step", "1", "--screenshot", out }, "give one" },
     { { Scene, Scene }, "unexpected argument" },
     { { Scene, "--attribute", "nope", "--screenshot", out }, "no attribute \"nope\"" },
     { { Scene, "--variant", "nope", "--screenshot", out }, "no variant \"nope\"" },
@@ -385,7 +394,7 @@ TEST_F(ViewerCli, ColormapFilesFromTheCommandLine)
   }
   auto shot = [&](const std::vector<std::string>& extra, const std::string& name)
   {
-    std::vector<std::string> arguments = { Scene, "--variant", "clipped", "--timestep", "-1", "--attribute",
+    std::vector<std::string> arguments = { Scene, "--variant", "clipped", "--step", "-1", "--attribute",
       "wss", "--size", "160x90", "--screenshot", Scratch->Path + "/" + name + ".png" };
     arguments.insert(arguments.end(), extra.begin(), extra.end());
     return Viewer(arguments);

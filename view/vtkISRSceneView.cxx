@@ -484,7 +484,8 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
 {
   if (!options.Variant.empty())
     this->SetVariant(options.Variant);
-  this->SetTimeStep(options.TimeStep);
+  if (const vtkISRScene* scene = this->GetScene())
+    this->SetTimeStep(options.ResolveTimeStep(*scene));
   this->SetColorMap(options.ColorMap);
   this->SetScale(options.Scale);
   this->SetAttribute(options.Attribute);

@@ -1,9 +1,12 @@
 #include "vtkISRViewOptions.h"
 
+#include "vtkISRScene.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 namespace
 {
@@ -130,8 +133,30 @@ Options::Option Flag(const char* name, const char* help, bool setting, bool Opti
 std::vector<Options::Option> MakeTable()
 {
   std::vector<Options::Option> table;
-  table.push_back(Integer("timestep", "time step index to show (negative: from the end)", false,
-    &Options::TimeStep, -1000000, 1000000));
+  table.push_back({ "timestep", "INDEX",
+    "the time step to show, by the scene's own index (as in its file names)", false,
+    [](Options& o, const std::string& v) -> std::string
+    {
+      int parsed = 0;
+      if (!ToInt(v, parsed) || parsed < 0)
+        return Bad("timestep", v, "a time step index (a non-negative integer; --step K counts positions)");
+      o.HasTimeStepIndex = true;
+      o.TimeStepIndex = parsed;
+      return "";
+    },
+    [](const Options& o) { return o.HasTimeStepIndex ? std::to_string(o.TimeStepIndex) : std::string(); } });
+  table.push_back(
+    { "step", "K", "the time step at position K (0: the first; negative from the end, -1: the last)", false,
+      [](Options& o, const std::string& v) -> std::string
+      {
+        int parsed = 0;
+        if (!ToInt(v, parsed))
+          return Bad("step", v, "an integer");
+        o.HasStep = true;
+        o.Step = parsed;
+        return "";
+      },
+      [](const Options& o) { return o.HasStep ? std::to_string(o.Step) : std::string(); } });
   table.push_back(Text("variant", "NAME", "variant to show (default: the scene's first)", &Options::Variant));
   table.push_back(Text("attribute", "NAME", "attribute to colour by", &Options::Attribute));
   table.push_back(Text("colormap", "NAME", "colormap (isr colormaps lists them)", &Options::ColorMap));
@@ -288,7 +313,34 @@ std::string vtkISRViewOptions::Parse(int argc, const char* const* argv)
     if (const std::string error = option->Parse(*this, value); !error.empty())
       return error;
   }
+  if (this->HasTimeStepIndex && this->HasStep)
+    return "--timestep INDEX and --step K both choose the time step: give one";
   return "";
+}
+
+int vtkISRViewOptions::ResolveTimeStep(const vtkISRScene& scene) const
+{
+  const int count = static_cast<int>(scene.TimeSteps.size());
+  if (this->HasStep)
+  {
+    if (this->Step < -count || this->Step >= count)
+      throw std::runtime_error("--step " + std::to_string(this->Step) + ": the scene has " +
+                               std::to_string(count) + " time steps (0 to " + std::to_string(count - 1) +
+                               ", or -" + std::to_string(count) + " to -1 from the end)");
+    return this->Step < 0 ? count + this->Step : this->Step;
+  }
+  if (!this->HasTimeStepIndex)
+    return 0;
+  for (int t = 0; t < count; ++t)
+    if (scene.TimeSteps[t].Index == this->TimeStepIndex)
+      return t;
+  std::string indices = std::to_string(scene.TimeSteps.front().Index);
+  if (count > 1)
+    indices += (count > 2 ? ", " + std::to_string(scene.TimeSteps[1].Index) : std::string()) +
+               (count > 3 ? ", ..., " : ", ") + std::to_string(scene.TimeSteps.back().Index);
+  throw std::runtime_error("--timestep " + std::to_string(this->TimeStepIndex) +
+                           ": the scene has no time step of that index (its indices: " + indices +
+                           "; --step K chooses by position)");
 }
 
 std::string vtkISRViewOptions::Set(const std::string& name, const std::string& value)

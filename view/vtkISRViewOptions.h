@@ -17,11 +17,18 @@
 #include <string>
 #include <vector>
 
+class vtkISRScene;
+
 struct VTKISRVIEW_EXPORT vtkISRViewOptions
 {
   // What is shown (command line only).
-  std::string Scene;     ///< positional; empty: the built-in demo scene
-  int TimeStep = 0;      ///< index; negative counts from the end (-1: last)
+  std::string Scene; ///< positional; empty: the built-in demo scene
+  /// --timestep INDEX: the scene's own time step index (as in its file names).
+  bool HasTimeStepIndex = false;
+  long long TimeStepIndex = 0;
+  /// --step K: the time step at position K (0: the first; negative counts from the end, -1: last).
+  bool HasStep = false;
+  int Step = 0;
   std::string Variant;   ///< empty: the scene's first
   std::string Attribute; ///< empty: no colour mapping
   std::string ColorMap = "cool-to-warm";
@@ -73,6 +80,9 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   /// Sets one option from text (the settings path); "" or an error.
   std::string Set(const std::string& name, const std::string& value);
   std::string Get(const std::string& name) const;
+  /// The position of the time step --timestep or --step chooses in `scene` (0 when neither);
+  /// throws std::runtime_error with the valid indices or range when there is no such step.
+  int ResolveTimeStep(const vtkISRScene& scene) const;
   /// The usage text generated from the table.
   static std::string Usage(const std::string& program);
 };
