@@ -62,6 +62,20 @@ int VersionIn(const vtkISRCache::Pin& pin, int file)
   return values[0] == ValueOf(file, version) && count == Values + 64 * version ? version : -1;
 }
 
+/// Get() of `path` fails with an error that names the file.
+void ExpectErrorNaming(vtkISRCache& cache, const std::string& path, const char* what)
+{
+  try
+  {
+    cache.Get(RequestFor(path, 0));
+    ADD_FAILURE() << what;
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
 /// Changes the file in place (same inode, as `cp` over it does) and makes sure its stamp moved:
 /// file times are coarse (a few milliseconds), and two writes in one tick look the same.
 void RewriteInPlace(const std::string& path, int file, int version)
@@ -124,15 +138,7 @@ TEST(ChangingFiles, ATruncatedFileIsAnErrorNamingItUntilItIsWholeAgain)
   vtkISRCache cache;
   EXPECT_EQ(VersionIn(cache.Get(RequestFor(path, 0)), 1), 0);
   ASSERT_EQ(::truncate(path.c_str(), 4096), 0);
-  try
-  {
-    cache.Get(RequestFor(path, 0));
-    FAIL() << "a truncated file was delivered";
-  }
-  catch (const std::exception& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
+  ExpectErrorNaming(cache, path, "a truncated file was delivered");
   EXPECT_FALSE(cache.IsResident(RequestFor(path, 0).Id)) << "the stale entry is dropped";
   WriteVersion(path, 1, 1);
   EXPECT_EQ(VersionIn(cache.Get(RequestFor(path, 0)), 1), 1);
@@ -147,15 +153,7 @@ TEST(ChangingFiles, ADeletedFileIsAnErrorNamingItAndLoadsOnceItIsBack)
   vtkISRCache::Pin pinned = cache.Get(RequestFor(path, 0));
   std::filesystem::remove(path);
   EXPECT_FALSE(cache.TryGet(RequestFor(path, 0))) << "TryGet does not deliver a deleted file's data";
-  try
-  {
-    cache.Get(RequestFor(path, 0));
-    FAIL() << "a deleted file was delivered";
-  }
-  catch (const std::exception& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
+  ExpectErrorNaming(cache, path, "a deleted file was delivered");
   EXPECT_EQ(VersionIn(pinned, 2), 0);
   WriteVersion(path, 2, 3);
   EXPECT_EQ(VersionIn(cache.Get(RequestFor(path, 0)), 2), 3);

@@ -350,12 +350,10 @@ TEST(Convert, AReaderHoldingTheOldFilesKeepsThemWhileAConversionReplacesThem)
   const std::string mesh = scene.MeshPath(0, 0, 0);
   const auto oldBytes = isrTest::ReadBytes(mesh);
   std::ifstream held(mesh, std::ios::binary);
-  const auto oldScene = std::filesystem::status(dir / "out/scene.isr");
   ASSERT_EQ(RunIsr({ "convert", dir / "b.vtp", "-o", dir / "out", "--element", "lumen" }).ExitCode, 0);
   const std::vector<char> heldBytes((std::istreambuf_iterator<char>(held)), std::istreambuf_iterator<char>());
   EXPECT_EQ(heldBytes, oldBytes) << "the open file changed under its reader";
   EXPECT_NE(isrTest::ReadBytes(mesh), oldBytes) << "the new conversion is not in place";
-  (void)oldScene;
 }
 
 TEST(Convert, RejectsBadInputsByName)

@@ -15,4 +15,4 @@ set(classes
 
 vtk_module_add_module(ISR::View
   CLASSES ${classes}
-  PRIVATE_HEADERS vtkISRSceneViewInternals.h)
+  PRIVATE_HEADERS vtkISRResidencyPoolInternals.h vtkISRSceneViewInternals.h)

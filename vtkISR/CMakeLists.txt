@@ -13,6 +13,7 @@ set(classes
   vtkISRMeshBuffer
   vtkISRPiecePartition
   vtkISRPrefetchPlan
+  vtkISRReplaceFile
   vtkISRScene
   vtkISRSceneRequests
   vtkISRSceneVerify

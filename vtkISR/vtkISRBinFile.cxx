@@ -215,7 +215,7 @@ void RefuseFaulted(const vtkISRBinFile& file)
 {
   if (file.GetMapping()->HasFaulted())
   {
-    Fail(file.GetPath(), "truncated or rewritten while being read");
+    throw vtkISRFileChanged(file.GetPath() + ": truncated or rewritten while being read");
   }
 }
 

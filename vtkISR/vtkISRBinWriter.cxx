@@ -1,8 +1,7 @@
 #include "vtkISRBinWriter.h"
 
 #include "vtkISRChecksum.h"
-#include <atomic>
-#include <unistd.h>
+#include "vtkISRReplaceFile.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -70,46 +69,23 @@ void Finish(Header& header, const Payload& payload)
 
 void WriteFile(const std::string& path, const Header& header, const Payload& payload)
 {
-  // Unique per process and call: concurrent writers of one path never share a temporary.
-  static std::atomic<std::uint64_t> counter{ 0 };
-  const std::string temporary =
-    path + "." + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)) + ".part";
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file)
-  {
-    throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
-  }
-  static const char zeros[ArrayAlignment] = {};
-  bool ok = std::fwrite(&header, sizeof(header), 1, file) == 1;
-  std::uint64_t position = HeaderSize;
-  for (std::uint32_t slot = 0; ok && slot < SlotCount; ++slot)
-  {
-    const ArrayRef& ref = header.Arrays[slot];
-    if (ref.Size == 0)
+  vtkISRReplaceFile::Write(path,
+    [&](std::FILE* file)
     {
-      continue;
-    }
-    ok = std::fwrite(zeros, 1, ref.Offset - position, file) == ref.Offset - position;
-    ok = ok && std::fwrite(payload.Data[slot], 1, ref.Size, file) == ref.Size;
-    position = ref.Offset + ref.Size;
-  }
-  int error = ok ? 0 : errno;
-  if (std::fclose(file) != 0 && ok)
-  {
-    ok = false;
-    error = errno;
-  }
-  if (ok && std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    ok = false;
-    error = errno;
-  }
-  if (!ok)
-  {
-    const std::string reason = std::strerror(error);
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": write failed: " + reason);
-  }
+      static const char zeros[ArrayAlignment] = {};
+      bool ok = std::fwrite(&header, sizeof(header), 1, file) == 1;
+      std::uint64_t position = HeaderSize;
+      for (std::uint32_t slot = 0; ok && slot < SlotCount; ++slot)
+      {
+        const ArrayRef& ref = header.Arrays[slot];
+        if (ref.Size == 0)
+          continue;
+        ok = std::fwrite(zeros, 1, ref.Offset - position, file) == ref.Offset - position;
+        ok = ok && std::fwrite(payload.Data[slot], 1, ref.Size, file) == ref.Size;
+        position = ref.Offset + ref.Size;
+      }
+      return ok;
+    });
 }
 }
 

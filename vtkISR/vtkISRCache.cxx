@@ -24,7 +24,7 @@ using Clock = std::chrono::steady_clock;
 /// The most recently configured cache sets it (one per process in practice).
 void LimitRecycledBuffers(std::uint64_t budget)
 {
-  vtkISRMappedFile::SetBufferPoolCapacity(std::min<std::uint64_t>(256ull << 20, budget / 4));
+  vtkISRMappedFile::SetBufferPoolCapacity(std::min(vtkISRMappedFile::DefaultBufferPoolCapacity, budget / 4));
 }
 }
 
@@ -338,12 +338,15 @@ struct vtkISRCache::Pin::Impl
       {
         return vtkISRBinFile::Open(path, open);
       }
+      catch (const vtkISRFileChanged& e)
+      {
+        error = e.what(); // read again
+      }
       catch (const std::exception& e)
       {
         error = e.what();
-      }
-      if (error.find("while being read") == std::string::npos)
         break;
+      }
     }
     return nullptr;
   }

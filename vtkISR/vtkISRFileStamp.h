@@ -15,6 +15,7 @@
 #include "vtkISRCoreModule.h"
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 struct VTKISRCORE_EXPORT vtkISRFileStamp
@@ -42,6 +43,12 @@ struct VTKISRCORE_EXPORT vtkISRFileStamp
   /// What differs from `before`, for messages: "replaced", "size 4096 instead of 81920",
   /// "modified", or "deleted".
   std::string DescribeChangeFrom(const vtkISRFileStamp& before) const;
+};
+
+/// Thrown when a file changed while it was being read: reading it again may succeed.
+struct VTKISRCORE_EXPORT vtkISRFileChanged : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
 };
 
 #endif

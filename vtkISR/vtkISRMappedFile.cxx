@@ -158,7 +158,7 @@ private:
   std::mutex Mutex;
   std::multimap<std::uint64_t, std::uint8_t*> Free;
   std::uint64_t FreeBytes = 0;
-  std::uint64_t Capacity = 256u << 20;
+  std::uint64_t Capacity = vtkISRMappedFile::DefaultBufferPoolCapacity;
 };
 
 BufferPool& Pool()
@@ -259,7 +259,7 @@ std::shared_ptr<vtkISRMappedFile> vtkISRMappedFile::FromDescriptor(
   {
     const vtkISRFileStamp after = vtkISRFileStamp::OfDescriptor(fd);
     if (after != result->Stamp)
-      throw std::runtime_error(
+      throw vtkISRFileChanged(
         path + ": changed while being read (" + after.DescribeChangeFrom(result->Stamp) + "); read it again");
   };
   try

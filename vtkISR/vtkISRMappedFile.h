@@ -51,7 +51,9 @@ public:
   /// pool when released (see SetBufferPoolCapacity), from 2 MiB on 2 MiB aligned and advised as
   /// huge pages.
   static std::shared_ptr<std::uint8_t> AllocateBuffer(std::uint64_t bytes);
-  /// Bytes of released buffers kept for reuse (default 256 MiB); 0 frees them all.
+  /// Bytes of released buffers kept for reuse at most, unless set otherwise.
+  static constexpr std::uint64_t DefaultBufferPoolCapacity = 256ull << 20;
+  /// Bytes of released buffers kept for reuse (default DefaultBufferPoolCapacity); 0 frees them all.
   static void SetBufferPoolCapacity(std::uint64_t bytes);
   static std::uint64_t GetBufferPoolFreeBytes();
 

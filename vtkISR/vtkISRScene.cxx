@@ -1,6 +1,6 @@
 #include "vtkISRScene.h"
 
-#include <unistd.h>
+#include "vtkISRReplaceFile.h"
 
 #include <cerrno>
 #include <cmath>
@@ -12,8 +12,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <unordered_set>
-
-#include <unistd.h>
 
 namespace
 {
@@ -584,29 +582,9 @@ void vtkISRScene::Save(const std::string& path) const
 {
   this->Validate();
   const std::string text = this->ToJson().Dump();
-  // A temporary of this process renamed over the old file: readers see the old or the new
-  // scene, never a part of one; a failed write (a full disk) leaves the old one.
-  const std::string temporary = path + "." + std::to_string(::getpid()) + ".part";
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file)
-    Fail(path + ": cannot create: " + std::strerror(errno));
-  bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  int error = ok ? 0 : errno;
-  if (std::fclose(file) != 0 && ok)
-  {
-    ok = false;
-    error = errno;
-  }
-  if (ok && std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    ok = false;
-    error = errno;
-  }
-  if (!ok)
-  {
-    std::remove(temporary.c_str());
-    Fail(path + ": write failed: " + std::strerror(error));
-  }
+  // Readers see the old or the new scene, never a part of one; a failed write leaves the old one.
+  vtkISRReplaceFile::Write(
+    path, [&text](std::FILE* file) { return std::fwrite(text.data(), 1, text.size(), file) == text.size(); });
 }
 
 int vtkISRScene::FindVariant(const std::string& name) const
