@@ -8,11 +8,13 @@ add_executable(isrCoreTests
   TestCli.cxx
   TestColorMaps.cxx
   TestConvert.cxx
+  TestConvertOptions.cxx
   TestJson.cxx
   TestPiecePartition.cxx
   TestScene.cxx
   TestSceneReader.cxx
   TestStagingFolder.cxx
+  TestVertexClustering.cxx
   TestDemoScene.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix isrXDisplayRetry

@@ -2,6 +2,8 @@
 #include "isrTestUtilities.h"
 
 #include "vtkISRJson.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneVerify.h"
 
 #include <gtest/gtest.h>
 
@@ -109,4 +111,34 @@ TEST(Cli, ColormapsListAndExportParaViewPresets)
   const auto bad = RunIsr({ "colormaps", "--load", dir / "bad.json" });
   EXPECT_EQ(bad.ExitCode, 1);
   EXPECT_NE(bad.Output.find(dir / "bad.json"), std::string::npos) << bad.Output;
+}
+
+TEST(Cli, DemoRefusesAFolderInUseUnlessForcedAndThenLeavesNoStaleFiles)
+{
+  ScratchDirectory dir;
+  const std::string folder = dir / "scene";
+  ASSERT_EQ(RunIsr({ "demo", folder, "--timesteps", "3" }).ExitCode, 0);
+  const std::string third = folder + "/full/lumen/lumen_0002.bin";
+  ASSERT_TRUE(std::filesystem::exists(third));
+  isrTest::WriteBytes(folder + "/notes.txt", { 'k', 'e', 'e', 'p' });
+
+  const auto refused = RunIsr({ "demo", folder, "--timesteps", "2" });
+  EXPECT_EQ(refused.ExitCode, 1);
+  EXPECT_NE(refused.Output.find(folder + " already holds a scene: --force"), std::string::npos)
+    << refused.Output;
+  EXPECT_EQ(vtkISRScene::Load(folder + "/scene.isr").TimeSteps.size(), 3u)
+    << "a refused demo changed the scene";
+
+  std::filesystem::create_directories(dir / "other");
+  isrTest::WriteBytes(dir / "other/a.txt", { 'a' });
+  const auto notEmpty = RunIsr({ "demo", dir / "other" });
+  EXPECT_EQ(notEmpty.ExitCode, 1);
+  EXPECT_NE(notEmpty.Output.find("is not an empty folder"), std::string::npos) << notEmpty.Output;
+
+  const auto forced = RunIsr({ "demo", folder, "--timesteps", "2", "--force" });
+  ASSERT_EQ(forced.ExitCode, 0) << forced.Output;
+  EXPECT_EQ(vtkISRScene::Load(folder + "/scene.isr").TimeSteps.size(), 2u);
+  EXPECT_FALSE(std::filesystem::exists(third)) << "a file of the old scene stayed";
+  EXPECT_TRUE(std::filesystem::exists(folder + "/notes.txt")) << "a file the demo did not write was removed";
+  EXPECT_TRUE(vtkISRSceneVerify::Verify(vtkISRScene::Load(folder + "/scene.isr")).Problems.empty());
 }

@@ -2,6 +2,7 @@ add_executable(isr
   isr.cxx
   isrBench.cxx
   isrBenchCache.cxx
+  isrBenchConvert.cxx
   isrBenchCutoff.cxx
   isrBenchCutoffView.cxx
   isrColormapsCommand.cxx
@@ -28,6 +29,7 @@ target_link_libraries(isr PRIVATE
   VTK::CommonDataModel
   VTK::FiltersCore
   VTK::FiltersGeometry
+  VTK::FiltersSources
   VTK::IOGeometry
   VTK::IOLegacy
   VTK::IOPLY

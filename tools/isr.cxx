@@ -11,16 +11,17 @@ namespace
 const char* Usage = R"(usage: isr COMMAND [ARGS]
 
 commands:
-  demo OUTDIR [--timesteps N] [--size small|medium|large] [--seed S] [--no-proxies]
+  demo OUTDIR [--timesteps N] [--size small|medium|large] [--seed S] [--no-proxies] [--force]
       write a synthetic stented coronary artery scene (OUTDIR/scene.isr)
-  convert INPUT... -o OUTDIR [--element NAME] [--variant NAME] [--proxy-fraction F]
-      convert .vtp .vtu .vtk .stl .ply .obj meshes and .pvd series into an ISR scene
+  convert INPUT... -o OUTDIR [--element NAME] [--variant NAME] [--unit NAME=UNIT] ...
+      convert .vtp .vtu .vts .vtr .vtk .stl .ply .obj meshes and .pvd series into an ISR
+      scene (isr convert --help lists every option)
   info FILE
       print a BIN header or a scene summary as JSON
   verify SCENE
       check every file of a scene; exit 1 with a list of problems
   bench SUITE [--json] [--size small|medium|large]
-      run a benchmark suite (read, cache, ssao, shadowcube, cutoff)
+      run a benchmark suite (isr bench --help lists the suites)
   colormaps [--load FILE.json]... [--export-paraview PRESETS.json]
       list colormaps and scales; export them as ParaView colour presets
 

@@ -82,12 +82,12 @@ double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step)
 
 int isrBench(int argc, char** argv)
 {
-  const isrArguments args(
-    argc, argv, { "size", "repeats", "workdir", "images", "changes", "view", "pool" }, { "json", "keep", "help" });
+  const isrArguments args(argc, argv, { "size", "repeats", "workdir", "images", "changes", "view", "pool" },
+    { "json", "keep", "help" });
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
     { "cache", &isrBenchCache }, { "ssao", &isrBenchSSAO }, { "shadowcube", &isrBenchShadowCube },
     { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak }, { "paraview", &isrBenchParaView },
-    { "scrub", &isrBenchScrub } };
+    { "scrub", &isrBenchScrub }, { "convert", &isrBenchConvert } };
   if (args.Flag("help") || args.Positional.size() != 1 || !suites.count(args.Positional[0]))
   {
     std::cerr << "usage: isr bench SUITE [--json] [--size small|medium|large] [--repeats N] [--workdir DIR] "

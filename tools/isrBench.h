@@ -65,5 +65,6 @@ void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& 
 int isrBenchSoak(const isrBenchContext& context);
 int isrBenchParaView(const isrBenchContext& context);
 int isrBenchScrub(const isrBenchContext& context);
+int isrBenchConvert(const isrBenchContext& context);
 
 #endif

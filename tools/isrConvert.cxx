@@ -19,6 +19,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -177,6 +178,18 @@ vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh, bo
       scenePath + ": uses other file patterns (or proxies differ) than isr convert writes");
   if (existing.FindVariant(fresh.Variants[0]) < 0)
     existing.Variants.push_back(fresh.Variants[0]);
+  // Units are the scene's: a variant may name them first, never change them.
+  auto mergeUnit = [&](std::string& old, const std::string& given, const std::string& what)
+  {
+    if (!given.empty() && !old.empty() && given != old)
+      throw std::runtime_error(scenePath + ": " + what + " is \"" + old +
+                               "\" there, this conversion says \"" + given +
+                               "\": every variant needs the same units");
+    if (!given.empty())
+      old = given;
+  };
+  mergeUnit(existing.LengthUnit, fresh.LengthUnit, "the length unit");
+  mergeUnit(existing.TimeUnit, fresh.TimeUnit, "the time unit");
   if (!checkAttributes)
     return existing;
   // Attributes belong to elements in every variant: the new variant must carry the same ones.
@@ -202,18 +215,156 @@ vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh, bo
         scenePath + ": attribute \"" + attribute.Name +
         "\" is missing or on other elements there: every variant needs the same attributes");
     auto& old = existing.Attributes[a];
+    mergeUnit(old.Unit, attribute.Unit, "the unit of \"" + attribute.Name + "\"");
     if (old.HasRange)
       old.Range = { { std::min(old.Range[0], attribute.Range[0]),
         std::max(old.Range[1], attribute.Range[1]) } };
   }
   return existing;
 }
+
+/// Notices of every job, printed once per kind and element: a series of a hundred steps with
+/// cell data says so in one line, naming the first file and how many others.
+class NoticeBoard
+{
+public:
+  void Add(const std::string& element, const isrMeshImport::Notices& notices)
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    for (const auto& notice : notices)
+    {
+      auto& entry = this->Entries[{ element, notice.Kind }];
+      if (entry.second++ == 0)
+        entry.first = notice.Text;
+    }
+  }
+  void Print(std::ostream& out) const
+  {
+    for (const auto& [key, entry] : this->Entries)
+    {
+      out << "isr convert: notice: " << entry.first;
+      if (entry.second > 1)
+        out << " (and " << entry.second - 1 << " other files of element \"" << key.first << "\")";
+      out << "\n";
+    }
+  }
+
+private:
+  std::mutex Mutex;
+  std::map<std::pair<std::string, std::string>, std::pair<std::string, int>> Entries;
+};
+
+std::vector<std::string> SplitList(const std::string& list)
+{
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  while (start <= list.size())
+  {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    items.push_back(list.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return items;
+}
+
+double ParseTime(const std::string& text, const char* option)
+{
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  double value = 0;
+  if (!(in >> value) || !in.eof() || !std::isfinite(value))
+    throw std::runtime_error(std::string("option --") + option + ": \"" + text + "\" is not a finite number");
+  return value;
+}
+
+/// Times from --time T0,T1,... or --dt D (step k at k*D), replacing the inputs' own times.
+std::vector<double> TimesFromArguments(const isrArguments& args, std::vector<double> times)
+{
+  if (args.Has("time") && args.Has("dt"))
+    throw std::runtime_error("options --time and --dt: give one of them");
+  if (args.Has("time"))
+  {
+    std::vector<double> given;
+    for (const auto& item : SplitList(args.Get("time")))
+      given.push_back(ParseTime(item, "time"));
+    if (given.size() != times.size())
+      throw std::runtime_error("option --time: " + std::to_string(given.size()) + " times for " +
+                               std::to_string(times.size()) + " time steps in the inputs");
+    for (std::size_t k = 1; k < given.size(); ++k)
+      if (!(given[k] > given[k - 1]))
+        throw std::runtime_error("option --time: times must increase (" + SplitList(args.Get("time"))[k] +
+                                 " follows " + SplitList(args.Get("time"))[k - 1] + ")");
+    return given;
+  }
+  if (args.Has("dt"))
+  {
+    const double dt = ParseTime(args.Get("dt"), "dt");
+    if (!(dt > 0))
+      throw std::runtime_error("option --dt: must be positive");
+    for (std::size_t k = 0; k < times.size(); ++k)
+      times[k] = dt * static_cast<double>(k);
+  }
+  return times;
+}
+
+/// --unit NAME=UNIT (repeatable). NAME is an attribute, or a vector whose components and
+/// magnitude became attributes (Velocity gives Velocity_0, ..., Velocity_magnitude).
+void ApplyUnits(vtkISRScene& scene, const std::vector<std::string>& units)
+{
+  for (const auto& assignment : units)
+  {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0)
+      throw std::runtime_error("option --unit: \"" + assignment + "\" is not NAME=UNIT (e.g. wss=Pa)");
+    const std::string name = assignment.substr(0, equals), unit = assignment.substr(equals + 1);
+    bool found = false;
+    for (auto& attribute : scene.Attributes)
+    {
+      const bool component = attribute.Name.size() > name.size() + 1 &&
+                             attribute.Name.compare(0, name.size() + 1, name + "_") == 0 &&
+                             scene.FindAttribute(name) < 0;
+      if (attribute.Name == name || component)
+      {
+        attribute.Unit = unit;
+        found = true;
+      }
+    }
+    if (!found)
+    {
+      std::string known;
+      for (const auto& attribute : scene.Attributes)
+        known += (known.empty() ? "" : ", ") + attribute.Name;
+      throw std::runtime_error("option --unit: no attribute \"" + name +
+                               "\" (the attributes: " + (known.empty() ? "none" : known) + ")");
+    }
+  }
+}
+
+isrMeshImport::ImportOptions ImportOptionsFromArguments(const isrArguments& args)
+{
+  isrMeshImport::ImportOptions options;
+  const std::string cellData = args.Get("cell-data", "points");
+  if (cellData != "points" && cellData != "skip")
+    throw std::runtime_error("option --cell-data: \"" + cellData + "\" is not points or skip");
+  options.CellDataToPoints = cellData == "points";
+  if (args.Has("nan"))
+  {
+    const double value = ParseTime(args.Get("nan"), "nan");
+    if (std::abs(value) > std::numeric_limits<float>::max())
+      throw std::runtime_error("option --nan: " + args.Get("nan") + " is beyond a float's range");
+    options.ReplaceNonFinite = true;
+    options.NonFiniteReplacement = static_cast<float>(value);
+  }
+  return options;
+}
 }
 
 int isrConvert(int argc, char** argv)
 {
-  const isrArguments args(
-    argc, argv, { "o", "output", "variant", "proxy-fraction", "threads", "name" }, { "help" }, { "element" });
+  const isrArguments args(argc, argv,
+    { "o", "output", "variant", "proxy-fraction", "threads", "name", "cell-data", "nan", "time-unit",
+      "length-unit", "time", "dt" },
+    { "help" }, { "element", "unit" });
   std::vector<std::string> inputs;
   std::string output = args.Get("output", args.Get("o"));
   for (std::size_t i = 0; i < args.Positional.size(); ++i)
@@ -225,30 +376,37 @@ int isrConvert(int argc, char** argv)
   }
   if (args.Flag("help") || inputs.empty() || output.empty())
   {
-    std::cerr << "usage: isr convert INPUT... -o OUTDIR [--element NAME]... [--variant NAME] "
-                 "[--proxy-fraction F] [--name TEXT] [--threads N]\n"
-                 "  INPUT: .vtp .vtu .vts .vtr .vti .vtk .stl .ply .obj, or a .pvd time series\n"
-                 "  Each input (each part of a .pvd) becomes one element; a single-file input is the\n"
-                 "  same at every time step of the series. Converting into a folder that already has\n"
-                 "  a scene.isr adds (or replaces) the variant.\n";
+    std::cerr << "usage: isr convert INPUT... -o OUTDIR [options]\n"
+                 "  INPUT: .vtp .vtu .vts .vtr .vti .vtk .stl .ply .obj (surfaces, the outer surface of a\n"
+                 "  volume mesh, flat images; not 3D images), or a .pvd time series. Each input (each\n"
+                 "  part of a .pvd) becomes one element; a single-file input is the same at every time\n"
+                 "  step of the series.\n"
+                 "  Converting into a folder that already has a scene.isr adds (or replaces) the variant.\n"
+                 "options:\n"
+                 "  --element NAME[,NAME...]  element names, one per input (repeatable)\n"
+                 "  --variant NAME            the variant written (default: default)\n"
+                 "  --name TEXT               the scene's name (default: the folder's name)\n"
+                 "  --unit NAME=UNIT          an attribute's unit, e.g. wss=Pa (repeatable)\n"
+                 "  --length-unit UNIT        the unit of the coordinates, e.g. mm\n"
+                 "  --time-unit UNIT          the unit of the times, e.g. days\n"
+                 "  --time T0,T1,...          the time of each step (instead of the inputs' own)\n"
+                 "  --dt D                    step k at time k*D (instead of the inputs' own)\n"
+                 "  --cell-data points|skip   cell arrays averaged onto the points (default), or left out\n"
+                 "  --nan VALUE               replace NaN and infinite values (default: refuse them)\n"
+                 "  --proxy-fraction F        proxies keep about F of the triangles; 0: no proxies (0.1)\n"
+                 "  --threads N               files converted at once (default 2)\n";
     return args.Flag("help") ? 0 : 2;
   }
   const double fraction = args.GetNumber("proxy-fraction", 0.1, 0.0, 1.0);
   const int threads = static_cast<int>(args.GetInteger("threads", 2, 1, 64));
   std::vector<std::string> names;
   for (const auto& list : args.GetAll("element"))
-  {
-    std::size_t start = 0;
-    while (start <= list.size())
-    {
-      const std::size_t comma = std::min(list.find(',', start), list.size());
-      names.push_back(list.substr(start, comma - start));
-      start = comma + 1;
-    }
-  }
+    for (const auto& name : SplitList(list))
+      names.push_back(name);
+  const isrMeshImport::ImportOptions importOptions = ImportOptionsFromArguments(args);
 
   const std::vector<ElementSource> sources = CollectSources(inputs, names);
-  const std::vector<double> times = CommonTimes(sources);
+  const std::vector<double> times = TimesFromArguments(args, CommonTimes(sources));
 
   vtkISRScene scene;
   const fs::path outputPath = fs::path(output).lexically_normal();
@@ -256,6 +414,8 @@ int isrConvert(int argc, char** argv)
     outputPath.has_filename() ? outputPath.filename().string() : outputPath.parent_path().filename().string();
   scene.Name = args.Get("name", folderName);
   scene.Variants = { args.Get("variant", "default") };
+  scene.LengthUnit = args.Get("length-unit");
+  scene.TimeUnit = args.Get("time-unit");
   for (const auto& source : sources)
     scene.Elements.push_back({ source.Name, { { 0.8, 0.8, 0.8 } }, 0.3, 30.0 });
   for (std::size_t t = 0; t < times.size(); ++t)
@@ -298,6 +458,7 @@ int isrConvert(int argc, char** argv)
       jobs.push_back({ e, t });
   }
   RangeMap ranges;
+  NoticeBoard notices;
   std::atomic<std::size_t> done{ 0 };
   std::mutex errorMutex;
   std::string firstError;
@@ -311,15 +472,18 @@ int isrConvert(int argc, char** argv)
       const std::string& input = source.Files[job.TimeStep];
       try
       {
-        vtkSmartPointer<vtkPolyData> surface = isrMeshImport::ReadSurface(input);
-        const isrMeshImport::ImportedMesh mesh = isrMeshImport::ToBuffers(surface, input);
+        isrMeshImport::Notices notes;
+        vtkSmartPointer<vtkPolyData> surface = isrMeshImport::ReadSurface(input, importOptions, &notes);
+        const isrMeshImport::ImportedMesh mesh =
+          isrMeshImport::ToBuffers(surface, input, importOptions, &notes);
+        notices.Add(source.Name, notes);
         const std::string meshPath = scene.MeshPath(0, job.Element, job.TimeStep);
         WriteImported(mesh, meshPath);
         for (const auto& attribute : mesh.Attributes)
           ranges.Add(source.Name, attribute);
         if (scene.HasProxies())
-          WriteImported(isrMeshImport::MakeProxy(surface, mesh, fraction, input),
-            scene.ProxyPath(0, job.Element, job.TimeStep));
+          WriteImported(
+            isrMeshImport::MakeProxy(mesh, fraction), scene.ProxyPath(0, job.Element, job.TimeStep));
         if (source.Files.size() == 1)
         {
           for (int t = 1; t < static_cast<int>(times.size()); ++t)
@@ -345,12 +509,14 @@ int isrConvert(int argc, char** argv)
         if (firstError.empty())
           firstError = e.what();
       }
-      const double fractionDone = static_cast<double>(++done) / jobs.size();
+      const std::size_t finished = ++done;
       std::lock_guard<std::mutex> lock(progressMutex);
-      progress(fractionDone);
+      progress(static_cast<double>(finished) / jobs.size(),
+        std::to_string(finished) + "/" + std::to_string(jobs.size()) + " files");
     });
   if (!firstError.empty())
     throw std::runtime_error(staging.Translate(firstError));
+  notices.Print(std::cerr);
 
   // An element carries an attribute only if every one of its time steps has it.
   for (const auto& [name, range] : ranges.Ranges)
@@ -374,6 +540,7 @@ int isrConvert(int argc, char** argv)
                                      "\" that other time steps of element \"" + scene.Elements[e].Name +
                                      "\" have");
 
+  ApplyUnits(scene, args.GetAll("unit"));
   if (fs::exists(scenePath))
   {
     scene = MergeInto(scenePath, scene, /*checkAttributes=*/true);

@@ -3,18 +3,95 @@
 #include "isrProgress.h"
 
 #include "vtkISRDemoScene.h"
+#include "vtkISRScene.h"
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
+#include <set>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+/// Every file a scene names (meshes, proxies, attributes) and the scene file itself.
+std::set<fs::path> FilesOf(const vtkISRScene& scene, const fs::path& sceneFile)
+{
+  std::set<fs::path> files{ sceneFile.lexically_normal() };
+  for (int v = 0; v < static_cast<int>(scene.Variants.size()); ++v)
+    for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+      for (int t = 0; t < static_cast<int>(scene.TimeSteps.size()); ++t)
+        for (const bool proxy : { false, true })
+        {
+          if (proxy && !scene.HasProxies())
+            continue;
+          const std::string mesh = proxy ? scene.ProxyPath(v, e, t) : scene.MeshPath(v, e, t);
+          files.insert(fs::path(mesh).lexically_normal());
+          for (int a = 0; a < static_cast<int>(scene.Attributes.size()); ++a)
+            if (scene.ElementHasAttribute(e, a))
+              files.insert(
+                fs::path(vtkISRScene::AttributePath(mesh, scene.Attributes[a].Name)).lexically_normal());
+        }
+  return files;
+}
+
+/// Removes the files of the scene that was in the folder and the new one did not rewrite (a
+/// longer series before, other sizes), and the folders that leaves empty; nothing else.
+void RemoveStaleFiles(const std::set<fs::path>& before, const std::set<fs::path>& now, const fs::path& folder)
+{
+  std::set<fs::path> parents;
+  for (const auto& file : before)
+  {
+    if (now.count(file))
+      continue;
+    std::error_code ignored;
+    fs::remove(file, ignored);
+    for (fs::path p = file.parent_path(); p != folder && p.has_relative_path(); p = p.parent_path())
+      parents.insert(p);
+  }
+  for (auto it = parents.rbegin(); it != parents.rend(); ++it) // deepest first
+  {
+    std::error_code ignored;
+    if (fs::is_directory(*it) && fs::is_empty(*it, ignored))
+      fs::remove(*it, ignored);
+  }
+}
+}
 
 int isrDemo(int argc, char** argv)
 {
-  const isrArguments args(argc, argv, { "timesteps", "size", "seed", "threads" }, { "no-proxies", "help" });
+  const isrArguments args(
+    argc, argv, { "timesteps", "size", "seed", "threads" }, { "no-proxies", "force", "help" });
   if (args.Flag("help") || args.Positional.size() != 1)
   {
     std::cerr << "usage: isr demo OUTDIR [--timesteps N] [--size small|medium|large] [--seed S] "
-                 "[--threads T] [--no-proxies]\n";
+                 "[--threads T] [--no-proxies] [--force]\n"
+                 "  OUTDIR must be new or empty; --force replaces the scene in it, removing the files\n"
+                 "  of the old scene that the new one does not have (other files stay).\n";
     return args.Flag("help") ? 0 : 2;
+  }
+  const fs::path folder = fs::path(args.Positional[0]).lexically_normal();
+  const fs::path sceneFile = folder / vtkISRDemoScene::SceneFileName();
+  std::error_code error;
+  if (fs::exists(folder) && !(fs::is_directory(folder) && fs::is_empty(folder, error)) && !args.Flag("force"))
+  {
+    std::cerr << "isr demo: " << folder.string()
+              << (fs::exists(sceneFile) ? " already holds a scene" : " is not an empty folder")
+              << ": --force writes the demo there (replacing " << vtkISRDemoScene::SceneFileName()
+              << " and the files it names), or choose a new folder\n";
+    return 1;
+  }
+  std::set<fs::path> before;
+  if (fs::is_regular_file(sceneFile))
+  {
+    try
+    {
+      before = FilesOf(vtkISRScene::Load(sceneFile.string()), sceneFile);
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "isr demo: notice: the old scene cannot be read, its files stay: " << e.what() << "\n";
+    }
   }
   vtkISRDemoScene::Options options;
   options.TimeSteps = static_cast<int>(args.GetInteger("timesteps", 20, 1, 100000));
@@ -31,6 +108,7 @@ int isrDemo(int argc, char** argv)
   options.Progress = [&](double f) { progress(f); };
   const auto start = std::chrono::steady_clock::now();
   const std::string scene = vtkISRDemoScene::Generate(args.Positional[0], options);
+  RemoveStaleFiles(before, FilesOf(vtkISRScene::Load(scene), sceneFile), folder);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << scene << "\n";
   std::cerr << "isr demo: " << options.TimeSteps << " time steps (" << size << ") in " << seconds << " s\n";

@@ -1,28 +1,36 @@
 #include "isrMeshImport.h"
 
+#include "vtkISRVertexClustering.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCellDataToPointData.h"
+#include "vtkCellTypes.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkGenericDataObjectReader.h"
+#include "vtkImageData.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
-#include "vtkQuadricDecimation.h"
+#include "vtkRectilinearGrid.h"
 #include "vtkSTLReader.h"
-#include "vtkStaticPointLocator.h"
+#include "vtkStructuredGrid.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 #include "vtkXMLGenericDataObjectReader.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -112,8 +120,122 @@ bool IsInternalArray(const char* name)
   if (!name)
     return false;
   const std::string n = name;
-  return n == "vtkGhostType" || n == "vtkValidPointMask" || n == "vtkOriginalPointIds" || n == "Normals";
+  return n == "vtkGhostType" || n == "vtkValidPointMask" || n == "vtkOriginalPointIds" ||
+         n == "vtkOriginalCellIds" || n == "Normals";
 }
+
+std::string Dimensions(const int dims[3])
+{
+  return std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]);
+}
+
+/// Image data and rectilinear grids spanning three dimensions: their surface is a box.
+void RefuseBoxVolumes(vtkDataSet* data, const std::string& path)
+{
+  int dims[3] = { 1, 1, 1 };
+  const char* kind = nullptr;
+  if (auto* image = vtkImageData::SafeDownCast(data))
+  {
+    image->GetDimensions(dims);
+    kind = "image data";
+  }
+  else if (auto* grid = vtkRectilinearGrid::SafeDownCast(data))
+  {
+    grid->GetDimensions(dims);
+    kind = "a rectilinear grid";
+  }
+  if (kind && dims[0] > 1 && dims[1] > 1 && dims[2] > 1)
+    throw std::runtime_error(path + ": a volume (" + kind + ", " + Dimensions(dims) +
+                             " points): its surface would be its bounding box. Extract a surface "
+                             "first (ParaView: Contour or Extract Surface of a threshold; VTK: "
+                             "vtkFlyingEdges3D) and convert that");
+}
+
+/// Curvilinear and unstructured volume meshes: the outer surface is the shape (a vessel wall
+/// meshed for CFD), so it is taken, and said.
+void NoteVolumeMeshes(vtkDataSet* data, const std::string& path, isrMeshImport::Notices* notices)
+{
+  vtkIdType solidCells = 0;
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(data))
+  {
+    int dims[3];
+    grid->GetDimensions(dims);
+    if (dims[0] > 1 && dims[1] > 1 && dims[2] > 1)
+      solidCells = grid->GetNumberOfCells();
+  }
+  else if (auto* mesh = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+      solidCells += vtkCellTypes::GetDimension(static_cast<unsigned char>(mesh->GetCellType(c))) == 3;
+  }
+  if (solidCells > 0 && notices)
+    notices->push_back({ "volume", path + ": a volume mesh (" + std::to_string(solidCells) +
+                                     " solid cells): its outer surface is converted" });
+}
+
+/// Replaces the cell arrays of `data` by point arrays holding, at each point, the mean over the
+/// cells that use it (vtkCellDataToPointData). A name a point array already has gets "_cells".
+void CellDataToPointData(vtkDataSet* data, const std::string& path, isrMeshImport::Notices* notices)
+{
+  vtkCellData* cells = data->GetCellData();
+  vtkSmartPointer<vtkDataSet> carrier = vtk::TakeSmartPointer(data->NewInstance());
+  carrier->CopyStructure(data);
+  std::string names;
+  for (int a = 0; a < cells->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = cells->GetArray(a);
+    if (!array || array == cells->GetNormals() || !array->GetName() || IsInternalArray(array->GetName()))
+      continue;
+    vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(array->NewInstance());
+    copy->ShallowCopy(array);
+    std::string name = array->GetName();
+    if (data->GetPointData()->GetAbstractArray(name.c_str()))
+      name += "_cells";
+    copy->SetName(name.c_str());
+    carrier->GetCellData()->AddArray(copy);
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  if (names.empty())
+    return;
+  vtkNew<vtkCellDataToPointData> convert;
+  convert->SetInputData(carrier);
+  convert->PassCellDataOff();
+  Run(convert.Get(), path, "cell data to point data");
+  vtkPointData* converted = convert->GetOutput()->GetPointData();
+  for (int a = 0; a < converted->GetNumberOfArrays(); ++a)
+    data->GetPointData()->AddArray(converted->GetArray(a));
+  cells->Initialize();
+  if (notices)
+    notices->push_back({ "cell-data", path +
+                                        ": cell data converted to point data (each point takes the mean "
+                                        "of its cells): " +
+                                        names + ". --cell-data skip leaves them out" });
+}
+
+/// NaN or infinite values in an attribute: an error saying how many and where the first is,
+/// or (with a replacement) a notice saying the same.
+void HandleNonFinite(vtkPolyData* surface, const std::string& source, const std::string& attribute,
+  vtkIdType count, vtkIdType first, const isrMeshImport::ImportOptions& options,
+  isrMeshImport::Notices* notices)
+{
+  double p[3];
+  surface->GetPoint(first, p);
+  char where[160];
+  std::snprintf(where, sizeof(where), "the first at point %lld (%.6g, %.6g, %.6g)",
+    static_cast<long long>(first), p[0], p[1], p[2]);
+  const std::string what = source + ": attribute \"" + attribute + "\" has " + std::to_string(count) +
+                           " of " + std::to_string(surface->GetNumberOfPoints()) +
+                           " values NaN or infinite, " + where;
+  if (!options.ReplaceNonFinite)
+    throw std::runtime_error(what + " (--nan VALUE replaces them)");
+  if (notices)
+  {
+    char replacement[64];
+    std::snprintf(replacement, sizeof(replacement), "%g", options.NonFiniteReplacement);
+    notices->push_back({ "nan:" + attribute, what + ": replaced by " + replacement });
+  }
+}
+
 }
 
 std::string isrMeshImport::SanitizeName(const std::string& name)
@@ -134,7 +256,8 @@ std::string isrMeshImport::SanitizeName(const std::string& name)
   return out;
 }
 
-vtkSmartPointer<vtkPolyData> isrMeshImport::ReadSurface(const std::string& path)
+vtkSmartPointer<vtkPolyData> isrMeshImport::ReadSurface(
+  const std::string& path, const ImportOptions& options, Notices* notices)
 {
   if (!std::filesystem::is_regular_file(path))
     throw std::runtime_error(path + ": no such file");
@@ -151,6 +274,12 @@ vtkSmartPointer<vtkPolyData> isrMeshImport::ReadSurface(const std::string& path)
     throw std::runtime_error(path + ": not a single data set (multiblock data: convert each block)");
   if (dataSet->GetNumberOfPoints() == 0)
     throw std::runtime_error(path + ": the file holds no points");
+  RefuseBoxVolumes(dataSet, path);
+  NoteVolumeMeshes(dataSet, path, notices);
+  if (options.CellDataToPoints)
+    CellDataToPointData(dataSet, path, notices);
+  else
+    dataSet->GetCellData()->Initialize();
 
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(dataSet);
   if (!surface)
@@ -184,7 +313,8 @@ vtkSmartPointer<vtkPolyData> isrMeshImport::ReadSurface(const std::string& path)
   return computeNormals->GetOutput();
 }
 
-isrMeshImport::ImportedMesh isrMeshImport::ToBuffers(vtkPolyData* surface, const std::string& source)
+isrMeshImport::ImportedMesh isrMeshImport::ToBuffers(
+  vtkPolyData* surface, const std::string& source, const ImportOptions& options, Notices* notices)
 {
   ImportedMesh out;
   const vtkIdType n = surface->GetNumberOfPoints();
@@ -236,14 +366,20 @@ isrMeshImport::ImportedMesh isrMeshImport::ToBuffers(vtkPolyData* surface, const
       Attribute attribute;
       attribute.Name = SanitizeName(name);
       attribute.Values.resize(static_cast<std::size_t>(n));
+      vtkIdType nonFinite = 0, first = -1;
       for (vtkIdType i = 0; i < n; ++i)
       {
-        const double v = value(i);
+        // Checked after the conversion to float: a double beyond float's range is infinite.
+        float v = static_cast<float>(value(i));
         if (!std::isfinite(v))
-          throw std::runtime_error(
-            source + ": point array \"" + base + "\" has a non-finite value at point " + std::to_string(i));
-        attribute.Values[static_cast<std::size_t>(i)] = static_cast<float>(v);
+        {
+          first = nonFinite++ == 0 ? i : first;
+          v = options.NonFiniteReplacement;
+        }
+        attribute.Values[static_cast<std::size_t>(i)] = v;
       }
+      if (nonFinite > 0)
+        HandleNonFinite(surface, source, attribute.Name, nonFinite, first, options, notices);
       out.Attributes.push_back(std::move(attribute));
     };
     if (components == 1)
@@ -270,43 +406,22 @@ isrMeshImport::ImportedMesh isrMeshImport::ToBuffers(vtkPolyData* surface, const
   return out;
 }
 
-isrMeshImport::ImportedMesh isrMeshImport::MakeProxy(
-  vtkPolyData* surface, const ImportedMesh& full, double fraction, const std::string& source)
+isrMeshImport::ImportedMesh isrMeshImport::MakeProxy(const ImportedMesh& full, double fraction)
 {
-  // Tiny meshes are their own proxies: decimating them gains nothing and can collapse them.
-  if (surface->GetNumberOfPolys() < 200 || fraction >= 1.0)
+  // Tiny meshes are their own proxies: reducing them gains nothing and can collapse them.
+  if (full.Mesh.GetTriangleCount() < 200 || fraction >= 1.0)
     return full;
-  vtkNew<vtkPolyData> geometry;
-  geometry->SetPoints(surface->GetPoints());
-  geometry->SetPolys(surface->GetPolys());
-  vtkNew<vtkQuadricDecimation> decimate;
-  decimate->SetInputData(geometry);
-  decimate->SetTargetReduction(1.0 - fraction);
-  decimate->VolumePreservationOn();
-  Run(decimate.Get(), source, "decimation");
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputConnection(decimate->GetOutputPort());
-  normals->SplittingOff();
-  normals->ConsistencyOn();
-  Run(normals.Get(), source, "proxy normals");
-  vtkPolyData* reduced = normals->GetOutput();
-
-  vtkNew<vtkPolyData> noArrays;
-  noArrays->ShallowCopy(reduced);
-  ImportedMesh proxy = ToBuffers(noArrays, source + " (proxy)");
-  proxy.Attributes.clear();
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(surface);
-  locator->BuildLocator();
-  std::vector<vtkIdType> nearest(static_cast<std::size_t>(reduced->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < reduced->GetNumberOfPoints(); ++i)
-    nearest[static_cast<std::size_t>(i)] = locator->FindClosestPoint(reduced->GetPoint(i));
+  vtkISRVertexClustering::Result reduced = vtkISRVertexClustering::Reduce(full.Mesh, fraction);
+  if (reduced.Mesh.GetTriangleCount() == 0)
+    return full; // everything fell into one cube: the mesh is its own proxy
+  ImportedMesh proxy;
+  proxy.Mesh = std::move(reduced.Mesh);
   for (const Attribute& attribute : full.Attributes)
   {
     Attribute mapped{ attribute.Name, {} };
-    mapped.Values.reserve(nearest.size());
-    for (const vtkIdType id : nearest)
-      mapped.Values.push_back(attribute.Values[static_cast<std::size_t>(id)]);
+    mapped.Values.reserve(reduced.Sources.size());
+    for (const std::uint32_t v : reduced.Sources)
+      mapped.Values.push_back(attribute.Values[v]);
     proxy.Attributes.push_back(std::move(mapped));
   }
   return proxy;

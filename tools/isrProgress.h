@@ -22,14 +22,16 @@ public:
       std::fputc('\n', stderr);
   }
 
-  void operator()(double fraction)
+  /// `detail` follows the bar (e.g. "3/10 files").
+  void operator()(double fraction, const std::string& detail = std::string())
   {
     if (!this->Enabled)
       return;
     const int width = 40;
     const int filled = static_cast<int>(fraction * width + 0.5);
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", this->Label.c_str(), filled,
-      "########################################", width - filled, "", static_cast<int>(fraction * 100 + 0.5));
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%% %s", this->Label.c_str(), filled,
+      "########################################", width - filled, "", static_cast<int>(fraction * 100 + 0.5),
+      detail.c_str());
     std::fflush(stderr);
     this->Shown = true;
   }

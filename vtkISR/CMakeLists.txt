@@ -18,6 +18,7 @@ set(classes
   vtkISRSceneRequests
   vtkISRSceneVerify
   vtkISRStagingFolder
+  vtkISRVertexClustering
   vtkISRZeroCopy)
 
 vtk_module_add_module(ISR::Core
