@@ -64,6 +64,8 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
         text += (text.empty() ? "" : "\n") + error;
       throw std::runtime_error(text);
     }
+    if (!view->GetColorRangeNote().empty())
+      std::cerr << "isr-viewer: notice: " << view->GetColorRangeNote() << "\n";
     if (!vtkISRScreenshot::WritePNG(window, options.Screenshot))
       throw std::runtime_error(options.Screenshot + ": cannot write the PNG");
     return 0;

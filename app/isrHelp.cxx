@@ -31,6 +31,13 @@ QString isrHelp::ControlsText()
     "<tr><td>R</td><td>reset the view</td></tr>"
     "<tr><td>X, Y, Z (Shift: the other way)</td><td>look along an axis</td></tr>"
     "<tr><td>Ctrl+O, Ctrl+P, Ctrl+Q</td><td>open, save a screenshot, quit</td></tr>"
+    "</table>"
+    "<h3>Cutoff slider (click it first)</h3>"
+    "<table>"
+    "<tr><td>Left, Right (Shift: faster)</td><td>move the selected handle</td></tr>"
+    "<tr><td>Home, End</td><td>move it to an end</td></tr>"
+    "<tr><td>Down, Up</td><td>select the low or the high handle</td></tr>"
+    "<tr><td>Shown fields</td><td>type the lowest and highest value shown, then Enter</td></tr>"
     "</table>");
 }
 

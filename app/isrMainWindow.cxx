@@ -1,4 +1,5 @@
 #include "isrMainWindow.h"
+#include "isrRangeSlider.h"
 
 #include "vtkISRHeapPolicy.h"
 
@@ -150,11 +151,13 @@ isrMainWindow::isrMainWindow(const vtkISRViewOptions& options, QWidget* parent)
 bool isrMainWindow::eventFilter(QObject* watched, QEvent* event)
 {
   // The timeline's keys work wherever the focus is in this window, except in fields that edit
-  // text or numbers. An application-wide filter rather than QAction shortcuts: those need an
-  // active window, which a window manager grants and a test under Xvfb cannot get.
+  // text or numbers and the cutoff slider (its arrows and Home/End move its handles). An application-wide
+  // filter rather than QAction shortcuts: those need an active window, which a window manager grants and a
+  // test under Xvfb cannot get.
   auto* widget = qobject_cast<QWidget*>(watched);
   if (event->type() != QEvent::KeyPress || !widget || widget->window() != this ||
-      qobject_cast<QLineEdit*>(widget) || qobject_cast<QAbstractSpinBox*>(widget))
+      qobject_cast<QLineEdit*>(widget) || qobject_cast<QAbstractSpinBox*>(widget) ||
+      qobject_cast<isrRangeSlider*>(widget))
     return QMainWindow::eventFilter(watched, event);
   auto* key = static_cast<QKeyEvent*>(event);
   if (key->modifiers() & ~Qt::KeypadModifier)
@@ -336,6 +339,7 @@ bool isrMainWindow::OpenScene(const QString& path, bool showErrors)
     this->setWindowTitle(QString("ISR Viewer - %1").arg(QString::fromStdString(file)));
     this->Error.clear();
     this->statusBar()->showMessage(tr("Opened %1").arg(QString::fromStdString(file)), 5000);
+    this->RangeNote.clear(); // a note on the new scene's colours replaces "Opened"
     this->Render();
     return true;
   }
@@ -474,6 +478,15 @@ void isrMainWindow::Render()
   {
     this->statusBar()->showMessage(QString::fromStdString(this->SceneView->GetErrors().back()));
     this->SceneView->ClearErrors();
+  }
+  const QString note = QString::fromStdString(this->SceneView->GetColorRangeNote());
+  if (note != this->RangeNote)
+  {
+    this->RangeNote = note;
+    if (note.isEmpty())
+      this->statusBar()->clearMessage();
+    else
+      this->statusBar()->showMessage(note);
   }
   std::string summary = this->FrameTimes.Summary();
   if (this->GPUTimes.IsSupported() && this->GPUTimes.GetTimes().GetCount() > 0)

@@ -25,6 +25,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
 class QMenu;
 class QPushButton;
 class QSlider;
@@ -70,6 +71,8 @@ public:
   QCheckBox* GetSSAOBox() const { return this->SSAOBox; }
   QCheckBox* GetShadowCubeBox() const { return this->ShadowCubeBox; }
   isrRangeSlider* GetCutoffSlider() const { return this->CutoffSlider; }
+  QLineEdit* GetCutoffLowEdit() const { return this->CutoffLowEdit; }
+  QLineEdit* GetCutoffHighEdit() const { return this->CutoffHighEdit; }
   const vtkISRFrameTimes& GetFrameTimes() const { return this->FrameTimes; }
   const vtkISRGPUFrameTimes& GetGPUFrameTimes() const { return this->GPUTimes; }
   ///@}
@@ -105,10 +108,16 @@ private:
   void PopulateScenePanel();
   void ApplyColoring();
   void UpdateCutoffSlider();
+  /// The slider's cutoff to the view (none when it spans the range), the fields and a frame.
+  void ApplySliderCutoff();
+  /// The two cutoff fields (C-locale numbers, any magnitude) to the slider and the view.
+  void ApplyCutoffFields();
+  void ShowCutoffInFields();
   void OnElementChanged(QTreeWidgetItem* item, int column);
 
   vtkISRViewOptions Options;
   QString Error;
+  QString RangeNote; ///< the colour range's note last shown in the status bar
   bool Populating = false;
 
   QVTKOpenGLNativeWidget* RenderWidget = nullptr;
@@ -144,7 +153,9 @@ private:
   QDoubleSpinBox* ManualLow = nullptr;
   QDoubleSpinBox* ManualHigh = nullptr;
   isrRangeSlider* CutoffSlider = nullptr;
-  QLabel* CutoffLabel = nullptr;
+  QLineEdit* CutoffLowEdit = nullptr;
+  QLineEdit* CutoffHighEdit = nullptr;
+  QLabel* CutoffUnit = nullptr;
   QCheckBox* SSAOBox = nullptr;
   QDoubleSpinBox* SSAOIntensity = nullptr;
   QSpinBox* SSAOKernel = nullptr;

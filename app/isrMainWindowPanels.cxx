@@ -13,11 +13,15 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -95,8 +99,22 @@ QWidget* isrMainWindow::BuildScenePanel()
   colourForm->addRow(tr("Manual"), manual);
   this->CutoffSlider = new isrRangeSlider(colour);
   colourForm->addRow(this->CutoffSlider);
-  this->CutoffLabel = new QLabel(colour);
-  colourForm->addRow(tr("Shown"), this->CutoffLabel);
+  auto* shown = new QWidget(colour);
+  auto* shownRow = new QHBoxLayout(shown);
+  shownRow->setContentsMargins(0, 0, 0, 0);
+  this->CutoffLowEdit = new QLineEdit(shown);
+  this->CutoffHighEdit = new QLineEdit(shown);
+  this->CutoffUnit = new QLabel(shown);
+  for (QLineEdit* edit : { this->CutoffLowEdit, this->CutoffHighEdit })
+  {
+    edit->setToolTip(tr("The lowest and highest value shown, in the attribute's unit (Enter applies)"));
+    connect(edit, &QLineEdit::editingFinished, this, &isrMainWindow::ApplyCutoffFields);
+  }
+  shownRow->addWidget(this->CutoffLowEdit, 1);
+  shownRow->addWidget(new QLabel(tr("to"), shown));
+  shownRow->addWidget(this->CutoffHighEdit, 1);
+  shownRow->addWidget(this->CutoffUnit);
+  colourForm->addRow(tr("Shown"), shown);
   layout->addWidget(colour);
 
   auto coloring = [this](auto&&...)
@@ -110,16 +128,7 @@ QWidget* isrMainWindow::BuildScenePanel()
   connect(this->RangeModeBox, &QComboBox::currentTextChanged, this, coloring);
   connect(this->ManualLow, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, coloring);
   connect(this->ManualHigh, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, coloring);
-  connect(this->CutoffSlider, &isrRangeSlider::CutoffChanged, this,
-    [this](double low, double high)
-    {
-      if (this->CutoffSlider->IsFullRange())
-        this->SceneView->ClearCutoff();
-      else
-        this->SceneView->SetCutoff(low, high);
-      this->CutoffLabel->setText(QString("%1 .. %2").arg(low, 0, 'g', 4).arg(high, 0, 'g', 4));
-      this->Render();
-    });
+  connect(this->CutoffSlider, &isrRangeSlider::CutoffChanged, this, &isrMainWindow::ApplySliderCutoff);
 
   auto* passes = new QGroupBox(tr("Depth cues"), panel);
   auto* passForm = new QFormLayout(passes);
@@ -220,7 +229,12 @@ void isrMainWindow::PopulateScenePanel()
   this->AttributeBox->clear();
   this->AttributeBox->addItem(tr("(none)"), QString());
   for (const auto& attribute : this->SceneView->GetAttributes())
-    this->AttributeBox->addItem(QString::fromStdString(attribute), QString::fromStdString(attribute));
+  {
+    const int a = scene->FindAttribute(attribute);
+    const std::string unit = a >= 0 ? scene->Attributes[a].Unit : std::string();
+    const QString name = QString::fromStdString(attribute);
+    this->AttributeBox->addItem(unit.empty() ? name : name + " (" + QString::fromStdString(unit) + ")", name);
+  }
   const int attribute = this->AttributeBox->findData(QString::fromStdString(this->SceneView->GetAttribute()));
   this->AttributeBox->setCurrentIndex(std::max(attribute, 0));
   this->ColorMapBox->setCurrentText(QString::fromStdString(this->SceneView->GetColorMap()));
@@ -295,9 +309,50 @@ void isrMainWindow::UpdateCutoffSlider()
     this->ManualLow->setValue(range[0]);
     this->ManualHigh->setValue(range[1]);
   }
+  const vtkISRScene* scene = this->SceneView->GetScene();
+  const int a = scene && mapped ? scene->FindAttribute(this->SceneView->GetAttribute()) : -1;
+  this->CutoffUnit->setText(a >= 0 ? QString::fromStdString(scene->Attributes[a].Unit) : QString());
+  this->CutoffLowEdit->setEnabled(mapped);
+  this->CutoffHighEdit->setEnabled(mapped);
+  this->ShowCutoffInFields();
+}
+
+void isrMainWindow::ShowCutoffInFields()
+{
+  const bool mapped = !this->SceneView->GetAttribute().empty();
   const auto shown = this->CutoffSlider->GetCutoff();
-  this->CutoffLabel->setText(
-    mapped ? QString("%1 .. %2").arg(shown[0], 0, 'g', 4).arg(shown[1], 0, 'g', 4) : tr("everything"));
+  // QString::number is locale-independent, as the parsing in ApplyCutoffFields.
+  this->CutoffLowEdit->setText(mapped ? QString::number(shown[0], 'g', 6) : QString());
+  this->CutoffHighEdit->setText(mapped ? QString::number(shown[1], 'g', 6) : QString());
+}
+
+void isrMainWindow::ApplySliderCutoff()
+{
+  const auto cutoff = this->CutoffSlider->GetCutoff();
+  if (this->CutoffSlider->IsFullRange())
+    this->SceneView->ClearCutoff();
+  else
+    this->SceneView->SetCutoff(cutoff[0], cutoff[1]);
+  this->ShowCutoffInFields();
+  this->Render();
+}
+
+void isrMainWindow::ApplyCutoffFields()
+{
+  bool lowOk = false, highOk = false;
+  const double low = QLocale::c().toDouble(this->CutoffLowEdit->text().trimmed(), &lowOk);
+  const double high = QLocale::c().toDouble(this->CutoffHighEdit->text().trimmed(), &highOk);
+  if (!lowOk || !highOk || !std::isfinite(low) || !std::isfinite(high))
+  {
+    this->statusBar()->showMessage(
+      tr("Shown: \"%1\" is not a number (write it as 0.25 or 2.5e-3)")
+        .arg(!lowOk || !std::isfinite(low) ? this->CutoffLowEdit->text() : this->CutoffHighEdit->text()),
+      8000);
+    this->ShowCutoffInFields();
+    return;
+  }
+  this->CutoffSlider->SetCutoff(low, high); // clamped into the colour range, ordered
+  this->ApplySliderCutoff();
 }
 
 void isrMainWindow::OnElementChanged(QTreeWidgetItem* item, int column)

@@ -1,5 +1,6 @@
 #include "isrRangeSlider.h"
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 
@@ -24,7 +25,10 @@ isrRangeSlider::isrRangeSlider(QWidget* parent)
   this->Map = registry.GetColorMaps().front();
   this->Scale = registry.GetScales().front();
   this->setMouseTracking(false);
-  this->setToolTip(tr("Drag the handles to hide values outside them"));
+  this->setFocusPolicy(Qt::StrongFocus);
+  this->setToolTip(
+    tr("Drag the handles to hide values outside them. Keys: Left/Right move the "
+       "selected handle (Shift: faster), Home/End to the ends, Down/Up select the low/high handle"));
 }
 
 QSize isrRangeSlider::sizeHint() const
@@ -153,12 +157,13 @@ void isrRangeSlider::paintEvent(QPaintEvent*)
     }
   }
 
-  // The handles.
-  for (const double position : { low, high })
+  // The handles; the selected one outlined in the highlight colour when keys reach it.
+  for (int which = 0; which < 2; ++which)
   {
-    const int x = this->PixelAt(position);
+    const int x = this->PixelAt(which == 0 ? low : high);
     const QRect handle(x - HandleWidth / 2, bar.top() - 3, HandleWidth, bar.height() + 6);
-    painter.setPen(QColor(40, 40, 40));
+    const bool keyed = this->hasFocus() && which == this->Selected;
+    painter.setPen(keyed ? QPen(palette().color(QPalette::Highlight), 2) : QPen(QColor(40, 40, 40)));
     painter.setBrush(QColor(250, 250, 250));
     painter.drawRoundedRect(handle, 2, 2);
   }
@@ -173,24 +178,60 @@ void isrRangeSlider::mousePressEvent(QMouseEvent* event)
   this->Dragging = std::abs(x - lowX) < std::abs(x - highX)   ? 0
                    : std::abs(x - lowX) > std::abs(x - highX) ? 1
                                                               : (x < lowX ? 0 : 1);
+  this->Selected = this->Dragging;
   this->mouseMoveEvent(event);
 }
 
-void isrRangeSlider::mouseMoveEvent(QMouseEvent* event)
+void isrRangeSlider::MoveHandle(int which, double position)
 {
-  if (this->Dragging < 0)
-    return;
-  const double value = this->ValueAt(this->PositionAtPixel(event->pos().x()));
   auto cutoff = this->Cutoff;
-  cutoff[this->Dragging] = value;
+  cutoff[which] = this->ValueAt(std::clamp(position, 0.0, 1.0));
   if (cutoff[0] > cutoff[1])
-    cutoff[this->Dragging] = cutoff[1 - this->Dragging];
+    cutoff[which] = cutoff[1 - which];
   if (cutoff != this->Cutoff)
   {
     this->Cutoff = cutoff;
     this->update();
     emit this->CutoffChanged(cutoff[0], cutoff[1]);
   }
+}
+
+void isrRangeSlider::keyPressEvent(QKeyEvent* event)
+{
+  const double step = event->modifiers() & Qt::ShiftModifier ? 0.1 : 0.01;
+  const double at = this->PositionOf(this->Cutoff[this->Selected]);
+  switch (event->key())
+  {
+    case Qt::Key_Left:
+      this->MoveHandle(this->Selected, at - step);
+      break;
+    case Qt::Key_Right:
+      this->MoveHandle(this->Selected, at + step);
+      break;
+    case Qt::Key_Home:
+      this->MoveHandle(this->Selected, 0.0);
+      break;
+    case Qt::Key_End:
+      this->MoveHandle(this->Selected, 1.0);
+      break;
+    case Qt::Key_Down:
+      this->Selected = 0;
+      this->update();
+      break;
+    case Qt::Key_Up:
+      this->Selected = 1;
+      this->update();
+      break;
+    default:
+      QWidget::keyPressEvent(event);
+  }
+}
+
+void isrRangeSlider::mouseMoveEvent(QMouseEvent* event)
+{
+  if (this->Dragging < 0)
+    return;
+  this->MoveHandle(this->Dragging, this->PositionAtPixel(event->pos().x()));
 }
 
 void isrRangeSlider::mouseReleaseEvent(QMouseEvent*)

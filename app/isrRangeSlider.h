@@ -7,6 +7,10 @@
  * gradient), values are data values: dragging inverts the scale by bisection, which needs only
  * that vtkISRColorMaps::ToPosition is monotonic. Outside the cutoffs the gradient is greyed, so
  * the widget shows what the surface shows.
+ *
+ * Keyboard: one handle is selected (the last one pressed; outlined when the slider has focus).
+ * Left/Right move it by 1 % of the bar (with Shift 10 %), Home/End to the ends; Down selects the
+ * low handle, Up the high one.
  */
 #ifndef isrRangeSlider_h
 #define isrRangeSlider_h
@@ -48,6 +52,7 @@ protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
 private:
   QRect Bar() const;
@@ -58,7 +63,11 @@ private:
   vtkISRColorMaps::Scale Scale;
   std::array<double, 2> Range{ { 0.0, 1.0 } };
   std::array<double, 2> Cutoff{ { 0.0, 1.0 } };
+  /// Moves handle `which` to `position` in [0, 1] (not past the other one); emits on a change.
+  void MoveHandle(int which, double position);
+
   int Dragging = -1; ///< 0: low handle, 1: high handle
+  int Selected = 1;  ///< the handle the keys move
 };
 
 #endif

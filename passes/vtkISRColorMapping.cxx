@@ -2,6 +2,7 @@
 
 #include "vtkActor.h"
 #include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
@@ -159,12 +160,60 @@ vtkSmartPointer<vtkLookupTable> vtkISRColorMapping::MakeLookupTable(const Settin
   return table;
 }
 
+namespace
+{
+/// The colours of values the cutoff hides, faded towards white: the bar shows what is drawn.
+void FadeOutsideCutoff(vtkLookupTable* table, const vtkISRColorMapping::Settings& settings)
+{
+  const double* range = table->GetRange();
+  const bool log = table->GetScale() == VTK_SCALE_LOG10;
+  const vtkIdType n = table->GetNumberOfTableValues();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double f = (i + 0.5) / n; // the middle of the entry
+    const double value =
+      log ? range[0] * std::pow(range[1] / range[0], f) : range[0] + f * (range[1] - range[0]);
+    if (value >= settings.Cutoff[0] && value <= settings.Cutoff[1])
+      continue;
+    double rgba[4];
+    table->GetTableValue(i, rgba);
+    table->SetTableValue(i, 0.25 * rgba[0] + 0.75, 0.25 * rgba[1] + 0.75, 0.25 * rgba[2] + 0.75, 1.0);
+  }
+}
+}
+
+void vtkISRColorMapping::ConfigureScalarBar(
+  vtkScalarBarActor* bar, const Settings& settings, const std::string& title, bool constant)
+{
+  vtkSmartPointer<vtkLookupTable> table = MakeLookupTable(settings);
+  std::vector<double> ticks =
+    constant ? std::vector<double>{ settings.Range[0] }
+             : vtkISRColorMaps::Ticks(settings.Scale, settings.Range[0], settings.Range[1], 5);
+  if (constant)
+  {
+    // One colour, the one the value is drawn with, and the value in the middle of the bar.
+    const auto c = vtkISRColorMaps::Evaluate(settings.ColorMap, 0.0);
+    for (vtkIdType i = 0; i < table->GetNumberOfTableValues(); ++i)
+      table->SetTableValue(i, c[0], c[1], c[2], 1.0);
+    table->SetScaleToLinear();
+    table->SetRange(settings.Range[0] - 0.5, settings.Range[0] + 0.5);
+  }
+  else
+    FadeOutsideCutoff(table, settings);
+  vtkNew<vtkDoubleArray> labels;
+  for (const double tick : ticks)
+    labels->InsertNextValue(tick);
+  bar->SetLookupTable(table);
+  bar->SetCustomLabels(labels);
+  bar->SetUseCustomLabels(true);
+  bar->SetLabelFormat(vtkISRColorMaps::TickFormat(ticks).c_str());
+  bar->SetTitle(title.c_str());
+}
+
 vtkSmartPointer<vtkScalarBarActor> vtkISRColorMapping::MakeScalarBar(const Settings& settings)
 {
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-  bar->SetLookupTable(MakeLookupTable(settings));
-  bar->SetTitle(settings.Attribute.c_str());
-  bar->SetNumberOfLabels(5);
+  ConfigureScalarBar(bar, settings, settings.Attribute);
   bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
   bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
   return bar;

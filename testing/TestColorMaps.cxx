@@ -61,8 +61,10 @@ TEST(ColorMaps, Scales)
   EXPECT_GT(ToPosition(symlog, 0.5, -10, 10), 0.5 + 0.5 * 0.05); // expanded near zero
   EXPECT_NEAR(ToPosition(symlog, -3, -10, 10), 1.0 - ToPosition(symlog, 3, -10, 10), 1e-12);
   EXPECT_DOUBLE_EQ(ToPosition(linear, std::nan(""), 0, 1), 0.0);
-  const auto ticks = Ticks(log, 0.02, 300);
-  EXPECT_EQ(ticks, (std::vector<double>{ 0.1, 1, 10, 100 }));
+  // Decades, and where the range starts when that is well below the first.
+  EXPECT_EQ(Ticks(log, 0.02, 300), (std::vector<double>{ 0.02, 0.1, 1, 10, 100 }));
+  EXPECT_EQ(Ticks(log, 0.1, 300), (std::vector<double>{ 0.1, 1, 10, 100 }));
+  EXPECT_EQ(Ticks(log, 0.475, 6.08), (std::vector<double>{ 0.5, 1, 2, 5 })); // one decade: 1-2-5
   EXPECT_NE(GLSLPosition(symlog).find("isrScalePosition"), std::string::npos);
 }
 
@@ -143,4 +145,29 @@ TEST(ColorMaps, ParaViewPresetsMatchTheMaps)
   vtkISRJson back;
   std::string error;
   ASSERT_TRUE(vtkISRJson::Parse(presets.Dump(), back, error)) << error;
+}
+
+TEST(ColorMaps, TicksAreRoundNumbersPrintedWithTheDigitsThatTellThemApart)
+{
+  const Registry registry;
+  const Scale& linear = *registry.FindScale("linear");
+  // A diverging range a little off centre: the middle tick is exactly 0, not -0.000254.
+  const auto diverging = Ticks(linear, -0.5003, 0.4998);
+  EXPECT_EQ(diverging, (std::vector<double>{ -0.4, -0.2, 0.0, 0.2, 0.4 }));
+  EXPECT_EQ(TickFormat(diverging), "%.1g");
+  EXPECT_EQ(Ticks(linear, 0.4753, 6.075), (std::vector<double>{ 1, 2, 3, 4, 5, 6 }));
+  EXPECT_EQ(TickFormat({ 1000, 2000, 5000 }), "%.4g"); // 5000, not 5e+03
+  EXPECT_EQ(TickFormat({ 1.23, 1.24, 1.25 }), "%.3g");
+  EXPECT_EQ(TickFormat({ 0.0001793, 0.001, 0.01, 0.1 }), "%.4g");
+  for (const double scale : { 1e-4, 1.0, 1e4 }) // the same ticks at any unit
+  {
+    const auto scaled = Ticks(linear, -0.5003 * scale, 0.4998 * scale);
+    ASSERT_EQ(scaled.size(), diverging.size()) << scale;
+    for (std::size_t i = 0; i < scaled.size(); ++i)
+      EXPECT_NEAR(scaled[i], diverging[i] * scale, 1e-9 * scale) << scale;
+  }
+  // One value: that value alone; nothing for nonsense.
+  EXPECT_EQ(Ticks(linear, 0.0, 0.0), (std::vector<double>{ 0.0 }));
+  EXPECT_TRUE(Ticks(linear, 1.0, 0.0).empty());
+  EXPECT_TRUE(Ticks(linear, std::nan(""), 1.0).empty());
 }

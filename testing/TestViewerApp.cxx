@@ -38,6 +38,8 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QImage>
+#include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -46,6 +48,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -161,8 +164,11 @@ private slots:
     QCOMPARE(this->Window->GetTimeSlider()->maximum(), 19);
     QCOMPARE(this->Window->GetElementList()->topLevelItemCount(), 3);
     QCOMPARE(this->Window->GetVariantBox()->count(), 2);
-    QVERIFY(this->Window->GetAttributeBox()->findText("wss") >= 0);
-    QVERIFY(this->Window->GetAttributeBox()->findText("thickness") >= 0);
+    // Listed with their units, selected by name.
+    QVERIFY(this->Window->GetAttributeBox()->findText("wss (Pa)") >= 0);
+    QVERIFY(this->Window->GetAttributeBox()->findText("thickness (mm)") >= 0);
+    QCOMPARE(this->Window->GetAttributeBox()->findData("wss"),
+      this->Window->GetAttributeBox()->findText("wss (Pa)"));
     const int wall = ElementIndex(view, "wall");
     QVERIFY(wall >= 0);
     auto* data = vtkPolyData::SafeDownCast(view->GetElementActor(wall)->GetMapper()->GetInput());
@@ -252,7 +258,7 @@ private slots:
 
     // The attribute colours the elements that have it, and only those with the box checked.
     const int lumen = ElementIndex(view, "lumen"), stent = ElementIndex(view, "stent");
-    this->Window->GetAttributeBox()->setCurrentText("wss");
+    this->Window->GetAttributeBox()->setCurrentIndex(this->Window->GetAttributeBox()->findData("wss"));
     this->RenderNow();
     QVERIFY(view->GetElementActor(lumen)->GetProperty()->GetTexture("isrColormap") != nullptr);
     QVERIFY(view->GetElementActor(stent)->GetProperty()->GetTexture("isrColormap") == nullptr);
@@ -678,6 +684,76 @@ private slots:
     QVERIFY(isrHelp::AboutText().contains(QStringLiteral("ISR Viewer ") + ISR_TEST_VERSION));
     QVERIFY(isrHelp::AboutText().contains(vtkVersion::GetVTKVersion()));
     QVERIFY2(!isrHelp::DocumentationPath().isEmpty(), "the README of this build is not found");
+  }
+
+  void cutoffsTakeTypedValuesAndKeys()
+  {
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    QComboBox* attributes = this->Window->GetAttributeBox();
+    attributes->setCurrentIndex(attributes->findData("wss"));
+    this->RenderNow();
+    isrRangeSlider* slider = this->Window->GetCutoffSlider();
+    const auto range = slider->GetRange();
+    QLineEdit* low = this->Window->GetCutoffLowEdit();
+    QLineEdit* high = this->Window->GetCutoffHighEdit();
+    bool unitShown = false; // the fields are in the attribute's unit
+    for (const QLabel* label : this->Window->findChildren<QLabel*>())
+      unitShown = unitShown || label->text() == "Pa";
+    QVERIFY(unitShown);
+
+    // Typed values, C-locale numbers of any magnitude, clamped into the colour range.
+    low->setText("2");
+    high->setText("4.5e0");
+    emit high->editingFinished();
+    QVERIFY(view->HasCutoff());
+    QCOMPARE(view->GetCutoff()[0], 2.0);
+    QCOMPARE(view->GetCutoff()[1], 4.5);
+    QCOMPARE(slider->GetCutoff()[1], 4.5);
+    high->setText("1e9");
+    emit high->editingFinished();
+    QCOMPARE(view->GetCutoff()[1], range[1]);
+    QCOMPARE(high->text(), QString::number(range[1], 'g', 6));
+    // Not a number: nothing changes, the field shows the cutoff again.
+    low->setText("2,5");
+    emit low->editingFinished();
+    QCOMPARE(view->GetCutoff()[0], 2.0);
+    QCOMPARE(low->text(), QString("2"));
+
+    // Keys move the selected handle (the high one at first), not the time step.
+    QApplication::setActiveWindow(this->Window.get());
+    slider->setFocus();
+    QTRY_VERIFY(slider->hasFocus());
+    const int step = view->GetTimeStep();
+    const double before = slider->GetCutoff()[1];
+    QTest::keyClick(slider, Qt::Key_Left);
+    QVERIFY(slider->GetCutoff()[1] < before);
+    QCOMPARE(view->GetCutoff()[1], slider->GetCutoff()[1]);
+    QTest::keyClick(slider, Qt::Key_Down); // the low handle
+    QTest::keyClick(slider, Qt::Key_Home);
+    QCOMPARE(slider->GetCutoff()[0], range[0]);
+    QTest::keyClick(slider, Qt::Key_Up);
+    QTest::keyClick(slider, Qt::Key_End);
+    QCOMPARE(view->GetTimeStep(), step);
+    QVERIFY(!view->HasCutoff()); // both handles at the ends: nothing is cut off
+    QCOMPARE(low->text(), QString::number(range[0], 'g', 6));
+  }
+
+  void aLogScaleOverZeroSaysWhereItsColoursStart()
+  {
+    QComboBox* attributes = this->Window->GetAttributeBox();
+    attributes->setCurrentIndex(attributes->findData("thickness"));
+    for (QComboBox* box : this->Window->findChildren<QComboBox*>())
+      if (box->findText("log") >= 0)
+        box->setCurrentText("log");
+    this->RenderNow();
+    const QString message = this->Window->statusBar()->currentMessage();
+    QVERIFY2(message.contains("smallest positive value"), qPrintable(message));
+    for (QComboBox* box : this->Window->findChildren<QComboBox*>())
+      if (box->findText("linear") >= 0)
+        box->setCurrentText("linear");
+    this->RenderNow();
+    QVERIFY2(this->Window->statusBar()->currentMessage().isEmpty(),
+      qPrintable(this->Window->statusBar()->currentMessage()));
   }
 
   void cleanupTestCase() { this->Window.reset(); }

@@ -110,19 +110,23 @@ struct RangeMap
 {
   std::mutex Mutex;
   std::map<std::string, std::pair<double, double>> Ranges;
+  std::map<std::string, double> SmallestPositive; ///< +inf: none seen
   std::map<std::string, std::vector<std::string>> Elements;
 
   void Add(const std::string& element, const isrMeshImport::Attribute& attribute)
   {
     if (attribute.Values.empty())
       return; // an empty mesh has no range to contribute
-    float low = std::numeric_limits<float>::infinity(), high = -low;
+    float low = std::numeric_limits<float>::infinity(), high = -low, positive = low;
     for (const float v : attribute.Values)
     {
       low = std::min(low, v);
       high = std::max(high, v);
+      positive = v > 0 ? std::min(positive, v) : positive;
     }
     std::lock_guard<std::mutex> lock(this->Mutex);
+    auto smallest = this->SmallestPositive.emplace(attribute.Name, positive).first;
+    smallest->second = std::min<double>(smallest->second, positive);
     auto it = this->Ranges.find(attribute.Name);
     if (it == this->Ranges.end())
       this->Ranges[attribute.Name] = { low, high };
@@ -216,6 +220,10 @@ vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh, bo
         "\" is missing or on other elements there: every variant needs the same attributes");
     auto& old = existing.Attributes[a];
     mergeUnit(old.Unit, attribute.Unit, "the unit of \"" + attribute.Name + "\"");
+    if (attribute.SmallestPositive > 0)
+      old.SmallestPositive = old.SmallestPositive > 0
+                               ? std::min(old.SmallestPositive, attribute.SmallestPositive)
+                               : attribute.SmallestPositive;
     if (old.HasRange)
       old.Range = { { std::min(old.Range[0], attribute.Range[0]),
         std::max(old.Range[1], attribute.Range[1]) } };
@@ -525,6 +533,8 @@ int isrConvert(int argc, char** argv)
     attribute.Name = name;
     attribute.HasRange = true;
     attribute.Range = { { range.first, range.second } };
+    const double positive = ranges.SmallestPositive[name];
+    attribute.SmallestPositive = std::isfinite(positive) ? positive : 0.0;
     attribute.Elements = ranges.Elements[name];
     if (attribute.Elements.size() == scene.Elements.size())
       attribute.Elements.clear();

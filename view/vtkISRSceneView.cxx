@@ -390,6 +390,11 @@ const std::vector<std::string>& vtkISRSceneView::GetColorMapWarnings() const
   return this->Internal->ColorMapWarnings;
 }
 
+const std::string& vtkISRSceneView::GetColorRangeNote() const
+{
+  return this->Internal->RangeNote;
+}
+
 void vtkISRSceneView::SetScalarBarVisible(bool visible)
 {
   this->Internal->ScalarBarWanted = visible;

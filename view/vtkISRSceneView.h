@@ -136,6 +136,9 @@ public:
   /// The user's colormap folder (vtkISRColorMaps::Registry::UserDirectory) is read on
   /// construction; its bad files are reported here (one message each) and skipped.
   const std::vector<std::string>& GetColorMapWarnings() const;
+  /// What the legend's range does not say by itself (a log scale starting above the data's
+  /// minimum, vtkISRColorRange); empty otherwise. Set by Update().
+  const std::string& GetColorRangeNote() const;
   /// A scalar bar for the mapped attribute (default on).
   void SetScalarBarVisible(bool visible);
   ///@}

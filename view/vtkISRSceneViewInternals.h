@@ -24,8 +24,10 @@
 #include "vtkBoundingBox.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
 #include "vtkDataArraySelection.h"
 #include "vtkExecutive.h"
+#include "vtkISRColorRange.h"
 #include "vtkLookupTable.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSet.h"
@@ -75,6 +77,10 @@ struct vtkISRSceneView::Internals
   vtkNew<vtkScalarBarActor> ScalarBar;
   bool ScalarBarWanted = true;
   std::string ScalarBarKey;
+  std::string RangeNote; ///< vtkISRColorRange's note for the range shown
+  mutable vtkMTimeType PositiveScanTime = 0;
+  mutable std::string PositiveScanAttribute;
+  mutable double PositiveScan = 0.0;
 
   vtkNew<vtkISRResidencyPool> Pool;
   bool UsePool = false;
@@ -131,20 +137,66 @@ struct vtkISRSceneView::Internals
     }
   }
 
-  std::array<double, 2> ColorRange() const
+  /// The colour range (series, step or manual) through vtkISRColorRange's rule.
+  vtkISRColorRange::Result ResolvedRange() const
   {
-    std::array<double, 2> range{ { 0.0, 1.0 } };
+    vtkISRColorRange::Input input;
+    input.Attribute = this->Attribute;
     if (this->Attribute.empty() || !this->Reader)
-      return range;
+      return vtkISRColorRange::Resolve(input);
+    const vtkISRColorMaps::Scale* scale = this->Registry.FindScale(this->Scale);
+    input.LogScale = scale && scale->Type == vtkISRColorMaps::ScaleType::Log;
     if (this->Mode == RangeMode::Manual)
-      return this->ManualRange;
-    bool known = this->Mode == RangeMode::Current &&
-                 this->Reader->GetTimeStepRange(this->Attribute.c_str(), range.data());
-    if (!known)
-      known = this->Reader->GetSeriesRange(this->Attribute.c_str(), range.data());
-    if (!known || !(range[0] < range[1]))
-      range = { { range[0], range[0] + 1.0 } };
-    return range;
+    {
+      input.Known = true;
+      input.Data = this->ManualRange;
+    }
+    else
+    {
+      input.Known = this->Mode == RangeMode::Current &&
+                    this->Reader->GetTimeStepRange(this->Attribute.c_str(), input.Data.data());
+      if (!input.Known)
+        input.Known = this->Reader->GetSeriesRange(this->Attribute.c_str(), input.Data.data());
+    }
+    if (input.LogScale && input.Known && input.Data[0] <= 0)
+      input.SmallestPositive = this->SmallestPositive();
+    return vtkISRColorRange::Resolve(input);
+  }
+
+  std::array<double, 2> ColorRange() const { return this->ResolvedRange().Range; }
+
+  /// Where a log scale can start: the series' smallest positive value when the scene has it and
+  /// the range is the series', else the smallest over the data shown now.
+  double SmallestPositive() const
+  {
+    const vtkISRScene* scene = this->Scene();
+    const int a = scene ? scene->FindAttribute(this->Attribute) : -1;
+    if (a >= 0 && this->Mode != RangeMode::Current && scene->Attributes[a].SmallestPositive > 0)
+      return scene->Attributes[a].SmallestPositive;
+    vtkPartitionedDataSetCollection* output = this->Reader->GetOutput();
+    const vtkMTimeType time = output ? output->GetMTime() : 0;
+    if (time == this->PositiveScanTime && this->Attribute == this->PositiveScanAttribute)
+      return this->PositiveScan;
+    double smallest = 0;
+    for (unsigned int b = 0; output && b < output->GetNumberOfPartitionedDataSets(); ++b)
+    {
+      vtkPartitionedDataSet* partitions = output->GetPartitionedDataSet(b);
+      for (unsigned int p = 0; partitions && p < partitions->GetNumberOfPartitions(); ++p)
+      {
+        auto* data = vtkPolyData::SafeDownCast(partitions->GetPartition(p));
+        vtkDataArray* values = data ? data->GetPointData()->GetArray(this->Attribute.c_str()) : nullptr;
+        for (vtkIdType i = 0; values && i < values->GetNumberOfTuples(); ++i)
+        {
+          const double v = values->GetComponent(i, 0);
+          if (v > 0 && (smallest == 0 || v < smallest))
+            smallest = v;
+        }
+      }
+    }
+    this->PositiveScanTime = time;
+    this->PositiveScanAttribute = this->Attribute;
+    this->PositiveScan = smallest;
+    return smallest;
   }
 
   vtkISRColorMapping::Settings ColorSettings() const
@@ -223,13 +275,17 @@ struct vtkISRSceneView::Internals
 
     const bool bar = anyMapped && this->ScalarBarWanted;
     this->ScalarBar->SetVisibility(bar);
-    const std::string barKey =
-      coloring + "|" + std::to_string(settings.Range[0]) + "|" + std::to_string(settings.Range[1]);
+    const vtkISRColorRange::Result range = this->ResolvedRange();
+    this->RangeNote = anyMapped ? range.Note : std::string();
+    const std::string barKey = coloring + "|" + std::to_string(settings.Range[0]) + "|" +
+                               std::to_string(settings.Range[1]) + "|" + std::to_string(settings.Cutoff[0]) +
+                               "|" + std::to_string(settings.Cutoff[1]) + (range.Constant ? "|constant" : "");
     if (bar && barKey != this->ScalarBarKey)
     {
-      this->ScalarBar->SetLookupTable(vtkISRColorMapping::MakeLookupTable(settings));
       const auto& unit = scene->Attributes[attribute].Unit;
-      this->ScalarBar->SetTitle((this->Attribute + (unit.empty() ? "" : " (" + unit + ")")).c_str());
+      const std::string title =
+        this->Attribute + (unit.empty() ? "" : " (" + unit + ")") + (range.Constant ? ", constant" : "");
+      vtkISRColorMapping::ConfigureScalarBar(this->ScalarBar, settings, title, range.Constant);
       this->ScalarBarKey = barKey;
     }
   }

@@ -273,21 +273,68 @@ std::string GLSLPosition(const Scale& scale)
 std::vector<double> Ticks(const Scale& scale, double low, double high, int count)
 {
   std::vector<double> ticks;
-  if (!(high > low) || count < 2)
+  if (!std::isfinite(low) || !std::isfinite(high) || low > high)
     return ticks;
+  if (low == high)
+    return { low };
   if (scale.Type == ScaleType::Log && high > 0)
   {
+    // Decades; over less than two of them, 1, 2 and 5 times each decade.
     const double lo = LogFloor(low, high);
-    for (double decade = std::pow(10.0, std::ceil(std::log10(lo) - 1e-9)); decade <= high * (1 + 1e-9);
-         decade *= 10)
-      ticks.push_back(decade);
-    if (ticks.size() >= 2)
-      return ticks;
-    ticks.clear();
+    for (const std::vector<double>& multiples : { std::vector<double>{ 1 }, std::vector<double>{ 1, 2, 5 } })
+    {
+      for (double decade = std::pow(10.0, std::floor(std::log10(lo) + 1e-9)); decade <= high * (1 + 1e-9);
+           decade *= 10)
+        for (const double m : multiples)
+          if (m * decade >= lo * (1 - 1e-9) && m * decade <= high * (1 + 1e-9))
+            ticks.push_back(m * decade);
+      if (ticks.size() >= 3)
+      {
+        if (ticks.front() > 2.0 * lo)
+          ticks.insert(ticks.begin(), lo);
+        return ticks;
+      }
+      ticks.clear();
+    }
   }
-  for (int i = 0; i < count; ++i)
-    ticks.push_back(low + (high - low) * i / (count - 1));
+  const double rough = (high - low) / std::max(1, count - 1);
+  const double power = std::pow(10.0, std::floor(std::log10(rough)));
+  // The largest round step not above the rough one: at least `count` - 1 intervals fit.
+  double step = power;
+  for (const double multiple : { 2.0, 5.0 })
+    if (multiple * power <= rough * (1 + 1e-9))
+      step = multiple * power;
+  const double first = std::ceil(low / step - 1e-9), last = std::floor(high / step + 1e-9);
+  for (double k = first; k <= last; ++k)
+    ticks.push_back(k == 0 ? 0.0 : k * step);
   return ticks;
+}
+
+std::string TickFormat(const std::vector<double>& ticks)
+{
+  double largest = 0, gap = 0;
+  for (std::size_t i = 0; i < ticks.size(); ++i)
+  {
+    largest = std::max(largest, std::abs(ticks[i]));
+    if (i > 0)
+    {
+      const double d = std::abs(ticks[i] - ticks[i - 1]);
+      gap = gap > 0 ? std::min(gap, d) : d;
+    }
+  }
+  if (!(largest > 0))
+    return "%g";
+  // Significant digits: those of the largest tick down to the decade of the smallest gap (or of
+  // the smallest non-zero tick, for decades), at least the integer digits.
+  double finest = gap > 0 ? gap : largest;
+  for (const double t : ticks)
+    if (t != 0)
+      finest = std::min(finest, std::abs(t));
+  // (a decade's exponent, tolerant of steps like 0.01 that are a hair below it in binary)
+  auto exponent = [](double x) { return static_cast<int>(std::floor(std::log10(x) + 1e-6)); };
+  const int digits = exponent(largest) - exponent(finest) + 1;
+  const int integerDigits = largest >= 1 ? exponent(largest) + 1 : 1;
+  return "%." + std::to_string(std::clamp(std::max(digits, integerDigits), 1, 7)) + "g";
 }
 
 Registry::Registry()

@@ -65,8 +65,16 @@ VTKISRCORE_EXPORT double ToPosition(const Scale& scale, double value, double low
 /// GLSL: `float isrScalePosition(float value, float low, float high)` for `scale`.
 VTKISRCORE_EXPORT std::string GLSLPosition(const Scale& scale);
 
-/// Tick values for a scale bar: decades for log, evenly spaced otherwise.
+/// Tick values for a scale bar, each a round number within [low, high]: for log, the decades, or
+/// over less than two decades 1, 2 and 5 times each (and `low` itself when it lies well below
+/// the first tick, so the bar shows where it starts); else
+/// multiples of the largest step of 1, 2 or 5 times a power of ten that gives at least `count`
+/// - 1 intervals (zero is exactly zero). A range of one value (low == high) has that value as its only tick.
 VTKISRCORE_EXPORT std::vector<double> Ticks(const Scale& scale, double low, double high, int count = 5);
+
+/// A printf format that prints every one of `ticks` with the digits that tell them apart and no
+/// more (0.2 not 0.200000, 5000 not 5e+03).
+VTKISRCORE_EXPORT std::string TickFormat(const std::vector<double>& ticks);
 
 /// The registry: built-ins first, then user definitions (which may not replace a built-in).
 class VTKISRCORE_EXPORT Registry

@@ -505,18 +505,26 @@ struct RangeAccumulator
 {
   double Low = std::numeric_limits<double>::infinity();
   double High = -std::numeric_limits<double>::infinity();
+  double SmallestPositive = std::numeric_limits<double>::infinity();
   void Add(const std::vector<float>& values)
   {
     for (const float v : values)
     {
       this->Low = std::min(this->Low, static_cast<double>(v));
       this->High = std::max(this->High, static_cast<double>(v));
+      if (v > 0)
+        this->SmallestPositive = std::min(this->SmallestPositive, static_cast<double>(v));
     }
   }
   void Merge(const RangeAccumulator& other)
   {
     this->Low = std::min(this->Low, other.Low);
     this->High = std::max(this->High, other.High);
+    this->SmallestPositive = std::min(this->SmallestPositive, other.SmallestPositive);
+  }
+  double SmallestPositiveOrZero() const
+  {
+    return std::isfinite(this->SmallestPositive) ? this->SmallestPositive : 0.0;
   }
 };
 }
@@ -668,8 +676,10 @@ std::string vtkISRDemoScene::Generate(const std::string& directory, const Option
 
   scene.Attributes[0].HasRange = true;
   scene.Attributes[0].Range = { { wssRange.Low, wssRange.High } };
+  scene.Attributes[0].SmallestPositive = wssRange.SmallestPositiveOrZero();
   scene.Attributes[1].HasRange = true;
   scene.Attributes[1].Range = { { thicknessRange.Low, thicknessRange.High } };
+  scene.Attributes[1].SmallestPositive = thicknessRange.SmallestPositiveOrZero();
   scene.Save(scene.Directory + "/" + SceneFileName());
   staging.Commit(SceneFileName());
   return directory + "/" + SceneFileName();

@@ -349,6 +349,8 @@ vtkISRScene vtkISRScene::FromJson(const vtkISRJson& document, const std::string&
           GetNumber((*range)[1], actx + ".range") };
         attribute.HasRange = true;
       }
+      if (const vtkISRJson* positive = a.Find("smallest_positive"))
+        attribute.SmallestPositive = GetNumber(*positive, actx + ".smallest_positive");
       if (const vtkISRJson* on = a.Find("elements"))
       {
         GetArray(*on, actx + ".elements");
@@ -467,6 +469,10 @@ void vtkISRScene::Validate() const
       Fail("attributes: \"" + a.Name + "\" appears twice");
     if (a.HasRange && (!std::isfinite(a.Range[0]) || !std::isfinite(a.Range[1]) || a.Range[0] > a.Range[1]))
       Fail(actx + ".range: must be finite with min <= max");
+    if (!(a.SmallestPositive >= 0) || !std::isfinite(a.SmallestPositive) ||
+        (a.HasRange && a.SmallestPositive > 0 &&
+          (a.SmallestPositive < a.Range[0] || a.SmallestPositive > a.Range[1])))
+      Fail(actx + ".smallest_positive: must be above 0 and within the range");
     for (const std::string& element : a.Elements)
     {
       if (this->FindElement(element) < 0)
@@ -533,6 +539,8 @@ vtkISRJson vtkISRScene::ToJson() const
       range.Append(a.Range[1]);
       attribute.Set("range", range);
     }
+    if (a.SmallestPositive > 0)
+      attribute.Set("smallest_positive", a.SmallestPositive);
     if (!a.Elements.empty())
     {
       vtkISRJson on = vtkISRJson::MakeArray();

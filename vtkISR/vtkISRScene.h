@@ -51,7 +51,10 @@ public:
     std::string Unit;
     bool HasRange = false;
     std::array<double, 2> Range{ { 0.0, 0.0 } }; ///< over the whole series
-    std::vector<std::string> Elements;           ///< empty: every element has it
+    /// The smallest value above 0 over the series (where a log scale can start); 0: not known
+    /// or none. Optional in the file ("smallest_positive").
+    double SmallestPositive = 0.0;
+    std::vector<std::string> Elements; ///< empty: every element has it
   };
 
   struct Limits
