@@ -25,6 +25,7 @@
 #include "vtkTextProperty.h"
 #include "vtkTimerLog.h"
 
+#include <QAbstractSlider>
 #include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
@@ -157,7 +158,8 @@ bool isrMainWindow::eventFilter(QObject* watched, QEvent* event)
   auto* widget = qobject_cast<QWidget*>(watched);
   if (event->type() != QEvent::KeyPress || !widget || widget->window() != this ||
       qobject_cast<QLineEdit*>(widget) || qobject_cast<QAbstractSpinBox*>(widget) ||
-      qobject_cast<isrRangeSlider*>(widget))
+      qobject_cast<isrRangeSlider*>(widget) ||
+      (qobject_cast<QAbstractSlider*>(widget) && widget != this->TimeSlider))
     return QMainWindow::eventFilter(watched, event);
   auto* key = static_cast<QKeyEvent*>(event);
   if (key->modifiers() & ~Qt::KeypadModifier)

@@ -114,6 +114,8 @@ private:
   void ApplyCutoffFields();
   void ShowCutoffInFields();
   void OnElementChanged(QTreeWidgetItem* item, int column);
+  /// The element list's opacity slider of `element` (object name "opacity:NAME").
+  QSlider* MakeOpacitySlider(int element);
 
   vtkISRViewOptions Options;
   QString Error;

@@ -20,6 +20,7 @@
 #include <QLocale>
 #include <QScrollArea>
 #include <QSignalBlocker>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTreeWidget>
@@ -33,7 +34,8 @@ enum Column
 {
   NameColumn = 0,
   VisibleColumn = 1,
-  MappedColumn = 2
+  MappedColumn = 2,
+  OpacityColumn = 3
 };
 }
 
@@ -56,13 +58,14 @@ QWidget* isrMainWindow::BuildScenePanel()
       this->Render();
     });
   this->ElementList = new QTreeWidget(scene);
-  this->ElementList->setColumnCount(3);
-  this->ElementList->setHeaderLabels({ tr("Element"), tr("Shown"), tr("Coloured") });
+  this->ElementList->setColumnCount(4);
+  this->ElementList->setHeaderLabels({ tr("Element"), tr("Shown"), tr("Coloured"), tr("Opacity") });
   this->ElementList->setRootIsDecorated(false);
   this->ElementList->header()->setStretchLastSection(false);
   this->ElementList->header()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
   this->ElementList->header()->setSectionResizeMode(VisibleColumn, QHeaderView::ResizeToContents);
   this->ElementList->header()->setSectionResizeMode(MappedColumn, QHeaderView::ResizeToContents);
+  this->ElementList->header()->setSectionResizeMode(OpacityColumn, QHeaderView::ResizeToContents);
   this->ElementList->setMinimumHeight(110);
   this->ElementList->setMaximumHeight(160);
   connect(this->ElementList, &QTreeWidget::itemChanged, this, &isrMainWindow::OnElementChanged);
@@ -224,6 +227,7 @@ void isrMainWindow::PopulateScenePanel()
     item->setCheckState(VisibleColumn, this->SceneView->GetElementVisible(e) ? Qt::Checked : Qt::Unchecked);
     item->setCheckState(
       MappedColumn, this->SceneView->GetElementColorMapped(e) ? Qt::Checked : Qt::Unchecked);
+    this->ElementList->setItemWidget(item, OpacityColumn, this->MakeOpacitySlider(e));
   }
 
   this->AttributeBox->clear();
@@ -353,6 +357,31 @@ void isrMainWindow::ApplyCutoffFields()
   }
   this->CutoffSlider->SetCutoff(low, high); // clamped into the colour range, ordered
   this->ApplySliderCutoff();
+}
+
+QSlider* isrMainWindow::MakeOpacitySlider(int element)
+{
+  auto* slider = new QSlider(Qt::Horizontal);
+  const QString name = QString::fromStdString(this->SceneView->GetElementName(element));
+  slider->setObjectName("opacity:" + name);
+  slider->setRange(0, 100);
+  slider->setPageStep(10);
+  slider->setValue(static_cast<int>(std::lround(100 * this->SceneView->GetElementOpacity(element))));
+  slider->setFixedWidth(64);
+  auto tip = [=](int percent)
+  {
+    slider->setToolTip(
+      tr("%1: opacity %2 % (drawn with order-independent transparency below 100 %)").arg(name).arg(percent));
+  };
+  tip(slider->value());
+  connect(slider, &QSlider::valueChanged, this,
+    [=](int percent)
+    {
+      tip(percent);
+      this->SceneView->SetElementOpacity(element, percent / 100.0);
+      this->Render();
+    });
+  return slider;
 }
 
 void isrMainWindow::OnElementChanged(QTreeWidgetItem* item, int column)

@@ -1,5 +1,6 @@
 #include "vtkISRRenderSteps.h"
 
+#include "vtkDualDepthPeelingPass.h"
 #include "vtkImageProcessingPass.h"
 #include "vtkLightsPass.h"
 #include "vtkNew.h"
@@ -12,7 +13,7 @@
 #include "vtkVolumetricPass.h"
 
 vtkSmartPointer<vtkRenderStepsPass> vtkISRRenderSteps::Make(
-  vtkImageProcessingPass* first, vtkImageProcessingPass* second)
+  vtkImageProcessingPass* first, vtkImageProcessingPass* second, bool peelTranslucent)
 {
   auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
   vtkSmartPointer<vtkRenderPass> opaque = steps->GetOpaquePass();
@@ -25,6 +26,12 @@ vtkSmartPointer<vtkRenderStepsPass> vtkISRRenderSteps::Make(
     }
   }
   steps->SetOpaquePass(opaque);
+  if (peelTranslucent)
+  {
+    vtkNew<vtkDualDepthPeelingPass> peeling;
+    peeling->SetTranslucentPass(steps->GetTranslucentPass());
+    steps->SetTranslucentPass(peeling);
+  }
   return steps;
 }
 

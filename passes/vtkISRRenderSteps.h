@@ -23,9 +23,11 @@ namespace vtkISRRenderSteps
 /**
  * VTK's vtkRenderStepsPass with its opaque step wrapped: `first` wraps VTK's opaque pass and
  * `second` wraps `first`. Null entries are skipped; none gives VTK's default steps.
+ * `peelTranslucent`: the translucent step is VTK's dual depth peeling around its translucent
+ * pass (order-independent transparency), else the translucent pass alone (in prop order).
  */
-VTKISRPASSES_EXPORT vtkSmartPointer<vtkRenderStepsPass> Make(
-  vtkImageProcessingPass* first = nullptr, vtkImageProcessingPass* second = nullptr);
+VTKISRPASSES_EXPORT vtkSmartPointer<vtkRenderStepsPass> Make(vtkImageProcessingPass* first = nullptr,
+  vtkImageProcessingPass* second = nullptr, bool peelTranslucent = false);
 
 /**
  * The same steps without the camera pass (lights, wrapped opaque, translucent, volumetric,

@@ -113,6 +113,17 @@ const char* WallFragmentImplementation = R"(//VTK::Light::Impl
   }
 )";
 
+/// What a prop writes into the atlas while it is baked: its colour (element colours) and, when
+/// translucent, its opacity as coverage (premultiplied; blended over what is already there, so a
+/// translucent element casts a shadow as light as it is translucent). Empty: not baking.
+const char* BakedFragment(bool colors, bool opacity)
+{
+  if (colors)
+    return opacity ? "gl_FragData[0] = vec4(diffuseColor * opacity, opacity);"
+                   : "gl_FragData[0] = vec4(diffuseColor, 1.0);";
+  return opacity ? "gl_FragData[0] = vec4(opacity);" : "";
+}
+
 // Depth to coverage: the box lies well inside the maps' depth range (Bake), so any depth below
 // the cleared 1.0 is the model, whatever its size or place.
 const char* CoverageDeclarations = "uniform sampler2D depthMap;\n";
@@ -207,6 +218,7 @@ struct vtkISRShadowCubePass::Resources
   std::unique_ptr<vtkOpenGLQuadHelper> CoverageQuad;
   vtkISRPassUtilities::Texture NearestDepth; // element colours: the nearest prop's depth so far
   bool BakingColors = false;                 // the props are drawn for the element colours
+  bool BakingOpacity = false;                // translucent props are drawn for their coverage
   vtkNew<vtkOpenGLTexture> AtlasTexture;
   vtkNew<vtkCamera> MapCamera;
   vtkNew<vtkActor> Walls;
@@ -439,6 +451,7 @@ void vtkISRShadowCubePass::BakeAxis(const vtkRenderState* s, int axis)
     state->vtkglViewport(0, axis * this->DepthResolution, this->DepthResolution, this->DepthResolution);
     state->vtkglDepthFunc(GL_LESS);
     renderProps();
+    this->BakeTranslucent(s);
     return;
   }
   // The props' depth seen along the axis, then coverage into the axis's row of the atlas.
@@ -465,12 +478,58 @@ void vtkISRShadowCubePass::BakeAxis(const vtkRenderState* s, int axis)
     gl.CoverageQuad->Render();
     gl.Depth.Get()->Deactivate();
   }
+  this->BakeTranslucent(s);
+}
+
+void vtkISRShadowCubePass::BakeTranslucent(const vtkRenderState* s)
+{
+  std::vector<vtkProp*> translucent;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (prop->GetVisibility() && prop->HasTranslucentPolygonalGeometry() &&
+        !(prop->GetPropertyKeys() && prop->GetPropertyKeys()->Has(PREPARING())))
+      translucent.push_back(prop);
+  }
+  if (translucent.empty())
+    return;
+  vtkRenderer* renderer = s->GetRenderer();
+  vtkOpenGLState* state = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow())->GetState();
+  // Into the axis's row as set up by the caller: coverage over coverage (mono, no depth: over a
+  // covered texel it stays covered), or colour over the nearest opaque colour (element colours,
+  // depth-tested against it, not written).
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFunc(GL_ONE, this->ElementColors ? GL_ONE_MINUS_SRC_ALPHA : GL_ONE_MINUS_SRC_COLOR);
+  if (this->ElementColors)
+    state->vtkglEnable(GL_DEPTH_TEST);
+  else
+    state->vtkglDisable(GL_DEPTH_TEST);
+  // Only the translucent props get this pass's hooks: the opaque ones keep their programs.
+  vtkRenderState only(renderer);
+  only.SetPropArrayAndCount(translucent.data(), static_cast<int>(translucent.size()));
+  only.SetFrameBuffer(s->GetFrameBuffer());
+  Resources& gl = *this->GL;
+  const bool colors = gl.BakingColors;
+  if (colors)
+    this->PostRender(s);
+  gl.BakingColors = this->ElementColors;
+  gl.BakingOpacity = true;
+  this->PreRender(&only);
+  for (vtkProp* prop : translucent)
+    prop->RenderTranslucentPolygonalGeometry(renderer);
+  this->PostRender(&only);
+  gl.BakingOpacity = false;
+  gl.BakingColors = colors;
+  if (colors)
+    this->PreRender(s);
+  state->vtkglDisable(GL_BLEND);
 }
 
 bool vtkISRShadowCubePass::PreReplaceShaderValues(
   std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
-  if (this->GL->BakingColors && vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  if ((this->GL->BakingColors || this->GL->BakingOpacity) && vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
     vtkShaderProgram::Substitute(
       fragmentShader, "//VTK::Light::Impl", "//VTK::Light::Impl\n  //VTK::ISRShadowColor::Impl\n", false);
   return true;
@@ -480,7 +539,7 @@ bool vtkISRShadowCubePass::PostReplaceShaderValues(
   std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper*, vtkProp*)
 {
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::ISRShadowColor::Impl",
-    this->GL->BakingColors ? "gl_FragData[0] = vec4(diffuseColor, 1.0);" : "", false);
+    BakedFragment(this->GL->BakingColors, this->GL->BakingOpacity), false);
   return true;
 }
 

@@ -24,6 +24,10 @@
  *   wall fragment gives 2x2 percentage-closer filtering, soft edges over one texel. The colour
  *   goes towards ShadowColor by ShadowStrength, or towards each prop's own colour
  *   (ElementColors, the thesis's per-element variant).
+ * - Translucent props are baked after the opaque ones, their opacity blended over what is there
+ *   (coverage, or premultiplied colour depth-tested against the nearest opaque one): each layer
+ *   lets 1 - opacity of the light through, so a closed surface of opacity a covers 1 - (1 - a)^2
+ *   and an invisible one casts nothing.
  *
  * Invariants (what is relative to what), so the same model scaled or moved anywhere gives the
  * same picture (TestDepthCueInvariance): the padding and a least box thickness are fractions of
@@ -155,6 +159,8 @@ private:
   /// The faces the camera sees from inside (bit 2 * axis + side), which the walls draw.
   int DrawnFaces(vtkRenderer* renderer) const;
   void BakeAxis(const vtkRenderState* s, int axis);
+  /// Translucent props into the axis's row set up by BakeAxis, as light as they are translucent.
+  void BakeTranslucent(const vtkRenderState* s);
 
   bool HasBounds = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };

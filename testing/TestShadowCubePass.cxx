@@ -417,6 +417,52 @@ TEST(ShadowCubePass, CutOffPartsCastNoShadow)
   EXPECT_GT(isrRenderTest::MeanRatio(shadowed, lit, 400, x, y), 0.98);
 }
 
+TEST(ShadowCubePass, TranslucentPropsCastAShadowAsLightAsTheyAreTranslucent)
+{
+  // A sphere in front of the x wall: its shadow's darkness against the opaque sphere's. Each
+  // translucent layer over a texel lets (1 - opacity) through, so a closed surface of opacity a
+  // covers 1 - (1 - a)^2 (two layers); opacity 0 casts nothing.
+  Scene scene(400, 400);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(48);
+  sphere->Update();
+  vtkActor* ball = scene.Add(sphere->GetOutput(), 0.9, 0.2, 0.2);
+  LookFromTheOpenCorner(scene.Renderer);
+  vtkNew<vtkISRShadowCubePass> cube;
+  const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
+  cube->SetBounds(bounds);
+  cube->SetPadding(0.0);
+  cube->SetShadowStrength(0.0);
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  const auto lit = scene.Pixels();
+  cube->SetShadowStrength(1.0);
+  int x, y;
+  scene.ToDisplay(-3.0, 0.0, 0.0, x, y); // the middle of the sphere's shadow on the x wall
+  auto darkening = [&]() { return 1.0 - isrRenderTest::MeanRatio(scene.Pixels(), lit, 400, x, y); };
+  const double opaque = darkening();
+  ASSERT_GT(opaque, 0.2);
+  for (const double opacity : { 0.5, 0.2 })
+  {
+    ball->GetProperty()->SetOpacity(opacity);
+    const double expected = 1.0 - (1.0 - opacity) * (1.0 - opacity);
+    EXPECT_NEAR(darkening() / opaque, expected, 0.06) << "opacity " << opacity;
+  }
+  ball->GetProperty()->SetOpacity(0.0);
+  EXPECT_LT(darkening() / opaque, 0.02) << "an invisible prop casts a shadow";
+  // In element colours too: lighter, and still the prop's colour.
+  cube->ElementColorsOn();
+  ball->GetProperty()->SetOpacity(1.0);
+  const auto solid = scene.Pixels();
+  ball->GetProperty()->SetOpacity(0.5);
+  const auto light = scene.Pixels();
+  const std::size_t i = 3 * (static_cast<std::size_t>(y) * 400 + x);
+  EXPECT_GT(light[i] + light[i + 1] + light[i + 2], solid[i] + solid[i + 1] + solid[i + 2] + 30);
+  EXPECT_GT(light[i], light[i + 1] + 20) << "the shadow lost the prop's colour";
+  EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
+}
+
 TEST(ShadowCubePass, HardwareSelectionAndResize)
 {
   Scene scene(300, 300);

@@ -54,6 +54,21 @@ TEST(ViewOptions, RangeImpliesManualMode)
   EXPECT_TRUE(o.HasRange);
 }
 
+TEST(ViewOptions, OpacityIsRepeatablePerElement)
+{
+  vtkISRViewOptions o;
+  ASSERT_EQ(Parse(o, { "--opacity", "wall=0.3", "--opacity=stent=1" }), "");
+  ASSERT_EQ(o.Opacities.size(), 2u);
+  EXPECT_EQ(o.Opacities[0], (std::pair<std::string, double>{ "wall", 0.3 }));
+  EXPECT_EQ(o.Opacities[1], (std::pair<std::string, double>{ "stent", 1.0 }));
+  EXPECT_EQ(o.Get("opacity"), "wall=0.29999999999999999,stent=1");
+  for (const char* bad : { "wall", "=0.3", "wall=1.5", "wall=-0.1", "wall=x", "wall=nan" })
+  {
+    vtkISRViewOptions r;
+    EXPECT_NE(Parse(r, { "--opacity", bad }).find("--opacity"), std::string::npos) << bad;
+  }
+}
+
 TEST(ViewOptions, RejectsBadValuesNamingTheOption)
 {
   for (const auto& [arguments, expected] : std::vector<std::pair<std::vector<const char*>, std::string>>{

@@ -756,6 +756,26 @@ private slots:
       qPrintable(this->Window->statusBar()->currentMessage()));
   }
 
+  void opacitySlidersSetEachElementsOpacity()
+  {
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    const int wall = ElementIndex(view, "wall");
+    auto* slider = this->Window->findChild<QSlider*>("opacity:wall");
+    QVERIFY(slider && slider->value() == 100);
+    slider->setValue(30);
+    this->RenderNow();
+    QCOMPARE(view->GetElementOpacity(wall), 0.3);
+    QCOMPARE(view->GetElementActor(wall)->GetProperty()->GetOpacity(), 0.3);
+    // Its arrow keys move it, not the time step.
+    QApplication::setActiveWindow(this->Window.get());
+    slider->setFocus();
+    QTRY_VERIFY(slider->hasFocus());
+    const int step = view->GetTimeStep();
+    QTest::keyClick(slider, Qt::Key_Right);
+    QCOMPARE(slider->value(), 31);
+    QCOMPARE(view->GetTimeStep(), step);
+  }
+
   void cleanupTestCase() { this->Window.reset(); }
 };
 

@@ -185,7 +185,8 @@ TEST_F(ViewerCli, OptionsChangeThePicture)
   for (const auto& [name, arguments] :
     std::vector<std::pair<std::string, std::vector<std::string>>>{ { "ssao", { "--step", "-1", "--ssao" } },
       { "cube", { "--step", "-1", "--shadow-cube" } }, { "wss", { "--step", "-1", "--attribute", "wss" } },
-      { "step", { "--timestep", "0" } }, { "camera", { "--step", "-1", "--camera", "90,0,1" } } })
+      { "step", { "--timestep", "0" } }, { "camera", { "--step", "-1", "--camera", "90,0,1" } },
+      { "opacity", { "--step", "-1", "--opacity", "wall=0.3" } } })
   {
     const auto difference = Compare(shot(arguments, name), base);
     EXPECT_GT(difference.FractionAbove8, 0.01) << "--" << name << " did not change the picture";
@@ -231,6 +232,9 @@ TEST_F(ViewerCli, BadArgumentsFailWithAClearMessage)
     { { Scene, "--colormap", "nope", "--screenshot", out }, "no colormap \"nope\"" },
     { { Scene, "--scale", "nope", "--screenshot", out }, "no colour scale \"nope\"" },
     { { Scene, "--cutoff", "1,2", "--screenshot", out }, "--cutoff needs --attribute" },
+    { { Scene, "--opacity", "vessel=0.3", "--screenshot", out },
+      "--opacity: the scene has no element \"vessel\" (its elements: stent, lumen, wall)" },
+    { { "--opacity", "wall=2" }, "--opacity: \"wall=2\"" },
     { { "/nonexistent/scene.isr", "--screenshot", out }, "/nonexistent/scene.isr" },
     { { Scene, "--screenshot", "/nonexistent-folder/x.png" }, "/nonexistent-folder" },
   };

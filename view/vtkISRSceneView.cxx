@@ -115,6 +115,7 @@ void vtkISRSceneView::Open(const std::string& path)
   const std::size_t count = scene->Elements.size();
   in.Visible.assign(count, true);
   in.ColorMapped.assign(count, true);
+  in.Opacity.assign(count, 1.0);
   in.AppliedColoring.assign(count, std::string());
   in.ScalarBarKey.clear();
   if (!in.Attribute.empty() && scene->FindAttribute(in.Attribute) < 0)
@@ -253,6 +254,23 @@ void vtkISRSceneView::SetElementColorMapped(int element, bool mapped)
     this->Internal->ColorMapped[element] = mapped;
     this->Modified();
   }
+}
+
+void vtkISRSceneView::SetElementOpacity(int element, double opacity)
+{
+  opacity = std::clamp(opacity, 0.0, 1.0);
+  Internals& in = *this->Internal;
+  if (element < 0 || element >= this->GetNumberOfElements() || in.Opacity[element] == opacity)
+    return;
+  in.Opacity[element] = opacity;
+  in.Actors[element]->GetProperty()->SetOpacity(opacity);
+  in.Pool->ForEachActor(element, [=](vtkActor* actor) { actor->GetProperty()->SetOpacity(opacity); });
+  this->Modified();
+}
+
+double vtkISRSceneView::GetElementOpacity(int element) const
+{
+  return element >= 0 && element < this->GetNumberOfElements() ? this->Internal->Opacity[element] : 1.0;
 }
 
 bool vtkISRSceneView::GetElementColorMapped(int element) const
@@ -505,6 +523,21 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
     if (options.Attribute.empty())
       throw std::runtime_error("--cutoff needs --attribute");
     this->SetCutoff(options.Cutoff[0], options.Cutoff[1]);
+  }
+  for (const auto& [name, opacity] : options.Opacities)
+  {
+    int element = 0;
+    while (element < this->GetNumberOfElements() && this->GetElementName(element) != name)
+      ++element;
+    if (element == this->GetNumberOfElements())
+    {
+      std::string names;
+      for (int e = 0; e < this->GetNumberOfElements(); ++e)
+        names += (names.empty() ? "" : ", ") + this->GetElementName(e);
+      throw std::runtime_error(
+        "--opacity: the scene has no element \"" + name + "\" (its elements: " + names + ")");
+    }
+    this->SetElementOpacity(element, opacity);
   }
   this->SetSSAO(options.SSAO);
   this->SetShadowCube(options.ShadowCube);

@@ -107,6 +107,11 @@ public:
   bool GetElementVisible(int element) const;
   void SetElementColorMapped(int element, bool mapped);
   bool GetElementColorMapped(int element) const;
+  /// Opacity in [0, 1] (clamped), default 1. Below 1 the element is drawn with order-independent
+  /// transparency (VTK's dual depth peeling); SSAO leaves it out (it neither receives nor casts
+  /// occlusion) and the shadow cube gives it a shadow as light as it is translucent.
+  void SetElementOpacity(int element, double opacity);
+  double GetElementOpacity(int element) const;
   /// The actor of an element (tests, and the app's picking).
   vtkActor* GetElementActor(int element) const;
   ///@}

@@ -61,6 +61,8 @@ struct vtkISRSceneView::Internals
   std::vector<vtkSmartPointer<vtkActor>> Actors;
   std::vector<bool> Visible;
   std::vector<bool> ColorMapped;
+  std::vector<double> Opacity;              // per element, in [0, 1]
+  bool PeelingTranslucency = false;         // the passes peel translucent elements (UpdatePasses)
   std::vector<std::string> AppliedColoring; // per actor: what vtkISRColorMapping::Apply last got
   vtkNew<vtkPolyData> Empty;
   int TimeStep = 0;
@@ -297,6 +299,7 @@ struct vtkISRSceneView::Internals
     piece->GetProperty()->SetColor(from->GetColor());
     piece->GetProperty()->SetSpecular(from->GetSpecular());
     piece->GetProperty()->SetSpecularPower(from->GetSpecularPower());
+    piece->GetProperty()->SetOpacity(from->GetOpacity());
     auto settings = this->ColorSettings();
     settings.Enabled = !this->AppliedColoring[e].empty();
     vtkISRColorMapping::Apply(piece, settings);
@@ -321,6 +324,8 @@ struct vtkISRSceneView::Internals
     std::string style;
     for (const auto& key : this->AppliedColoring)
       style += key + ";";
+    for (const double opacity : this->Opacity)
+      style += std::to_string(opacity) + ";";
     if (style != this->PoolStyle)
     {
       this->Pool->Restyle();
@@ -354,8 +359,16 @@ struct vtkISRSceneView::Internals
     auto bounds = this->SeriesBounds();
     this->ShadowCube->SetBounds(bounds.data());
     this->SSAO->SetBounds(bounds.data());
+    // Translucent elements need order-independent transparency (dual depth peeling); without
+    // them the peeling's full-screen copies would cost every frame for nothing.
+    bool translucent = false;
+    for (std::size_t e = 0; e < this->Opacity.size(); ++e)
+      translucent = translucent || (this->Visible[e] && this->Opacity[e] < 1.0);
+    this->PassesDirty = this->PassesDirty || translucent != this->PeelingTranslucency;
     if (!this->PassesDirty)
       return;
+    this->PeelingTranslucency = translucent;
+    this->Renderer->SetUseDepthPeeling(translucent); // VTK's own peeling when no pass is set
     // The layers hold what the props draw, not the G-buffers of SSAO and the shadow cube.
     const bool layers = this->UseCutoffLayers && !this->UseSSAO && !this->UseShadowCube;
     if (vtkRenderWindow* window = layers ? nullptr : this->Renderer->GetRenderWindow())
@@ -365,10 +378,11 @@ struct vtkISRSceneView::Internals
       this->CutoffLayers->ReleaseGraphicsResources(window);
     }
     if (!this->UseSSAO && !this->UseShadowCube)
-      this->Renderer->SetPass(layers ? vtkISRRenderSteps::Make(this->CutoffLayers) : nullptr);
+      this->Renderer->SetPass(
+        layers ? vtkISRRenderSteps::Make(this->CutoffLayers, nullptr, translucent) : nullptr);
     else
-      this->Renderer->SetPass(vtkISRRenderSteps::Make(
-        this->UseShadowCube ? this->ShadowCube.Get() : nullptr, this->UseSSAO ? this->SSAO.Get() : nullptr));
+      this->Renderer->SetPass(vtkISRRenderSteps::Make(this->UseShadowCube ? this->ShadowCube.Get() : nullptr,
+        this->UseSSAO ? this->SSAO.Get() : nullptr, translucent));
     this->PassesDirty = false;
   }
 

@@ -209,6 +209,25 @@ std::vector<Options::Option> MakeTable()
       return "";
     },
     [](const Options& o) { return Number(o.Cutoff[0]) + "," + Number(o.Cutoff[1]); } });
+  table.push_back({ "opacity", "ELEMENT=F",
+    "an element's opacity in [0, 1], e.g. wall=0.3 (repeatable; order-independent transparency)", false,
+    [](Options& o, const std::string& v) -> std::string
+    {
+      const std::size_t equals = v.rfind('=');
+      double opacity = 0;
+      if (equals == std::string::npos || equals == 0 || !ToDouble(v.substr(equals + 1), opacity) ||
+          !(opacity >= 0 && opacity <= 1))
+        return Bad("opacity", v, "ELEMENT=F with F in [0, 1]");
+      o.Opacities.emplace_back(v.substr(0, equals), opacity);
+      return "";
+    },
+    [](const Options& o)
+    {
+      std::string text;
+      for (const auto& [element, opacity] : o.Opacities)
+        text += (text.empty() ? "" : ",") + element + "=" + Number(opacity);
+      return text;
+    } });
   table.push_back(Flag("ssao", "screen-space ambient occlusion", true, &Options::SSAO));
   table.push_back(Flag("shadow-cube", "the shadow projection cube", true, &Options::ShadowCube));
   table.push_back(

@@ -39,6 +39,9 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   std::array<double, 2> Range{ { 0.0, 1.0 } };
   bool HasCutoff = false;
   std::array<double, 2> Cutoff{ { 0.0, 0.0 } };
+  /// --opacity ELEMENT=F, repeatable: (element name, opacity in [0, 1]); checked against the
+  /// scene when applied.
+  std::vector<std::pair<std::string, double>> Opacities;
   bool SSAO = false;
   bool ShadowCube = false;
   bool ShadowElementColors = false; ///< each element's shadow in its own colour

@@ -27,7 +27,8 @@ def main():
     WORKDIR, BASELINES = os.environ["ISR_TEST_WORKDIR"], os.environ["ISR_TEST_BASELINES"]
     LoadPlugin(PLUGIN, remote=False, ns=globals())
     folder = os.path.join(WORKDIR, "demo-gui")
-    subprocess.run([ISR, "demo", folder, "--size", "small", "--timesteps", "4"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([ISR, "demo", folder, "--size", "small", "--timesteps", "4", "--force"], check=True,
+                   stdout=subprocess.DEVNULL)
     scene = os.path.join(folder, "scene.isr")
 
     factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()

@@ -130,7 +130,7 @@ def driver(plugin, isr, workdir, size, repeats, as_json):
 
     LoadPlugin(plugin, remote=False, ns=globals())
     demo = os.path.join(workdir, "demo")
-    subprocess.run([isr, "demo", demo, "--size", size, "--timesteps", "20"], check=True,
+    subprocess.run([isr, "demo", demo, "--size", size, "--timesteps", "20", "--force"], check=True,
                    stdout=subprocess.DEVNULL)
     scene_path = os.path.join(demo, "scene.isr")
     elements, times = scene_contents(scene_path)
