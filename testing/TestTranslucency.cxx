@@ -196,3 +196,24 @@ TEST_F(Translucency, AnInvisibleElementCastsNeitherOcclusionNorShadow)
   EXPECT_GT(Compare(translucent, hidden).Mean, 1.0);
   EXPECT_GT(Compare(translucent, opaque).Mean, 1.0);
 }
+
+TEST_F(Translucency, CutoffsHideTranslucentPartsToo)
+{
+  int lumen = -1;
+  for (int e = 0; e < this->View->GetNumberOfElements(); ++e)
+    if (this->View->GetElementName(e) == "lumen")
+      lumen = e;
+  ASSERT_GE(lumen, 0);
+  this->View->SetElementOpacity(this->Wall, 0.3);
+  this->View->SetElementOpacity(lumen, 0.5);
+  const auto shown = this->Pixels();
+  this->View->SetCutoff(-2.0, -1.0); // wss is positive: nothing of the lumen passes
+  const auto cut = this->Pixels();
+  this->View->ClearCutoff();
+  this->View->SetElementVisible(lumen, false);
+  const auto hidden = this->Pixels();
+  EXPECT_GT(Compare(shown, hidden).Mean, 1.0) << "the translucent lumen does not show";
+  const Difference d = Compare(cut, hidden);
+  EXPECT_LT(d.Mean, 1.0);
+  EXPECT_LT(d.Above24, 0.002);
+}
