@@ -152,7 +152,10 @@ TEST_F(ColorRangeView, AConstantAttributeShowsItsValueNotZeroToOne)
   EXPECT_EQ(this->Labels(), (std::vector<double>{ 0.0 }));
   vtkScalarBarActor* bar = ScalarBar(this->Renderer);
   ASSERT_NE(bar, nullptr);
-  EXPECT_STREQ(bar->GetTitle(), "thickness (mm), constant");
+  EXPECT_STREQ(bar->GetTitle(), "thickness (mm), constant\nt = 0 days"); // with the time shown
+  this->View->SetTimeStep(2);
+  this->Labels();
+  EXPECT_STREQ(bar->GetTitle(), "thickness (mm)\nt = 180 days");
 }
 
 TEST_F(ColorRangeView, ADivergingRangeHasRoundTicksAndAnExactZero)

@@ -44,6 +44,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 struct vtkISRSceneView::Internals
@@ -282,14 +283,22 @@ struct vtkISRSceneView::Internals
     const std::string barKey = coloring + "|" + std::to_string(settings.Range[0]) + "|" +
                                std::to_string(settings.Range[1]) + "|" + std::to_string(settings.Cutoff[0]) +
                                "|" + std::to_string(settings.Cutoff[1]) + (range.Constant ? "|constant" : "");
-    if (bar && barKey != this->ScalarBarKey)
+    if (!bar)
+      return;
+    // The title names the attribute, its unit and the time shown (with the scene's time unit),
+    // so a saved picture says what and when it is.
+    const auto& unit = scene->Attributes[attribute].Unit;
+    char time[64];
+    std::snprintf(time, sizeof(time), "t = %.4g", scene->TimeSteps[this->TimeStep].Time);
+    const std::string title = this->Attribute + (unit.empty() ? "" : " (" + unit + ")") +
+                              (range.Constant ? ", constant" : "") + "\n" + time +
+                              (scene->TimeUnit.empty() ? "" : " " + scene->TimeUnit);
+    if (barKey != this->ScalarBarKey)
     {
-      const auto& unit = scene->Attributes[attribute].Unit;
-      const std::string title =
-        this->Attribute + (unit.empty() ? "" : " (" + unit + ")") + (range.Constant ? ", constant" : "");
       vtkISRColorMapping::ConfigureScalarBar(this->ScalarBar, settings, title, range.Constant);
       this->ScalarBarKey = barKey;
     }
+    this->ScalarBar->SetTitle(title.c_str());
   }
 
   /// A pool piece of element `e` looks like the element's actor (its material and colouring).
