@@ -5,6 +5,7 @@ set(classes
   vtkISRFrameKey
   vtkISRPassUtilities
   vtkISRRenderSteps
+  vtkISRScalarBarCutoff
   vtkISRSSAOPass
   vtkISRShadowCubePass)
 

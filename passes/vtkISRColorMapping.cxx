@@ -160,28 +160,6 @@ vtkSmartPointer<vtkLookupTable> vtkISRColorMapping::MakeLookupTable(const Settin
   return table;
 }
 
-namespace
-{
-/// The colours of values the cutoff hides, faded towards white: the bar shows what is drawn.
-void FadeOutsideCutoff(vtkLookupTable* table, const vtkISRColorMapping::Settings& settings)
-{
-  const double* range = table->GetRange();
-  const bool log = table->GetScale() == VTK_SCALE_LOG10;
-  const vtkIdType n = table->GetNumberOfTableValues();
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double f = (i + 0.5) / n; // the middle of the entry
-    const double value =
-      log ? range[0] * std::pow(range[1] / range[0], f) : range[0] + f * (range[1] - range[0]);
-    if (value >= settings.Cutoff[0] && value <= settings.Cutoff[1])
-      continue;
-    double rgba[4];
-    table->GetTableValue(i, rgba);
-    table->SetTableValue(i, 0.25 * rgba[0] + 0.75, 0.25 * rgba[1] + 0.75, 0.25 * rgba[2] + 0.75, 1.0);
-  }
-}
-}
-
 void vtkISRColorMapping::ConfigureScalarBar(
   vtkScalarBarActor* bar, const Settings& settings, const std::string& title, bool constant)
 {
@@ -198,8 +176,6 @@ void vtkISRColorMapping::ConfigureScalarBar(
     table->SetScaleToLinear();
     table->SetRange(settings.Range[0] - 0.5, settings.Range[0] + 0.5);
   }
-  else
-    FadeOutsideCutoff(table, settings);
   vtkNew<vtkDoubleArray> labels;
   for (const double tick : ticks)
     labels->InsertNextValue(tick);

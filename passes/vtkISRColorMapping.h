@@ -65,9 +65,9 @@ VTKISRPASSES_EXPORT vtkSmartPointer<vtkLookupTable> MakeLookupTable(const Settin
 VTKISRPASSES_EXPORT vtkSmartPointer<vtkScalarBarActor> MakeScalarBar(const Settings& settings);
 
 /// Sets `bar` up for the settings: the lookup table, `title`, and labels at round values
-/// (vtkISRColorMaps::Ticks) printed with the digits that tell them apart; the colours of values
-/// outside the cutoff are faded (they are not drawn). `constant`: every value is Range[0]; the
-/// bar is that value's colour with that one label.
+/// (vtkISRColorMaps::Ticks) printed with the digits that tell them apart (vtkISRScalarBarCutoff
+/// shows the cutoff on it). `constant`: every value is Range[0]; the bar is that value's colour
+/// with that one label.
 VTKISRPASSES_EXPORT void ConfigureScalarBar(
   vtkScalarBarActor* bar, const Settings& settings, const std::string& title, bool constant = false);
 }

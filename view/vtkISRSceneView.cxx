@@ -28,6 +28,7 @@ vtkISRSceneView::vtkISRSceneView()
   this->Internal->ScalarBar->SetTextPad(4);
   // Fixed, plain text: VTK's default scales italic, shadowed labels with the viewport.
   this->Internal->ScalarBar->UnconstrainedFontSizeOn();
+  this->Internal->BarCutoff->SetScalarBar(this->Internal->ScalarBar);
   for (vtkTextProperty* text :
     { this->Internal->ScalarBar->GetLabelTextProperty(), this->Internal->ScalarBar->GetTitleTextProperty() })
   {
@@ -53,6 +54,7 @@ void vtkISRSceneView::SetRenderer(vtkRenderer* renderer)
   {
     in.Detach();
     in.Renderer->RemoveActor2D(in.ScalarBar);
+    in.Renderer->RemoveActor2D(in.BarCutoff);
     in.Renderer->RemoveObserver(in.ClippingTag);
     in.Renderer->SetPass(nullptr);
   }
@@ -63,6 +65,7 @@ void vtkISRSceneView::SetRenderer(vtkRenderer* renderer)
   {
     in.AttachActors();
     renderer->AddActor2D(in.ScalarBar);
+    renderer->AddActor2D(in.BarCutoff); // after the bar: it shades the bar's last layout
     in.ClippingTag = renderer->AddObserver(vtkCommand::StartEvent, in.ClippingObserver);
     in.PassesDirty = true;
   }

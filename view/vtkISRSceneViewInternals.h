@@ -28,6 +28,7 @@
 #include "vtkDataArraySelection.h"
 #include "vtkExecutive.h"
 #include "vtkISRColorRange.h"
+#include "vtkISRScalarBarCutoff.h"
 #include "vtkLookupTable.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSet.h"
@@ -78,6 +79,7 @@ struct vtkISRSceneView::Internals
   bool HasCutoff = false;
   std::array<double, 2> Cutoff{ { -1e300, 1e300 } };
   vtkNew<vtkScalarBarActor> ScalarBar;
+  vtkNew<vtkISRScalarBarCutoff> BarCutoff; // drawn after the bar
   bool ScalarBarWanted = true;
   std::string ScalarBarKey;
   std::string RangeNote; ///< vtkISRColorRange's note for the range shown
@@ -281,8 +283,7 @@ struct vtkISRSceneView::Internals
     const vtkISRColorRange::Result range = this->ResolvedRange();
     this->RangeNote = anyMapped ? range.Note : std::string();
     const std::string barKey = coloring + "|" + std::to_string(settings.Range[0]) + "|" +
-                               std::to_string(settings.Range[1]) + "|" + std::to_string(settings.Cutoff[0]) +
-                               "|" + std::to_string(settings.Cutoff[1]) + (range.Constant ? "|constant" : "");
+                               std::to_string(settings.Range[1]) + (range.Constant ? "|constant" : "");
     if (!bar)
       return;
     // The title names the attribute, its unit and the time shown (with the scene's time unit),
@@ -299,6 +300,7 @@ struct vtkISRSceneView::Internals
       this->ScalarBarKey = barKey;
     }
     this->ScalarBar->SetTitle(title.c_str());
+    this->BarCutoff->SetMapping(settings.Scale, settings.Range, settings.Cutoff);
   }
 
   /// A pool piece of element `e` looks like the element's actor (its material and colouring).
