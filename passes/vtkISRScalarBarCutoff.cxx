@@ -41,8 +41,8 @@ void vtkISRScalarBarCutoff::SetScalarBar(vtkScalarBarActor* bar)
   this->Modified();
 }
 
-void vtkISRScalarBarCutoff::SetMapping(
-  const vtkISRColorMaps::Scale& scale, const std::array<double, 2>& range, const std::array<double, 2>& cutoff)
+void vtkISRScalarBarCutoff::SetMapping(const vtkISRColorMaps::Scale& scale,
+  const std::array<double, 2>& range, const std::array<double, 2>& cutoff)
 {
   this->Scale = scale;
   this->Range = range;
@@ -59,8 +59,10 @@ int vtkISRScalarBarCutoff::RenderOverlay(vtkViewport* viewport)
 {
   if (!this->Bar || !this->Bar->GetVisibility())
     return 0;
-  const double low = vtkISRColorMaps::ToPosition(this->Scale, this->Cutoff[0], this->Range[0], this->Range[1]);
-  const double high = vtkISRColorMaps::ToPosition(this->Scale, this->Cutoff[1], this->Range[0], this->Range[1]);
+  const double low =
+    vtkISRColorMaps::ToPosition(this->Scale, this->Cutoff[0], this->Range[0], this->Range[1]);
+  const double high =
+    vtkISRColorMaps::ToPosition(this->Scale, this->Cutoff[1], this->Range[0], this->Range[1]);
   const bool cutLow = this->Cutoff[0] > this->Range[0], cutHigh = this->Cutoff[1] < this->Range[1];
   if (!cutLow && !cutHigh)
     return 0;

@@ -13,6 +13,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarBarActor.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,7 @@ protected:
     vtkISRDemoScene::Options options;
     options.TimeSteps = 3;
     this->View->SetRenderer(this->Renderer);
+    this->Renderer->SetBackground(1, 1, 1); // the faded legend goes towards it
     this->Window->SetOffScreenRendering(1);
     this->Window->SetSize(300, 200);
     this->Window->AddRenderer(this->Renderer);
@@ -164,4 +166,29 @@ TEST_F(ColorRangeView, ADivergingRangeHasRoundTicksAndAnExactZero)
   this->View->SetTimeStep(2);
   EXPECT_EQ(this->Labels(), (std::vector<double>{ -0.4, -0.2, 0.0, 0.2, 0.4 }));
   EXPECT_STREQ(ScalarBar(this->Renderer)->GetLabelFormat(), "%.1g");
+}
+
+TEST_F(ColorRangeView, TheLegendFadesWhatTheCutoffHides)
+{
+  this->View->SetTimeStep(2);
+  this->Labels();
+  vtkScalarBarActor* bar = ScalarBar(this->Renderer);
+  ASSERT_NE(bar, nullptr);
+  int rect[4];
+  bar->GetScalarBarRect(rect, this->Renderer);
+  const int x = rect[0] + rect[2] / 2;
+  auto brightnessAt = [&](double fraction)
+  {
+    vtkNew<vtkUnsignedCharArray> pixel;
+    const int y = rect[1] + static_cast<int>(fraction * rect[3]);
+    this->Window->GetPixelData(x, y, x, y, 0, pixel);
+    return pixel->GetValue(0) + pixel->GetValue(1) + pixel->GetValue(2);
+  };
+  const int above = brightnessAt(0.9), inside = brightnessAt(0.3);
+  const auto range = this->View->GetColorRange();
+  this->View->SetCutoff(range[0], range[0] + 0.5 * (range[1] - range[0]));
+  this->Labels();
+  EXPECT_GT(brightnessAt(0.9), above + 60) << "the hidden values are not faded on the legend";
+  EXPECT_EQ(brightnessAt(0.3), inside) << "the shown values changed on the legend";
+  EXPECT_GT(brightnessAt(0.9), 3 * 200);
 }
