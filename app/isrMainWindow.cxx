@@ -549,12 +549,7 @@ void isrMainWindow::ShowSettingsDialog()
     return;
   this->Options = dialog.GetOptions();
   this->SaveSettings();
-  vtkISRSSAOPass* ssao = this->SceneView->GetSSAOPass();
-  ssao->SetRadius(this->Options.SSAORadius);
-  ssao->SetKernelSize(this->Options.SSAOKernelSize);
-  ssao->SetIntensity(this->Options.SSAOIntensity);
-  ssao->SetBlurRadius(this->Options.SSAOBlur);
-  this->SceneView->GetShadowCubePass()->SetDepthResolution(this->Options.ShadowResolution);
+  this->SceneView->ApplyPassSettings(this->Options);
   this->ApplyResidencySettings();
   this->statusBar()->showMessage(tr("Cache and thread settings apply to the next scene opened"), 5000);
   this->PopulateScenePanel();

@@ -27,6 +27,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <vector>
 
 namespace
 {
@@ -137,15 +138,24 @@ QWidget* isrMainWindow::BuildScenePanel()
   auto* passForm = new QFormLayout(passes);
   this->SSAOBox = new QCheckBox(tr("Ambient occlusion (SSAO)"), passes);
   this->SSAOIntensity = new QDoubleSpinBox(passes);
-  this->SSAOIntensity->setRange(0.0, 4.0);
+  // Ranges, tooltips and units from the option schema, as the settings dialog's.
+  this->SSAOIntensity->setRange(
+    vtkISROptionSchema::ssao_intensity::Minimum, vtkISROptionSchema::ssao_intensity::Maximum);
   this->SSAOIntensity->setSingleStep(0.1);
   this->SSAOKernel = new QSpinBox(passes);
-  this->SSAOKernel->setRange(8, 128);
+  this->SSAOKernel->setRange(
+    vtkISROptionSchema::ssao_kernel_size::Minimum, vtkISROptionSchema::ssao_kernel_size::Maximum);
   this->ShadowCubeBox = new QCheckBox(tr("Shadow cube"), passes);
   this->ShadowStrength = new QDoubleSpinBox(passes);
-  this->ShadowStrength->setRange(0.0, 1.0);
+  this->ShadowStrength->setRange(
+    vtkISROptionSchema::shadow_strength::Minimum, vtkISROptionSchema::shadow_strength::Maximum);
   this->ShadowStrength->setSingleStep(0.05);
   this->ShadowColorsBox = new QCheckBox(tr("Shadows in element colours"), passes);
+  for (const auto& [widget, name] : std::vector<std::pair<QWidget*, const char*>>{ { this->SSAOBox, "ssao" },
+         { this->SSAOIntensity, "ssao-intensity" }, { this->SSAOKernel, "ssao-kernel-size" },
+         { this->ShadowCubeBox, "shadow-cube" }, { this->ShadowStrength, "shadow-strength" },
+         { this->ShadowColorsBox, "shadow-element-colors" } })
+    widget->setToolTip(QString::fromStdString(vtkISRViewOptions::Find(name)->Help));
   passForm->addRow(this->SSAOBox);
   passForm->addRow(tr("Intensity"), this->SSAOIntensity);
   passForm->addRow(tr("Samples"), this->SSAOKernel);
@@ -193,6 +203,7 @@ QWidget* isrMainWindow::BuildScenePanel()
   connect(this->ShadowStrength, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     [this](double value)
     {
+      this->Options.ShadowStrength = value;
       this->SceneView->GetShadowCubePass()->SetShadowStrength(value);
       this->Render();
     });

@@ -1,10 +1,27 @@
 #include "isrSettingsDialog.h"
 
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
+#include <QSpinBox>
 #include <QVBoxLayout>
+
+#include <cmath>
+
+namespace
+{
+/// Decimals that show the range's finest step without noise (0.05 needs 2; 1e7 needs 0).
+int DecimalsFor(const vtkISROptionSchema::Option& schema)
+{
+  const double span = schema.Maximum - schema.Minimum;
+  return span > 1000 ? 1 : span > 10 ? 2 : 3;
+}
+}
 
 isrSettingsDialog::isrSettingsDialog(const vtkISRViewOptions& options, QWidget* parent)
   : QDialog(parent)
@@ -17,9 +34,10 @@ isrSettingsDialog::isrSettingsDialog(const vtkISRViewOptions& options, QWidget* 
   {
     if (!option.Setting)
       continue;
-    auto* field = new QLineEdit(QString::fromStdString(option.Format(this->Options)), this);
-    field->setToolTip(QString::fromStdString(option.Help));
-    form->addRow(QString::fromStdString(option.Name), field);
+    Field field = this->MakeField(option);
+    field.Widget->setToolTip(QString::fromStdString(option.Help));
+    field.Widget->setObjectName(QString::fromStdString(option.Name));
+    form->addRow(QString::fromStdString(option.Name), field.Widget);
     this->Fields[option.Name] = field;
   }
   layout->addLayout(form);
@@ -32,16 +50,64 @@ isrSettingsDialog::isrSettingsDialog(const vtkISRViewOptions& options, QWidget* 
   layout->addWidget(buttons);
 }
 
+isrSettingsDialog::Field isrSettingsDialog::MakeField(const vtkISRViewOptions::Option& option)
+{
+  using Type = vtkISROptionSchema::Type;
+  const vtkISROptionSchema::Option& schema = *option.Schema;
+  const QString unit = *schema.Unit ? QString(" ") + schema.Unit : QString();
+  const std::string current = option.Format(this->Options);
+  if (schema.Kind == Type::Bool)
+  {
+    auto* box = new QCheckBox(this);
+    box->setChecked(current == "true");
+    return { box, [box] { return std::string(box->isChecked() ? "true" : "false"); } };
+  }
+  if (schema.Kind == Type::Int)
+  {
+    auto* box = new QSpinBox(this);
+    box->setRange(static_cast<int>(schema.Minimum), static_cast<int>(schema.Maximum));
+    box->setSuffix(unit);
+    box->setValue(std::stoi(current));
+    return { box, [box] { return std::to_string(box->value()); } };
+  }
+  if (schema.Kind == Type::Double)
+  {
+    auto* box = new QDoubleSpinBox(this);
+    box->setDecimals(DecimalsFor(schema));
+    box->setRange(schema.Minimum, schema.Maximum);
+    box->setSingleStep(schema.Maximum - schema.Minimum > 10 ? 1.0 : 0.05);
+    box->setSuffix(unit);
+    box->setValue(QLocale::c().toDouble(QString::fromStdString(current))); // the option's text: C locale
+    // QString::number is locale-independent, as the option's parser.
+    return { box, [box] { return QString::number(box->value(), 'g', 12).toStdString(); } };
+  }
+  if (schema.Kind == Type::Enum)
+  {
+    auto* box = new QComboBox(this);
+    box->addItems(QString(schema.Choices).split(','));
+    box->setCurrentText(QString::fromStdString(current));
+    return { box, [box] { return box->currentText().toStdString(); } };
+  }
+  auto* line = new QLineEdit(QString::fromStdString(current), this);
+  return { line, [line] { return line->text().trimmed().toStdString(); } };
+}
+
+QWidget* isrSettingsDialog::GetField(const std::string& name) const
+{
+  const auto found = this->Fields.find(name);
+  return found == this->Fields.end() ? nullptr : found->second.Widget;
+}
+
 void isrSettingsDialog::accept()
 {
   vtkISRViewOptions edited = this->Options;
   for (const auto& [name, field] : this->Fields)
   {
-    const std::string error = edited.Set(name, field->text().trimmed().toStdString());
+    const std::string error = edited.Set(name, field.Text());
     if (!error.empty())
     {
       this->Problem->setText(QString::fromStdString(error));
-      field->setFocus();
+      field.Widget->setFocus();
       return;
     }
   }

@@ -1,7 +1,8 @@
 /**
  * @class   isrSettingsDialog
- * @brief   Edits the persisted settings: one field per option of vtkISRViewOptions marked as a
- *          setting, validated by the option's own parser (the command line's).
+ * @brief   Edits the persisted settings: one typed widget per option of the schema marked as a
+ *          setting (a check box for booleans, spin boxes with the schema's range and unit for
+ *          numbers, the help as tooltip), each value set through the option's own parser.
  */
 #ifndef isrSettingsDialog_h
 #define isrSettingsDialog_h
@@ -10,11 +11,12 @@
 
 #include <QDialog>
 
+#include <functional>
 #include <map>
 #include <string>
 
 class QLabel;
-class QLineEdit;
+class QWidget;
 
 class isrSettingsDialog : public QDialog
 {
@@ -22,11 +24,20 @@ class isrSettingsDialog : public QDialog
 public:
   isrSettingsDialog(const vtkISRViewOptions& options, QWidget* parent = nullptr);
   const vtkISRViewOptions& GetOptions() const { return this->Options; }
+  /// The widget editing option `name` (tests), or null.
+  QWidget* GetField(const std::string& name) const;
   void accept() override;
 
 private:
+  struct Field
+  {
+    QWidget* Widget;
+    std::function<std::string()> Text; ///< the value as the option's parser reads it
+  };
+  Field MakeField(const vtkISRViewOptions::Option& option);
+
   vtkISRViewOptions Options;
-  std::map<std::string, QLineEdit*> Fields;
+  std::map<std::string, Field> Fields;
   QLabel* Problem = nullptr;
 };
 

@@ -43,6 +43,7 @@
 #ifndef vtkISRSSAOPass_h
 #define vtkISRSSAOPass_h
 
+#include "vtkISROptionSchema.h"
 #include "vtkISRPassesModule.h"
 #include "vtkImageProcessingPass.h"
 
@@ -76,9 +77,11 @@ public:
   /// Hemisphere radius in world units; 0 (default): RelativeRadius times the diagonal of the
   /// bounds given with SetBounds() (a scene's series bounds, so that the radius stays the same
   /// at every time step), else of the visible props' bounds. The default thus suits any scale.
-  vtkSetMacro(Radius, double);
+  vtkSetClampMacro(
+    Radius, double, vtkISROptionSchema::ssao_radius::Minimum, vtkISROptionSchema::ssao_radius::Maximum);
   vtkGetMacro(Radius, double);
-  vtkSetClampMacro(RelativeRadius, double, 0.0, 1.0);
+  vtkSetClampMacro(RelativeRadius, double, vtkISROptionSchema::ssao_relative_radius::Minimum,
+    vtkISROptionSchema::ssao_relative_radius::Maximum);
   vtkGetMacro(RelativeRadius, double);
   void SetBounds(const double bounds[6]);
   void ClearBounds();
@@ -89,12 +92,14 @@ public:
   vtkGetMacro(Bias, double);
 
   /// Number of kernel samples (8..128). Changing it compiles a new shader.
-  vtkSetClampMacro(KernelSize, int, 8, 128);
+  vtkSetClampMacro(KernelSize, int, vtkISROptionSchema::ssao_kernel_size::Minimum,
+    vtkISROptionSchema::ssao_kernel_size::Maximum);
   vtkGetMacro(KernelSize, int);
 
   /// Blur half-width in occlusion texels beyond the noise tile's filter (0: no blur at all, the
   /// tile shows; default 2; at most 4).
-  vtkSetClampMacro(BlurRadius, int, 0, 4);
+  vtkSetClampMacro(
+    BlurRadius, int, vtkISROptionSchema::ssao_blur::Minimum, vtkISROptionSchema::ssao_blur::Maximum);
   vtkGetMacro(BlurRadius, int);
 
   /// Resolution of the occlusion buffers relative to the viewport (default 0.5: a quarter of
@@ -103,7 +108,8 @@ public:
   vtkGetMacro(ResolutionScale, double);
 
   /// Strength: the colour is multiplied by 1 - Intensity * occlusion (clamped to [0, 1]).
-  vtkSetClampMacro(Intensity, double, 0.0, 4.0);
+  vtkSetClampMacro(Intensity, double, vtkISROptionSchema::ssao_intensity::Minimum,
+    vtkISROptionSchema::ssao_intensity::Maximum);
   vtkGetMacro(Intensity, double);
 
   /**
@@ -147,12 +153,13 @@ private:
 
   bool HasBounds = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
-  double Radius = 0.0;
-  double RelativeRadius = 0.03;
+  // Defaults and ranges of the options are the schema's (vtkISR/isrOptions.json).
+  double Radius = vtkISROptionSchema::ssao_radius::Default;
+  double RelativeRadius = vtkISROptionSchema::ssao_relative_radius::Default;
   double Bias = 0.025;
-  int KernelSize = 32;
-  int BlurRadius = 2;
-  double Intensity = 1.0;
+  int KernelSize = vtkISROptionSchema::ssao_kernel_size::Default;
+  int BlurRadius = vtkISROptionSchema::ssao_blur::Default;
+  double Intensity = vtkISROptionSchema::ssao_intensity::Default;
   double ResolutionScale = 0.5;
   double EffectiveRadius = 0.0;
   bool NormalsFromDepth = false;

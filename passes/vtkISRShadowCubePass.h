@@ -51,6 +51,7 @@
 #ifndef vtkISRShadowCubePass_h
 #define vtkISRShadowCubePass_h
 
+#include "vtkISROptionSchema.h"
 #include "vtkISRPassesModule.h"
 #include "vtkImageProcessingPass.h"
 
@@ -92,15 +93,18 @@ public:
 
   /// Space between the model and the walls, as a fraction of the bounds' diagonal (a flat model's
   /// box is at least a thousandth of the diagonal thick whatever the padding).
-  vtkSetClampMacro(Padding, double, 0.0, 2.0);
+  vtkSetClampMacro(Padding, double, vtkISROptionSchema::shadow_padding::Minimum,
+    vtkISROptionSchema::shadow_padding::Maximum);
   vtkGetMacro(Padding, double);
 
   /// Side of each square depth map in texels (at most 4096: the atlas is three maps high).
-  vtkSetClampMacro(DepthResolution, int, 64, 4096);
+  vtkSetClampMacro(DepthResolution, int, vtkISROptionSchema::shadow_resolution::Minimum,
+    vtkISROptionSchema::shadow_resolution::Maximum);
   vtkGetMacro(DepthResolution, int);
 
   /// 0: no shadow, 1: ShadowColor where the model projects.
-  vtkSetClampMacro(ShadowStrength, double, 0.0, 1.0);
+  vtkSetClampMacro(ShadowStrength, double, vtkISROptionSchema::shadow_strength::Minimum,
+    vtkISROptionSchema::shadow_strength::Maximum);
   vtkGetMacro(ShadowStrength, double);
   vtkSetVector3Macro(ShadowColor, double);
   vtkGetVector3Macro(ShadowColor, double);
@@ -164,9 +168,9 @@ private:
 
   bool HasBounds = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
-  double Padding = 0.1;
-  int DepthResolution = 1024;
-  double ShadowStrength = 0.6;
+  double Padding = vtkISROptionSchema::shadow_padding::Default; // defaults and ranges: the schema's
+  int DepthResolution = vtkISROptionSchema::shadow_resolution::Default;
+  double ShadowStrength = vtkISROptionSchema::shadow_strength::Default;
   double ShadowColor[3] = { 0.25, 0.27, 0.32 };
   double WallColor[3] = { 0.95, 0.95, 0.96 };
   bool Outline = true;

@@ -69,7 +69,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="CacheBudgetMB" label="Cache Budget (MB)" command="SetCacheBudgetMB" number_of_elements="1"
                             default_values="0" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0"/>
+        <DoubleRangeDomain name="range" min="0" max="1e7"/>
         <Documentation>Memory for cached time steps in MB (0: a quarter of the memory).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ReportSeriesRanges" label="Report Series Ranges" command="SetReportSeriesRanges" number_of_elements="1"

@@ -35,6 +35,7 @@
 #ifndef vtkISRSceneReader_h
 #define vtkISRSceneReader_h
 
+#include "vtkISROptionSchema.h"
 #include "vtkISRReaderModule.h"
 #include "vtkPartitionedDataSetCollectionAlgorithm.h"
 
@@ -76,11 +77,14 @@ public:
 
   ///@{
   /// Cache settings, used when the reader creates its own cache. Budget 0: a quarter of memory.
-  vtkSetMacro(CacheBudgetMB, double);
+  vtkSetClampMacro(CacheBudgetMB, double, vtkISROptionSchema::cache_budget::Minimum,
+    vtkISROptionSchema::cache_budget::Maximum);
   vtkGetMacro(CacheBudgetMB, double);
-  vtkSetClampMacro(IOThreads, int, 1, 16);
+  vtkSetClampMacro(
+    IOThreads, int, vtkISROptionSchema::io_threads::Minimum, vtkISROptionSchema::io_threads::Maximum);
   vtkGetMacro(IOThreads, int);
-  vtkSetClampMacro(PrefetchWindow, int, 0, 64);
+  vtkSetClampMacro(PrefetchWindow, int, vtkISROptionSchema::prefetch_window::Minimum,
+    vtkISROptionSchema::prefetch_window::Maximum);
   vtkGetMacro(PrefetchWindow, int);
   vtkSetMacro(Prefetch, bool);
   vtkGetMacro(Prefetch, bool);
@@ -170,9 +174,9 @@ protected:
   char* Variant = nullptr;
   bool UseProxies = false;
   bool AllowOutsidePaths = false;
-  double CacheBudgetMB = 0.0;
-  int IOThreads = 2;
-  int PrefetchWindow = 2;
+  double CacheBudgetMB = vtkISROptionSchema::cache_budget::Default; // defaults and ranges: the schema's
+  int IOThreads = vtkISROptionSchema::io_threads::Default;
+  int PrefetchWindow = vtkISROptionSchema::prefetch_window::Default;
   bool Prefetch = true;
   bool PrefetchProxies = false;
   bool ReportSeriesRanges = false;

@@ -69,10 +69,10 @@ target_compile_definitions(isrRenderTests PRIVATE
 gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
 # isr-viewer's command line, headless screenshots against baselines.
-add_executable(isrViewerCliTests TestColorRange.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
+add_executable(isrViewerCliTests TestColorRange.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE -Wl,--no-as-needed isrXDisplayRetry
-  ISR::Core ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
-  VTK::IOXML VTK::opengl GTest::gtest_main)
+  ISR::Core ISR::Passes ISR::Reader ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
+  VTK::IOXML VTK::IOXMLParser VTK::opengl GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
   ISR_VIEWER_EXECUTABLE="$<TARGET_FILE:isr-viewer>" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
@@ -101,6 +101,14 @@ foreach(test_function
     cutoffsTakeTypedValuesAndKeys aLogScaleOverZeroSaysWhereItsColoursStart opacitySlidersSetEachElementsOpacity)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
   set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+endforeach()
+
+# The settings dialog alone (no window, no scene).
+add_executable(isrSettingsDialogTests TestSettingsDialog.cxx)
+set_target_properties(isrSettingsDialogTests PROPERTIES AUTOMOC ON)
+target_link_libraries(isrSettingsDialogTests PRIVATE -Wl,--no-as-needed isrXDisplayRetry isrViewerApp Qt5::Test)
+foreach(test_function everySettingHasATypedWidgetWithTheSchemasRangeUnitAndHelp acceptedValuesReachTheOptions)
+  add_test(NAME isrViewerApp.${test_function} COMMAND isrSettingsDialogTests ${test_function})
 endforeach()
 
 # The ParaView plugin through pvpython, pvbatch, mpiexec and pvserver (testing/paraview).

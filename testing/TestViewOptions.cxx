@@ -61,7 +61,7 @@ TEST(ViewOptions, OpacityIsRepeatablePerElement)
   ASSERT_EQ(o.Opacities.size(), 2u);
   EXPECT_EQ(o.Opacities[0], (std::pair<std::string, double>{ "wall", 0.3 }));
   EXPECT_EQ(o.Opacities[1], (std::pair<std::string, double>{ "stent", 1.0 }));
-  EXPECT_EQ(o.Get("opacity"), "wall=0.29999999999999999,stent=1");
+  EXPECT_EQ(o.Get("opacity"), "wall=0.3,stent=1"); // the shortest text that reads back
   for (const char* bad : { "wall", "=0.3", "wall=1.5", "wall=-0.1", "wall=x", "wall=nan" })
   {
     vtkISRViewOptions r;
@@ -91,7 +91,8 @@ TEST(ViewOptions, SettingsRoundTripThroughText)
               { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3", "--upload-budget",
                 "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25", "--ssao-kernel-size", "64",
                 "--ssao-intensity", "1.5", "--ssao-blur", "3", "--ssao", "--shadow-cube",
-                "--shadow-element-colors", "--frame-times", "--gpu-pool=false", "--cutoff-layers=false" }),
+                "--shadow-element-colors", "--frame-times", "--gpu-pool=false", "--cutoff-layers=false",
+                "--shadow-strength", "0.45", "--shadow-padding", "0.3", "--ssao-relative-radius", "0.125" }),
     "");
   std::set<std::string> names;
   int settings = 0;

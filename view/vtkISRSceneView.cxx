@@ -16,8 +16,6 @@ vtkISRSceneView::vtkISRSceneView()
   this->Internal->ClippingObserver->SetClientData(this->Internal.get());
   // Stronger than the pass's defaults: stent struts and neointima folds are small against the
   // scene, and at the defaults their occlusion is within a few grey levels.
-  this->Internal->SSAO->SetRelativeRadius(0.05);
-  this->Internal->SSAO->SetIntensity(2.0);
   this->Internal->ScalarBar->SetVisibility(0);
   this->Internal->ScalarBar->SetNumberOfLabels(5);
   this->Internal->ScalarBar->SetMaximumWidthInPixels(110);
@@ -545,17 +543,25 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
   this->SetSSAO(options.SSAO);
   this->SetShadowCube(options.ShadowCube);
   this->SetCutoffLayers(options.CutoffLayers);
-  vtkISRSSAOPass* ssao = this->GetSSAOPass();
-  ssao->SetRadius(options.SSAORadius);
-  ssao->SetKernelSize(options.SSAOKernelSize);
-  ssao->SetIntensity(options.SSAOIntensity);
-  ssao->SetBlurRadius(options.SSAOBlur);
-  this->GetShadowCubePass()->SetDepthResolution(options.ShadowResolution);
-  this->GetShadowCubePass()->SetElementColors(options.ShadowElementColors);
+  this->ApplyPassSettings(options);
   if (options.HasCamera)
     this->SetCameraView(options.Camera[0], options.Camera[1], options.Camera[2]);
   else
     this->ResetCamera();
+}
+
+void vtkISRSceneView::ApplyPassSettings(const vtkISRViewOptions& options)
+{
+  vtkISRSSAOPass* ssao = this->GetSSAOPass();
+  ssao->SetRadius(options.SSAORadius);
+  ssao->SetRelativeRadius(options.SSAORelativeRadius);
+  ssao->SetKernelSize(options.SSAOKernelSize);
+  ssao->SetIntensity(options.SSAOIntensity);
+  ssao->SetBlurRadius(options.SSAOBlur);
+  this->GetShadowCubePass()->SetDepthResolution(options.ShadowResolution);
+  this->GetShadowCubePass()->SetShadowStrength(options.ShadowStrength);
+  this->GetShadowCubePass()->SetPadding(options.ShadowPadding);
+  this->GetShadowCubePass()->SetElementColors(options.ShadowElementColors);
 }
 
 void vtkISRSceneView::Update()

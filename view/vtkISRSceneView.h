@@ -174,6 +174,8 @@ public:
 
   /// Applies the options that describe the picture (not the file or size): throws on bad names.
   void Apply(const vtkISRViewOptions& options);
+  /// The passes' parameters of `options` only (SSAO and shadow cube settings; Apply does this too).
+  void ApplyPassSettings(const vtkISRViewOptions& options);
 
   /// Brings the reader and the actors up to date; call before rendering.
   void Update();

@@ -2,34 +2,35 @@
 
 #include "vtkISRScene.h"
 
-#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 namespace
 {
 using Options = vtkISRViewOptions;
 
+// std::from_chars reads the C locale's numbers whatever the process's locale is (Qt sets the
+// user's: a decimal comma would turn a persisted "2.5" into an error with strtod).
 bool ToDouble(const std::string& text, double& value)
 {
-  if (text.empty())
-    return false;
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtod(text.c_str(), &end);
-  return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
+  const char* end = text.data() + text.size();
+  const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  const auto result = std::from_chars(begin, end, value);
+  return !text.empty() && result.ec == std::errc() && result.ptr == end && std::isfinite(value);
 }
 
 bool ToInt(const std::string& text, int& value)
 {
-  if (text.empty())
-    return false;
-  char* end = nullptr;
-  errno = 0;
-  const long parsed = std::strtol(text.c_str(), &end, 10);
-  if (errno != 0 || end != text.c_str() + text.size() || parsed < -1000000000 || parsed > 1000000000)
+  const char* end = text.data() + text.size();
+  const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  long long parsed = 0;
+  const auto result = std::from_chars(begin, end, parsed);
+  if (text.empty() || result.ec != std::errc() || result.ptr != end || parsed < -1000000000 ||
+      parsed > 1000000000)
     return false;
   value = static_cast<int>(parsed);
   return true;
@@ -62,12 +63,12 @@ bool ToDoubles(const std::string& text, std::size_t count, double* values)
   return true;
 }
 
+/// The shortest text that reads back as `value` (C locale).
 std::string Number(double value)
 {
-  std::ostringstream text;
-  text.precision(17);
-  text << value;
-  return text.str();
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof(text), value);
+  return std::string(text, result.ptr);
 }
 
 std::string Bad(const std::string& name, const std::string& value, const std::string& expected)
@@ -75,67 +76,87 @@ std::string Bad(const std::string& name, const std::string& value, const std::st
   return "--" + name + ": \"" + value + "\" is not " + expected;
 }
 
-Options::Option Text(const char* name, const char* value, const char* help, std::string Options::*member)
+using Schema = vtkISROptionSchema::Option;
+using Parser = std::function<std::string(Options&, const std::string&)>;
+using Formatter = std::function<std::string(const Options&)>;
+using Member = std::variant<bool Options::*, int Options::*, double Options::*, std::string Options::*>;
+
+/// The members the typed options of the schema set (name -> member).
+const std::map<std::string, Member>& Members()
 {
-  return { name, value, help, false,
-    [member](Options& o, const std::string& v) -> std::string
-    {
-      o.*member = v;
-      return "";
-    },
-    [member](const Options& o) { return o.*member; } };
+  static const std::map<std::string, Member> members = { { "variant", &Options::Variant },
+    { "attribute", &Options::Attribute }, { "colormap", &Options::ColorMap }, { "scale", &Options::Scale },
+    { "range-mode", &Options::RangeMode }, { "screenshot", &Options::Screenshot }, { "ssao", &Options::SSAO },
+    { "shadow-cube", &Options::ShadowCube }, { "shadow-element-colors", &Options::ShadowElementColors },
+    { "cache-budget", &Options::CacheBudgetMB }, { "prefetch-window", &Options::PrefetchWindow },
+    { "io-threads", &Options::IOThreads }, { "gpu-pool", &Options::GPUPool },
+    { "upload-budget", &Options::UploadBudgetMB }, { "shadow-resolution", &Options::ShadowResolution },
+    { "shadow-strength", &Options::ShadowStrength }, { "shadow-padding", &Options::ShadowPadding },
+    { "cutoff-layers", &Options::CutoffLayers }, { "ssao-radius", &Options::SSAORadius },
+    { "ssao-relative-radius", &Options::SSAORelativeRadius },
+    { "ssao-kernel-size", &Options::SSAOKernelSize }, { "ssao-intensity", &Options::SSAOIntensity },
+    { "ssao-blur", &Options::SSAOBlur }, { "frame-times", &Options::FrameTimes },
+    { "help", &Options::Help } };
+  return members;
 }
 
-Options::Option Integer(
-  const char* name, const char* help, bool setting, int Options::*member, int low, int high)
+std::string Range(const Schema& schema)
 {
-  return { name, "N", help, setting,
-    [=](Options& o, const std::string& v) -> std::string
-    {
-      int parsed = 0;
-      if (!ToInt(v, parsed) || parsed < low || parsed > high)
-        return Bad(name, v, "an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
-      o.*member = parsed;
-      return "";
-    },
-    [member](const Options& o) { return std::to_string(o.*member); } };
+  return "[" + Number(schema.Minimum) + ", " + Number(schema.Maximum) + "]";
 }
 
-Options::Option Real(const char* name, const char* value, const char* help, bool setting,
-  double Options::*member, double low, double high)
+/// Parser and formatter of a typed option, its range and choices from the schema.
+std::pair<Parser, Formatter> Typed(const Schema& schema, const Member& member)
 {
-  return { name, value, help, setting,
-    [=](Options& o, const std::string& v) -> std::string
+  const std::string name = schema.Name;
+  if (auto* flag = std::get_if<bool Options::*>(&member))
+    return { [=, m = *flag](Options& o, const std::string& v) -> std::string
+      {
+        bool parsed = true;
+        if (!v.empty() && !ToBool(v, parsed))
+          return Bad(name, v, "true or false");
+        o.*m = parsed;
+        return "";
+      },
+      [m = *flag](const Options& o) { return std::string(o.*m ? "true" : "false"); } };
+  if (auto* integer = std::get_if<int Options::*>(&member))
+    return { [=, m = *integer](Options& o, const std::string& v) -> std::string
+      {
+        int parsed = 0;
+        if (!ToInt(v, parsed) || parsed < schema.Minimum || parsed > schema.Maximum)
+          return Bad(name, v, "an integer in " + Range(schema));
+        o.*m = parsed;
+        return "";
+      },
+      [m = *integer](const Options& o) { return std::to_string(o.*m); } };
+  if (auto* real = std::get_if<double Options::*>(&member))
+    return { [=, m = *real](Options& o, const std::string& v) -> std::string
+      {
+        double parsed = 0;
+        if (!ToDouble(v, parsed) || parsed < schema.Minimum || parsed > schema.Maximum)
+          return Bad(name, v, "a number in " + Range(schema));
+        o.*m = parsed;
+        return "";
+      },
+      [m = *real](const Options& o) { return Number(o.*m); } };
+  const auto m = std::get<std::string Options::*>(member);
+  const std::string choices = schema.Choices;
+  return { [=](Options& o, const std::string& v) -> std::string
     {
-      double parsed = 0;
-      if (!ToDouble(v, parsed) || parsed < low || parsed > high)
-        return Bad(name, v, "a number in [" + Number(low) + ", " + Number(high) + "]");
-      o.*member = parsed;
+      if (!choices.empty() && ("," + choices + ",").find("," + v + ",") == std::string::npos)
+        return Bad(name, v, "one of " + choices);
+      o.*m = v;
       return "";
     },
-    [member](const Options& o) { return Number(o.*member); } };
+    [m](const Options& o) { return o.*m; } };
 }
 
-Options::Option Flag(const char* name, const char* help, bool setting, bool Options::*member)
-{
-  return { name, "", help, setting,
-    [=](Options& o, const std::string& v) -> std::string
-    {
-      bool parsed = true;
-      if (!v.empty() && !ToBool(v, parsed))
-        return Bad(name, v, "true or false");
-      o.*member = parsed;
-      return "";
-    },
-    [member](const Options& o) { return std::string(o.*member ? "true" : "false"); } };
-}
+using CustomParsers = std::map<std::string, std::pair<Parser, Formatter>>;
 
-std::vector<Options::Option> MakeTable()
+/// --timestep and --step: which time step, by index or position.
+void AddTimeStepOptions(CustomParsers& custom)
 {
-  std::vector<Options::Option> table;
-  table.push_back({ "timestep", "INDEX",
-    "the time step to show, by the scene's own index (as in its file names)", false,
-    [](Options& o, const std::string& v) -> std::string
+  custom["timestep"] = { [](Options& o, const std::string& v) -> std::string
     {
       int parsed = 0;
       if (!ToInt(v, parsed) || parsed < 0)
@@ -144,50 +165,37 @@ std::vector<Options::Option> MakeTable()
       o.TimeStepIndex = parsed;
       return "";
     },
-    [](const Options& o) { return o.HasTimeStepIndex ? std::to_string(o.TimeStepIndex) : std::string(); } });
-  table.push_back(
-    { "step", "K", "the time step at position K (0: the first; negative from the end, -1: the last)", false,
-      [](Options& o, const std::string& v) -> std::string
-      {
-        int parsed = 0;
-        if (!ToInt(v, parsed))
-          return Bad("step", v, "an integer");
-        o.HasStep = true;
-        o.Step = parsed;
-        return "";
-      },
-      [](const Options& o) { return o.HasStep ? std::to_string(o.Step) : std::string(); } });
-  table.push_back(Text("variant", "NAME", "variant to show (default: the scene's first)", &Options::Variant));
-  table.push_back(Text("attribute", "NAME", "attribute to colour by", &Options::Attribute));
-  table.push_back(Text("colormap", "NAME", "colormap (isr colormaps lists them)", &Options::ColorMap));
-  table.push_back(
-    { "colormap-file", "FILE.json", "more colormaps and scales (docs/colormaps.md; repeatable)", false,
-      [](Options& o, const std::string& v) -> std::string
-      {
-        if (v.empty())
-          return "--colormap-file needs a file name";
-        o.ColorMapFiles.push_back(v);
-        return "";
-      },
-      [](const Options& o)
-      {
-        std::string text;
-        for (const auto& file : o.ColorMapFiles)
-          text += (text.empty() ? "" : ",") + file;
-        return text;
-      } });
-  table.push_back(Text("scale", "NAME", "colour scale: linear, log, sqrt, symlog, power", &Options::Scale));
-  table.push_back({ "range-mode", "MODE", "colour range: series, current or manual", false,
-    [](Options& o, const std::string& v) -> std::string
+    [](const Options& o) { return o.HasTimeStepIndex ? std::to_string(o.TimeStepIndex) : std::string(); } };
+  custom["step"] = { [](Options& o, const std::string& v) -> std::string
     {
-      if (v != "series" && v != "current" && v != "manual")
-        return Bad("range-mode", v, "series, current or manual");
-      o.RangeMode = v;
+      int parsed = 0;
+      if (!ToInt(v, parsed))
+        return Bad("step", v, "an integer");
+      o.HasStep = true;
+      o.Step = parsed;
       return "";
     },
-    [](const Options& o) { return o.RangeMode; } });
-  table.push_back({ "range", "LO,HI", "manual colour range (sets --range-mode manual)", false,
-    [](Options& o, const std::string& v) -> std::string
+    [](const Options& o) { return o.HasStep ? std::to_string(o.Step) : std::string(); } };
+}
+
+/// Colour mapping and elements: colormap files, the manual range, the cutoff, opacities.
+void AddColourOptions(CustomParsers& custom)
+{
+  custom["colormap-file"] = { [](Options& o, const std::string& v) -> std::string
+    {
+      if (v.empty())
+        return "--colormap-file needs a file name";
+      o.ColorMapFiles.push_back(v);
+      return "";
+    },
+    [](const Options& o)
+    {
+      std::string text;
+      for (const auto& file : o.ColorMapFiles)
+        text += (text.empty() ? "" : ",") + file;
+      return text;
+    } };
+  custom["range"] = { [](Options& o, const std::string& v) -> std::string
     {
       double values[2];
       if (!ToDoubles(v, 2, values) || !(values[0] < values[1]))
@@ -197,9 +205,8 @@ std::vector<Options::Option> MakeTable()
       o.RangeMode = "manual";
       return "";
     },
-    [](const Options& o) { return Number(o.Range[0]) + "," + Number(o.Range[1]); } });
-  table.push_back({ "cutoff", "LO,HI", "show only values in [LO, HI] of the attribute", false,
-    [](Options& o, const std::string& v) -> std::string
+    [](const Options& o) { return Number(o.Range[0]) + "," + Number(o.Range[1]); } };
+  custom["cutoff"] = { [](Options& o, const std::string& v) -> std::string
     {
       double values[2];
       if (!ToDoubles(v, 2, values) || !(values[0] <= values[1]))
@@ -208,10 +215,8 @@ std::vector<Options::Option> MakeTable()
       o.HasCutoff = true;
       return "";
     },
-    [](const Options& o) { return Number(o.Cutoff[0]) + "," + Number(o.Cutoff[1]); } });
-  table.push_back({ "opacity", "ELEMENT=F",
-    "an element's opacity in [0, 1], e.g. wall=0.3 (repeatable; order-independent transparency)", false,
-    [](Options& o, const std::string& v) -> std::string
+    [](const Options& o) { return Number(o.Cutoff[0]) + "," + Number(o.Cutoff[1]); } };
+  custom["opacity"] = { [](Options& o, const std::string& v) -> std::string
     {
       const std::size_t equals = v.rfind('=');
       double opacity = 0;
@@ -227,13 +232,13 @@ std::vector<Options::Option> MakeTable()
       for (const auto& [element, opacity] : o.Opacities)
         text += (text.empty() ? "" : ",") + element + "=" + Number(opacity);
       return text;
-    } });
-  table.push_back(Flag("ssao", "screen-space ambient occlusion", true, &Options::SSAO));
-  table.push_back(Flag("shadow-cube", "the shadow projection cube", true, &Options::ShadowCube));
-  table.push_back(
-    Flag("shadow-element-colors", "shadows in each element's colour", true, &Options::ShadowElementColors));
-  table.push_back({ "camera", "AZ,EL,ZOOM", "camera from the default view: degrees, degrees, factor", false,
-    [](Options& o, const std::string& v) -> std::string
+    } };
+}
+
+/// The picture: the camera and the size.
+void AddFrameOptions(CustomParsers& custom)
+{
+  custom["camera"] = { [](Options& o, const std::string& v) -> std::string
     {
       double values[3];
       if (!ToDoubles(v, 3, values) || !(values[2] > 0))
@@ -243,9 +248,8 @@ std::vector<Options::Option> MakeTable()
       return "";
     },
     [](const Options& o)
-    { return Number(o.Camera[0]) + "," + Number(o.Camera[1]) + "," + Number(o.Camera[2]); } });
-  table.push_back({ "size", "WxH", "image or window size in pixels", false,
-    [](Options& o, const std::string& v) -> std::string
+    { return Number(o.Camera[0]) + "," + Number(o.Camera[1]) + "," + Number(o.Camera[2]); } };
+  custom["size"] = { [](Options& o, const std::string& v) -> std::string
     {
       const auto x = v.find('x');
       int w = 0, h = 0;
@@ -255,32 +259,50 @@ std::vector<Options::Option> MakeTable()
       o.Size = { { w, h } };
       return "";
     },
-    [](const Options& o) { return std::to_string(o.Size[0]) + "x" + std::to_string(o.Size[1]); } });
-  table.push_back(
-    Text("screenshot", "OUT.png", "render one frame offscreen into OUT.png and exit", &Options::Screenshot));
-  table.push_back(Real("cache-budget", "MB", "memory for cached time steps (0: a quarter of the memory)",
-    true, &Options::CacheBudgetMB, 0.0, 1e7));
-  table.push_back(
-    Integer("prefetch-window", "time steps read ahead while playing", true, &Options::PrefetchWindow, 0, 64));
-  table.push_back(Integer("io-threads", "threads reading time steps", true, &Options::IOThreads, 1, 16));
-  table.push_back(Flag("gpu-pool", "keep neighbouring time steps on the GPU, uploads spread over frames",
-    true, &Options::GPUPool));
-  table.push_back(Real("upload-budget", "MB", "the most the GPU pool uploads in one frame", true,
-    &Options::UploadBudgetMB, 1.0, 4096.0));
-  table.push_back(
-    Integer("shadow-resolution", "shadow map side in texels", true, &Options::ShadowResolution, 64, 4096));
-  table.push_back(Flag("cutoff-layers",
-    "move cutoffs at the cost of a full-screen pass (layers captured once; not with SSAO or shadows)", true,
-    &Options::CutoffLayers));
-  table.push_back(Real("ssao-radius", "R", "SSAO radius in scene units (0: 5% of the scene)", true,
-    &Options::SSAORadius, 0.0, 1e9));
-  table.push_back(
-    Integer("ssao-kernel-size", "SSAO samples per pixel", true, &Options::SSAOKernelSize, 8, 128));
-  table.push_back(Real("ssao-intensity", "F", "SSAO strength", true, &Options::SSAOIntensity, 0.0, 4.0));
-  table.push_back(
-    Integer("ssao-blur", "SSAO blur radius in pixels (0: off)", true, &Options::SSAOBlur, 0, 4));
-  table.push_back(Flag("frame-times", "show the frame-time overlay", true, &Options::FrameTimes));
-  table.push_back(Flag("help", "print this help and exit", false, &Options::Help));
+    [](const Options& o) { return std::to_string(o.Size[0]) + "x" + std::to_string(o.Size[1]); } };
+}
+
+/// The options whose values have a syntax of their own (name -> parser, formatter).
+CustomParsers CustomOptions()
+{
+  CustomParsers custom;
+  AddTimeStepOptions(custom);
+  AddColourOptions(custom);
+  AddFrameOptions(custom);
+  return custom;
+}
+
+/// The table from the schema: every option of vtkISROptionSchema bound to its member or to a
+/// parser of its own; an option without either (or a binding without an option) is a defect
+/// found by the first use (TestViewOptions).
+std::vector<Options::Option> MakeTable()
+{
+  const CustomParsers custom = CustomOptions();
+  std::vector<Options::Option> table;
+  std::size_t bound = 0;
+  for (const Schema& schema : vtkISROptionSchema::Options)
+  {
+    std::pair<Parser, Formatter> functions;
+    if (schema.Kind == vtkISROptionSchema::Type::Custom)
+    {
+      const auto found = custom.find(schema.Name);
+      if (found == custom.end())
+        throw std::logic_error(std::string("option --") + schema.Name + " has no parser");
+      functions = found->second;
+    }
+    else
+    {
+      const auto found = Members().find(schema.Name);
+      if (found == Members().end())
+        throw std::logic_error(std::string("option --") + schema.Name + " has no member");
+      functions = Typed(schema, found->second);
+    }
+    ++bound;
+    table.push_back(
+      { schema.Name, schema.Value, schema.Help, schema.Setting, functions.first, functions.second, &schema });
+  }
+  if (bound != custom.size() + Members().size())
+    throw std::logic_error("vtkISRViewOptions: a member or parser has no option in the schema");
   return table;
 }
 }

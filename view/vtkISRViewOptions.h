@@ -2,14 +2,19 @@
  * @class   vtkISRViewOptions
  * @brief   The viewer's options, declared once: command line, persisted settings and UI share them.
  *
- * As in F3D, each option is one entry of a table (name, value syntax, help, whether it persists as
- * a setting) with its parser and formatter, so `isr-viewer --help`, the headless command line and
- * the QSettings keys cannot drift apart: the settings key of an option is its command-line name.
- * Parsing never throws past Parse(): a bad value becomes an error message naming the option.
+ * As in F3D, every option is defined once, in the option schema (vtkISR/isrOptions.json, compiled
+ * into vtkISROptionSchema.h): name, type, default, range, unit, help, scope and whether it
+ * persists as a setting. This table binds each to a member (typed options: parsing and range
+ * checks from the schema) or to a parser of its own (values with a syntax, such as LO,HI), so
+ * `isr-viewer --help`, the headless command line, the QSettings keys and the settings dialog
+ * cannot drift apart: the settings key of an option is its command-line name. Numbers are read
+ * and written in the C locale whatever the process's locale. Parsing never throws past Parse():
+ * a bad value becomes an error message naming the option.
  */
 #ifndef vtkISRViewOptions_h
 #define vtkISRViewOptions_h
 
+#include "vtkISROptionSchema.h"
 #include "vtkISRViewModule.h"
 
 #include <array>
@@ -31,39 +36,42 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   int Step = 0;
   std::string Variant;   ///< empty: the scene's first
   std::string Attribute; ///< empty: no colour mapping
-  std::string ColorMap = "cool-to-warm";
-  std::string Scale = "linear";
-  std::vector<std::string> ColorMapFiles; ///< --colormap-file, repeatable
-  std::string RangeMode = "series";       ///< series, current or manual
-  bool HasRange = false;                  ///< --range LO,HI (implies manual)
+  std::string ColorMap = vtkISROptionSchema::colormap::Default;
+  std::string Scale = vtkISROptionSchema::scale::Default;
+  std::vector<std::string> ColorMapFiles;                          ///< --colormap-file, repeatable
+  std::string RangeMode = vtkISROptionSchema::range_mode::Default; ///< series, current or manual
+  bool HasRange = false;                                           ///< --range LO,HI (implies manual)
   std::array<double, 2> Range{ { 0.0, 1.0 } };
   bool HasCutoff = false;
   std::array<double, 2> Cutoff{ { 0.0, 0.0 } };
   /// --opacity ELEMENT=F, repeatable: (element name, opacity in [0, 1]); checked against the
   /// scene when applied.
   std::vector<std::pair<std::string, double>> Opacities;
-  bool SSAO = false;
-  bool ShadowCube = false;
-  bool ShadowElementColors = false; ///< each element's shadow in its own colour
+  bool SSAO = vtkISROptionSchema::ssao::Default;
+  bool ShadowCube = vtkISROptionSchema::shadow_cube::Default;
+  bool ShadowElementColors = vtkISROptionSchema::shadow_element_colors::Default;
   bool HasCamera = false;
   std::array<double, 3> Camera{ { 0.0, 0.0, 1.0 } }; ///< azimuth, elevation (degrees), zoom
   std::array<int, 2> Size{ { 1280, 720 } };
   std::string Screenshot; ///< non-empty: render one frame offscreen into this PNG and exit
   bool Help = false;
 
-  // Settings (persisted by the app).
-  double CacheBudgetMB = 0.0; ///< 0: a quarter of the memory
-  int PrefetchWindow = 2;
-  int IOThreads = 2;
-  bool GPUPool = true;          ///< vtkISRResidencyPool: neighbouring steps resident, spread uploads
-  double UploadBudgetMB = 64.0; ///< the most the pool uploads in one frame (its budget adapts below)
-  int ShadowResolution = 1024;
-  double SSAORadius = 0.0; ///< world units; 0: relative to the scene
-  int SSAOKernelSize = 32;
-  double SSAOIntensity = 2.0;
-  int SSAOBlur = 2;
-  bool CutoffLayers = true; ///< cutoff changes composited from depth-peeled layers
-  bool FrameTimes = false;  ///< the frame-time overlay (never in saved images)
+  // Settings (persisted by the app); what each means is in the schema's help.
+  double CacheBudgetMB = vtkISROptionSchema::cache_budget::Default;
+  int PrefetchWindow = vtkISROptionSchema::prefetch_window::Default;
+  int IOThreads = vtkISROptionSchema::io_threads::Default;
+  bool GPUPool = vtkISROptionSchema::gpu_pool::Default;
+  double UploadBudgetMB = vtkISROptionSchema::upload_budget::Default;
+  int ShadowResolution = vtkISROptionSchema::shadow_resolution::Default;
+  double ShadowStrength = vtkISROptionSchema::shadow_strength::Default;
+  double ShadowPadding = vtkISROptionSchema::shadow_padding::Default;
+  double SSAORadius = vtkISROptionSchema::ssao_radius::Default;
+  double SSAORelativeRadius = vtkISROptionSchema::ssao_relative_radius::Default;
+  int SSAOKernelSize = vtkISROptionSchema::ssao_kernel_size::Default;
+  double SSAOIntensity = vtkISROptionSchema::ssao_intensity::Default;
+  int SSAOBlur = vtkISROptionSchema::ssao_blur::Default;
+  bool CutoffLayers = vtkISROptionSchema::cutoff_layers::Default;
+  bool FrameTimes = vtkISROptionSchema::frame_times::Default; ///< never in saved images
 
   struct Option
   {
@@ -73,6 +81,7 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
     bool Setting;                                                             ///< persisted by the app
     std::function<std::string(vtkISRViewOptions&, const std::string&)> Parse; ///< "" or an error
     std::function<std::string(const vtkISRViewOptions&)> Format;
+    const vtkISROptionSchema::Option* Schema; ///< type, default, range and unit
   };
   /// The table of every option.
   static const std::vector<Option>& Table();

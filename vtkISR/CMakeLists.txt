@@ -21,9 +21,14 @@ set(classes
   vtkISRVertexClustering
   vtkISRZeroCopy)
 
+# The option schema, compiled into a header every module and front end includes.
+include("${PROJECT_SOURCE_DIR}/cmake/isrOptions.cmake")
+isr_generate_option_schema("${CMAKE_CURRENT_SOURCE_DIR}/isrOptions.json"
+  "${CMAKE_CURRENT_BINARY_DIR}/vtkISROptionSchema.h")
+
 vtk_module_add_module(ISR::Core
   CLASSES ${classes}
-  HEADERS vtkISRRandom.h)
+  HEADERS vtkISRRandom.h "${CMAKE_CURRENT_BINARY_DIR}/vtkISROptionSchema.h")
 
 # Not part of the module: shims that every executable links first (see each file's comment),
 # with their symbols visible so that their definitions win.

@@ -12,7 +12,7 @@
         <Documentation>Screen-space ambient occlusion.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ISRSSAORadius" label="SSAO Radius" command="SetISRSSAORadius" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0"/>
+        <DoubleRangeDomain name="range" min="0" max="1e9"/>
         <Documentation>Occlusion radius in world units (0: a fraction of the scene's diagonal).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ISRSSAORelativeRadius" label="SSAO Relative Radius" command="SetISRSSAORelativeRadius" number_of_elements="1"

@@ -21,6 +21,7 @@
 #ifndef vtkISRPVRenderView_h
 #define vtkISRPVRenderView_h
 
+#include "vtkISROptionSchema.h"
 #include "vtkISRParaViewViewModule.h"
 #include "vtkNew.h"
 #include "vtkPVRenderView.h"
@@ -85,10 +86,11 @@ private:
   void RenderWithoutCompositing(bool local);
   bool SceneBounds(double bounds[6]);
 
-  bool ISRSSAO = false;
-  double ISRSSAORadius = 0.0;
-  double ISRSSAORelativeRadius = 0.05;
-  bool ISRShadowCube = false;
+  // Until ParaView applies the properties' defaults (ISRView.xml, checked against the schema).
+  bool ISRSSAO = vtkISROptionSchema::ssao::ParaViewDefault;
+  double ISRSSAORadius = vtkISROptionSchema::ssao_radius::Default;
+  double ISRSSAORelativeRadius = vtkISROptionSchema::ssao_relative_radius::Default;
+  bool ISRShadowCube = vtkISROptionSchema::shadow_cube::ParaViewDefault;
   bool RenderingTogether = false; ///< every rank renders the current frame (distributed rendering)
   vtkNew<vtkISRSSAOPass> SSAO;
   vtkNew<vtkISRShadowCubePass> ShadowCube;
@@ -103,7 +105,7 @@ private:
   vtkSmartPointer<vtkRenderPass> CompositedChain;
   vtkSmartPointer<vtkRenderPass> CompositedSSAODelegate;
   ///@}
-  vtkSmartPointer<vtkProp> BoxProp; ///< the cube's box as bounds (see the .cxx)
+  vtkSmartPointer<vtkProp> BoxProp;                  ///< the cube's box as bounds (see the .cxx)
   std::unique_ptr<vtkISRElementMaterials> Materials; ///< element colours as default block colours
   unsigned long MaterialsObserver = 0;
 };
