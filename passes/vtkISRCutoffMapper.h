@@ -5,7 +5,7 @@
  * vtkISRColorMapping hides the surface outside [CutoffLow, CutoffHigh] per fragment (discard), so
  * a cutoff change costs one frame and no pipeline execution. That frame still processes every
  * triangle, and a software rasteriser spends most of a frame on geometry, not on pixels (the
- * demo's medium lumen: 24 ms at 1280x720, 17 ms at 320x180 on llvmpipe). This mapper also skips
+ * frame time barely depends on the window size: docs/performance.md, `cutoff`). This mapper also skips
  * the triangles the discard would hide entirely, still without a pipeline execution:
  *
  * The value of a fragment is interpolated from its triangle's three vertex values, so it lies
@@ -70,7 +70,7 @@ public:
 
   /// The orders are built at the BuildAfterDraws-th draw of the same input with a cutoff (the
   /// draws before it use VTK's buffer): pieces shown briefly while scrubbing through time are not
-  /// worth the build (28 ms for the medium demo's lumen, 330 ms for the large one, here).
+  /// worth the build (it grows with the mesh: docs/performance.md, `cutoff`).
   vtkSetClampMacro(BuildAfterDraws, int, 1, 1 << 20);
   vtkGetMacro(BuildAfterDraws, int);
 

@@ -34,8 +34,8 @@ namespace
 {
 using namespace vtkISRResidencyPoolParts;
 
-/// The fixed part of a new mapper's cost (VTK generates its shaders on the first draw: 0.2 to
-/// 2.4 ms for small meshes here during development), as bytes counted against the budget.
+/// The fixed part of a new mapper's cost (VTK generates its shaders on the first draw, whatever
+/// the mesh's size: docs/performance.md, `scrub`), as bytes counted against the budget.
 constexpr std::uint64_t PieceOverheadBytes = 256 << 10;
 
 /// Indices per chunk of a large mesh. Small enough that a frame's budget holds several, large
