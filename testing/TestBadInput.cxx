@@ -3,7 +3,9 @@
 // non-zero exit, nothing crashes or hangs. Controls from the same generator must be accepted,
 // so a broken generator cannot make every case "fail" for the wrong reason.
 #include "isrTestUtilities.h"
+
 #include "vtkISRBinReader.h"
+#include "vtkISRErrorCollector.h"
 #include "vtkISRSceneReader.h"
 
 #include "vtkPolyData.h"
@@ -50,9 +52,10 @@ TEST(BadInput, ControlsAreAccepted)
 
   vtkNew<vtkISRBinReader> reader;
   reader->SetFileName((Corpus / "good/tetrahedron.bin").c_str());
-  isrTest::ErrorObserver errors(reader);
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
   reader->Update();
-  EXPECT_TRUE(errors.Messages.empty()) << errors.Messages;
+  EXPECT_TRUE(errors.Empty()) << errors.Joined();
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 4);
   EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 4);
 }
@@ -66,9 +69,10 @@ TEST(BadInput, BinFilesAreRejectedByInfoAndTheReader)
     ExpectRejected("info", file, file);
     vtkNew<vtkISRBinReader> reader;
     reader->SetFileName(file.c_str());
-    isrTest::ErrorObserver errors(reader);
+    vtkISRErrorCollector errors;
+    errors.Observe(reader);
     reader->Update();
-    EXPECT_NE(errors.Messages.find(file), std::string::npos) << file << "\n" << errors.Messages;
+    EXPECT_NE(errors.Joined().find(file), std::string::npos) << file << "\n" << errors.Joined();
     EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0) << file;
   }
 }
@@ -83,9 +87,10 @@ TEST(BadInput, SceneFilesAreRejectedByInfoVerifyAndTheReader)
     ExpectRejected("verify", file, file);
     vtkNew<vtkISRSceneReader> reader;
     reader->SetFileName(file.c_str());
-    isrTest::ErrorObserver errors(reader);
+    vtkISRErrorCollector errors;
+    errors.Observe(reader);
     reader->Update();
-    EXPECT_NE(errors.Messages.find(file), std::string::npos) << file << "\n" << errors.Messages;
+    EXPECT_NE(errors.Joined().find(file), std::string::npos) << file << "\n" << errors.Joined();
   }
 }
 
@@ -105,9 +110,10 @@ TEST(BadInput, ScenesWithBadDataFailVerifyNamingTheDataFile)
     // non-finite positions, normals and values) and names the file.
     vtkNew<vtkISRSceneReader> reader;
     reader->SetFileName(scene.c_str());
-    isrTest::ErrorObserver errors(reader);
+    vtkISRErrorCollector errors;
+    errors.Observe(reader);
     reader->Update();
-    EXPECT_NE(errors.Messages.find("full/lumen/lumen_0000."), std::string::npos) << scene << "\n"
-                                                                                 << errors.Messages;
+    EXPECT_NE(errors.Joined().find("full/lumen/lumen_0000."), std::string::npos) << scene << "\n"
+                                                                                 << errors.Joined();
   }
 }

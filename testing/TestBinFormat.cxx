@@ -1,6 +1,8 @@
 // BIN format: round trips, every rejection rule with a crafted file, zero-copy and lifetime.
 #include "isrTestUtilities.h"
 
+#include "vtkISRErrorCollector.h"
+
 #include "vtkISRBinFile.h"
 #include "vtkISRBinReader.h"
 #include "vtkISRBinWriter.h"
@@ -513,8 +515,9 @@ TEST(BinReader, ReportsErrorsInsteadOfCrashing)
   PatchHeader(path, [](Header& h) { h.VertexCount = 1ull << 40; });
   vtkNew<vtkISRBinReader> reader;
   reader->SetFileName(path.c_str());
-  isrTest::ErrorObserver errors(reader);
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_NE(errors.Messages.find(path + ": vertex count"), std::string::npos) << errors.Messages;
+  EXPECT_NE(errors.Joined().find(path + ": vertex count"), std::string::npos) << errors.Joined();
 }

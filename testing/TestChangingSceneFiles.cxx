@@ -5,6 +5,8 @@
 #include "isrFileMutator.h"
 #include "isrTestUtilities.h"
 
+#include "vtkISRErrorCollector.h"
+
 #include "vtkISRBinReader.h"
 #include "vtkISRBinWriter.h"
 #include "vtkISRDemoScene.h"
@@ -73,7 +75,8 @@ TEST(ChangingSceneFiles, TheSceneReaderShowsTheNewMeshAfterItsFileIsReplaced)
   ASSERT_GE(stent, 0);
   vtkNew<vtkISRSceneReader> reader;
   reader->SetFileName(path.c_str());
-  isrTest::ErrorObserver errors(reader);
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
   SetTime(reader, scene.TimeSteps[1].Time);
   ASSERT_NE(Block(reader->GetOutput(), stent), nullptr);
   EXPECT_GT(Block(reader->GetOutput(), stent)->GetNumberOfPoints(), 6);
@@ -90,7 +93,7 @@ TEST(ChangingSceneFiles, TheSceneReaderShowsTheNewMeshAfterItsFileIsReplaced)
   SetTime(reader, scene.TimeSteps[0].Time);
   SetTime(reader, scene.TimeSteps[1].Time);
   EXPECT_EQ(Block(reader->GetOutput(), stent)->GetNumberOfPoints(), 6);
-  EXPECT_TRUE(errors.Messages.empty()) << errors.Messages;
+  EXPECT_TRUE(errors.Empty()) << errors.Joined();
 }
 
 TEST(ChangingSceneFiles, TheBinReaderReadsAFileThatChangedOnTheNextUpdate)
@@ -115,7 +118,8 @@ TEST(ChangingSceneFiles, AMappedFileTruncatedUnderAFilterReadsZerosAndTheNextUpd
   vtkNew<vtkISRBinReader> reader;
   reader->SetFileName(path.c_str());
   reader->UseMemoryMapOn();
-  isrTest::ErrorObserver errors(reader);
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
   vtkNew<vtkElevationFilter> filter; // reads every point, as the Calculator of the report did
   filter->SetInputConnection(reader->GetOutputPort());
   filter->Update();
@@ -124,7 +128,7 @@ TEST(ChangingSceneFiles, AMappedFileTruncatedUnderAFilterReadsZerosAndTheNextUpd
   // changed and reads it again first, which fails naming the file.
   filter->Modified();
   filter->Update();
-  EXPECT_NE(errors.Messages.find(path), std::string::npos) << errors.Messages;
+  EXPECT_NE(errors.Joined().find(path), std::string::npos) << errors.Joined();
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
   // The data itself, used by something outside the pipeline after the truncation, is zeros.
   vtkISRBinWriter::WriteMesh(path, isrTest::MakeOctahedron(3.0).View());
@@ -134,10 +138,10 @@ TEST(ChangingSceneFiles, AMappedFileTruncatedUnderAFilterReadsZerosAndTheNextUpd
   double point[3];
   kept->GetPoint(5, point);
   EXPECT_EQ(point[2], 0.0) << "the lost pages of a mapped file read as zeros";
-  errors.Messages.clear();
+  errors.Clear();
   vtkISRBinWriter::WriteMesh(path, isrTest::MakeOctahedron(3.0).View());
   reader->Update();
-  EXPECT_TRUE(errors.Messages.empty()) << errors.Messages;
+  EXPECT_TRUE(errors.Empty()) << errors.Joined();
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 6);
 }
 
@@ -177,21 +181,22 @@ TEST(ChangingSceneFiles, TheSceneReaderSurvivesAnotherProcessChangingItsFilesInA
   }
   vtkNew<vtkISRSceneReader> reader;
   reader->SetFileName(path.c_str());
-  isrTest::ErrorObserver errors(reader);
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
   int updates = 0, withErrors = 0;
   {
     isrTest::FileMutator mutator(targets, 2, 400, 5);
     for (int t = 0; mutator.Running(); t = (t + 1) % (2 * Steps))
     {
-      errors.Messages.clear();
+      errors.Clear();
       const int step = t < Steps ? t : 2 * Steps - 1 - t;
       SetTime(reader, scene.TimeSteps[step].Time);
       ++updates;
-      if (!errors.Messages.empty())
+      if (!errors.Empty())
       {
         ++withErrors;
-        EXPECT_NE(errors.Messages.find(dir.Path), std::string::npos)
-          << "an error naming no file: " << errors.Messages;
+        EXPECT_NE(errors.Joined().find(dir.Path), std::string::npos)
+          << "an error naming no file: " << errors.Joined();
       }
       for (const auto& [e, counts] : validCells)
       {
@@ -211,9 +216,9 @@ TEST(ChangingSceneFiles, TheSceneReaderSurvivesAnotherProcessChangingItsFilesInA
     Replace(target, target + ".v0");
   for (int step = 0; step < Steps; ++step)
   {
-    errors.Messages.clear();
+    errors.Clear();
     SetTime(reader, scene.TimeSteps[step].Time);
-    EXPECT_TRUE(errors.Messages.empty()) << errors.Messages;
+    EXPECT_TRUE(errors.Empty()) << errors.Joined();
     for (const auto& [e, counts] : validCells)
     {
       vtkPolyData* block = Block(reader->GetOutput(), static_cast<unsigned int>(e));

@@ -280,3 +280,16 @@ TEST(ConvertOptions, ImageVolumesAreRefusedAndVolumeMeshesGiveTheirOuterSurface)
     << reduced.Output;
   EXPECT_EQ(ReadBin(vtkISRScene::Load(dir / "tets/scene.isr").MeshPath(0, 0, 0))->GetNumberOfPolys(), 6);
 }
+
+TEST(ConvertOptions, AnUnreadableFileIsOneLineNamingItAndTheCause)
+{
+  ScratchDirectory dir;
+  std::ofstream(dir / "broken.vtp") << "<?xml version=\"1.0\"?><VTKFile type=\"PolyData\"><PolyData><Piece";
+  const auto result = RunIsr({ "convert", dir / "broken.vtp", "-o", dir / "out" });
+  EXPECT_EQ(result.ExitCode, 1);
+  // VTK's own dump (timestamps, colour codes, the executive's request) stays out of it.
+  EXPECT_EQ(
+    result.Output, "isr convert: " + dir / "broken.vtp" +
+                     ": cannot read: Error parsing XML in stream at line 1, column 56, byte index 56: "
+                     "unclosed token\n");
+}

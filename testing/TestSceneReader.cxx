@@ -1,6 +1,8 @@
 // vtkISRSceneReader: time steps, selections, what gets read, pieces, missing limits, bad files.
 #include "isrTestUtilities.h"
 
+#include "vtkISRErrorCollector.h"
+
 #include "vtkISRBinFile.h"
 #include "vtkISRCache.h"
 #include "vtkISRDemoScene.h"
@@ -370,24 +372,25 @@ TEST(SceneReader, BadFilesAreNamedAndTheRestStaysUsable)
   std::filesystem::resize_file(vtkISRScene::AttributePath(scene.MeshPath(0, 1, 2), "wss"), 1000);
   vtkNew<vtkISRSceneReader> reader;
   reader->SetFileName(path.c_str());
-  isrTest::ErrorObserver errors(reader);
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
   SetTime(reader, scene.TimeSteps[1].Time);
-  EXPECT_NE(errors.Messages.find(scene.MeshPath(0, 1, 1)), std::string::npos) << errors.Messages;
+  EXPECT_NE(errors.Joined().find(scene.MeshPath(0, 1, 1)), std::string::npos) << errors.Joined();
   auto* output = reader->GetOutput();
   ASSERT_EQ(output->GetNumberOfPartitionedDataSets(), 3u);
   EXPECT_NE(Block(output, 0), nullptr); // the stent
   EXPECT_EQ(Block(output, 1), nullptr); // the missing lumen
   EXPECT_NE(Block(output, 2), nullptr); // the wall
 
-  errors.Messages.clear();
+  errors.Clear();
   SetTime(reader, scene.TimeSteps[2].Time);
   EXPECT_NE(
-    errors.Messages.find(vtkISRScene::AttributePath(scene.MeshPath(0, 1, 2), "wss")), std::string::npos)
-    << errors.Messages;
+    errors.Joined().find(vtkISRScene::AttributePath(scene.MeshPath(0, 1, 2), "wss")), std::string::npos)
+    << errors.Joined();
 
-  errors.Messages.clear();
+  errors.Clear();
   SetTime(reader, scene.TimeSteps[0].Time);
-  EXPECT_TRUE(errors.Messages.empty()) << errors.Messages;
+  EXPECT_TRUE(errors.Empty()) << errors.Joined();
   EXPECT_NE(Block(reader->GetOutput(), 1), nullptr);
 
   // A scene file that is not a scene fails in RequestInformation, naming it.
@@ -395,10 +398,11 @@ TEST(SceneReader, BadFilesAreNamedAndTheRestStaysUsable)
   isrTest::WriteBytes(bad, { '{', '}' });
   vtkNew<vtkISRSceneReader> other;
   other->SetFileName(bad.c_str());
-  isrTest::ErrorObserver otherErrors(other);
+  vtkISRErrorCollector otherErrors;
+  otherErrors.Observe(other);
   other->Update();
-  EXPECT_NE(otherErrors.Messages.find(bad + ": missing \"format\""), std::string::npos)
-    << otherErrors.Messages;
+  EXPECT_NE(otherErrors.Joined().find(bad + ": missing \"format\""), std::string::npos)
+    << otherErrors.Joined();
 }
 
 TEST(SceneReader, AnUnreadableAttributeDropsTheArrayNotTheMesh)
@@ -412,9 +416,10 @@ TEST(SceneReader, AnUnreadableAttributeDropsTheArrayNotTheMesh)
   std::filesystem::remove(missing);
   vtkNew<vtkISRSceneReader> reader;
   reader->SetFileName(path.c_str());
-  isrTest::ErrorObserver errors(reader);
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
   SetTime(reader, scene.TimeSteps[1].Time);
-  EXPECT_NE(errors.Messages.find(missing), std::string::npos) << errors.Messages;
+  EXPECT_NE(errors.Joined().find(missing), std::string::npos) << errors.Joined();
   vtkPolyData* block = Block(reader->GetOutput(), static_cast<unsigned int>(lumen));
   ASSERT_NE(block, nullptr) << "the lumen was dropped with its wss file";
   EXPECT_EQ(block->GetNumberOfCells(), static_cast<vtkIdType>(scene.GetLimits(0, lumen, 1).Triangles));
@@ -423,13 +428,14 @@ TEST(SceneReader, AnUnreadableAttributeDropsTheArrayNotTheMesh)
   EXPECT_STREQ(block->GetPointData()->GetScalars()->GetName(), "thickness");
 
   // The file back: the next read of that step has the array again.
-  errors.Messages.clear();
-  isrTest::WriteBytes(missing, isrTest::ReadBytes(vtkISRScene::AttributePath(scene.MeshPath(0, lumen, 0), "wss")));
+  errors.Clear();
+  isrTest::WriteBytes(
+    missing, isrTest::ReadBytes(vtkISRScene::AttributePath(scene.MeshPath(0, lumen, 0), "wss")));
   SetTime(reader, scene.TimeSteps[0].Time);
   SetTime(reader, scene.TimeSteps[1].Time);
   block = Block(reader->GetOutput(), static_cast<unsigned int>(lumen));
   ASSERT_NE(block, nullptr);
-  EXPECT_NE(block->GetPointData()->GetArray("wss"), nullptr) << errors.Messages;
+  EXPECT_NE(block->GetPointData()->GetArray("wss"), nullptr) << errors.Joined();
 }
 
 TEST(SceneReader, ClaimsEveryIsrFileSoThatABadOneGetsItsOwnError)
@@ -448,7 +454,8 @@ TEST(SceneReader, ClaimsEveryIsrFileSoThatABadOneGetsItsOwnError)
   EXPECT_EQ(vtkISRSceneReader::CanReadFile(other.c_str()), 0);
   vtkNew<vtkISRSceneReader> reader;
   reader->SetFileName(corrupt.c_str());
-  isrTest::ErrorObserver errors(reader);
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
   reader->UpdateInformation();
-  EXPECT_NE(errors.Messages.find(corrupt + ":"), std::string::npos) << errors.Messages;
+  EXPECT_NE(errors.Joined().find(corrupt + ":"), std::string::npos) << errors.Joined();
 }

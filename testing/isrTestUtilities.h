@@ -112,27 +112,6 @@ inline vtkISRMeshBuffer MakeOctahedron(double scale = 1.0)
   return mesh;
 }
 
-/// Collects the error messages a VTK object reports (and keeps them off the console).
-class ErrorObserver
-{
-public:
-  explicit ErrorObserver(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(
-      [](vtkObject*, unsigned long, void* self, void* data)
-      {
-        if (data)
-          static_cast<ErrorObserver*>(self)->Messages += std::string(static_cast<const char*>(data)) + "\n";
-      });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-  }
-  std::string Messages;
-
-private:
-  vtkNew<vtkCallbackCommand> Callback;
-};
-
 struct CommandResult
 {
   int ExitCode = -1;

@@ -1,6 +1,8 @@
 // The `isr` command line tool: demo scenes, conversion, inspection, verification, benchmarks.
 #include "isrCommands.h"
 
+#include "vtkISRErrorCollector.h"
+
 #include <csignal>
 #include <cstring>
 #include <exception>
@@ -40,6 +42,9 @@ int main(int argc, char** argv)
   // A file size limit (ulimit -f) makes a write fail with EFBIG, reported with the file's name
   // like a full disk, instead of killing the process with SIGXFSZ halfway through a scene.
   std::signal(SIGXFSZ, SIG_IGN);
+  // VTK's errors reach the user inside the messages that name the file, one line each, not as
+  // VTK's multi-line dumps.
+  vtkISRErrorCollector::RouteOutputWindow();
   try
   {
     if (command == "demo")

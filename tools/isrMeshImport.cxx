@@ -1,5 +1,6 @@
 #include "isrMeshImport.h"
 
+#include "vtkISRErrorCollector.h"
 #include "vtkISRVertexClustering.h"
 
 #include "vtkCallbackCommand.h"
@@ -43,27 +44,20 @@ std::string Lowercase(std::string s)
   return s;
 }
 
-/// Collects VTK error messages of one algorithm so they can be reported with the file name.
-class ErrorCatcher
+/// The first error `object` or anything it uses reported on this thread while `run` ran:
+/// VTK's own words for the cause, one line, without its preamble (vtkISRErrorCollector).
+template<typename Run>
+std::string FirstError(vtkObject* object, Run run)
 {
-public:
-  explicit ErrorCatcher(vtkObject* object)
+  vtkISRErrorCollector errors;
+  errors.Observe(object);
   {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(
-      [](vtkObject*, unsigned long, void* self, void* data)
-      {
-        auto* catcher = static_cast<ErrorCatcher*>(self);
-        if (catcher->Message.empty() && data)
-          catcher->Message = static_cast<const char*>(data);
-      });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    vtkISRErrorCollector::CaptureThread capture(errors);
+    run();
   }
-  std::string Message;
-
-private:
-  vtkNew<vtkCallbackCommand> Callback;
-};
+  errors.ForgetAll();
+  return errors.Empty() ? std::string() : errors.GetMessages().front();
+}
 
 vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
 {
@@ -109,10 +103,9 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
 template<typename Filter>
 void Run(Filter* filter, const std::string& path, const char* what)
 {
-  ErrorCatcher errors(filter);
-  filter->Update();
-  if (!errors.Message.empty())
-    throw std::runtime_error(path + ": " + what + ": " + errors.Message);
+  const std::string error = FirstError(filter, [&] { filter->Update(); });
+  if (!error.empty())
+    throw std::runtime_error(path + ": " + what + ": " + error);
 }
 
 bool IsInternalArray(const char* name)
@@ -262,12 +255,9 @@ vtkSmartPointer<vtkPolyData> isrMeshImport::ReadSurface(
   if (!std::filesystem::is_regular_file(path))
     throw std::runtime_error(path + ": no such file");
   auto reader = MakeReader(path);
-  {
-    ErrorCatcher errors(reader);
-    reader->Update();
-    if (!errors.Message.empty())
-      throw std::runtime_error(path + ": cannot read: " + errors.Message);
-  }
+  const std::string error = FirstError(reader, [&] { reader->Update(); });
+  if (!error.empty())
+    throw std::runtime_error(path + ": cannot read: " + error);
   vtkDataObject* data = reader->GetOutputDataObject(0);
   auto* dataSet = vtkDataSet::SafeDownCast(data);
   if (!dataSet)
@@ -433,12 +423,10 @@ std::vector<isrMeshImport::CollectionEntry> isrMeshImport::ReadCollection(const 
     throw std::runtime_error(pvdPath + ": no such file");
   vtkNew<vtkXMLDataParser> parser;
   parser->SetFileName(pvdPath.c_str());
-  {
-    ErrorCatcher errors(parser);
-    if (!parser->Parse() || !errors.Message.empty())
-      throw std::runtime_error(
-        pvdPath + ": not a valid XML collection" + (errors.Message.empty() ? "" : ": " + errors.Message));
-  }
+  bool parsed = false;
+  const std::string error = FirstError(parser, [&] { parsed = parser->Parse() != 0; });
+  if (!parsed || !error.empty())
+    throw std::runtime_error(pvdPath + ": not a valid XML collection" + (error.empty() ? "" : ": " + error));
   vtkXMLDataElement* root = parser->GetRootElement();
   if (!root || std::string(root->GetName()) != "VTKFile" || !root->GetAttribute("type") ||
       std::string(root->GetAttribute("type")) != "Collection")

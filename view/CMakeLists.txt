@@ -1,7 +1,6 @@
 set(classes
   vtkISRCameraViews
   vtkISRColorRange
-  vtkISRErrorCollector
   vtkISRFrameTimes
   vtkISRGPUFrameTimes
   vtkISRHeapPolicy

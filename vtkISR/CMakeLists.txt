@@ -6,6 +6,7 @@ set(classes
   vtkISRChecksum
   vtkISRColorMaps
   vtkISRDemoScene
+  vtkISRErrorCollector
   vtkISRFileStamp
   vtkISRJson
   vtkISRMappedFile

@@ -2,10 +2,68 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkLogger.h"
 #include "vtkObject.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 
 #include <algorithm>
 #include <cctype>
+#include <iostream>
+#include <mutex>
+
+namespace
+{
+thread_local vtkISRErrorCollector* CurrentCapture = nullptr;
+
+/// VTK's output window for the tools: text goes to the calling thread's capture, else to stderr
+/// as one line without VTK's preamble.
+class vtkISRRoutingOutputWindow : public vtkOutputWindow
+{
+public:
+  static vtkISRRoutingOutputWindow* New();
+  vtkTypeMacro(vtkISRRoutingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    const std::string message = vtkISRErrorCollector::MessageOf(text);
+    if (message.empty())
+      return;
+    if (CurrentCapture)
+      CurrentCapture->Add(message);
+    else if (message.find("returned failure for request") == std::string::npos)
+    {
+      static std::mutex mutex;
+      std::lock_guard<std::mutex> lock(mutex);
+      std::cerr << "VTK: " << message << "\n";
+    }
+  }
+  void DisplayDebugText(const char*) override {}
+};
+vtkStandardNewMacro(vtkISRRoutingOutputWindow);
+}
+
+vtkISRErrorCollector::CaptureThread::CaptureThread(vtkISRErrorCollector& collector)
+  : Previous(CurrentCapture)
+{
+  CurrentCapture = &collector;
+}
+
+vtkISRErrorCollector::CaptureThread::~CaptureThread()
+{
+  CurrentCapture = this->Previous;
+}
+
+void vtkISRErrorCollector::RouteOutputWindow()
+{
+  static std::once_flag once;
+  std::call_once(once,
+    []
+    {
+      vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+      vtkNew<vtkISRRoutingOutputWindow> window;
+      vtkOutputWindow::SetInstance(window);
+    });
+}
 
 vtkISRErrorCollector::vtkISRErrorCollector()
 {
