@@ -72,6 +72,7 @@ find_package(VTK REQUIRED COMPONENTS
   RenderingOpenGL2
   TestingRendering
   ViewsContext2D
+  cli11
   opengl)
 
 # Shared, like VTK's own modules: the app, the tools and the ParaView plugin then share one copy of

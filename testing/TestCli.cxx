@@ -83,7 +83,9 @@ TEST(Cli, BadInputGivesAClearErrorAndNonZeroExit)
   EXPECT_EQ(RunIsr({ "frobnicate" }).ExitCode, 2);
   const auto option = RunIsr({ "demo", dir / "x", "--sise", "small" });
   EXPECT_NE(option.ExitCode, 0);
-  EXPECT_NE(option.Output.find("unknown option --sise"), std::string::npos) << option.Output;
+  EXPECT_NE(option.Output.find("not expected"), std::string::npos) << option.Output;
+  EXPECT_NE(option.Output.find("--sise"), std::string::npos) << option.Output;
+  EXPECT_NE(option.Output.find("isr demo --help shows the usage"), std::string::npos) << option.Output;
   const auto value = RunIsr({ "demo", dir / "x", "--timesteps", "zero" });
   EXPECT_NE(value.ExitCode, 0);
   EXPECT_NE(value.Output.find("--timesteps"), std::string::npos) << value.Output;

@@ -128,7 +128,9 @@ TEST(ConvertOptions, CellDataBecomesPointDataWithANotice)
   const vtkISRScene without = vtkISRScene::Load(dir / "skipped/scene.isr");
   EXPECT_LT(without.FindAttribute("wss"), 0);
   EXPECT_GE(without.FindAttribute("Elevation"), 0);
-  EXPECT_EQ(RunIsr({ "convert", dir / "lumen.vtp", "-o", dir / "bad", "--cell-data", "drop" }).ExitCode, 1);
+  const auto drop = RunIsr({ "convert", dir / "lumen.vtp", "-o", dir / "bad", "--cell-data", "drop" });
+  EXPECT_EQ(drop.ExitCode, 2); // a usage error
+  EXPECT_NE(drop.Output.find("--cell-data: drop not in {points,skip}"), std::string::npos) << drop.Output;
 }
 
 TEST(ConvertOptions, ASeriesSaysANoticeOnceWithTheNumberOfOtherFiles)

@@ -25,6 +25,7 @@ target_link_libraries(isr PRIVATE
   ISR::Reader
   ISR::View
   VTK::ChartsCore
+  VTK::cli11
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::FiltersCore

@@ -3,7 +3,7 @@
 #include "vtkISRDemoScene.h"
 #include "vtkISRScene.h"
 
-#include "isrArguments.h"
+#include "isrCommandLine.h"
 #include "isrCommands.h"
 
 #include "vtkISRJson.h"
@@ -82,37 +82,43 @@ double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step)
 
 int isrBench(int argc, char** argv)
 {
-  const isrArguments args(argc, argv, { "size", "repeats", "workdir", "images", "changes", "view", "pool" },
-    { "json", "keep", "help" });
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
     { "cache", &isrBenchCache }, { "ssao", &isrBenchSSAO }, { "shadowcube", &isrBenchShadowCube },
     { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak }, { "paraview", &isrBenchParaView },
     { "scrub", &isrBenchScrub }, { "convert", &isrBenchConvert } };
-  if (args.Flag("help") || args.Positional.size() != 1 || !suites.count(args.Positional[0]))
-  {
-    std::cerr << "usage: isr bench SUITE [--json] [--size small|medium|large] [--repeats N] [--workdir DIR] "
-                 "[--keep] [--changes N] [--view app|axis] [--pool on|off]\n"
-                 "suites:";
-    for (const auto& suite : suites)
-      std::cerr << " " << suite.first;
-    std::cerr << "\n";
-    return args.Flag("help") ? 0 : 2;
-  }
+  std::vector<std::string> names;
+  for (const auto& suite : suites)
+    names.push_back(suite.first);
+  CLI::App app("Runs a benchmark suite: figures as a table, or JSON lines {suite, metric, value, unit} "
+               "(docs/performance.md says what each suite measures).",
+    "isr bench");
   isrBenchContext context;
-  context.Json = args.Flag("json");
-  context.Size = args.Get("size");
-  context.ImageDirectory = args.Get("images"); // empty: each suite's own default
-  context.View = args.Has("view") ? args.Get("view") : "app";
-  const std::string pool = args.Has("pool") ? args.Get("pool") : "on";
-  if (pool != "on" && pool != "off")
-    throw std::runtime_error("--pool: \"" + pool + "\" is not on or off");
+  std::string suite, pool = "on", workdir;
+  bool keep = false;
+  app.add_option("SUITE", suite, "the suite")->required()->check(CLI::IsMember(names));
+  app.add_flag("--json", context.Json, "JSON lines instead of a table");
+  app.add_option("--size", context.Size, "the demo scene's size (default: the suite's)")
+    ->check(CLI::IsMember({ "small", "medium", "large" }));
+  app.add_option("--repeats", context.Repeats, "repetitions per figure (medians)")
+    ->check(CLI::Range(1, 1000))
+    ->capture_default_str();
+  app.add_option("--changes", context.Changes, "soak: the number of random changes (default: the suite's)")
+    ->check(CLI::Range(1, 10000000));
+  app.add_option("--view", context.View, "cutoff: isr-viewer's first view or VTK's ResetCamera")
+    ->check(CLI::IsMember({ "app", "axis" }))
+    ->capture_default_str();
+  app.add_option("--pool", pool, "soak: the GPU residency pool")
+    ->check(CLI::IsMember({ "on", "off" }))
+    ->capture_default_str();
+  app.add_option("--images", context.ImageDirectory, "where suites that take screenshots write them");
+  app.add_option(
+    "--workdir", workdir, "scratch folder (default: a new one in the temporary folder, removed after)");
+  app.add_flag("--keep", keep, "keep the scratch folder");
+  if (const int exit = isrParse(app, argc, argv); exit >= 0)
+    return exit;
   context.Pool = pool == "on";
-  if (context.View != "app" && context.View != "axis")
-    throw std::runtime_error("--view: \"" + context.View + "\" is not app or axis");
-  context.Repeats = static_cast<int>(args.GetInteger("repeats", 5, 1, 1000));
-  context.Changes = static_cast<int>(args.GetInteger("changes", 0, 1, 10000000));
   namespace fs = std::filesystem;
-  const bool ownDirectory = !args.Has("workdir");
+  const bool ownDirectory = workdir.empty();
   if (ownDirectory)
   {
     std::string pattern = (fs::temp_directory_path() / "isr-bench-XXXXXX").string();
@@ -122,21 +128,21 @@ int isrBench(int argc, char** argv)
   }
   else
   {
-    context.WorkDirectory = args.Get("workdir");
+    context.WorkDirectory = workdir;
     fs::create_directories(context.WorkDirectory);
   }
   int result = 1;
   try
   {
-    result = suites.at(args.Positional[0])(context);
+    result = suites.at(suite)(context);
   }
   catch (...)
   {
-    if (ownDirectory && !args.Flag("keep"))
+    if (ownDirectory && !keep)
       fs::remove_all(context.WorkDirectory);
     throw;
   }
-  if (ownDirectory && !args.Flag("keep"))
+  if (ownDirectory && !keep)
     fs::remove_all(context.WorkDirectory);
   return result;
 }

@@ -43,7 +43,7 @@ struct MemorySample
 {
   double Rss = 0;
   double HeapInUse = 0;
-  double HeapHeld = 0;  ///< obtained from the system by malloc, in use or free
+  double HeapHeld = 0;   ///< obtained from the system by malloc, in use or free
   double BufferPool = 0; ///< of HeapInUse: the file buffers kept for reuse (vtkISRMappedFile)
   static MemorySample Now()
   {
@@ -210,6 +210,7 @@ int isrBenchSoak(const isrBenchContext& context)
   context.Report(suite, "buffer_pool_end_mb", end.BufferPool / MB, "MB");
   context.Report(suite, "heap_free_growth_mb_late",
     ((end.HeapHeld - end.HeapInUse) - (warm.HeapHeld - warm.HeapInUse)) / MB, "MB");
-  context.Report(suite, "non_heap_growth_mb_late", ((end.Rss - end.HeapHeld) - (warm.Rss - warm.HeapHeld)) / MB, "MB");
+  context.Report(
+    suite, "non_heap_growth_mb_late", ((end.Rss - end.HeapHeld) - (warm.Rss - warm.HeapHeld)) / MB, "MB");
   return errors == 0 ? 0 : 1;
 }

@@ -1,4 +1,4 @@
-#include "isrArguments.h"
+#include "isrCommandLine.h"
 #include "isrCommands.h"
 
 #include "vtkISRColorMaps.h"
@@ -8,18 +8,20 @@
 
 int isrColormaps(int argc, char** argv)
 {
-  const isrArguments args(argc, argv, { "export-paraview" }, { "help" }, { "load" });
-  if (args.Flag("help") || !args.Positional.empty())
-  {
-    std::cerr << "usage: isr colormaps [--load FILE.json]... [--export-paraview PRESETS.json]\n"
-                 "  lists the colormaps and scales (built-in, the user directory, --load files);\n"
-                 "  --export-paraview writes them as ParaView colour presets\n";
-    return args.Flag("help") ? 0 : 2;
-  }
+  CLI::App app(
+    "Lists the colormaps and scales (built-in, the user directory, --load files).", "isr colormaps");
+  std::vector<std::string> files;
+  std::string presets;
+  app.add_option("--load", files, "a colormap file to load as well (repeatable)")
+    ->allow_extra_args(false)
+    ->take_all();
+  app.add_option("--export-paraview", presets, "write them all as ParaView colour presets to this file");
+  if (const int exit = isrParse(app, argc, argv); exit >= 0)
+    return exit;
   vtkISRColorMaps::Registry registry;
   std::vector<std::string> errors;
   registry.LoadDirectory(vtkISRColorMaps::Registry::UserDirectory(), errors);
-  for (const auto& file : args.GetAll("load"))
+  for (const auto& file : files)
     registry.LoadFile(file); // a file named on the command line must load
   for (const auto& error : errors)
     std::cerr << "isr colormaps: skipped: " << error << "\n";
@@ -30,9 +32,9 @@ int isrColormaps(int argc, char** argv)
   for (const auto& scale : registry.GetScales())
     std::cout << " " << scale.Name;
   std::cout << "\n";
-  if (args.Has("export-paraview"))
+  if (!presets.empty())
   {
-    const std::string path = args.Get("export-paraview");
+    const std::string& path = presets;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << registry.ToParaViewPresets().Dump();
     if (!out.flush())

@@ -1,5 +1,5 @@
 // `isr convert`: meshes VTK can read and .pvd series -> BIN files + a scene with cached limits.
-#include "isrArguments.h"
+#include "isrCommandLine.h"
 #include "isrCommands.h"
 #include "isrMeshImport.h"
 #include "isrProgress.h"
@@ -262,17 +262,58 @@ private:
   std::map<std::pair<std::string, std::string>, std::pair<std::string, int>> Entries;
 };
 
-std::vector<std::string> SplitList(const std::string& list)
+/// What the command line asks for.
+struct ConvertArguments
 {
-  std::vector<std::string> items;
-  std::size_t start = 0;
-  while (start <= list.size())
-  {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    items.push_back(list.substr(start, comma - start));
-    start = comma + 1;
-  }
-  return items;
+  std::vector<std::string> Inputs;
+  std::string Output;
+  std::vector<std::string> Elements; ///< comma-separated lists, as given
+  std::string Variant = "default";
+  std::string Name; ///< empty: the output folder's name
+  double ProxyFraction = 0.1;
+  int Threads = 2;
+  std::string CellData = "points";
+  std::string Nan, Time, Dt; ///< empty: not given (checked when used, with the option's name)
+  std::vector<std::string> Units;
+  std::string TimeUnit, LengthUnit;
+};
+
+/// -1 to go on, else the exit code (isrParse).
+int ParseArguments(int argc, char** argv, ConvertArguments& a)
+{
+  CLI::App app("Converts meshes VTK can read into an ISR scene: .vtp .vtu .vts .vtr .vti .vtk .stl .ply "
+               ".obj (surfaces, the outer surface of a volume mesh, flat images; not 3D images) and "
+               ".pvd time series. Each input (each part of a .pvd) becomes one element; a single-file "
+               "input is the same at every time step. Converting into a folder that has a scene.isr "
+               "adds (or replaces) the variant.",
+    "isr convert");
+  app.add_option("INPUT", a.Inputs, "the meshes and series")->required();
+  app.add_option("-o,--output", a.Output, "the scene's folder")->required();
+  app.add_option("--element", a.Elements, "element names, one per input (NAME[,NAME...], repeatable)")
+    ->allow_extra_args(false) // one value per occurrence: what follows is an input
+    ->take_all();
+  app.add_option("--variant", a.Variant, "the variant written")->capture_default_str();
+  app.add_option("--name", a.Name, "the scene's name (default: the folder's name)");
+  app.add_option("--unit", a.Units, "an attribute's unit, NAME=UNIT, e.g. wss=Pa (repeatable)")
+    ->allow_extra_args(false)
+    ->take_all();
+  app.add_option("--length-unit", a.LengthUnit, "the unit of the coordinates, e.g. mm");
+  app.add_option("--time-unit", a.TimeUnit, "the unit of the times, e.g. days");
+  app.add_option("--time", a.Time, "the time of each step, T0,T1,... (instead of the inputs' own)");
+  app.add_option("--dt", a.Dt, "step k at time k * D (instead of the inputs' own)");
+  app.add_option("--cell-data", a.CellData, "cell arrays averaged onto the points, or left out")
+    ->check(CLI::IsMember({ "points", "skip" }))
+    ->capture_default_str();
+  app.add_option("--nan", a.Nan, "replace NaN and infinite values by this (default: refuse them)");
+  app
+    .add_option(
+      "--proxy-fraction", a.ProxyFraction, "proxies keep about this share of the triangles; 0: none")
+    ->check(CLI::Range(0.0, 1.0))
+    ->capture_default_str();
+  app.add_option("--threads", a.Threads, "files converted at once")
+    ->check(CLI::Range(1, 64))
+    ->capture_default_str();
+  return isrParse(app, argc, argv);
 }
 
 double ParseTime(const std::string& text, const char* option)
@@ -286,27 +327,28 @@ double ParseTime(const std::string& text, const char* option)
 }
 
 /// Times from --time T0,T1,... or --dt D (step k at k*D), replacing the inputs' own times.
-std::vector<double> TimesFromArguments(const isrArguments& args, std::vector<double> times)
+std::vector<double> TimesFromArguments(const ConvertArguments& args, std::vector<double> times)
 {
-  if (args.Has("time") && args.Has("dt"))
+  if (!args.Time.empty() && !args.Dt.empty())
     throw std::runtime_error("options --time and --dt: give one of them");
-  if (args.Has("time"))
+  if (!args.Time.empty())
   {
+    const std::vector<std::string> items = isrSplitLists({ args.Time });
     std::vector<double> given;
-    for (const auto& item : SplitList(args.Get("time")))
+    for (const auto& item : items)
       given.push_back(ParseTime(item, "time"));
     if (given.size() != times.size())
       throw std::runtime_error("option --time: " + std::to_string(given.size()) + " times for " +
                                std::to_string(times.size()) + " time steps in the inputs");
     for (std::size_t k = 1; k < given.size(); ++k)
       if (!(given[k] > given[k - 1]))
-        throw std::runtime_error("option --time: times must increase (" + SplitList(args.Get("time"))[k] +
-                                 " follows " + SplitList(args.Get("time"))[k - 1] + ")");
+        throw std::runtime_error(
+          "option --time: times must increase (" + items[k] + " follows " + items[k - 1] + ")");
     return given;
   }
-  if (args.Has("dt"))
+  if (!args.Dt.empty())
   {
-    const double dt = ParseTime(args.Get("dt"), "dt");
+    const double dt = ParseTime(args.Dt, "dt");
     if (!(dt > 0))
       throw std::runtime_error("option --dt: must be positive");
     for (std::size_t k = 0; k < times.size(); ++k)
@@ -348,18 +390,15 @@ void ApplyUnits(vtkISRScene& scene, const std::vector<std::string>& units)
   }
 }
 
-isrMeshImport::ImportOptions ImportOptionsFromArguments(const isrArguments& args)
+isrMeshImport::ImportOptions ImportOptionsFromArguments(const ConvertArguments& args)
 {
   isrMeshImport::ImportOptions options;
-  const std::string cellData = args.Get("cell-data", "points");
-  if (cellData != "points" && cellData != "skip")
-    throw std::runtime_error("option --cell-data: \"" + cellData + "\" is not points or skip");
-  options.CellDataToPoints = cellData == "points";
-  if (args.Has("nan"))
+  options.CellDataToPoints = args.CellData == "points";
+  if (!args.Nan.empty())
   {
-    const double value = ParseTime(args.Get("nan"), "nan");
+    const double value = ParseTime(args.Nan, "nan");
     if (std::abs(value) > std::numeric_limits<float>::max())
-      throw std::runtime_error("option --nan: " + args.Get("nan") + " is beyond a float's range");
+      throw std::runtime_error("option --nan: " + args.Nan + " is beyond a float's range");
     options.ReplaceNonFinite = true;
     options.NonFiniteReplacement = static_cast<float>(value);
   }
@@ -369,48 +408,14 @@ isrMeshImport::ImportOptions ImportOptionsFromArguments(const isrArguments& args
 
 int isrConvert(int argc, char** argv)
 {
-  const isrArguments args(argc, argv,
-    { "o", "output", "variant", "proxy-fraction", "threads", "name", "cell-data", "nan", "time-unit",
-      "length-unit", "time", "dt" },
-    { "help" }, { "element", "unit" });
-  std::vector<std::string> inputs;
-  std::string output = args.Get("output", args.Get("o"));
-  for (std::size_t i = 0; i < args.Positional.size(); ++i)
-  {
-    if (args.Positional[i] == "-o" && i + 1 < args.Positional.size())
-      output = args.Positional[++i];
-    else
-      inputs.push_back(args.Positional[i]);
-  }
-  if (args.Flag("help") || inputs.empty() || output.empty())
-  {
-    std::cerr << "usage: isr convert INPUT... -o OUTDIR [options]\n"
-                 "  INPUT: .vtp .vtu .vts .vtr .vti .vtk .stl .ply .obj (surfaces, the outer surface of a\n"
-                 "  volume mesh, flat images; not 3D images), or a .pvd time series. Each input (each\n"
-                 "  part of a .pvd) becomes one element; a single-file input is the same at every time\n"
-                 "  step of the series.\n"
-                 "  Converting into a folder that already has a scene.isr adds (or replaces) the variant.\n"
-                 "options:\n"
-                 "  --element NAME[,NAME...]  element names, one per input (repeatable)\n"
-                 "  --variant NAME            the variant written (default: default)\n"
-                 "  --name TEXT               the scene's name (default: the folder's name)\n"
-                 "  --unit NAME=UNIT          an attribute's unit, e.g. wss=Pa (repeatable)\n"
-                 "  --length-unit UNIT        the unit of the coordinates, e.g. mm\n"
-                 "  --time-unit UNIT          the unit of the times, e.g. days\n"
-                 "  --time T0,T1,...          the time of each step (instead of the inputs' own)\n"
-                 "  --dt D                    step k at time k*D (instead of the inputs' own)\n"
-                 "  --cell-data points|skip   cell arrays averaged onto the points (default), or left out\n"
-                 "  --nan VALUE               replace NaN and infinite values (default: refuse them)\n"
-                 "  --proxy-fraction F        proxies keep about F of the triangles; 0: no proxies (0.1)\n"
-                 "  --threads N               files converted at once (default 2)\n";
-    return args.Flag("help") ? 0 : 2;
-  }
-  const double fraction = args.GetNumber("proxy-fraction", 0.1, 0.0, 1.0);
-  const int threads = static_cast<int>(args.GetInteger("threads", 2, 1, 64));
-  std::vector<std::string> names;
-  for (const auto& list : args.GetAll("element"))
-    for (const auto& name : SplitList(list))
-      names.push_back(name);
+  ConvertArguments args;
+  if (const int exit = ParseArguments(argc, argv, args); exit >= 0)
+    return exit;
+  const std::vector<std::string>& inputs = args.Inputs;
+  const std::string& output = args.Output;
+  const double fraction = args.ProxyFraction;
+  const int threads = args.Threads;
+  const std::vector<std::string> names = isrSplitLists(args.Elements);
   const isrMeshImport::ImportOptions importOptions = ImportOptionsFromArguments(args);
 
   const std::vector<ElementSource> sources = CollectSources(inputs, names);
@@ -420,10 +425,10 @@ int isrConvert(int argc, char** argv)
   const fs::path outputPath = fs::path(output).lexically_normal();
   const std::string folderName =
     outputPath.has_filename() ? outputPath.filename().string() : outputPath.parent_path().filename().string();
-  scene.Name = args.Get("name", folderName);
-  scene.Variants = { args.Get("variant", "default") };
-  scene.LengthUnit = args.Get("length-unit");
-  scene.TimeUnit = args.Get("time-unit");
+  scene.Name = args.Name.empty() ? folderName : args.Name;
+  scene.Variants = { args.Variant };
+  scene.LengthUnit = args.LengthUnit;
+  scene.TimeUnit = args.TimeUnit;
   for (const auto& source : sources)
     scene.Elements.push_back({ source.Name, { { 0.8, 0.8, 0.8 } }, 0.3, 30.0 });
   for (std::size_t t = 0; t < times.size(); ++t)
@@ -550,7 +555,7 @@ int isrConvert(int argc, char** argv)
                                      "\" that other time steps of element \"" + scene.Elements[e].Name +
                                      "\" have");
 
-  ApplyUnits(scene, args.GetAll("unit"));
+  ApplyUnits(scene, args.Units);
   if (fs::exists(scenePath))
   {
     scene = MergeInto(scenePath, scene, /*checkAttributes=*/true);

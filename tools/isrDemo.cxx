@@ -1,4 +1,4 @@
-#include "isrArguments.h"
+#include "isrCommandLine.h"
 #include "isrCommands.h"
 #include "isrProgress.h"
 
@@ -60,20 +60,40 @@ void RemoveStaleFiles(const std::set<fs::path>& before, const std::set<fs::path>
 
 int isrDemo(int argc, char** argv)
 {
-  const isrArguments args(
-    argc, argv, { "timesteps", "size", "seed", "threads" }, { "no-proxies", "force", "help" });
-  if (args.Flag("help") || args.Positional.size() != 1)
-  {
-    std::cerr << "usage: isr demo OUTDIR [--timesteps N] [--size small|medium|large] [--seed S] "
-                 "[--threads T] [--no-proxies] [--force]\n"
-                 "  OUTDIR must be new or empty; --force replaces the scene in it, removing the files\n"
-                 "  of the old scene that the new one does not have (other files stay).\n";
-    return args.Flag("help") ? 0 : 2;
-  }
-  const fs::path folder = fs::path(args.Positional[0]).lexically_normal();
+  CLI::App app("Writes a synthetic stented coronary artery scene (OUTDIR/scene.isr). OUTDIR must be "
+               "new or empty; --force replaces the scene in it, removing the files of the old scene "
+               "that the new one does not have (other files stay).",
+    "isr demo");
+  std::string output, size = "small";
+  vtkISRDemoScene::Options options;
+  options.TimeSteps = 20;
+  options.Threads = 0;
+  long long seed = 1;
+  bool noProxies = false, force = false;
+  app.add_option("OUTDIR", output, "the folder to write")->required();
+  app.add_option("--timesteps", options.TimeSteps, "time steps")
+    ->check(CLI::Range(1, 100000))
+    ->capture_default_str();
+  app.add_option("--size", size, "mesh size")
+    ->check(CLI::IsMember({ "small", "medium", "large" }))
+    ->capture_default_str();
+  app.add_option("--seed", seed, "the noise's seed (the same seed, the same scene)")
+    ->check(CLI::Range(0LL, 1LL << 62))
+    ->capture_default_str();
+  app.add_option("--threads", options.Threads, "threads writing time steps (0: one per core)")
+    ->check(CLI::Range(0, 256))
+    ->capture_default_str();
+  app.add_flag("--no-proxies", noProxies, "write no low-polygon proxies");
+  app.add_flag("--force", force, "write into a folder that holds a scene or other files");
+  if (const int exit = isrParse(app, argc, argv); exit >= 0)
+    return exit;
+  options.Seed = static_cast<std::uint64_t>(seed);
+  options.Proxies = !noProxies;
+  vtkISRDemoScene::ParseSize(size, options.MeshSize);
+  const fs::path folder = fs::path(output).lexically_normal();
   const fs::path sceneFile = folder / vtkISRDemoScene::SceneFileName();
   std::error_code error;
-  if (fs::exists(folder) && !(fs::is_directory(folder) && fs::is_empty(folder, error)) && !args.Flag("force"))
+  if (fs::exists(folder) && !(fs::is_directory(folder) && fs::is_empty(folder, error)) && !force)
   {
     std::cerr << "isr demo: " << folder.string()
               << (fs::exists(sceneFile) ? " already holds a scene" : " is not an empty folder")
@@ -93,21 +113,10 @@ int isrDemo(int argc, char** argv)
       std::cerr << "isr demo: notice: the old scene cannot be read, its files stay: " << e.what() << "\n";
     }
   }
-  vtkISRDemoScene::Options options;
-  options.TimeSteps = static_cast<int>(args.GetInteger("timesteps", 20, 1, 100000));
-  options.Seed = static_cast<std::uint64_t>(args.GetInteger("seed", 1, 0, (1LL << 62)));
-  options.Threads = static_cast<int>(args.GetInteger("threads", 0, 0, 256));
-  options.Proxies = !args.Flag("no-proxies");
-  const std::string size = args.Get("size", "small");
-  if (!vtkISRDemoScene::ParseSize(size, options.MeshSize))
-  {
-    std::cerr << "isr demo: --size: \"" << size << "\" is not small, medium or large\n";
-    return 2;
-  }
   isrProgress progress("isr demo");
   options.Progress = [&](double f) { progress(f); };
   const auto start = std::chrono::steady_clock::now();
-  const std::string scene = vtkISRDemoScene::Generate(args.Positional[0], options);
+  const std::string scene = vtkISRDemoScene::Generate(output, options);
   RemoveStaleFiles(before, FilesOf(vtkISRScene::Load(scene), sceneFile), folder);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << scene << "\n";

@@ -1,4 +1,4 @@
-#include "isrArguments.h"
+#include "isrCommandLine.h"
 #include "isrCommands.h"
 
 #include "vtkISRBinFile.h"
@@ -134,13 +134,11 @@ bool HasBinMagic(const std::string& path)
 
 int isrInfo(int argc, char** argv)
 {
-  const isrArguments args(argc, argv, {}, { "help" });
-  if (args.Flag("help") || args.Positional.size() != 1)
-  {
-    std::cerr << "usage: isr info FILE   (a .bin file or a .isr scene)\n";
-    return args.Flag("help") ? 0 : 2;
-  }
-  const std::string& path = args.Positional[0];
+  CLI::App app("Prints a BIN file's header or a scene's summary as JSON.", "isr info");
+  std::string path;
+  app.add_option("FILE", path, "a .bin file or a .isr scene")->required();
+  if (const int exit = isrParse(app, argc, argv); exit >= 0)
+    return exit;
   const bool isBin = HasBinMagic(path) || (path.size() > 4 && path.compare(path.size() - 4, 4, ".bin") == 0);
   std::cout << (isBin ? DescribeBin(path) : DescribeScene(path)).Dump();
   return 0;

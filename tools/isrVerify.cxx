@@ -1,4 +1,4 @@
-#include "isrArguments.h"
+#include "isrCommandLine.h"
 #include "isrCommands.h"
 
 #include "vtkISRScene.h"
@@ -8,16 +8,19 @@
 
 int isrVerify(int argc, char** argv)
 {
-  const isrArguments args(argc, argv, { "threads" }, { "help", "allow-outside-paths" });
-  if (args.Flag("help") || args.Positional.size() != 1)
-  {
-    std::cerr << "usage: isr verify SCENE [--threads N] [--allow-outside-paths]\n";
-    return args.Flag("help") ? 0 : 2;
-  }
+  CLI::App app("Checks every file of a scene; exits 1 with the list of problems.", "isr verify");
+  std::string path;
+  int threads = 2;
   vtkISRScene::LoadOptions options;
-  options.AllowOutsidePaths = args.Flag("allow-outside-paths");
-  const vtkISRScene scene = vtkISRScene::Load(args.Positional[0], options);
-  const int threads = static_cast<int>(args.GetInteger("threads", 2, 1, 64));
+  app.add_option("SCENE", path, "the scene file (.isr)")->required();
+  app.add_option("--threads", threads, "files checked at once")
+    ->check(CLI::Range(1, 64))
+    ->capture_default_str();
+  app.add_flag(
+    "--allow-outside-paths", options.AllowOutsidePaths, "accept file patterns that leave the scene's folder");
+  if (const int exit = isrParse(app, argc, argv); exit >= 0)
+    return exit;
+  const vtkISRScene scene = vtkISRScene::Load(path, options);
   const vtkISRSceneVerify::Report report = vtkISRSceneVerify::Verify(scene, threads);
   // Problems are errors (stderr); the summary is the command's result (stdout).
   for (const auto& problem : report.Problems)
