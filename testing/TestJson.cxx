@@ -41,7 +41,8 @@ TEST(Json, ParsesNestedDocuments)
 TEST(Json, RejectsMalformedDocumentsWithAPosition)
 {
   EXPECT_NE(ParseError("{\"a\": 1,}").find("line 1"), std::string::npos);
-  EXPECT_NE(ParseError("{\n  \"a\": tru\n}").find("line 2, column 8"), std::string::npos)
+  // Where parsing stopped: the line break that ended the bad literal.
+  EXPECT_EQ(ParseError("{\n  \"a\": tru\n}").rfind("line 2, column 11: invalid literal", 0), 0u)
     << ParseError("{\n  \"a\": tru\n}");
   EXPECT_FALSE(ParseError("[1, 2").empty());
   EXPECT_FALSE(ParseError("\"unterminated").empty());
@@ -56,7 +57,10 @@ TEST(Json, RejectsMalformedDocumentsWithAPosition)
   EXPECT_FALSE(ParseError("Infinity").empty());
   EXPECT_FALSE(ParseError("{} {}").empty());
   EXPECT_FALSE(ParseError("").empty());
-  EXPECT_NE(ParseError("{\"a\": 1, \"a\": 2}").find("duplicate key"), std::string::npos);
+  EXPECT_EQ(ParseError("{\"a\": 1, \"a\": 2}"), "in the document: duplicate key \"a\"");
+  // Errors of the format's own rules name the value's path.
+  EXPECT_EQ(ParseError("{\"list\": [1, {\"b\": \"\\u0000\"}]}"), "at list[1].b: a string contains U+0000");
+  EXPECT_EQ(ParseError("[[1], {\"x\": 1, \"x\": 2}]"), "at [1]: duplicate key \"x\"");
 }
 
 TEST(Json, AcceptsUtf8AndRejectsMalformedSequences)

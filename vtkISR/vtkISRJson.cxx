@@ -1,8 +1,12 @@
 #include "vtkISRJson.h"
 
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -10,428 +14,150 @@ namespace
 {
 const vtkISRJson NullValue;
 
-class Parser
+/// Builds a vtkISRJson from nlohmann json's SAX events (VTK::nlohmannjson: its lexer checks the
+/// grammar, escapes, surrogates and UTF-8), adding the limits and rules of this format: nesting
+/// depth, finite numbers, no duplicate keys, no U+0000 in strings. Errors found here name the
+/// path of the value ("attributes[2].name"); grammar errors the line and column.
+class Builder : public nlohmann::json_sax<nlohmann::json>
 {
 public:
-  Parser(const std::string& text, const vtkISRJson::ParseLimits& limits)
-    : Text(text)
-    , Limits(limits)
+  explicit Builder(const vtkISRJson::ParseLimits& limits)
+    : Limits(limits)
   {
   }
 
-  vtkISRJson ParseDocument()
+  bool null() override { return this->Add(vtkISRJson()); }
+  bool boolean(bool value) override { return this->Add(vtkISRJson(value)); }
+  bool number_integer(number_integer_t value) override
   {
-    if (this->Text.size() > this->Limits.MaxBytes)
+    return this->Add(vtkISRJson(static_cast<double>(value)));
+  }
+  bool number_unsigned(number_unsigned_t value) override
+  {
+    return this->Add(vtkISRJson(static_cast<double>(value)));
+  }
+  bool number_float(number_float_t value, const string_t& text) override
+  {
+    if (!std::isfinite(value))
+      return this->Fail("number " + text + " is out of range");
+    return this->Add(vtkISRJson(value));
+  }
+  bool string(string_t& value) override
+  {
+    if (value.find('\0') != std::string::npos)
+      return this->Fail("a string contains U+0000");
+    return this->Add(vtkISRJson(std::move(value)));
+  }
+  bool binary(binary_t&) override { return this->Fail("binary values are not JSON"); }
+  bool start_object(std::size_t) override { return this->Open(vtkISRJson::MakeObject()); }
+  bool key(string_t& value) override
+  {
+    Level& level = this->Stack.back();
+    if (!level.Keys.insert(value).second)
+      return this->Fail("duplicate key \"" + value + "\"");
+    level.Key = std::move(value);
+    return true;
+  }
+  bool end_object() override { return this->Close(); }
+  bool start_array(std::size_t) override { return this->Open(vtkISRJson::MakeArray()); }
+  bool end_array() override { return this->Close(); }
+  bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) override
+  {
+    this->ErrorByte = byte;
+    // nlohmann's text: "[json.exception.parse_error.101] parse error at line 1, column 2: syntax
+    // error while parsing value - invalid literal; last read: 'x'": keep what went wrong.
+    std::string what = e.what();
+    if (const auto bracket = what.find("] ");
+        what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+      what = what.substr(bracket + 2);
+    if (const auto at = what.find("syntax error while parsing "); at != std::string::npos)
     {
-      this->Fail("document is larger than " + std::to_string(this->Limits.MaxBytes) + " bytes");
+      what = what.substr(at + std::strlen("syntax error while parsing "));
+      if (const auto dash = what.find(" - "); dash != std::string::npos)
+        what = what.substr(dash + 3); // "value - invalid literal": the part after the dash
     }
-    this->SkipSpace();
-    vtkISRJson value = this->ParseValue(0);
-    this->SkipSpace();
-    if (this->Pos != this->Text.size())
-    {
-      this->Fail("unexpected text after the end of the document");
-    }
-    return value;
+    if (what.rfind("number overflow", 0) == 0)
+      what = "number out of range (" + what + ")";
+    if (what.find("UTF-8") != std::string::npos)
+      what = "invalid UTF-8 in a string (" + what + ")";
+    this->Error = what;
+    return false;
   }
 
-  [[noreturn]] void Fail(const std::string& what) const
-  {
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < this->Pos && i < this->Text.size(); ++i)
-    {
-      if (this->Text[i] == '\n')
-      {
-        ++line;
-        column = 1;
-      }
-      else
-      {
-        ++column;
-      }
-    }
-    throw std::runtime_error(
-      "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + what);
-  }
+  vtkISRJson Result;
+  std::string Error;         ///< empty: none
+  std::size_t ErrorByte = 0; ///< 1-based byte of a grammar error; 0: an error of this format
+  std::string ErrorPath;     ///< where a format error is
 
 private:
-  void SkipSpace()
+  struct Level
   {
-    while (this->Pos < this->Text.size())
-    {
-      const char c = this->Text[this->Pos];
-      if (c != ' ' && c != '\t' && c != '\n' && c != '\r')
-      {
-        break;
-      }
-      ++this->Pos;
-    }
+    vtkISRJson Value;
+    std::string Key;
+    std::unordered_set<std::string> Keys;
+  };
+
+  bool Open(vtkISRJson value)
+  {
+    if (this->Stack.size() >= this->Limits.MaxDepth)
+      return this->Fail("nesting deeper than " + std::to_string(this->Limits.MaxDepth) + " levels");
+    this->Stack.push_back({ std::move(value), {}, {} });
+    return true;
   }
 
-  char Peek() const { return this->Pos < this->Text.size() ? this->Text[this->Pos] : '\0'; }
-
-  void Expect(char c)
+  bool Close()
   {
-    if (this->Peek() != c)
-    {
-      this->Fail(std::string("expected '") + c + "'");
-    }
-    ++this->Pos;
+    vtkISRJson value = std::move(this->Stack.back().Value);
+    this->Stack.pop_back();
+    return this->Add(std::move(value));
   }
 
-  void ExpectWord(const char* word)
+  bool Add(vtkISRJson value)
   {
-    const std::size_t start = this->Pos;
-    for (const char* p = word; *p; ++p)
-    {
-      if (this->Peek() != *p)
-      {
-        this->Pos = start; // report where the bad literal begins
-        this->Fail(std::string("invalid literal, expected '") + word + "'");
-      }
-      ++this->Pos;
-    }
-  }
-
-  vtkISRJson ParseValue(std::size_t depth)
-  {
-    if (depth >= this->Limits.MaxDepth)
-    {
-      this->Fail("nesting deeper than " + std::to_string(this->Limits.MaxDepth) + " levels");
-    }
-    switch (this->Peek())
-    {
-      case '{':
-        return this->ParseObject(depth);
-      case '[':
-        return this->ParseArray(depth);
-      case '"':
-        return vtkISRJson(this->ParseString());
-      case 't':
-        this->ExpectWord("true");
-        return vtkISRJson(true);
-      case 'f':
-        this->ExpectWord("false");
-        return vtkISRJson(false);
-      case 'n':
-        this->ExpectWord("null");
-        return vtkISRJson();
-      case '\0':
-        this->Fail("unexpected end of document");
-      default:
-        return this->ParseNumber();
-    }
-  }
-
-  vtkISRJson ParseObject(std::size_t depth)
-  {
-    vtkISRJson object = vtkISRJson::MakeObject();
-    this->Expect('{');
-    this->SkipSpace();
-    if (this->Peek() == '}')
-    {
-      ++this->Pos;
-      return object;
-    }
-    // A set keeps duplicate detection linear for objects with many keys.
-    std::unordered_set<std::string> seen;
-    for (;;)
-    {
-      this->SkipSpace();
-      if (this->Peek() != '"')
-      {
-        this->Fail("expected a string as object key");
-      }
-      std::string key = this->ParseString();
-      if (!seen.insert(key).second)
-      {
-        this->Fail("duplicate key \"" + key + "\"");
-      }
-      this->SkipSpace();
-      this->Expect(':');
-      this->SkipSpace();
-      object.AppendMember(std::move(key), this->ParseValue(depth + 1));
-      this->SkipSpace();
-      if (this->Peek() == ',')
-      {
-        ++this->Pos;
-        continue;
-      }
-      this->Expect('}');
-      return object;
-    }
-  }
-
-  vtkISRJson ParseArray(std::size_t depth)
-  {
-    vtkISRJson array = vtkISRJson::MakeArray();
-    this->Expect('[');
-    this->SkipSpace();
-    if (this->Peek() == ']')
-    {
-      ++this->Pos;
-      return array;
-    }
-    for (;;)
-    {
-      this->SkipSpace();
-      array.Append(this->ParseValue(depth + 1));
-      this->SkipSpace();
-      if (this->Peek() == ',')
-      {
-        ++this->Pos;
-        continue;
-      }
-      this->Expect(']');
-      return array;
-    }
-  }
-
-  unsigned ParseHex4()
-  {
-    unsigned value = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      const char c = this->Peek();
-      unsigned digit;
-      if (c >= '0' && c <= '9')
-        digit = c - '0';
-      else if (c >= 'a' && c <= 'f')
-        digit = c - 'a' + 10;
-      else if (c >= 'A' && c <= 'F')
-        digit = c - 'A' + 10;
-      else
-        this->Fail("invalid \\u escape");
-      value = value * 16 + digit;
-      ++this->Pos;
-    }
-    return value;
-  }
-
-  static void AppendUtf8(std::string& out, std::uint32_t cp)
-  {
-    if (cp < 0x80)
-    {
-      out += static_cast<char>(cp);
-    }
-    else if (cp < 0x800)
-    {
-      out += static_cast<char>(0xC0 | (cp >> 6));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
-    else if (cp < 0x10000)
-    {
-      out += static_cast<char>(0xE0 | (cp >> 12));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
+    if (this->Stack.empty())
+      this->Result = std::move(value);
+    else if (this->Stack.back().Value.IsArray())
+      this->Stack.back().Value.Append(std::move(value));
     else
-    {
-      out += static_cast<char>(0xF0 | (cp >> 18));
-      out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
+      this->Stack.back().Value.AppendMember(std::move(this->Stack.back().Key), std::move(value));
+    return true;
   }
 
-  /// JSON text must be UTF-8 (RFC 8259): names become file paths, block names and labels, so
-  /// a malformed sequence is rejected here rather than showing up as mojibake or a bad path.
-  /// Expects Pos just after the lead byte; rejects overlong forms, surrogates and > U+10FFFF.
-  void AppendUtf8Sequence(std::string& out)
+  bool Fail(const std::string& what)
   {
-    const std::size_t start = this->Pos - 1;
-    const auto lead = static_cast<unsigned char>(this->Text[start]);
-    int continuation = 0;
-    std::uint32_t cp = 0;
-    if (lead >= 0xC2 && lead <= 0xDF)
+    std::string path;
+    for (const Level& level : this->Stack)
     {
-      continuation = 1;
-      cp = lead & 0x1F;
+      if (level.Value.IsArray())
+        path += "[" + std::to_string(level.Value.Size()) + "]";
+      else if (!level.Key.empty()) // the member being read (none between members)
+        path += (path.empty() ? "" : ".") + level.Key;
     }
-    else if (lead >= 0xE0 && lead <= 0xEF)
-    {
-      continuation = 2;
-      cp = lead & 0x0F;
-    }
-    else if (lead >= 0xF0 && lead <= 0xF4)
-    {
-      continuation = 3;
-      cp = lead & 0x07;
-    }
-    else
-    {
-      this->Pos = start;
-      this->Fail("invalid UTF-8 in string");
-    }
-    for (int i = 0; i < continuation; ++i)
-    {
-      if (this->Pos >= this->Text.size() ||
-          (static_cast<unsigned char>(this->Text[this->Pos]) & 0xC0) != 0x80)
-      {
-        this->Pos = start;
-        this->Fail("invalid UTF-8 in string");
-      }
-      cp = (cp << 6) | (static_cast<unsigned char>(this->Text[this->Pos++]) & 0x3F);
-    }
-    const std::uint32_t smallest[] = { 0, 0x80, 0x800, 0x10000 };
-    if (cp < smallest[continuation] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
-    {
-      this->Pos = start;
-      this->Fail("invalid UTF-8 in string");
-    }
-    out.append(this->Text, start, this->Pos - start);
+    this->ErrorPath = path;
+    this->Error = what;
+    return false;
   }
 
-  std::string ParseString()
-  {
-    this->Expect('"');
-    std::string out;
-    for (;;)
-    {
-      if (this->Pos >= this->Text.size())
-      {
-        this->Fail("unterminated string");
-      }
-      const char c = this->Text[this->Pos++];
-      if (c == '"')
-      {
-        return out;
-      }
-      if (static_cast<unsigned char>(c) < 0x20)
-      {
-        --this->Pos;
-        this->Fail("control character in string");
-      }
-      if (static_cast<unsigned char>(c) >= 0x80)
-      {
-        this->AppendUtf8Sequence(out);
-        continue;
-      }
-      if (c != '\\')
-      {
-        out += c;
-        continue;
-      }
-      const char e = this->Peek();
-      ++this->Pos;
-      switch (e)
-      {
-        case '"':
-          out += '"';
-          break;
-        case '\\':
-          out += '\\';
-          break;
-        case '/':
-          out += '/';
-          break;
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u':
-        {
-          std::uint32_t cp = this->ParseHex4();
-          if (cp >= 0xD800 && cp <= 0xDBFF)
-          {
-            if (this->Peek() != '\\')
-              this->Fail("unpaired surrogate in \\u escape");
-            ++this->Pos;
-            if (this->Peek() != 'u')
-              this->Fail("unpaired surrogate in \\u escape");
-            ++this->Pos;
-            const std::uint32_t low = this->ParseHex4();
-            if (low < 0xDC00 || low > 0xDFFF)
-              this->Fail("unpaired surrogate in \\u escape");
-            cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
-          }
-          else if (cp >= 0xDC00 && cp <= 0xDFFF)
-          {
-            this->Fail("unpaired surrogate in \\u escape");
-          }
-          if (cp == 0)
-          {
-            this->Fail("NUL character in string");
-          }
-          AppendUtf8(out, cp);
-          break;
-        }
-        default:
-          --this->Pos;
-          this->Fail("invalid escape in string");
-      }
-    }
-  }
-
-  vtkISRJson ParseNumber()
-  {
-    // Enforce JSON's grammar first: from_chars alone would accept "inf", "nan" and leading '+'.
-    const std::size_t start = this->Pos;
-    std::size_t p = this->Pos;
-    auto digit = [&](std::size_t i)
-    { return i < this->Text.size() && this->Text[i] >= '0' && this->Text[i] <= '9'; };
-    if (p < this->Text.size() && this->Text[p] == '-')
-      ++p;
-    if (!digit(p))
-      this->Fail("invalid value");
-    if (this->Text[p] == '0')
-      ++p;
-    else
-      while (digit(p))
-        ++p;
-    if (p < this->Text.size() && this->Text[p] == '.')
-    {
-      ++p;
-      if (!digit(p))
-      {
-        this->Pos = p;
-        this->Fail("invalid number: digits expected after '.'");
-      }
-      while (digit(p))
-        ++p;
-    }
-    if (p < this->Text.size() && (this->Text[p] == 'e' || this->Text[p] == 'E'))
-    {
-      ++p;
-      if (p < this->Text.size() && (this->Text[p] == '+' || this->Text[p] == '-'))
-        ++p;
-      if (!digit(p))
-      {
-        this->Pos = p;
-        this->Fail("invalid number: digits expected in exponent");
-      }
-      while (digit(p))
-        ++p;
-    }
-    double value = 0.0;
-    const auto result = std::from_chars(this->Text.data() + start, this->Text.data() + p, value);
-    if (result.ec == std::errc::result_out_of_range || !std::isfinite(value))
-    {
-      this->Fail("number out of range of a double");
-    }
-    if (result.ec != std::errc() || result.ptr != this->Text.data() + p)
-    {
-      this->Fail("invalid number");
-    }
-    this->Pos = p;
-    return vtkISRJson(value);
-  }
-
-  const std::string& Text;
   const vtkISRJson::ParseLimits& Limits;
-  std::size_t Pos = 0;
+  std::vector<Level> Stack;
 };
+
+/// "line L, column C" of a 1-based byte position.
+std::string Position(const std::string& text, std::size_t byte)
+{
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i)
+  {
+    if (text[i] == '\n')
+    {
+      ++line;
+      column = 1;
+    }
+    else
+      ++column;
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
 
 void AppendEscaped(std::string& out, const std::string& s)
 {
@@ -612,17 +338,23 @@ bool vtkISRJson::Parse(const std::string& text, vtkISRJson& out, std::string& er
 bool vtkISRJson::Parse(
   const std::string& text, vtkISRJson& out, std::string& error, const ParseLimits& limits)
 {
-  try
+  if (text.size() > limits.MaxBytes)
   {
-    Parser parser(text, limits);
-    out = parser.ParseDocument();
-    return true;
-  }
-  catch (const std::exception& e)
-  {
-    error = e.what();
+    error = "line 1, column 1: document is larger than " + std::to_string(limits.MaxBytes) + " bytes";
     return false;
   }
+  Builder builder(limits);
+  if (nlohmann::json::sax_parse(text, &builder, nlohmann::json::input_format_t::json, /*strict=*/true))
+  {
+    out = std::move(builder.Result);
+    return true;
+  }
+  if (builder.ErrorByte > 0)
+    error = Position(text, builder.ErrorByte) + ": " + builder.Error;
+  else
+    error = (builder.ErrorPath.empty() ? std::string("in the document") : "at " + builder.ErrorPath) + ": " +
+            builder.Error;
+  return false;
 }
 
 std::string vtkISRJson::Dump() const

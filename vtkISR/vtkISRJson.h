@@ -2,13 +2,17 @@
  * @class   vtkISRJson
  * @brief   Small, strict JSON value, parser and writer for scene and colormap files.
  *
- * Scene files come from anywhere (colleagues, clusters), so the parser is written for hostile
- * input: nesting depth and document size are bounded, numbers must be finite, \u escapes must
- * form valid code points (raw bytes are passed through unchecked), and every error carries the line and
- * column where parsing stopped. Object members keep their file order so a rewritten scene file diffs cleanly.
+ * A thin facade: parsing is nlohmann json's (bundled with VTK, fuzzed upstream), through its SAX
+ * interface, so the scene code, the colormaps and the fuzz targets keep this small value type.
+ * Scene files come from anywhere (colleagues, clusters), so the rules are those of hostile
+ * input: the grammar strictly (no trailing text, no comments), valid UTF-8 and escapes (no lone
+ * surrogates, no U+0000), finite numbers, no duplicate keys, bounded nesting depth and document
+ * size. A grammar error carries the line and column where parsing stopped, any other the path of
+ * the value ("at attributes[2]: duplicate key \"name\""). Object members keep their file order so
+ * a rewritten scene file diffs cleanly.
  *
- * Numbers are parsed and printed with std::from_chars/std::to_chars: locale independent and
- * shortest round-trip, so writing and reading a value gives the same double.
+ * Numbers are printed with std::to_chars, the shortest text that reads back as the same double
+ * (locale independent).
  */
 #ifndef vtkISRJson_h
 #define vtkISRJson_h
