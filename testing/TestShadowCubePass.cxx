@@ -61,6 +61,19 @@ void LookFromTheOpenCorner(vtkRenderer* renderer)
   renderer->ResetCameraClippingRange(-4, 4, -4, 4, -4, 4);
 }
 
+/// The cube [-3, 3]^3 seen from its open corner, no padding, no shadow yet (strength 0).
+vtkSmartPointer<vtkISRShadowCubePass> CubeSeenFromTheOpenCorner(Scene& scene)
+{
+  LookFromTheOpenCorner(scene.Renderer);
+  auto cube = vtkSmartPointer<vtkISRShadowCubePass>::New();
+  const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
+  cube->SetBounds(bounds);
+  cube->SetPadding(0.0);
+  cube->SetShadowStrength(0.0);
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  return cube;
+}
+
 /// Pixels whose brightness drops by more than half the shadow's full effect.
 std::vector<bool> ShadowMask(
   const std::vector<unsigned char>& lit, const std::vector<unsigned char>& shadowed)
@@ -400,13 +413,7 @@ TEST(ShadowCubePass, CutOffPartsCastNoShadow)
   settings.Range = { { -1, 1 } };
   settings.Cutoff = { { -2, 0 } };
   vtkISRColorMapping::Apply(ball, settings);
-  LookFromTheOpenCorner(scene.Renderer);
-  vtkNew<vtkISRShadowCubePass> cube;
-  const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
-  cube->SetBounds(bounds);
-  cube->SetPadding(0.0);
-  cube->SetShadowStrength(0.0);
-  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  vtkSmartPointer<vtkISRShadowCubePass> cube = CubeSeenFromTheOpenCorner(scene);
   const auto lit = scene.Pixels();
   cube->SetShadowStrength(1.0);
   const auto shadowed = scene.Pixels();
@@ -429,13 +436,7 @@ TEST(ShadowCubePass, TranslucentPropsCastAShadowAsLightAsTheyAreTranslucent)
   sphere->SetPhiResolution(48);
   sphere->Update();
   vtkActor* ball = scene.Add(sphere->GetOutput(), 0.9, 0.2, 0.2);
-  LookFromTheOpenCorner(scene.Renderer);
-  vtkNew<vtkISRShadowCubePass> cube;
-  const double bounds[6] = { -3, 3, -3, 3, -3, 3 };
-  cube->SetBounds(bounds);
-  cube->SetPadding(0.0);
-  cube->SetShadowStrength(0.0);
-  scene.Renderer->SetPass(vtkISRRenderSteps::Make(cube));
+  vtkSmartPointer<vtkISRShadowCubePass> cube = CubeSeenFromTheOpenCorner(scene);
   const auto lit = scene.Pixels();
   cube->SetShadowStrength(1.0);
   int x, y;
