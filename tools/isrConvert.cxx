@@ -316,7 +316,7 @@ int ParseArguments(int argc, char** argv, ConvertArguments& a)
   return isrParse(app, argc, argv);
 }
 
-double ParseTime(const std::string& text, const char* option)
+double ParseNumber(const std::string& text, const char* option)
 {
   std::istringstream in(text);
   in.imbue(std::locale::classic());
@@ -336,7 +336,7 @@ std::vector<double> TimesFromArguments(const ConvertArguments& args, std::vector
     const std::vector<std::string> items = isrSplitLists({ args.Time });
     std::vector<double> given;
     for (const auto& item : items)
-      given.push_back(ParseTime(item, "time"));
+      given.push_back(ParseNumber(item, "time"));
     if (given.size() != times.size())
       throw std::runtime_error("option --time: " + std::to_string(given.size()) + " times for " +
                                std::to_string(times.size()) + " time steps in the inputs");
@@ -348,7 +348,7 @@ std::vector<double> TimesFromArguments(const ConvertArguments& args, std::vector
   }
   if (!args.Dt.empty())
   {
-    const double dt = ParseTime(args.Dt, "dt");
+    const double dt = ParseNumber(args.Dt, "dt");
     if (!(dt > 0))
       throw std::runtime_error("option --dt: must be positive");
     for (std::size_t k = 0; k < times.size(); ++k)
@@ -396,7 +396,7 @@ isrMeshImport::ImportOptions ImportOptionsFromArguments(const ConvertArguments& 
   options.CellDataToPoints = args.CellData == "points";
   if (!args.Nan.empty())
   {
-    const double value = ParseTime(args.Nan, "nan");
+    const double value = ParseNumber(args.Nan, "nan");
     if (std::abs(value) > std::numeric_limits<float>::max())
       throw std::runtime_error("option --nan: " + args.Nan + " is beyond a float's range");
     options.ReplaceNonFinite = true;

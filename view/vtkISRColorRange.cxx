@@ -1,5 +1,7 @@
 #include "vtkISRColorRange.h"
 
+#include "vtkISRColorMaps.h"
+
 #include <cstdio>
 
 namespace
@@ -33,7 +35,7 @@ vtkISRColorRange::Result vtkISRColorRange::Resolve(const Input& input)
     }
     else
     {
-      low = high * 1e-6;
+      low = vtkISRColorMaps::LogFloor(low, high);
       result.Note = lowest + "no smaller positive value is known, the colours start at " + Number(low) +
                     " (the maximum / 1e6)";
     }

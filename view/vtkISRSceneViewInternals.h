@@ -204,13 +204,16 @@ struct vtkISRSceneView::Internals
     return smallest;
   }
 
-  vtkISRColorMapping::Settings ColorSettings() const
+  vtkISRColorMapping::Settings ColorSettings() const { return this->ColorSettings(this->ColorRange()); }
+
+  /// The settings with a colour range already resolved (UpdateActors resolves it once a frame).
+  vtkISRColorMapping::Settings ColorSettings(const std::array<double, 2>& range) const
   {
     vtkISRColorMapping::Settings settings;
     settings.Attribute = this->Attribute;
     settings.ColorMap = *this->Registry.FindColorMap(this->ColorMap);
     settings.Scale = *this->Registry.FindScale(this->Scale);
-    settings.Range = this->ColorRange();
+    settings.Range = range;
     settings.Cutoff = this->HasCutoff ? this->Cutoff : std::array<double, 2>{ { -1e300, 1e300 } };
     return settings;
   }
@@ -239,7 +242,8 @@ struct vtkISRSceneView::Internals
   {
     const vtkISRScene* scene = this->Scene();
     vtkPartitionedDataSetCollection* output = this->Reader->GetOutput();
-    const auto settings = this->ColorSettings();
+    const vtkISRColorRange::Result range = this->ResolvedRange();
+    const auto settings = this->ColorSettings(range.Range);
     const std::string coloring = settings.Attribute + "|" + this->ColorMap + "|" + this->Scale;
     const int attribute = this->Attribute.empty() ? -1 : scene->FindAttribute(this->Attribute);
     bool anyMapped = false;
@@ -280,7 +284,6 @@ struct vtkISRSceneView::Internals
 
     const bool bar = anyMapped && this->ScalarBarWanted;
     this->ScalarBar->SetVisibility(bar);
-    const vtkISRColorRange::Result range = this->ResolvedRange();
     this->RangeNote = anyMapped ? range.Note : std::string();
     const std::string barKey = coloring + "|" + std::to_string(settings.Range[0]) + "|" +
                                std::to_string(settings.Range[1]) + (range.Constant ? "|constant" : "");

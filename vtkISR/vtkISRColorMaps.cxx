@@ -72,12 +72,6 @@ double SymLog(double x, double threshold)
   return (x < 0 ? -1.0 : 1.0) * std::log10(1.0 + std::abs(x) / threshold);
 }
 
-double LogFloor(double low, double high)
-{
-  const double floor = high * 1e-6;
-  return low > floor ? low : floor;
-}
-
 void CheckName(const std::string& name, const std::string& context)
 {
   if (name.empty() || name.size() > 63)
@@ -198,6 +192,12 @@ std::array<double, 3> Evaluate(const ColorMap& map, double position)
   const double t = span > 0 ? std::clamp((x - a.Position) / span, 0.0, 1.0) : 0.0;
   return { { a.Color[0] + t * (b.Color[0] - a.Color[0]), a.Color[1] + t * (b.Color[1] - a.Color[1]),
     a.Color[2] + t * (b.Color[2] - a.Color[2]) } };
+}
+
+double LogFloor(double low, double high)
+{
+  const double floor = high * 1e-6;
+  return low > floor ? low : floor;
 }
 
 double ToPosition(const Scale& scale, double value, double low, double high)

@@ -59,6 +59,9 @@ struct Scale
 /// Colour at a position in [0, 1] (clamped), components 0..1.
 VTKISRCORE_EXPORT std::array<double, 3> Evaluate(const ColorMap& map, double position);
 
+/// Where a log scale over [low, high] starts: low, or high * 1e-6 when low is below that.
+VTKISRCORE_EXPORT double LogFloor(double low, double high);
+
 /// Position in [0, 1] (clamped) of `value` within [low, high] under `scale`.
 VTKISRCORE_EXPORT double ToPosition(const Scale& scale, double value, double low, double high);
 
