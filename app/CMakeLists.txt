@@ -31,7 +31,7 @@ target_link_libraries(isrViewerApp PUBLIC
   VTK::RenderingOpenGL2)
 
 add_executable(isr-viewer main.cxx)
-target_link_libraries(isr-viewer PRIVATE -Wl,--no-as-needed isrExpatFix isrXDisplayRetry isrViewerApp)
+target_link_libraries(isr-viewer PRIVATE isrViewerApp)
 vtk_module_autoinit(TARGETS isr-viewer isrViewerApp
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
 install(TARGETS isr-viewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -22,6 +22,7 @@
 
 class QAction;
 class QCheckBox;
+class QGroupBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -105,6 +106,9 @@ private:
   void ShowSettingsDialog();
   // isrMainWindowPanels.cxx: the scene panel and its wiring.
   QWidget* BuildScenePanel();
+  QGroupBox* BuildSceneGroup(QWidget* parent);
+  QGroupBox* BuildColourGroup(QWidget* parent);
+  QGroupBox* BuildDepthCueGroup(QWidget* parent);
   void PopulateScenePanel();
   void ApplyColoring();
   void UpdateCutoffSlider();

@@ -45,8 +45,17 @@ QWidget* isrMainWindow::BuildScenePanel()
   auto* panel = new QWidget(this);
   panel->setFixedWidth(300);
   auto* layout = new QVBoxLayout(panel);
+  layout->addWidget(this->BuildSceneGroup(panel));
+  layout->addWidget(this->BuildColourGroup(panel));
+  layout->addWidget(this->BuildDepthCueGroup(panel));
+  layout->addStretch(1);
+  return panel;
+}
 
-  auto* scene = new QGroupBox(tr("Scene"), panel);
+/// The variant and the element list (shown, coloured, opacity).
+QGroupBox* isrMainWindow::BuildSceneGroup(QWidget* parent)
+{
+  auto* scene = new QGroupBox(tr("Scene"), parent);
   auto* sceneForm = new QFormLayout(scene);
   this->VariantBox = new QComboBox(scene);
   sceneForm->addRow(tr("Variant"), this->VariantBox);
@@ -71,9 +80,13 @@ QWidget* isrMainWindow::BuildScenePanel()
   this->ElementList->setMaximumHeight(160);
   connect(this->ElementList, &QTreeWidget::itemChanged, this, &isrMainWindow::OnElementChanged);
   sceneForm->addRow(this->ElementList);
-  layout->addWidget(scene);
+  return scene;
+}
 
-  auto* colour = new QGroupBox(tr("Colour mapping"), panel);
+/// Attribute, colormap, scale, range and the cutoff (slider and typed fields).
+QGroupBox* isrMainWindow::BuildColourGroup(QWidget* parent)
+{
+  auto* colour = new QGroupBox(tr("Colour mapping"), parent);
   auto* colourForm = new QFormLayout(colour);
   this->AttributeBox = new QComboBox(colour);
   this->ColorMapBox = new QComboBox(colour);
@@ -119,7 +132,6 @@ QWidget* isrMainWindow::BuildScenePanel()
   shownRow->addWidget(this->CutoffHighEdit, 1);
   shownRow->addWidget(this->CutoffUnit);
   colourForm->addRow(tr("Shown"), shown);
-  layout->addWidget(colour);
 
   auto coloring = [this](auto&&...)
   {
@@ -133,8 +145,13 @@ QWidget* isrMainWindow::BuildScenePanel()
   connect(this->ManualLow, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, coloring);
   connect(this->ManualHigh, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, coloring);
   connect(this->CutoffSlider, &isrRangeSlider::CutoffChanged, this, &isrMainWindow::ApplySliderCutoff);
+  return colour;
+}
 
-  auto* passes = new QGroupBox(tr("Depth cues"), panel);
+/// SSAO and the shadow cube, with their main parameters.
+QGroupBox* isrMainWindow::BuildDepthCueGroup(QWidget* parent)
+{
+  auto* passes = new QGroupBox(tr("Depth cues"), parent);
   auto* passForm = new QFormLayout(passes);
   this->SSAOBox = new QCheckBox(tr("Ambient occlusion (SSAO)"), passes);
   this->SSAOIntensity = new QDoubleSpinBox(passes);
@@ -162,8 +179,6 @@ QWidget* isrMainWindow::BuildScenePanel()
   passForm->addRow(this->ShadowCubeBox);
   passForm->addRow(tr("Strength"), this->ShadowStrength);
   passForm->addRow(this->ShadowColorsBox);
-  layout->addWidget(passes);
-  layout->addStretch(1);
 
   connect(this->SSAOBox, &QCheckBox::toggled, this,
     [this](bool on)
@@ -207,7 +222,7 @@ QWidget* isrMainWindow::BuildScenePanel()
       this->SceneView->GetShadowCubePass()->SetShadowStrength(value);
       this->Render();
     });
-  return panel;
+  return passes;
 }
 
 void isrMainWindow::PopulateScenePanel()

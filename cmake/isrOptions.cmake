@@ -15,7 +15,7 @@ function(isr_generate_option_schema json_file header_file)
     string(JSON type GET "${json}" options ${i} type)
     string(JSON scope GET "${json}" options ${i} scope)
     string(JSON help GET "${json}" options ${i} help)
-    foreach(key value unit setting default min max)
+    foreach(key value unit setting repeatable default min max)
       string(JSON ${key} ERROR_VARIABLE missing GET "${json}" options ${i} ${key})
       if(missing)
         set(${key} "")
@@ -81,13 +81,18 @@ function(isr_generate_option_schema json_file header_file)
     if(setting)
       set(setting_flag true)
     endif()
+    set(repeatable_flag false)
+    if(repeatable)
+      set(repeatable_flag true)
+    endif()
     foreach(text help value unit default_text choices)
       string(REPLACE "\\" "\\\\" ${text} "${${text}}")
       string(REPLACE "\"" "\\\"" ${text} "${${text}}")
     endforeach()
     string(APPEND table
       "  { \"${name}\", Type::${kind}, \"${value}\", \"${help}\", \"${unit}\", Scope::${where}, ${setting_flag},\n"
-      "    ${number_default}, ${min}, ${max}, \"${default_text}\", \"${choices}\", \"${pv_property}\", ${number_pv_default} },\n")
+      "    ${number_default}, ${min}, ${max}, \"${default_text}\", \"${choices}\", \"${pv_property}\", ${number_pv_default},\n"
+      "    ${repeatable_flag} },\n")
 
     string(REPLACE "-" "_" identifier "${name}")
     if(type STREQUAL "bool")
@@ -144,6 +149,7 @@ struct Option
   const char* Choices;     ///< enum options: comma-separated
   const char* ParaViewProperty; ///< \"\" when ParaView has no such property
   double ParaViewDefault;       ///< the property's default (bool, int, double)
+  bool Repeatable; ///< may be given more than once on the command line
 };
 
 inline constexpr Option Options[] = {

@@ -389,6 +389,25 @@ void AddElementMaterial(vtkPolyData* block, const vtkISRScene::Element& element)
   block->GetFieldData()->AddArray(specular);
 }
 
+/// A new block's material, attribute units and active scalars.
+void DescribeBlock(vtkPolyData* block, const vtkISRScene& scene, int element, const std::vector<int>& own)
+{
+  AddElementMaterial(block, scene.Elements[element]);
+  for (const int a : own)
+    if (vtkDataArray* array = block->GetPointData()->GetArray(scene.Attributes[a].Name.c_str()))
+      if (!scene.Attributes[a].Unit.empty())
+        array->GetInformation()->Set(vtkDataArray::UNITS_LABEL(), scene.Attributes[a].Unit.c_str());
+  // The first selected attribute is the active scalars: ParaView (and any VTK mapper with
+  // scalar visibility) colours by it without being told.
+  vtkPointData* point = block->GetPointData();
+  for (int k = 0; k < point->GetNumberOfArrays(); ++k)
+    if (point->GetArray(k) != point->GetNormals())
+    {
+      point->SetActiveScalars(point->GetArray(k)->GetName());
+      break;
+    }
+}
+
 /// The collection as a multiblock data set: the same polydata, names and field data.
 void ToMultiBlock(vtkPartitionedDataSetCollection* collection, vtkMultiBlockDataSet* blocks)
 {
@@ -407,6 +426,25 @@ void ToMultiBlock(vtkPartitionedDataSetCollection* collection, vtkMultiBlockData
 }
 }
 
+/// What one execution reads and what it collects on the way.
+struct vtkISRSceneReader::Execution
+{
+  int Variant = 0;
+  int Step = 0;
+  int Piece = 0;
+  int Pieces = 1;
+  bool Proxy = false;
+  std::vector<int> Elements, Attributes; ///< the selected ones
+  /// This piece's share of each selected element's triangles, and their counts (pieces > 1).
+  std::vector<vtkISRPiecePartition::Range> Shares;
+  std::vector<std::uint64_t> Triangles;
+  std::vector<int> Mine; ///< elements this piece has a share of, for prefetching
+  std::shared_ptr<vtkISRCache> Cache;
+  std::vector<vtkISRCache::Pin> Pins;                      ///< of the new blocks
+  std::vector<vtkISRCache::Pin> AttributePins;             ///< of the block being built
+  std::map<std::string, std::array<double, 2>> StepRanges; ///< per attribute name
+};
+
 int vtkISRSceneReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -415,8 +453,6 @@ int vtkISRSceneReader::RequestData(
     vtkErrorMacro(<< "No scene loaded.");
     return 0;
   }
-  const vtkISRScene& scene = *this->Scene;
-  Internals& in = *this->Internal;
   vtkInformation* info = outputVector->GetInformationObject(0);
   auto* blocksOutput = vtkMultiBlockDataSet::GetData(info);
   vtkSmartPointer<vtkPartitionedDataSetCollection> output = vtkPartitionedDataSetCollection::GetData(info);
@@ -427,155 +463,185 @@ int vtkISRSceneReader::RequestData(
     vtkErrorMacro(<< "The output is neither a vtkPartitionedDataSetCollection nor a vtkMultiBlockDataSet.");
     return 0;
   }
+  Execution execution;
+  if (!this->ResolveExecution(info, execution))
+    return 0;
+  this->ShareTriangles(execution);
+  std::vector<vtkSmartPointer<vtkPolyData>> blocks(execution.Elements.size());
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    blocks[i] = this->BuildBlock(execution, i);
+  Internals& in = *this->Internal;
+  for (auto it = in.Blocks.begin(); it != in.Blocks.end();)
+    it =
+      std::find(execution.Elements.begin(), execution.Elements.end(), it->first) == execution.Elements.end()
+        ? in.Blocks.erase(it)
+        : std::next(it);
+  this->AssembleOutput(execution, blocks, output);
+  if (blocksOutput)
+    ToMultiBlock(output, blocksOutput);
+  vtkDataObject::GetData(info)->GetInformation()->Set(
+    vtkDataObject::DATA_TIME_STEP(), this->Scene->TimeSteps[execution.Step].Time);
 
-  int variant = 0;
+  // The new pins replace the old ones only now: data shown before stays pinned until replaced.
+  in.Pins.swap(execution.Pins);
+  execution.Pins.clear();
+  in.StepRanges.swap(execution.StepRanges);
+  this->PrefetchAround(execution);
+  return 1;
+}
+
+bool vtkISRSceneReader::ResolveExecution(vtkInformation* info, Execution& execution)
+{
+  const vtkISRScene& scene = *this->Scene;
   if (this->Variant && *this->Variant)
   {
-    variant = scene.FindVariant(this->Variant);
-    if (variant < 0)
+    execution.Variant = scene.FindVariant(this->Variant);
+    if (execution.Variant < 0)
     {
       vtkErrorMacro(<< this->FileName << ": no variant \"" << this->Variant << "\"");
-      return 0;
+      return false;
     }
   }
-  int step = 0;
-  if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-    step = this->GetTimeStepIndex(info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
-  const int piece = info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-                      ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-                      : 0;
-  const int pieces = std::max(1, info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-                                   ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-                                   : 1);
-  const bool proxy = this->UseProxies && scene.HasProxies();
-
-  std::vector<int> elements, attributes;
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  if (info->Has(Pipeline::UPDATE_TIME_STEP()))
+    execution.Step = this->GetTimeStepIndex(info->Get(Pipeline::UPDATE_TIME_STEP()));
+  if (info->Has(Pipeline::UPDATE_PIECE_NUMBER()))
+    execution.Piece = info->Get(Pipeline::UPDATE_PIECE_NUMBER());
+  if (info->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()))
+    execution.Pieces = std::max(1, info->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()));
+  execution.Proxy = this->UseProxies && scene.HasProxies();
   for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
     if (this->ElementSelection->ArrayIsEnabled(scene.Elements[e].Name.c_str()))
-      elements.push_back(e);
+      execution.Elements.push_back(e);
   for (int a = 0; a < static_cast<int>(scene.Attributes.size()); ++a)
     if (this->AttributeSelection->ArrayIsEnabled(scene.Attributes[a].Name.c_str()))
-      attributes.push_back(a);
+      execution.Attributes.push_back(a);
+  execution.Cache = this->GetCache();
+  return true;
+}
 
-  // This piece's share of each selected element's triangles (vtkISRPiecePartition).
-  std::vector<vtkISRPiecePartition::Range> shares(elements.size());
-  std::vector<std::uint64_t> triangles(elements.size(), 0);
-  if (pieces > 1)
+void vtkISRSceneReader::ShareTriangles(Execution& execution)
+{
+  const std::size_t count = execution.Elements.size();
+  execution.Shares.assign(count, {});
+  execution.Triangles.assign(count, 0);
+  if (execution.Pieces == 1)
+    return;
+  const vtkISRScene& scene = *this->Scene;
+  for (std::size_t i = 0; i < count; ++i)
   {
-    for (std::size_t i = 0; i < elements.size(); ++i)
-    {
-      try
-      {
-        triangles[i] =
-          proxy ? vtkISRBinFile::ReadHeader(scene.ProxyPath(variant, elements[i], step)).TriangleCount
-                : scene.GetLimits(variant, elements[i], step).Triangles;
-      }
-      catch (const std::exception& e)
-      {
-        vtkErrorMacro(<< e.what());
-      }
-    }
-    shares = vtkISRPiecePartition::Share(triangles, piece, pieces);
-  }
-
-  std::shared_ptr<vtkISRCache> cache = this->GetCache();
-  std::vector<vtkISRCache::Pin> pins;
-  std::vector<int> mine; // elements this piece has a share of, for prefetching
-  std::vector<vtkSmartPointer<vtkPolyData>> blocks(elements.size());
-  std::map<std::string, std::array<double, 2>> stepRanges;
-  for (std::size_t i = 0; i < elements.size(); ++i)
-  {
-    const int e = elements[i];
-    const std::uint64_t first = shares[i].First, count = shares[i].Count;
-    if (pieces > 1 && count == 0)
-      continue;
-    const bool whole = pieces == 1 || shares[i].IsWhole(triangles[i]);
-    mine.push_back(e);
+    const int e = execution.Elements[i];
     try
     {
-      auto meshPin = cache->Get(vtkISRSceneRequests::Make(scene, variant, e, step, proxy));
-      // An attribute that cannot be read drops that array (with an error naming its file), not
-      // the element: the mesh and the other attributes still show.
-      std::vector<int> own;
-      std::vector<std::shared_ptr<vtkISRBinFile>> files;
-      std::vector<vtkISRCache::Pin> attributePins;
-      for (const int a : attributes)
-      {
-        if (!scene.ElementHasAttribute(e, a))
-          continue;
-        try
-        {
-          auto pin = cache->Get(vtkISRSceneRequests::Make(scene, variant, e, step, proxy, a));
-          if (pin.GetFile()->IsAttribute())
-          {
-            const std::string problem = pin.GetFile()->AttributeNameProblem(scene.Attributes[a].Name);
-            if (!problem.empty())
-              throw std::runtime_error(problem);
-          }
-          files.push_back(pin.GetFile());
-          attributePins.push_back(std::move(pin));
-          own.push_back(a);
-        }
-        catch (const std::exception& ex)
-        {
-          vtkErrorMacro(<< ex.what() << " (" << scene.Elements[e].Name << " is shown without "
-                        << scene.Attributes[a].Name << " at this time step)");
-          continue;
-        }
-        const double* range = files.back()->GetHeader().ValueRange;
-        auto inserted =
-          stepRanges.emplace(scene.Attributes[a].Name, std::array<double, 2>{ { range[0], range[1] } });
-        if (!inserted.second)
-          inserted.first->second = { { std::min(inserted.first->second[0], range[0]),
-            std::max(inserted.first->second[1], range[1]) } };
-      }
-      std::vector<std::uint64_t> generations{ meshPin.GetGeneration() };
-      for (const auto& pin : attributePins)
-        generations.push_back(pin.GetGeneration());
-      const BlockSource source{ variant, e, step, proxy, own, whole ? 0 : first, whole ? 0 : count,
-        generations };
-      auto previous = in.Blocks.find(e);
-      if (previous != in.Blocks.end() && previous->second.first == source)
-        blocks[i] = previous->second.second;
-      else
-      {
-        blocks[i] = whole ? vtkISRZeroCopy::MakePolyData(meshPin.GetFile(), files)
-                          : vtkISRZeroCopy::MakePolyDataSubset(meshPin.GetFile(), files, first, count);
-        AddElementMaterial(blocks[i], scene.Elements[e]);
-        for (const int a : own)
-          if (vtkDataArray* array = blocks[i]->GetPointData()->GetArray(scene.Attributes[a].Name.c_str()))
-            if (!scene.Attributes[a].Unit.empty())
-              array->GetInformation()->Set(vtkDataArray::UNITS_LABEL(), scene.Attributes[a].Unit.c_str());
-        // The first selected attribute is the active scalars: ParaView (and any VTK mapper
-        // with scalar visibility) colours by it without being told.
-        vtkPointData* point = blocks[i]->GetPointData();
-        for (int k = 0; k < point->GetNumberOfArrays(); ++k)
-          if (point->GetArray(k) != point->GetNormals())
-          {
-            point->SetActiveScalars(point->GetArray(k)->GetName());
-            break;
-          }
-      }
-      in.Blocks[e] = { source, blocks[i] };
-      pins.push_back(std::move(meshPin));
-      for (auto& pin : attributePins)
-        pins.push_back(std::move(pin));
+      execution.Triangles[i] =
+        execution.Proxy
+          ? vtkISRBinFile::ReadHeader(scene.ProxyPath(execution.Variant, e, execution.Step)).TriangleCount
+          : scene.GetLimits(execution.Variant, e, execution.Step).Triangles;
     }
     catch (const std::exception& ex)
     {
-      in.Blocks.erase(e);
       vtkErrorMacro(<< ex.what());
     }
   }
-  for (auto it = in.Blocks.begin(); it != in.Blocks.end();)
-    it = std::find(elements.begin(), elements.end(), it->first) == elements.end() ? in.Blocks.erase(it)
-                                                                                  : std::next(it);
+  execution.Shares = vtkISRPiecePartition::Share(execution.Triangles, execution.Piece, execution.Pieces);
+}
 
+vtkSmartPointer<vtkPolyData> vtkISRSceneReader::BuildBlock(Execution& execution, std::size_t i)
+{
+  const vtkISRScene& scene = *this->Scene;
+  Internals& in = *this->Internal;
+  const int e = execution.Elements[i];
+  const auto share = execution.Shares[i];
+  if (execution.Pieces > 1 && share.Count == 0)
+    return nullptr;
+  const bool whole = execution.Pieces == 1 || share.IsWhole(execution.Triangles[i]);
+  execution.Mine.push_back(e);
+  try
+  {
+    auto meshPin = execution.Cache->Get(
+      vtkISRSceneRequests::Make(scene, execution.Variant, e, execution.Step, execution.Proxy));
+    std::vector<int> own;
+    this->PinAttributes(execution, e, own);
+    std::vector<vtkISRCache::Pin> attributePins = std::move(execution.AttributePins);
+    execution.AttributePins.clear();
+    std::vector<std::uint64_t> generations{ meshPin.GetGeneration() };
+    std::vector<std::shared_ptr<vtkISRBinFile>> files;
+    for (const auto& pin : attributePins)
+    {
+      generations.push_back(pin.GetGeneration());
+      files.push_back(pin.GetFile());
+    }
+    const BlockSource source{ execution.Variant, e, execution.Step, execution.Proxy, own,
+      whole ? 0 : share.First, whole ? 0 : share.Count, generations };
+    vtkSmartPointer<vtkPolyData> block;
+    auto previous = in.Blocks.find(e);
+    if (previous != in.Blocks.end() && previous->second.first == source)
+      block = previous->second.second;
+    else
+    {
+      block = whole ? vtkISRZeroCopy::MakePolyData(meshPin.GetFile(), files)
+                    : vtkISRZeroCopy::MakePolyDataSubset(meshPin.GetFile(), files, share.First, share.Count);
+      DescribeBlock(block, scene, e, own);
+    }
+    in.Blocks[e] = { source, block };
+    execution.Pins.push_back(std::move(meshPin));
+    for (auto& pin : attributePins)
+      execution.Pins.push_back(std::move(pin));
+    return block;
+  }
+  catch (const std::exception& ex)
+  {
+    in.Blocks.erase(e);
+    vtkErrorMacro(<< ex.what());
+    return nullptr;
+  }
+}
+
+void vtkISRSceneReader::PinAttributes(Execution& execution, int element, std::vector<int>& own)
+{
+  const vtkISRScene& scene = *this->Scene;
+  std::vector<vtkISRCache::Pin>& pins = execution.AttributePins;
+  for (const int a : execution.Attributes)
+  {
+    if (!scene.ElementHasAttribute(element, a))
+      continue;
+    // An attribute that cannot be read drops that array (with an error naming its file), not
+    // the element: the mesh and the other attributes still show.
+    try
+    {
+      auto pin = execution.Cache->Get(
+        vtkISRSceneRequests::Make(scene, execution.Variant, element, execution.Step, execution.Proxy, a));
+      if (pin.GetFile()->IsAttribute())
+      {
+        const std::string problem = pin.GetFile()->AttributeNameProblem(scene.Attributes[a].Name);
+        if (!problem.empty())
+          throw std::runtime_error(problem);
+      }
+      const double* range = pin.GetFile()->GetHeader().ValueRange;
+      auto inserted = execution.StepRanges.emplace(
+        scene.Attributes[a].Name, std::array<double, 2>{ { range[0], range[1] } });
+      if (!inserted.second)
+        inserted.first->second = { { std::min(inserted.first->second[0], range[0]),
+          std::max(inserted.first->second[1], range[1]) } };
+      pins.push_back(std::move(pin));
+      own.push_back(a);
+    }
+    catch (const std::exception& ex)
+    {
+      vtkErrorMacro(<< ex.what() << " (" << scene.Elements[element].Name << " is shown without "
+                    << scene.Attributes[a].Name << " at this time step)");
+    }
+  }
+}
+
+void vtkISRSceneReader::AssembleOutput(const Execution& execution,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& blocks, vtkPartitionedDataSetCollection* output)
+{
   output->Initialize();
-  output->SetNumberOfPartitionedDataSets(static_cast<unsigned int>(elements.size()));
+  output->SetNumberOfPartitionedDataSets(static_cast<unsigned int>(blocks.size()));
   vtkNew<vtkDataAssembly> assembly;
   assembly->SetRootNodeName("Scene");
-  for (std::size_t i = 0; i < elements.size(); ++i)
+  for (std::size_t i = 0; i < blocks.size(); ++i)
   {
     vtkNew<vtkPartitionedDataSet> partitioned;
     if (blocks[i])
@@ -584,7 +650,7 @@ int vtkISRSceneReader::RequestData(
       partitioned->SetPartition(0, blocks[i]);
     }
     output->SetPartitionedDataSet(static_cast<unsigned int>(i), partitioned);
-    const std::string& name = scene.Elements[elements[i]].Name;
+    const std::string& name = this->Scene->Elements[execution.Elements[i]].Name;
     output->GetMetaData(static_cast<unsigned int>(i))->Set(vtkCompositeDataSet::NAME(), name.c_str());
     const int node = assembly->AddNode(vtkDataAssembly::MakeValidNodeName(name.c_str()).c_str());
     assembly->AddDataSetIndex(node, static_cast<unsigned int>(i));
@@ -602,18 +668,15 @@ int vtkISRSceneReader::RequestData(
   }
   vtkNew<vtkIntArray> stepArray;
   stepArray->SetName("ISRTimeStep");
-  stepArray->InsertNextValue(step);
+  stepArray->InsertNextValue(execution.Step);
   output->GetFieldData()->AddArray(stepArray);
-  if (blocksOutput)
-    ToMultiBlock(output, blocksOutput);
-  vtkDataObject::GetData(info)->GetInformation()->Set(
-    vtkDataObject::DATA_TIME_STEP(), scene.TimeSteps[step].Time);
+}
 
-  // The new pins replace the old ones only now: data shown before stays pinned until replaced.
-  in.Pins.swap(pins);
-  pins.clear();
-  in.StepRanges.swap(stepRanges);
-
+void vtkISRSceneReader::PrefetchAround(const Execution& execution)
+{
+  Internals& in = *this->Internal;
+  const vtkISRScene& scene = *this->Scene;
+  const int step = execution.Step;
   const int direction =
     in.LastTimeStep < 0 || in.LastTimeStep == step ? 0 : (step > in.LastTimeStep ? 1 : -1);
   in.LastTimeStep = step;
@@ -621,27 +684,28 @@ int vtkISRSceneReader::RequestData(
   std::vector<vtkISRCache::Request> wanted;
   if (this->Prefetch)
   {
-    const std::uint64_t stepBytes = StepBytes(scene, variant, mine, attributes, step);
+    const std::uint64_t stepBytes =
+      StepBytes(scene, execution.Variant, execution.Mine, execution.Attributes, step);
     for (const int t : vtkISRPrefetchPlan::Plan(step, direction, static_cast<int>(scene.TimeSteps.size()),
-           this->PrefetchWindow, stepBytes, cache->GetBudgetBytes()))
+           this->PrefetchWindow, stepBytes, execution.Cache->GetBudgetBytes()))
     {
-      for (const int e : mine)
+      for (const int e : execution.Mine)
       {
         // Proxies are a small fraction of a step and stand in for it until its meshes are on
         // the GPU: they go first.
         auto add = [&](bool proxies)
         {
-          for (auto& request : vtkISRSceneRequests::ForElement(scene, variant, e, t, proxies, attributes))
+          for (auto& request :
+            vtkISRSceneRequests::ForElement(scene, execution.Variant, e, t, proxies, execution.Attributes))
             wanted.push_back(std::move(request));
         };
-        if (this->PrefetchProxies && !proxy && scene.HasProxies())
+        if (this->PrefetchProxies && !execution.Proxy && scene.HasProxies())
           add(true);
-        add(proxy);
+        add(execution.Proxy);
       }
     }
   }
-  cache->Prefetch(wanted);
-  return 1;
+  execution.Cache->Prefetch(wanted);
 }
 
 void vtkISRSceneReader::SetReportedRanges(vtkDataSet* block) const

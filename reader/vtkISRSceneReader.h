@@ -38,9 +38,13 @@
 #include "vtkISROptionSchema.h"
 #include "vtkISRReaderModule.h"
 #include "vtkPartitionedDataSetCollectionAlgorithm.h"
+#include "vtkSmartPointer.h"
 
 #include <memory>
 #include <string>
+#include <vector>
+
+class vtkPolyData;
 
 class vtkDataArraySelection;
 class vtkDataSet;
@@ -191,6 +195,15 @@ protected:
   std::string TimeLabel;
 
 private:
+  // RequestData's steps, in order.
+  struct Execution;
+  bool ResolveExecution(vtkInformation* info, Execution& execution);
+  void ShareTriangles(Execution& execution);
+  vtkSmartPointer<vtkPolyData> BuildBlock(Execution& execution, std::size_t index);
+  void PinAttributes(Execution& execution, int element, std::vector<int>& own);
+  void AssembleOutput(const Execution& execution, const std::vector<vtkSmartPointer<vtkPolyData>>& blocks,
+    vtkPartitionedDataSetCollection* output);
+  void PrefetchAround(const Execution& execution);
   void SetReportedRanges(vtkDataSet* block) const;
   vtkISRSceneReader(const vtkISRSceneReader&) = delete;
   void operator=(const vtkISRSceneReader&) = delete;

@@ -1,6 +1,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tests that open a display retry refused X connections (isrXDisplayRetry.c says why). The shim
+# is preloaded into those tests and, through the environment, into the isr and isr-viewer
+# processes they start; the product never links it. Under AddressSanitizer its runtime has to
+# come first in the preload list.
+add_library(isrXDisplayRetry SHARED isrXDisplayRetry.c)
+set_target_properties(isrXDisplayRetry PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib" C_VISIBILITY_PRESET default)
+target_link_libraries(isrXDisplayRetry PRIVATE ${CMAKE_DL_LIBS})
+set(display_preload "${CMAKE_BINARY_DIR}/lib/libisrXDisplayRetry.so")
+if(ISR_SANITIZE_ADDRESS)
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(display_preload "${asan_runtime}:${display_preload}")
+endif()
+set(display_test_environment "LD_PRELOAD=${display_preload}")
+
 add_executable(isrCoreTests
   TestBadInput.cxx
   TestBinFormat.cxx
@@ -15,9 +31,10 @@ add_executable(isrCoreTests
   TestSceneReader.cxx
   TestStagingFolder.cxx
   TestVertexClustering.cxx
-  TestDemoScene.cxx)
+  TestDemoScene.cxx
+  TestExpatFix.cxx)
 target_link_libraries(isrCoreTests PRIVATE
-  -Wl,--no-as-needed isrExpatFix isrXDisplayRetry
+  -Wl,--no-as-needed isrExpatFix
   ISR::Core
   ISR::Reader
   VTK::CommonCore
@@ -31,12 +48,23 @@ target_link_libraries(isrCoreTests PRIVATE
   VTK::IOXML
   GTest::gtest_main)
 target_compile_definitions(isrCoreTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>")
-add_dependencies(isrCoreTests isr)
-gtest_discover_tests(isrCoreTests DISCOVERY_TIMEOUT 60)
+  ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
+  ISR_READ_VTK_XML="$<TARGET_FILE:isrReadVtkXml>"
+  ISR_READ_VTK_XML_WITH_EXPAT_FIX="$<TARGET_FILE:isrReadVtkXmlWithExpatFix>")
+add_dependencies(isrCoreTests isr isrXDisplayRetry isrReadVtkXml isrReadVtkXmlWithExpatFix)
+gtest_discover_tests(isrCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${display_test_environment}")
 
 # The cache and its IO threads: a small executable of its own, so that the ThreadSanitizer build
 # (./test.sh --tsan) builds and runs only what has threads.
+# Reads one VTK XML file in a process of its own, with and without the Expat fix
+# (TestConvert.cxx: whether Debian's libexpat still needs it).
+add_executable(isrReadVtkXml isrReadVtkXml.cxx)
+add_executable(isrReadVtkXmlWithExpatFix isrReadVtkXml.cxx)
+foreach(probe isrReadVtkXml isrReadVtkXmlWithExpatFix)
+  target_link_libraries(${probe} PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+endforeach()
+target_link_libraries(isrReadVtkXmlWithExpatFix PRIVATE -Wl,--no-as-needed isrExpatFix)
+
 add_executable(isrCacheTests TestCache.cxx TestChangingFiles.cxx)
 target_link_libraries(isrCacheTests PRIVATE ISR::Core VTK::CommonCore GTest::gtest_main)
 target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="")
@@ -45,7 +73,6 @@ gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
 # Rendering: passes measured on synthetic scenes and compared with baselines (testing/baselines).
 add_executable(isrRenderTests TestColorMapping.cxx TestDepthCueInvariance.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestShadowCubePass.cxx)
 target_link_libraries(isrRenderTests PRIVATE
-  -Wl,--no-as-needed isrExpatFix isrXDisplayRetry
   ISR::Core
   ISR::Passes
   ISR::Reader
@@ -66,29 +93,32 @@ vtk_module_autoinit(TARGETS isrRenderTests MODULES VTK::RenderingOpenGL2 VTK::In
 target_compile_definitions(isrRenderTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 # Discovery runs the executable, which needs no display to list tests.
-gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+add_dependencies(isrRenderTests isrXDisplayRetry)
+gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
+  ENVIRONMENT "${display_test_environment}")
 
 # isr-viewer's command line, headless screenshots against baselines.
 add_executable(isrViewerCliTests TestColorRange.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
-target_link_libraries(isrViewerCliTests PRIVATE -Wl,--no-as-needed isrXDisplayRetry
+target_link_libraries(isrViewerCliTests PRIVATE
   ISR::Core ISR::Passes ISR::Reader ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
   VTK::IOXML VTK::IOXMLParser VTK::opengl GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
   ISR_VIEWER_EXECUTABLE="$<TARGET_FILE:isr-viewer>" ISR_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
   ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(isrViewerCliTests isr-viewer)
-gtest_discover_tests(isrViewerCliTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+add_dependencies(isrViewerCliTests isr-viewer isrXDisplayRetry)
+gtest_discover_tests(isrViewerCliTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
+  ENVIRONMENT "${display_test_environment}")
 
 # isr-viewer's window under Qt Test (one ctest test per test function).
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(isrViewerAppTests TestViewerApp.cxx)
 set_target_properties(isrViewerAppTests PROPERTIES AUTOMOC ON)
-target_link_libraries(isrViewerAppTests PRIVATE -Wl,--no-as-needed isrExpatFix isrXDisplayRetry isrViewerApp Qt5::Test
+target_link_libraries(isrViewerAppTests PRIVATE isrViewerApp Qt5::Test
   VTK::RenderingCore VTK::CommonCore VTK::FiltersCore VTK::FiltersSources VTK::IOXML)
 target_compile_definitions(isrViewerAppTests PRIVATE ISR_EXECUTABLE="$<TARGET_FILE:isr>"
   ISR_TEST_VERSION="${PROJECT_VERSION}")
-add_dependencies(isrViewerAppTests isr)
+add_dependencies(isrViewerAppTests isr isrXDisplayRetry)
 vtk_module_autoinit(TARGETS isrViewerAppTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
 foreach(test_function
@@ -100,15 +130,19 @@ foreach(test_function
     timelineKeepsItsWidthsWhilePlayingAndStepping helpMenuShowsTheControlsAndTheVersions
     cutoffsTakeTypedValuesAndKeys aLogScaleOverZeroSaysWhereItsColoursStart opacitySlidersSetEachElementsOpacity)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
-  set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+  set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
+    ENVIRONMENT "${display_test_environment}")
 endforeach()
 
 # The settings dialog alone (no window, no scene).
 add_executable(isrSettingsDialogTests TestSettingsDialog.cxx)
 set_target_properties(isrSettingsDialogTests PROPERTIES AUTOMOC ON)
-target_link_libraries(isrSettingsDialogTests PRIVATE -Wl,--no-as-needed isrXDisplayRetry isrViewerApp Qt5::Test)
-foreach(test_function everySettingHasATypedWidgetWithTheSchemasRangeUnitAndHelp acceptedValuesReachTheOptions)
+target_link_libraries(isrSettingsDialogTests PRIVATE isrViewerApp Qt5::Test)
+add_dependencies(isrSettingsDialogTests isrXDisplayRetry)
+foreach(test_function everySettingHasATypedWidgetWithTheSchemasRangeUnitAndHelp acceptedValuesReachTheOptions
+    aDecimalCommaLocaleShowsCommasAndKeepsTheOptionsNumbers)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrSettingsDialogTests ${test_function})
+  set_tests_properties(isrViewerApp.${test_function} PROPERTIES ENVIRONMENT "${display_test_environment}")
 endforeach()
 
 # The ParaView plugin through pvpython, pvbatch, mpiexec and pvserver (testing/paraview).
@@ -126,7 +160,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(plugin_arguments "${plugin_file}" "$<TARGET_FILE:isr>" "${plugin_work}" "${CMAKE_CURRENT_SOURCE_DIR}/baselines")
   # OpenMPI refuses root without the two variables (CI runs as root).
   set(plugin_environment "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-  # Every ParaView process retries refused X connections (vtkISR/isrXDisplayRetry.c says why).
+  # Every ParaView process retries refused X connections (isrXDisplayRetry.c says why).
   set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
   add_library(isrRefuseDisplayProbe SHARED isrRefuseDisplayProbe.c)
   target_link_libraries(isrRefuseDisplayProbe PRIVATE ${CMAKE_DL_LIBS})

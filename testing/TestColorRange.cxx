@@ -192,3 +192,20 @@ TEST_F(ColorRangeView, TheLegendFadesWhatTheCutoffHides)
   EXPECT_EQ(brightnessAt(0.3), inside) << "the shown values changed on the legend";
   EXPECT_GT(brightnessAt(0.9), 3 * 200);
 }
+
+TEST_F(ColorRangeView, TheLegendFollowsARangeChangeAtAnyScale)
+{
+  // Ranges that agree in their first six decimals (a model in metres with values of 1e-8) are
+  // still different ranges: the legend's ticks follow each.
+  this->View->SetManualRange(1e-8, 2e-8);
+  this->View->SetTimeStep(2);
+  const auto first = this->Labels();
+  ASSERT_FALSE(first.empty());
+  EXPECT_GE(first.front(), 1e-8);
+  EXPECT_LE(first.back(), 2e-8);
+  this->View->SetManualRange(1e-8, 5e-8);
+  const auto second = this->Labels();
+  ASSERT_FALSE(second.empty());
+  EXPECT_GT(second.back(), 2e-8) << "the legend kept the previous range's ticks";
+  EXPECT_LE(second.back(), 5e-8);
+}

@@ -74,6 +74,25 @@ private slots:
     QCOMPARE(dialog.GetOptions().ShadowStrength, 0.25);
     QCOMPARE(dialog.GetOptions().CacheBudgetMB, 512.5);
   }
+
+  void aDecimalCommaLocaleShowsCommasAndKeepsTheOptionsNumbers()
+  {
+    // The user's locale formats the spin boxes ("0,45"); the options' text stays the C locale's,
+    // so settings persisted under one locale read back under any other.
+    const QLocale previous;
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    vtkISRViewOptions options;
+    QCOMPARE(QString::fromStdString(options.Set("shadow-strength", "0.45")), QString());
+    isrSettingsDialog dialog(options);
+    auto* box = qobject_cast<QDoubleSpinBox*>(dialog.GetField("shadow-strength"));
+    QVERIFY(box);
+    QVERIFY2(box->text().contains("0,45"), qPrintable(box->text()));
+    box->setValue(0.3);
+    dialog.accept();
+    QLocale::setDefault(previous);
+    QCOMPARE(dialog.GetOptions().ShadowStrength, 0.3);
+    QCOMPARE(QString::fromStdString(dialog.GetOptions().Get("shadow-strength")), QString("0.3"));
+  }
 };
 
 QTEST_MAIN(TestSettingsDialog)

@@ -168,3 +168,38 @@ TEST(ViewOptions, TimestepIsTheScenesIndexAndStepThePosition)
   vtkISRViewOptions both;
   EXPECT_NE(Parse(both, { "--timestep", "10", "--step", "2" }).find("give one"), std::string::npos);
 }
+
+TEST(ViewOptions, AnOptionGivenTwiceIsAnErrorUnlessItIsRepeatable)
+{
+  vtkISRViewOptions twice;
+  EXPECT_NE(Parse(twice, { "--size", "64x64", "--size=32x32" }).find("--size"), std::string::npos);
+  vtkISRViewOptions flags;
+  EXPECT_NE(Parse(flags, { "--ssao", "--ssao=false" }).find("--ssao"), std::string::npos);
+  vtkISRViewOptions files;
+  ASSERT_EQ(Parse(files, { "--colormap-file", "a.json", "--colormap-file=b.json" }), "");
+  EXPECT_EQ(files.ColorMapFiles, (std::vector<std::string>{ "a.json", "b.json" }));
+}
+
+TEST(ViewOptions, AValueMayStartWithAMinusButNotWithTwo)
+{
+  vtkISRViewOptions o;
+  ASSERT_EQ(Parse(o, { "--camera", "-30,20,1", "--range", "-1e-3,2", "--step", "-2", "s.isr" }), "");
+  EXPECT_EQ(o.Camera[0], -30.0);
+  EXPECT_EQ(o.Range[0], -1e-3);
+  EXPECT_EQ(o.Step, -2);
+  EXPECT_EQ(o.Scene, "s.isr");
+  vtkISRViewOptions missing;
+  EXPECT_EQ(Parse(missing, { "--attribute", "--ssao" }), "--attribute needs a value NAME");
+}
+
+TEST(ViewOptions, LeftoversAreNamed)
+{
+  vtkISRViewOptions unknown;
+  EXPECT_EQ(Parse(unknown, { "--nope=3" }), "unknown option \"--nope\" (see --help)");
+  vtkISRViewOptions second;
+  EXPECT_EQ(Parse(second, { "a.isr", "--ssao", "b.isr" }),
+    "unexpected argument \"b.isr\" (a scene was already given: \"a.isr\")");
+  vtkISRViewOptions flagValue;
+  EXPECT_EQ(Parse(flagValue, { "--ssao", "a.isr" }), "");
+  EXPECT_EQ(flagValue.Scene, "a.isr"); // a flag never takes the next argument
+}

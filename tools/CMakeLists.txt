@@ -1,3 +1,12 @@
+# Turns off Expat's reparse deferral for VTK's XML readers (isrExpatReparseFix.cxx says why;
+# docs/security.md weighs it). Only `isr` reads VTK XML files (isr convert), so only `isr` links
+# it, first and with its symbols visible, so that its XML_ParserCreate wins for VTK's calls.
+add_library(isrExpatFix SHARED isrExpatReparseFix.cxx)
+set_target_properties(isrExpatFix PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib" CXX_VISIBILITY_PRESET default)
+target_link_libraries(isrExpatFix PRIVATE ${CMAKE_DL_LIBS})
+install(TARGETS isrExpatFix LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+
 add_executable(isr
   isr.cxx
   isrBench.cxx
@@ -19,7 +28,7 @@ add_executable(isr
   isrMeshImport.cxx
   isrVerify.cxx)
 target_link_libraries(isr PRIVATE
-  -Wl,--no-as-needed isrExpatFix isrXDisplayRetry
+  -Wl,--no-as-needed isrExpatFix
   ISR::Core
   ISR::Passes
   ISR::Reader

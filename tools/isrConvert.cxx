@@ -404,25 +404,14 @@ isrMeshImport::ImportOptions ImportOptionsFromArguments(const ConvertArguments& 
   }
   return options;
 }
-}
 
-int isrConvert(int argc, char** argv)
+/// The new scene's model before any file is written: one variant, the elements, the times, the
+/// file patterns (attributes come from the converted files).
+vtkISRScene MakeScene(
+  const ConvertArguments& args, const std::vector<ElementSource>& sources, const std::vector<double>& times)
 {
-  ConvertArguments args;
-  if (const int exit = ParseArguments(argc, argv, args); exit >= 0)
-    return exit;
-  const std::vector<std::string>& inputs = args.Inputs;
-  const std::string& output = args.Output;
-  const double fraction = args.ProxyFraction;
-  const int threads = args.Threads;
-  const std::vector<std::string> names = isrSplitLists(args.Elements);
-  const isrMeshImport::ImportOptions importOptions = ImportOptionsFromArguments(args);
-
-  const std::vector<ElementSource> sources = CollectSources(inputs, names);
-  const std::vector<double> times = TimesFromArguments(args, CommonTimes(sources));
-
   vtkISRScene scene;
-  const fs::path outputPath = fs::path(output).lexically_normal();
+  const fs::path outputPath = fs::path(args.Output).lexically_normal();
   const std::string folderName =
     outputPath.has_filename() ? outputPath.filename().string() : outputPath.parent_path().filename().string();
   scene.Name = args.Name.empty() ? folderName : args.Name;
@@ -434,9 +423,92 @@ int isrConvert(int argc, char** argv)
   for (std::size_t t = 0; t < times.size(); ++t)
     scene.TimeSteps.push_back({ static_cast<std::int64_t>(t), times[t] });
   scene.MeshPattern = "{variant}/{element}/{element}_{timestep:04}.bin";
-  if (fraction > 0.0)
+  if (args.ProxyFraction > 0.0)
     scene.ProxyPattern = "{variant}/{element}/{element}_{timestep:04}.proxy.bin";
   scene.Validate();
+  return scene;
+}
+
+/// One input file of an element converted: its mesh, attributes and proxy, and for a static
+/// input (one file for the whole series) links for every other time step.
+struct ConvertJob
+{
+  int Element, TimeStep;
+};
+
+void RunConvertJob(const ConvertJob& job, const vtkISRScene& scene, const ElementSource& source,
+  std::size_t timeSteps, const isrMeshImport::ImportOptions& importOptions, double proxyFraction,
+  RangeMap& ranges, NoticeBoard& notices)
+{
+  const std::string& input = source.Files[job.TimeStep];
+  isrMeshImport::Notices notes;
+  vtkSmartPointer<vtkPolyData> surface = isrMeshImport::ReadSurface(input, importOptions, &notes);
+  const isrMeshImport::ImportedMesh mesh = isrMeshImport::ToBuffers(surface, input, importOptions, &notes);
+  notices.Add(source.Name, notes);
+  const std::string meshPath = scene.MeshPath(0, job.Element, job.TimeStep);
+  WriteImported(mesh, meshPath);
+  for (const auto& attribute : mesh.Attributes)
+    ranges.Add(source.Name, attribute);
+  if (scene.HasProxies())
+    WriteImported(
+      isrMeshImport::MakeProxy(mesh, proxyFraction), scene.ProxyPath(0, job.Element, job.TimeStep));
+  if (source.Files.size() != 1)
+    return;
+  for (int t = 1; t < static_cast<int>(timeSteps); ++t)
+    for (const bool proxy : { false, true })
+    {
+      if (proxy && !scene.HasProxies())
+        continue;
+      const std::string from = proxy ? scene.ProxyPath(0, job.Element, 0) : meshPath;
+      const std::string to = proxy ? scene.ProxyPath(0, job.Element, t) : scene.MeshPath(0, job.Element, t);
+      LinkOrCopy(from, to);
+      for (const auto& attribute : mesh.Attributes)
+        LinkOrCopy(
+          vtkISRScene::AttributePath(from, attribute.Name), vtkISRScene::AttributePath(to, attribute.Name));
+    }
+}
+
+/// The scene's attributes from the converted files' ranges. An element carries an attribute only
+/// if every one of its time steps has it: a step without it is an error naming its input.
+void AddAttributes(vtkISRScene& scene, RangeMap& ranges, const std::vector<ElementSource>& sources)
+{
+  for (const auto& [name, range] : ranges.Ranges)
+  {
+    vtkISRScene::Attribute attribute;
+    attribute.Name = name;
+    attribute.HasRange = true;
+    attribute.Range = { { range.first, range.second } };
+    const double positive = ranges.SmallestPositive[name];
+    attribute.SmallestPositive = std::isfinite(positive) ? positive : 0.0;
+    attribute.Elements = ranges.Elements[name];
+    if (attribute.Elements.size() == scene.Elements.size())
+      attribute.Elements.clear();
+    scene.Attributes.push_back(attribute);
+  }
+  const int steps = static_cast<int>(scene.TimeSteps.size());
+  for (const auto& attribute : scene.Attributes)
+    for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+      if (scene.ElementHasAttribute(e, scene.FindAttribute(attribute.Name)))
+        for (int t = 0; t < steps; ++t)
+          if (!fs::exists(vtkISRScene::AttributePath(scene.MeshPath(0, e, t), attribute.Name)))
+            throw std::runtime_error(sources[e].Files[std::min<std::size_t>(t, sources[e].Files.size() - 1)] +
+                                     ": has no point array \"" + attribute.Name +
+                                     "\" that other time steps of element \"" + scene.Elements[e].Name +
+                                     "\" have");
+}
+}
+
+int isrConvert(int argc, char** argv)
+{
+  ConvertArguments args;
+  if (const int exit = ParseArguments(argc, argv, args); exit >= 0)
+    return exit;
+  const std::string& output = args.Output;
+  const int threads = args.Threads;
+  const isrMeshImport::ImportOptions importOptions = ImportOptionsFromArguments(args);
+  const std::vector<ElementSource> sources = CollectSources(args.Inputs, isrSplitLists(args.Elements));
+  const std::vector<double> times = TimesFromArguments(args, CommonTimes(sources));
+  vtkISRScene scene = MakeScene(args, sources, times);
 
   const std::string scenePath = (fs::path(output) / "scene.isr").string();
   std::vector<std::string> otherVariants;
@@ -459,11 +531,7 @@ int isrConvert(int argc, char** argv)
     fs::create_directories(fs::path(staging.GetPath()) / scene.Variants[0] / element.Name);
 
   // One job per distinct input file; static inputs are written once and linked.
-  struct Job
-  {
-    int Element, TimeStep;
-  };
-  std::vector<Job> jobs;
+  std::vector<ConvertJob> jobs;
   for (int e = 0; e < static_cast<int>(sources.size()); ++e)
   {
     const int steps = sources[e].Files.size() == 1 ? 1 : static_cast<int>(times.size());
@@ -473,88 +541,32 @@ int isrConvert(int argc, char** argv)
   RangeMap ranges;
   NoticeBoard notices;
   std::atomic<std::size_t> done{ 0 };
-  std::mutex errorMutex;
+  std::mutex mutex; // the first error and the progress line
   std::string firstError;
   isrProgress progress("isr convert");
-  std::mutex progressMutex;
   vtkISRSceneVerify::ParallelFor(jobs.size(), threads,
     [&](std::size_t j)
     {
-      const Job& job = jobs[j];
-      const ElementSource& source = sources[job.Element];
-      const std::string& input = source.Files[job.TimeStep];
       try
       {
-        isrMeshImport::Notices notes;
-        vtkSmartPointer<vtkPolyData> surface = isrMeshImport::ReadSurface(input, importOptions, &notes);
-        const isrMeshImport::ImportedMesh mesh =
-          isrMeshImport::ToBuffers(surface, input, importOptions, &notes);
-        notices.Add(source.Name, notes);
-        const std::string meshPath = scene.MeshPath(0, job.Element, job.TimeStep);
-        WriteImported(mesh, meshPath);
-        for (const auto& attribute : mesh.Attributes)
-          ranges.Add(source.Name, attribute);
-        if (scene.HasProxies())
-          WriteImported(
-            isrMeshImport::MakeProxy(mesh, fraction), scene.ProxyPath(0, job.Element, job.TimeStep));
-        if (source.Files.size() == 1)
-        {
-          for (int t = 1; t < static_cast<int>(times.size()); ++t)
-          {
-            for (const bool proxy : { false, true })
-            {
-              if (proxy && !scene.HasProxies())
-                continue;
-              const std::string from = proxy ? scene.ProxyPath(0, job.Element, 0) : meshPath;
-              const std::string to =
-                proxy ? scene.ProxyPath(0, job.Element, t) : scene.MeshPath(0, job.Element, t);
-              LinkOrCopy(from, to);
-              for (const auto& attribute : mesh.Attributes)
-                LinkOrCopy(vtkISRScene::AttributePath(from, attribute.Name),
-                  vtkISRScene::AttributePath(to, attribute.Name));
-            }
-          }
-        }
+        RunConvertJob(jobs[j], scene, sources[jobs[j].Element], times.size(), importOptions,
+          args.ProxyFraction, ranges, notices);
       }
       catch (const std::exception& e)
       {
-        std::lock_guard<std::mutex> lock(errorMutex);
+        std::lock_guard<std::mutex> lock(mutex);
         if (firstError.empty())
           firstError = e.what();
       }
       const std::size_t finished = ++done;
-      std::lock_guard<std::mutex> lock(progressMutex);
+      std::lock_guard<std::mutex> lock(mutex);
       progress(static_cast<double>(finished) / jobs.size(),
         std::to_string(finished) + "/" + std::to_string(jobs.size()) + " files");
     });
   if (!firstError.empty())
     throw std::runtime_error(staging.Translate(firstError));
   notices.Print(std::cerr);
-
-  // An element carries an attribute only if every one of its time steps has it.
-  for (const auto& [name, range] : ranges.Ranges)
-  {
-    vtkISRScene::Attribute attribute;
-    attribute.Name = name;
-    attribute.HasRange = true;
-    attribute.Range = { { range.first, range.second } };
-    const double positive = ranges.SmallestPositive[name];
-    attribute.SmallestPositive = std::isfinite(positive) ? positive : 0.0;
-    attribute.Elements = ranges.Elements[name];
-    if (attribute.Elements.size() == scene.Elements.size())
-      attribute.Elements.clear();
-    scene.Attributes.push_back(attribute);
-  }
-  for (const auto& attribute : scene.Attributes)
-    for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
-      if (scene.ElementHasAttribute(e, scene.FindAttribute(attribute.Name)))
-        for (int t = 0; t < static_cast<int>(times.size()); ++t)
-          if (!fs::exists(vtkISRScene::AttributePath(scene.MeshPath(0, e, t), attribute.Name)))
-            throw std::runtime_error(sources[e].Files[std::min<std::size_t>(t, sources[e].Files.size() - 1)] +
-                                     ": has no point array \"" + attribute.Name +
-                                     "\" that other time steps of element \"" + scene.Elements[e].Name +
-                                     "\" have");
-
+  AddAttributes(scene, ranges, sources);
   ApplyUnits(scene, args.Units);
   if (fs::exists(scenePath))
   {

@@ -117,8 +117,8 @@ void vtkISRSceneView::Open(const std::string& path)
   in.Visible.assign(count, true);
   in.ColorMapped.assign(count, true);
   in.Opacity.assign(count, 1.0);
-  in.AppliedColoring.assign(count, std::string());
-  in.ScalarBarKey.clear();
+  in.AppliedColoring.assign(count, vtkISRAppliedColoring());
+  in.ScalarBarConfigured.reset();
   if (!in.Attribute.empty() && scene->FindAttribute(in.Attribute) < 0)
     in.Attribute.clear();
   for (std::size_t e = 0; e < count; ++e)
@@ -370,7 +370,7 @@ void vtkISRSceneView::SetCutoff(double low, double high)
   in.Cutoff = { { low, high } };
   // The real-time path: uniforms on the mapped actors now, no pipeline work.
   for (std::size_t e = 0; e < in.Actors.size(); ++e)
-    if (!in.AppliedColoring[e].empty())
+    if (in.AppliedColoring[e].Mapped)
     {
       vtkISRColorMapping::SetCutoff(in.Actors[e], low, high);
       in.Pool->ForEachActor(

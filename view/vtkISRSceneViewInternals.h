@@ -46,7 +46,42 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
+
+/// What an element's colour mapping was last applied with (vtkISRColorMapping::Apply). While it
+/// stays the same, a frame only sets the range and cutoff uniforms.
+struct vtkISRAppliedColoring
+{
+  bool Mapped = false;
+  std::string Attribute, ColorMap, Scale;
+  bool operator==(const vtkISRAppliedColoring& o) const
+  {
+    return Mapped == o.Mapped && Attribute == o.Attribute && ColorMap == o.ColorMap && Scale == o.Scale;
+  }
+  bool operator!=(const vtkISRAppliedColoring& o) const { return !(*this == o); }
+};
+
+/// What the scalar bar was configured for: a new range (compared exactly, at any scale) or
+/// colouring configures it again.
+struct vtkISRScalarBarState
+{
+  vtkISRAppliedColoring Coloring;
+  std::array<double, 2> Range;
+  bool Constant;
+  bool operator==(const vtkISRScalarBarState& o) const
+  {
+    return Coloring == o.Coloring && Range == o.Range && Constant == o.Constant;
+  }
+};
+
+/// What the GPU pool's pieces were last styled with.
+struct vtkISRPoolStyle
+{
+  std::vector<vtkISRAppliedColoring> Coloring;
+  std::vector<double> Opacity;
+  bool operator==(const vtkISRPoolStyle& o) const { return Coloring == o.Coloring && Opacity == o.Opacity; }
+};
 
 struct vtkISRSceneView::Internals
 {
@@ -63,9 +98,9 @@ struct vtkISRSceneView::Internals
   std::vector<vtkSmartPointer<vtkActor>> Actors;
   std::vector<bool> Visible;
   std::vector<bool> ColorMapped;
-  std::vector<double> Opacity;              // per element, in [0, 1]
-  bool PeelingTranslucency = false;         // the passes peel translucent elements (UpdatePasses)
-  std::vector<std::string> AppliedColoring; // per actor: what vtkISRColorMapping::Apply last got
+  std::vector<double> Opacity;                        // per element, in [0, 1]
+  bool PeelingTranslucency = false;                   // the passes peel translucent elements (UpdatePasses)
+  std::vector<vtkISRAppliedColoring> AppliedColoring; // per actor
   vtkNew<vtkPolyData> Empty;
   int TimeStep = 0;
 
@@ -81,8 +116,8 @@ struct vtkISRSceneView::Internals
   vtkNew<vtkScalarBarActor> ScalarBar;
   vtkNew<vtkISRScalarBarCutoff> BarCutoff; // drawn after the bar
   bool ScalarBarWanted = true;
-  std::string ScalarBarKey;
-  std::string RangeNote; ///< vtkISRColorRange's note for the range shown
+  std::optional<vtkISRScalarBarState> ScalarBarConfigured; // empty: configure on the next frame
+  std::string RangeNote;                                   ///< vtkISRColorRange's note for the range shown
   mutable vtkMTimeType PositiveScanTime = 0;
   mutable std::string PositiveScanAttribute;
   mutable double PositiveScan = 0.0;
@@ -91,7 +126,7 @@ struct vtkISRSceneView::Internals
   bool UsePool = false;
   int PoolStep = -1;
   int PoolDirection = 0;
-  std::string PoolStyle; // what the pool's pieces were last styled with
+  std::optional<vtkISRPoolStyle> PoolStyled; // empty: restyle on the next frame
 
   vtkNew<vtkISRSSAOPass> SSAO;
   vtkNew<vtkISRShadowCubePass> ShadowCube;
@@ -244,7 +279,7 @@ struct vtkISRSceneView::Internals
     vtkPartitionedDataSetCollection* output = this->Reader->GetOutput();
     const vtkISRColorRange::Result range = this->ResolvedRange();
     const auto settings = this->ColorSettings(range.Range);
-    const std::string coloring = settings.Attribute + "|" + this->ColorMap + "|" + this->Scale;
+    const vtkISRAppliedColoring coloring{ true, settings.Attribute, this->ColorMap, this->Scale };
     const int attribute = this->Attribute.empty() ? -1 : scene->FindAttribute(this->Attribute);
     bool anyMapped = false;
     unsigned int block = 0;
@@ -266,7 +301,7 @@ struct vtkISRSceneView::Internals
       const bool mapped = attribute >= 0 && this->ColorMapped[e] &&
                           scene->ElementHasAttribute(static_cast<int>(e), attribute) && data &&
                           data->GetPointData()->GetArray(this->Attribute.c_str());
-      const std::string key = mapped ? coloring : std::string();
+      const vtkISRAppliedColoring key = mapped ? coloring : vtkISRAppliedColoring();
       if (key != this->AppliedColoring[e])
       {
         auto applied = settings;
@@ -285,8 +320,7 @@ struct vtkISRSceneView::Internals
     const bool bar = anyMapped && this->ScalarBarWanted;
     this->ScalarBar->SetVisibility(bar);
     this->RangeNote = anyMapped ? range.Note : std::string();
-    const std::string barKey = coloring + "|" + std::to_string(settings.Range[0]) + "|" +
-                               std::to_string(settings.Range[1]) + (range.Constant ? "|constant" : "");
+    const vtkISRScalarBarState barState{ coloring, settings.Range, range.Constant };
     if (!bar)
       return;
     // The title names the attribute, its unit and the time shown (with the scene's time unit),
@@ -297,10 +331,10 @@ struct vtkISRSceneView::Internals
     const std::string title = this->Attribute + (unit.empty() ? "" : " (" + unit + ")") +
                               (range.Constant ? ", constant" : "") + "\n" + time +
                               (scene->TimeUnit.empty() ? "" : " " + scene->TimeUnit);
-    if (barKey != this->ScalarBarKey)
+    if (!this->ScalarBarConfigured || !(*this->ScalarBarConfigured == barState))
     {
       vtkISRColorMapping::ConfigureScalarBar(this->ScalarBar, settings, title, range.Constant);
-      this->ScalarBarKey = barKey;
+      this->ScalarBarConfigured = barState;
     }
     this->ScalarBar->SetTitle(title.c_str());
     this->BarCutoff->SetMapping(settings.Scale, settings.Range, settings.Cutoff);
@@ -315,7 +349,7 @@ struct vtkISRSceneView::Internals
     piece->GetProperty()->SetSpecularPower(from->GetSpecularPower());
     piece->GetProperty()->SetOpacity(from->GetOpacity());
     auto settings = this->ColorSettings();
-    settings.Enabled = !this->AppliedColoring[e].empty();
+    settings.Enabled = this->AppliedColoring[e].Mapped;
     vtkISRColorMapping::Apply(piece, settings);
   }
 
@@ -335,19 +369,15 @@ struct vtkISRSceneView::Internals
       this->PoolDirection = this->TimeStep > this->PoolStep ? 1 : -1;
     this->PoolStep = this->TimeStep;
     this->Pool->SetCurrent(this->TimeStep, this->PoolDirection);
-    std::string style;
-    for (const auto& key : this->AppliedColoring)
-      style += key + ";";
-    for (const double opacity : this->Opacity)
-      style += std::to_string(opacity) + ";";
-    if (style != this->PoolStyle)
+    const vtkISRPoolStyle style{ this->AppliedColoring, this->Opacity };
+    if (!this->PoolStyled || !(*this->PoolStyled == style))
     {
       this->Pool->Restyle();
-      this->PoolStyle = style;
+      this->PoolStyled = style;
     }
     const auto settings = this->ColorSettings();
     for (std::size_t e = 0; e < this->Actors.size(); ++e)
-      if (!this->AppliedColoring[e].empty())
+      if (this->AppliedColoring[e].Mapped)
         this->Pool->ForEachActor(static_cast<int>(e),
           [&](vtkActor* actor)
           {
@@ -419,7 +449,7 @@ struct vtkISRSceneView::Internals
       this->Reader->SetPrefetchProxies(this->UsePool);
     this->PoolStep = -1;
     this->PoolDirection = 0;
-    this->PoolStyle.clear();
+    this->PoolStyled.reset();
   }
 };
 

@@ -2,6 +2,8 @@
 
 #include "vtkISRScene.h"
 
+#include "vtk_cli11.h"
+
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -321,38 +323,78 @@ const vtkISRViewOptions::Option* vtkISRViewOptions::Find(const std::string& name
   return nullptr;
 }
 
-std::string vtkISRViewOptions::Parse(int argc, const char* const* argv)
+namespace
+{
+/// "--name needs a value SYNTAX" for a value option that ends the command line or is followed by
+/// another option (CLI11 says only that an argument is missing).
+std::string MissingValue(int argc, const char* const* argv)
 {
   for (int i = 1; i < argc; ++i)
   {
     const std::string argument = argv[i];
-    if (argument.rfind("--", 0) != 0)
-    {
-      if (!this->Scene.empty())
-        return "unexpected argument \"" + argument + "\" (a scene was already given: \"" + this->Scene +
-               "\")";
-      this->Scene = argument;
+    if (argument.rfind("--", 0) != 0 || argument.find('=') != std::string::npos)
       continue;
-    }
-    std::string name = argument.substr(2), value;
-    bool hasValue = false;
-    if (const auto equals = name.find('='); equals != std::string::npos)
-    {
-      value = name.substr(equals + 1);
-      name = name.substr(0, equals);
-      hasValue = true;
-    }
-    const Option* option = Find(name);
-    if (!option)
-      return "unknown option \"--" + name + "\" (see --help)";
-    if (!option->Value.empty() && !hasValue)
-    {
-      if (i + 1 >= argc)
-        return "--" + name + " needs a value " + option->Value;
-      value = argv[++i];
-    }
-    if (const std::string error = option->Parse(*this, value); !error.empty())
-      return error;
+    const vtkISRViewOptions::Option* option = vtkISRViewOptions::Find(argument.substr(2));
+    const bool valueFollows = i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0;
+    if (option && !option->Value.empty() && !valueFollows)
+      return argument + " needs a value " + option->Value;
+  }
+  return "";
+}
+
+/// What CLI11 left over: an unknown option, or a second positional argument.
+std::string Leftover(const std::vector<std::string>& remaining, const std::vector<std::string>& scenes)
+{
+  if (!remaining.empty() && remaining.front().rfind("-", 0) == 0)
+    return "unknown option \"" + remaining.front().substr(0, remaining.front().find('=')) + "\" (see --help)";
+  if (scenes.size() > 1)
+    return "unexpected argument \"" + scenes[1] + "\" (a scene was already given: \"" + scenes[0] + "\")";
+  if (!remaining.empty())
+    return "unexpected argument \"" + remaining.front() + "\"";
+  return "";
+}
+}
+
+std::string vtkISRViewOptions::Parse(int argc, const char* const* argv)
+{
+  // CLI11 splits the command line (--name value, --name=value, flags with an optional =value,
+  // repeats); every option only collects its texts, which the table's parsers then apply in the
+  // table's order, so that each error names its option and the syntax it expects.
+  CLI::App app("ISR Viewer", "isr-viewer");
+  app.set_help_flag(); // --help is an option of the schema
+  app.allow_extras();  // reported by Leftover() in our words
+  std::vector<std::string> scenes;
+  app.add_option("scene", scenes);
+  const std::vector<Option>& table = Table();
+  std::vector<std::vector<std::string>> texts(table.size());
+  for (std::size_t i = 0; i < table.size(); ++i)
+  {
+    const std::string name = "--" + table[i].Name;
+    CLI::Option* option =
+      table[i].Value.empty() ? app.add_flag(name, texts[i]) : app.add_option(name, texts[i]);
+    option->allow_extra_args(false); // one value per occurrence
+  }
+  if (const std::string missing = MissingValue(argc, argv); !missing.empty())
+    return missing;
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError& error)
+  {
+    return error.what();
+  }
+  if (const std::string leftover = Leftover(app.remaining(), scenes); !leftover.empty())
+    return leftover;
+  if (!scenes.empty())
+    this->Scene = scenes.front();
+  for (std::size_t i = 0; i < table.size(); ++i)
+  {
+    if (texts[i].size() > 1 && !table[i].Schema->Repeatable)
+      return "--" + table[i].Name + " is given more than once";
+    for (const std::string& text : texts[i])
+      if (const std::string error = table[i].Parse(*this, text); !error.empty())
+        return error;
   }
   if (this->HasTimeStepIndex && this->HasStep)
     return "--timestep INDEX and --step K both choose the time step: give one";

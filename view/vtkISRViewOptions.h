@@ -87,7 +87,8 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   static const std::vector<Option>& Table();
   static const Option* Find(const std::string& name);
 
-  /// Parses argv[1..]; returns "" or an error message naming the offending argument.
+  /// Parses argv[1..] (split by CLI11, applied by the table); returns "" or an error message
+  /// naming the offending argument. A non-repeatable option given twice is an error.
   std::string Parse(int argc, const char* const* argv);
   /// Sets one option from text (the settings path); "" or an error.
   std::string Set(const std::string& name, const std::string& value);

@@ -31,16 +31,3 @@ vtk_module_add_module(ISR::Core
   CLASSES ${classes}
   HEADERS vtkISRRandom.h "${CMAKE_CURRENT_BINARY_DIR}/vtkISROptionSchema.h")
 
-# Not part of the module: shims that every executable links first (see each file's comment),
-# with their symbols visible so that their definitions win.
-function(isr_add_link_first_shim name source language)
-  add_library(${name} SHARED ${source})
-  set_target_properties(${name} PROPERTIES
-    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib"
-    ${language}_VISIBILITY_PRESET default)
-  target_link_libraries(${name} PRIVATE ${CMAKE_DL_LIBS})
-  install(TARGETS ${name} LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-endfunction()
-isr_add_link_first_shim(isrExpatFix isrExpatReparseFix.cxx CXX)
-# Retries refused X connections.
-isr_add_link_first_shim(isrXDisplayRetry isrXDisplayRetry.c C)

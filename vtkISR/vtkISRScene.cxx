@@ -246,6 +246,154 @@ vtkISRScene vtkISRScene::Load(const std::string& path, const LoadOptions& option
   return FromJson(document, ParentDirectory(path), path, options);
 }
 
+namespace
+{
+/// The "elements" array: names, or objects with a name and a material.
+std::vector<vtkISRScene::Element> ReadElements(const vtkISRJson& document, const std::string& ctx)
+{
+  std::vector<vtkISRScene::Element> result;
+  const vtkISRJson& elements = GetArray(Require(document, "elements", ctx), ctx + ": elements");
+  for (std::size_t i = 0; i < elements.Size(); ++i)
+  {
+    const std::string ectx = ctx + ": elements[" + std::to_string(i) + "]";
+    const vtkISRJson& e = elements[i];
+    vtkISRScene::Element element;
+    if (e.IsString())
+    {
+      element.Name = e.AsString();
+    }
+    else if (e.IsObject())
+    {
+      element.Name = GetString(Require(e, "name", ectx), ectx + ".name");
+      if (const vtkISRJson* color = e.Find("color"))
+        element.Color = GetColor(*color, ectx + ".color");
+      if (const vtkISRJson* specular = e.Find("specular"))
+        element.Specular = GetNumber(*specular, ectx + ".specular");
+      if (const vtkISRJson* power = e.Find("specular_power"))
+        element.SpecularPower = GetNumber(*power, ectx + ".specular_power");
+    }
+    else
+    {
+      Fail(ectx + ": expected an object or a name");
+    }
+    result.push_back(element);
+  }
+  return result;
+}
+
+/// The "timesteps" array: times, or objects {index, time}.
+std::vector<vtkISRScene::TimeStep> ReadTimeSteps(const vtkISRJson& document, const std::string& ctx)
+{
+  std::vector<vtkISRScene::TimeStep> result;
+  const vtkISRJson& steps = GetArray(Require(document, "timesteps", ctx), ctx + ": timesteps");
+  for (std::size_t i = 0; i < steps.Size(); ++i)
+  {
+    const std::string tctx = ctx + ": timesteps[" + std::to_string(i) + "]";
+    const vtkISRJson& t = steps[i];
+    vtkISRScene::TimeStep step;
+    if (t.IsNumber())
+    {
+      step.Index = static_cast<std::int64_t>(i);
+      step.Time = t.AsNumber();
+    }
+    else if (t.IsObject())
+    {
+      step.Index = static_cast<std::int64_t>(GetCount(Require(t, "index", tctx), tctx + ".index"));
+      step.Time = GetNumber(Require(t, "time", tctx), tctx + ".time");
+    }
+    else
+    {
+      Fail(tctx + ": expected an object {index, time} or a time value");
+    }
+    result.push_back(step);
+  }
+  return result;
+}
+
+/// The optional "attributes" array.
+std::vector<vtkISRScene::Attribute> ReadAttributes(const vtkISRJson& document, const std::string& ctx)
+{
+  std::vector<vtkISRScene::Attribute> result;
+  if (const vtkISRJson* attributes = document.Find("attributes"))
+  {
+    GetArray(*attributes, ctx + ": attributes");
+    for (std::size_t i = 0; i < attributes->Size(); ++i)
+    {
+      const std::string actx = ctx + ": attributes[" + std::to_string(i) + "]";
+      const vtkISRJson& a = (*attributes)[i];
+      vtkISRScene::Attribute attribute;
+      if (!a.IsObject())
+        Fail(actx + ": expected an object");
+      attribute.Name = GetString(Require(a, "name", actx), actx + ".name");
+      attribute.Unit = OptionalString(a, "unit", actx);
+      if (const vtkISRJson* range = a.Find("range"))
+      {
+        GetArray(*range, actx + ".range");
+        if (range->Size() != 2)
+          Fail(actx + ".range: expected [min, max]");
+        attribute.Range = { GetNumber((*range)[0], actx + ".range"),
+          GetNumber((*range)[1], actx + ".range") };
+        attribute.HasRange = true;
+      }
+      if (const vtkISRJson* positive = a.Find("smallest_positive"))
+        attribute.SmallestPositive = GetNumber(*positive, actx + ".smallest_positive");
+      if (const vtkISRJson* on = a.Find("elements"))
+      {
+        GetArray(*on, actx + ".elements");
+        for (std::size_t k = 0; k < on->Size(); ++k)
+          attribute.Elements.push_back(GetString((*on)[k], actx + ".elements"));
+      }
+      result.push_back(attribute);
+    }
+  }
+  return result;
+}
+
+/// The optional "limits" object: per variant, element and time step (the names are valid).
+void ReadLimits(const vtkISRJson& document, const std::string& ctx, vtkISRScene& scene)
+{
+  if (const vtkISRJson* limits = document.Find("limits"))
+  {
+    const std::string lctx = ctx + ": limits";
+    if (!limits->IsObject())
+      Fail(lctx + ": expected an object");
+    scene.ResetLimits();
+    for (int v = 0; v < static_cast<int>(scene.Variants.size()); ++v)
+    {
+      const std::string vctx = lctx + "." + scene.Variants[v];
+      const vtkISRJson& perElement = Require(*limits, scene.Variants[v].c_str(), lctx);
+      for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+      {
+        const std::string ectx = vctx + "." + scene.Elements[e].Name;
+        const vtkISRJson& list = GetArray(Require(perElement, scene.Elements[e].Name.c_str(), vctx), ectx);
+        if (list.Size() != scene.TimeSteps.size())
+        {
+          Fail(ectx + ": " + std::to_string(list.Size()) + " entries for " +
+               std::to_string(scene.TimeSteps.size()) + " time steps");
+        }
+        for (int t = 0; t < static_cast<int>(list.Size()); ++t)
+        {
+          const std::string tctx = ectx + "[" + std::to_string(t) + "]";
+          const vtkISRJson& entry = list[t];
+          vtkISRScene::Limits l;
+          const vtkISRJson& bounds = GetArray(Require(entry, "bounds", tctx), tctx + ".bounds");
+          if (bounds.Size() != 6)
+            Fail(tctx + ".bounds: expected six numbers");
+          for (std::size_t k = 0; k < 6; ++k)
+            l.Bounds[k] = GetNumber(bounds[k], tctx + ".bounds");
+          l.Vertices = GetCount(Require(entry, "vertices", tctx), tctx + ".vertices");
+          l.Triangles = GetCount(Require(entry, "triangles", tctx), tctx + ".triangles");
+          if (l.Bounds[0] > l.Bounds[1] || l.Bounds[2] > l.Bounds[3] || l.Bounds[4] > l.Bounds[5])
+            Fail(tctx + ".bounds: minimum greater than maximum");
+          scene.SetLimits(v, e, t, l);
+        }
+      }
+    }
+  }
+}
+
+}
+
 vtkISRScene vtkISRScene::FromJson(const vtkISRJson& document, const std::string& directory,
   const std::string& source, const LoadOptions& options)
 {
@@ -278,88 +426,9 @@ vtkISRScene vtkISRScene::FromJson(const vtkISRJson& document, const std::string&
     scene.Variants.push_back(GetString(variants[i], ctx + ": variants[" + std::to_string(i) + "]"));
   }
 
-  const vtkISRJson& elements = GetArray(Require(document, "elements", ctx), ctx + ": elements");
-  for (std::size_t i = 0; i < elements.Size(); ++i)
-  {
-    const std::string ectx = ctx + ": elements[" + std::to_string(i) + "]";
-    const vtkISRJson& e = elements[i];
-    Element element;
-    if (e.IsString())
-    {
-      element.Name = e.AsString();
-    }
-    else if (e.IsObject())
-    {
-      element.Name = GetString(Require(e, "name", ectx), ectx + ".name");
-      if (const vtkISRJson* color = e.Find("color"))
-        element.Color = GetColor(*color, ectx + ".color");
-      if (const vtkISRJson* specular = e.Find("specular"))
-        element.Specular = GetNumber(*specular, ectx + ".specular");
-      if (const vtkISRJson* power = e.Find("specular_power"))
-        element.SpecularPower = GetNumber(*power, ectx + ".specular_power");
-    }
-    else
-    {
-      Fail(ectx + ": expected an object or a name");
-    }
-    scene.Elements.push_back(element);
-  }
-
-  const vtkISRJson& steps = GetArray(Require(document, "timesteps", ctx), ctx + ": timesteps");
-  for (std::size_t i = 0; i < steps.Size(); ++i)
-  {
-    const std::string tctx = ctx + ": timesteps[" + std::to_string(i) + "]";
-    const vtkISRJson& t = steps[i];
-    TimeStep step;
-    if (t.IsNumber())
-    {
-      step.Index = static_cast<std::int64_t>(i);
-      step.Time = t.AsNumber();
-    }
-    else if (t.IsObject())
-    {
-      step.Index = static_cast<std::int64_t>(GetCount(Require(t, "index", tctx), tctx + ".index"));
-      step.Time = GetNumber(Require(t, "time", tctx), tctx + ".time");
-    }
-    else
-    {
-      Fail(tctx + ": expected an object {index, time} or a time value");
-    }
-    scene.TimeSteps.push_back(step);
-  }
-
-  if (const vtkISRJson* attributes = document.Find("attributes"))
-  {
-    GetArray(*attributes, ctx + ": attributes");
-    for (std::size_t i = 0; i < attributes->Size(); ++i)
-    {
-      const std::string actx = ctx + ": attributes[" + std::to_string(i) + "]";
-      const vtkISRJson& a = (*attributes)[i];
-      Attribute attribute;
-      if (!a.IsObject())
-        Fail(actx + ": expected an object");
-      attribute.Name = GetString(Require(a, "name", actx), actx + ".name");
-      attribute.Unit = OptionalString(a, "unit", actx);
-      if (const vtkISRJson* range = a.Find("range"))
-      {
-        GetArray(*range, actx + ".range");
-        if (range->Size() != 2)
-          Fail(actx + ".range: expected [min, max]");
-        attribute.Range = { GetNumber((*range)[0], actx + ".range"),
-          GetNumber((*range)[1], actx + ".range") };
-        attribute.HasRange = true;
-      }
-      if (const vtkISRJson* positive = a.Find("smallest_positive"))
-        attribute.SmallestPositive = GetNumber(*positive, actx + ".smallest_positive");
-      if (const vtkISRJson* on = a.Find("elements"))
-      {
-        GetArray(*on, actx + ".elements");
-        for (std::size_t k = 0; k < on->Size(); ++k)
-          attribute.Elements.push_back(GetString((*on)[k], actx + ".elements"));
-      }
-      scene.Attributes.push_back(attribute);
-    }
-  }
+  scene.Elements = ReadElements(document, ctx);
+  scene.TimeSteps = ReadTimeSteps(document, ctx);
+  scene.Attributes = ReadAttributes(document, ctx);
 
   const vtkISRJson& files = Require(document, "files", ctx);
   if (!files.IsObject())
@@ -377,44 +446,7 @@ vtkISRScene vtkISRScene::FromJson(const vtkISRJson& document, const std::string&
     Fail(ctx + ": " + e.what());
   }
 
-  if (const vtkISRJson* limits = document.Find("limits"))
-  {
-    const std::string lctx = ctx + ": limits";
-    if (!limits->IsObject())
-      Fail(lctx + ": expected an object");
-    scene.ResetLimits();
-    for (int v = 0; v < static_cast<int>(scene.Variants.size()); ++v)
-    {
-      const std::string vctx = lctx + "." + scene.Variants[v];
-      const vtkISRJson& perElement = Require(*limits, scene.Variants[v].c_str(), lctx);
-      for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
-      {
-        const std::string ectx = vctx + "." + scene.Elements[e].Name;
-        const vtkISRJson& list = GetArray(Require(perElement, scene.Elements[e].Name.c_str(), vctx), ectx);
-        if (list.Size() != scene.TimeSteps.size())
-        {
-          Fail(ectx + ": " + std::to_string(list.Size()) + " entries for " +
-               std::to_string(scene.TimeSteps.size()) + " time steps");
-        }
-        for (int t = 0; t < static_cast<int>(list.Size()); ++t)
-        {
-          const std::string tctx = ectx + "[" + std::to_string(t) + "]";
-          const vtkISRJson& entry = list[t];
-          Limits l;
-          const vtkISRJson& bounds = GetArray(Require(entry, "bounds", tctx), tctx + ".bounds");
-          if (bounds.Size() != 6)
-            Fail(tctx + ".bounds: expected six numbers");
-          for (std::size_t k = 0; k < 6; ++k)
-            l.Bounds[k] = GetNumber(bounds[k], tctx + ".bounds");
-          l.Vertices = GetCount(Require(entry, "vertices", tctx), tctx + ".vertices");
-          l.Triangles = GetCount(Require(entry, "triangles", tctx), tctx + ".triangles");
-          if (l.Bounds[0] > l.Bounds[1] || l.Bounds[2] > l.Bounds[3] || l.Bounds[4] > l.Bounds[5])
-            Fail(tctx + ".bounds: minimum greater than maximum");
-          scene.SetLimits(v, e, t, l);
-        }
-      }
-    }
-  }
+  ReadLimits(document, ctx, scene);
   return scene;
 }
 

@@ -1,7 +1,7 @@
 /*
- * Retries a refused XOpenDisplay. Linked first into every executable of the project (like
- * isrExpatFix, so that its definition wins for VTK's and Qt's calls) and preloaded into the
- * ParaView processes the tests start (pvpython, pvbatch, pvserver, paraview).
+ * Retries a refused XOpenDisplay: a test shim, never part of the product. ctest preloads it
+ * (LD_PRELOAD, testing/CMakeLists.txt) into every test that opens a display and so into the isr,
+ * isr-viewer and ParaView processes those tests start.
  *
  * Why: Xvfb refuses a few per cent of connections made at the same moment by several processes
  * (connect fails with EAGAIN or the server resets it; measured with three processes opening and

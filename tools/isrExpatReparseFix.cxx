@@ -8,8 +8,10 @@
  * calls XML_SetReparseDeferralEnabled itself; 9.2 does not.)
  *
  * This library defines XML_ParserCreate, forwards to the real one and disables deferral. Linked
- * before VTK into an executable, its definition wins symbol lookup for VTK's calls; for
- * ParaView itself it can be LD_PRELOADed (docs/paraview.md).
+ * before VTK into `isr` (the one executable that reads VTK XML files), its definition wins
+ * symbol lookup for VTK's calls; ParaView can preload it (README, "ParaView's own .vtp
+ * readers"). It turns a security mitigation off for every parser of the process: docs/security.md
+ * weighs that. testing/TestExpatFix.cxx checks that the fix is needed exactly when Expat defers.
  */
 #include <dlfcn.h>
 
