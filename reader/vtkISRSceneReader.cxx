@@ -2,6 +2,7 @@
 
 #include "vtkISRBinFile.h"
 #include "vtkISRCache.h"
+#include "vtkISRElementFiles.h"
 #include "vtkISRPiecePartition.h"
 #include "vtkISRPrefetchPlan.h"
 #include "vtkISRScene.h"
@@ -441,7 +442,6 @@ struct vtkISRSceneReader::Execution
   std::vector<int> Mine; ///< elements this piece has a share of, for prefetching
   std::shared_ptr<vtkISRCache> Cache;
   std::vector<vtkISRCache::Pin> Pins;                      ///< of the new blocks
-  std::vector<vtkISRCache::Pin> AttributePins;             ///< of the block being built
   std::map<std::string, std::array<double, 2>> StepRanges; ///< per attribute name
 };
 
@@ -556,82 +556,52 @@ vtkSmartPointer<vtkPolyData> vtkISRSceneReader::BuildBlock(Execution& execution,
     return nullptr;
   const bool whole = execution.Pieces == 1 || share.IsWhole(execution.Triangles[i]);
   execution.Mine.push_back(e);
-  try
-  {
-    auto meshPin = execution.Cache->Get(
-      vtkISRSceneRequests::Make(scene, execution.Variant, e, execution.Step, execution.Proxy));
-    std::vector<int> own;
-    this->PinAttributes(execution, e, own);
-    std::vector<vtkISRCache::Pin> attributePins = std::move(execution.AttributePins);
-    execution.AttributePins.clear();
-    std::vector<std::uint64_t> generations{ meshPin.GetGeneration() };
-    std::vector<std::shared_ptr<vtkISRBinFile>> files;
-    for (const auto& pin : attributePins)
-    {
-      generations.push_back(pin.GetGeneration());
-      files.push_back(pin.GetFile());
-    }
-    const BlockSource source{ execution.Variant, e, execution.Step, execution.Proxy, own,
-      whole ? 0 : share.First, whole ? 0 : share.Count, generations };
-    vtkSmartPointer<vtkPolyData> block;
-    auto previous = in.Blocks.find(e);
-    if (previous != in.Blocks.end() && previous->second.first == source)
-      block = previous->second.second;
-    else
-    {
-      block = whole ? vtkISRZeroCopy::MakePolyData(meshPin.GetFile(), files)
-                    : vtkISRZeroCopy::MakePolyDataSubset(meshPin.GetFile(), files, share.First, share.Count);
-      DescribeBlock(block, scene, e, own);
-    }
-    in.Blocks[e] = { source, block };
-    execution.Pins.push_back(std::move(meshPin));
-    for (auto& pin : attributePins)
-      execution.Pins.push_back(std::move(pin));
-    return block;
-  }
-  catch (const std::exception& ex)
+  std::vector<std::string> errors;
+  vtkISRElementFiles files = vtkISRElementFiles::Pin(*execution.Cache, scene,
+    { execution.Variant, e, execution.Step, execution.Proxy, execution.Attributes },
+    vtkISRElementFiles::Mode::Load, errors);
+  for (const auto& error : errors)
+    vtkErrorMacro(<< error);
+  if (!files)
   {
     in.Blocks.erase(e);
-    vtkErrorMacro(<< ex.what());
     return nullptr;
   }
-}
-
-void vtkISRSceneReader::PinAttributes(Execution& execution, int element, std::vector<int>& own)
-{
-  const vtkISRScene& scene = *this->Scene;
-  std::vector<vtkISRCache::Pin>& pins = execution.AttributePins;
-  for (const int a : execution.Attributes)
+  for (std::size_t k = 0; k < files.GetAttributeIndices().size(); ++k)
   {
-    if (!scene.ElementHasAttribute(element, a))
-      continue;
-    // An attribute that cannot be read drops that array (with an error naming its file), not
-    // the element: the mesh and the other attributes still show.
+    const double* range = files.GetAttributeFiles()[k]->GetHeader().ValueRange;
+    auto inserted = execution.StepRanges.emplace(
+      scene.Attributes[files.GetAttributeIndices()[k]].Name, std::array<double, 2>{ { range[0], range[1] } });
+    if (!inserted.second)
+      inserted.first->second = { { std::min(inserted.first->second[0], range[0]),
+        std::max(inserted.first->second[1], range[1]) } };
+  }
+  const BlockSource source{ execution.Variant, e, execution.Step, execution.Proxy,
+    files.GetAttributeIndices(), whole ? 0 : share.First, whole ? 0 : share.Count, files.GetGenerations() };
+  vtkSmartPointer<vtkPolyData> block;
+  auto previous = in.Blocks.find(e);
+  if (previous != in.Blocks.end() && previous->second.first == source)
+    block = previous->second.second;
+  else
+  {
     try
     {
-      auto pin = execution.Cache->Get(
-        vtkISRSceneRequests::Make(scene, execution.Variant, element, execution.Step, execution.Proxy, a));
-      if (pin.GetFile()->IsAttribute())
-      {
-        const std::string problem = pin.GetFile()->AttributeNameProblem(scene.Attributes[a].Name);
-        if (!problem.empty())
-          throw std::runtime_error(problem);
-      }
-      const double* range = pin.GetFile()->GetHeader().ValueRange;
-      auto inserted = execution.StepRanges.emplace(
-        scene.Attributes[a].Name, std::array<double, 2>{ { range[0], range[1] } });
-      if (!inserted.second)
-        inserted.first->second = { { std::min(inserted.first->second[0], range[0]),
-          std::max(inserted.first->second[1], range[1]) } };
-      pins.push_back(std::move(pin));
-      own.push_back(a);
+      block = whole ? vtkISRZeroCopy::MakePolyData(files.GetMesh(), files.GetAttributeFiles())
+                    : vtkISRZeroCopy::MakePolyDataSubset(
+                        files.GetMesh(), files.GetAttributeFiles(), share.First, share.Count);
     }
     catch (const std::exception& ex)
     {
-      vtkErrorMacro(<< ex.what() << " (" << scene.Elements[element].Name << " is shown without "
-                    << scene.Attributes[a].Name << " at this time step)");
+      in.Blocks.erase(e);
+      vtkErrorMacro(<< ex.what());
+      return nullptr;
     }
+    DescribeBlock(block, scene, e, files.GetAttributeIndices());
   }
+  in.Blocks[e] = { source, block };
+  for (auto& pin : files.GetPins())
+    execution.Pins.push_back(std::move(pin));
+  return block;
 }
 
 void vtkISRSceneReader::AssembleOutput(const Execution& execution,

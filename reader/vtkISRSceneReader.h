@@ -29,8 +29,9 @@
  * pieces; the union of the pieces is exactly the serial output. Every piece has the same
  * collection structure (an element it has no share of is an empty partitioned data set).
  *
- * A file that cannot be read is reported with vtkErrorMacro naming it; its block stays empty and
- * the rest of the output is delivered.
+ * A file that cannot be read is reported with vtkErrorMacro naming it and the rest of the output
+ * is delivered: a mesh leaves its block empty, an attribute drops that array (vtkISRElementFiles,
+ * whose rules the GPU residency pool shares).
  */
 #ifndef vtkISRSceneReader_h
 #define vtkISRSceneReader_h
@@ -200,7 +201,6 @@ private:
   bool ResolveExecution(vtkInformation* info, Execution& execution);
   void ShareTriangles(Execution& execution);
   vtkSmartPointer<vtkPolyData> BuildBlock(Execution& execution, std::size_t index);
-  void PinAttributes(Execution& execution, int element, std::vector<int>& own);
   void AssembleOutput(const Execution& execution, const std::vector<vtkSmartPointer<vtkPolyData>>& blocks,
     vtkPartitionedDataSetCollection* output);
   void PrefetchAround(const Execution& execution);

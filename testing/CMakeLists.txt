@@ -32,6 +32,7 @@ add_executable(isrCoreTests
   TestStagingFolder.cxx
   TestVertexClustering.cxx
   TestDemoScene.cxx
+  TestElementFiles.cxx
   TestExpatFix.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix

@@ -413,3 +413,56 @@ TEST_F(ResidencyPool, AResidentStepWhoseFilesChangedIsBuiltAgainFromTheNewFiles)
   EXPECT_EQ(points, 6) << "the stent drawn is not the new file's octahedron";
   EXPECT_TRUE(this->View->GetErrors().empty());
 }
+
+TEST_F(ResidencyPool, AnElementWhoseAttributeFileIsBrokenIsDrawnWithoutItLikeThePlainPathDrawsIt)
+{
+  // The reader's rule, which the pool shares (vtkISRElementFiles): an attribute that cannot be
+  // read drops that array, with an error naming its file, not the element.
+  isrTest::ScratchDirectory own;
+  vtkISRDemoScene::Options options;
+  options.TimeSteps = 3;
+  const std::string path = vtkISRDemoScene::Generate(own.Path, options);
+  const vtkISRScene scene = vtkISRScene::Load(path);
+  const int lumen = scene.FindElement("lumen");
+  const std::string broken =
+    vtkISRScene::AttributePath(scene.MeshPath(scene.FindVariant("full"), lumen, 1), "wss");
+  isrTest::WriteBytes(broken, std::vector<char>(100, 'x'));
+  this->View->SetRenderer(nullptr); // the fixture's view draws nothing here
+  for (const bool pool : { false, true })
+  {
+    SCOPED_TRACE(pool ? "GPU pool" : "plain path");
+    vtkNew<vtkISRSceneView> view;
+    view->SetRenderer(this->Renderer);
+    view->SetScalarBarVisible(false);
+    view->SetGPUPool(pool);
+    view->Open(path);
+    view->SetVariant("full");
+    view->SetAttribute("wss");
+    view->SetTimeStep(1);
+    vtkIdType points = 0;
+    for (int frame = 0; frame < 50 && points == 0; ++frame)
+    {
+      view->Update();
+      this->Window->Render();
+      if (pool && view->GetResidencyPool()->GetShown() != Shown::Full)
+        continue; // proxies stand in: not what is asked
+      if (pool)
+        view->GetResidencyPool()->ForEachActor(lumen,
+          [&](vtkActor* actor)
+          {
+            if (actor->GetVisibility())
+              points += vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())->GetNumberOfPoints();
+          });
+      else if (view->GetElementActor(lumen)->GetVisibility())
+        points = vtkPolyData::SafeDownCast(view->GetElementActor(lumen)->GetMapper()->GetInput())
+                   ->GetNumberOfPoints();
+    }
+    EXPECT_GT(points, 0) << "the lumen is not drawn";
+    std::string errors;
+    for (const auto& error : view->GetErrors())
+      errors += error + "\n";
+    EXPECT_NE(errors.find(broken), std::string::npos) << errors;
+    EXPECT_NE(errors.find("lumen is shown without wss"), std::string::npos) << errors;
+    view->SetRenderer(nullptr);
+  }
+}

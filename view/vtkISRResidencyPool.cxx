@@ -379,7 +379,7 @@ void vtkISRResidencyPool::OfferSteps(const std::vector<int>& wanted)
       continue;
     std::map<int, ElementFiles> files;
     std::vector<vtkISRCache::Pin> pins;
-    if (!in.Pin(step, step == this->Current, files, pins))
+    if (!in.Pin(step, step == this->Current, files, pins, this->Errors))
       continue;
     // The pinned files' stamps; a file of an element left out (not in memory) has none.
     std::unordered_map<vtkISRCache::Key, vtkISRFileStamp, vtkISRCache::KeyHash> pinned;
@@ -450,7 +450,7 @@ void vtkISRResidencyPool::BuildPiece(const vtkISRUploadScheduler::PieceId& id)
   {
     std::map<int, ElementFiles> files;
     std::vector<vtkISRCache::Pin> pins;
-    if (!in.Pin(id.TimeStep, true, files, pins))
+    if (!in.Pin(id.TimeStep, id.TimeStep == this->Current, files, pins, this->Errors))
     {
       this->Scheduler.Cancel(id.TimeStep); // the CPU data went before the upload started
       return;
@@ -483,7 +483,7 @@ void vtkISRResidencyPool::BuildPiece(const vtkISRUploadScheduler::PieceId& id)
   catch (const std::exception& ex)
   {
     // The file could not be turned into VTK data (it names itself): the step is not shown.
-    this->Errors.push_back(ex.what());
+    Internals::AddOnce(this->Errors, ex.what());
     in.Failed.insert(id.TimeStep);
     this->Scheduler.Cancel(id.TimeStep);
     return;

@@ -9,6 +9,7 @@
 #include "vtkISRResidencyPool.h"
 
 #include "vtkISRCache.h"
+#include "vtkISRElementFiles.h"
 #include "vtkISRPiecePartition.h"
 #include "vtkISRResidentMapper.h"
 #include "vtkISRScene.h"
@@ -31,6 +32,13 @@
 
 namespace vtkISRResidencyPoolParts
 {
+/// Errors are reported once, however many frames meet them.
+inline void AddOnce(std::vector<std::string>& errors, const std::string& error)
+{
+  if (std::find(errors.begin(), errors.end(), error) == errors.end())
+    errors.push_back(error);
+}
+
 using Key = std::tuple<int, int, int>; // step, element, chunk
 
 struct GLPiece
@@ -41,25 +49,22 @@ struct GLPiece
   vtkSmartPointer<vtkISRResidentMapper> Mapper;
 };
 
-/// The files of one element at one step: the mesh and its attributes, pinned.
+/// The files of one element at one step (pinned by vtkISRElementFiles, whose rules the reader
+/// shares) and the polydata its slices share.
 struct ElementFiles
 {
   std::shared_ptr<vtkISRBinFile> Mesh;
   std::vector<std::shared_ptr<vtkISRBinFile>> Attributes;
   vtkSmartPointer<vtkPolyData> Whole; ///< the slices' shared points and point arrays
-
-  void Add(const vtkISRCache::Request& request, const std::shared_ptr<vtkISRBinFile>& file)
-  {
-    if (request.Id.Attribute < 0)
-      this->Mesh = file;
-    else
-      this->Attributes.push_back(file);
-  }
 };
 }
 
 struct vtkISRResidencyPool::Internals
 {
+  static void AddOnce(std::vector<std::string>& errors, const std::string& error)
+  {
+    vtkISRResidencyPoolParts::AddOnce(errors, error);
+  }
   using Key = vtkISRResidencyPoolParts::Key;
   using GLPiece = vtkISRResidencyPoolParts::GLPiece;
   using ElementFiles = vtkISRResidencyPoolParts::ElementFiles;
@@ -107,44 +112,38 @@ struct vtkISRResidencyPool::Internals
       *this->Scene, this->What.Variant, element, step, proxy, this->What.Attributes);
   }
 
-  /// Whether the files of the elements a step was offered with are still in memory.
+  /// Whether the files a step was offered with (those it pinned then) are still in memory.
   bool OfferedInMemory(int step) const
   {
-    auto offered = this->Chunks.find(step);
-    if (offered == this->Chunks.end())
+    const auto recorded = this->Stamps.find(step);
+    if (!this->Chunks.count(step) || recorded == this->Stamps.end())
       return false;
-    for (const auto& [e, chunks] : offered->second)
-      for (const auto& request : this->Requests(step, false, e))
-        if (!this->Cache->IsResident(request.Id))
-          return false;
+    for (const auto& [key, stamp] : recorded->second)
+      if (stamp.Exists && !this->Cache->IsResident(key))
+        return false;
     return true;
   }
 
-  /// Pins the files of a step (only when all are in memory: TryGet would schedule loads).
-  /// `allowMissing`: an element whose files are not in memory is left empty (the current step,
-  /// which the reader has just read: what is missing could not be read, and the reader said so).
-  bool Pin(
-    int step, bool allowMissing, std::map<int, ElementFiles>& files, std::vector<vtkISRCache::Pin>& pins)
+  /// Pins the files of a step's shown elements without scheduling a load (vtkISRElementFiles'
+  /// rules). Other steps: only when all of them are in memory. `current`: the step the reader
+  /// has just read; an element or attribute that is not in memory could not be read (the reader
+  /// said so) and is left out.
+  bool Pin(int step, bool current, std::map<int, ElementFiles>& files, std::vector<vtkISRCache::Pin>& pins,
+    std::vector<std::string>& errors)
   {
+    using Mode = vtkISRElementFiles::Mode;
     for (const int e : this->What.Elements)
     {
-      const auto requests = this->Requests(step, false, e);
-      const bool there = std::all_of(requests.begin(), requests.end(),
-        [this](const vtkISRCache::Request& request) { return this->Cache->IsResident(request.Id); });
-      if (!there && !allowMissing)
+      vtkISRElementFiles element = vtkISRElementFiles::Pin(*this->Cache, *this->Scene,
+        { this->What.Variant, e, step, false, this->What.Attributes },
+        current ? Mode::ResidentMesh : Mode::Resident, errors);
+      if (!element && !current)
         return false;
-      if (!there)
+      if (!element)
         continue;
-      ElementFiles element;
-      for (const auto& request : requests)
-      {
-        vtkISRCache::Pin pin = this->Cache->TryGet(request);
-        if (!pin)
-          return false; // evicted in between
-        element.Add(request, pin.GetFile());
+      files[e] = { element.GetMesh(), element.GetAttributeFiles(), nullptr };
+      for (auto& pin : element.GetPins())
         pins.push_back(std::move(pin));
-      }
-      files[e] = std::move(element);
     }
     return true;
   }
@@ -219,21 +218,24 @@ struct vtkISRResidencyPool::Internals
       std::vector<vtkISRCache::Pin> pins;
       for (const int e : this->What.Elements)
       {
-        ElementFiles files;
-        for (const auto& request : this->Requests(step, true, e))
-        {
-          pins.push_back(this->Cache->Get(request));
-          files.Add(request, pins.back().GetFile());
-        }
+        std::vector<std::string> problems;
+        vtkISRElementFiles files = vtkISRElementFiles::Pin(*this->Cache, *this->Scene,
+          { this->What.Variant, e, step, true, this->What.Attributes }, vtkISRElementFiles::Mode::Load,
+          problems);
+        for (const auto& problem : problems)
+          AddOnce(errors, problem);
+        if (!files)
+          throw std::runtime_error(problems.empty() ? "proxy not readable" : problems.front());
         this->Proxies.push_back(
-          this->MakePiece(e, vtkISRZeroCopy::MakePolyData(files.Mesh, files.Attributes)));
+          this->MakePiece(e, vtkISRZeroCopy::MakePolyData(files.GetMesh(), files.GetAttributeFiles())));
+        for (auto& pin : files.GetPins())
+          pins.push_back(std::move(pin));
       }
       this->ProxyPins = std::move(pins);
     }
     catch (const std::exception& ex)
     {
-      if (std::find(errors.begin(), errors.end(), ex.what()) == errors.end())
-        errors.push_back(ex.what());
+      AddOnce(errors, ex.what());
       this->ProxyFailed.insert(step);
       this->ReleaseProxies();
       return false;

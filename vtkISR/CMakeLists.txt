@@ -17,6 +17,7 @@ set(classes
   vtkISRReplaceFile
   vtkISRScene
   vtkISRSceneRequests
+  vtkISRElementFiles
   vtkISRSceneVerify
   vtkISRStagingFolder
   vtkISRVertexClustering
