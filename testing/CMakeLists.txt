@@ -33,7 +33,8 @@ add_executable(isrCoreTests
   TestVertexClustering.cxx
   TestDemoScene.cxx
   TestElementFiles.cxx
-  TestExpatFix.cxx)
+  TestExpatFix.cxx
+  TestISR3D.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix
   ISR::Core

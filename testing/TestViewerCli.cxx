@@ -413,3 +413,20 @@ TEST_F(ViewerCli, ColormapFilesFromTheCommandLine)
   EXPECT_EQ(broken.ExitCode, 1);
   EXPECT_NE(broken.Output.find(bad), std::string::npos) << broken.Output;
 }
+
+TEST_F(ViewerCli, AConvertedISR3DRunOpensInBothVariantsColouredByShearStress)
+{
+  const std::string run = Scratch->Path + "/isr3d-run", scene = Scratch->Path + "/isr3d-scene";
+  ASSERT_EQ(isrTest::RunIsr({ "demo", "--isr3d", run, "--timesteps", "2" }).ExitCode, 0);
+  const auto convert = isrTest::RunIsr({ "convert", run, "-o", scene });
+  ASSERT_EQ(convert.ExitCode, 0) << convert.Output;
+  for (const char* variant : { "full", "clipped" })
+  {
+    SCOPED_TRACE(variant);
+    const std::string output = Scratch->Path + "/isr3d-" + variant + ".png";
+    const auto shot = Viewer({ scene + "/scene.isr", "--variant", variant, "--step", "-1", "--attribute",
+      "wssMax", "--size", "320x200", "--screenshot", output });
+    ASSERT_EQ(shot.ExitCode, 0) << shot.Output;
+    EXPECT_GT(Compare(output, output).FractionNonWhite, 0.2) << "the vessel should fill the frame";
+  }
+}

@@ -25,6 +25,8 @@ add_executable(isr
   isrConvert.cxx
   isrDemo.cxx
   isrInfo.cxx
+  isrISR3D.cxx
+  isrISR3DRun.cxx
   isrMeshImport.cxx
   isrVerify.cxx)
 target_link_libraries(isr PRIVATE

@@ -1,6 +1,7 @@
 // `isr convert`: meshes VTK can read and .pvd series -> BIN files + a scene with cached limits.
 #include "isrCommandLine.h"
 #include "isrCommands.h"
+#include "isrISR3D.h"
 #include "isrMeshImport.h"
 #include "isrProgress.h"
 
@@ -19,6 +20,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -276,16 +278,21 @@ struct ConvertArguments
   std::string Nan, Time, Dt; ///< empty: not given (checked when used, with the option's name)
   std::vector<std::string> Units;
   std::string TimeUnit, LengthUnit;
+  isrISR3D::SurfaceOptions Agents; ///< ISR3D runs: how agents become tissue surfaces
 };
 
 /// -1 to go on, else the exit code (isrParse).
 int ParseArguments(int argc, char** argv, ConvertArguments& a)
 {
-  CLI::App app("Converts meshes VTK can read into an ISR scene: .vtp .vtu .vts .vtr .vti .vtk .stl .ply "
-               ".obj (surfaces, the outer surface of a volume mesh, flat images; not 3D images) and "
-               ".pvd time series. Each input (each part of a .pvd) becomes one element; a single-file "
-               "input is the same at every time step. Converting into a folder that has a scene.isr "
-               "adds (or replaces) the variant.",
+  CLI::App app(
+    "Converts meshes VTK can read into an ISR scene: .vtp .vtu .vts .vtr .vti .vtk .stl .ply "
+    ".obj (surfaces, the outer surface of a volume mesh, flat images; not 3D images) and "
+    ".pvd time series. Each input (each part of a .pvd) becomes one element; a single-file "
+    "input is the same at every time step. Converting into a folder that has a scene.isr "
+    "adds (or replaces) the variant. An ISR3D run (its output folder, or its <base>_<iteration>.vtp "
+    "files) becomes a scene of its own: outputs are time steps at iteration * smc.dt hours (the "
+    "run's .ymmsl, or --dt), agent types are elements holding the tissue surface of their agents, "
+    "in the variants full and clipped.",
     "isr convert");
   app.add_option("INPUT", a.Inputs, "the meshes and series")->required();
   app.add_option("-o,--output", a.Output, "the scene's folder")->required();
@@ -301,6 +308,17 @@ int ParseArguments(int argc, char** argv, ConvertArguments& a)
   app.add_option("--time-unit", a.TimeUnit, "the unit of the times, e.g. days");
   app.add_option("--time", a.Time, "the time of each step, T0,T1,... (instead of the inputs' own)");
   app.add_option("--dt", a.Dt, "step k at time k * D (instead of the inputs' own)");
+  app
+    .add_option("--agent-scale", a.Agents.RadiusScale,
+      "ISR3D runs: each agent's radius is scaled by F in the tissue surface, so that neighbouring cells "
+      "merge")
+    ->check(CLI::Range(0.5, 4.0))
+    ->capture_default_str();
+  app
+    .add_option("--agent-spacing", a.Agents.SpacingOfRadius,
+      "ISR3D runs: the surface grid's spacing as a fraction of the agents' median radius")
+    ->check(CLI::Range(0.1, 4.0))
+    ->capture_default_str();
   app.add_option("--cell-data", a.CellData, "cell arrays averaged onto the points, or left out")
     ->check(CLI::IsMember({ "points", "skip" }))
     ->capture_default_str();
@@ -425,7 +443,6 @@ vtkISRScene MakeScene(
   scene.MeshPattern = "{variant}/{element}/{element}_{timestep:04}.bin";
   if (args.ProxyFraction > 0.0)
     scene.ProxyPattern = "{variant}/{element}/{element}_{timestep:04}.proxy.bin";
-  scene.Validate();
   return scene;
 }
 
@@ -496,6 +513,155 @@ void AddAttributes(vtkISRScene& scene, RangeMap& ranges, const std::vector<Eleme
                                      "\" that other time steps of element \"" + scene.Elements[e].Name +
                                      "\" have");
 }
+
+/// Times of an ISR3D run: iteration k at k * dt hours (dt from --dt or the run's .ymmsl), or
+/// --time as given.
+std::vector<double> RunTimes(const ConvertArguments& args, const isrISR3D::Run& run)
+{
+  if (!args.Time.empty())
+  {
+    ConvertArguments timesOnly = args;
+    timesOnly.Dt.clear();
+    return TimesFromArguments(timesOnly, std::vector<double>(run.Iterations.size(), 0.0));
+  }
+  std::string source = "--dt";
+  const double dt = args.Dt.empty() ? isrISR3D::ReadTimeStep(run, &source) : ParseNumber(args.Dt, "dt");
+  if (!(dt > 0))
+    throw std::runtime_error(run.Folder + ": no .ymmsl with smc.dt beside the run's files or above them: "
+                                          "give --dt HOURS (the run's smc.dt)");
+  std::cerr << "isr convert: ISR3D run \"" << run.BaseName << "\": " << run.Files.size()
+            << " outputs, iterations " << run.Iterations.front() << " to " << run.Iterations.back()
+            << ", smc.dt = " << dt << " h (" << source << ")\n";
+  std::vector<double> times;
+  for (const std::int64_t iteration : run.Iterations)
+    times.push_back(static_cast<double>(iteration) * dt);
+  return times;
+}
+
+/// The path of an element's mesh (or proxy) in variant v at step t, by the scene's patterns.
+std::string ElementPath(const vtkISRScene& scene, const std::string& element, int v, int t, bool proxy)
+{
+  vtkISRScene one = scene;
+  one.Elements = { { element, { { 0.8, 0.8, 0.8 } }, 0.3, 30.0 } };
+  return proxy ? one.ProxyPath(v, 0, t) : one.MeshPath(v, 0, t);
+}
+
+/// Per variant and step, the elements that have a surface there.
+using Presence = std::vector<std::vector<std::set<std::string>>>;
+
+/// Writes one output's surfaces (and proxies) for every variant and notes what is present.
+void WriteRunOutput(const vtkISRScene& scene, const std::vector<isrISR3D::Surfaces>& surfaces, int t,
+  double proxyFraction, RangeMap& ranges, Presence& present, std::mutex& mutex)
+{
+  for (int v = 0; v < static_cast<int>(surfaces.size()); ++v)
+    for (const auto& [element, mesh] : surfaces[v])
+    {
+      const std::string path = ElementPath(scene, element, v, t, false);
+      fs::create_directories(fs::path(path).parent_path());
+      WriteImported(mesh, path);
+      if (scene.HasProxies())
+        WriteImported(isrMeshImport::MakeProxy(mesh, proxyFraction), ElementPath(scene, element, v, t, true));
+      for (const auto& attribute : mesh.Attributes)
+        ranges.Add(element, attribute);
+      std::lock_guard<std::mutex> lock(mutex);
+      present[v][t].insert(element);
+    }
+}
+
+/// The run's elements in ISR3D's type order, and empty meshes (with empty attribute files)
+/// wherever a type is absent.
+void AddRunElements(vtkISRScene& scene, const Presence& present, RangeMap& ranges, const isrISR3D::Run& run)
+{
+  for (int id = 0; id < 64; ++id)
+  {
+    const isrISR3D::AgentType type = isrISR3D::TypeOf(id);
+    if (std::none_of(present[0].begin(), present[0].end(),
+          [&type](const std::set<std::string>& step) { return step.count(type.Element) > 0; }))
+      continue;
+    scene.Elements.push_back({ type.Element, type.Color, type.Specular, 30.0 });
+    isrMeshImport::ImportedMesh empty;
+    for (const auto& [name, elements] : ranges.Elements)
+      if (std::find(elements.begin(), elements.end(), type.Element) != elements.end())
+        empty.Attributes.push_back({ name, {} });
+    for (int v = 0; v < static_cast<int>(present.size()); ++v)
+      for (int t = 0; t < static_cast<int>(present[v].size()); ++t)
+        for (const bool proxy : { false, true })
+          if (!present[v][t].count(type.Element) && (!proxy || scene.HasProxies()))
+          {
+            const std::string path = ElementPath(scene, type.Element, v, t, proxy);
+            fs::create_directories(fs::path(path).parent_path());
+            WriteImported(empty, path);
+          }
+  }
+  if (scene.Elements.empty())
+    throw std::runtime_error(run.Folder + ": no agent type of run \"" + run.BaseName + "\" has a surface");
+}
+
+/// An ISR3D run: each output file becomes a time step, each agent type an element holding the
+/// tissue surface of its agents (isrISR3D), the agents' scalars its attributes. A type absent at
+/// a step has an empty mesh there.
+int ConvertRun(const ConvertArguments& args, const isrISR3D::Run& run)
+{
+  isrISR3D::SurfaceOptions options = args.Agents;
+  options.Import = ImportOptionsFromArguments(args);
+  const std::vector<double> times = RunTimes(args, run);
+  ConvertArguments named = args;
+  named.LengthUnit = args.LengthUnit.empty() ? "mm" : args.LengthUnit;
+  named.TimeUnit = args.TimeUnit.empty() ? "h" : args.TimeUnit;
+  const std::vector<ElementSource> none;
+  vtkISRScene scene = MakeScene(named, none, times);
+  scene.Variants = isrISR3D::Variants();
+  const std::string scenePath = (fs::path(args.Output) / "scene.isr").string();
+  if (fs::exists(scenePath))
+    throw std::runtime_error(scenePath + ": an ISR3D run is converted into a folder of its own");
+  vtkISRStagingFolder staging(args.Output);
+  scene.Directory = staging.GetPath();
+
+  RangeMap ranges;
+  NoticeBoard notices;
+  Presence present(scene.Variants.size(), std::vector<std::set<std::string>>(times.size()));
+  std::atomic<std::size_t> done{ 0 };
+  std::mutex mutex; // the first error, the progress line and `present`
+  std::string firstError;
+  isrProgress progress("isr convert");
+  vtkISRSceneVerify::ParallelFor(times.size(), args.Threads,
+    [&](std::size_t t)
+    {
+      try
+      {
+        isrMeshImport::Notices notes;
+        const auto surfaces = isrISR3D::TissueSurfaces(run.Files[t], options, &notes);
+        for (const auto& [element, mesh] : surfaces[0])
+          notices.Add(element, notes);
+        WriteRunOutput(scene, surfaces, static_cast<int>(t), args.ProxyFraction, ranges, present, mutex);
+      }
+      catch (const std::exception& e)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (firstError.empty())
+          firstError = e.what();
+      }
+      const std::size_t finished = ++done;
+      std::lock_guard<std::mutex> lock(mutex);
+      progress(static_cast<double>(finished) / times.size(),
+        std::to_string(finished) + "/" + std::to_string(times.size()) + " outputs");
+    });
+  if (!firstError.empty())
+    throw std::runtime_error(staging.Translate(firstError));
+  notices.Print(std::cerr);
+  AddRunElements(scene, present, ranges, run);
+  scene.Validate();
+  std::vector<ElementSource> sources;
+  for (const auto& element : scene.Elements)
+    sources.push_back({ element.Name, times, run.Files });
+  AddAttributes(scene, ranges, sources);
+  ApplyUnits(scene, args.Units);
+  vtkISRSceneVerify::ReadLimits(scene, args.Threads);
+  scene.Save((fs::path(staging.GetPath()) / "scene.isr").string());
+  staging.Commit("scene.isr");
+  std::cout << scenePath << "\n";
+  return 0;
+}
 }
 
 int isrConvert(int argc, char** argv)
@@ -503,12 +669,15 @@ int isrConvert(int argc, char** argv)
   ConvertArguments args;
   if (const int exit = ParseArguments(argc, argv, args); exit >= 0)
     return exit;
+  if (const auto run = isrISR3D::Recognise(args.Inputs))
+    return ConvertRun(args, *run);
   const std::string& output = args.Output;
   const int threads = args.Threads;
   const isrMeshImport::ImportOptions importOptions = ImportOptionsFromArguments(args);
   const std::vector<ElementSource> sources = CollectSources(args.Inputs, isrSplitLists(args.Elements));
   const std::vector<double> times = TimesFromArguments(args, CommonTimes(sources));
   vtkISRScene scene = MakeScene(args, sources, times);
+  scene.Validate();
 
   const std::string scenePath = (fs::path(output) / "scene.isr").string();
   std::vector<std::string> otherVariants;

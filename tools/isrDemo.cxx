@@ -1,5 +1,6 @@
 #include "isrCommandLine.h"
 #include "isrCommands.h"
+#include "isrISR3DRun.h"
 #include "isrProgress.h"
 
 #include "vtkISRDemoScene.h"
@@ -85,6 +86,10 @@ int isrDemo(int argc, char** argv)
     ->capture_default_str();
   app.add_flag("--no-proxies", noProxies, "write no low-polygon proxies");
   app.add_flag("--force", force, "write into a folder that holds a scene or other files");
+  bool isr3d = false;
+  app.add_flag("--isr3d", isr3d,
+    "write a synthetic ISR3D run instead (ISR3D's .vtp outputs and .ymmsl, for isr convert): "
+    "--timesteps outputs, --size small, medium or large, --seed");
   if (const int exit = isrParse(app, argc, argv); exit >= 0)
     return exit;
   options.Seed = static_cast<std::uint64_t>(seed);
@@ -100,6 +105,18 @@ int isrDemo(int argc, char** argv)
               << ": --force writes the demo there (replacing " << vtkISRDemoScene::SceneFileName()
               << " and the files it names), or choose a new folder\n";
     return 1;
+  }
+  if (isr3d)
+  {
+    isrISR3D::SyntheticRun run;
+    run.Outputs = options.TimeSteps;
+    run.Scale = size == "small" ? 1.0 : size == "medium" ? 2.0 : 4.0;
+    run.Seed = options.Seed;
+    const std::uint64_t agents = isrISR3D::WriteSyntheticRun(folder.string(), run);
+    std::cout << folder.string() << "\n";
+    std::cerr << "isr demo: an ISR3D run of " << run.Outputs << " outputs, " << agents
+              << " agents in the last\n";
+    return 0;
   }
   std::set<fs::path> before;
   if (fs::is_regular_file(sceneFile))

@@ -1,0 +1,408 @@
+#include "isrISR3D.h"
+
+#include "vtkISRErrorCollector.h"
+
+#include "vtkCleanPolyData.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+/// `<base>_<6 digits>.vtp`: the name ISR3D's createFileName gives an output iteration.
+bool ParseOutputName(const fs::path& path, std::string& base, std::int64_t& iteration)
+{
+  static const std::regex pattern(R"(^(.+)_([0-9]{6})\.vtp$)");
+  std::smatch match;
+  const std::string name = path.filename().string();
+  if (!std::regex_match(name, match, pattern))
+    return false;
+  base = match[1];
+  iteration = std::stoll(match[2]);
+  return true;
+}
+
+/// The run of these files, or nothing when one of them is not an output of the same run.
+std::optional<isrISR3D::Run> RunOfFiles(const std::vector<fs::path>& files)
+{
+  std::map<std::int64_t, std::string> byIteration;
+  isrISR3D::Run run;
+  for (const auto& file : files)
+  {
+    std::string base;
+    std::int64_t iteration = 0;
+    if (!ParseOutputName(file, base, iteration))
+      return std::nullopt;
+    if (!run.BaseName.empty() && (base != run.BaseName || file.parent_path() != fs::path(run.Folder)))
+      return std::nullopt;
+    run.BaseName = base;
+    run.Folder = file.parent_path().string();
+    byIteration[iteration] = file.string();
+  }
+  if (byIteration.empty())
+    return std::nullopt;
+  for (const auto& [iteration, file] : byIteration)
+  {
+    run.Iterations.push_back(iteration);
+    run.Files.push_back(file);
+  }
+  return run;
+}
+
+/// `smc.dt` of one .ymmsl file (a `key: value` line under `settings:`), 0 when absent.
+double TimeStepOf(const fs::path& ymmsl)
+{
+  std::ifstream in(ymmsl);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, 7, "smc.dt:") != 0)
+      continue;
+    std::istringstream value(line.substr(start + 7));
+    value.imbue(std::locale::classic());
+    double dt = 0;
+    if (!(value >> dt) || !(dt > 0) || !std::isfinite(dt))
+      throw std::runtime_error(ymmsl.string() + ": smc.dt is not a positive number");
+    return dt;
+  }
+  return 0.0;
+}
+
+/// One output file's agents: centres, radii, types and the other scalar point arrays.
+struct Agents
+{
+  vtkSmartPointer<vtkPolyData> Data;
+  vtkDataArray* Radius = nullptr;
+  vtkDataArray* Type = nullptr;
+};
+
+Agents ReadAgents(const std::string& path)
+{
+  if (!fs::is_regular_file(path))
+    throw std::runtime_error(path + ": no such file");
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkISRErrorCollector errors;
+  errors.Observe(reader);
+  {
+    vtkISRErrorCollector::CaptureThread capture(errors);
+    reader->Update();
+  }
+  errors.ForgetAll();
+  if (!errors.Empty())
+    throw std::runtime_error(path + ": cannot read: " + errors.GetMessages().front());
+  Agents agents;
+  agents.Data = reader->GetOutput();
+  vtkPointData* arrays = agents.Data->GetPointData();
+  agents.Radius = arrays->GetArray("radius");
+  agents.Type = arrays->GetArray("typeId");
+  if (!agents.Radius || agents.Radius->GetNumberOfComponents() != 1)
+    throw std::runtime_error(path + ": no point array \"radius\" (ISR3D writes the agents' radii there)");
+  if (!agents.Type || agents.Type->GetNumberOfComponents() != 1)
+    throw std::runtime_error(path + ": no point array \"typeId\" (add typeId to the run's run_vtp_scalars: "
+                                    "the agents' types become the scene's elements)");
+  for (vtkIdType i = 0; i < agents.Data->GetNumberOfPoints(); ++i)
+  {
+    const double r = agents.Radius->GetComponent(i, 0);
+    double p[3];
+    agents.Data->GetPoint(i, p);
+    if (!(r > 0) || !std::isfinite(r) || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw std::runtime_error(
+        path + ": agent " + std::to_string(i) +
+        " has a radius that is not a positive number or a position that is not finite");
+  }
+  return agents;
+}
+
+/// The grid a type's distance field lives on: spacing relative to the radii, bounds padded so
+/// that the surface never touches the border.
+struct Grid
+{
+  double Spacing = 0;
+  std::array<double, 3> Origin{};
+  std::array<int, 3> Size{};
+};
+
+Grid MakeGrid(const Agents& agents, const std::vector<vtkIdType>& members,
+  const isrISR3D::SurfaceOptions& options, const std::string& path, const std::string& element,
+  isrMeshImport::Notices* notices)
+{
+  std::vector<double> radii;
+  double low[3] = { 1e300, 1e300, 1e300 }, high[3] = { -1e300, -1e300, -1e300 };
+  double largest = 0;
+  for (const vtkIdType i : members)
+  {
+    const double r = agents.Radius->GetComponent(i, 0) * options.RadiusScale;
+    radii.push_back(r);
+    largest = std::max(largest, r);
+    double p[3];
+    agents.Data->GetPoint(i, p);
+    for (int c = 0; c < 3; ++c)
+    {
+      low[c] = std::min(low[c], p[c]);
+      high[c] = std::max(high[c], p[c]);
+    }
+  }
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  Grid grid;
+  grid.Spacing = radii[radii.size() / 2] / options.RadiusScale * options.SpacingOfRadius;
+  auto voxels = [&](double h)
+  {
+    double count = 1;
+    for (int c = 0; c < 3; ++c)
+      count *= std::ceil((high[c] - low[c] + 2 * largest + 4 * h) / h) + 1;
+    return count;
+  };
+  const double wanted = grid.Spacing;
+  while (voxels(grid.Spacing) > static_cast<double>(options.MaxVoxels))
+    grid.Spacing *= 1.25;
+  if (grid.Spacing != wanted && notices)
+    notices->push_back({ "coarse grid " + element,
+      path + ": the surface of " + element + " is computed on a grid of spacing " +
+        std::to_string(grid.Spacing) + " (wanted " + std::to_string(wanted) + ": more than " +
+        std::to_string(options.MaxVoxels) + " voxels)" });
+  for (int c = 0; c < 3; ++c)
+  {
+    grid.Origin[c] = low[c] - largest - 2 * grid.Spacing;
+    grid.Size[c] =
+      static_cast<int>(std::ceil((high[c] - low[c] + 2 * largest + 4 * grid.Spacing) / grid.Spacing)) + 1;
+  }
+  return grid;
+}
+
+/// Signed distance to the union of the members' scaled spheres (negative inside), exact within
+/// two voxels of each sphere and clamped beyond.
+vtkSmartPointer<vtkImageData> DistanceField(
+  const Agents& agents, const std::vector<vtkIdType>& members, const Grid& grid, double radiusScale)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(grid.Size.data());
+  image->SetOrigin(grid.Origin.data());
+  image->SetSpacing(grid.Spacing, grid.Spacing, grid.Spacing);
+  vtkNew<vtkFloatArray> field;
+  field->SetName("distance");
+  const vtkIdType count = static_cast<vtkIdType>(grid.Size[0]) * grid.Size[1] * grid.Size[2];
+  field->SetNumberOfValues(count);
+  const float far = static_cast<float>(2 * grid.Spacing);
+  std::fill(field->GetPointer(0), field->GetPointer(0) + count, far);
+  float* values = field->GetPointer(0);
+  const double h = grid.Spacing;
+  for (const vtkIdType i : members)
+  {
+    const double r = agents.Radius->GetComponent(i, 0) * radiusScale;
+    double p[3];
+    agents.Data->GetPoint(i, p);
+    int from[3], to[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      from[c] = std::max(0, static_cast<int>(std::floor((p[c] - r - 2 * h - grid.Origin[c]) / h)));
+      to[c] =
+        std::min(grid.Size[c] - 1, static_cast<int>(std::ceil((p[c] + r + 2 * h - grid.Origin[c]) / h)));
+    }
+    for (int z = from[2]; z <= to[2]; ++z)
+      for (int y = from[1]; y <= to[1]; ++y)
+        for (int x = from[0]; x <= to[0]; ++x)
+        {
+          const double dx = grid.Origin[0] + x * h - p[0], dy = grid.Origin[1] + y * h - p[1],
+                       dz = grid.Origin[2] + z * h - p[2];
+          const float d = static_cast<float>(std::sqrt(dx * dx + dy * dy + dz * dz) - r);
+          float& v = values[(static_cast<vtkIdType>(z) * grid.Size[1] + y) * grid.Size[0] + x];
+          v = std::min(v, d);
+        }
+  }
+  image->GetPointData()->SetScalars(field);
+  return image;
+}
+
+/// The contour of the field with outward normals and, per vertex, the nearest member's values.
+vtkSmartPointer<vtkPolyData> Contour(
+  vtkImageData* field, const Agents& agents, const std::vector<vtkIdType>& members)
+{
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(field);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  // A grid point exactly on a sphere gives coincident points and zero-area triangles: merged and
+  // removed, so that every vertex has a normal of its own surface.
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(contour->GetOutputPort());
+  clean->ToleranceIsAbsoluteOn();
+  clean->SetAbsoluteTolerance(0.0);
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertLinesToPointsOff();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(clean->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOn();
+  normals->AutoOrientNormalsOn(); // the surface is closed: normals point out of the tissue
+  normals->ComputeCellNormalsOff();
+  normals->Update();
+  vtkSmartPointer<vtkPolyData> surface = normals->GetOutput();
+  if (surface->GetNumberOfPolys() == 0)
+    return surface;
+
+  vtkNew<vtkPoints> centres;
+  centres->SetDataTypeToDouble();
+  for (const vtkIdType i : members)
+    centres->InsertNextPoint(agents.Data->GetPoint(i));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(centres);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+  std::vector<vtkIdType> nearest(surface->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+    nearest[v] = members[locator->FindClosestPoint(surface->GetPoint(v))];
+  vtkPointData* from = agents.Data->GetPointData();
+  for (int a = 0; a < from->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = from->GetArray(a);
+    if (!array || !array->GetName() || array == agents.Type)
+      continue;
+    vtkNew<vtkFloatArray> values;
+    values->SetName(array->GetName());
+    values->SetNumberOfComponents(array->GetNumberOfComponents());
+    values->SetNumberOfTuples(surface->GetNumberOfPoints());
+    for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+        values->SetComponent(v, c, array->GetComponent(nearest[v], c));
+    surface->GetPointData()->AddArray(values);
+  }
+  return surface;
+}
+}
+
+std::optional<isrISR3D::Run> isrISR3D::Recognise(const std::vector<std::string>& inputs)
+{
+  if (inputs.size() == 1 && fs::is_directory(inputs[0]))
+  {
+    std::map<std::string, std::vector<fs::path>> byBase;
+    for (const auto& entry : fs::directory_iterator(inputs[0]))
+    {
+      std::string base;
+      std::int64_t iteration = 0;
+      if (entry.is_regular_file() && ParseOutputName(entry.path(), base, iteration))
+        byBase[base].push_back(entry.path());
+    }
+    if (byBase.empty())
+      throw std::runtime_error(inputs[0] + ": a folder without ISR3D output (files <base>_<iteration>.vtp)");
+    if (byBase.size() > 1)
+    {
+      std::string bases;
+      for (const auto& [base, files] : byBase)
+        bases += (bases.empty() ? "" : ", ") + base;
+      throw std::runtime_error(
+        inputs[0] + ": holds the output of several runs (" + bases + "): give the files of one");
+    }
+    return RunOfFiles(byBase.begin()->second);
+  }
+  std::vector<fs::path> files(inputs.begin(), inputs.end());
+  return RunOfFiles(files);
+}
+
+double isrISR3D::ReadTimeStep(const Run& run, std::string* source)
+{
+  double dt = 0;
+  std::string from;
+  for (const fs::path& folder : { fs::path(run.Folder), fs::path(run.Folder).parent_path() })
+  {
+    if (folder.empty() || !fs::is_directory(folder))
+      continue;
+    std::vector<fs::path> ymmsl;
+    for (const auto& entry : fs::directory_iterator(folder))
+      if (entry.is_regular_file() && entry.path().extension() == ".ymmsl")
+        ymmsl.push_back(entry.path());
+    std::sort(ymmsl.begin(), ymmsl.end());
+    for (const auto& file : ymmsl)
+    {
+      const double found = TimeStepOf(file);
+      if (found > 0 && dt > 0 && found != dt)
+        throw std::runtime_error(from + " and " + file.string() + " give different smc.dt: give --dt HOURS");
+      if (found > 0 && dt == 0)
+      {
+        dt = found;
+        from = file.string();
+      }
+    }
+    if (dt > 0)
+      break;
+  }
+  if (source)
+    *source = from;
+  return dt;
+}
+
+isrISR3D::AgentType isrISR3D::TypeOf(int id)
+{
+  static const AgentType types[] = { { 1, "smc_2d", { { 0.85, 0.45, 0.45 } }, 0.2 },
+    { 2, "iel_2d", { { 0.95, 0.85, 0.55 } }, 0.2 }, { 3, "stent_2d", { { 0.72, 0.74, 0.78 } }, 0.8 },
+    { 4, "smc", { { 0.85, 0.45, 0.45 } }, 0.2 }, { 5, "iel", { { 0.95, 0.85, 0.55 } }, 0.2 },
+    { 6, "stent", { { 0.72, 0.74, 0.78 } }, 0.8 }, { 7, "eel", { { 0.6, 0.7, 0.9 } }, 0.2 },
+    { 8, "endothelium", { { 0.95, 0.65, 0.75 } }, 0.3 }, { 9, "ecm", { { 0.7, 0.85, 0.6 } }, 0.2 } };
+  for (const auto& type : types)
+    if (type.Id == id)
+      return type;
+  static thread_local std::string name;
+  name = "type_" + std::to_string(id);
+  return { id, name.c_str(), { { 0.8, 0.8, 0.8 } }, 0.3 };
+}
+
+const std::vector<std::string>& isrISR3D::Variants()
+{
+  static const std::vector<std::string> variants{ "full", "clipped" };
+  return variants;
+}
+
+std::vector<isrISR3D::Surfaces> isrISR3D::TissueSurfaces(
+  const std::string& path, const SurfaceOptions& options, isrMeshImport::Notices* notices)
+{
+  const Agents agents = ReadAgents(path);
+  double bounds[6];
+  agents.Data->GetBounds(bounds);
+  const double middle = (bounds[2] + bounds[3]) / 2;
+  // Per variant and type, the agents: all of them, and those of the +y half.
+  std::vector<std::map<int, std::vector<vtkIdType>>> byType(Variants().size());
+  for (vtkIdType i = 0; i < agents.Data->GetNumberOfPoints(); ++i)
+  {
+    const int type = static_cast<int>(std::lround(agents.Type->GetComponent(i, 0)));
+    byType[0][type].push_back(i);
+    if (agents.Data->GetPoint(i)[1] >= middle)
+      byType[1][type].push_back(i);
+  }
+  std::vector<Surfaces> surfaces(Variants().size());
+  for (std::size_t v = 0; v < Variants().size(); ++v)
+    for (const auto& [type, members] : byType[v])
+    {
+      const std::string element = TypeOf(type).Element;
+      const Grid grid = MakeGrid(agents, members, options, path, element, notices);
+      vtkSmartPointer<vtkImageData> field = DistanceField(agents, members, grid, options.RadiusScale);
+      vtkSmartPointer<vtkPolyData> surface = Contour(field, agents, members);
+      if (surface->GetNumberOfPolys() == 0)
+        continue; // agents too small for the grid: the type has no surface at this step
+      surfaces[v][element] = isrMeshImport::ToBuffers(surface, path, options.Import, notices);
+    }
+  return surfaces;
+}

@@ -1,0 +1,85 @@
+/**
+ * @brief   ISR3D runs for `isr convert`: recognising a run, its time step, and the tissue
+ *          surfaces of its agents.
+ *
+ * ISR3D (github ISR3D/ISR3D, the multiscale in-stent restenosis model) writes one ASCII VTK XML
+ * PolyData file per output iteration, `<outputDir>/<baseName>_<iteration, 6 digits>.vtp`: the
+ * agents' centres as points (no cells), point arrays `radius`, `typeId` and the run's
+ * `run_vtp_scalars` and `run_vtp_vectors`. Iteration k is at k * `smc.dt` hours (the run's
+ * `.ymmsl`). Lengths are millimetres.
+ *
+ * A run is recognised by its file names alone: one folder given, or files given, whose `.vtp`
+ * files are all `<base>_<6 digits>.vtp` of one base. What a file holds is checked when it is
+ * read, and a file that is not what ISR3D writes is an error naming it and what is missing.
+ *
+ * Tissue surfaces: the agents of one type are spheres; their union, each radius scaled by
+ * `RadiusScale` (so that neighbouring cells merge into tissue), is the zero level of a distance
+ * field on a regular grid, contoured with vtkFlyingEdges3D. Every default is relative to the
+ * data: the grid spacing is a fraction of the median radius, grown (with a notice) when the grid
+ * would exceed `MaxVoxels`. Each surface vertex takes the values of the nearest agent.
+ */
+#ifndef isrISR3D_h
+#define isrISR3D_h
+
+#include "isrMeshImport.h"
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace isrISR3D
+{
+struct Run
+{
+  std::string Folder;   ///< where the files are
+  std::string BaseName; ///< the run's base name (`<base>_<iteration>.vtp`)
+  std::vector<std::int64_t> Iterations;
+  std::vector<std::string> Files; ///< one per iteration, in increasing order
+};
+
+/// The run among `inputs` (one folder, or files of one run), or nothing when they are not an
+/// ISR3D run. Throws, naming the folder, when a folder holds files of several runs.
+std::optional<Run> Recognise(const std::vector<std::string>& inputs);
+
+/// The run's time step in hours: `smc.dt` of the `.ymmsl` files beside the files (or in the
+/// folder above); 0 when there is none. Throws naming the files when two disagree.
+/// `source` gets the file it came from.
+double ReadTimeStep(const Run& run, std::string* source = nullptr);
+
+/// An agent type of ISR3D (lib/util/agentTypeId.h) as a scene element.
+struct AgentType
+{
+  int Id;
+  const char* Element;
+  std::array<double, 3> Color;
+  double Specular;
+};
+/// The type of `id`; unknown ids get an element "type_<id>".
+AgentType TypeOf(int id);
+
+struct SurfaceOptions
+{
+  double RadiusScale = 1.5;          ///< sphere radius factor: neighbouring cells merge
+  double SpacingOfRadius = 0.75;     ///< grid spacing as a fraction of the median radius
+  std::uint64_t MaxVoxels = 1 << 25; ///< per type; a larger grid is coarsened, with a notice
+  isrMeshImport::ImportOptions Import;
+};
+
+/// The variants a run becomes: the whole vessel, and the half on the +y side of the agents'
+/// centre (what the default camera, looking along +y, sees into).
+const std::vector<std::string>& Variants();
+
+/// One variant's surfaces at one output, keyed by element name.
+using Surfaces = std::map<std::string, isrMeshImport::ImportedMesh>;
+
+/// Reads one output file of a run and returns, per variant (Variants() order), the tissue
+/// surface of each agent type present, with the agents' scalars as attributes (`typeId` left
+/// out). Throws naming the file when it cannot be read or lacks what ISR3D writes.
+std::vector<Surfaces> TissueSurfaces(
+  const std::string& path, const SurfaceOptions& options = {}, isrMeshImport::Notices* notices = nullptr);
+}
+
+#endif
