@@ -5,6 +5,12 @@
 #include "vtkISRBinFile.h"
 #include "vtkISRScene.h"
 
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkXMLPolyDataReader.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,7 +122,10 @@ TEST(ISR3D, ASyntheticRunBecomesAScenePerAgentTypeInHours)
   std::vector<std::string> elements;
   for (const auto& element : scene.Elements)
     elements.push_back(element.Name);
-  EXPECT_EQ(elements, (std::vector<std::string>{ "smc", "iel", "stent", "eel", "endothelium" }));
+  // Smooth muscle cells inside the IEL are the neointima, the others the media.
+  EXPECT_EQ(
+    elements, (std::vector<std::string>{ "media", "neointima", "iel", "stent", "eel", "endothelium" }));
+  EXPECT_EQ(scene.TimeSteps[1].Index, 240) << "a step's index is its iteration";
   EXPECT_EQ(scene.Variants, (std::vector<std::string>{ "full", "clipped" }));
   ASSERT_EQ(scene.TimeSteps.size(), 3u);
   EXPECT_EQ(scene.TimeSteps[1].Time, 240.0);
@@ -233,13 +242,71 @@ TEST(ISR3D, BadRunsAreNamedWithWhatIsWrong)
   std::ofstream(run + "/v_000001.vtp") << "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOf";
   WriteOutput(run + "/v_000000.vtp", { { 0, 0, 0, 0.015, 4, 0.0 } });
   result = RunIsr({ "convert", run, "-o", folder / "c" });
+  // A truncated output (as the one a running simulation is writing) is left out, the others convert.
   EXPECT_EQ(result.ExitCode, 1);
   EXPECT_NE(result.Output.find(run + "/v_000001.vtp: cannot read"), std::string::npos) << result.Output;
-  EXPECT_FALSE(fs::exists(folder / "c/scene.isr"));
+  EXPECT_NE(result.Output.find("(iteration 1): left out"), std::string::npos) << result.Output;
+  ASSERT_TRUE(fs::exists(folder / "c/scene.isr"));
+  EXPECT_EQ(vtkISRScene::Load(folder / "c/scene.isr").TimeSteps.size(), 1u);
+  EXPECT_EQ(RunIsr({ "verify", folder / "c/scene.isr" }).ExitCode, 0);
 
+  fs::remove(run + "/v_000001.vtp");
   WriteOutput(run + "/w_000000.vtp", { { 0, 0, 0, 0.015, 4, 0.0 } });
   result = RunIsr({ "convert", run, "-o", folder / "d" });
   EXPECT_EQ(result.ExitCode, 1);
   EXPECT_NE(result.Output.find("holds the output of several runs (v, w)"), std::string::npos)
     << result.Output;
+}
+
+TEST(ISR3D, TheLumenAtMidStentIsWhereTheAgentsAreWithinOneGridSpacingAtEveryStep)
+{
+  ScratchDirectory folder;
+  const std::string run = folder / "run", out = folder / "scene";
+  ASSERT_EQ(RunIsr({ "demo", "--isr3d", run, "--timesteps", "3" }).ExitCode, 0);
+  // Radius factor 1: the surface is the union of the agents' own spheres.
+  const auto convert = RunIsr({ "convert", run, "-o", out, "--agent-scale", "1" });
+  ASSERT_EQ(convert.ExitCode, 0) << convert.Output;
+  const vtkISRScene scene = vtkISRScene::Load(out + "/scene.isr");
+  const int endothelium = scene.FindElement("endothelium");
+  for (int t = 0; t < 3; ++t)
+  {
+    SCOPED_TRACE(t);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    const std::string file = run + "/vessel_" +
+                             std::string(t == 0   ? "000000"
+                                         : t == 1 ? "000240"
+                                                  : "000480") +
+                             ".vtp";
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* agents = reader->GetOutput();
+    vtkDataArray* radius = agents->GetPointData()->GetArray("radius");
+    vtkDataArray* type = agents->GetPointData()->GetArray("typeId");
+    ASSERT_TRUE(radius && type);
+    double bounds[6];
+    agents->GetBounds(bounds);
+    const double middle = (bounds[0] + bounds[1]) / 2, band = 0.03;
+    double lumen = 1e300, median = 0;
+    for (vtkIdType i = 0; i < agents->GetNumberOfPoints(); ++i)
+    {
+      median = std::max(median, radius->GetComponent(i, 0)); // the generator's radii are within 10 %
+      const double* p = agents->GetPoint(i);
+      if (type->GetComponent(i, 0) == 8 && std::abs(p[0] - middle) < band)
+        lumen = std::min(lumen, std::hypot(p[1], p[2]) - radius->GetComponent(i, 0));
+    }
+    const auto mesh = vtkISRBinFile::Open(scene.MeshPath(0, endothelium, t));
+    double surface = 1e300;
+    for (std::uint64_t v = 0; v < mesh->GetVertexCount(); ++v)
+    {
+      const float* p = mesh->GetPositions() + 3 * v;
+      if (std::abs(p[0] - middle) < band)
+        surface = std::min<double>(surface, std::hypot(p[1], p[2]));
+    }
+    const double spacing = 0.5 * median; // --agent-spacing 0.5 of the median radius, at most
+    EXPECT_NEAR(surface, lumen, spacing);
+  }
+  // The endothelium's shear stress survives: its range on the surface is the agents'.
+  const int wss = scene.FindAttribute("wssMax");
+  ASSERT_GE(wss, 0);
+  EXPECT_GT(scene.Attributes[wss].Range[1], 1.2);
 }

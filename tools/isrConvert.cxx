@@ -572,7 +572,10 @@ void WriteRunOutput(const vtkISRScene& scene, const std::vector<isrISR3D::Surfac
 /// wherever a type is absent.
 void AddRunElements(vtkISRScene& scene, const Presence& present, RangeMap& ranges, const isrISR3D::Run& run)
 {
-  for (int id = 0; id < 64; ++id)
+  std::vector<int> order{ 1, 2, 3, 4, isrISR3D::NeointimaType };
+  for (int id = 5; id < 64; ++id)
+    order.push_back(id);
+  for (const int id : order)
   {
     const isrISR3D::AgentType type = isrISR3D::TypeOf(id);
     if (std::none_of(present[0].begin(), present[0].end(),
@@ -600,17 +603,54 @@ void AddRunElements(vtkISRScene& scene, const Presence& present, RangeMap& range
 /// An ISR3D run: each output file becomes a time step, each agent type an element holding the
 /// tissue surface of its agents (isrISR3D), the agents' scalars its attributes. A type absent at
 /// a step has an empty mesh there.
+/// The clipped variant's plane, from the first output that can be read (the others say why).
+double RunCut(const isrISR3D::Run& run)
+{
+  for (const auto& file : run.Files)
+  {
+    try
+    {
+      return isrISR3D::CutOf(file);
+    }
+    catch (const std::exception&)
+    {
+    }
+  }
+  return 0.0;
+}
+
+/// Drops the outputs that could not be read from the scene's steps and the bookkeeping; their
+/// files (iterations as indices) were never written, and the others keep their paths.
+void LeaveOut(
+  const std::vector<bool>& failed, vtkISRScene& scene, Presence& present, std::vector<std::string>& files)
+{
+  for (std::size_t t = failed.size(); t-- > 0;)
+    if (failed[t])
+    {
+      scene.TimeSteps.erase(scene.TimeSteps.begin() + static_cast<std::ptrdiff_t>(t));
+      files.erase(files.begin() + static_cast<std::ptrdiff_t>(t));
+      for (auto& steps : present)
+        steps.erase(steps.begin() + static_cast<std::ptrdiff_t>(t));
+    }
+}
+
+/// An ISR3D run: each output file becomes a time step (its iteration the step's index), each
+/// agent type an element holding the tissue surface of its agents (isrISR3D), the agents'
+/// scalars its attributes. An output that cannot be read is left out, naming the file and its
+/// iteration, and the others convert (exit status 1). A type absent at a step has an empty mesh.
 int ConvertRun(const ConvertArguments& args, const isrISR3D::Run& run)
 {
   isrISR3D::SurfaceOptions options = args.Agents;
   options.Import = ImportOptionsFromArguments(args);
+  options.CutY = RunCut(run);
   const std::vector<double> times = RunTimes(args, run);
   ConvertArguments named = args;
   named.LengthUnit = args.LengthUnit.empty() ? "mm" : args.LengthUnit;
   named.TimeUnit = args.TimeUnit.empty() ? "h" : args.TimeUnit;
-  const std::vector<ElementSource> none;
-  vtkISRScene scene = MakeScene(named, none, times);
+  vtkISRScene scene = MakeScene(named, {}, times);
   scene.Variants = isrISR3D::Variants();
+  for (std::size_t t = 0; t < times.size(); ++t)
+    scene.TimeSteps[t].Index = run.Iterations[t];
   const std::string scenePath = (fs::path(args.Output) / "scene.isr").string();
   if (fs::exists(scenePath))
     throw std::runtime_error(scenePath + ": an ISR3D run is converted into a folder of its own");
@@ -620,47 +660,67 @@ int ConvertRun(const ConvertArguments& args, const isrISR3D::Run& run)
   RangeMap ranges;
   NoticeBoard notices;
   Presence present(scene.Variants.size(), std::vector<std::set<std::string>>(times.size()));
+  std::vector<bool> failed(times.size(), false);
+  std::vector<std::string> problems; // outputs left out
   std::atomic<std::size_t> done{ 0 };
-  std::mutex mutex; // the first error, the progress line and `present`
-  std::string firstError;
+  std::mutex mutex; // the errors, the progress line and `present`
+  std::string fatal;
   isrProgress progress("isr convert");
   vtkISRSceneVerify::ParallelFor(times.size(), args.Threads,
     [&](std::size_t t)
     {
+      std::vector<isrISR3D::Surfaces> surfaces;
       try
       {
         isrMeshImport::Notices notes;
-        const auto surfaces = isrISR3D::TissueSurfaces(run.Files[t], options, &notes);
+        surfaces = isrISR3D::TissueSurfaces(run.Files[t], options, &notes);
         for (const auto& [element, mesh] : surfaces[0])
           notices.Add(element, notes);
-        WriteRunOutput(scene, surfaces, static_cast<int>(t), args.ProxyFraction, ranges, present, mutex);
       }
       catch (const std::exception& e)
       {
         std::lock_guard<std::mutex> lock(mutex);
-        if (firstError.empty())
-          firstError = e.what();
+        failed[t] = true;
+        problems.push_back(std::string(e.what()) + " (iteration " + std::to_string(run.Iterations[t]) + ")");
+      }
+      try
+      {
+        if (!failed[t])
+          WriteRunOutput(scene, surfaces, static_cast<int>(t), args.ProxyFraction, ranges, present, mutex);
+      }
+      catch (const std::exception& e) // writing: the disk, not the input
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (fatal.empty())
+          fatal = e.what();
       }
       const std::size_t finished = ++done;
       std::lock_guard<std::mutex> lock(mutex);
       progress(static_cast<double>(finished) / times.size(),
         std::to_string(finished) + "/" + std::to_string(times.size()) + " outputs");
     });
-  if (!firstError.empty())
-    throw std::runtime_error(staging.Translate(firstError));
+  if (!fatal.empty())
+    throw std::runtime_error(staging.Translate(fatal));
+  if (problems.size() == times.size())
+    throw std::runtime_error(problems.front());
+  std::sort(problems.begin(), problems.end());
+  for (const auto& problem : problems)
+    std::cerr << "isr convert: error: " << problem << ": left out\n";
   notices.Print(std::cerr);
+  std::vector<std::string> files = run.Files;
+  LeaveOut(failed, scene, present, files);
   AddRunElements(scene, present, ranges, run);
   scene.Validate();
   std::vector<ElementSource> sources;
   for (const auto& element : scene.Elements)
-    sources.push_back({ element.Name, times, run.Files });
+    sources.push_back({ element.Name, {}, files });
   AddAttributes(scene, ranges, sources);
   ApplyUnits(scene, args.Units);
   vtkISRSceneVerify::ReadLimits(scene, args.Threads);
   scene.Save((fs::path(staging.GetPath()) / "scene.isr").string());
   staging.Commit("scene.isr");
   std::cout << scenePath << "\n";
-  return 0;
+  return problems.empty() ? 0 : 1;
 }
 }
 

@@ -293,6 +293,72 @@ vtkSmartPointer<vtkPolyData> Contour(
   }
   return surface;
 }
+
+/// The intersection of the tissue with the half-space y >= cut: the cut face is flat.
+void KeepAboveCut(vtkImageData* field, const Grid& grid, double cut)
+{
+  float* values = vtkFloatArray::SafeDownCast(field->GetPointData()->GetScalars())->GetPointer(0);
+  for (int z = 0; z < grid.Size[2]; ++z)
+    for (int y = 0; y < grid.Size[1]; ++y)
+    {
+      const float below = static_cast<float>(cut - (grid.Origin[1] + y * grid.Spacing));
+      float* row = values + (static_cast<vtkIdType>(z) * grid.Size[1] + y) * grid.Size[0];
+      for (int x = 0; x < grid.Size[0]; ++x)
+        row[x] = std::max(row[x], below);
+    }
+}
+
+/// Each agent's element type: its ISR3D type, but NeointimaType for smooth muscle cells inside
+/// the IEL. The IEL's local centre (y, z) and radius come from slabs along x a few cells thick.
+std::vector<int> ElementTypes(const Agents& agents)
+{
+  const vtkIdType n = agents.Data->GetNumberOfPoints();
+  std::vector<int> types(n);
+  double bounds[6];
+  agents.Data->GetBounds(bounds);
+  double largest = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    types[i] = static_cast<int>(std::lround(agents.Type->GetComponent(i, 0)));
+    largest = std::max(largest, agents.Radius->GetComponent(i, 0));
+  }
+  const double width = 8 * largest;
+  const int slabs = std::max(1, static_cast<int>(std::ceil((bounds[1] - bounds[0]) / width)));
+  auto slabOf = [&](const double* p)
+  { return std::min(slabs - 1, static_cast<int>((p[0] - bounds[0]) / width)); };
+  std::vector<std::array<double, 3>> centre(slabs, { { 0, 0, 0 } }); // sum y, sum z, count
+  std::vector<std::vector<double>> radii(slabs);
+  for (vtkIdType i = 0; i < n; ++i)
+    if (types[i] == 5)
+    {
+      const double* p = agents.Data->GetPoint(i);
+      auto& c = centre[slabOf(p)];
+      c = { { c[0] + p[1], c[1] + p[2], c[2] + 1 } };
+    }
+  for (vtkIdType i = 0; i < n; ++i)
+    if (types[i] == 5)
+    {
+      const double* p = agents.Data->GetPoint(i);
+      const int s = slabOf(p);
+      radii[s].push_back(std::hypot(p[1] - centre[s][0] / centre[s][2], p[2] - centre[s][1] / centre[s][2]));
+    }
+  std::vector<double> iel(slabs, -1.0);
+  for (int s = 0; s < slabs; ++s)
+    if (!radii[s].empty())
+    {
+      std::nth_element(radii[s].begin(), radii[s].begin() + radii[s].size() / 2, radii[s].end());
+      iel[s] = radii[s][radii[s].size() / 2];
+    }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = agents.Data->GetPoint(i);
+    const int s = slabOf(p);
+    if (types[i] == 4 && iel[s] > 0 &&
+        std::hypot(p[1] - centre[s][0] / centre[s][2], p[2] - centre[s][1] / centre[s][2]) < iel[s])
+      types[i] = isrISR3D::NeointimaType;
+  }
+  return types;
+}
 }
 
 std::optional<isrISR3D::Run> isrISR3D::Recognise(const std::vector<std::string>& inputs)
@@ -359,9 +425,10 @@ isrISR3D::AgentType isrISR3D::TypeOf(int id)
 {
   static const AgentType types[] = { { 1, "smc_2d", { { 0.85, 0.45, 0.45 } }, 0.2 },
     { 2, "iel_2d", { { 0.95, 0.85, 0.55 } }, 0.2 }, { 3, "stent_2d", { { 0.72, 0.74, 0.78 } }, 0.8 },
-    { 4, "smc", { { 0.85, 0.45, 0.45 } }, 0.2 }, { 5, "iel", { { 0.95, 0.85, 0.55 } }, 0.2 },
+    { 4, "media", { { 0.85, 0.45, 0.45 } }, 0.2 }, { 5, "iel", { { 0.95, 0.85, 0.55 } }, 0.2 },
     { 6, "stent", { { 0.72, 0.74, 0.78 } }, 0.8 }, { 7, "eel", { { 0.6, 0.7, 0.9 } }, 0.2 },
-    { 8, "endothelium", { { 0.95, 0.65, 0.75 } }, 0.3 }, { 9, "ecm", { { 0.7, 0.85, 0.6 } }, 0.2 } };
+    { 8, "endothelium", { { 0.95, 0.65, 0.75 } }, 0.3 }, { 9, "ecm", { { 0.7, 0.85, 0.6 } }, 0.2 },
+    { NeointimaType, "neointima", { { 0.95, 0.55, 0.35 } }, 0.2 } };
   for (const auto& type : types)
     if (type.Id == id)
       return type;
@@ -376,21 +443,27 @@ const std::vector<std::string>& isrISR3D::Variants()
   return variants;
 }
 
+double isrISR3D::CutOf(const std::string& firstOutput)
+{
+  const Agents agents = ReadAgents(firstOutput);
+  double bounds[6];
+  agents.Data->GetBounds(bounds);
+  return (bounds[2] + bounds[3]) / 2;
+}
+
 std::vector<isrISR3D::Surfaces> isrISR3D::TissueSurfaces(
   const std::string& path, const SurfaceOptions& options, isrMeshImport::Notices* notices)
 {
   const Agents agents = ReadAgents(path);
-  double bounds[6];
-  agents.Data->GetBounds(bounds);
-  const double middle = (bounds[2] + bounds[3]) / 2;
-  // Per variant and type, the agents: all of them, and those of the +y half.
+  const std::vector<int> types = ElementTypes(agents);
+  // Per variant and type, the agents: all of them, and those that reach over the cut.
   std::vector<std::map<int, std::vector<vtkIdType>>> byType(Variants().size());
   for (vtkIdType i = 0; i < agents.Data->GetNumberOfPoints(); ++i)
   {
-    const int type = static_cast<int>(std::lround(agents.Type->GetComponent(i, 0)));
-    byType[0][type].push_back(i);
-    if (agents.Data->GetPoint(i)[1] >= middle)
-      byType[1][type].push_back(i);
+    byType[0][types[i]].push_back(i);
+    const double reach = agents.Radius->GetComponent(i, 0) * options.RadiusScale * 2;
+    if (agents.Data->GetPoint(i)[1] + reach >= options.CutY)
+      byType[1][types[i]].push_back(i);
   }
   std::vector<Surfaces> surfaces(Variants().size());
   for (std::size_t v = 0; v < Variants().size(); ++v)
@@ -399,9 +472,11 @@ std::vector<isrISR3D::Surfaces> isrISR3D::TissueSurfaces(
       const std::string element = TypeOf(type).Element;
       const Grid grid = MakeGrid(agents, members, options, path, element, notices);
       vtkSmartPointer<vtkImageData> field = DistanceField(agents, members, grid, options.RadiusScale);
+      if (v == 1)
+        KeepAboveCut(field, grid, options.CutY);
       vtkSmartPointer<vtkPolyData> surface = Contour(field, agents, members);
       if (surface->GetNumberOfPolys() == 0)
-        continue; // agents too small for the grid: the type has no surface at this step
+        continue; // agents too small for the grid, or all below the cut
       surfaces[v][element] = isrMeshImport::ToBuffers(surface, path, options.Import, notices);
     }
   return surfaces;

@@ -63,14 +63,25 @@ AgentType TypeOf(int id);
 struct SurfaceOptions
 {
   double RadiusScale = 1.5;          ///< sphere radius factor: neighbouring cells merge
-  double SpacingOfRadius = 0.75;     ///< grid spacing as a fraction of the median radius
+  double SpacingOfRadius = 0.5;      ///< grid spacing as a fraction of the median radius
   std::uint64_t MaxVoxels = 1 << 25; ///< per type; a larger grid is coarsened, with a notice
+  /// The clipped variant keeps y >= CutY, the cut face closed flat: the same plane at every
+  /// step (CutOf the first output), so that time steps compare.
+  double CutY = 0.0;
   isrMeshImport::ImportOptions Import;
 };
 
-/// The variants a run becomes: the whole vessel, and the half on the +y side of the agents'
-/// centre (what the default camera, looking along +y, sees into).
+/// The variants a run becomes: the whole vessel, and the half on the +y side of a plane through
+/// the vessel's centre (what the default camera, looking along +y, sees into).
 const std::vector<std::string>& Variants();
+
+/// The clipped variant's plane for a run: y at the centre of the agents of `firstOutput`.
+double CutOf(const std::string& firstOutput);
+
+/// Smooth muscle cells inside the internal elastic lamina are the neointima, the others the
+/// media: split by the IEL's local radius around the local centre of slabs along x (ISR3D's
+/// vessel axis). Without IEL agents every SMC is media.
+constexpr int NeointimaType = 104; ///< an element of its own, not an ISR3D type id
 
 /// One variant's surfaces at one output, keyed by element name.
 using Surfaces = std::map<std::string, isrMeshImport::ImportedMesh>;
