@@ -64,6 +64,7 @@ find_package(VTK REQUIRED COMPONENTS
   IOPLY
   IOXML
   IOXMLParser
+  ImagingHybrid
   InteractionStyle
   RenderingAnnotation
   RenderingContextOpenGL2

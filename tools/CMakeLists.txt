@@ -12,6 +12,7 @@ add_executable(isr
   isrBench.cxx
   isrBenchCache.cxx
   isrBenchConvert.cxx
+  isrBenchISR3D.cxx
   isrBenchCutoff.cxx
   isrBenchCutoffView.cxx
   isrColormapsCommand.cxx
@@ -47,6 +48,7 @@ target_link_libraries(isr PRIVATE
   VTK::IOPLY
   VTK::IOXML
   VTK::IOXMLParser
+  VTK::ImagingHybrid
   VTK::IOImage
   VTK::RenderingCore
   VTK::RenderingFreeType

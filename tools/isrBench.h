@@ -66,5 +66,6 @@ int isrBenchSoak(const isrBenchContext& context);
 int isrBenchParaView(const isrBenchContext& context);
 int isrBenchScrub(const isrBenchContext& context);
 int isrBenchConvert(const isrBenchContext& context);
+int isrBenchISR3D(const isrBenchContext& context);
 
 #endif

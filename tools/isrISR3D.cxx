@@ -2,7 +2,6 @@
 
 #include "vtkISRErrorCollector.h"
 
-#include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
@@ -11,7 +10,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkXMLPolyDataReader.h"
 
@@ -238,29 +236,23 @@ vtkSmartPointer<vtkImageData> DistanceField(
 vtkSmartPointer<vtkPolyData> Contour(
   vtkImageData* field, const Agents& agents, const std::vector<vtkIdType>& members)
 {
+  // Negated, tissue positive: vtkFlyingEdges3D's normals point towards lower values, so out of
+  // the tissue, and its triangles wind with them. No grid value is exactly the contour value
+  // (a grid point on a sphere would give coincident points and zero-area triangles).
+  float* values = vtkFloatArray::SafeDownCast(field->GetPointData()->GetScalars())->GetPointer(0);
+  const vtkIdType count = field->GetNumberOfPoints();
+  const float nudge = static_cast<float>(field->GetSpacing()[0] * 1e-4);
+  for (vtkIdType i = 0; i < count; ++i)
+    values[i] = values[i] == 0.0f ? -nudge : -values[i];
+  field->GetPointData()->GetScalars()->Modified();
   vtkNew<vtkFlyingEdges3D> contour;
   contour->SetInputData(field);
   contour->SetValue(0, 0.0);
-  contour->ComputeNormalsOff();
+  contour->ComputeNormalsOn();
   contour->ComputeGradientsOff();
   contour->ComputeScalarsOff();
   contour->Update();
-  // A grid point exactly on a sphere gives coincident points and zero-area triangles: merged and
-  // removed, so that every vertex has a normal of its own surface.
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(contour->GetOutputPort());
-  clean->ToleranceIsAbsoluteOn();
-  clean->SetAbsoluteTolerance(0.0);
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertLinesToPointsOff();
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputConnection(clean->GetOutputPort());
-  normals->SplittingOff();
-  normals->ConsistencyOn();
-  normals->AutoOrientNormalsOn(); // the surface is closed: normals point out of the tissue
-  normals->ComputeCellNormalsOff();
-  normals->Update();
-  vtkSmartPointer<vtkPolyData> surface = normals->GetOutput();
+  vtkSmartPointer<vtkPolyData> surface = contour->GetOutput();
   if (surface->GetNumberOfPolys() == 0)
     return surface;
 
