@@ -16,6 +16,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -423,6 +424,36 @@ isrMeshImport::ImportOptions ImportOptionsFromArguments(const ConvertArguments& 
   return options;
 }
 
+/// Runs `count` jobs on `threads` threads with a progress line ("k/n NOUN"); returns the first
+/// error a job threw ("" when none did). A failed job does not stop the others.
+std::string RunJobs(
+  std::size_t count, int threads, const std::string& noun, const std::function<void(std::size_t)>& job)
+{
+  std::atomic<std::size_t> done{ 0 };
+  std::mutex mutex; // the first error and the progress line
+  std::string first;
+  isrProgress progress("isr convert");
+  vtkISRSceneVerify::ParallelFor(count, threads,
+    [&](std::size_t j)
+    {
+      try
+      {
+        job(j);
+      }
+      catch (const std::exception& e)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (first.empty())
+          first = e.what();
+      }
+      const std::size_t finished = ++done;
+      std::lock_guard<std::mutex> lock(mutex);
+      progress(static_cast<double>(finished) / count,
+        std::to_string(finished) + "/" + std::to_string(count) + " " + noun);
+    });
+  return first;
+}
+
 /// The new scene's model before any file is written: one variant, the elements, the times, the
 /// file patterns (attributes come from the converted files).
 vtkISRScene MakeScene(
@@ -662,11 +693,9 @@ int ConvertRun(const ConvertArguments& args, const isrISR3D::Run& run)
   Presence present(scene.Variants.size(), std::vector<std::set<std::string>>(times.size()));
   std::vector<bool> failed(times.size(), false);
   std::vector<std::string> problems; // outputs left out
-  std::atomic<std::size_t> done{ 0 };
-  std::mutex mutex; // the errors, the progress line and `present`
-  std::string fatal;
-  isrProgress progress("isr convert");
-  vtkISRSceneVerify::ParallelFor(times.size(), args.Threads,
+  std::mutex mutex;                  // `problems`, `failed` and `present`
+  // An input that cannot be read is left out; an error writing (the disk) stops the conversion.
+  const std::string fatal = RunJobs(times.size(), args.Threads, "outputs",
     [&](std::size_t t)
     {
       std::vector<isrISR3D::Surfaces> surfaces;
@@ -682,22 +711,9 @@ int ConvertRun(const ConvertArguments& args, const isrISR3D::Run& run)
         std::lock_guard<std::mutex> lock(mutex);
         failed[t] = true;
         problems.push_back(std::string(e.what()) + " (iteration " + std::to_string(run.Iterations[t]) + ")");
+        return;
       }
-      try
-      {
-        if (!failed[t])
-          WriteRunOutput(scene, surfaces, static_cast<int>(t), args.ProxyFraction, ranges, present, mutex);
-      }
-      catch (const std::exception& e) // writing: the disk, not the input
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (fatal.empty())
-          fatal = e.what();
-      }
-      const std::size_t finished = ++done;
-      std::lock_guard<std::mutex> lock(mutex);
-      progress(static_cast<double>(finished) / times.size(),
-        std::to_string(finished) + "/" + std::to_string(times.size()) + " outputs");
+      WriteRunOutput(scene, surfaces, static_cast<int>(t), args.ProxyFraction, ranges, present, mutex);
     });
   if (!fatal.empty())
     throw std::runtime_error(staging.Translate(fatal));
@@ -769,28 +785,11 @@ int isrConvert(int argc, char** argv)
   }
   RangeMap ranges;
   NoticeBoard notices;
-  std::atomic<std::size_t> done{ 0 };
-  std::mutex mutex; // the first error and the progress line
-  std::string firstError;
-  isrProgress progress("isr convert");
-  vtkISRSceneVerify::ParallelFor(jobs.size(), threads,
+  const std::string firstError = RunJobs(jobs.size(), threads, "files",
     [&](std::size_t j)
     {
-      try
-      {
-        RunConvertJob(jobs[j], scene, sources[jobs[j].Element], times.size(), importOptions,
-          args.ProxyFraction, ranges, notices);
-      }
-      catch (const std::exception& e)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (firstError.empty())
-          firstError = e.what();
-      }
-      const std::size_t finished = ++done;
-      std::lock_guard<std::mutex> lock(mutex);
-      progress(static_cast<double>(finished) / jobs.size(),
-        std::to_string(finished) + "/" + std::to_string(jobs.size()) + " files");
+      RunConvertJob(jobs[j], scene, sources[jobs[j].Element], times.size(), importOptions, args.ProxyFraction,
+        ranges, notices);
     });
   if (!firstError.empty())
     throw std::runtime_error(staging.Translate(firstError));
