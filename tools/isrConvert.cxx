@@ -1,6 +1,7 @@
 // `isr convert`: meshes VTK can read and .pvd series -> BIN files + a scene with cached limits.
 #include "isrCommandLine.h"
 #include "isrCommands.h"
+#include "isrConvertOutput.h"
 #include "isrISR3D.h"
 #include "isrMeshImport.h"
 #include "isrProgress.h"
@@ -25,6 +26,10 @@
 #include <sstream>
 
 namespace fs = std::filesystem;
+
+using isrConvertOutput::NoticeBoard;
+using isrConvertOutput::RangeMap;
+using isrConvertOutput::WriteImported;
 
 namespace
 {
@@ -109,48 +114,6 @@ std::vector<double> CommonTimes(const std::vector<ElementSource>& sources)
   return times;
 }
 
-struct RangeMap
-{
-  std::mutex Mutex;
-  std::map<std::string, std::pair<double, double>> Ranges;
-  std::map<std::string, double> SmallestPositive; ///< +inf: none seen
-  std::map<std::string, std::vector<std::string>> Elements;
-
-  void Add(const std::string& element, const isrMeshImport::Attribute& attribute)
-  {
-    if (attribute.Values.empty())
-      return; // an empty mesh has no range to contribute
-    float low = std::numeric_limits<float>::infinity(), high = -low, positive = low;
-    for (const float v : attribute.Values)
-    {
-      low = std::min(low, v);
-      high = std::max(high, v);
-      positive = v > 0 ? std::min(positive, v) : positive;
-    }
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    auto smallest = this->SmallestPositive.emplace(attribute.Name, positive).first;
-    smallest->second = std::min<double>(smallest->second, positive);
-    auto it = this->Ranges.find(attribute.Name);
-    if (it == this->Ranges.end())
-      this->Ranges[attribute.Name] = { low, high };
-    else
-      it->second = { std::min<double>(it->second.first, low), std::max<double>(it->second.second, high) };
-    auto& on = this->Elements[attribute.Name];
-    if (std::find(on.begin(), on.end(), element) == on.end())
-      on.push_back(element);
-  }
-};
-
-void WriteImported(const isrMeshImport::ImportedMesh& mesh, const std::string& path)
-{
-  vtkISRBinWriter::WriteMesh(path, mesh.Mesh.View());
-  for (const auto& attribute : mesh.Attributes)
-  {
-    vtkISRBinWriter::WriteAttribute(vtkISRScene::AttributePath(path, attribute.Name), attribute.Name,
-      attribute.Values.data(), attribute.Values.size());
-  }
-}
-
 /// A static input is shared by every time step: link its files instead of writing copies.
 void LinkOrCopy(const std::string& from, const std::string& to)
 {
@@ -233,37 +196,6 @@ vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh, bo
   }
   return existing;
 }
-
-/// Notices of every job, printed once per kind and element: a series of a hundred steps with
-/// cell data says so in one line, naming the first file and how many others.
-class NoticeBoard
-{
-public:
-  void Add(const std::string& element, const isrMeshImport::Notices& notices)
-  {
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    for (const auto& notice : notices)
-    {
-      auto& entry = this->Entries[{ element, notice.Kind }];
-      if (entry.second++ == 0)
-        entry.first = notice.Text;
-    }
-  }
-  void Print(std::ostream& out) const
-  {
-    for (const auto& [key, entry] : this->Entries)
-    {
-      out << "isr convert: notice: " << entry.first;
-      if (entry.second > 1)
-        out << " (and " << entry.second - 1 << " other files of element \"" << key.first << "\")";
-      out << "\n";
-    }
-  }
-
-private:
-  std::mutex Mutex;
-  std::map<std::pair<std::string, std::string>, std::pair<std::string, int>> Entries;
-};
 
 /// What the command line asks for.
 struct ConvertArguments
