@@ -40,9 +40,8 @@ double ScaleFor(const std::string& size)
 
 /// VTK's generic route to the same surfaces: a Gaussian splat of each type's agents on a grid of
 /// the same spacing as ours, contoured where one agent's splat falls to its radius.
-double VtkSurfacesMs(const std::string& file, const isrISR3D::SurfaceOptions& options)
+void VtkSurfaces(const std::string& file, const isrISR3D::SurfaceOptions& options)
 {
-  const auto start = std::chrono::steady_clock::now();
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(file.c_str());
   reader->Update();
@@ -91,7 +90,6 @@ double VtkSurfacesMs(const std::string& file, const isrISR3D::SurfaceOptions& op
     contour->ComputeNormalsOn();
     contour->Update();
   }
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 std::string SelfPath()
@@ -126,7 +124,7 @@ int isrBenchISR3D(const isrBenchContext& context)
   const isrISR3D::SurfaceOptions options;
   const int repeats = std::max(1, context.Repeats / 2);
   const double oursMs = isrMedianMs(repeats, [&] { isrISR3D::TissueSurfaces(file, options); });
-  const double vtkMs = isrMedianMs(repeats, [&] { VtkSurfacesMs(file, options); });
+  const double vtkMs = isrMedianMs(repeats, [&] { VtkSurfaces(file, options); });
   context.Report("isr3d", "surfaces_ms", oursMs, "ms");
   context.Report("isr3d", "vtk_surfaces_ms", vtkMs, "ms");
   context.Report("isr3d", "speedup_vs_vtk_surfaces", vtkMs / oursMs, "ratio");

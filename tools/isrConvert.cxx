@@ -482,11 +482,7 @@ void AddAttributes(vtkISRScene& scene, RangeMap& ranges, const std::vector<Eleme
 std::vector<double> RunTimes(const ConvertArguments& args, const isrISR3D::Run& run)
 {
   if (!args.Time.empty())
-  {
-    ConvertArguments timesOnly = args;
-    timesOnly.Dt.clear();
-    return TimesFromArguments(timesOnly, std::vector<double>(run.Iterations.size(), 0.0));
-  }
+    return TimesFromArguments(args, std::vector<double>(run.Iterations.size(), 0.0));
   std::string source = "--dt";
   const double dt = args.Dt.empty() ? isrISR3D::ReadTimeStep(run, &source) : ParseNumber(args.Dt, "dt");
   if (!(dt > 0))

@@ -424,9 +424,7 @@ isrISR3D::AgentType isrISR3D::TypeOf(int id)
   for (const auto& type : types)
     if (type.Id == id)
       return type;
-  static thread_local std::string name;
-  name = "type_" + std::to_string(id);
-  return { id, name.c_str(), { { 0.8, 0.8, 0.8 } }, 0.3 };
+  return { id, "type_" + std::to_string(id), { { 0.8, 0.8, 0.8 } }, 0.3 };
 }
 
 const std::vector<std::string>& isrISR3D::Variants()
@@ -448,28 +446,28 @@ std::vector<isrISR3D::Surfaces> isrISR3D::TissueSurfaces(
 {
   const Agents agents = ReadAgents(path);
   const std::vector<int> types = ElementTypes(agents);
-  // Per variant and type, the agents: all of them, and those that reach over the cut.
-  std::vector<std::map<int, std::vector<vtkIdType>>> byType(Variants().size());
+  std::map<int, std::vector<vtkIdType>> byType;
   for (vtkIdType i = 0; i < agents.Data->GetNumberOfPoints(); ++i)
-  {
-    byType[0][types[i]].push_back(i);
-    const double reach = agents.Radius->GetComponent(i, 0) * options.RadiusScale * 2;
-    if (agents.Data->GetPoint(i)[1] + reach >= options.CutY)
-      byType[1][types[i]].push_back(i);
-  }
+    byType[types[i]].push_back(i);
+  // One field per type serves both variants: the clipped one is its intersection with the
+  // half-space above the cut.
   std::vector<Surfaces> surfaces(Variants().size());
-  for (std::size_t v = 0; v < Variants().size(); ++v)
-    for (const auto& [type, members] : byType[v])
+  for (const auto& [type, members] : byType)
+  {
+    const std::string element = TypeOf(type).Element;
+    const Grid grid = MakeGrid(agents, members, options, path, element, notices);
+    vtkSmartPointer<vtkImageData> field = DistanceField(agents, members, grid, options.RadiusScale);
+    auto clipped = vtkSmartPointer<vtkImageData>::New();
+    clipped->DeepCopy(field);
+    KeepAboveCut(clipped, grid, options.CutY);
+    const vtkSmartPointer<vtkImageData> fields[] = { field, clipped };
+    for (std::size_t v = 0; v < Variants().size(); ++v)
     {
-      const std::string element = TypeOf(type).Element;
-      const Grid grid = MakeGrid(agents, members, options, path, element, notices);
-      vtkSmartPointer<vtkImageData> field = DistanceField(agents, members, grid, options.RadiusScale);
-      if (v == 1)
-        KeepAboveCut(field, grid, options.CutY);
-      vtkSmartPointer<vtkPolyData> surface = Contour(field, agents, members);
+      vtkSmartPointer<vtkPolyData> surface = Contour(fields[v], agents, members);
       if (surface->GetNumberOfPolys() == 0)
         continue; // agents too small for the grid, or all below the cut
       surfaces[v][element] = isrMeshImport::ToBuffers(surface, path, options.Import, notices);
     }
+  }
   return surfaces;
 }

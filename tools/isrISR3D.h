@@ -53,7 +53,7 @@ double ReadTimeStep(const Run& run, std::string* source = nullptr);
 struct AgentType
 {
   int Id;
-  const char* Element;
+  std::string Element;
   std::array<double, 3> Color;
   double Specular;
 };

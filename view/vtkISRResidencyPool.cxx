@@ -483,7 +483,7 @@ void vtkISRResidencyPool::BuildPiece(const vtkISRUploadScheduler::PieceId& id)
   catch (const std::exception& ex)
   {
     // The file could not be turned into VTK data (it names itself): the step is not shown.
-    Internals::AddOnce(this->Errors, ex.what());
+    vtkISRResidencyPoolParts::AddOnce(this->Errors, ex.what());
     in.Failed.insert(id.TimeStep);
     this->Scheduler.Cancel(id.TimeStep);
     return;

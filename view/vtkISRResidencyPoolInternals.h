@@ -61,10 +61,7 @@ struct ElementFiles
 
 struct vtkISRResidencyPool::Internals
 {
-  static void AddOnce(std::vector<std::string>& errors, const std::string& error)
-  {
-    vtkISRResidencyPoolParts::AddOnce(errors, error);
-  }
+
   using Key = vtkISRResidencyPoolParts::Key;
   using GLPiece = vtkISRResidencyPoolParts::GLPiece;
   using ElementFiles = vtkISRResidencyPoolParts::ElementFiles;
@@ -223,7 +220,7 @@ struct vtkISRResidencyPool::Internals
           { this->What.Variant, e, step, true, this->What.Attributes }, vtkISRElementFiles::Mode::Load,
           problems);
         for (const auto& problem : problems)
-          AddOnce(errors, problem);
+          vtkISRResidencyPoolParts::AddOnce(errors, problem);
         if (!files)
           throw std::runtime_error(problems.empty() ? "proxy not readable" : problems.front());
         this->Proxies.push_back(
@@ -235,7 +232,7 @@ struct vtkISRResidencyPool::Internals
     }
     catch (const std::exception& ex)
     {
-      AddOnce(errors, ex.what());
+      vtkISRResidencyPoolParts::AddOnce(errors, ex.what());
       this->ProxyFailed.insert(step);
       this->ReleaseProxies();
       return false;
