@@ -165,6 +165,7 @@ private:
   QCheckBox* SSAOBox = nullptr;
   QDoubleSpinBox* SSAOIntensity = nullptr;
   QSpinBox* SSAOKernel = nullptr;
+  QComboBox* SSAOMode = nullptr;
   QCheckBox* ShadowCubeBox = nullptr;
   QDoubleSpinBox* ShadowStrength = nullptr;
   QCheckBox* ShadowColorsBox = nullptr;

@@ -159,6 +159,8 @@ QGroupBox* isrMainWindow::BuildDepthCueGroup(QWidget* parent)
   this->SSAOIntensity->setRange(
     vtkISROptionSchema::ssao_intensity::Minimum, vtkISROptionSchema::ssao_intensity::Maximum);
   this->SSAOIntensity->setSingleStep(0.1);
+  this->SSAOMode = new QComboBox(passes);
+  this->SSAOMode->addItems(QString(vtkISRViewOptions::Find("ssao-mode")->Schema->Choices).split(','));
   this->SSAOKernel = new QSpinBox(passes);
   this->SSAOKernel->setRange(
     vtkISROptionSchema::ssao_kernel_size::Minimum, vtkISROptionSchema::ssao_kernel_size::Maximum);
@@ -170,11 +172,12 @@ QGroupBox* isrMainWindow::BuildDepthCueGroup(QWidget* parent)
   this->ShadowColorsBox = new QCheckBox(tr("Shadows in element colours"), passes);
   for (const auto& [widget, name] : std::vector<std::pair<QWidget*, const char*>>{ { this->SSAOBox, "ssao" },
          { this->SSAOIntensity, "ssao-intensity" }, { this->SSAOKernel, "ssao-kernel-size" },
-         { this->ShadowCubeBox, "shadow-cube" }, { this->ShadowStrength, "shadow-strength" },
-         { this->ShadowColorsBox, "shadow-element-colors" } })
+         { this->SSAOMode, "ssao-mode" }, { this->ShadowCubeBox, "shadow-cube" },
+         { this->ShadowStrength, "shadow-strength" }, { this->ShadowColorsBox, "shadow-element-colors" } })
     widget->setToolTip(QString::fromStdString(vtkISRViewOptions::Find(name)->Help));
   passForm->addRow(this->SSAOBox);
   passForm->addRow(tr("Intensity"), this->SSAOIntensity);
+  passForm->addRow(tr("Mode"), this->SSAOMode);
   passForm->addRow(tr("Samples"), this->SSAOKernel);
   passForm->addRow(this->ShadowCubeBox);
   passForm->addRow(tr("Strength"), this->ShadowStrength);
@@ -206,6 +209,14 @@ QGroupBox* isrMainWindow::BuildDepthCueGroup(QWidget* parent)
     {
       this->Options.SSAOIntensity = value;
       this->SceneView->GetSSAOPass()->SetIntensity(value);
+      this->Render();
+    });
+  connect(this->SSAOMode, &QComboBox::currentTextChanged, this,
+    [this](const QString& mode)
+    {
+      this->Options.SSAOMode = mode.toStdString();
+      this->SceneView->GetSSAOPass()->SetMode(
+        mode == "thesis" ? vtkISRSSAOPass::Thesis : vtkISRSSAOPass::Horizon);
       this->Render();
     });
   connect(this->SSAOKernel, QOverload<int>::of(&QSpinBox::valueChanged), this,
@@ -275,6 +286,7 @@ void isrMainWindow::PopulateScenePanel()
   this->ShadowCubeBox->setChecked(this->SceneView->GetShadowCube());
   this->SSAOIntensity->setValue(this->SceneView->GetSSAOPass()->GetIntensity());
   this->SSAOKernel->setValue(this->SceneView->GetSSAOPass()->GetKernelSize());
+  this->SSAOMode->setCurrentIndex(this->SceneView->GetSSAOPass()->GetMode());
   this->ShadowStrength->setValue(this->SceneView->GetShadowCubePass()->GetShadowStrength());
   this->ShadowColorsBox->setChecked(this->SceneView->GetShadowCubePass()->GetElementColors());
 

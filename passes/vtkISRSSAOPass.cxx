@@ -23,6 +23,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -37,7 +38,6 @@ const char* AODeclarations = R"(
 uniform sampler2D texDepth;
 uniform sampler2D texNormal;
 uniform sampler2D texNoise;
-uniform vec3 samples[KERNEL_SIZE];
 uniform mat4 projection;
 uniform mat4 inverseProjection;
 uniform vec2 noiseScale;
@@ -86,6 +86,10 @@ vec4 fetchNormal(vec2 uv, float depth)
 }
 )";
 
+const char* HemisphereDeclarations = R"(
+uniform vec3 samples[KERNEL_SIZE];
+)";
+
 const char* AOImplementation = R"(
   float depth = texture(texDepth, texCoord).r;
   vec4 encoded = fetchNormal(texCoord, depth);
@@ -122,23 +126,139 @@ const char* AOImplementation = R"(
   gl_FragData[0] = vec4(ao, ao, ao, 1.0);
 )";
 
-// One direction of the separable blur; the second pass runs the same sum vertically. Linear
-// filtering between two texels gives their weighted mean in one fetch, so seven fetches cover a
-// radius of six; the loop bound is constant (llvmpipe runs dynamic loops slowly).
+// Horizon-based ambient occlusion (Jimenez, Wu, Pesce and Jarabo, "Practical Real-Time Strategies
+// for Accurate Indirect Occlusion", 2016): in SLICES planes through the view vector, the highest
+// horizon on either side within the radius is found by stepping through the depth buffer; the
+// cosine-weighted visible arc above both horizons is integrated in closed form and weighted by
+// the length of the normal's projection onto the slice. This estimates the quantity ray-traced
+// AO defines (the cosine-weighted unoccluded fraction), which the hemisphere test does not.
+const char* HorizonDeclarations = R"(
+const float PI = 3.14159265358979;
+
+// The cosine-weighted visibility of the arc between the view vector and horizon angle h, for a
+// normal at angle gamma in the slice (the paper's closed form of its inner integral).
+float arcVisibility(float h, float gamma)
+{
+  return 0.25 * (-cos(2.0 * h - gamma) + cos(gamma) + 2.0 * h * sin(gamma));
+}
+
+// The cosine of the elevation of the surface at uv seen from origin, faded to floorCosine (the
+// tangent plane's) between 0.8 and 1 radius: only what is within the radius occludes.
+// Positions are reconstructed at the centre of the depth texel that is read (nearest filtering),
+// not at the lookup's coordinate: otherwise a flat slope reads as bumps at the occlusion buffer's
+// resolution (self-occlusion in bands).
+vec2 depthTexelCentre(vec2 uv)
+{
+  vec2 size = vec2(textureSize(texDepth, 0));
+  return (floor(uv * size) + 0.5) / size;
+}
+
+float horizonCosine(vec2 uv, vec3 origin, vec3 view, float floorCosine)
+{
+  if (uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0)
+    return floorCosine;
+  uv = depthTexelCentre(uv);
+  float sampleDepth = texture(texDepth, uv).r;
+  if (sampleDepth >= 1.0)
+    return floorCosine;
+  vec3 toSample = viewPosition(uv, sampleDepth) - origin;
+  float distance = length(toSample);
+  float weight = clamp((radius - distance) / (0.2 * radius), 0.0, 1.0);
+  return distance > 0.0 ? mix(floorCosine, dot(toSample, view) / distance, weight) : floorCosine;
+}
+)";
+
+const char* HorizonImplementation = R"(
+  float depth = texture(texDepth, texCoord).r;
+  vec4 encoded = fetchNormal(texCoord, depth);
+  float ao = 1.0;
+  if (depth < 1.0 && encoded.a > 0.5 && radius > 0.0)
+  {
+    vec3 normal = normalize(encoded.xyz * 2.0 - 1.0);
+    vec3 origin = viewPosition(depthTexelCentre(texCoord), depth);
+    // projection[2][3] is -1 for a perspective camera, 0 for a parallel one
+    vec3 view = projection[2][3] == 0.0 ? vec3(0.0, 0.0, 1.0) : normalize(-origin);
+    float pixelSize = 2.0 * (abs(origin.z) * -projection[2][3] + projection[3][3]) / (projection[1][1] * viewportHeight);
+    float radiusTexels = radius / pixelSize;
+    vec2 texelUV = vec2(projection[0][0] / projection[1][1], 1.0) / viewportHeight;
+    // The 4x4 tile rotates the slices and offsets the steps; the blur averages the tile away.
+    vec2 rotation = texture(texNoise, texCoord * noiseScale).xy;
+    float sliceOffset = atan(rotation.y, rotation.x) / (2.0 * PI) + 0.5;
+    ivec2 tile = ivec2(mod(gl_FragCoord.xy, 4.0));
+    float stepOffset = (float(((tile.x + 4 * tile.y) * 7) % 16) + 0.5) / 16.0;
+    float visible = 0.0, unoccluded = 0.0;
+    for (int s = 0; s < SLICES; ++s)
+    {
+      float phi = (float(s) + sliceOffset) * PI / float(SLICES);
+      vec2 direction = vec2(cos(phi), sin(phi));
+      vec3 along = normalize(vec3(direction, 0.0) - view * dot(vec3(direction, 0.0), view));
+      vec3 axis = cross(along, view);
+      vec3 projected = normal - axis * dot(normal, axis);
+      float projectedLength = length(projected);
+      if (projectedLength < 1e-4)
+        continue;
+      float cosGamma = clamp(dot(projected, view) / projectedLength, -1.0, 1.0);
+      float gamma = (dot(projected, along) < 0.0 ? -1.0 : 1.0) * acos(cosGamma);
+      // Horizons start at the tangent plane: gamma + pi/2 ahead, gamma - pi/2 behind.
+      float ahead = -sin(gamma), behind = sin(gamma);
+      for (int j = 0; j < STEPS; ++j)
+      {
+        float t = (float(j) + stepOffset) / float(STEPS);
+        vec2 offset = direction * max(1.0, t * t * radiusTexels) * texelUV;
+        ahead = max(ahead, horizonCosine(texCoord + offset, origin, view, -sin(gamma)));
+        behind = max(behind, horizonCosine(texCoord - offset, origin, view, sin(gamma)));
+      }
+      float h2 = gamma + min(acos(clamp(ahead, -1.0, 1.0)) - gamma, 0.5 * PI);
+      float h1 = gamma + max(-acos(clamp(behind, -1.0, 1.0)) - gamma, -0.5 * PI);
+      visible += projectedLength * (arcVisibility(h1, gamma) + arcVisibility(h2, gamma));
+      unoccluded += projectedLength * (cosGamma + gamma * sin(gamma));
+    }
+    ao = unoccluded > 0.0 ? pow(clamp(visible / unoccluded, 0.0, 1.0), 0.5 * intensity) : 1.0;
+  }
+  gl_FragData[0] = vec4(ao, ao, ao, 1.0);
+)";
+
+// One direction of the separable blur, cross-bilateral: a tap counts in proportion to how close
+// it lies to the centre's tangent plane (within a tenth of the radius), so occlusion does not
+// bleed across silhouettes or out of a crease onto the strut beside it. On a smooth surface every weight is 1
+// and the sum is the plain kernel. The loop bound is constant (llvmpipe runs dynamic loops slowly).
 const char* BlurDeclarations = R"(
 uniform sampler2D texAO;
+uniform sampler2D texDepth;
+uniform sampler2D texNormal;
+uniform mat4 inverseProjection;
 uniform vec2 step;
-uniform float centerWeight;
-uniform vec2 taps[3]; // (offset in texels, weight)
+uniform float weights[7]; // offsets 0..6 in occlusion texels
+uniform float planeTolerance;
+
+vec3 viewPositionAt(vec2 uv)
+{
+  vec4 v = inverseProjection * vec4(uv * 2.0 - 1.0, texture(texDepth, uv).r * 2.0 - 1.0, 1.0);
+  return v.xyz / v.w;
+}
+
 float blurredAO()
 {
-  float sum = centerWeight * texture(texAO, texCoord).r;
-  for (int i = 0; i < 3; ++i)
+  vec3 centre = viewPositionAt(texCoord);
+#ifdef ISR_BLUR_NORMALS
+  vec3 normal = texture(texNormal, texCoord).xyz * 2.0 - 1.0;
+#else
+  vec3 normal = normalize(cross(dFdx(centre), dFdy(centre)));
+#endif
+  float sum = weights[0] * texture(texAO, texCoord).r, total = weights[0];
+  for (int i = 1; i < 7; ++i)
   {
-    vec2 offset = step * taps[i].x;
-    sum += taps[i].y * (texture(texAO, texCoord + offset).r + texture(texAO, texCoord - offset).r);
+    if (weights[i] <= 0.0)
+      break;
+    for (int side = -1; side <= 1; side += 2)
+    {
+      vec2 uv = texCoord + step * float(side * i);
+      float w = weights[i] * max(0.0, 1.0 - abs(dot(viewPositionAt(uv) - centre, normal)) / planeTolerance);
+      sum += w * texture(texAO, uv).r;
+      total += w;
+    }
   }
-  return sum;
+  return sum / total;
 }
 )";
 
@@ -165,16 +285,16 @@ const char* CombineImplementation = R"(
 )";
 
 /**
- * Centre weight, then (offset, weight) of the three linear-filtered tap pairs of the blur of
- * `radius` (0: none). The kernel is [1 2 2 2 1] / 8, whose response is zero at periods of 4 and 2
- * texels, so the 4x4 noise tile cancels exactly on smooth surfaces (a Gaussian alone leaves it as
- * a grid), convolved with a Gaussian of sigma radius / 2: half-width radius + 2, at most 6.
+ * Weights of the blur of `radius` (0: none) at offsets 0..6 (one side of a symmetric kernel).
+ * The kernel is [1 2 2 2 1] / 8, whose response is zero at periods of 4 and 2 texels, so the 4x4
+ * noise tile cancels exactly on smooth surfaces (a Gaussian alone leaves it as a grid), convolved
+ * with a Gaussian of sigma radius / 2: half-width radius + 2, at most 6.
  */
-std::array<float, 7> BlurTaps(int radius)
+std::array<float, 7> BlurWeights(int radius)
 {
-  std::array<float, 7> taps{ { 1.0f, 1.0f, 0.0f, 3.0f, 0.0f, 5.0f, 0.0f } };
+  std::array<float, 7> weights{ { 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f } };
   if (radius <= 0)
-    return taps;
+    return weights;
   radius = std::min(radius, 4);
   const double tile[5] = { 0.125, 0.25, 0.25, 0.25, 0.125 }; // offsets -2..2
   const double sigma = std::max(0.5, 0.5 * radius);
@@ -182,20 +302,14 @@ std::array<float, 7> BlurTaps(int radius)
   double gaussTotal = 0;
   for (int i = -radius; i <= radius; ++i)
     gaussTotal += gauss[i + radius] = std::exp(-0.5 * i * i / (sigma * sigma));
-  double w[7] = { 0, 0, 0, 0, 0, 0, 0 }; // one side of the symmetric convolution, offsets 0..6
+  double w[7] = { 0, 0, 0, 0, 0, 0, 0 };
   for (int i = -radius; i <= radius; ++i)
     for (int j = -2; j <= 2; ++j)
       if (i + j >= 0)
         w[i + j] += gauss[i + radius] / gaussTotal * tile[j + 2];
-  taps[0] = static_cast<float>(w[0]);
-  for (int pair = 0; pair < 3; ++pair)
-  {
-    const int a = 1 + 2 * pair, b = a + 1;
-    const double weight = w[a] + w[b];
-    taps[1 + 2 * pair] = static_cast<float>(weight > 0 ? (a * w[a] + b * w[b]) / weight : a);
-    taps[2 + 2 * pair] = static_cast<float>(weight);
-  }
-  return taps;
+  for (int i = 0; i < 7; ++i)
+    weights[i] = static_cast<float>(w[i]);
+  return weights;
 }
 }
 
@@ -208,8 +322,12 @@ struct vtkISRSSAOPass::Resources
   int AOWidth = 0, AOHeight = 0;
   int CompiledKernelSize = 0;
   bool CompiledNormalsFromDepth = false;
+  int CompiledMode = -1;
   std::vector<float> Kernel;
   bool RenderingDelegate = false;
+  bool BlurNormals = false;
+  /// The frame's projection and its inverse, transposed for vtkShaderProgram (ComputeOcclusion).
+  vtkNew<vtkMatrix4x4> Projection, InverseProjection;
 };
 
 vtkISRSSAOPass::vtkISRSSAOPass()
@@ -394,16 +512,19 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
   Resources& gl = *this->GL;
-  vtkNew<vtkMatrix4x4> projection, inverse;
+  vtkMatrix4x4* projection = gl.Projection;
+  vtkMatrix4x4* inverse = gl.InverseProjection;
   projection->DeepCopy(
     renderer->GetActiveCamera()->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1));
   vtkMatrix4x4::Invert(projection, inverse);
   projection->Transpose(); // vtkShaderProgram uploads row-major data as GL's column-major
   inverse->Transpose();
   this->EffectiveRadius = this->ComputeRadius(renderer);
-  if (gl.CompiledKernelSize != this->KernelSize || gl.CompiledNormalsFromDepth != this->NormalsFromDepth)
+  if (gl.CompiledKernelSize != this->KernelSize || gl.CompiledNormalsFromDepth != this->NormalsFromDepth ||
+      gl.CompiledMode != this->Mode)
   {
     gl.CompiledNormalsFromDepth = this->NormalsFromDepth;
+    gl.CompiledMode = this->Mode;
     gl.AOQuad.reset();
     gl.Kernel = GenerateKernel(this->KernelSize);
     gl.CompiledKernelSize = this->KernelSize;
@@ -412,12 +533,7 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
   state->vtkglDisable(GL_DEPTH_TEST);
   if (!gl.AOQuad)
     ++this->ShaderBuilds;
-  std::string declarations =
-    std::string(AODeclarations) + (this->NormalsFromDepth ? DepthNormal : GBufferNormal);
-  vtkShaderProgram::Substitute(declarations, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
-  std::string implementation = AOImplementation;
-  vtkShaderProgram::Substitute(implementation, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
-  vtkShaderProgram* program = vtkISRPassUtilities::ReadyQuad(window, gl.AOQuad, declarations, implementation);
+  vtkShaderProgram* program = this->ReadyOcclusionShader(window);
   if (!program)
   {
     vtkErrorMacro("Cannot build the SSAO shader.");
@@ -432,14 +548,17 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
   if (geometryNormals)
     program->SetUniformi("texNormal", gl.Normal.Get()->GetTextureUnit());
   program->SetUniformi("texNoise", gl.Noise.Get()->GetTextureUnit());
-  program->SetUniform3fv("samples", this->KernelSize, reinterpret_cast<const float(*)[3]>(gl.Kernel.data()));
+  if (this->Mode == Thesis)
+    program->SetUniform3fv(
+      "samples", this->KernelSize, reinterpret_cast<const float(*)[3]>(gl.Kernel.data()));
   program->SetUniformMatrix("projection", projection);
   program->SetUniformMatrix("inverseProjection", inverse);
   const float noiseScale[2] = { static_cast<float>(gl.AOWidth) / NoiseSize,
     static_cast<float>(gl.AOHeight) / NoiseSize };
   program->SetUniform2f("noiseScale", noiseScale);
   program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
-  program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
+  if (this->Mode == Thesis)
+    program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
   program->SetUniformf("intensity", static_cast<float>(this->Intensity));
   program->SetUniformf("viewportHeight", static_cast<float>(gl.AOHeight));
   gl.FrameBuffer->AddColorAttachment(0, gl.AO.Get());
@@ -455,16 +574,62 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
   return true;
 }
 
+vtkShaderProgram* vtkISRSSAOPass::ReadyOcclusionShader(vtkOpenGLRenderWindow* window)
+{
+  std::string declarations =
+    std::string(AODeclarations) + (this->NormalsFromDepth ? DepthNormal : GBufferNormal);
+  std::string implementation;
+  if (this->Mode == Horizon)
+  {
+    const auto [slices, steps] = HorizonSampling(this->KernelSize);
+    declarations += HorizonDeclarations;
+    implementation = HorizonImplementation;
+    vtkShaderProgram::Substitute(implementation, "SLICES", std::to_string(slices), true);
+    vtkShaderProgram::Substitute(implementation, "STEPS", std::to_string(steps), true);
+  }
+  else
+  {
+    declarations += HemisphereDeclarations;
+    implementation = AOImplementation;
+  }
+  vtkShaderProgram::Substitute(declarations, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
+  vtkShaderProgram::Substitute(implementation, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
+  return vtkISRPassUtilities::ReadyQuad(window, this->GL->AOQuad, declarations, implementation);
+}
+
+std::pair<int, int> vtkISRSSAOPass::HorizonSampling(int kernelSize)
+{
+  const int slices = std::max(1, static_cast<int>(std::sqrt(kernelSize / 2.0)));
+  return { slices, std::max(1, kernelSize / (2 * slices)) };
+}
+
 void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
 {
   Resources& gl = *this->GL;
+  const bool geometryNormals = !this->NormalsFromDepth;
+  if (gl.BlurNormals != geometryNormals)
+    gl.BlurQuad.reset();
+  gl.BlurNormals = geometryNormals;
+  const std::string declarations =
+    std::string(geometryNormals ? "#define ISR_BLUR_NORMALS\n" : "") + BlurDeclarations;
   vtkShaderProgram* program =
-    vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, BlurDeclarations, BlurImplementation);
+    vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, declarations, BlurImplementation);
   if (!program)
     return;
-  const std::array<float, 7> taps = BlurTaps(this->BlurRadius);
-  program->SetUniformf("centerWeight", taps[0]);
-  program->SetUniform2fv("taps", 3, reinterpret_cast<const float(*)[2]>(taps.data() + 1));
+  const std::array<float, 7> weights = BlurWeights(this->BlurRadius);
+  program->SetUniform1fv("weights", 7, weights.data());
+  program->SetUniformMatrix("inverseProjection", gl.InverseProjection);
+  // The thesis mode keeps its plain blur (every weight 1), and so its pictures.
+  program->SetUniformf("planeTolerance", this->Mode == Horizon
+                                           ? static_cast<float>(0.1 * this->EffectiveRadius)
+                                           : std::numeric_limits<float>::max());
+  gl.Depth.Get()->Activate();
+  program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
+  if (geometryNormals)
+  {
+    gl.Normal.Get()->Activate();
+    program->SetUniformi("texNormal", gl.Normal.Get()->GetTextureUnit());
+  }
   const float horizontal[2] = { 1.0f / gl.AOWidth, 0.0f }, vertical[2] = { 0.0f, 1.0f / gl.AOHeight };
   const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = { { gl.AO.Get(), gl.AOHalfBlurred.Get() },
     { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() } };
@@ -477,6 +642,9 @@ void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
     gl.BlurQuad->Render();
     steps[direction].first->Deactivate();
   }
+  if (geometryNormals)
+    gl.Normal.Get()->Deactivate();
+  gl.Depth.Get()->Deactivate();
 }
 
 void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded)
@@ -584,6 +752,7 @@ void vtkISRSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << " (relative " << this->RelativeRadius << ", last "
      << this->EffectiveRadius << ")\n";
   os << indent << "Bias: " << this->Bias << "\n";
+  os << indent << "Mode: " << (this->Mode == Horizon ? "horizon" : "thesis") << "\n";
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "BlurRadius: " << this->BlurRadius << "\n";
   os << indent << "Intensity: " << this->Intensity << "\n";

@@ -12,18 +12,21 @@
  *    and depth. View-space positions are not stored: they are reconstructed from depth with the
  *    inverse projection, which works for parallel and perspective cameras and halves the memory
  *    traffic of the sampling loop compared with a position buffer (VTK's vtkSSAOPass).
- * 2. A full-screen pass computes the occlusion: a hemisphere kernel generated in spherical
- *    coordinates with the polar angle kept below 85 degrees (samples never lie in the tangent
- *    plane, the SSAO equivalent of shadow acne), sample distances lerp(0.1, 1, (i/N)^2) so most
- *    lie close to the point; a 4x4 tiled noise texture of rotations about the normal (z = 0);
- *    the tangent frame by Gram-Schmidt; each sample projected to the screen, compared with the
- *    depth there (plus a bias), weighted by the range check smoothstep(0, 1, r / |z - z_s|) so
- *    that only local geometry occludes.
- * 3. A separable blur (two 1-D passes, linear-filtered taps): [1 2 2 2 1] / 8, which cancels the
- *    4-texel noise tile exactly on smooth surfaces (no grid), convolved with a Gaussian of sigma
- *    BlurRadius / 2. Steps 2 and 3 run at ResolutionScale (default half) of the viewport:
- *    occlusion is low-frequency, and this is where the pass saves most of its time against
- *    VTK's (docs/performance.md).
+ * 2. A full-screen pass computes the occlusion, in one of two modes (SetMode). Horizon: in slices through the
+ * view vector (HorizonSampling), rotated per pixel by a 4x4 tile, the highest horizon on either side within
+ * the radius is found by stepping through the depth buffer, and the cosine-weighted visible arc is integrated
+ * in closed form (Jimenez et al. 2016, "ground-truth AO"): the estimate is the quantity ray-traced AO
+ * defines. Thesis (the default until the pictures of the tests are reviewed with the horizon mode): a
+ * hemisphere kernel generated in spherical coordinates with the polar angle kept below 85 degrees, sample
+ * distances lerp(0.1, 1, (i/N)^2), a 4x4 tiled noise texture of rotations about the normal, the tangent frame
+ * by Gram-Schmidt; each sample projected to the screen, compared with the depth there (plus a bias), weighted
+ * by the range check smoothstep(0, 1, r / |z - z_s|). `isr bench ao` measures both against ray tracing
+ *    (docs/performance.md): the horizon mode follows it more closely at every radius tried.
+ * 3. A separable blur: [1 2 2 2 1] / 8, which cancels the 4-texel tile exactly on smooth
+ *    surfaces (no grid), convolved with a Gaussian of sigma BlurRadius / 2; in the horizon mode
+ *    cross-bilateral, each tap weighted by its distance from the centre's tangent plane, so
+ *    occlusion does not bleed across silhouettes or out of creases. Steps 2 and 3 run at ResolutionScale
+ * (default half) of the viewport: this is where the pass saves most of its time against VTK's.
  * 4. The composite replaces the target with the colour times the upsampled occlusion (the
  *    G-buffer's colour started as a copy of the target, so the background is whatever the
  *    renderer or the delegate put there, never blended twice) and writes gl_FragDepth, so later
@@ -49,11 +52,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkRenderer;
+class vtkShaderProgram;
 class vtkTextureObject;
 
 class VTKISRPASSES_EXPORT vtkISRSSAOPass : public vtkImageProcessingPass
@@ -90,6 +95,27 @@ public:
   /// Depth bias as a fraction of the radius (against self-occlusion of flat surfaces).
   vtkSetClampMacro(Bias, double, 0.0, 1.0);
   vtkGetMacro(Bias, double);
+
+  /**
+   * The estimator. Horizon (Jimenez et al. 2016): horizons found in screen-space slices, the
+   * cosine-weighted visible arc integrated in closed form, so the darkening follows ray-traced
+   * ambient occlusion; KernelSize depth samples a pixel (HorizonSampling), and the colour is
+   * multiplied by AO^(Intensity / 2) (the default intensity 2: the estimate itself). Thesis
+   * (Molenaar 2016): the fraction of hemisphere samples behind the depth buffer, the colour times
+   * 1 - Intensity * that fraction. docs/performance.md (`ao`) compares both with ray tracing.
+   * Changing the mode compiles a new shader.
+   */
+  enum Modes ///< in the order of the schema's choices for --ssao-mode
+  {
+    Horizon = 0,
+    Thesis = 1
+  };
+  vtkSetClampMacro(Mode, int, Horizon, Thesis);
+  vtkGetMacro(Mode, int);
+
+  /// Horizon mode: slices and steps per side of a kernel size: slices = floor(sqrt(size / 2)) (at
+  /// least 1), steps = size / (2 slices), so a pixel takes about `size` depth samples (32: 4 x 4 x 2).
+  static std::pair<int, int> HorizonSampling(int kernelSize);
 
   /// Number of kernel samples (8..128). Changing it compiles a new shader.
   vtkSetClampMacro(KernelSize, int, vtkISROptionSchema::ssao_kernel_size::Minimum,
@@ -150,6 +176,7 @@ private:
   void Composite(vtkRenderer* renderer, bool occluded);
   ///@}
   double ComputeRadius(vtkRenderer* renderer);
+  vtkShaderProgram* ReadyOcclusionShader(vtkOpenGLRenderWindow* window);
 
   bool HasBounds = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
@@ -157,6 +184,7 @@ private:
   double Radius = vtkISROptionSchema::ssao_radius::Default;
   double RelativeRadius = vtkISROptionSchema::ssao_relative_radius::Default;
   double Bias = 0.025;
+  int Mode = vtkISROptionSchema::ssao_mode::DefaultIndex;
   int KernelSize = vtkISROptionSchema::ssao_kernel_size::Default;
   int BlurRadius = vtkISROptionSchema::ssao_blur::Default;
   double Intensity = vtkISROptionSchema::ssao_intensity::Default;

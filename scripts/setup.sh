@@ -19,7 +19,7 @@ ISR_PACKAGES=(
   mpi-default-dev libdouble-conversion-dev libeigen3-dev libtheora-dev libpython3-dev libtbb-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libnetcdf-dev libnetcdf-cxx-legacy-dev libgdal-dev
-  libgtest-dev
+  libgtest-dev libembree-dev
   clang libclang-rt-14-dev
 )
 

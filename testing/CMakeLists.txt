@@ -99,6 +99,19 @@ add_dependencies(isrRenderTests isrXDisplayRetry)
 gtest_discover_tests(isrRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
   ENVIRONMENT "${display_test_environment}")
 
+# Ray-traced ambient occlusion and the SSAO pass measured against it (Embree, scripts/setup.sh).
+if(NOT ISR_HAVE_EMBREE)
+  message(FATAL_ERROR "The tests need Embree 3 (Debian libembree-dev; scripts/setup.sh installs it), "
+    "or configure with -DISR_BUILD_TESTING=OFF")
+endif()
+add_executable(isrAOTests TestAOGroundTruth.cxx)
+target_link_libraries(isrAOTests PRIVATE isrAOTruth ISR::Passes VTK::RenderingOpenGL2 VTK::FiltersSources
+  VTK::InteractionStyle GTest::gtest_main)
+vtk_module_autoinit(TARGETS isrAOTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+add_dependencies(isrAOTests isrXDisplayRetry)
+gtest_discover_tests(isrAOTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
+  ENVIRONMENT "${display_test_environment}")
+
 # isr-viewer's command line, headless screenshots against baselines.
 add_executable(isrViewerCliTests TestColorRange.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE

@@ -181,6 +181,23 @@ TEST(OptionSchema, TheParaViewPropertiesHaveTheSchemasDefaultsAndRanges)
     EXPECT_EQ(value, schema.ParaViewDefault) << schema.ParaViewProperty;
     if (schema.Kind == Type::Bool)
       continue;
+    if (schema.Kind == Type::Enum)
+    {
+      // The entries are the choices, valued by their position (the pass's enum).
+      vtkXMLDataElement* entries = property->FindNestedElementWithName("EnumerationDomain");
+      ASSERT_NE(entries, nullptr) << schema.ParaViewProperty << " has no EnumerationDomain";
+      std::string listed;
+      for (int e = 0; e < entries->GetNumberOfNestedElements(); ++e)
+      {
+        vtkXMLDataElement* entry = entries->GetNestedElement(e);
+        int position = -1;
+        EXPECT_TRUE(entry->GetScalarAttribute("value", position));
+        EXPECT_EQ(position, e) << schema.ParaViewProperty;
+        listed += (e ? "," : "") + std::string(entry->GetAttribute("text"));
+      }
+      EXPECT_EQ(listed, schema.Choices) << schema.ParaViewProperty;
+      continue;
+    }
     vtkXMLDataElement* domain =
       property->FindNestedElementWithName(schema.Kind == Type::Int ? "IntRangeDomain" : "DoubleRangeDomain");
     ASSERT_NE(domain, nullptr) << schema.ParaViewProperty << " has no range";

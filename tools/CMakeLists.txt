@@ -7,9 +7,27 @@ set_target_properties(isrExpatFix PROPERTIES
 target_link_libraries(isrExpatFix PRIVATE ${CMAKE_DL_LIBS})
 install(TARGETS isrExpatFix LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
+# Ray-traced ambient occlusion, the reference `isr bench ao` and the AO tests measure the SSAO
+# passes against. Embree 3 (Debian libembree-dev) is optional for the product: without it the
+# suite says what is missing. The tests need it (scripts/setup.sh installs it).
+find_package(embree 3 CONFIG QUIET)
+set(ISR_HAVE_EMBREE ${embree_FOUND} PARENT_SCOPE)
+if(embree_FOUND)
+  add_library(isrAOTruth STATIC isrAOGroundTruth.cxx isrAOCases.cxx)
+  set_target_properties(isrAOTruth PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(isrAOTruth PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(isrAOTruth PUBLIC embree ISR::Core VTK::CommonCore VTK::CommonDataModel
+    VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::RenderingCore)
+  set(isr_ao_sources isrBenchAO.cxx)
+else()
+  message(STATUS "Embree 3 not found (Debian libembree-dev): isr bench ao and the AO tests are not built")
+  set(isr_ao_sources isrBenchAOUnavailable.cxx)
+endif()
+
 add_executable(isr
   isr.cxx
   isrBench.cxx
+  ${isr_ao_sources}
   isrBenchCache.cxx
   isrBenchConvert.cxx
   isrBenchISR3D.cxx
@@ -32,6 +50,7 @@ add_executable(isr
   isrVerify.cxx)
 target_link_libraries(isr PRIVATE
   -Wl,--no-as-needed isrExpatFix
+  $<$<BOOL:${embree_FOUND}>:isrAOTruth>
   ISR::Core
   ISR::Passes
   ISR::Reader

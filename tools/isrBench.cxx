@@ -83,9 +83,10 @@ double isrBenchStepBytes(const vtkISRScene& scene, int variant, int step)
 int isrBench(int argc, char** argv)
 {
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
-    { "cache", &isrBenchCache }, { "ssao", &isrBenchSSAO }, { "shadowcube", &isrBenchShadowCube },
-    { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak }, { "paraview", &isrBenchParaView },
-    { "scrub", &isrBenchScrub }, { "convert", &isrBenchConvert }, { "isr3d", &isrBenchISR3D } };
+    { "cache", &isrBenchCache }, { "ao", &isrBenchAO }, { "ssao", &isrBenchSSAO },
+    { "shadowcube", &isrBenchShadowCube }, { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak },
+    { "paraview", &isrBenchParaView }, { "scrub", &isrBenchScrub }, { "convert", &isrBenchConvert },
+    { "isr3d", &isrBenchISR3D } };
   std::vector<std::string> names;
   for (const auto& suite : suites)
     names.push_back(suite.first);

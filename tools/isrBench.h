@@ -7,6 +7,10 @@
 #ifndef isrBench_h
 #define isrBench_h
 
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <array>
 #include <chrono>
 #include <functional>
 #include <string>
@@ -28,6 +32,7 @@ struct isrBenchContext
     const std::string& suite, const std::string& metric, double value, const std::string& unit) const;
 };
 
+class vtkCamera;
 class vtkISRScene;
 
 /// The demo scene of a suite: `steps` time steps of --size (or `fallbackSize`) in the work folder.
@@ -52,7 +57,19 @@ struct isrPlotSeries
 void isrWritePercentilePlot(
   const std::string& path, const std::string& title, const std::vector<isrPlotSeries>& series);
 
+/// A surface of a suite's scene and the colour it is drawn in.
+struct isrBenchSurface
+{
+  vtkSmartPointer<vtkPolyData> Mesh;
+  std::array<double, 3> Color{};
+};
+/// The clipped variant of a demo scene's last time step, in the SSAO suites' element colours.
+std::vector<isrBenchSurface> isrBenchClippedVessel(const std::string& scene);
+/// The SSAO suites' view of it: through the cut, a 30-degree perspective.
+void isrBenchClippedVesselView(vtkCamera* camera);
+
 int isrBenchRead(const isrBenchContext& context);
+int isrBenchAO(const isrBenchContext& context);
 int isrBenchCache(const isrBenchContext& context);
 int isrBenchSSAO(const isrBenchContext& context);
 int isrBenchShadowCube(const isrBenchContext& context);

@@ -20,6 +20,7 @@
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -27,43 +28,60 @@
 #include <chrono>
 #include <stdexcept>
 
+std::vector<isrBenchSurface> isrBenchClippedVessel(const std::string& scene)
+{
+  vtkNew<vtkISRSceneReader> reader;
+  reader->SetFileName(scene.c_str());
+  reader->SetVariant("clipped");
+  reader->PrefetchOff();
+  reader->UpdateInformation();
+  reader->GetOutputInformation(0)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), 1e9);
+  reader->Update();
+  const double colors[3][3] = { { 0.72, 0.73, 0.78 }, { 0.86, 0.42, 0.40 }, { 0.93, 0.80, 0.68 } };
+  std::vector<isrBenchSurface> surfaces;
+  auto* output = reader->GetOutput();
+  for (unsigned int i = 0; i < output->GetNumberOfPartitionedDataSets(); ++i)
+  {
+    isrBenchSurface surface;
+    surface.Mesh = vtkPolyData::SafeDownCast(output->GetPartitionedDataSet(i)->GetPartition(0));
+    std::copy(colors[i % 3], colors[i % 3] + 3, surface.Color.begin());
+    surfaces.push_back(surface);
+  }
+  return surfaces;
+}
+
+void isrBenchClippedVesselView(vtkCamera* camera)
+{
+  camera->SetFocalPoint(0, 0, 8);
+  camera->SetPosition(0, -20, 8);
+  camera->SetViewUp(1, 0, 0);
+  camera->SetViewAngle(30);
+}
+
 namespace
 {
 constexpr int KernelSize = 32;
 
 struct Viewer
 {
-  vtkNew<vtkISRSceneReader> Reader;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkISRSSAOPass> Pass;
 };
 
 void Load(Viewer& viewer, const std::string& scene)
 {
-  viewer.Reader->SetFileName(scene.c_str());
-  viewer.Reader->SetVariant("clipped");
-  viewer.Reader->PrefetchOff();
-  viewer.Reader->UpdateInformation();
-  viewer.Reader->GetOutputInformation(0)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), 1e9);
-  viewer.Reader->Update();
-  const double colors[3][3] = { { 0.72, 0.73, 0.78 }, { 0.86, 0.42, 0.40 }, { 0.93, 0.80, 0.68 } };
-  auto* output = viewer.Reader->GetOutput();
-  for (unsigned int i = 0; i < output->GetNumberOfPartitionedDataSets(); ++i)
+  for (const isrBenchSurface& surface : isrBenchClippedVessel(scene))
   {
     vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(vtkPolyData::SafeDownCast(output->GetPartitionedDataSet(i)->GetPartition(0)));
+    mapper->SetInputData(surface.Mesh);
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(colors[i % 3][0], colors[i % 3][1], colors[i % 3][2]);
+    actor->GetProperty()->SetColor(surface.Color[0], surface.Color[1], surface.Color[2]);
     viewer.Renderer->AddActor(actor);
   }
   viewer.Renderer->SetBackground(1, 1, 1);
-  vtkCamera* camera = viewer.Renderer->GetActiveCamera();
-  camera->SetFocalPoint(0, 0, 8);
-  camera->SetPosition(0, -20, 8);
-  camera->SetViewUp(1, 0, 0);
-  camera->SetViewAngle(30);
+  isrBenchClippedVesselView(viewer.Renderer->GetActiveCamera());
   viewer.Renderer->ResetCameraClippingRange();
   viewer.Pass->SetKernelSize(KernelSize);
 }

@@ -557,6 +557,7 @@ void vtkISRSceneView::ApplyPassSettings(const vtkISRViewOptions& options)
   ssao->SetRelativeRadius(options.SSAORelativeRadius);
   ssao->SetKernelSize(options.SSAOKernelSize);
   ssao->SetIntensity(options.SSAOIntensity);
+  ssao->SetMode(options.SSAOMode == "thesis" ? vtkISRSSAOPass::Thesis : vtkISRSSAOPass::Horizon);
   ssao->SetBlurRadius(options.SSAOBlur);
   this->GetShadowCubePass()->SetDepthResolution(options.ShadowResolution);
   this->GetShadowCubePass()->SetShadowStrength(options.ShadowStrength);

@@ -97,8 +97,8 @@ const std::map<std::string, Member>& Members()
     { "cutoff-layers", &Options::CutoffLayers }, { "ssao-radius", &Options::SSAORadius },
     { "ssao-relative-radius", &Options::SSAORelativeRadius },
     { "ssao-kernel-size", &Options::SSAOKernelSize }, { "ssao-intensity", &Options::SSAOIntensity },
-    { "ssao-blur", &Options::SSAOBlur }, { "frame-times", &Options::FrameTimes },
-    { "help", &Options::Help } };
+    { "ssao-mode", &Options::SSAOMode }, { "ssao-blur", &Options::SSAOBlur },
+    { "frame-times", &Options::FrameTimes }, { "help", &Options::Help } };
   return members;
 }
 

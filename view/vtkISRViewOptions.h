@@ -69,6 +69,7 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   double SSAORelativeRadius = vtkISROptionSchema::ssao_relative_radius::Default;
   int SSAOKernelSize = vtkISROptionSchema::ssao_kernel_size::Default;
   double SSAOIntensity = vtkISROptionSchema::ssao_intensity::Default;
+  std::string SSAOMode = vtkISROptionSchema::ssao_mode::Default; ///< horizon or thesis
   int SSAOBlur = vtkISROptionSchema::ssao_blur::Default;
   bool CutoffLayers = vtkISROptionSchema::cutoff_layers::Default;
   bool FrameTimes = vtkISROptionSchema::frame_times::Default; ///< never in saved images

@@ -24,6 +24,13 @@
         <IntRangeDomain name="range" min="8" max="128"/>
         <Documentation>Samples per pixel.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ISRSSAOMode" label="SSAO Mode" command="SetISRSSAOMode" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="horizon"/>
+          <Entry value="1" text="thesis"/>
+        </EnumerationDomain>
+        <Documentation>The estimator: horizon follows ray-traced ambient occlusion; thesis is the 2016 hemisphere test.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ISRSSAOBlur" label="SSAO Blur" command="SetISRSSAOBlur" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="4"/>
         <Documentation>Blur radius in pixels (0: off).</Documentation>
@@ -57,6 +64,7 @@
         <Property name="ISRSSAO"/>
         <Property name="ISRSSAORadius"/>
         <Property name="ISRSSAORelativeRadius"/>
+        <Property name="ISRSSAOMode"/>
         <Property name="ISRSSAOKernelSize"/>
         <Property name="ISRSSAOBlur"/>
         <Property name="ISRSSAOIntensity"/>

@@ -306,6 +306,12 @@ void vtkISRPVRenderView::SetISRSSAOKernelSize(int size)
   this->Modified();
 }
 
+void vtkISRPVRenderView::SetISRSSAOMode(int mode)
+{
+  this->SSAO->SetMode(mode);
+  this->Modified();
+}
+
 void vtkISRPVRenderView::SetISRSSAOBlur(int radius)
 {
   this->SSAO->SetBlurRadius(radius);
