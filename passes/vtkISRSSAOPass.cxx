@@ -144,20 +144,24 @@ float arcVisibility(float h, float gamma)
 
 // The cosine of the elevation of the surface at uv seen from origin, faded to floorCosine (the
 // tangent plane's) between 0.8 and 1 radius: only what is within the radius occludes.
-// Positions are reconstructed at the centre of the depth texel that is read (nearest filtering),
-// not at the lookup's coordinate: otherwise a flat slope reads as bumps at the occlusion buffer's
-// resolution (self-occlusion in bands).
-vec2 depthTexelCentre(vec2 uv)
+// The pixel's own position is reconstructed at the centre of its depth texel, fetched by index
+// (exact, never a mix across a silhouette). Samples read the depth bilinearly at their exact
+// coordinate (the depth texture is linear-filtered for this stage): window depth is affine in
+// screen space on a plane, so samples on the pixel's own plane lie exactly on it and in the
+// slice, and a flat surface is not occluded at any resolution (nearest depth at the sample's
+// coordinate would read a slope as steps; snapping the sample to its texel would leave the slice).
+vec2 depthTexelCentre(vec2 uv, out float depth)
 {
-  vec2 size = vec2(textureSize(texDepth, 0));
-  return (floor(uv * size) + 0.5) / size;
+  ivec2 size = textureSize(texDepth, 0);
+  ivec2 texel = clamp(ivec2(floor(uv * vec2(size))), ivec2(0), size - 1);
+  depth = texelFetch(texDepth, texel, 0).r;
+  return (vec2(texel) + 0.5) / vec2(size);
 }
 
 float horizonCosine(vec2 uv, vec3 origin, vec3 view, float floorCosine)
 {
   if (uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0)
     return floorCosine;
-  uv = depthTexelCentre(uv);
   float sampleDepth = texture(texDepth, uv).r;
   if (sampleDepth >= 1.0)
     return floorCosine;
@@ -169,13 +173,14 @@ float horizonCosine(vec2 uv, vec3 origin, vec3 view, float floorCosine)
 )";
 
 const char* HorizonImplementation = R"(
-  float depth = texture(texDepth, texCoord).r;
-  vec4 encoded = fetchNormal(texCoord, depth);
+  float depth;
+  vec2 centre = depthTexelCentre(texCoord, depth);
+  vec4 encoded = fetchNormal(centre, depth);
   float ao = 1.0;
   if (depth < 1.0 && encoded.a > 0.5 && radius > 0.0)
   {
     vec3 normal = normalize(encoded.xyz * 2.0 - 1.0);
-    vec3 origin = viewPosition(depthTexelCentre(texCoord), depth);
+    vec3 origin = viewPosition(centre, depth);
     // projection[2][3] is -1 for a perspective camera, 0 for a parallel one
     vec3 view = projection[2][3] == 0.0 ? vec3(0.0, 0.0, 1.0) : normalize(-origin);
     float pixelSize = 2.0 * (abs(origin.z) * -projection[2][3] + projection[3][3]) / (projection[1][1] * viewportHeight);
@@ -205,8 +210,8 @@ const char* HorizonImplementation = R"(
       {
         float t = (float(j) + stepOffset) / float(STEPS);
         vec2 offset = direction * max(1.0, t * t * radiusTexels) * texelUV;
-        ahead = max(ahead, horizonCosine(texCoord + offset, origin, view, -sin(gamma)));
-        behind = max(behind, horizonCosine(texCoord - offset, origin, view, sin(gamma)));
+        ahead = max(ahead, horizonCosine(centre + offset, origin, view, -sin(gamma)));
+        behind = max(behind, horizonCosine(centre - offset, origin, view, sin(gamma)));
       }
       float h2 = gamma + min(acos(clamp(ahead, -1.0, 1.0)) - gamma, 0.5 * PI);
       float h1 = gamma + max(-acos(clamp(behind, -1.0, 1.0)) - gamma, -0.5 * PI);
@@ -237,6 +242,18 @@ vec3 viewPositionAt(vec2 uv)
   return v.xyz / v.w;
 }
 
+// One tap pair at `offset` texels: the weight's plane factor, the value added to sum and total.
+void addTaps(float offset, float weight, vec3 centre, vec3 normal, inout float sum, inout float total)
+{
+  for (int side = -1; side <= 1; side += 2)
+  {
+    vec2 uv = texCoord + step * (float(side) * offset);
+    float w = weight * max(0.0, 1.0 - abs(dot(viewPositionAt(uv) - centre, normal)) / planeTolerance);
+    sum += w * texture(texAO, uv).r;
+    total += w;
+  }
+}
+
 float blurredAO()
 {
   vec3 centre = viewPositionAt(texCoord);
@@ -246,18 +263,18 @@ float blurredAO()
   vec3 normal = normalize(cross(dFdx(centre), dFdy(centre)));
 #endif
   float sum = weights[0] * texture(texAO, texCoord).r, total = weights[0];
-  for (int i = 1; i < 7; ++i)
-  {
-    if (weights[i] <= 0.0)
-      break;
-    for (int side = -1; side <= 1; side += 2)
-    {
-      vec2 uv = texCoord + step * float(side * i);
-      float w = weights[i] * max(0.0, 1.0 - abs(dot(viewPositionAt(uv) - centre, normal)) / planeTolerance);
-      sum += w * texture(texAO, uv).r;
-      total += w;
-    }
-  }
+  // Unrolled (constant indices; llvmpipe runs loops over uniform arrays slowly); the weights
+  // beyond the blur's half-width are zero and their taps are skipped uniformly.
+  addTaps(1.0, weights[1], centre, normal, sum, total);
+  addTaps(2.0, weights[2], centre, normal, sum, total);
+  if (weights[3] > 0.0)
+    addTaps(3.0, weights[3], centre, normal, sum, total);
+  if (weights[4] > 0.0)
+    addTaps(4.0, weights[4], centre, normal, sum, total);
+  if (weights[5] > 0.0)
+    addTaps(5.0, weights[5], centre, normal, sum, total);
+  if (weights[6] > 0.0)
+    addTaps(6.0, weights[6], centre, normal, sum, total);
   return sum / total;
 }
 )";
@@ -310,6 +327,13 @@ std::array<float, 7> BlurWeights(int radius)
   for (int i = 0; i < 7; ++i)
     weights[i] = static_cast<float>(w[i]);
   return weights;
+}
+
+/// The depth texture's filter, sent when it is next bound (linear only for the horizon samples).
+void SetDepthFiltering(vtkTextureObject* depth, int filter)
+{
+  depth->SetMinificationFilter(filter);
+  depth->SetMagnificationFilter(filter);
 }
 }
 
@@ -432,11 +456,13 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   this->AllocateTargets(renderer);
   this->RenderGBuffer(s);
   const bool occluded = this->ComputeOcclusion(renderer);
-  if (occluded)
+  // BlurRadius 0: no blur at all, the composite reads the occlusion as computed.
+  const bool blurred = occluded && this->BlurRadius > 0;
+  if (blurred)
     this->BlurOcclusion(window);
   this->GL->FrameBuffer->UnBind();
   this->GL->FrameBuffer->RestorePreviousBindingsAndBuffers();
-  this->Composite(renderer, occluded);
+  this->Composite(renderer, occluded, blurred ? this->GL->AOBlurred.Get() : this->GL->AO.Get());
 }
 
 void vtkISRSSAOPass::AllocateTargets(vtkRenderer* renderer)
@@ -540,6 +566,8 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
     return false;
   }
   const bool geometryNormals = !this->NormalsFromDepth;
+  if (this->Mode == Horizon)
+    SetDepthFiltering(gl.Depth.Get(), vtkTextureObject::Linear);
   gl.Depth.Get()->Activate();
   if (geometryNormals)
     gl.Normal.Get()->Activate();
@@ -567,6 +595,8 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
   state->vtkglViewport(0, 0, gl.AOWidth, gl.AOHeight);
   state->vtkglScissor(0, 0, gl.AOWidth, gl.AOHeight);
   gl.AOQuad->Render();
+  if (this->Mode == Horizon)
+    SetDepthFiltering(gl.Depth.Get(), vtkTextureObject::Nearest);
   gl.Noise.Get()->Deactivate();
   if (geometryNormals)
     gl.Normal.Get()->Deactivate();
@@ -647,7 +677,7 @@ void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
   gl.Depth.Get()->Deactivate();
 }
 
-void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded)
+void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded, vtkTextureObject* occlusion)
 {
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
@@ -661,10 +691,10 @@ void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded)
   }
   gl.Color.Get()->Activate();
   gl.Depth.Get()->Activate();
-  gl.AOBlurred.Get()->Activate();
+  occlusion->Activate();
   program->SetUniformi("texColor", gl.Color.Get()->GetTextureUnit());
   program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
-  program->SetUniformi("texAO", gl.AOBlurred.Get()->GetTextureUnit());
+  program->SetUniformi("texAO", occlusion->GetTextureUnit());
   program->SetUniformf("aoWeight", occluded ? 1.0f : 0.0f);
   state->vtkglViewport(gl.X, gl.Y, gl.Width, gl.Height);
   state->vtkglScissor(gl.X, gl.Y, gl.Width, gl.Height);
@@ -673,7 +703,7 @@ void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded)
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglDisable(GL_BLEND);
   gl.CombineQuad->Render();
-  gl.AOBlurred.Get()->Deactivate();
+  occlusion->Deactivate();
   gl.Depth.Get()->Deactivate();
   gl.Color.Get()->Deactivate();
 }

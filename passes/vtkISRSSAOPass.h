@@ -129,8 +129,9 @@ public:
   vtkGetMacro(BlurRadius, int);
 
   /// Resolution of the occlusion buffers relative to the viewport (default 0.5: a quarter of
-  /// the pixels; occlusion is low-frequency and the composite upsamples it bilinearly).
-  vtkSetClampMacro(ResolutionScale, double, 0.25, 1.0);
+  /// the pixels, upsampled bilinearly by the composite; 1 keeps contact lines a pixel wide).
+  vtkSetClampMacro(ResolutionScale, double, vtkISROptionSchema::ssao_resolution::Minimum,
+    vtkISROptionSchema::ssao_resolution::Maximum);
   vtkGetMacro(ResolutionScale, double);
 
   /// Strength: the colour is multiplied by 1 - Intensity * occlusion (clamped to [0, 1]).
@@ -173,7 +174,7 @@ private:
   void RenderGBuffer(const vtkRenderState* s);
   bool ComputeOcclusion(vtkRenderer* renderer);
   void BlurOcclusion(vtkOpenGLRenderWindow* window);
-  void Composite(vtkRenderer* renderer, bool occluded);
+  void Composite(vtkRenderer* renderer, bool occluded, vtkTextureObject* occlusion);
   ///@}
   double ComputeRadius(vtkRenderer* renderer);
   vtkShaderProgram* ReadyOcclusionShader(vtkOpenGLRenderWindow* window);
@@ -188,7 +189,7 @@ private:
   int KernelSize = vtkISROptionSchema::ssao_kernel_size::Default;
   int BlurRadius = vtkISROptionSchema::ssao_blur::Default;
   double Intensity = vtkISROptionSchema::ssao_intensity::Default;
-  double ResolutionScale = 0.5;
+  double ResolutionScale = vtkISROptionSchema::ssao_resolution::Default;
   double EffectiveRadius = 0.0;
   bool NormalsFromDepth = false;
   int ShaderBuilds = 0;

@@ -6,13 +6,8 @@
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
 
-#include "vtkActor.h"
-#include "vtkBoundingBox.h"
-#include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -33,9 +28,9 @@ std::vector<unsigned char> Pixels(vtkRenderWindow* window)
   return std::vector<unsigned char>(rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
 }
 
-/// The agreement of vtkISRSSAOPass in its horizon mode with the truth on a case, at a radius of
-/// `fraction` of the diagonal, in a small frame (64 rays a pixel: the test's noise, not the bench's).
-isrAOAgreement HorizonModeAgreement(const isrAOCase& shape, double fraction)
+/// The agreement of vtkISRSSAOPass (in `mode`, -1: its default) with the truth on a case, at a
+/// radius of `fraction` of the diagonal, in a small frame (64 rays a pixel: the test's noise).
+isrAOAgreement Agreement(const isrAOCase& shape, double fraction, int mode = -1)
 {
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -44,28 +39,15 @@ isrAOAgreement HorizonModeAgreement(const isrAOCase& shape, double fraction)
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   window->AddRenderer(renderer);
-  std::vector<vtkPolyData*> meshes;
-  vtkBoundingBox box;
-  for (std::size_t i = 0; i < shape.Meshes.size(); ++i)
-  {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(shape.Meshes[i]);
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(shape.Colors[i][0], shape.Colors[i][1], shape.Colors[i][2]);
-    renderer->AddActor(actor);
-    meshes.push_back(shape.Meshes[i]);
-    box.AddBounds(shape.Meshes[i]->GetBounds());
-  }
-  shape.View(renderer->GetActiveCamera());
-  renderer->ResetCameraClippingRange();
+  shape.Show(renderer);
   window->Render();
   const std::vector<unsigned char> plain = Pixels(window);
-  const double radius = fraction * box.GetDiagonalLength();
-  const std::vector<float> truth = isrAOGroundTruth(meshes).Frame(renderer, radius, 64);
+  const double radius = fraction * shape.Diagonal();
+  const std::vector<float> truth = isrAOGroundTruth(shape.Surfaces()).Frame(renderer, radius, 64);
   vtkNew<vtkISRSSAOPass> ssao;
   ssao->SetRadius(radius);
-  ssao->SetMode(vtkISRSSAOPass::Horizon);
+  if (mode >= 0)
+    ssao->SetMode(mode);
   renderer->SetPass(vtkISRRenderSteps::Make(ssao));
   window->Render();
   return isrCompareWithTruth(truth, plain, Pixels(window));
@@ -133,15 +115,27 @@ TEST(AOGroundTruth, APointInsideAClosedSphereIsFullyOccludedAndOneOutsideIsNot)
   EXPECT_GT(hit.Normal[2], 0.99); // facing the ray's origin
 }
 
-TEST(AOGroundTruth, TheHorizonSSAOModeFollowsTheTruthOnTheCreaseAndTheStentedTube)
+TEST(AOGroundTruth, TheDefaultSSAOModeFollowsTheTruthOnTheCreaseAndTheStentedTube)
 {
-  // Bounds below the figures this test measured when the horizon mode was added
+  // Bounds below the figures this test measured when the horizon mode became the default
   // (docs/performance.md, `ao`): a drop below them is a regression of the estimator.
-  const isrAOAgreement crease = HorizonModeAgreement(isrAOCrease(), 0.03);
+  EXPECT_EQ(vtkNew<vtkISRSSAOPass>()->GetMode(), vtkISRSSAOPass::Horizon);
+  const isrAOAgreement crease = Agreement(isrAOCrease(), 0.03);
   EXPECT_GT(crease.Pixels, 20000u);
-  EXPECT_GT(crease.Pearson, 0.65);
-  const isrAOAgreement tube = HorizonModeAgreement(isrAOStentedTube(), 0.03);
+  EXPECT_GT(crease.Pearson, 0.80);
+  const isrAOAgreement tube = Agreement(isrAOStentedTube(), 0.03);
   EXPECT_GT(tube.Pearson, 0.70);
-  EXPECT_GT(tube.StrengthA, 0.35);
-  EXPECT_LT(tube.Halo, 0.04);
+  EXPECT_GT(tube.StrengthA, 0.33);
+  EXPECT_LT(tube.Halo, 0.035);
+}
+
+TEST(AOGroundTruth, TheHorizonModeFollowsTheTruthMoreCloselyThanTheThesisMode)
+{
+  for (const isrAOCase& shape : { isrAOCrease(), isrAOStentedTube() })
+  {
+    const isrAOAgreement horizon = Agreement(shape, 0.03, vtkISRSSAOPass::Horizon);
+    const isrAOAgreement thesis = Agreement(shape, 0.03, vtkISRSSAOPass::Thesis);
+    EXPECT_GT(horizon.Pearson, thesis.Pearson) << shape.Name;
+    EXPECT_GT(horizon.StrengthA, thesis.StrengthA) << shape.Name;
+  }
 }

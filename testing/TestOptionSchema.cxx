@@ -132,6 +132,9 @@ TEST(OptionSchema, ThePassesAndTheReaderClampAndDefaultAsTheSchemaSays)
   ExpectClampedLikeTheSchema(
     "ssao-radius", [&] { return ssao->GetRadius(); }, [&](double v) { ssao->SetRadius(v); });
   ExpectClampedLikeTheSchema(
+    "ssao-resolution", [&] { return ssao->GetResolutionScale(); },
+    [&](double v) { ssao->SetResolutionScale(v); });
+  ExpectClampedLikeTheSchema(
     "ssao-relative-radius", [&] { return ssao->GetRelativeRadius(); },
     [&](double v) { ssao->SetRelativeRadius(v); });
   vtkNew<vtkISRShadowCubePass> cube;

@@ -10,8 +10,8 @@
 
 #include "vtkAppendPolyData.h"
 #include "vtkCameraPass.h"
-#include "vtkDefaultPass.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDefaultPass.h"
 #include "vtkHardwareSelector.h"
 #include "vtkInformation.h"
 #include "vtkPartitionedDataSet.h"
@@ -328,9 +328,15 @@ vtkSmartPointer<vtkPolyData> MakeBowl()
  * How much the line spectrum of `ao` (a square window of side `n` at (x0, y0), along x or y)
  * peaks at a period of `period` pixels: the mean magnitude of that frequency over the window's
  * lines, over the median magnitude of the frequencies between periods of 2 and n / 16 (the
- * noise floor). Each line loses its mean and is Hann-windowed first.
+ * noise floor), and the amplitude of that periodic component (a sinusoid of amplitude A has the
+ * mean magnitude A / 4 under the Hann window). Each line loses its mean and is Hann-windowed first.
  */
-double SpectralPeak(const std::vector<double>& ao, int width, int x0, int y0, int n, bool alongX, int period)
+struct Peak
+{
+  double OverFloor;
+  double Amplitude;
+};
+Peak SpectralPeak(const std::vector<double>& ao, int width, int x0, int y0, int n, bool alongX, int period)
 {
   constexpr double Pi = 3.14159265358979323846;
   std::vector<double> magnitude(n / 2 + 1, 0.0);
@@ -361,13 +367,16 @@ double SpectralPeak(const std::vector<double>& ao, int width, int x0, int y0, in
     if (f % (n / 8) > 2 && f % (n / 8) < n / 8 - 2) // away from the harmonics of period 8
       floor.push_back(magnitude[f]);
   std::nth_element(floor.begin(), floor.begin() + floor.size() / 2, floor.end());
-  return magnitude[n / period] / std::max(floor[floor.size() / 2], 1e-12);
+  return { magnitude[n / period] / std::max(floor[floor.size() / 2], 1e-12),
+    4.0 * magnitude[n / period] / n };
 }
 }
 
 // The 4x4 noise tile must not show as a grid on smooth surfaces at the default settings: the
 // spectrum of the occlusion of a smooth bowl has no peak at periods of 2, 4 or 8 pixels (the
-// tile at half and at full resolution) above 3 times the noise floor, along either axis.
+// tile at half and at full resolution) above 3 times the noise floor, along either axis, unless
+// its amplitude is below one level of an 8-bit picture (then the grid cannot show: a smooth
+// estimate has a low floor, and the tile's last trace is where its bands change level).
 TEST(SSAOPass, NoiseTileLeavesNoGridOnSmoothSurfaces)
 {
   Scene scene(512, 512);
@@ -399,10 +408,11 @@ TEST(SSAOPass, NoiseTileLeavesNoGridOnSmoothSurfaces)
   for (const bool alongX : { true, false })
     for (const int period : { 2, 4, 8 })
     {
-      const double peak = SpectralPeak(ao, 512, x0, y0, n, alongX, period);
-      std::cerr << "period " << period << (alongX ? " along x" : " along y") << ": " << peak
-                << " times the noise floor\n";
-      EXPECT_LT(peak, 3.0) << "period " << period << (alongX ? " along x" : " along y");
+      const Peak peak = SpectralPeak(ao, 512, x0, y0, n, alongX, period);
+      std::cerr << "period " << period << (alongX ? " along x" : " along y") << ": " << peak.OverFloor
+                << " times the noise floor, amplitude " << peak.Amplitude << "\n";
+      EXPECT_TRUE(peak.OverFloor < 3.0 || peak.Amplitude < 1.0 / 255)
+        << "period " << period << (alongX ? " along x" : " along y");
     }
 }
 
@@ -434,7 +444,8 @@ TEST(SSAOPass, BackgroundStaysTheBackgroundOverManyFrames)
       else
         scene.Renderer->SetPass(vtkISRRenderSteps::Make(pass));
       const unsigned char expected[3] = { static_cast<unsigned char>(std::lround(255 * grey)),
-        static_cast<unsigned char>(std::lround(255 * grey)), static_cast<unsigned char>(std::lround(255 * 0.9 * grey)) };
+        static_cast<unsigned char>(std::lround(255 * grey)),
+        static_cast<unsigned char>(std::lround(255 * 0.9 * grey)) };
       for (int frame = 0; frame < 6; ++frame)
       {
         scene.Renderer->GetActiveCamera()->Azimuth(20);

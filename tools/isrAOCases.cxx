@@ -1,6 +1,8 @@
 #include "isrAOCases.h"
 
+#include "vtkActor.h"
 #include "vtkAppendPolyData.h"
+#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkClipPolyData.h"
 #include "vtkCylinderSource.h"
@@ -9,7 +11,10 @@
 #include "vtkPlane.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRegularPolygonSource.h"
+#include "vtkRenderer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTubeFilter.h"
@@ -73,6 +78,38 @@ void isrAOCase::View(vtkCamera* camera) const
   camera->SetPosition(this->Position.data());
   camera->SetViewUp(this->ViewUp.data());
   camera->SetViewAngle(this->ViewAngle);
+}
+
+void isrAOCase::Show(vtkRenderer* renderer) const
+{
+  for (std::size_t i = 0; i < this->Meshes.size(); ++i)
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(this->Meshes[i]);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(this->Colors[i][0], this->Colors[i][1], this->Colors[i][2]);
+    renderer->AddActor(actor);
+  }
+  this->View(renderer->GetActiveCamera());
+  renderer->ResetCameraClippingRange();
+}
+
+std::vector<vtkPolyData*> isrAOCase::Surfaces() const
+{
+  std::vector<vtkPolyData*> surfaces;
+  for (const auto& mesh : this->Meshes)
+    surfaces.push_back(mesh);
+  return surfaces;
+}
+
+double isrAOCase::Diagonal() const
+{
+  vtkBoundingBox box;
+  for (const auto& mesh : this->Meshes)
+    box.AddBounds(mesh->GetBounds());
+  return box.GetDiagonalLength();
 }
 
 void isrAOCase::Transform(double scale, const std::array<double, 3>& offset)

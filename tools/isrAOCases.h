@@ -19,6 +19,7 @@
 
 class vtkCamera;
 class vtkPolyData;
+class vtkRenderer;
 
 struct isrAOCase
 {
@@ -30,6 +31,13 @@ struct isrAOCase
 
   /// Puts the camera where the case is seen from.
   void View(vtkCamera* camera) const;
+  /// Adds an actor per mesh in its colour (no scalar colouring) and puts the renderer's camera
+  /// where the case is seen from.
+  void Show(vtkRenderer* renderer) const;
+  /// The meshes, as isrAOGroundTruth takes them.
+  std::vector<vtkPolyData*> Surfaces() const;
+  /// The diagonal of the meshes' bounds (the radii are fractions of it).
+  double Diagonal() const;
   /// Scales the case about the origin by `scale`, then moves it by `offset` (meshes and camera).
   void Transform(double scale, const std::array<double, 3>& offset);
 };

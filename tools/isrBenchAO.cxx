@@ -9,14 +9,10 @@
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
 
-#include "vtkActor.h"
-#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -69,12 +65,6 @@ std::vector<Pass> Passes(vtkISRSSAOPass* isr)
   return { { "horizon", ours(vtkISRSSAOPass::Horizon, 0.5) },
     { "horizon_full", ours(vtkISRSSAOPass::Horizon, 1.0) },
     { "horizon_full_blur0", ours(vtkISRSSAOPass::Horizon, 1.0, 0) },
-    { "horizon_full_k16",
-      [ours, isr](vtkRenderer* r, double radius)
-      {
-        ours(vtkISRSSAOPass::Horizon, 1.0)(r, radius);
-        isr->SetKernelSize(16);
-      } },
     { "thesis", ours(vtkISRSSAOPass::Thesis, 0.5) }, { "thesis_full", ours(vtkISRSSAOPass::Thesis, 1.0) },
     { "vtk", vtk } };
 }
@@ -151,29 +141,14 @@ std::map<std::string, std::vector<Measured>> MeasureCase(
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   window->AddRenderer(renderer);
-  std::vector<vtkPolyData*> meshes;
-  vtkBoundingBox box;
-  for (std::size_t i = 0; i < shape.Meshes.size(); ++i)
-  {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(shape.Meshes[i]);
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(shape.Colors[i][0], shape.Colors[i][1], shape.Colors[i][2]);
-    renderer->AddActor(actor);
-    meshes.push_back(shape.Meshes[i]);
-    box.AddBounds(shape.Meshes[i]->GetBounds());
-  }
-  shape.View(renderer->GetActiveCamera());
-  renderer->ResetCameraClippingRange();
-  const isrAOGroundTruth truth(meshes);
+  shape.Show(renderer);
+  const isrAOGroundTruth truth(shape.Surfaces());
   vtkNew<vtkISRSSAOPass> isr;
   const std::vector<Pass> passes = Passes(isr);
   std::map<std::string, std::vector<Measured>> results;
   for (double fraction : RadiusFractions)
   {
-    const double radius = fraction * box.GetDiagonalLength();
+    const double radius = fraction * shape.Diagonal();
     const std::string tag = shape.Name + "_r" + std::to_string(static_cast<int>(std::lround(fraction * 100)));
     Plain(renderer);
     const double plainMs = MedianFrameMs(window, frames);

@@ -559,6 +559,7 @@ void vtkISRSceneView::ApplyPassSettings(const vtkISRViewOptions& options)
   ssao->SetIntensity(options.SSAOIntensity);
   ssao->SetMode(options.SSAOMode == "thesis" ? vtkISRSSAOPass::Thesis : vtkISRSSAOPass::Horizon);
   ssao->SetBlurRadius(options.SSAOBlur);
+  ssao->SetResolutionScale(options.SSAOResolution);
   this->GetShadowCubePass()->SetDepthResolution(options.ShadowResolution);
   this->GetShadowCubePass()->SetShadowStrength(options.ShadowStrength);
   this->GetShadowCubePass()->SetPadding(options.ShadowPadding);

@@ -97,8 +97,9 @@ const std::map<std::string, Member>& Members()
     { "cutoff-layers", &Options::CutoffLayers }, { "ssao-radius", &Options::SSAORadius },
     { "ssao-relative-radius", &Options::SSAORelativeRadius },
     { "ssao-kernel-size", &Options::SSAOKernelSize }, { "ssao-intensity", &Options::SSAOIntensity },
-    { "ssao-mode", &Options::SSAOMode }, { "ssao-blur", &Options::SSAOBlur },
-    { "frame-times", &Options::FrameTimes }, { "help", &Options::Help } };
+    { "ssao-mode", &Options::SSAOMode }, { "ssao-resolution", &Options::SSAOResolution },
+    { "ssao-blur", &Options::SSAOBlur }, { "frame-times", &Options::FrameTimes },
+    { "help", &Options::Help } };
   return members;
 }
 

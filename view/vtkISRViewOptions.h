@@ -71,6 +71,7 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   double SSAOIntensity = vtkISROptionSchema::ssao_intensity::Default;
   std::string SSAOMode = vtkISROptionSchema::ssao_mode::Default; ///< horizon or thesis
   int SSAOBlur = vtkISROptionSchema::ssao_blur::Default;
+  double SSAOResolution = vtkISROptionSchema::ssao_resolution::Default;
   bool CutoffLayers = vtkISROptionSchema::cutoff_layers::Default;
   bool FrameTimes = vtkISROptionSchema::frame_times::Default; ///< never in saved images
 

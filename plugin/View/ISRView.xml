@@ -24,13 +24,17 @@
         <IntRangeDomain name="range" min="8" max="128"/>
         <Documentation>Samples per pixel.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ISRSSAOMode" label="SSAO Mode" command="SetISRSSAOMode" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="ISRSSAOMode" label="SSAO Mode" command="SetISRSSAOMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="horizon"/>
           <Entry value="1" text="thesis"/>
         </EnumerationDomain>
         <Documentation>The estimator: horizon follows ray-traced ambient occlusion; thesis is the 2016 hemisphere test.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ISRSSAOResolution" label="SSAO Resolution" command="SetISRSSAOResolution" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.25" max="1"/>
+        <Documentation>Resolution of the occlusion as a fraction of the view's (1: the most accurate, with blur 0).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ISRSSAOBlur" label="SSAO Blur" command="SetISRSSAOBlur" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="4"/>
         <Documentation>Blur radius in pixels (0: off).</Documentation>
@@ -65,6 +69,7 @@
         <Property name="ISRSSAORadius"/>
         <Property name="ISRSSAORelativeRadius"/>
         <Property name="ISRSSAOMode"/>
+        <Property name="ISRSSAOResolution"/>
         <Property name="ISRSSAOKernelSize"/>
         <Property name="ISRSSAOBlur"/>
         <Property name="ISRSSAOIntensity"/>

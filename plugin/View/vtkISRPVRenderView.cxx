@@ -312,6 +312,12 @@ void vtkISRPVRenderView::SetISRSSAOMode(int mode)
   this->Modified();
 }
 
+void vtkISRPVRenderView::SetISRSSAOResolution(double scale)
+{
+  this->SSAO->SetResolutionScale(scale);
+  this->Modified();
+}
+
 void vtkISRPVRenderView::SetISRSSAOBlur(int radius)
 {
   this->SSAO->SetBlurRadius(radius);

@@ -52,6 +52,7 @@ public:
   void SetISRSSAORelativeRadius(double fraction);
   void SetISRSSAOKernelSize(int size);
   void SetISRSSAOBlur(int radius);
+  void SetISRSSAOResolution(double scale);
   void SetISRSSAOMode(int mode); ///< vtkISRSSAOPass::Modes: the position in the schema's choices
   void SetISRSSAOIntensity(double intensity);
   ///@}

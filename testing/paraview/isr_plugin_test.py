@@ -205,6 +205,7 @@ def case_reader():
         view: {"ISRSSAO": "Ambient Occlusion (SSAO)", "ISRSSAORadius": "SSAO Radius",
                "ISRSSAORelativeRadius": "SSAO Relative Radius", "ISRSSAOKernelSize": "SSAO Kernel Size",
                "ISRSSAOBlur": "SSAO Blur", "ISRSSAOIntensity": "SSAO Intensity", "ISRShadowCube": "Shadow Cube",
+               "ISRSSAOMode": "SSAO Mode", "ISRSSAOResolution": "SSAO Resolution",
                "ISRShadowCubePadding": "Shadow Cube Padding", "ISRShadowCubeResolution": "Shadow Map Resolution",
                "ISRShadowCubeStrength": "Shadow Strength", "ISRShadowCubeElementColors": "Shadow Cube Element Colors"},
     }
@@ -214,6 +215,9 @@ def case_reader():
             check(actual == label, "%s is labelled %r, not %r" % (name, actual, label))
     check(view.AmbientOcclusionSSAO == 1 and hasattr(view, "ShadowCubeElementColors") and hasattr(reader, "IOThreads"),
           "Python names of the labelled properties")
+    check(view.SSAOMode == "horizon", "the default SSAO mode is %r, not the schema's horizon" % view.SSAOMode)
+    view.SSAOMode = "thesis"
+    check(view.SSAOMode == "thesis", "SSAOMode does not take the thesis mode")
     Delete(view)
 
     # Units: in the arrays' information, in the scalar bar's title, and the time unit in
