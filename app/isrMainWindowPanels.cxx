@@ -215,8 +215,7 @@ QGroupBox* isrMainWindow::BuildDepthCueGroup(QWidget* parent)
     [this](const QString& mode)
     {
       this->Options.SSAOMode = mode.toStdString();
-      this->SceneView->GetSSAOPass()->SetMode(
-        mode == "thesis" ? vtkISRSSAOPass::Thesis : vtkISRSSAOPass::Horizon);
+      this->SceneView->GetSSAOPass()->SetMode(vtkISRSSAOPass::ModeNamed(mode.toStdString()));
       this->Render();
     });
   connect(this->SSAOKernel, QOverload<int>::of(&QSpinBox::valueChanged), this,

@@ -23,7 +23,6 @@
 
 #include <array>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -142,8 +141,6 @@ float arcVisibility(float h, float gamma)
   return 0.25 * (-cos(2.0 * h - gamma) + cos(gamma) + 2.0 * h * sin(gamma));
 }
 
-// The cosine of the elevation of the surface at uv seen from origin, faded to floorCosine (the
-// tangent plane's) between 0.8 and 1 radius: only what is within the radius occludes.
 // The pixel's own position is reconstructed at the centre of its depth texel, fetched by index
 // (exact, never a mix across a silhouette). Samples read the depth bilinearly at their exact
 // coordinate (the depth texture is linear-filtered for this stage): window depth is affine in
@@ -158,6 +155,8 @@ vec2 depthTexelCentre(vec2 uv, out float depth)
   return (vec2(texel) + 0.5) / vec2(size);
 }
 
+// The cosine of the elevation of the surface at uv seen from origin, faded to floorCosine (the
+// tangent plane's) between 0.8 and 1 radius: only what is within the radius occludes.
 float horizonCosine(vec2 uv, vec3 origin, vec3 view, float floorCosine)
 {
   if (uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0)
@@ -205,13 +204,14 @@ const char* HorizonImplementation = R"(
       float cosGamma = clamp(dot(projected, view) / projectedLength, -1.0, 1.0);
       float gamma = (dot(projected, along) < 0.0 ? -1.0 : 1.0) * acos(cosGamma);
       // Horizons start at the tangent plane: gamma + pi/2 ahead, gamma - pi/2 behind.
-      float ahead = -sin(gamma), behind = sin(gamma);
+      float floorAhead = -sin(gamma), floorBehind = sin(gamma);
+      float ahead = floorAhead, behind = floorBehind;
       for (int j = 0; j < STEPS; ++j)
       {
         float t = (float(j) + stepOffset) / float(STEPS);
         vec2 offset = direction * max(1.0, t * t * radiusTexels) * texelUV;
-        ahead = max(ahead, horizonCosine(centre + offset, origin, view, -sin(gamma)));
-        behind = max(behind, horizonCosine(centre - offset, origin, view, sin(gamma)));
+        ahead = max(ahead, horizonCosine(centre + offset, origin, view, floorAhead));
+        behind = max(behind, horizonCosine(centre - offset, origin, view, floorBehind));
       }
       float h2 = gamma + min(acos(clamp(ahead, -1.0, 1.0)) - gamma, 0.5 * PI);
       float h1 = gamma + max(-acos(clamp(behind, -1.0, 1.0)) - gamma, -0.5 * PI);
@@ -223,10 +223,11 @@ const char* HorizonImplementation = R"(
   gl_FragData[0] = vec4(ao, ao, ao, 1.0);
 )";
 
-// One direction of the separable blur, cross-bilateral: a tap counts in proportion to how close
-// it lies to the centre's tangent plane (within a tenth of the radius), so occlusion does not
-// bleed across silhouettes or out of a crease onto the strut beside it. On a smooth surface every weight is 1
-// and the sum is the plain kernel. The loop bound is constant (llvmpipe runs dynamic loops slowly).
+// One direction of the separable blur. With ISR_BLUR_BILATERAL (the horizon mode) cross-bilateral:
+// a tap counts in proportion to how close it lies to the centre's tangent plane (within a tenth of
+// the radius), so occlusion does not bleed across silhouettes or out of a crease onto the strut
+// beside it; on a smooth surface every weight is 1 and the sum is the plain kernel. Without it
+// (the thesis mode) the plain kernel, at no cost for positions.
 const char* BlurDeclarations = R"(
 uniform sampler2D texAO;
 uniform sampler2D texDepth;
@@ -242,13 +243,17 @@ vec3 viewPositionAt(vec2 uv)
   return v.xyz / v.w;
 }
 
-// One tap pair at `offset` texels: the weight's plane factor, the value added to sum and total.
+// One tap pair at `offset` texels: the weight (times its plane factor), added to sum and total.
 void addTaps(float offset, float weight, vec3 centre, vec3 normal, inout float sum, inout float total)
 {
   for (int side = -1; side <= 1; side += 2)
   {
     vec2 uv = texCoord + step * (float(side) * offset);
+#ifdef ISR_BLUR_BILATERAL
     float w = weight * max(0.0, 1.0 - abs(dot(viewPositionAt(uv) - centre, normal)) / planeTolerance);
+#else
+    float w = weight;
+#endif
     sum += w * texture(texAO, uv).r;
     total += w;
   }
@@ -256,11 +261,15 @@ void addTaps(float offset, float weight, vec3 centre, vec3 normal, inout float s
 
 float blurredAO()
 {
+#ifndef ISR_BLUR_BILATERAL
+  vec3 centre = vec3(0.0), normal = vec3(0.0);
+#else
   vec3 centre = viewPositionAt(texCoord);
 #ifdef ISR_BLUR_NORMALS
   vec3 normal = texture(texNormal, texCoord).xyz * 2.0 - 1.0;
 #else
   vec3 normal = normalize(cross(dFdx(centre), dFdy(centre)));
+#endif
 #endif
   float sum = weights[0] * texture(texAO, texCoord).r, total = weights[0];
   // Unrolled (constant indices; llvmpipe runs loops over uniform arrays slowly); the weights
@@ -349,7 +358,7 @@ struct vtkISRSSAOPass::Resources
   int CompiledMode = -1;
   std::vector<float> Kernel;
   bool RenderingDelegate = false;
-  bool BlurNormals = false;
+  std::string BlurDefines; ///< the blur shader's variant (bilateral, normals)
   /// The frame's projection and its inverse, transposed for vtkShaderProgram (ComputeOcclusion).
   vtkNew<vtkMatrix4x4> Projection, InverseProjection;
 };
@@ -627,6 +636,16 @@ vtkShaderProgram* vtkISRSSAOPass::ReadyOcclusionShader(vtkOpenGLRenderWindow* wi
   return vtkISRPassUtilities::ReadyQuad(window, this->GL->AOQuad, declarations, implementation);
 }
 
+const char* vtkISRSSAOPass::ModeName(int mode)
+{
+  return mode == Thesis ? "thesis" : "horizon";
+}
+
+int vtkISRSSAOPass::ModeNamed(const std::string& name)
+{
+  return name == ModeName(Thesis) ? Thesis : Horizon;
+}
+
 std::pair<int, int> vtkISRSSAOPass::HorizonSampling(int kernelSize)
 {
   const int slices = std::max(1, static_cast<int>(std::sqrt(kernelSize / 2.0)));
@@ -636,25 +655,27 @@ std::pair<int, int> vtkISRSSAOPass::HorizonSampling(int kernelSize)
 void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
 {
   Resources& gl = *this->GL;
-  const bool geometryNormals = !this->NormalsFromDepth;
-  if (gl.BlurNormals != geometryNormals)
+  const bool bilateral = this->Mode == Horizon;
+  const bool geometryNormals = bilateral && !this->NormalsFromDepth;
+  const std::string defines = std::string(bilateral ? "#define ISR_BLUR_BILATERAL\n" : "") +
+                              (geometryNormals ? "#define ISR_BLUR_NORMALS\n" : "");
+  if (gl.BlurDefines != defines)
     gl.BlurQuad.reset();
-  gl.BlurNormals = geometryNormals;
-  const std::string declarations =
-    std::string(geometryNormals ? "#define ISR_BLUR_NORMALS\n" : "") + BlurDeclarations;
+  gl.BlurDefines = defines;
+  const std::string declarations = defines + BlurDeclarations;
   vtkShaderProgram* program =
     vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, declarations, BlurImplementation);
   if (!program)
     return;
   const std::array<float, 7> weights = BlurWeights(this->BlurRadius);
   program->SetUniform1fv("weights", 7, weights.data());
-  program->SetUniformMatrix("inverseProjection", gl.InverseProjection);
-  // The thesis mode keeps its plain blur (every weight 1), and so its pictures.
-  program->SetUniformf("planeTolerance", this->Mode == Horizon
-                                           ? static_cast<float>(0.1 * this->EffectiveRadius)
-                                           : std::numeric_limits<float>::max());
-  gl.Depth.Get()->Activate();
-  program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
+  if (bilateral)
+  {
+    program->SetUniformMatrix("inverseProjection", gl.InverseProjection);
+    program->SetUniformf("planeTolerance", static_cast<float>(0.1 * this->EffectiveRadius));
+    gl.Depth.Get()->Activate();
+    program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
+  }
   if (geometryNormals)
   {
     gl.Normal.Get()->Activate();
@@ -674,7 +695,8 @@ void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
   }
   if (geometryNormals)
     gl.Normal.Get()->Deactivate();
-  gl.Depth.Get()->Deactivate();
+  if (bilateral)
+    gl.Depth.Get()->Deactivate();
 }
 
 void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded, vtkTextureObject* occlusion)
@@ -782,7 +804,7 @@ void vtkISRSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << " (relative " << this->RelativeRadius << ", last "
      << this->EffectiveRadius << ")\n";
   os << indent << "Bias: " << this->Bias << "\n";
-  os << indent << "Mode: " << (this->Mode == Horizon ? "horizon" : "thesis") << "\n";
+  os << indent << "Mode: " << ModeName(this->Mode) << "\n";
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "BlurRadius: " << this->BlurRadius << "\n";
   os << indent << "Intensity: " << this->Intensity << "\n";

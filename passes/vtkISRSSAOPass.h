@@ -52,6 +52,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -112,6 +113,9 @@ public:
   };
   vtkSetClampMacro(Mode, int, Horizon, Thesis);
   vtkGetMacro(Mode, int);
+  /// The schema's name of a mode ("horizon", "thesis"), and the mode of a name (unknown: horizon).
+  static const char* ModeName(int mode);
+  static int ModeNamed(const std::string& name);
 
   /// Horizon mode: slices and steps per side of a kernel size: slices = floor(sqrt(size / 2)) (at
   /// least 1), steps = size / (2 slices), so a pixel takes about `size` depth samples (32: 4 x 4 x 2).

@@ -53,13 +53,13 @@ std::vector<Pass> Passes(vtkISRSSAOPass* isr)
       renderer->SetPass(vtkISRRenderSteps::Make(isr));
     };
   };
-  auto vtk = [](vtkRenderer* renderer, double radius)
+  auto vtk = [isr](vtkRenderer* renderer, double radius)
   {
     renderer->SetPass(nullptr);
     renderer->SetUseSSAO(true);
     renderer->SetSSAOKernelSize(KernelSize);
     renderer->SetSSAORadius(radius);
-    renderer->SetSSAOBias(0.025 * radius); // the same fraction of the radius as ours
+    renderer->SetSSAOBias(isr->GetBias() * radius); // the same fraction of the radius as ours
     renderer->SetSSAOBlur(true);
   };
   return { { "horizon", ours(vtkISRSSAOPass::Horizon, 0.5) },
@@ -235,7 +235,7 @@ int isrBenchAO(const isrBenchContext& context)
       all[pass].insert(all[pass].end(), measured.begin(), measured.end());
   // Headlines: the worst case of each figure; the default mode's without a suffix.
   vtkNew<vtkISRSSAOPass> defaults;
-  const std::string defaultMode = defaults->GetMode() == vtkISRSSAOPass::Horizon ? "horizon" : "thesis";
+  const std::string defaultMode = vtkISRSSAOPass::ModeName(defaults->GetMode());
   for (const auto& [pass, measured] : all)
   {
     double pearson = 1, strength = std::numeric_limits<double>::max(), halo = 0, residual = 0;

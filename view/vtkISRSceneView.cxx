@@ -557,7 +557,7 @@ void vtkISRSceneView::ApplyPassSettings(const vtkISRViewOptions& options)
   ssao->SetRelativeRadius(options.SSAORelativeRadius);
   ssao->SetKernelSize(options.SSAOKernelSize);
   ssao->SetIntensity(options.SSAOIntensity);
-  ssao->SetMode(options.SSAOMode == "thesis" ? vtkISRSSAOPass::Thesis : vtkISRSSAOPass::Horizon);
+  ssao->SetMode(vtkISRSSAOPass::ModeNamed(options.SSAOMode));
   ssao->SetBlurRadius(options.SSAOBlur);
   ssao->SetResolutionScale(options.SSAOResolution);
   this->GetShadowCubePass()->SetDepthResolution(options.ShadowResolution);
