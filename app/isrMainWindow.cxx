@@ -36,6 +36,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontMetrics>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
@@ -43,6 +44,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -66,7 +68,12 @@ isrMainWindow::isrMainWindow(const vtkISRViewOptions& options, QWidget* parent)
   this->LoadSettings();
   this->setWindowTitle("ISR Viewer");
   this->setAcceptDrops(true);
-  this->resize(this->Options.Size[0] + 320, this->Options.Size[1] + 80);
+  // The view's size plus the panel and the timeline, but never larger than the screen (a window
+  // wider than the screen hides the panel, and window managers do not always shrink it).
+  QSize size(this->Options.Size[0] + 320, this->Options.Size[1] + 80);
+  if (const QScreen* screen = QGuiApplication::primaryScreen())
+    size = size.boundedTo(screen->availableGeometry().size());
+  this->resize(size);
 
   this->RenderWidget = new QVTKOpenGLNativeWidget(this);
   this->Window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();

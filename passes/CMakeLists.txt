@@ -10,4 +10,5 @@ set(classes
   vtkISRShadowCubePass)
 
 vtk_module_add_module(ISR::Passes
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_CLASSES vtkISRSSAOShaders)

@@ -64,6 +64,14 @@ bool Texture::Ensure(vtkOpenGLRenderWindow* window, int width, int height, Forma
       this->Object->SetDataType(GL_FLOAT);
       this->Object->Allocate2D(width, height, 4, VTK_FLOAT);
       break;
+    case RGBA32FLinear:
+      this->Object->SetMinificationFilter(vtkTextureObject::Linear);
+      this->Object->SetMagnificationFilter(vtkTextureObject::Linear);
+      this->Object->SetInternalFormat(GL_RGBA32F);
+      this->Object->SetFormat(GL_RGBA);
+      this->Object->SetDataType(GL_FLOAT);
+      this->Object->Allocate2D(width, height, 4, VTK_FLOAT);
+      break;
     case Depth32F:
       this->Object->SetMinificationFilter(vtkTextureObject::Nearest);
       this->Object->SetMagnificationFilter(vtkTextureObject::Nearest);

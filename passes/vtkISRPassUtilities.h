@@ -35,8 +35,9 @@ public:
     RGBA8,
     RGB16F,
     R8,
-    RGBA8Linear, ///< colours sampled between texels
-    RGBA32F,     ///< exact floats, sampled without filtering
+    RGBA8Linear,   ///< colours sampled between texels
+    RGBA32F,       ///< exact floats, sampled without filtering
+    RGBA32FLinear, ///< floats, sampled between texels (resizes stay smooth)
     Depth32F
   };
   /// Allocates or resizes; returns true when the storage is new.

@@ -2,6 +2,7 @@
 
 #include "vtkISRPassUtilities.h"
 #include "vtkISRRandom.h"
+#include "vtkISRSSAOShaders.h"
 
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
@@ -22,6 +23,7 @@
 #include "vtk_glew.h"
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -33,310 +35,57 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 constexpr int NoiseSize = 4;
 
-const char* AODeclarations = R"(
-uniform sampler2D texDepth;
-uniform sampler2D texNormal;
-uniform sampler2D texNoise;
-uniform mat4 projection;
-uniform mat4 inverseProjection;
-uniform vec2 noiseScale;
-uniform float radius;
-uniform float bias;
-uniform float intensity;
-uniform float viewportHeight;
-
-vec3 viewPosition(vec2 uv, float depth)
-{
-  vec4 v = inverseProjection * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-  return v.xyz / v.w;
-}
-
-// View-space z of the surface at uv: only the z and w rows of the inverse projection matter.
-float viewDepth(vec2 uv)
-{
-  float z = texture(texDepth, uv).r * 2.0 - 1.0;
-  return (inverseProjection[2].z * z + inverseProjection[3].z) /
-    (inverseProjection[2].w * z + inverseProjection[3].w);
-}
-)";
-
-// The normal at uv: written by the mapper into the G-buffer, or reconstructed from the depth
-// buffer (the neighbour on the side with the smaller depth jump, so silhouettes keep the normal
-// of the surface they belong to).
-const char* GBufferNormal = R"(
-vec4 fetchNormal(vec2 uv, float depth)
-{
-  return texture(texNormal, uv);
-}
-)";
-const char* DepthNormal = R"(
-vec4 fetchNormal(vec2 uv, float depth)
-{
-  vec2 texel = 1.0 / vec2(textureSize(texDepth, 0));
-  vec3 p = viewPosition(uv, depth);
-  vec2 ux = uv + vec2(texel.x, 0.0), lx = uv - vec2(texel.x, 0.0);
-  vec2 uy = uv + vec2(0.0, texel.y), ly = uv - vec2(0.0, texel.y);
-  vec3 px = viewPosition(ux, texture(texDepth, ux).r), nx = viewPosition(lx, texture(texDepth, lx).r);
-  vec3 py = viewPosition(uy, texture(texDepth, uy).r), ny = viewPosition(ly, texture(texDepth, ly).r);
-  vec3 dx = abs(px.z - p.z) < abs(p.z - nx.z) ? px - p : p - nx;
-  vec3 dy = abs(py.z - p.z) < abs(p.z - ny.z) ? py - p : p - ny;
-  vec3 n = cross(dx, dy);
-  return dot(n, n) > 0.0 ? vec4(normalize(n) * 0.5 + 0.5, 1.0) : vec4(0.0);
-}
-)";
-
-const char* HemisphereDeclarations = R"(
-uniform vec3 samples[KERNEL_SIZE];
-)";
-
-const char* AOImplementation = R"(
-  float depth = texture(texDepth, texCoord).r;
-  vec4 encoded = fetchNormal(texCoord, depth);
-  vec3 normal = encoded.xyz * 2.0 - 1.0;
-  float ao = 1.0;
-  // alpha 0: no normal was written here (background, translucent or non-polydata props)
-  if (depth < 1.0 && encoded.a > 0.5 && radius > 0.0)
-  {
-    normal = normalize(normal);
-    vec3 origin = viewPosition(texCoord, depth);
-    vec3 rotation = texture(texNoise, texCoord * noiseScale).xyz;
-    vec3 tangent = normalize(rotation - normal * dot(rotation, normal));
-    vec3 bitangent = cross(normal, tangent);
-    mat3 tbn = mat3(tangent, bitangent, normal);
-    // Depth is looked up at the nearest texel: on a sloped surface that is up to a pixel away, so
-    // the bias grows with the pixel's footprint at this depth (perspective) or stays flat
-    // (parallel), which keeps flat surfaces free of self-occlusion at small radii.
-    float pixelSize = 2.0 * (abs(origin.z) * -projection[2][3] + projection[3][3]) / (projection[1][1] * viewportHeight);
-    float depthBias = bias + pixelSize;
-    float occlusion = 0.0;
-    for (int i = 0; i < KERNEL_SIZE; ++i)
-    {
-      vec3 samplePoint = origin + (tbn * samples[i]) * radius;
-      vec4 offset = projection * vec4(samplePoint, 1.0);
-      vec2 uv = offset.xy / offset.w * 0.5 + 0.5;
-      if (uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0)
-        continue;
-      float sampleDepth = viewDepth(uv);
-      float rangeCheck = smoothstep(0.0, 1.0, radius / abs(origin.z - sampleDepth));
-      occlusion += (sampleDepth >= samplePoint.z + depthBias ? 1.0 : 0.0) * rangeCheck;
-    }
-    ao = clamp(1.0 - intensity * occlusion / float(KERNEL_SIZE), 0.0, 1.0);
-  }
-  gl_FragData[0] = vec4(ao, ao, ao, 1.0);
-)";
-
-// Horizon-based ambient occlusion (Jimenez, Wu, Pesce and Jarabo, "Practical Real-Time Strategies
-// for Accurate Indirect Occlusion", 2016): in SLICES planes through the view vector, the highest
-// horizon on either side within the radius is found by stepping through the depth buffer; the
-// cosine-weighted visible arc above both horizons is integrated in closed form and weighted by
-// the length of the normal's projection onto the slice. This estimates the quantity ray-traced
-// AO defines (the cosine-weighted unoccluded fraction), which the hemisphere test does not.
-const char* HorizonDeclarations = R"(
-const float PI = 3.14159265358979;
-
-// The cosine-weighted visibility of the arc between the view vector and horizon angle h, for a
-// normal at angle gamma in the slice (the paper's closed form of its inner integral).
-float arcVisibility(float h, float gamma)
-{
-  return 0.25 * (-cos(2.0 * h - gamma) + cos(gamma) + 2.0 * h * sin(gamma));
-}
-
-// The pixel's own position is reconstructed at the centre of its depth texel, fetched by index
-// (exact, never a mix across a silhouette). Samples read the depth bilinearly at their exact
-// coordinate (the depth texture is linear-filtered for this stage): window depth is affine in
-// screen space on a plane, so samples on the pixel's own plane lie exactly on it and in the
-// slice, and a flat surface is not occluded at any resolution (nearest depth at the sample's
-// coordinate would read a slope as steps; snapping the sample to its texel would leave the slice).
-vec2 depthTexelCentre(vec2 uv, out float depth)
-{
-  ivec2 size = textureSize(texDepth, 0);
-  ivec2 texel = clamp(ivec2(floor(uv * vec2(size))), ivec2(0), size - 1);
-  depth = texelFetch(texDepth, texel, 0).r;
-  return (vec2(texel) + 0.5) / vec2(size);
-}
-
-// The cosine of the elevation of the surface at uv seen from origin, faded to floorCosine (the
-// tangent plane's) between 0.8 and 1 radius: only what is within the radius occludes.
-float horizonCosine(vec2 uv, vec3 origin, vec3 view, float floorCosine)
-{
-  if (uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0)
-    return floorCosine;
-  float sampleDepth = texture(texDepth, uv).r;
-  if (sampleDepth >= 1.0)
-    return floorCosine;
-  vec3 toSample = viewPosition(uv, sampleDepth) - origin;
-  float distance = length(toSample);
-  float weight = clamp((radius - distance) / (0.2 * radius), 0.0, 1.0);
-  return distance > 0.0 ? mix(floorCosine, dot(toSample, view) / distance, weight) : floorCosine;
-}
-)";
-
-const char* HorizonImplementation = R"(
-  float depth;
-  vec2 centre = depthTexelCentre(texCoord, depth);
-  vec4 encoded = fetchNormal(centre, depth);
-  float ao = 1.0;
-  if (depth < 1.0 && encoded.a > 0.5 && radius > 0.0)
-  {
-    vec3 normal = normalize(encoded.xyz * 2.0 - 1.0);
-    vec3 origin = viewPosition(centre, depth);
-    // projection[2][3] is -1 for a perspective camera, 0 for a parallel one
-    vec3 view = projection[2][3] == 0.0 ? vec3(0.0, 0.0, 1.0) : normalize(-origin);
-    float pixelSize = 2.0 * (abs(origin.z) * -projection[2][3] + projection[3][3]) / (projection[1][1] * viewportHeight);
-    float radiusTexels = radius / pixelSize;
-    vec2 texelUV = vec2(projection[0][0] / projection[1][1], 1.0) / viewportHeight;
-    // The 4x4 tile rotates the slices and offsets the steps; the blur averages the tile away.
-    vec2 rotation = texture(texNoise, texCoord * noiseScale).xy;
-    float sliceOffset = atan(rotation.y, rotation.x) / (2.0 * PI) + 0.5;
-    ivec2 tile = ivec2(mod(gl_FragCoord.xy, 4.0));
-    float stepOffset = (float(((tile.x + 4 * tile.y) * 7) % 16) + 0.5) / 16.0;
-    float visible = 0.0, unoccluded = 0.0;
-    for (int s = 0; s < SLICES; ++s)
-    {
-      float phi = (float(s) + sliceOffset) * PI / float(SLICES);
-      vec2 direction = vec2(cos(phi), sin(phi));
-      vec3 along = normalize(vec3(direction, 0.0) - view * dot(vec3(direction, 0.0), view));
-      vec3 axis = cross(along, view);
-      vec3 projected = normal - axis * dot(normal, axis);
-      float projectedLength = length(projected);
-      if (projectedLength < 1e-4)
-        continue;
-      float cosGamma = clamp(dot(projected, view) / projectedLength, -1.0, 1.0);
-      float gamma = (dot(projected, along) < 0.0 ? -1.0 : 1.0) * acos(cosGamma);
-      // Horizons start at the tangent plane: gamma + pi/2 ahead, gamma - pi/2 behind.
-      float floorAhead = -sin(gamma), floorBehind = sin(gamma);
-      float ahead = floorAhead, behind = floorBehind;
-      for (int j = 0; j < STEPS; ++j)
-      {
-        float t = (float(j) + stepOffset) / float(STEPS);
-        vec2 offset = direction * max(1.0, t * t * radiusTexels) * texelUV;
-        ahead = max(ahead, horizonCosine(centre + offset, origin, view, floorAhead));
-        behind = max(behind, horizonCosine(centre - offset, origin, view, floorBehind));
-      }
-      float h2 = gamma + min(acos(clamp(ahead, -1.0, 1.0)) - gamma, 0.5 * PI);
-      float h1 = gamma + max(-acos(clamp(behind, -1.0, 1.0)) - gamma, -0.5 * PI);
-      visible += projectedLength * (arcVisibility(h1, gamma) + arcVisibility(h2, gamma));
-      unoccluded += projectedLength * (cosGamma + gamma * sin(gamma));
-    }
-    ao = unoccluded > 0.0 ? pow(clamp(visible / unoccluded, 0.0, 1.0), 0.5 * intensity) : 1.0;
-  }
-  gl_FragData[0] = vec4(ao, ao, ao, 1.0);
-)";
-
-// One direction of the separable blur. With ISR_BLUR_BILATERAL (the horizon mode) cross-bilateral:
-// a tap counts in proportion to how close it lies to the centre's tangent plane (within a tenth of
-// the radius), so occlusion does not bleed across silhouettes or out of a crease onto the strut
-// beside it; on a smooth surface every weight is 1 and the sum is the plain kernel. Without it
-// (the thesis mode) the plain kernel, at no cost for positions.
-const char* BlurDeclarations = R"(
-uniform sampler2D texAO;
-uniform sampler2D texDepth;
-uniform sampler2D texNormal;
-uniform mat4 inverseProjection;
-uniform vec2 step;
-uniform float weights[7]; // offsets 0..6 in occlusion texels
-uniform float planeTolerance;
-
-vec3 viewPositionAt(vec2 uv)
-{
-  vec4 v = inverseProjection * vec4(uv * 2.0 - 1.0, texture(texDepth, uv).r * 2.0 - 1.0, 1.0);
-  return v.xyz / v.w;
-}
-
-// One tap pair at `offset` texels: the weight (times its plane factor), added to sum and total.
-void addTaps(float offset, float weight, vec3 centre, vec3 normal, inout float sum, inout float total)
-{
-  for (int side = -1; side <= 1; side += 2)
-  {
-    vec2 uv = texCoord + step * (float(side) * offset);
-#ifdef ISR_BLUR_BILATERAL
-    float w = weight * max(0.0, 1.0 - abs(dot(viewPositionAt(uv) - centre, normal)) / planeTolerance);
-#else
-    float w = weight;
-#endif
-    sum += w * texture(texAO, uv).r;
-    total += w;
-  }
-}
-
-float blurredAO()
-{
-#ifndef ISR_BLUR_BILATERAL
-  vec3 centre = vec3(0.0), normal = vec3(0.0);
-#else
-  vec3 centre = viewPositionAt(texCoord);
-#ifdef ISR_BLUR_NORMALS
-  vec3 normal = texture(texNormal, texCoord).xyz * 2.0 - 1.0;
-#else
-  vec3 normal = normalize(cross(dFdx(centre), dFdy(centre)));
-#endif
-#endif
-  float sum = weights[0] * texture(texAO, texCoord).r, total = weights[0];
-  // Unrolled (constant indices; llvmpipe runs loops over uniform arrays slowly); the weights
-  // beyond the blur's half-width are zero and their taps are skipped uniformly.
-  addTaps(1.0, weights[1], centre, normal, sum, total);
-  addTaps(2.0, weights[2], centre, normal, sum, total);
-  if (weights[3] > 0.0)
-    addTaps(3.0, weights[3], centre, normal, sum, total);
-  if (weights[4] > 0.0)
-    addTaps(4.0, weights[4], centre, normal, sum, total);
-  if (weights[5] > 0.0)
-    addTaps(5.0, weights[5], centre, normal, sum, total);
-  if (weights[6] > 0.0)
-    addTaps(6.0, weights[6], centre, normal, sum, total);
-  return sum / total;
-}
-)";
-
-const char* BlurImplementation = R"(
-  float value = blurredAO();
-  gl_FragData[0] = vec4(value, value, value, 1.0);
-)";
-
-const char* CombineDeclarations = R"(
-uniform sampler2D texColor;
-uniform sampler2D texDepth;
-uniform sampler2D texAO;
-uniform float aoWeight; // 0: the occlusion could not be computed, the colour shows as it is
-)";
-
-// Replaces the target: the G-buffer started as a copy of it (RenderGBuffer). The background
-// keeps its colour: the upsampled occlusion of a silhouette must not darken it.
-const char* CombineImplementation = R"(
-  vec4 color = texture(texColor, texCoord);
-  float depth = texture(texDepth, texCoord).r;
-  float ao = depth < 1.0 ? mix(1.0, texture(texAO, texCoord).r, aoWeight) : 1.0;
-  gl_FragData[0] = vec4(color.rgb * ao, color.a);
-  gl_FragDepth = depth;
-)";
-
 /**
  * Weights of the blur of `radius` (0: none) at offsets 0..6 (one side of a symmetric kernel).
- * The kernel is [1 2 2 2 1] / 8, whose response is zero at periods of 4 and 2 texels, so the 4x4
- * noise tile cancels exactly on smooth surfaces (a Gaussian alone leaves it as a grid), convolved
- * with a Gaussian of sigma radius / 2: half-width radius + 2, at most 6.
+ * Radius 1 is [1 2 2 2 1] / 8, whose response is zero at periods of 4 and 2 texels, so the 4x4
+ * noise tile cancels exactly on smooth surfaces (a Gaussian alone leaves it as a grid); a larger
+ * radius convolves it with a Gaussian of sigma (radius - 1) / 2: half-width radius + 1, at most 5.
  */
 std::array<float, 7> BlurWeights(int radius)
 {
   std::array<float, 7> weights{ { 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f } };
   if (radius <= 0)
     return weights;
-  radius = std::min(radius, 4);
+  const int spread = std::min(radius, 4) - 1;
   const double tile[5] = { 0.125, 0.25, 0.25, 0.25, 0.125 }; // offsets -2..2
-  const double sigma = std::max(0.5, 0.5 * radius);
-  std::vector<double> gauss(2 * radius + 1);
+  const double sigma = 0.5 * std::max(spread, 1);
+  std::vector<double> gauss(2 * spread + 1);
   double gaussTotal = 0;
-  for (int i = -radius; i <= radius; ++i)
-    gaussTotal += gauss[i + radius] = std::exp(-0.5 * i * i / (sigma * sigma));
+  for (int i = -spread; i <= spread; ++i)
+    gaussTotal += gauss[i + spread] = std::exp(-0.5 * i * i / (sigma * sigma));
   double w[7] = { 0, 0, 0, 0, 0, 0, 0 };
-  for (int i = -radius; i <= radius; ++i)
+  for (int i = -spread; i <= spread; ++i)
     for (int j = -2; j <= 2; ++j)
       if (i + j >= 0)
-        w[i + j] += gauss[i + radius] / gaussTotal * tile[j + 2];
+        w[i + j] += gauss[i + spread] / gaussTotal * tile[j + 2];
   for (int i = 0; i < 7; ++i)
     weights[i] = static_cast<float>(w[i]);
   return weights;
 }
+
+/// Milliseconds between laps with the GPU drained at each (or nothing at all when off).
+struct StageClock
+{
+  explicit StageClock(bool on)
+    : On(on)
+  {
+    if (on)
+      glFinish();
+    this->Start = std::chrono::steady_clock::now();
+  }
+  double Lap()
+  {
+    if (!this->On)
+      return 0.0;
+    glFinish();
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - this->Start).count();
+    this->Start = now;
+    return ms;
+  }
+  bool On;
+  std::chrono::steady_clock::time_point Start;
+};
 
 /// The depth texture's filter, sent when it is next bound (linear only for the horizon samples).
 void SetDepthFiltering(vtkTextureObject* depth, int filter)
@@ -359,9 +108,36 @@ struct vtkISRSSAOPass::Resources
   std::vector<float> Kernel;
   bool RenderingDelegate = false;
   std::string BlurDefines; ///< the blur shader's variant (bilateral, normals)
-  /// The frame's projection and its inverse, transposed for vtkShaderProgram (ComputeOcclusion).
-  vtkNew<vtkMatrix4x4> Projection, InverseProjection;
+  /// The frame's projection, transposed for vtkShaderProgram, and the rows of it that
+  /// reconstruct positions from depth (vtkISRSSAOShaders::Reconstruction).
+  vtkNew<vtkMatrix4x4> Projection;
+  float ZFromDepth[4] = { 0, 0, 0, 0 }, WFromZ[2] = { 0, 0 }, XYFromZ[4] = { 0, 0, 0, 0 },
+        InverseDiagonal[2] = { 0, 0 };
+  void SetProjection(vtkMatrix4x4* projection);
+  void SetReconstructionUniforms(vtkShaderProgram* program) const;
 };
+
+void vtkISRSSAOPass::Resources::SetProjection(vtkMatrix4x4* p)
+{
+  auto at = [p](int row, int column) { return p->GetElement(row, column); };
+  const double reconstruction[12] = { at(2, 3) + at(3, 3), -2 * at(3, 3), 2 * at(3, 2), -at(3, 2) - at(2, 2),
+    at(3, 2), at(3, 3), at(0, 2), at(1, 2), at(0, 3), at(1, 3), 1 / at(0, 0), 1 / at(1, 1) };
+  float* targets[12] = { &ZFromDepth[0], &ZFromDepth[1], &ZFromDepth[2], &ZFromDepth[3], &WFromZ[0],
+    &WFromZ[1], &XYFromZ[0], &XYFromZ[1], &XYFromZ[2], &XYFromZ[3], &InverseDiagonal[0],
+    &InverseDiagonal[1] };
+  for (int i = 0; i < 12; ++i)
+    *targets[i] = static_cast<float>(reconstruction[i]);
+  this->Projection->DeepCopy(p);
+  this->Projection->Transpose(); // vtkShaderProgram uploads row-major data as GL's column-major
+}
+
+void vtkISRSSAOPass::Resources::SetReconstructionUniforms(vtkShaderProgram* program) const
+{
+  program->SetUniform4f("zFromDepth", this->ZFromDepth);
+  program->SetUniform2f("wFromZ", this->WFromZ);
+  program->SetUniform4f("xyFromZ", this->XYFromZ);
+  program->SetUniform2f("inverseDiagonal", this->InverseDiagonal);
+}
 
 vtkISRSSAOPass::vtkISRSSAOPass()
   : GL(new Resources)
@@ -462,16 +238,21 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
   vtkOpenGLState::ScopedglScissor scissorSaver(state);
 
+  StageClock clock{ this->MeasureStages };
   this->AllocateTargets(renderer);
   this->RenderGBuffer(s);
+  this->LastStageTimes.GBuffer = clock.Lap();
   const bool occluded = this->ComputeOcclusion(renderer);
+  this->LastStageTimes.Occlusion = clock.Lap();
   // BlurRadius 0: no blur at all, the composite reads the occlusion as computed.
   const bool blurred = occluded && this->BlurRadius > 0;
   if (blurred)
     this->BlurOcclusion(window);
+  this->LastStageTimes.Blur = clock.Lap();
   this->GL->FrameBuffer->UnBind();
   this->GL->FrameBuffer->RestorePreviousBindingsAndBuffers();
   this->Composite(renderer, occluded, blurred ? this->GL->AOBlurred.Get() : this->GL->AO.Get());
+  this->LastStageTimes.Composite = clock.Lap();
 }
 
 void vtkISRSSAOPass::AllocateTargets(vtkRenderer* renderer)
@@ -486,9 +267,9 @@ void vtkISRSSAOPass::AllocateTargets(vtkRenderer* renderer)
   // Occlusion is low-frequency: computed and blurred at ResolutionScale, upsampled bilinearly.
   gl.AOWidth = std::max(1, static_cast<int>(std::lround(gl.Width * this->ResolutionScale)));
   gl.AOHeight = std::max(1, static_cast<int>(std::lround(gl.Height * this->ResolutionScale)));
-  gl.AO.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
-  gl.AOHalfBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
-  gl.AOBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::R8);
+  gl.AO.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::RGBA32FLinear);
+  gl.AOHalfBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::RGBA32FLinear);
+  gl.AOBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::RGBA32FLinear);
   if (!gl.Noise.Get())
     gl.Noise.CreateNoise(window, NoiseSize, GenerateNoise());
   gl.FrameBuffer->SetContext(window);
@@ -547,13 +328,8 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
   Resources& gl = *this->GL;
-  vtkMatrix4x4* projection = gl.Projection;
-  vtkMatrix4x4* inverse = gl.InverseProjection;
-  projection->DeepCopy(
+  gl.SetProjection(
     renderer->GetActiveCamera()->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1));
-  vtkMatrix4x4::Invert(projection, inverse);
-  projection->Transpose(); // vtkShaderProgram uploads row-major data as GL's column-major
-  inverse->Transpose();
   this->EffectiveRadius = this->ComputeRadius(renderer);
   if (gl.CompiledKernelSize != this->KernelSize || gl.CompiledNormalsFromDepth != this->NormalsFromDepth ||
       gl.CompiledMode != this->Mode)
@@ -580,24 +356,12 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
   gl.Depth.Get()->Activate();
   if (geometryNormals)
     gl.Normal.Get()->Activate();
-  gl.Noise.Get()->Activate();
+  if (this->Mode == Thesis)
+    gl.Noise.Get()->Activate();
   program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
   if (geometryNormals)
     program->SetUniformi("texNormal", gl.Normal.Get()->GetTextureUnit());
-  program->SetUniformi("texNoise", gl.Noise.Get()->GetTextureUnit());
-  if (this->Mode == Thesis)
-    program->SetUniform3fv(
-      "samples", this->KernelSize, reinterpret_cast<const float(*)[3]>(gl.Kernel.data()));
-  program->SetUniformMatrix("projection", projection);
-  program->SetUniformMatrix("inverseProjection", inverse);
-  const float noiseScale[2] = { static_cast<float>(gl.AOWidth) / NoiseSize,
-    static_cast<float>(gl.AOHeight) / NoiseSize };
-  program->SetUniform2f("noiseScale", noiseScale);
-  program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
-  if (this->Mode == Thesis)
-    program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
-  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
-  program->SetUniformf("viewportHeight", static_cast<float>(gl.AOHeight));
+  this->SetOcclusionUniforms(program);
   gl.FrameBuffer->AddColorAttachment(0, gl.AO.Get());
   gl.FrameBuffer->RemoveDepthAttachment();
   gl.FrameBuffer->ActivateDrawBuffers(1);
@@ -606,30 +370,59 @@ bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)
   gl.AOQuad->Render();
   if (this->Mode == Horizon)
     SetDepthFiltering(gl.Depth.Get(), vtkTextureObject::Nearest);
-  gl.Noise.Get()->Deactivate();
+  if (this->Mode == Thesis)
+    gl.Noise.Get()->Deactivate();
   if (geometryNormals)
     gl.Normal.Get()->Deactivate();
   gl.Depth.Get()->Deactivate();
   return true;
 }
 
+void vtkISRSSAOPass::SetOcclusionUniforms(vtkShaderProgram* program)
+{
+  Resources& gl = *this->GL;
+  program->SetUniformMatrix("projection", gl.Projection);
+  gl.SetReconstructionUniforms(program);
+  const float occlusionSize[2] = { static_cast<float>(gl.AOWidth), static_cast<float>(gl.AOHeight) };
+  program->SetUniform2f("occlusionSize", occlusionSize);
+  program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
+  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
+  program->SetUniformf("viewportHeight", static_cast<float>(gl.AOHeight));
+  if (this->Mode == Horizon)
+  {
+    const double turn = Pi / HorizonSampling(this->KernelSize).first;
+    const float rotation[2] = { static_cast<float>(std::cos(turn)), static_cast<float>(std::sin(turn)) };
+    program->SetUniform2f("sliceRotation", rotation);
+    program->SetUniformf("inverseFalloff", static_cast<float>(1.0 / (0.2 * this->EffectiveRadius)));
+    return;
+  }
+  program->SetUniformi("texNoise", gl.Noise.Get()->GetTextureUnit());
+  program->SetUniform3fv("samples", this->KernelSize, reinterpret_cast<const float(*)[3]>(gl.Kernel.data()));
+  const float noiseScale[2] = { static_cast<float>(gl.AOWidth) / NoiseSize,
+    static_cast<float>(gl.AOHeight) / NoiseSize };
+  program->SetUniform2f("noiseScale", noiseScale);
+  program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
+}
+
 vtkShaderProgram* vtkISRSSAOPass::ReadyOcclusionShader(vtkOpenGLRenderWindow* window)
 {
   std::string declarations =
-    std::string(AODeclarations) + (this->NormalsFromDepth ? DepthNormal : GBufferNormal);
+    std::string(this->NormalsFromDepth ? "#define ISR_DEPTH_NORMALS\n" : "") +
+    vtkISRSSAOShaders::Reconstruction +
+    (this->NormalsFromDepth ? vtkISRSSAOShaders::DepthNormal : vtkISRSSAOShaders::GBufferNormal);
   std::string implementation;
   if (this->Mode == Horizon)
   {
     const auto [slices, steps] = HorizonSampling(this->KernelSize);
-    declarations += HorizonDeclarations;
-    implementation = HorizonImplementation;
+    declarations += vtkISRSSAOShaders::HorizonDeclarations;
+    implementation = vtkISRSSAOShaders::HorizonImplementation;
     vtkShaderProgram::Substitute(implementation, "SLICES", std::to_string(slices), true);
     vtkShaderProgram::Substitute(implementation, "STEPS", std::to_string(steps), true);
   }
   else
   {
-    declarations += HemisphereDeclarations;
-    implementation = AOImplementation;
+    declarations += vtkISRSSAOShaders::HemisphereDeclarations;
+    implementation = vtkISRSSAOShaders::HemisphereImplementation;
   }
   vtkShaderProgram::Substitute(declarations, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
   vtkShaderProgram::Substitute(implementation, "KERNEL_SIZE", std::to_string(this->KernelSize), true);
@@ -656,47 +449,34 @@ void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
 {
   Resources& gl = *this->GL;
   const bool bilateral = this->Mode == Horizon;
-  const bool geometryNormals = bilateral && !this->NormalsFromDepth;
-  const std::string defines = std::string(bilateral ? "#define ISR_BLUR_BILATERAL\n" : "") +
-                              (geometryNormals ? "#define ISR_BLUR_NORMALS\n" : "");
+  const std::string defines = bilateral ? "#define ISR_BLUR_BILATERAL\n" : "";
   if (gl.BlurDefines != defines)
     gl.BlurQuad.reset();
   gl.BlurDefines = defines;
-  const std::string declarations = defines + BlurDeclarations;
+  const std::string declarations = defines + vtkISRSSAOShaders::BlurDeclarations;
   vtkShaderProgram* program =
-    vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, declarations, BlurImplementation);
+    vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, declarations, vtkISRSSAOShaders::BlurImplementation);
   if (!program)
     return;
   const std::array<float, 7> weights = BlurWeights(this->BlurRadius);
   program->SetUniform1fv("weights", 7, weights.data());
   if (bilateral)
   {
-    program->SetUniformMatrix("inverseProjection", gl.InverseProjection);
-    program->SetUniformf("planeTolerance", static_cast<float>(0.1 * this->EffectiveRadius));
-    gl.Depth.Get()->Activate();
-    program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
+    program->SetUniformf("inversePlaneTolerance", static_cast<float>(1.0 / (0.1 * this->EffectiveRadius)));
+    program->SetUniformf("perspective", gl.WFromZ[0] != 0.0f ? 1.0f : 0.0f);
   }
-  if (geometryNormals)
-  {
-    gl.Normal.Get()->Activate();
-    program->SetUniformi("texNormal", gl.Normal.Get()->GetTextureUnit());
-  }
-  const float horizontal[2] = { 1.0f / gl.AOWidth, 0.0f }, vertical[2] = { 0.0f, 1.0f / gl.AOHeight };
   const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = { { gl.AO.Get(), gl.AOHalfBlurred.Get() },
     { gl.AOHalfBlurred.Get(), gl.AOBlurred.Get() } };
   for (int direction = 0; direction < 2; ++direction)
   {
     steps[direction].first->Activate();
     program->SetUniformi("texAO", steps[direction].first->GetTextureUnit());
-    program->SetUniform2f("step", direction == 0 ? horizontal : vertical);
+    const int stepTexels[2] = { direction == 0 ? 1 : 0, direction == 0 ? 0 : 1 };
+    program->SetUniform2i("stepTexels", stepTexels);
     gl.FrameBuffer->AddColorAttachment(0, steps[direction].second);
     gl.BlurQuad->Render();
     steps[direction].first->Deactivate();
   }
-  if (geometryNormals)
-    gl.Normal.Get()->Deactivate();
-  if (bilateral)
-    gl.Depth.Get()->Deactivate();
 }
 
 void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded, vtkTextureObject* occlusion)
@@ -704,8 +484,8 @@ void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded, vtkTextureO
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
   Resources& gl = *this->GL;
-  vtkShaderProgram* program =
-    vtkISRPassUtilities::ReadyQuad(window, gl.CombineQuad, CombineDeclarations, CombineImplementation);
+  vtkShaderProgram* program = vtkISRPassUtilities::ReadyQuad(window, gl.CombineQuad,
+    vtkISRSSAOShaders::CompositeDeclarations, vtkISRSSAOShaders::CompositeImplementation);
   if (!program)
   {
     vtkErrorMacro("Cannot build the SSAO composite shader.");

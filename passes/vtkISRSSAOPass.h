@@ -9,9 +9,10 @@
  * 1. The delegate (normally the opaque pass) renders into a G-buffer: colour, view-space normal
  *    (written by a shader replacement on every polydata mapper, from the mapper's own `normalVC`,
  *    so flat shading, missing normals and back faces are handled the way the mapper lights them)
- *    and depth. View-space positions are not stored: they are reconstructed from depth with the
- *    inverse projection, which works for parallel and perspective cameras and halves the memory
- *    traffic of the sampling loop compared with a position buffer (VTK's vtkSSAOPass).
+ *    and depth. View-space positions are not stored: they are reconstructed from depth with rows
+ *    of the projection (vtkISRSSAOShaders.h), which works for parallel and perspective cameras
+ *    and halves the memory traffic of the sampling loop compared with a position buffer (VTK's
+ *    vtkSSAOPass).
  * 2. A full-screen pass computes the occlusion, in one of two modes (SetMode). Horizon: in slices through the
  * view vector (HorizonSampling), rotated per pixel by a 4x4 tile, the highest horizon on either side within
  * the radius is found by stepping through the depth buffer, and the cosine-weighted visible arc is integrated
@@ -23,10 +24,12 @@
  * by the range check smoothstep(0, 1, r / |z - z_s|). `isr bench ao` measures both against ray tracing
  *    (docs/performance.md): the horizon mode follows it more closely at every radius tried.
  * 3. A separable blur: [1 2 2 2 1] / 8, which cancels the 4-texel tile exactly on smooth
- *    surfaces (no grid), convolved with a Gaussian of sigma BlurRadius / 2; in the horizon mode
- *    cross-bilateral, each tap weighted by its distance from the centre's tangent plane, so
- *    occlusion does not bleed across silhouettes or out of creases. Steps 2 and 3 run at ResolutionScale
- * (default half) of the viewport: this is where the pass saves most of its time against VTK's.
+ *    surfaces (no grid), convolved for BlurRadius > 1 with a Gaussian of sigma (BlurRadius - 1) / 2;
+ *    in the horizon mode cross-bilateral, each tap weighted by its depth's distance from the
+ *    centre's tangent plane (an edge key the occlusion stage stores beside the occlusion), so
+ *    occlusion does not bleed across silhouettes or out of creases. Steps 2 and 3 run at
+ *    ResolutionScale (default three quarters) of the viewport: the trade between following
+ *    ray-traced AO (best at full resolution) and the cost against VTK's pass (docs/performance.md).
  * 4. The composite replaces the target with the colour times the upsampled occlusion (the
  *    G-buffer's colour started as a copy of the target, so the background is whatever the
  *    renderer or the delegate put there, never blended twice) and writes gl_FragDepth, so later
@@ -126,14 +129,16 @@ public:
     vtkISROptionSchema::ssao_kernel_size::Maximum);
   vtkGetMacro(KernelSize, int);
 
-  /// Blur half-width in occlusion texels beyond the noise tile's filter (0: no blur at all, the
-  /// tile shows; default 2; at most 4).
+  /// Blur: 0 none (the 4x4 tile shows as grain), 1 (default) the tile's own filter [1 2 2 2 1] / 8,
+  /// 2 to 4 that filter convolved with a Gaussian of sigma (radius - 1) / 2 (half-width radius + 1
+  /// occlusion texels). Wider blurs smooth noise and also the contact shadows of thin struts.
   vtkSetClampMacro(
     BlurRadius, int, vtkISROptionSchema::ssao_blur::Minimum, vtkISROptionSchema::ssao_blur::Maximum);
   vtkGetMacro(BlurRadius, int);
 
-  /// Resolution of the occlusion buffers relative to the viewport (default 0.5: a quarter of
-  /// the pixels, upsampled bilinearly by the composite; 1 keeps contact lines a pixel wide).
+  /// Resolution of the occlusion buffers relative to the viewport (default 0.75, upsampled
+  /// bilinearly by the composite; 1 keeps contact lines a pixel wide and costs about VTK's pass
+  /// on a software rasteriser, 0.5 a quarter of the pixels and blurrier contact shadows).
   vtkSetClampMacro(ResolutionScale, double, vtkISROptionSchema::ssao_resolution::Minimum,
     vtkISROptionSchema::ssao_resolution::Maximum);
   vtkGetMacro(ResolutionScale, double);
@@ -155,6 +160,19 @@ public:
   vtkBooleanMacro(NormalsFromDepth, bool);
   /// The radius the last frame used (world units).
   vtkGetMacro(EffectiveRadius, double);
+
+  /**
+   * Stage timing for benchmarks: when on, Render() waits for the GPU (glFinish) before and after
+   * each stage and records its wall time, which serialises the pipeline (frames get slower);
+   * off by default. The times are those of the last frame, in milliseconds.
+   */
+  vtkSetMacro(MeasureStages, bool);
+  vtkGetMacro(MeasureStages, bool);
+  struct StageTimes
+  {
+    double GBuffer = 0, Occlusion = 0, Blur = 0, Composite = 0;
+  };
+  const StageTimes& GetLastStageTimes() const { return this->LastStageTimes; }
 
   /// How many times the occlusion shader was compiled (tests: parameters must not recompile).
   vtkGetMacro(ShaderBuilds, int);
@@ -182,6 +200,7 @@ private:
   ///@}
   double ComputeRadius(vtkRenderer* renderer);
   vtkShaderProgram* ReadyOcclusionShader(vtkOpenGLRenderWindow* window);
+  void SetOcclusionUniforms(vtkShaderProgram* program);
 
   bool HasBounds = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
@@ -197,6 +216,8 @@ private:
   double EffectiveRadius = 0.0;
   bool NormalsFromDepth = false;
   int ShaderBuilds = 0;
+  bool MeasureStages = false;
+  StageTimes LastStageTimes;
 
   struct Resources;
   std::unique_ptr<Resources> GL;

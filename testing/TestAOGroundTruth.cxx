@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 namespace
 {
@@ -50,7 +51,11 @@ isrAOAgreement Agreement(const isrAOCase& shape, double fraction, int mode = -1)
     ssao->SetMode(mode);
   renderer->SetPass(vtkISRRenderSteps::Make(ssao));
   window->Render();
-  return isrCompareWithTruth(truth, plain, Pixels(window));
+  const isrAOAgreement agreement = isrCompareWithTruth(truth, plain, Pixels(window));
+  std::cerr << shape.Name << ", mode " << vtkISRSSAOPass::ModeName(ssao->GetMode()) << ": Pearson "
+            << agreement.Pearson << ", strength " << agreement.StrengthA << ", halo " << agreement.Halo
+            << "\n";
+  return agreement;
 }
 }
 
@@ -117,16 +122,19 @@ TEST(AOGroundTruth, APointInsideAClosedSphereIsFullyOccludedAndOneOutsideIsNot)
 
 TEST(AOGroundTruth, TheDefaultSSAOModeFollowsTheTruthOnTheCreaseAndTheStentedTube)
 {
-  // Bounds below the figures this test measured when the horizon mode became the default
-  // (docs/performance.md, `ao`): a drop below them is a regression of the estimator.
+  // Bounds below the figures this test measured with the defaults of 2026-12-22 (horizon mode,
+  // three quarters of the resolution, the tile's own blur; docs/performance.md, `ao`): crease
+  // 0.98 / 0.59 / 0.0003, stented tube 0.86 / 0.58 / 0.015 (Pearson / strength / halo). A drop
+  // below them is a regression of the estimator or of its defaults.
   EXPECT_EQ(vtkNew<vtkISRSSAOPass>()->GetMode(), vtkISRSSAOPass::Horizon);
   const isrAOAgreement crease = Agreement(isrAOCrease(), 0.03);
   EXPECT_GT(crease.Pixels, 20000u);
-  EXPECT_GT(crease.Pearson, 0.80);
+  EXPECT_GT(crease.Pearson, 0.93);
+  EXPECT_GT(crease.StrengthA, 0.50);
   const isrAOAgreement tube = Agreement(isrAOStentedTube(), 0.03);
-  EXPECT_GT(tube.Pearson, 0.70);
-  EXPECT_GT(tube.StrengthA, 0.33);
-  EXPECT_LT(tube.Halo, 0.035);
+  EXPECT_GT(tube.Pearson, 0.80);
+  EXPECT_GT(tube.StrengthA, 0.50);
+  EXPECT_LT(tube.Halo, 0.02);
 }
 
 TEST(AOGroundTruth, TheHorizonModeFollowsTheTruthMoreCloselyThanTheThesisMode)

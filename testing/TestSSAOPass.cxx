@@ -126,6 +126,26 @@ TEST(SSAOPass, CreaseIsDarkerThanTheOpenPlane)
   EXPECT_EQ(isrRenderTest::GLErrors(), 0u);
 }
 
+// Benchmarks read the stage times (isr bench ssao); by default nothing waits for the GPU.
+TEST(SSAOPass, StageTimesAreMeasuredOnlyWhenAskedFor)
+{
+  Scene scene;
+  scene.Add(MakeCrease());
+  LookAtCrease(scene.Renderer);
+  vtkNew<vtkISRSSAOPass> pass;
+  scene.Renderer->SetPass(vtkISRRenderSteps::Make(pass));
+  scene.Window->Render();
+  EXPECT_FALSE(pass->GetMeasureStages());
+  const vtkISRSSAOPass::StageTimes off = pass->GetLastStageTimes();
+  for (const double ms : { off.GBuffer, off.Occlusion, off.Blur, off.Composite })
+    EXPECT_EQ(ms, 0.0);
+  pass->SetMeasureStages(true);
+  scene.Window->Render();
+  const vtkISRSSAOPass::StageTimes on = pass->GetLastStageTimes();
+  for (const double ms : { on.GBuffer, on.Occlusion, on.Blur, on.Composite })
+    EXPECT_GT(ms, 0.0);
+}
+
 TEST(SSAOPass, LargerRadiusOccludesMore)
 {
   Scene scene;

@@ -37,6 +37,7 @@
 #include <QComboBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QGuiApplication>
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
@@ -45,6 +46,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
+#include <QScreen>
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
@@ -517,6 +519,20 @@ private slots:
     QApplication::sendEvent(this->Window.get(), &refused);
     QVERIFY(!refused.isAccepted());
     QVERIFY(this->Window->OpenScene(QString::fromStdString(previous), false));
+  }
+
+  void aLargeViewSizeStillFitsTheWindowOnTheScreen()
+  {
+    vtkISRViewOptions options;
+    options.Size = { { 4000, 3000 } };
+    isrMainWindow window(options);
+    const QSize available = QGuiApplication::primaryScreen()->availableGeometry().size();
+    QVERIFY2(window.width() <= available.width() && window.height() <= available.height(),
+      qPrintable(QString("%1x%2 on a %3x%4 screen")
+                   .arg(window.width())
+                   .arg(window.height())
+                   .arg(available.width())
+                   .arg(available.height())));
   }
 
   void screenshotWritesTheRenderArea()

@@ -40,7 +40,7 @@ struct Pass
 
 std::vector<Pass> Passes(vtkISRSSAOPass* isr)
 {
-  auto ours = [isr](int mode, double resolution, int blur = 2)
+  auto ours = [isr](int mode, double resolution, int blur = vtkISROptionSchema::ssao_blur::Default)
   {
     return [isr, mode, resolution, blur](vtkRenderer* renderer, double radius)
     {
@@ -62,8 +62,12 @@ std::vector<Pass> Passes(vtkISRSSAOPass* isr)
     renderer->SetSSAOBias(isr->GetBias() * radius); // the same fraction of the radius as ours
     renderer->SetSSAOBlur(true);
   };
-  return { { "horizon", ours(vtkISRSSAOPass::Horizon, 0.5) },
-    { "horizon_full", ours(vtkISRSSAOPass::Horizon, 1.0) },
+  // The first is the default (the schema's resolution and blur), whose headlines carry no suffix.
+  namespace schema = vtkISROptionSchema;
+  return { { "horizon",
+             ours(vtkISRSSAOPass::Horizon, schema::ssao_resolution::Default, schema::ssao_blur::Default) },
+    { "horizon_half", ours(vtkISRSSAOPass::Horizon, 0.5, 1) },
+    { "horizon_full", ours(vtkISRSSAOPass::Horizon, 1.0, 1) },
     { "horizon_full_blur0", ours(vtkISRSSAOPass::Horizon, 1.0, 0) },
     { "thesis", ours(vtkISRSSAOPass::Thesis, 0.5) }, { "thesis_full", ours(vtkISRSSAOPass::Thesis, 1.0) },
     { "vtk", vtk } };

@@ -147,7 +147,36 @@ void Screenshot(vtkRenderWindow* window, const std::string& path)
 struct Overheads
 {
   double Plain, ISR, VTK;
+  vtkISRSSAOPass::StageTimes Stages; ///< medians, with the GPU drained around each stage
 };
+
+/// Median time of each stage of our pass over `frames` frames (stage timing on, then off again).
+vtkISRSSAOPass::StageTimes MedianStageMs(vtkRenderWindow* window, Viewer& viewer, int frames)
+{
+  Use(viewer, Mode::ISR);
+  viewer.Pass->SetMeasureStages(true);
+  std::vector<double> stages[4];
+  for (int i = 0; i < frames + 3; ++i)
+  {
+    viewer.Renderer->GetActiveCamera()->Azimuth(0.5);
+    viewer.Renderer->ResetCameraClippingRange();
+    window->Render();
+    const vtkISRSSAOPass::StageTimes& t = viewer.Pass->GetLastStageTimes();
+    if (i < 3)
+      continue;
+    int k = 0;
+    for (double ms : { t.GBuffer, t.Occlusion, t.Blur, t.Composite })
+      stages[k++].push_back(ms);
+  }
+  viewer.Pass->SetMeasureStages(false);
+  double medians[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    std::sort(stages[k].begin(), stages[k].end());
+    medians[k] = stages[k][stages[k].size() / 2];
+  }
+  return { medians[0], medians[1], medians[2], medians[3] };
+}
 
 Overheads Measure(const std::string& scene, int frames, const std::string& images)
 {
@@ -169,6 +198,7 @@ Overheads Measure(const std::string& scene, int frames, const std::string& image
     Use(viewer, Mode::VTK);
     theirs.push_back(MedianFrameMs(window, viewer.Renderer, frames));
   }
+  const vtkISRSSAOPass::StageTimes stages = MedianStageMs(window, viewer, frames);
   if (!images.empty())
   {
     Use(viewer, Mode::Plain);
@@ -181,7 +211,7 @@ Overheads Measure(const std::string& scene, int frames, const std::string& image
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
-  return { median(plain), median(ours), median(theirs) };
+  return { median(plain), median(ours), median(theirs), stages };
 }
 }
 
@@ -207,6 +237,10 @@ int isrBenchSSAO(const isrBenchContext& context)
   context.Report(suite, "overhead_ms_isr", m.ISR - m.Plain, "ms");
   context.Report(suite, "overhead_ms_vtk", m.VTK - m.Plain, "ms");
   context.Report(suite, "overhead_ratio_vs_vtk", (m.ISR - m.Plain) / std::max(m.VTK - m.Plain, 1e-3), "x");
+  context.Report(suite, "stage_ms_gbuffer", m.Stages.GBuffer, "ms");
+  context.Report(suite, "stage_ms_occlusion", m.Stages.Occlusion, "ms");
+  context.Report(suite, "stage_ms_blur", m.Stages.Blur, "ms");
+  context.Report(suite, "stage_ms_composite", m.Stages.Composite, "ms");
 
   const Overheads small = Measure(generate(vtkISRDemoScene::Size::Small, "small"), frames, "");
   const Overheads large = Measure(generate(vtkISRDemoScene::Size::Large, "large"), frames, "");

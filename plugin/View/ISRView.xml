@@ -31,11 +31,11 @@
         </EnumerationDomain>
         <Documentation>The estimator: horizon follows ray-traced ambient occlusion; thesis is the 2016 hemisphere test.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ISRSSAOResolution" label="SSAO Resolution" command="SetISRSSAOResolution" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="ISRSSAOResolution" label="SSAO Resolution" command="SetISRSSAOResolution" number_of_elements="1" default_values="0.75">
         <DoubleRangeDomain name="range" min="0.25" max="1"/>
         <Documentation>Resolution of the occlusion as a fraction of the view's (1: the most accurate, with blur 0).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ISRSSAOBlur" label="SSAO Blur" command="SetISRSSAOBlur" number_of_elements="1" default_values="2">
+      <IntVectorProperty name="ISRSSAOBlur" label="SSAO Blur" command="SetISRSSAOBlur" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="4"/>
         <Documentation>Blur radius in pixels (0: off).</Documentation>
       </IntVectorProperty>
