@@ -35,6 +35,8 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
   try
   {
     const std::filesystem::path output(options.Screenshot);
+    if (const std::string error = vtkISRScreenshot::CheckName(options.Screenshot); !error.empty())
+      throw std::runtime_error("--screenshot: " + error);
     if (output.has_parent_path() && !std::filesystem::is_directory(output.parent_path()))
       throw std::runtime_error(
         "--screenshot: the folder \"" + output.parent_path().string() + "\" does not exist");
@@ -55,7 +57,7 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
       view->LoadColorMapFile(file);
     view->Open(options.Scene.empty() ? DemoScene() : options.Scene);
     view->Apply(options);
-    // Reader errors come from the update; WritePNG renders the one frame.
+    // Reader errors come from the update; Write renders the one frame.
     view->Update();
     if (!view->GetErrors().empty())
     {
@@ -66,8 +68,8 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
     }
     if (!view->GetColorRangeNote().empty())
       std::cerr << "isr-viewer: notice: " << view->GetColorRangeNote() << "\n";
-    if (!vtkISRScreenshot::WritePNG(window, options.Screenshot))
-      throw std::runtime_error(options.Screenshot + ": cannot write the PNG");
+    if (!vtkISRScreenshot::Write(window, options.Screenshot))
+      throw std::runtime_error(options.Screenshot + ": cannot write the image");
     return 0;
   }
   catch (const std::exception& error)

@@ -532,19 +532,30 @@ void isrMainWindow::SaveScreenshot(const QString& requested)
 {
   QString path = requested;
   if (path.isEmpty())
-    path = QFileDialog::getSaveFileName(this, tr("Save a screenshot"),
+  {
+    QFileDialog dialog(this, tr("Save a screenshot"),
       QString("isr-%1.png").arg(QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss")),
-      tr("PNG images (*.png)"));
+      tr("Images (*.png *.jpg *.jpeg)"));
+    dialog.setAcceptMode(QFileDialog::AcceptSave);
+    dialog.setDefaultSuffix("png"); // a name typed without an extension is a PNG
+    if (dialog.exec() == QDialog::Accepted && !dialog.selectedFiles().isEmpty())
+      path = dialog.selectedFiles().first();
+  }
   if (path.isEmpty())
     return;
+  if (const std::string error = vtkISRScreenshot::CheckName(path.toStdString()); !error.empty())
+  {
+    QMessageBox::critical(this, tr("Cannot save the screenshot"), QString::fromStdString(error));
+    return;
+  }
   this->SceneView->Update();
   // A saved image is a figure: the frame-time overlay is for the screen only.
   const bool overlay = this->Overlay->GetVisibility();
   this->Overlay->SetVisibility(false);
-  const bool written = vtkISRScreenshot::WritePNG(this->Window, path.toStdString());
+  const bool written = vtkISRScreenshot::Write(this->Window, path.toStdString());
   this->Overlay->SetVisibility(overlay);
   if (!written)
-    QMessageBox::critical(this, tr("Cannot save the screenshot"), tr("%1: cannot write the PNG").arg(path));
+    QMessageBox::critical(this, tr("Cannot save the screenshot"), tr("%1: cannot write the image").arg(path));
   else
     this->statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
 }

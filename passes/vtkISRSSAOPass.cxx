@@ -107,7 +107,7 @@ struct vtkISRSSAOPass::Resources
   int CompiledMode = -1;
   std::vector<float> Kernel;
   bool RenderingDelegate = false;
-  std::string BlurDefines; ///< the blur shader's variant (bilateral, normals)
+  std::string BlurDefines; ///< the blur shader's variant (bilateral or plain)
   /// The frame's projection, transposed for vtkShaderProgram, and the rows of it that
   /// reconstruct positions from depth (vtkISRSSAOShaders::Reconstruction).
   vtkNew<vtkMatrix4x4> Projection;
@@ -462,7 +462,7 @@ void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
   program->SetUniform1fv("weights", 7, weights.data());
   if (bilateral)
   {
-    program->SetUniformf("inversePlaneTolerance", static_cast<float>(1.0 / (0.1 * this->EffectiveRadius)));
+    program->SetUniformf("inversePlaneTolerance", static_cast<float>(1.0 / (0.025 * this->EffectiveRadius)));
     program->SetUniformf("perspective", gl.WFromZ[0] != 0.0f ? 1.0f : 0.0f);
   }
   const std::pair<vtkTextureObject*, vtkTextureObject*> steps[2] = { { gl.AO.Get(), gl.AOHalfBlurred.Get() },

@@ -44,11 +44,11 @@ vec3 edgeKey(vec3 origin, vec3 normal)
   vec2 perTexel = 2.0 * inverseDiagonal / occlusionSize; // d(x / -z or x) per texel, per unit of normal
   if (wFromZ.x == 0.0)
   {
-    float nz = abs(normal.z) < 1e-6 ? 1e-6 : normal.z;
+    float nz = (normal.z < 0.0 ? -1.0 : 1.0) * max(abs(normal.z), 1e-6);
     return vec3(origin.z, -normal.xy * perTexel / nz);
   }
   float d = dot(normal, origin);
-  d = abs(d) < 1e-30 ? 1e-30 : d;
+  d = (d < 0.0 ? -1.0 : 1.0) * max(abs(d), 1e-30);
   return vec3(-1.0 / origin.z, normal.xy * perTexel / d);
 }
 )";
@@ -142,7 +142,7 @@ uniform float inverseFalloff; // 1 / (0.2 radius)
 float fastAcos(float x)
 {
   float a = abs(x);
-  float r = sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
+  float r = sqrt(max(1.0 - a, 0.0)) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
   return x < 0.0 ? PI - r : r;
 }
 
@@ -179,7 +179,8 @@ float horizonCosine(vec2 uv, vec3 origin, vec3 view, float floorCosine)
   float inverseLength = inversesqrt(max(lengthSquared, 1e-30));
   bool counts = uv == clamp(uv, 0.0, 1.0) && sampleDepth < 1.0 && lengthSquared > 0.0;
   float weight = counts ? clamp((radius - lengthSquared * inverseLength) * inverseFalloff, 0.0, 1.0) : 0.0;
-  return mix(floorCosine, dot(toSample, view) * inverseLength, weight);
+  // min: rounding can take the cosine of a sample almost along the view vector past 1
+  return mix(floorCosine, min(dot(toSample, view) * inverseLength, 1.0), weight);
 }
 )";
 
@@ -198,7 +199,11 @@ const char* const HorizonImplementation = R"(
   {
     vec3 normal = normalize(encoded.xyz * 2.0 - 1.0);
     vec3 origin = viewPosition(centre, depth);
+    // The key belongs to this occlusion texel's centre, which the depth texel's need not be (at
+    // a resolution scale other than 1 or 1/2 their offset varies from texel to texel, and the
+    // blur's predictions along whole texels would show it as a pattern).
     key = edgeKey(origin, normal);
+    key.x += dot(key.yz, (texCoord - centre) * occlusionSize);
     // projection[2][3] is -1 for a perspective camera, 0 for a parallel one
     vec3 view = projection[2][3] == 0.0 ? vec3(0.0, 0.0, 1.0) : normalize(-origin);
     float pixelSize = 2.0 * (abs(origin.z) * -projection[2][3] + projection[3][3]) / (projection[1][1] * viewportHeight);
@@ -221,7 +226,7 @@ const char* const HorizonImplementation = R"(
       float projectedLength = length(projected);
       float cosGamma = clamp(dot(projected, view) / max(projectedLength, 1e-6), -1.0, 1.0);
       float side = dot(projected, along) < 0.0 ? -1.0 : 1.0;
-      float sinGamma = side * sqrt(1.0 - cosGamma * cosGamma);
+      float sinGamma = side * sqrt(max(1.0 - cosGamma * cosGamma, 0.0));
       float gamma = side * fastAcos(cosGamma);
       // Horizons start at the tangent plane: gamma + pi/2 ahead, gamma - pi/2 behind.
       float ahead = -sinGamma, behind = sinGamma;
@@ -236,8 +241,9 @@ const char* const HorizonImplementation = R"(
       // floors are the tangent plane's cosines), so they need no clamping, and their sines come
       // from their cosines.
       float h2 = fastAcos(ahead), h1 = -fastAcos(behind);
-      visible += projectedLength * (arcVisibility(h1, behind, -sqrt(1.0 - behind * behind), cosGamma, sinGamma) +
-                                    arcVisibility(h2, ahead, sqrt(1.0 - ahead * ahead), cosGamma, sinGamma));
+      float sinH1 = -sqrt(max(1.0 - behind * behind, 0.0)), sinH2 = sqrt(max(1.0 - ahead * ahead, 0.0));
+      visible += projectedLength * (arcVisibility(h1, behind, sinH1, cosGamma, sinGamma) +
+                                    arcVisibility(h2, ahead, sinH2, cosGamma, sinGamma));
       unoccluded += projectedLength * (cosGamma + gamma * sinGamma);
       direction = vec2(direction.x * sliceRotation.x - direction.y * sliceRotation.y,
         direction.x * sliceRotation.y + direction.y * sliceRotation.x);
@@ -250,10 +256,11 @@ const char* const HorizonImplementation = R"(
 // One direction of the separable blur. The occlusion target holds the occlusion and the edge key
 // with its slopes (edgeKey): one fetch a tap. With ISR_BLUR_BILATERAL (the horizon mode)
 // cross-bilateral: a tap counts in proportion to how close its depth lies to the centre's
-// tangent plane there (within a tenth of the radius), so occlusion does not bleed across
-// silhouettes or out of a crease onto the strut beside it, and not at all where there is no
-// surface; on a smooth surface every weight is 1 and the sum is the plain kernel. Taps are
-// fetched by index (no filtering: far cheaper in a software rasteriser), clamped to the edge.
+// tangent plane there (within a fortieth of the radius: docs/performance.md, ao, variant 9), so
+// occlusion does not bleed across silhouettes or out of a crease onto the strut beside it, and
+// not at all where there is no surface; on a smooth surface every weight is 1 and the sum is the plain
+// kernel. Taps are fetched by index (no filtering: far cheaper in a software rasteriser), clamped to the
+// edge.
 const char* const BlurDeclarations = R"(
 const float NO_SURFACE = 3.0e38;
 uniform sampler2D texAO;
@@ -263,9 +270,10 @@ uniform float inversePlaneTolerance;
 uniform float perspective; // 1: the key is -1/z, 0: it is z
 
 // One tap pair at `offset` texels: the weight (times its plane factor), added to sum and total.
-// `plane` is the centre's key and its slope along the blur; `scale` turns key differences into
-// view depth (z^2 for -1/z).
-void addTaps(ivec2 here, int offset, float weight, vec2 plane, float scale, inout float sum, inout float total)
+// `plane` is the centre's key and its slope along the blur; the gap is in view depth, exactly
+// (|1/k - 1/k'| for keys -1/z, which are positive on every visible surface; a prediction at or
+// below 0 is a plane that does not reach that pixel).
+void addTaps(ivec2 here, int offset, float weight, vec2 plane, inout float sum, inout float total)
 {
   ivec2 size = textureSize(texAO, 0);
   for (int side = -1; side <= 1; side += 2)
@@ -273,8 +281,10 @@ void addTaps(ivec2 here, int offset, float weight, vec2 plane, float scale, inou
     ivec2 texel = clamp(here + stepTexels * (side * offset), ivec2(0), size - 1);
     vec2 tap = texelFetch(texAO, texel, 0).rg;
 #ifdef ISR_BLUR_BILATERAL
-    float offPlane = abs(tap.g - (plane.x + float(side * offset) * plane.y)) * scale;
-    float w = weight * max(0.0, 1.0 - offPlane * inversePlaneTolerance);
+    float predicted = plane.x + float(side * offset) * plane.y;
+    float gap = abs(tap.g - predicted) / (perspective > 0.5 ? max(tap.g * predicted, 1e-30) : 1.0);
+    bool surface = tap.g < NO_SURFACE && (perspective < 0.5 || predicted > 0.0);
+    float w = surface ? weight * max(0.0, 1.0 - gap * inversePlaneTolerance) : 0.0;
 #else
     float w = weight;
 #endif
@@ -290,20 +300,19 @@ vec4 blurredAO()
   if (own.g >= NO_SURFACE)
     return own;
   vec2 plane = vec2(own.g, dot(vec2(stepTexels), own.ba));
-  float scale = perspective > 0.5 ? 1.0 / (own.g * own.g) : 1.0;
   float sum = weights[0] * own.r, total = weights[0];
   // Unrolled (constant indices; llvmpipe runs loops over uniform arrays slowly); the weights
   // beyond the blur's half-width are zero and their taps are skipped uniformly.
-  addTaps(here, 1, weights[1], plane, scale, sum, total);
-  addTaps(here, 2, weights[2], plane, scale, sum, total);
+  addTaps(here, 1, weights[1], plane, sum, total);
+  addTaps(here, 2, weights[2], plane, sum, total);
   if (weights[3] > 0.0)
-    addTaps(here, 3, weights[3], plane, scale, sum, total);
+    addTaps(here, 3, weights[3], plane, sum, total);
   if (weights[4] > 0.0)
-    addTaps(here, 4, weights[4], plane, scale, sum, total);
+    addTaps(here, 4, weights[4], plane, sum, total);
   if (weights[5] > 0.0)
-    addTaps(here, 5, weights[5], plane, scale, sum, total);
+    addTaps(here, 5, weights[5], plane, sum, total);
   if (weights[6] > 0.0)
-    addTaps(here, 6, weights[6], plane, scale, sum, total);
+    addTaps(here, 6, weights[6], plane, sum, total);
   return vec4(sum / total, own.gba);
 }
 )";

@@ -4,12 +4,14 @@
  *
  * Positions are reconstructed from window depth with four rows of the projection (uniforms
  * `zFromDepth`, `wFromZ`, `xyFromZ`, `inverseDiagonal`, filled by the pass from the camera's
- * projection matrix): exact for parallel and perspective projections, including off-axis ones,
- * at a few operations a sample instead of a 4x4 product and a division.
+ * projection matrix): exact for parallel and perspective projections, including off-axis ones
+ * (a window centre), at a few operations a sample instead of a 4x4 product and a division. The
+ * blur's edge slopes assume no view shear (vtkCamera::SetViewShear), which nothing here sets.
  *
- * The occlusion stage writes (occlusion, view-space z) to a two-channel float target; z >= 0
- * means "no surface here" (every visible surface has z < 0 in VTK's view space), so the blur
- * needs one fetch a tap for both its value and its edge weight.
+ * The occlusion stage writes (occlusion, edge key, its slopes along x and y) to a float RGBA
+ * target: the key is -1/z (perspective) or z (parallel), affine in screen space on a plane, and
+ * NO_SURFACE (3e38) where there is no surface, so the blur needs one fetch a tap for both its
+ * value and its edge weight.
  */
 #ifndef vtkISRSSAOShaders_h
 #define vtkISRSSAOShaders_h
@@ -34,7 +36,7 @@ extern const char* const HorizonDeclarations;
 extern const char* const HorizonImplementation;
 ///@}
 ///@{
-/// One direction of the separable blur (ISR_BLUR_BILATERAL, ISR_BLUR_NORMALS select variants).
+/// One direction of the separable blur (ISR_BLUR_BILATERAL: cross-bilateral, else plain).
 extern const char* const BlurDeclarations;
 extern const char* const BlurImplementation;
 ///@}

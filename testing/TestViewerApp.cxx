@@ -37,8 +37,10 @@
 #include <QComboBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFileInfo>
 #include <QGuiApplication>
 #include <QImage>
+#include <QImageReader>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
@@ -549,6 +551,35 @@ private slots:
       for (int x = 0; x < image.width(); x += 4)
         coloured += qGray(image.pixel(x, y)) < 235 ? 1 : 0;
     QVERIFY2(coloured > image.width() * image.height() / 16 / 10, "the screenshot is empty");
+  }
+
+  void screenshotTakesItsFormatFromTheExtension()
+  {
+    const QString jpeg = this->Scratch.filePath("window.jpg");
+    this->Window->SaveScreenshot(jpeg);
+    QCOMPARE(QImageReader::imageFormat(jpeg), QByteArray("jpeg"));
+    const QString png = this->Scratch.filePath("window.PNG");
+    this->Window->SaveScreenshot(png);
+    QCOMPARE(QImageReader::imageFormat(png), QByteArray("png"));
+    // Another extension is refused with a message naming the file, and nothing is written.
+    const QString bitmap = this->Scratch.filePath("window.bmp");
+    QString dialogText;
+    QTimer closer;
+    connect(&closer, &QTimer::timeout, this,
+      [&]
+      {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+        {
+          dialogText = box->text();
+          box->accept();
+        }
+      });
+    closer.start(50);
+    this->Window->SaveScreenshot(bitmap);
+    closer.stop();
+    QVERIFY2(
+      dialogText.contains(bitmap) && dialogText.contains("unknown image extension"), qPrintable(dialogText));
+    QVERIFY(!QFileInfo::exists(bitmap));
   }
 
   void gpuPoolReplacesProxiesWithoutInput()

@@ -237,6 +237,9 @@ TEST_F(ViewerCli, BadArgumentsFailWithAClearMessage)
     { { "--opacity", "wall=2" }, "--opacity: \"wall=2\"" },
     { { "/nonexistent/scene.isr", "--screenshot", out }, "/nonexistent/scene.isr" },
     { { Scene, "--screenshot", "/nonexistent-folder/x.png" }, "/nonexistent-folder" },
+    { { Scene, "--screenshot", Scratch->Path + "/never.bmp" },
+      Scratch->Path + "/never.bmp: unknown image extension \".bmp\" (.png, .jpg or .jpeg)" },
+    { { Scene, "--screenshot", Scratch->Path + "/never" }, Scratch->Path + "/never: no extension" },
   };
   for (const auto& [arguments, expected] : cases)
   {
@@ -247,7 +250,28 @@ TEST_F(ViewerCli, BadArgumentsFailWithAClearMessage)
     EXPECT_NE(run.ExitCode, 0) << joined;
     EXPECT_LT(run.ExitCode, 128) << joined << ": crashed\n" << run.Output;
     EXPECT_NE(run.Output.find(expected), std::string::npos) << joined << "\n" << run.Output;
-    EXPECT_FALSE(fs::exists(out)) << joined;
+    for (const char* name : { "/never.png", "/never.bmp", "/never" })
+      EXPECT_FALSE(fs::exists(Scratch->Path + name)) << joined;
+  }
+}
+
+// The extension chooses the format (case-insensitive): a .jpg is a JPEG, a .PNG a PNG.
+TEST_F(ViewerCli, ScreenshotFormatFollowsTheExtension)
+{
+  auto magic = [](const std::string& path)
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes(4, '\0');
+    in.read(bytes.data(), 4);
+    return bytes;
+  };
+  for (const auto& [name, expected] : std::vector<std::pair<std::string, std::string>>{
+         { "shot.jpg", "\xFF\xD8\xFF" }, { "shot.JPEG", "\xFF\xD8\xFF" }, { "shot.PNG", "\x89PNG" } })
+  {
+    const std::string output = Scratch->Path + "/" + name;
+    const auto run = Viewer({ Scene, "--size", "160x90", "--screenshot", output });
+    ASSERT_EQ(run.ExitCode, 0) << run.Output;
+    EXPECT_EQ(magic(output).substr(0, expected.size()), expected) << name;
   }
 }
 

@@ -1,16 +1,46 @@
 #include "vtkISRScreenshot.h"
 
 #include "vtkImageData.h"
+#include "vtkImageWriter.h"
+#include "vtkJPEGWriter.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 
-bool vtkISRScreenshot::WritePNG(vtkRenderWindow* window, const std::string& path)
+vtkISRScreenshot::Format vtkISRScreenshot::FormatOf(const std::string& path)
 {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".png")
+    return Format::PNG;
+  if (extension == ".jpg" || extension == ".jpeg")
+    return Format::JPEG;
+  return Format::Unknown;
+}
+
+std::string vtkISRScreenshot::CheckName(const std::string& path)
+{
+  if (FormatOf(path) != Format::Unknown)
+    return "";
+  const std::string extension = std::filesystem::path(path).extension().string();
+  return path + ": " +
+         (extension.empty() ? "no extension" : "unknown image extension \"" + extension + "\"") +
+         " (.png, .jpg or .jpeg)";
+}
+
+bool vtkISRScreenshot::Write(vtkRenderWindow* window, const std::string& path)
+{
+  const Format format = FormatOf(path);
+  if (format == Format::Unknown)
+    return false;
   window->Render();
   const int* size = window->GetSize();
   vtkNew<vtkUnsignedCharArray> pixels;
@@ -19,7 +49,15 @@ bool vtkISRScreenshot::WritePNG(vtkRenderWindow* window, const std::string& path
   image->SetDimensions(size[0], size[1], 1);
   pixels->SetNumberOfComponents(3);
   image->GetPointData()->SetScalars(pixels);
-  vtkNew<vtkPNGWriter> writer;
+  vtkSmartPointer<vtkImageWriter> writer;
+  if (format == Format::JPEG)
+  {
+    vtkNew<vtkJPEGWriter> jpeg;
+    jpeg->SetQuality(95);
+    writer = jpeg.GetPointer();
+  }
+  else
+    writer = vtkSmartPointer<vtkPNGWriter>::New();
   writer->SetInputData(image);
   writer->SetFileName(path.c_str());
   writer->Write();

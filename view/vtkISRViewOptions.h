@@ -53,7 +53,8 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   bool HasCamera = false;
   std::array<double, 3> Camera{ { 0.0, 0.0, 1.0 } }; ///< azimuth, elevation (degrees), zoom
   std::array<int, 2> Size{ { 1280, 720 } };
-  std::string Screenshot; ///< non-empty: render one frame offscreen into this PNG and exit
+  std::string
+    Screenshot; ///< non-empty: render one frame offscreen into this PNG or JPEG (by its extension) and exit
   bool Help = false;
 
   // Settings (persisted by the app); what each means is in the schema's help.

@@ -37,7 +37,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="ISRSSAOBlur" label="SSAO Blur" command="SetISRSSAOBlur" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="4"/>
-        <Documentation>Blur radius in pixels (0: off).</Documentation>
+        <Documentation>Blur: 0 off (a fine grain shows), 1 the noise tile's own filter, 2 to 4 wider (smoother, softer contact shadows).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ISRSSAOIntensity" label="SSAO Intensity" command="SetISRSSAOIntensity" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0" max="4"/>
