@@ -63,6 +63,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 namespace
@@ -92,6 +93,26 @@ private:
   {
     this->Window->Render();
     QApplication::processEvents();
+  }
+
+  /// Runs `action`, accepting the message boxes it opens; returns the last one's text.
+  QString AcceptMessageBoxesDuring(const std::function<void()>& action)
+  {
+    QString text;
+    QTimer closer;
+    connect(&closer, &QTimer::timeout, this,
+      [&]
+      {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+        {
+          text = box->text();
+          box->accept();
+        }
+      });
+    closer.start(50);
+    action();
+    closer.stop();
+    return text;
   }
 
   /// VTK display coordinates (origin bottom left, pixel centres at +0.5) of a widget position.
@@ -474,20 +495,9 @@ private slots:
     QVERIFY(fs::exists(mesh));
     fs::resize_file(mesh, fs::file_size(mesh) / 3);
 
-    QString dialogText;
-    QTimer closer;
-    connect(&closer, &QTimer::timeout, this,
-      [&]
-      {
-        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
-        {
-          dialogText = box->text();
-          box->accept();
-        }
-      });
-    closer.start(50);
-    const bool opened = this->Window->OpenScene(QString::fromStdString((copy / "scene.isr").string()));
-    closer.stop();
+    bool opened = true;
+    const QString dialogText = this->AcceptMessageBoxesDuring(
+      [&] { opened = this->Window->OpenScene(QString::fromStdString((copy / "scene.isr").string())); });
     QVERIFY(!opened);
     QVERIFY2(dialogText.contains("lumen_0000.bin"), qPrintable(dialogText));
     QCOMPARE(view->GetFileName(), previous);
@@ -563,20 +573,7 @@ private slots:
     QCOMPARE(QImageReader::imageFormat(png), QByteArray("png"));
     // Another extension is refused with a message naming the file, and nothing is written.
     const QString bitmap = this->Scratch.filePath("window.bmp");
-    QString dialogText;
-    QTimer closer;
-    connect(&closer, &QTimer::timeout, this,
-      [&]
-      {
-        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
-        {
-          dialogText = box->text();
-          box->accept();
-        }
-      });
-    closer.start(50);
-    this->Window->SaveScreenshot(bitmap);
-    closer.stop();
+    const QString dialogText = this->AcceptMessageBoxesDuring([&] { this->Window->SaveScreenshot(bitmap); });
     QVERIFY2(
       dialogText.contains(bitmap) && dialogText.contains("unknown image extension"), qPrintable(dialogText));
     QVERIFY(!QFileInfo::exists(bitmap));
