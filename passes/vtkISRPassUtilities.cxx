@@ -30,6 +30,16 @@ bool Texture::Ensure(vtkOpenGLRenderWindow* window, int width, int height, Forma
   this->Object->SetContext(window);
   this->Object->SetWrapS(vtkTextureObject::ClampToEdge);
   this->Object->SetWrapT(vtkTextureObject::ClampToEdge);
+  // Float formats: the internal format, its components and the filter.
+  auto allocateFloat = [&](int internalFormat, int components, int filter)
+  {
+    this->Object->SetMinificationFilter(filter);
+    this->Object->SetMagnificationFilter(filter);
+    this->Object->SetInternalFormat(internalFormat);
+    this->Object->SetFormat(components == 3 ? GL_RGB : GL_RGBA);
+    this->Object->SetDataType(GL_FLOAT);
+    this->Object->Allocate2D(width, height, components, VTK_FLOAT);
+  };
   switch (format)
   {
     case RGBA8:
@@ -38,12 +48,7 @@ bool Texture::Ensure(vtkOpenGLRenderWindow* window, int width, int height, Forma
       this->Object->Allocate2D(width, height, 4, VTK_UNSIGNED_CHAR);
       break;
     case RGB16F:
-      this->Object->SetMinificationFilter(vtkTextureObject::Nearest);
-      this->Object->SetMagnificationFilter(vtkTextureObject::Nearest);
-      this->Object->SetInternalFormat(GL_RGB16F);
-      this->Object->SetFormat(GL_RGB);
-      this->Object->SetDataType(GL_FLOAT);
-      this->Object->Allocate2D(width, height, 3, VTK_FLOAT);
+      allocateFloat(GL_RGB16F, 3, vtkTextureObject::Nearest);
       break;
     case R8:
       // Linear: the blur samples between texels are not used, but resizes stay smooth.
@@ -57,20 +62,10 @@ bool Texture::Ensure(vtkOpenGLRenderWindow* window, int width, int height, Forma
       this->Object->Allocate2D(width, height, 4, VTK_UNSIGNED_CHAR);
       break;
     case RGBA32F:
-      this->Object->SetMinificationFilter(vtkTextureObject::Nearest);
-      this->Object->SetMagnificationFilter(vtkTextureObject::Nearest);
-      this->Object->SetInternalFormat(GL_RGBA32F);
-      this->Object->SetFormat(GL_RGBA);
-      this->Object->SetDataType(GL_FLOAT);
-      this->Object->Allocate2D(width, height, 4, VTK_FLOAT);
+      allocateFloat(GL_RGBA32F, 4, vtkTextureObject::Nearest);
       break;
     case RGBA32FLinear:
-      this->Object->SetMinificationFilter(vtkTextureObject::Linear);
-      this->Object->SetMagnificationFilter(vtkTextureObject::Linear);
-      this->Object->SetInternalFormat(GL_RGBA32F);
-      this->Object->SetFormat(GL_RGBA);
-      this->Object->SetDataType(GL_FLOAT);
-      this->Object->Allocate2D(width, height, 4, VTK_FLOAT);
+      allocateFloat(GL_RGBA32F, 4, vtkTextureObject::Linear);
       break;
     case Depth32F:
       this->Object->SetMinificationFilter(vtkTextureObject::Nearest);

@@ -408,7 +408,7 @@ vtkShaderProgram* vtkISRSSAOPass::ReadyOcclusionShader(vtkOpenGLRenderWindow* wi
 {
   std::string declarations =
     std::string(this->NormalsFromDepth ? "#define ISR_DEPTH_NORMALS\n" : "") +
-    vtkISRSSAOShaders::Reconstruction +
+    vtkISRSSAOShaders::EdgeKeyConstants + vtkISRSSAOShaders::Reconstruction +
     (this->NormalsFromDepth ? vtkISRSSAOShaders::DepthNormal : vtkISRSSAOShaders::GBufferNormal);
   std::string implementation;
   if (this->Mode == Horizon)
@@ -453,7 +453,8 @@ void vtkISRSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* window)
   if (gl.BlurDefines != defines)
     gl.BlurQuad.reset();
   gl.BlurDefines = defines;
-  const std::string declarations = defines + vtkISRSSAOShaders::BlurDeclarations;
+  const std::string declarations =
+    defines + vtkISRSSAOShaders::EdgeKeyConstants + vtkISRSSAOShaders::BlurDeclarations;
   vtkShaderProgram* program =
     vtkISRPassUtilities::ReadyQuad(window, gl.BlurQuad, declarations, vtkISRSSAOShaders::BlurImplementation);
   if (!program)

@@ -2,6 +2,10 @@
 
 namespace vtkISRSSAOShaders
 {
+const char* const EdgeKeyConstants = R"(
+const float NO_SURFACE = 3.0e38; // the edge key where there is no surface: no tap matches it
+)";
+
 // Rows of the projection P (VTK's: P01 = P10 = P30 = P31 = 0 for parallel and perspective
 // cameras, with or without a window centre): clip w = P32 z + P33, ndc z = (P22 z + P23) / w,
 // ndc xy = (diag(P00, P11) xy + (P02, P12) z + (P03, P13)) / w. Solved for view z from window depth
@@ -37,7 +41,6 @@ vec3 viewPosition(vec2 uv, float depth)
 // What the blur tells surfaces apart by: a key, -1/z (perspective) or z (parallel), which is
 // affine in screen space on any plane, and its change per occlusion texel along x and y on the
 // plane through origin with this normal (from the plane's equation solved along the pixel's ray).
-const float NO_SURFACE = 3.0e38;
 uniform vec2 occlusionSize;
 vec3 edgeKey(vec3 origin, vec3 normal)
 {
@@ -262,7 +265,6 @@ const char* const HorizonImplementation = R"(
 // kernel. Taps are fetched by index (no filtering: far cheaper in a software rasteriser), clamped to the
 // edge.
 const char* const BlurDeclarations = R"(
-const float NO_SURFACE = 3.0e38;
 uniform sampler2D texAO;
 uniform ivec2 stepTexels; // (1, 0) or (0, 1)
 uniform float weights[7]; // offsets 0..6 in occlusion texels

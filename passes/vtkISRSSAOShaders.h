@@ -18,6 +18,8 @@
 
 namespace vtkISRSSAOShaders
 {
+/// NO_SURFACE, which the occlusion stage writes and the blur tests: put before either.
+extern const char* const EdgeKeyConstants;
 /// Uniforms and position reconstruction shared by the occlusion shaders.
 extern const char* const Reconstruction;
 ///@{

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <stdexcept>
 
 std::vector<isrBenchSurface> isrBenchClippedVessel(const std::string& scene)
@@ -86,10 +87,17 @@ void Load(Viewer& viewer, const std::string& scene)
   viewer.Pass->SetKernelSize(KernelSize);
 }
 
-/// Median time of `frames` frames while the camera turns, each frame waited for to completion.
-double MedianFrameMs(vtkRenderWindow* window, vtkRenderer* renderer, int frames)
+double Median(std::vector<double> values)
 {
-  std::vector<double> times;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+/// Renders 3 frames (they build shaders and upload buffers), then `frames` more whose times in
+/// ms go to `measured`, while the camera turns; each frame waited for to completion.
+void TurnAndRender(
+  vtkRenderWindow* window, vtkRenderer* renderer, int frames, const std::function<void(double)>& measured)
+{
   for (int i = 0; i < frames + 3; ++i)
   {
     renderer->GetActiveCamera()->Azimuth(0.5);
@@ -97,13 +105,17 @@ double MedianFrameMs(vtkRenderWindow* window, vtkRenderer* renderer, int frames)
     const auto start = std::chrono::steady_clock::now();
     window->Render();
     window->WaitForCompletion();
-    const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (i >= 3) // the first frames build shaders and upload buffers
-      times.push_back(ms);
+    if (i >= 3)
+      measured(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+}
+
+/// Median time of `frames` frames while the camera turns.
+double MedianFrameMs(vtkRenderWindow* window, vtkRenderer* renderer, int frames)
+{
+  std::vector<double> times;
+  TurnAndRender(window, renderer, frames, [&](double ms) { times.push_back(ms); });
+  return Median(times);
 }
 
 enum class Mode
@@ -155,27 +167,18 @@ vtkISRSSAOPass::StageTimes MedianStageMs(vtkRenderWindow* window, Viewer& viewer
 {
   Use(viewer, Mode::ISR);
   viewer.Pass->SetMeasureStages(true);
-  std::vector<double> stages[4];
-  for (int i = 0; i < frames + 3; ++i)
-  {
-    viewer.Renderer->GetActiveCamera()->Azimuth(0.5);
-    viewer.Renderer->ResetCameraClippingRange();
-    window->Render();
-    const vtkISRSSAOPass::StageTimes& t = viewer.Pass->GetLastStageTimes();
-    if (i < 3)
-      continue;
-    int k = 0;
-    for (double ms : { t.GBuffer, t.Occlusion, t.Blur, t.Composite })
-      stages[k++].push_back(ms);
-  }
+  std::vector<double> gBuffer, occlusion, blur, composite;
+  TurnAndRender(window, viewer.Renderer, frames,
+    [&](double)
+    {
+      const vtkISRSSAOPass::StageTimes& t = viewer.Pass->GetLastStageTimes();
+      gBuffer.push_back(t.GBuffer);
+      occlusion.push_back(t.Occlusion);
+      blur.push_back(t.Blur);
+      composite.push_back(t.Composite);
+    });
   viewer.Pass->SetMeasureStages(false);
-  double medians[4];
-  for (int k = 0; k < 4; ++k)
-  {
-    std::sort(stages[k].begin(), stages[k].end());
-    medians[k] = stages[k][stages[k].size() / 2];
-  }
-  return { medians[0], medians[1], medians[2], medians[3] };
+  return { Median(gBuffer), Median(occlusion), Median(blur), Median(composite) };
 }
 
 Overheads Measure(const std::string& scene, int frames, const std::string& images)
@@ -206,12 +209,7 @@ Overheads Measure(const std::string& scene, int frames, const std::string& image
     Use(viewer, Mode::ISR);
     Screenshot(window, images + "/ssao_on.png");
   }
-  auto median = [](std::vector<double> v)
-  {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
-  return { median(plain), median(ours), median(theirs), stages };
+  return { Median(plain), Median(ours), Median(theirs), stages };
 }
 }
 
