@@ -58,12 +58,16 @@ find_package(VTK REQUIRED COMPONENTS
   FiltersModeling
   FiltersSources
   GUISupportQt
+  IOFFMPEG
   IOGeometry
   IOImage
   IOLegacy
+  IOMovie
+  IOOggTheora
   IOPLY
   IOXML
   IOXMLParser
+  ImagingCore
   ImagingHybrid
   InteractionStyle
   RenderingAnnotation
@@ -86,7 +90,8 @@ vtk_module_scan(
     "${CMAKE_CURRENT_SOURCE_DIR}/reader/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/passes/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/view/vtk.module"
-  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes ISR::View
+    "${CMAKE_CURRENT_SOURCE_DIR}/export/vtk.module"
+  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes ISR::View ISR::Export
   PROVIDES_MODULES isr_modules
   ENABLE_TESTS OFF)
 

@@ -2,9 +2,11 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets)
 
 # Everything but main() is a library: the app's Qt tests drive the same main window.
 add_library(isrViewerApp STATIC
+  isrExportDialog.cxx
   isrHeadless.cxx
   isrHelp.cxx
   isrMainWindow.cxx
+  isrMainWindowExport.cxx
   isrMainWindowPanels.cxx
   isrRangeSlider.cxx
   isrSettingsDialog.cxx
@@ -15,6 +17,7 @@ target_compile_definitions(isrViewerApp PRIVATE ISR_VERSION="${PROJECT_VERSION}"
   ISR_DOCUMENTATION_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(isrViewerApp PUBLIC
   ISR::Core
+  ISR::Export
   ISR::Passes
   ISR::Reader
   ISR::View

@@ -1,6 +1,9 @@
 #include "isrHeadless.h"
 
+#include "vtkISRAnimationExport.h"
 #include "vtkISRDemoScene.h"
+#include "vtkISRFrameOutput.h"
+#include "vtkISRScene.h"
 #include "vtkISRSceneView.h"
 #include "vtkISRScreenshot.h"
 #include "vtkISRViewOptions.h"
@@ -9,10 +12,13 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <unistd.h>
 
 std::string isrHeadless::DemoScene()
 {
@@ -30,27 +36,132 @@ std::string isrHeadless::DemoScene()
   return scene.string();
 }
 
-int isrHeadless::Run(const vtkISRViewOptions& options)
+namespace
 {
-  try
+/// What the options ask to write: "" when nothing or exactly one of the three outputs.
+std::string CheckOneOutput(const vtkISRViewOptions& options)
+{
+  const int outputs = !options.Screenshot.empty() + !options.Movie.empty() + !options.Frames.empty();
+  return outputs > 1 ? "give one of --screenshot, --movie and --frames" : "";
+}
+
+vtkISRFrameOutput::Settings OutputSettings(const vtkISRViewOptions& options)
+{
+  vtkISRFrameOutput::Settings settings;
+  settings.Type = options.Movie.empty() ? vtkISRFrameOutput::Kind::Series : vtkISRFrameOutput::Kind::Movie;
+  settings.Path = options.Movie.empty() ? options.Frames : options.Movie;
+  settings.FramesPerSecond = options.FramesPerSecond;
+  settings.Width = options.Size[0];
+  settings.Height = options.Size[1];
+  settings.Transparent = options.Transparent;
+  return settings;
+}
+
+/// Every name and value checked before the scene is read or anything rendered.
+void CheckOutput(const vtkISRViewOptions& options)
+{
+  if (const std::string error = CheckOneOutput(options); !error.empty())
+    throw std::runtime_error(error);
+  if (!options.Screenshot.empty())
   {
     const std::filesystem::path output(options.Screenshot);
     if (const std::string error = vtkISRScreenshot::CheckName(options.Screenshot); !error.empty())
       throw std::runtime_error("--screenshot: " + error);
+    if (options.Transparent &&
+        vtkISRScreenshot::FormatOf(options.Screenshot) != vtkISRScreenshot::Format::PNG)
+      throw std::runtime_error(
+        "--screenshot: " + options.Screenshot + ": JPEG has no transparency (--transparent needs .png)");
     if (output.has_parent_path() && !std::filesystem::is_directory(output.parent_path()))
       throw std::runtime_error(
         "--screenshot: the folder \"" + output.parent_path().string() + "\" does not exist");
+    return;
+  }
+  if (const std::string error = vtkISRFrameOutput::Check(OutputSettings(options)); !error.empty())
+    throw std::runtime_error((options.Movie.empty() ? "--frames: " : "--movie: ") + error);
+}
+
+void ThrowReaderErrors(vtkISRSceneView* view)
+{
+  if (view->GetErrors().empty())
+    return;
+  std::string text;
+  for (const auto& error : view->GetErrors())
+    text += (text.empty() ? "" : "\n") + error;
+  throw std::runtime_error(text);
+}
+
+/// "frame K/N, S s left" on the terminal: rewritten in place on a terminal, else a line at each
+/// tenth of the export (logs stay short).
+class ProgressLine
+{
+public:
+  explicit ProgressLine(const std::string& output)
+    : Output(output)
+    , Terminal(::isatty(2) != 0)
+  {
+  }
+  bool operator()(int done, int total)
+  {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - this->Start).count();
+    const double left = elapsed / done * (total - done);
+    const int tenth = done * 10 / total;
+    if (!this->Terminal && tenth == this->LastTenth && done != total)
+      return true;
+    this->LastTenth = tenth;
+    char line[160];
+    std::snprintf(line, sizeof(line), "isr-viewer: %s: frame %d/%d, %.0f s left", this->Output.c_str(), done,
+      total, left);
+    std::cerr << (this->Terminal ? "\r" : "") << line << (this->Terminal && done != total ? "" : "\n")
+              << std::flush;
+    return true;
+  }
+
+private:
+  using Clock = std::chrono::steady_clock;
+  std::string Output;
+  bool Terminal;
+  int LastTenth = -1;
+  Clock::time_point Start = Clock::now();
+};
+
+void Export(vtkISRSceneView* view, vtkRenderWindow* window, const vtkISRViewOptions& options)
+{
+  std::vector<long long> indices;
+  for (const auto& step : view->GetScene()->TimeSteps)
+    indices.push_back(step.Index);
+  const auto frames = vtkISRAnimationPlan::Frames(indices, options.TimeSteps, options.Orbit);
+  auto output = vtkISRFrameOutput::Open(OutputSettings(options));
+  const std::string name = options.Movie.empty() ? options.Frames : options.Movie;
+  ProgressLine progress(name);
+  const std::string error = vtkISRAnimationExport::Run(view, window, frames, *output, options.Transparent,
+    [&](int done, int total) { return progress(done, total); });
+  if (!error.empty())
+    throw std::runtime_error(error);
+  output->Commit();
+}
+}
+
+int isrHeadless::Run(const vtkISRViewOptions& options)
+{
+  try
+  {
+    CheckOutput(options);
+    const bool animation = options.Screenshot.empty();
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(1);
     window->SetMultiSamples(0);
+    window->SetAlphaBitPlanes(options.Transparent ? 1 : 0);
     window->SetSize(options.Size[0], options.Size[1]);
     vtkNew<vtkRenderer> renderer;
     renderer->SetBackground(1.0, 1.0, 1.0);
+    renderer->SetBackgroundAlpha(options.Transparent ? 0.0 : 1.0);
     window->AddRenderer(renderer);
     vtkNew<vtkISRSceneView> view;
     view->SetRenderer(renderer);
-    // One frame: nothing to prefetch or spread, so no GPU pool (vtkISRSceneView default).
-    view->SetReaderSettings(options.CacheBudgetMB, 0, options.IOThreads);
+    // One frame has nothing to prefetch or spread, so no GPU pool (the view's default); an
+    // animation plays through the pool and the prefetching cache as the window does.
+    view->SetReaderSettings(options.CacheBudgetMB, animation ? options.PrefetchWindow : 0, options.IOThreads);
+    view->SetGPUPool(animation && options.GPUPool);
     for (const auto& warning : view->GetColorMapWarnings())
       std::cerr << "isr-viewer: warning: " << warning << "\n";
     for (const auto& file : options.ColorMapFiles)
@@ -59,17 +170,18 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
     view->Apply(options);
     // Reader errors come from the update; Write renders the one frame.
     view->Update();
-    if (!view->GetErrors().empty())
-    {
-      std::string text;
-      for (const auto& error : view->GetErrors())
-        text += (text.empty() ? "" : "\n") + error;
-      throw std::runtime_error(text);
-    }
+    ThrowReaderErrors(view);
     if (!view->GetColorRangeNote().empty())
       std::cerr << "isr-viewer: notice: " << view->GetColorRangeNote() << "\n";
-    if (!vtkISRScreenshot::Write(window, options.Screenshot))
-      throw std::runtime_error(options.Screenshot + ": cannot write the image");
+    if (animation)
+      Export(view, window, options);
+    else
+    {
+      window->Render();
+      if (!vtkISRScreenshot::WriteImage(
+            vtkISRScreenshot::Capture(window, options.Transparent), options.Screenshot))
+        throw std::runtime_error(options.Screenshot + ": cannot write the image");
+    }
     return 0;
   }
   catch (const std::exception& error)

@@ -1,5 +1,5 @@
 /**
- * @brief   `isr-viewer --screenshot`: one frame of a scene rendered offscreen into a PNG.
+ * @brief   `isr-viewer --screenshot`, `--movie`, `--frames`: a scene rendered offscreen into files.
  *
  * No Qt: the same vtkISRSceneView as the window, on an offscreen render window of --size, so a
  * screenshot shows what the app shows for the same options.
@@ -13,7 +13,8 @@ struct vtkISRViewOptions;
 
 namespace isrHeadless
 {
-/// Renders and writes options.Screenshot; returns the exit code, messages on stderr.
+/// Renders and writes options.Screenshot, .Movie or .Frames (every name checked before the scene
+/// is read); returns the exit code, messages and the export's progress on stderr.
 int Run(const vtkISRViewOptions& options);
 /// The built-in demo scene: generated on first use into the user's cache directory.
 std::string DemoScene();

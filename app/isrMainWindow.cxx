@@ -235,6 +235,8 @@ void isrMainWindow::BuildMenus()
   file->addSeparator();
   file->addAction(
     tr("Save &Screenshot..."), this, [this] { this->SaveScreenshot(); }, QKeySequence(tr("Ctrl+P")));
+  file->addAction(
+    tr("Export &Animation..."), this, &isrMainWindow::ShowExportDialog, QKeySequence(tr("Ctrl+E")));
   file->addAction(tr("Se&ttings..."), this, &isrMainWindow::ShowSettingsDialog);
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
@@ -568,6 +570,8 @@ void isrMainWindow::ShowSettingsDialog()
   this->Options = dialog.GetOptions();
   this->SaveSettings();
   this->SceneView->ApplyPassSettings(this->Options);
+  this->SceneView->SetTimeLabel(this->Options.TimeLabel);
+  this->SceneView->SetTimeFormat(this->Options.TimeFormat);
   this->ApplyResidencySettings();
   this->statusBar()->showMessage(tr("Cache and thread settings apply to the next scene opened"), 5000);
   this->PopulateScenePanel();

@@ -11,6 +11,7 @@
 #ifndef isrMainWindow_h
 #define isrMainWindow_h
 
+#include "isrExportDialog.h"
 #include "vtkISRFrameTimes.h"
 #include "vtkISRGPUFrameTimes.h"
 #include "vtkISRViewOptions.h"
@@ -81,6 +82,10 @@ public:
 public slots:
   void OpenDialog();
   void SaveScreenshot(const QString& path = QString());
+  void ShowExportDialog();
+  /// Exports `request` (isrMainWindowExport.cxx) with a progress dialog; returns "" when written,
+  /// "cancelled" when cancelled (nothing is left under the name), else the error, also shown.
+  QString ExportAnimation(const isrExportDialog::Request& request);
   void TogglePlay();
   void StepBy(int delta);
 

@@ -1,4 +1,4 @@
-// isr-viewer: the standalone app. With --screenshot it renders one frame offscreen and exits.
+// isr-viewer: the standalone app. With --screenshot, --movie or --frames it renders offscreen and exits.
 #include "isrHeadless.h"
 #include "isrMainWindow.h"
 
@@ -25,7 +25,7 @@ int main(int argc, char* argv[])
     std::cout << vtkISRViewOptions::Usage("isr-viewer");
     return 0;
   }
-  if (!options.Screenshot.empty())
+  if (!options.Screenshot.empty() || !options.Movie.empty() || !options.Frames.empty())
     return isrHeadless::Run(options);
 
   vtkISRHeapPolicy::KeepFreedMemory();

@@ -18,6 +18,7 @@ endif()
 set(display_test_environment "LD_PRELOAD=${display_preload}")
 
 add_executable(isrCoreTests
+  TestAnimationPlan.cxx
   TestBadInput.cxx
   TestBinFormat.cxx
   TestChangingSceneFiles.cxx
@@ -113,9 +114,9 @@ gtest_discover_tests(isrAOTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
   ENVIRONMENT "${display_test_environment}")
 
 # isr-viewer's command line, headless screenshots against baselines.
-add_executable(isrViewerCliTests TestColorRange.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
+add_executable(isrViewerCliTests TestAnnotations.cxx TestColorRange.cxx TestFrameOutput.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerExport.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE
-  ISR::Core ISR::Passes ISR::Reader ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
+  ISR::Core ISR::Export ISR::Passes ISR::Reader ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
   VTK::IOXML VTK::IOXMLParser VTK::opengl GTest::gtest_main)
 target_compile_definitions(isrViewerCliTests PRIVATE
   ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="$<TARGET_FILE:isr>"
@@ -141,7 +142,8 @@ foreach(test_function
     grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
     pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
     droppingASceneFileOpensIt aLargeViewSizeStillFitsTheWindowOnTheScreen screenshotWritesTheRenderArea
-    screenshotTakesItsFormatFromTheExtension gpuPoolReplacesProxiesWithoutInput
+    screenshotTakesItsFormatFromTheExtension exportAnimationDrawsAtItsSizeAndACancelLeavesNothing
+    gpuPoolReplacesProxiesWithoutInput
     settingsPersistUnderTheOptionNames depthCuesHoldOnAnyScaleAndPlace resetShowsAFlatMeshFaceOn
     timelineKeepsItsWidthsWhilePlayingAndStepping helpMenuShowsTheControlsAndTheVersions
     cutoffsTakeTypedValuesAndKeys aLogScaleOverZeroSaysWhereItsColoursStart opacitySlidersSetEachElementsOpacity)

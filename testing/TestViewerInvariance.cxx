@@ -151,8 +151,9 @@ TEST_F(ViewerInvariance, DefaultViewSeesAFlatMeshFaceOn)
                  std::abs(int(reference.RGB[i + 2]) - int(reference.RGB[2])) >
                30;
   const double fraction = 3.0 * covered / reference.RGB.size();
-  // 3 x 1.2 fitted into 4:3 covers about 40 % less the hole; edge on it would be a line.
-  EXPECT_GT(fraction, 0.3) << "the flat mesh covers " << 100 * fraction << " % of the picture";
+  // 3 x 1.2 fitted into 4:3 less the legend's strip (a quarter of 400 pixels) covers about 23 %
+  // less the hole; edge on it would be a line.
+  EXPECT_GT(fraction, 0.15) << "the flat mesh covers " << 100 * fraction << " % of the picture";
   const Picture far =
     this->Screenshot(this->Convert(sheet, { 1e-3, 1e4 }, "sheetFar", true), mapped, "sheetFar");
   const auto difference = Difference(far, reference);

@@ -85,8 +85,8 @@ int isrBench(int argc, char** argv)
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
     { "cache", &isrBenchCache }, { "ao", &isrBenchAO }, { "ssao", &isrBenchSSAO },
     { "shadowcube", &isrBenchShadowCube }, { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak },
-    { "paraview", &isrBenchParaView }, { "scrub", &isrBenchScrub }, { "convert", &isrBenchConvert },
-    { "isr3d", &isrBenchISR3D } };
+    { "paraview", &isrBenchParaView }, { "export", &isrBenchExport }, { "scrub", &isrBenchScrub },
+    { "convert", &isrBenchConvert }, { "isr3d", &isrBenchISR3D } };
   std::vector<std::string> names;
   for (const auto& suite : suites)
     names.push_back(suite.first);

@@ -81,6 +81,7 @@ std::vector<unsigned char> isrBenchPixels(vtkRenderWindow* window);
 void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& path, int frames);
 int isrBenchSoak(const isrBenchContext& context);
 int isrBenchParaView(const isrBenchContext& context);
+int isrBenchExport(const isrBenchContext& context);
 int isrBenchScrub(const isrBenchContext& context);
 int isrBenchConvert(const isrBenchContext& context);
 int isrBenchISR3D(const isrBenchContext& context);

@@ -1,10 +1,11 @@
-// `isr bench paraview`: runs tools/paraview/isr_bench_paraview.py in pvpython with the plugin.
+// `isr bench paraview` and `isr bench export`: their pvpython scripts (tools/paraview) with the plugin.
 #include "isrBench.h"
 
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -31,9 +32,11 @@ std::string FirstExisting(const std::vector<fs::path>& candidates, const std::st
     tried += "\n  " + candidate.string();
   throw std::runtime_error("cannot find " + what + "; looked for:" + tried);
 }
-}
 
-int isrBenchParaView(const isrBenchContext& context)
+/// Runs tools/paraview/SCRIPT in pvpython with the plugin: PLUGIN ISR WORKDIR SIZE REPEATS JSON
+/// EXTRA... (the suites' scripts print their figures themselves).
+int RunParaViewScript(
+  const isrBenchContext& context, const std::string& scriptName, const std::vector<std::string>& extra)
 {
   // This executable's folder: build/bin or PREFIX/bin; the plugin, the shim and the script are
   // found from it, in the build tree or in the installed one.
@@ -42,18 +45,33 @@ int isrBenchParaView(const isrBenchContext& context)
   const std::string plugin = FirstExisting({ root / "lib/paraview-5.11/plugins/ISRViewer/ISRViewer.so" },
     "the ISRViewer ParaView plugin (is it built?)");
   const std::string shim = FirstExisting({ root / "lib/libisrExpatFix.so" }, "libisrExpatFix.so");
-  const std::string script =
-    FirstExisting({ fs::path(ISR_SOURCE_DIR) / "tools/paraview/isr_bench_paraview.py",
-                    root / "share/isr/isr_bench_paraview.py" },
-      "isr_bench_paraview.py");
+  const std::string script = FirstExisting(
+    { fs::path(ISR_SOURCE_DIR) / "tools/paraview" / scriptName, root / "share/isr" / scriptName },
+    scriptName);
   // ParaView's .pvd/.vtp reader needs the Expat fix (docs/architecture.md).
-  const std::string command = "LD_PRELOAD=" + Quoted(shim) + " pvpython " + Quoted(script) + " " +
-                              Quoted(plugin) + " " + Quoted(self.string()) + " " +
-                              Quoted(context.WorkDirectory) + " " +
-                              Quoted(context.Size.empty() ? "medium" : context.Size) + " " +
-                              std::to_string(context.Repeats) + " " + (context.Json ? "1" : "0");
+  std::string command = "LD_PRELOAD=" + Quoted(shim) + " pvpython " + Quoted(script) + " " + Quoted(plugin) +
+                        " " + Quoted(self.string()) + " " + Quoted(context.WorkDirectory) + " " +
+                        Quoted(context.Size.empty() ? "medium" : context.Size) + " " +
+                        std::to_string(context.Repeats) + " " + (context.Json ? "1" : "0");
+  for (const auto& argument : extra)
+    command += " " + Quoted(argument);
   const int status = std::system(command.c_str());
   if (status != 0)
     throw std::runtime_error("pvpython " + script + " failed (status " + std::to_string(status) + ")");
   return 0;
+}
+}
+
+int isrBenchParaView(const isrBenchContext& context)
+{
+  return RunParaViewScript(context, "isr_bench_paraview.py", {});
+}
+
+int isrBenchExport(const isrBenchContext& context)
+{
+  const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
+  const fs::path viewer = bin / "isr-viewer";
+  if (!fs::exists(viewer))
+    throw std::runtime_error("cannot find isr-viewer beside " + bin.string());
+  return RunParaViewScript(context, "isr_bench_export.py", { viewer.string() });
 }

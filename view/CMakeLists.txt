@@ -11,8 +11,11 @@ set(classes
   vtkISRScreenshot
   vtkISRUploadBudget
   vtkISRUploadScheduler
+  vtkISRTimeLabel
+  vtkISRViewAnnotations
   vtkISRViewOptions)
 
 vtk_module_add_module(ISR::View
   CLASSES ${classes}
+  SOURCES vtkISRSceneViewPresentation.cxx
   PRIVATE_HEADERS vtkISRResidencyPoolInternals.h vtkISRSceneViewInternals.h)

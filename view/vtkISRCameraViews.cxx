@@ -22,7 +22,7 @@ double CentreAndDiagonal(const vtkISRCameraViews::Box& bounds, double centre[3],
 }
 }
 
-void vtkISRCameraViews::Fit(vtkRenderer* renderer, const Box& box, double margin)
+void vtkISRCameraViews::Fit(vtkRenderer* renderer, const Box& box, double margin, const FreeArea& free)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
   renderer->ResetCamera(box.data());
@@ -37,6 +37,8 @@ void vtkISRCameraViews::Fit(vtkRenderer* renderer, const Box& box, double margin
   vtkMath::Cross(right, direction, up);
   const double tangent = std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle() / 2));
   const double aspect = std::max(1e-3, renderer->GetTiledAspectRatio());
+  const double keepWidth = 1.0 - std::min(std::max(free.Right, 0.0), 0.5);
+  const double keepHeight = 1.0 - std::min(std::max(free.Top, 0.0), 0.5);
   // Each corner must lie inside the frustum: its lateral offsets over the distance along the
   // view direction, horizontally and vertically.
   double distance = 0;
@@ -47,13 +49,24 @@ void vtkISRCameraViews::Fit(vtkRenderer* renderer, const Box& box, double margin
       offset[i] = box[2 * i + ((corner >> i) & 1)] - focal[i];
     const double u = std::abs(vtkMath::Dot(offset, right)), v = std::abs(vtkMath::Dot(offset, up));
     const double towardCamera = -vtkMath::Dot(offset, direction);
-    distance = std::max({ distance, u / (tangent * aspect) + towardCamera, v / tangent + towardCamera });
+    distance = std::max({ distance, u / (tangent * aspect * keepWidth) + towardCamera,
+      v / (tangent * keepHeight) + towardCamera });
   }
   distance *= margin;
   if (!(distance > 0))
     return;
-  camera->SetPosition(focal[0] - distance * direction[0], focal[1] - distance * direction[1],
-    focal[2] - distance * direction[2]);
+  // The box's centre goes to the middle of the kept part: moving the camera right (up) by the
+  // free share of the half-frustum at the focal distance moves the picture left (down).
+  const double sideways = (1.0 - keepWidth) * distance * tangent * aspect;
+  const double upwards = (1.0 - keepHeight) * distance * tangent;
+  double position[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    focal[i] += sideways * right[i] + upwards * up[i];
+    position[i] = focal[i] - distance * direction[i];
+  }
+  camera->SetFocalPoint(focal);
+  camera->SetPosition(position);
 }
 
 vtkISRCameraViews::DefaultDirection vtkISRCameraViews::DefaultDirectionOf(const Box& bounds)
@@ -89,8 +102,8 @@ vtkISRCameraViews::DefaultDirection vtkISRCameraViews::DefaultDirectionOf(const 
   return view;
 }
 
-void vtkISRCameraViews::Default(
-  vtkRenderer* renderer, const Box& bounds, const Box& fitBox, double azimuth, double elevation, double zoom)
+void vtkISRCameraViews::Default(vtkRenderer* renderer, const Box& bounds, const Box& fitBox, double azimuth,
+  double elevation, double zoom, const FreeArea& free)
 {
   const DefaultDirection view = DefaultDirectionOf(bounds);
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -105,7 +118,7 @@ void vtkISRCameraViews::Default(
   camera->Azimuth(azimuth);
   camera->Elevation(elevation);
   camera->OrthogonalizeViewUp();
-  Fit(renderer, fitBox);
+  Fit(renderer, fitBox, 1.08, free);
   if (zoom > 0 && zoom != 1.0)
     camera->Dolly(zoom);
 }

@@ -19,9 +19,20 @@ namespace vtkISRCameraViews
 {
 using Box = std::array<double, 6>;
 
-/// Keeps the direction and focal point, sets the distance so that `box` fits (perspective), or
-/// what ResetCamera does (parallel).
-VTKISRVIEW_EXPORT void Fit(vtkRenderer* renderer, const Box& box, double margin = 1.08);
+/// Parts of the viewport kept free of the model for the legend and the annotations: fractions of
+/// its width (at the right) and of its height (at the top), each in [0, 0.5].
+struct FreeArea
+{
+  double Right = 0.0;
+  double Top = 0.0;
+};
+
+/// Keeps the direction, sets the distance so that `box` fits (perspective), or what ResetCamera
+/// does (parallel). With a free area the box fits the rest of the viewport: the frustum's
+/// horizontal (vertical) extent is shrunk by 1 - Right (1 - Top) and the camera moved sideways so
+/// the box's centre is at the middle of the rest; the view direction does not change.
+VTKISRVIEW_EXPORT void Fit(
+  vtkRenderer* renderer, const Box& box, double margin = 1.08, const FreeArea& free = FreeArea());
 
 /// A flat model: its thinnest extent is under this fraction of the middle one.
 constexpr double FlatRatio = 0.25;
@@ -42,9 +53,9 @@ struct DefaultDirection
 VTKISRVIEW_EXPORT DefaultDirection DefaultDirectionOf(const Box& bounds);
 
 /// DefaultDirectionOf(bounds), then azimuth and elevation in degrees about the centre, a fit of
-/// `fitBox`, and a dolly by `zoom`.
-VTKISRVIEW_EXPORT void Default(
-  vtkRenderer* renderer, const Box& bounds, const Box& fitBox, double azimuth, double elevation, double zoom);
+/// `fitBox` leaving `free`, and a dolly by `zoom`.
+VTKISRVIEW_EXPORT void Default(vtkRenderer* renderer, const Box& bounds, const Box& fitBox, double azimuth,
+  double elevation, double zoom, const FreeArea& free = FreeArea());
 
 /// Looking along +axis (positive) or -axis, x up unless looking along x (then z up), fitted.
 VTKISRVIEW_EXPORT void AlongAxis(vtkRenderer* renderer, const Box& bounds, int axis, bool positive);

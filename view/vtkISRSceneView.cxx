@@ -1,5 +1,8 @@
 #include "vtkISRSceneView.h"
 
+#include "vtkCamera.h"
+#include "vtkTransform.h"
+
 #include "vtkISRCutoffMapper.h"
 #include "vtkISRSceneViewInternals.h"
 
@@ -53,6 +56,7 @@ void vtkISRSceneView::SetRenderer(vtkRenderer* renderer)
     in.Detach();
     in.Renderer->RemoveActor2D(in.ScalarBar);
     in.Renderer->RemoveActor2D(in.BarCutoff);
+    in.Annotations.RemoveFrom(in.Renderer);
     in.Renderer->RemoveObserver(in.ClippingTag);
     in.Renderer->SetPass(nullptr);
   }
@@ -64,6 +68,7 @@ void vtkISRSceneView::SetRenderer(vtkRenderer* renderer)
     in.AttachActors();
     renderer->AddActor2D(in.ScalarBar);
     renderer->AddActor2D(in.BarCutoff); // after the bar: it shades the bar's last layout
+    in.Annotations.AddTo(renderer);
     in.ClippingTag = renderer->AddObserver(vtkCommand::StartEvent, in.ClippingObserver);
     in.PassesDirty = true;
   }
@@ -490,8 +495,34 @@ void vtkISRSceneView::SetCameraView(double azimuth, double elevation, double zoo
   Internals& in = *this->Internal;
   if (!in.Renderer)
     return;
-  // With the shadow cube the walls are part of the picture: the fit includes them.
-  vtkISRCameraViews::Default(in.Renderer, in.SeriesBounds(), in.GrownBounds(0.0), azimuth, elevation, zoom);
+  // With the shadow cube the walls are part of the picture: the fit includes them. The legend and
+  // the annotations get their parts of the viewport to themselves.
+  vtkISRCameraViews::Default(
+    in.Renderer, in.SeriesBounds(), in.GrownBounds(0.0), azimuth, elevation, zoom, in.FreeArea());
+  in.Renderer->ResetCameraClippingRange(in.ClippingBounds().data());
+}
+
+void vtkISRSceneView::OrbitCamera(double azimuth)
+{
+  Internals& in = *this->Internal;
+  if (!in.Renderer)
+    return;
+  // About the axis through the model's centre along the view up, camera and focal point alike:
+  // where the fit moved the model aside for the legend, it stays aside on every turn.
+  vtkCamera* camera = in.Renderer->GetActiveCamera();
+  const auto bounds = in.SeriesBounds();
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  vtkNew<vtkTransform> turn;
+  turn->Translate(centre);
+  turn->RotateWXYZ(azimuth, camera->GetViewUp());
+  turn->Translate(-centre[0], -centre[1], -centre[2]);
+  double position[3], focal[3];
+  turn->TransformPoint(camera->GetPosition(), position);
+  turn->TransformPoint(camera->GetFocalPoint(), focal);
+  camera->SetPosition(position);
+  camera->SetFocalPoint(focal);
+  camera->OrthogonalizeViewUp();
   in.Renderer->ResetCameraClippingRange(in.ClippingBounds().data());
 }
 
@@ -540,6 +571,9 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
     }
     this->SetElementOpacity(element, opacity);
   }
+  this->SetTitle(options.Title);
+  this->SetTimeLabel(options.TimeLabel);
+  this->SetTimeFormat(options.TimeFormat);
   this->SetSSAO(options.SSAO);
   this->SetShadowCube(options.ShadowCube);
   this->SetCutoffLayers(options.CutoffLayers);
@@ -578,6 +612,47 @@ void vtkISRSceneView::Update()
   if (in.UsePool)
     in.UpdatePool();
   in.UpdatePasses();
+  if (in.Renderer)
+  {
+    const auto& step = scene->TimeSteps[in.TimeStep];
+    in.Annotations.Update(in.Renderer,
+      { step.Time, scene->TimeUnit, step.Index, in.TimeStep, static_cast<int>(scene->TimeSteps.size()) },
+      in.ScalarBar);
+  }
+}
+
+void vtkISRSceneView::SetTitle(const std::string& title)
+{
+  this->Internal->Annotations.SetTitle(title);
+  this->Modified();
+}
+
+const std::string& vtkISRSceneView::GetTitle() const
+{
+  return this->Internal->Annotations.GetTitle();
+}
+
+void vtkISRSceneView::SetTimeLabel(bool on)
+{
+  this->Internal->Annotations.SetTimeLabel(on);
+  this->Internal->ScalarBarConfigured.reset();
+  this->Modified();
+}
+
+bool vtkISRSceneView::GetTimeLabel() const
+{
+  return this->Internal->Annotations.GetTimeLabel();
+}
+
+void vtkISRSceneView::SetTimeFormat(const std::string& format)
+{
+  this->Internal->Annotations.SetTimeFormat(format);
+  this->Modified();
+}
+
+std::string vtkISRSceneView::GetTimeLabelText() const
+{
+  return this->Internal->Annotations.GetTimeText();
 }
 
 void vtkISRSceneView::SetGPUPool(bool on)

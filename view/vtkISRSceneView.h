@@ -149,6 +149,19 @@ public:
   ///@}
 
   ///@{
+  /// Annotations (vtkISRViewAnnotations): a title at the top, and the time label at the top left
+  /// from a template (vtkISRTimeLabel; SetTimeFormat throws std::runtime_error for a bad one).
+  /// With the time label on, the legend's title no longer repeats the time.
+  void SetTitle(const std::string& title);
+  const std::string& GetTitle() const;
+  void SetTimeLabel(bool on);
+  bool GetTimeLabel() const;
+  void SetTimeFormat(const std::string& format);
+  /// The time label's text as of the last Update ("" when it is off).
+  std::string GetTimeLabelText() const;
+  ///@}
+
+  ///@{
   void SetSSAO(bool on);
   bool GetSSAO() const;
   void SetShadowCube(bool on);
@@ -166,12 +179,22 @@ public:
   /// The default view of the series bounds.
   void ResetCamera();
   /// From the default view: azimuth and elevation in degrees about the centre, then a dolly by
-  /// `zoom` (> 1: closer). Not a field-of-view change.
+  /// `zoom` (> 1: closer). Not a field-of-view change. The fit leaves the legend's part of the
+  /// viewport (when an attribute is mapped) and the annotations' (title, time label) free.
   void SetCameraView(double azimuth, double elevation, double zoom);
+  /// Turns the camera by `azimuth` degrees about the axis through the model's centre along the
+  /// view up, at the same distance: an orbit (SetCameraView would fit the model again each turn),
+  /// which keeps the model where the fit put it, beside the legend.
+  void OrbitCamera(double azimuth);
   /// Looking along +axis (positive) or -axis, axis 0..2, the whole scene in view.
   void ViewAlongAxis(int axis, bool positive);
   ///@}
 
+  /// Shows what `other` shows, for a second view of the same scene (an export at another size):
+  /// its variant, per-element visibility, colour mapping and opacity, colouring, range, cutoffs,
+  /// passes and their settings, annotations and legend, its time step, and its camera. Open the
+  /// same scene first; throws std::runtime_error when the scenes differ in their elements.
+  void CopyPresentation(const vtkISRSceneView* other);
   /// Applies the options that describe the picture (not the file or size): throws on bad names.
   void Apply(const vtkISRViewOptions& options);
   /// The passes' parameters of `options` only (SSAO and shadow cube settings; Apply does this too).

@@ -29,6 +29,7 @@
 #include "vtkExecutive.h"
 #include "vtkISRColorRange.h"
 #include "vtkISRScalarBarCutoff.h"
+#include "vtkISRViewAnnotations.h"
 #include "vtkLookupTable.h"
 #include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSet.h"
@@ -116,6 +117,20 @@ struct vtkISRSceneView::Internals
   vtkNew<vtkScalarBarActor> ScalarBar;
   vtkNew<vtkISRScalarBarCutoff> BarCutoff; // drawn after the bar
   bool ScalarBarWanted = true;
+  vtkISRViewAnnotations Annotations;
+
+  /// What the camera's fit leaves free: the legend's strip at the right while an attribute is
+  /// mapped, a band at the top for the title and the time label.
+  vtkISRCameraViews::FreeArea FreeArea() const
+  {
+    vtkISRCameraViews::FreeArea free;
+    const int* size = this->Renderer->GetSize();
+    if (!this->Attribute.empty() && this->ScalarBarWanted)
+      free.Right = 1.0 - vtkISRViewAnnotations::LegendLeft(size[0], size[1]) + 0.01;
+    if (!this->Annotations.GetTitle().empty() || this->Annotations.GetTimeLabel())
+      free.Top = 0.08;
+    return free;
+  }
   std::optional<vtkISRScalarBarState> ScalarBarConfigured; // empty: configure on the next frame
   std::string RangeNote;                                   ///< vtkISRColorRange's note for the range shown
   mutable vtkMTimeType PositiveScanTime = 0;
@@ -323,14 +338,17 @@ struct vtkISRSceneView::Internals
     const vtkISRScalarBarState barState{ coloring, settings.Range, range.Constant };
     if (!bar)
       return;
-    // The title names the attribute, its unit and the time shown (with the scene's time unit),
-    // so a saved picture says what and when it is.
+    // The title names the attribute, its unit and, unless the time label shows it, the time
+    // shown (with the scene's time unit), so a saved picture says what and when it is.
     const auto& unit = scene->Attributes[attribute].Unit;
     char time[64];
     std::snprintf(time, sizeof(time), "t = %.4g", scene->TimeSteps[this->TimeStep].Time);
-    const std::string title = this->Attribute + (unit.empty() ? "" : " (" + unit + ")") +
-                              (range.Constant ? ", constant" : "") + "\n" + time +
-                              (scene->TimeUnit.empty() ? "" : " " + scene->TimeUnit);
+    const std::string when =
+      this->Annotations.GetTimeLabel()
+        ? std::string()
+        : "\n" + std::string(time) + (scene->TimeUnit.empty() ? "" : " " + scene->TimeUnit);
+    const std::string title =
+      this->Attribute + (unit.empty() ? "" : " (" + unit + ")") + (range.Constant ? ", constant" : "") + when;
     if (!this->ScalarBarConfigured || !(*this->ScalarBarConfigured == barState))
     {
       vtkISRColorMapping::ConfigureScalarBar(this->ScalarBar, settings, title, range.Constant);

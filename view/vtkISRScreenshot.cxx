@@ -1,6 +1,7 @@
 #include "vtkISRScreenshot.h"
 
 #include "vtkImageData.h"
+#include "vtkImageExtractComponents.h"
 #include "vtkImageWriter.h"
 #include "vtkJPEGWriter.h"
 #include "vtkNew.h"
@@ -36,30 +37,54 @@ std::string vtkISRScreenshot::CheckName(const std::string& path)
          " (.png, .jpg or .jpeg)";
 }
 
-bool vtkISRScreenshot::Write(vtkRenderWindow* window, const std::string& path)
+vtkSmartPointer<vtkImageData> vtkISRScreenshot::Capture(vtkRenderWindow* window, bool alpha)
+{
+  const int* size = window->GetSize();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  if (alpha)
+    window->GetRGBACharPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels.GetPointer(), 0);
+  else
+    window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels.GetPointer(), 0);
+  pixels->SetNumberOfComponents(alpha ? 4 : 3);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size[0], size[1], 1);
+  image->GetPointData()->SetScalars(pixels);
+  return image;
+}
+
+bool vtkISRScreenshot::WriteImage(vtkImageData* image, const std::string& path)
 {
   const Format format = FormatOf(path);
   if (format == Format::Unknown)
     return false;
-  window->Render();
-  const int* size = window->GetSize();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels.GetPointer(), 0);
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(size[0], size[1], 1);
-  pixels->SetNumberOfComponents(3);
-  image->GetPointData()->SetScalars(pixels);
   vtkSmartPointer<vtkImageWriter> writer;
+  vtkSmartPointer<vtkImageData> input = image;
   if (format == Format::JPEG)
   {
     vtkNew<vtkJPEGWriter> jpeg;
     jpeg->SetQuality(95);
     writer = jpeg.GetPointer();
+    if (image->GetNumberOfScalarComponents() == 4)
+    {
+      vtkNew<vtkImageExtractComponents> rgb;
+      rgb->SetInputData(image);
+      rgb->SetComponents(0, 1, 2);
+      rgb->Update();
+      input = rgb->GetOutput();
+    }
   }
   else
     writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetInputData(image);
+  writer->SetInputData(input);
   writer->SetFileName(path.c_str());
   writer->Write();
   return writer->GetErrorCode() == 0 && std::filesystem::exists(path);
+}
+
+bool vtkISRScreenshot::Write(vtkRenderWindow* window, const std::string& path)
+{
+  if (FormatOf(path) == Format::Unknown)
+    return false;
+  window->Render();
+  return WriteImage(Capture(window, false), path);
 }

@@ -11,6 +11,9 @@
 
 #include "vtkISRViewModule.h"
 
+#include "vtkImageData.h" // Capture returns one
+#include "vtkSmartPointer.h"
+
 #include <string>
 
 class vtkRenderWindow;
@@ -27,6 +30,12 @@ enum class Format
 VTKISRVIEW_EXPORT Format FormatOf(const std::string& path);
 /// "" when `path` names a format Write() knows, else the message that says why not.
 VTKISRVIEW_EXPORT std::string CheckName(const std::string& path);
+/// The frame `window` shows now (no render): RGB, or RGBA with `alpha` (the window needs alpha
+/// bit planes for the background's alpha to be 0).
+VTKISRVIEW_EXPORT vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window, bool alpha);
+/// Writes `image` to `path` in the format of its extension; false when the extension is unknown
+/// or the file cannot be written. JPEG drops an alpha channel.
+VTKISRVIEW_EXPORT bool WriteImage(vtkImageData* image, const std::string& path);
 /// Renders `window` and writes its frame to `path` in the format of its extension (JPEG at
 /// quality 95); false when the extension is unknown or the file cannot be written.
 VTKISRVIEW_EXPORT bool Write(vtkRenderWindow* window, const std::string& path);

@@ -1,6 +1,7 @@
 #include "vtkISRViewOptions.h"
 
 #include "vtkISRScene.h"
+#include "vtkISRTimeLabel.h"
 
 #include "vtk_cli11.h"
 
@@ -99,6 +100,9 @@ const std::map<std::string, Member>& Members()
     { "ssao-kernel-size", &Options::SSAOKernelSize }, { "ssao-intensity", &Options::SSAOIntensity },
     { "ssao-mode", &Options::SSAOMode }, { "ssao-resolution", &Options::SSAOResolution },
     { "ssao-blur", &Options::SSAOBlur }, { "frame-times", &Options::FrameTimes },
+    { "movie", &Options::Movie }, { "frames", &Options::Frames }, { "fps", &Options::FramesPerSecond },
+    { "orbit", &Options::Orbit }, { "transparent", &Options::Transparent }, { "title", &Options::Title },
+    { "time-label", &Options::TimeLabel }, { "time-format", &Options::TimeFormat },
     { "help", &Options::Help } };
   return members;
 }
@@ -263,6 +267,9 @@ void AddFrameOptions(CustomParsers& custom)
       return "";
     },
     [](const Options& o) { return std::to_string(o.Size[0]) + "x" + std::to_string(o.Size[1]); } };
+  custom["timesteps"] = { [](Options& o, const std::string& v)
+    { return vtkISRAnimationPlan::ParseRange(v, o.TimeSteps); },
+    [](const Options& o) { return vtkISRAnimationPlan::FormatRange(o.TimeSteps); } };
 }
 
 /// The options whose values have a syntax of their own (name -> parser, formatter).
@@ -300,6 +307,12 @@ std::vector<Options::Option> MakeTable()
         throw std::logic_error(std::string("option --") + schema.Name + " has no member");
       functions = Typed(schema, found->second);
     }
+    if (std::string(schema.Name) == "time-format") // a template: its placeholders are checked
+      functions.first = [parse = functions.first](Options& o, const std::string& v)
+      {
+        const std::string error = vtkISRTimeLabel::Check(v);
+        return error.empty() ? parse(o, v) : error;
+      };
     ++bound;
     table.push_back(
       { schema.Name, schema.Value, schema.Help, schema.Setting, functions.first, functions.second, &schema });

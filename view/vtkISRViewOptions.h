@@ -14,6 +14,7 @@
 #ifndef vtkISRViewOptions_h
 #define vtkISRViewOptions_h
 
+#include "vtkISRAnimationPlan.h"
 #include "vtkISROptionSchema.h"
 #include "vtkISRViewModule.h"
 
@@ -55,6 +56,15 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   std::array<int, 2> Size{ { 1280, 720 } };
   std::string
     Screenshot; ///< non-empty: render one frame offscreen into this PNG or JPEG (by its extension) and exit
+  std::string Movie;  ///< non-empty: export the time steps into this movie and exit
+  std::string Frames; ///< non-empty: export the time steps into this image series pattern and exit
+  vtkISRAnimationPlan::Range TimeSteps; ///< --timesteps (default: every step)
+  int FramesPerSecond = vtkISROptionSchema::fps::Default;
+  double Orbit = vtkISROptionSchema::orbit::Default;
+  bool Transparent = vtkISROptionSchema::transparent::Default;
+  std::string Title;
+  bool TimeLabel = vtkISROptionSchema::time_label::Default;
+  std::string TimeFormat = vtkISROptionSchema::time_format::Default;
   bool Help = false;
 
   // Settings (persisted by the app); what each means is in the schema's help.

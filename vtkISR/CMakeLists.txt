@@ -1,4 +1,5 @@
 set(classes
+  vtkISRAnimationPlan
   vtkISRBinFile
   vtkISRBinFormat
   vtkISRBinWriter

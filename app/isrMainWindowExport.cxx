@@ -1,0 +1,129 @@
+// isrMainWindow: File > Export Animation, the frames drawn offscreen at any size by a second view
+// of the same scene, with a progress dialog that can cancel.
+#include "isrExportDialog.h"
+#include "isrMainWindow.h"
+
+#include "vtkISRAnimationExport.h"
+#include "vtkISRFrameOutput.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneView.h"
+
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QStatusBar>
+
+#include <stdexcept>
+
+namespace
+{
+std::vector<long long> IndicesOf(const vtkISRSceneView* view)
+{
+  std::vector<long long> indices;
+  if (const vtkISRScene* scene = view->GetScene())
+    for (const auto& step : scene->TimeSteps)
+      indices.push_back(step.Index);
+  return indices;
+}
+
+vtkISRFrameOutput::Settings OutputSettings(const isrExportDialog::Request& request)
+{
+  const QString suffix = QFileInfo(request.Path).suffix().toLower();
+  vtkISRFrameOutput::Settings settings;
+  settings.Type = suffix == "mp4" || suffix == "avi" || suffix == "ogv" ? vtkISRFrameOutput::Kind::Movie
+                                                                        : vtkISRFrameOutput::Kind::Series;
+  settings.Path = request.Path.toStdString();
+  settings.FramesPerSecond = request.FramesPerSecond;
+  settings.Width = request.Width;
+  settings.Height = request.Height;
+  settings.Transparent = request.Transparent;
+  return settings;
+}
+}
+
+void isrMainWindow::ShowExportDialog()
+{
+  if (!this->SceneView->IsOpen())
+    return;
+  isrExportDialog::Request initial;
+  initial.Path =
+    QFileInfo(QString::fromStdString(this->SceneView->GetFileName())).absolutePath() + "/isr.mp4";
+  initial.FramesPerSecond = this->Options.FramesPerSecond;
+  const int* size = this->Renderer->GetSize();
+  initial.Width = std::max(16, size[0] - size[0] % 2);
+  initial.Height = std::max(16, size[1] - size[1] % 2);
+  QStringList labels;
+  for (int step = 0; step < this->SceneView->GetNumberOfTimeSteps(); ++step)
+    labels << this->TimeLabelText(step);
+  isrExportDialog dialog(initial, IndicesOf(this->SceneView), labels, this);
+  if (dialog.exec() == QDialog::Accepted)
+    this->ExportAnimation(dialog.GetRequest());
+}
+
+QString isrMainWindow::ExportAnimation(const isrExportDialog::Request& request)
+{
+  const std::vector<long long> indices = IndicesOf(this->SceneView);
+  QString error = isrExportDialog::Check(request, indices);
+  bool cancelled = false;
+  if (error.isEmpty())
+  {
+    try
+    {
+      const auto frames = vtkISRAnimationPlan::Frames(indices, request.Range, request.Orbit);
+      // A second view of the scene on an offscreen window of the requested size: the window's own
+      // view keeps its size and its frame-time overlay, neither of which belongs in a movie.
+      vtkNew<vtkRenderWindow> window;
+      window->SetOffScreenRendering(1);
+      window->SetMultiSamples(0);
+      window->SetAlphaBitPlanes(request.Transparent ? 1 : 0);
+      window->SetSize(request.Width, request.Height);
+      vtkNew<vtkRenderer> renderer;
+      window->AddRenderer(renderer);
+      vtkNew<vtkISRSceneView> view;
+      view->SetRenderer(renderer);
+      view->SetReaderSettings(
+        this->Options.CacheBudgetMB, this->Options.PrefetchWindow, this->Options.IOThreads);
+      view->SetGPUPool(this->Options.GPUPool);
+      view->Open(this->SceneView->GetFileName());
+      view->CopyPresentation(this->SceneView);
+      renderer->SetBackgroundAlpha(request.Transparent ? 0.0 : 1.0);
+      auto output = vtkISRFrameOutput::Open(OutputSettings(request));
+      QProgressDialog progress(
+        tr("Exporting %1").arg(request.Path), tr("Cancel"), 0, static_cast<int>(frames.size()), this);
+      progress.setObjectName("exportProgress");
+      progress.setWindowModality(Qt::WindowModal);
+      progress.setMinimumDuration(0);
+      progress.setValue(0);
+      const std::string result =
+        vtkISRAnimationExport::Run(view, window, frames, *output, request.Transparent,
+          [&progress](int done, int)
+          {
+            progress.setValue(done);
+            QApplication::processEvents();
+            return !progress.wasCanceled();
+          });
+      cancelled = result == "cancelled";
+      if (!result.empty())
+        error = QString::fromStdString(result);
+      else
+        output->Commit();
+    }
+    catch (const std::exception& failure)
+    {
+      error = QString::fromStdString(failure.what());
+    }
+  }
+  this->Render();
+  if (cancelled)
+    this->statusBar()->showMessage(tr("Export cancelled: nothing was written"), 5000);
+  else if (!error.isEmpty())
+    QMessageBox::critical(this, tr("Cannot export the animation"), error);
+  else
+    this->statusBar()->showMessage(tr("Exported %1").arg(request.Path), 5000);
+  return cancelled ? QString("cancelled") : error;
+}

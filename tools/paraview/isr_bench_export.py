@@ -1,0 +1,127 @@
+"""`isr bench export`: exporting an animation, isr-viewer against ParaView's SaveAnimation.
+
+Run by `isr bench export` as:
+    pvpython isr_bench_export.py PLUGIN ISR WORKDIR SIZE REPEATS JSON ISR_VIEWER
+The medium demo (20 steps, clipped, the lumen coloured by thickness) is exported at 1280x720 to an
+AVI by both: by `isr-viewer --movie` (its own process: GPU pool, prefetching cache) and by
+ParaView's SaveAnimation of the same meshes saved as .pvd series (what a ParaView user has today),
+in a pvpython process of its own, both through VTK's vtkFFMPEGWriter. Start-up, reading the scene
+and the first frame are not the export's rate: each side also exports one frame, and the rate is
+(20 - 1) frames over the difference of the two times. Runs alternate REPEATS times; medians.
+"""
+import json
+import os
+import subprocess
+import sys
+import time
+
+from paraview.simple import *
+
+PLAYER_MARK = "isr-bench-export:"
+SIZE = [1280, 720]
+RATE = 10
+
+
+def median(values):
+    values = sorted(values)
+    return values[len(values) // 2]
+
+
+def scene_contents(scene_path):
+    with open(scene_path) as f:
+        scene = json.load(f)
+    elements = [e["name"] if isinstance(e, dict) else e for e in scene["elements"]]
+    return elements, scene["timesteps"]
+
+
+def paraview_player(plugin, workdir):
+    """ParaView's SaveAnimation of the .pvd series: seconds for all frames and for one frame."""
+    elements, steps = scene_contents(os.path.join(workdir, "demo", "scene.isr"))
+    view = CreateView("RenderView")
+    view.ViewSize = SIZE
+    view.OrientationAxesVisibility = 0
+    for element in elements:
+        reader = PVDReader(FileName=os.path.join(workdir, "pvd", element + ".pvd"))
+        display = Show(reader, view)
+        if element == "lumen":
+            ColorBy(display, ("POINTS", "thickness"))
+            display.SetScalarBarVisibility(view, True)
+    animation = GetAnimationScene()
+    animation.UpdateAnimationUsingDataTimeSteps()
+    Render(view)
+    view.ResetCamera()
+    result = {}
+    for name, window in (("all", [0, len(steps) - 1]), ("one", [0, 0])):
+        path = os.path.join(workdir, "paraview-%s.avi" % name)
+        start = time.perf_counter()
+        SaveAnimation(path, view, ImageResolution=SIZE, FrameRate=RATE, FrameWindow=window)
+        result[name] = time.perf_counter() - start
+    print(PLAYER_MARK + json.dumps(result), flush=True)
+
+
+def isr_viewer_seconds(viewer, workdir, timesteps):
+    command = [viewer, os.path.join(workdir, "demo", "scene.isr"), "--variant", "clipped", "--attribute",
+               "thickness", "--size", "%dx%d" % tuple(SIZE), "--fps", str(RATE), "--timesteps", timesteps,
+               "--movie", os.path.join(workdir, "isr.avi")]
+    start = time.perf_counter()
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - start
+
+
+def run_paraview(plugin, workdir):
+    output = subprocess.run(["pvpython", "--force-offscreen-rendering", os.path.abspath(__file__), "--player",
+                             plugin, workdir], check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout
+    for line in output.splitlines():
+        if line.startswith(PLAYER_MARK):
+            return json.loads(line[len(PLAYER_MARK):])
+    raise RuntimeError("the ParaView player printed no result:\n%s" % output)
+
+
+def driver(plugin, isr, workdir, size, repeats, as_json, viewer):
+    def report(metric, value, unit):
+        if as_json:
+            print(json.dumps({"suite": "export", "metric": metric, "value": value, "unit": unit}), flush=True)
+        else:
+            print("%-12s%-28s%14.3f %s" % ("export", metric, value, unit), flush=True)
+
+    LoadPlugin(plugin, remote=False, ns=globals())
+    demo = os.path.join(workdir, "demo")
+    subprocess.run([isr, "demo", demo, "--size", size, "--timesteps", "20", "--force"], check=True,
+                   stdout=subprocess.DEVNULL)
+    scene_path = os.path.join(demo, "scene.isr")
+    elements, steps = scene_contents(scene_path)
+    # The clipped variant's meshes and attributes as .vtp series, one .pvd per element.
+    source = ISRSceneReader(FileName=scene_path)
+    source.Variant = "clipped"
+    source.UpdatePipelineInformation()
+    for element in elements:
+        source.Elements = [element]
+        surface = ExtractSurface(Input=MergeBlocks(Input=source))
+        path = os.path.join(workdir, "pvd", element + ".pvd")
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        SaveData(path, proxy=surface, WriteTimeSteps=1)
+        Delete(surface)
+    first = str(steps[0]["index"] if isinstance(steps[0], dict) else 0)
+    frames = len(steps)
+    ours, theirs = [], []
+    for repeat in range(repeats):
+        all_steps = isr_viewer_seconds(viewer, workdir, ":")
+        one_step = isr_viewer_seconds(viewer, workdir, first + ":" + first)
+        ours.append((frames - 1) / max(all_steps - one_step, 1e-6))
+        paraview = run_paraview(plugin, workdir)
+        theirs.append((frames - 1) / max(paraview["all"] - paraview["one"], 1e-6))
+    fps, fps_paraview = median(ours), median(theirs)
+    report("fps", fps, "frames/s")
+    report("fps_paraview", fps_paraview, "frames/s")
+    report("speedup_vs_paraview", fps / fps_paraview, "x")
+    # What a frame costs each: ours is a render of the step (its upload included), the read-back
+    # and the encoding; it cannot fall below the renderer's own frame time for this view.
+    report("frame_ms", 1000.0 / fps, "ms")
+    report("frame_ms_paraview", 1000.0 / fps_paraview, "ms")
+
+
+if sys.argv[1] == "--player":
+    paraview_player(*sys.argv[2:4])
+else:
+    PLUGIN, ISR, WORKDIR, SIZE_NAME, REPEATS, AS_JSON, VIEWER = sys.argv[1:8]
+    driver(PLUGIN, ISR, WORKDIR, SIZE_NAME, int(REPEATS), AS_JSON == "1", VIEWER)

@@ -1,0 +1,73 @@
+/**
+ * @class   vtkISRViewAnnotations
+ * @brief   The text a saved picture carries: a title, the time label, and legible legend text.
+ *
+ * Drawn by the scene view, so the window, its screenshots, headless images and movies show the
+ * same annotations. Text is legible on any background and over the model: dark on a light
+ * background and light on a dark one, on a plate of the background's colour (partly opaque). Sizes
+ * follow the viewport's height (so an 8192-pixel figure's text is as large, relative to it, as a
+ * 720-pixel frame's), never below 12 points.
+ *
+ * The legend is placed here too (LegendLeft), so the camera's fit can leave its strip free.
+ *
+ * Invariant: the time label's template always passed vtkISRTimeLabel::Check (SetTimeFormat throws
+ * otherwise and keeps the previous one).
+ */
+#ifndef vtkISRViewAnnotations_h
+#define vtkISRViewAnnotations_h
+
+#include "vtkISRTimeLabel.h"
+#include "vtkISRViewModule.h"
+#include "vtkNew.h"
+
+#include <string>
+
+class vtkRenderer;
+class vtkScalarBarActor;
+class vtkTextActor;
+class vtkTextProperty;
+
+class VTKISRVIEW_EXPORT vtkISRViewAnnotations
+{
+public:
+  vtkISRViewAnnotations();
+  ~vtkISRViewAnnotations();
+
+  void AddTo(vtkRenderer* renderer);
+  void RemoveFrom(vtkRenderer* renderer);
+
+  /// A title at the top centre ("": none).
+  void SetTitle(const std::string& title);
+  const std::string& GetTitle() const { return this->Title; }
+  /// The time label at the top left (default off).
+  void SetTimeLabel(bool on) { this->TimeLabel = on; }
+  bool GetTimeLabel() const { return this->TimeLabel; }
+  /// Throws std::runtime_error with vtkISRTimeLabel::Check's message for a bad template.
+  void SetTimeFormat(const std::string& format);
+  const std::string& GetTimeFormat() const { return this->TimeFormat; }
+
+  /// Before each frame: the label for `values`, sizes from the viewport, colours from the
+  /// background; the legend's text and plate get the same colours.
+  void Update(vtkRenderer* renderer, const vtkISRTimeLabel::Values& values, vtkScalarBarActor* bar);
+  /// The time label's text as last updated ("" when it is off).
+  std::string GetTimeText() const;
+  /// Font size in points for a viewport `height` pixels high.
+  static int FontSize(int height);
+  /// The legend's left edge as a fraction of the viewport's width: the legend (bar and labels) is
+  /// as wide as 8 characters of FontSize, one character from the right edge, whatever the width.
+  static double LegendLeft(int width, int height);
+
+private:
+  vtkISRViewAnnotations(const vtkISRViewAnnotations&) = delete;
+  void operator=(const vtkISRViewAnnotations&) = delete;
+
+  static void Style(vtkTextProperty* text, const double background[3], int size);
+
+  std::string Title;
+  bool TimeLabel = false;
+  std::string TimeFormat = "t = {time} {unit}";
+  vtkNew<vtkTextActor> TitleActor;
+  vtkNew<vtkTextActor> TimeActor;
+};
+
+#endif
