@@ -133,11 +133,14 @@ void Export(vtkISRSceneView* view, vtkRenderWindow* window, const vtkISRViewOpti
   auto output = vtkISRFrameOutput::Open(OutputSettings(options));
   const std::string name = options.Movie.empty() ? options.Frames : options.Movie;
   ProgressLine progress(name);
-  const std::string error = vtkISRAnimationExport::Run(view, window, frames, *output, options.Transparent,
-    [&](int done, int total) { return progress(done, total); });
+  vtkISRAnimationExport::Timing timing;
+  const std::string error = vtkISRAnimationExport::Run(
+    view, window, frames, *output, options.Transparent,
+    [&](int done, int total) { return progress(done, total); }, &timing);
   if (!error.empty())
     throw std::runtime_error(error);
   output->Commit();
+  std::cerr << "isr-viewer: " << name << ": " << timing.Summary() << "\n";
 }
 }
 

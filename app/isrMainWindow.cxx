@@ -278,6 +278,7 @@ void isrMainWindow::BuildMenus()
       this->Overlay->SetVisibility(on);
       this->Render();
     });
+  this->AddAnnotationActions(view);
 
   isrHelp::AddTo(this->menuBar()->addMenu(tr("&Help")), this);
 }

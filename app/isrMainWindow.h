@@ -97,6 +97,8 @@ protected:
 private:
   // isrMainWindow.cxx: window, menus, timeline, rendering.
   void BuildMenus();
+  /// View > Time Label, Title... and Legend (isrMainWindowExport.cxx): what saved figures carry.
+  void AddAnnotationActions(QMenu* view);
   QWidget* BuildTimeline();
   void LoadSettings();
   void SaveSettings();

@@ -1,5 +1,6 @@
-// isrMainWindow: File > Export Animation, the frames drawn offscreen at any size by a second view
-// of the same scene, with a progress dialog that can cancel.
+// isrMainWindow: what figures and movies carry (View > Time Label, Title, Legend) and File > Export
+// Animation, the frames drawn offscreen at any size by a second view of the same scene, with a
+// progress dialog that can cancel.
 #include "isrExportDialog.h"
 #include "isrMainWindow.h"
 
@@ -7,13 +8,19 @@
 #include "vtkISRFrameOutput.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneView.h"
+#include "vtkISRViewAnnotations.h"
 
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
+#include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QFileInfo>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QMenu>
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QStatusBar>
@@ -44,6 +51,55 @@ vtkISRFrameOutput::Settings OutputSettings(const isrExportDialog::Request& reque
   settings.Transparent = request.Transparent;
   return settings;
 }
+}
+
+void isrMainWindow::AddAnnotationActions(QMenu* view)
+{
+  view->addSeparator();
+  QAction* time = view->addAction(tr("&Time Label"));
+  time->setObjectName("timeLabelAction");
+  time->setCheckable(true);
+  time->setChecked(this->Options.TimeLabel);
+  connect(time, &QAction::toggled, this,
+    [this](bool on)
+    {
+      this->Options.TimeLabel = on;
+      this->SceneView->SetTimeLabel(on);
+      this->Render();
+    });
+  view->addAction(tr("T&itle..."), this,
+    [this]
+    {
+      bool accepted = false;
+      const QString title = QInputDialog::getText(this, tr("Title"), tr("A title at the top of the view:"),
+        QLineEdit::Normal, QString::fromStdString(this->SceneView->GetTitle()), &accepted);
+      if (!accepted)
+        return;
+      this->SceneView->SetTitle(title.trimmed().toStdString());
+      this->Render();
+    });
+  QMenu* legend = view->addMenu(tr("&Legend"));
+  auto* places = new QActionGroup(legend);
+  const QStringList names = QString(vtkISRViewOptions::Find("legend")->Schema->Choices).split(',');
+  for (const QString& name : names)
+  {
+    QAction* place = legend->addAction(name);
+    place->setObjectName("legend:" + name);
+    place->setCheckable(true);
+    place->setChecked(QString::fromStdString(this->Options.Legend) == name);
+    places->addAction(place);
+    connect(place, &QAction::triggered, this,
+      [this, name]
+      {
+        this->Options.Legend = name.toStdString();
+        this->SceneView->SetScalarBarVisible(name != "off");
+        if (name != "off")
+          this->SceneView->SetLegendPlacement(
+            static_cast<int>(vtkISRViewAnnotations::PlacementNamed(name.toStdString())));
+        this->SceneView->ResetCamera(); // the model is fitted beside the legend's new place
+        this->Render();
+      });
+  }
 }
 
 void isrMainWindow::ShowExportDialog()

@@ -11,7 +11,10 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <limits>
 
@@ -27,16 +30,23 @@ std::string ReaderErrors(vtkISRSceneView* view)
 }
 
 /// Renders until the view shows its time step in full; false when it does not within the limit.
-bool RenderInFull(vtkISRSceneView* view, vtkRenderWindow* window)
+bool RenderInFull(vtkISRSceneView* view, vtkRenderWindow* window, int& renders)
 {
   for (int render = 0; render < vtkISRAnimationExport::MaximumRendersPerFrame; ++render)
   {
     view->Update();
     window->Render();
+    ++renders;
     if (view->IsShownInFull())
       return true;
   }
   return false;
+}
+
+using Clock = std::chrono::steady_clock;
+double Milliseconds(Clock::time_point from, Clock::time_point to)
+{
+  return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
 /// Lifts the GPU pool's per-frame upload budget for the export and restores it afterwards: the
@@ -91,10 +101,25 @@ private:
 };
 }
 
+std::string vtkISRAnimationExport::Timing::Summary() const
+{
+  const double n = std::max(this->Frames - 1, 1);
+  char text[200];
+  std::snprintf(text, sizeof(text),
+    "%d frames: the first %.0f ms, then render %.1f ms, read-back %.1f ms, write %.1f ms a frame "
+    "(%.2f renders)",
+    this->Frames, this->FirstFrameMs, this->RenderMs / n, this->ReadBackMs / n, this->WriteMs / n,
+    this->Renders / n);
+  return text;
+}
+
 std::string vtkISRAnimationExport::Run(vtkISRSceneView* view, vtkRenderWindow* window,
   const std::vector<vtkISRAnimationPlan::Frame>& frames, vtkISRFrameOutput& output, bool transparent,
-  const Progress& progress)
+  const Progress& progress, Timing* timing)
 {
+  Timing local;
+  Timing& spent = timing ? *timing : local;
+  spent = Timing();
   try
   {
     CameraKeeper camera(view);
@@ -104,14 +129,29 @@ std::string vtkISRAnimationExport::Run(vtkISRSceneView* view, vtkRenderWindow* w
     {
       view->SetTimeStep(frames[k].TimeStep);
       camera.Turn(frames[k].Azimuth);
-      const bool full = RenderInFull(view, window);
+      const auto start = Clock::now();
+      int renders = 0;
+      const bool full = RenderInFull(view, window, renders);
+      const auto rendered = Clock::now();
       if (const std::string errors = ReaderErrors(view); !errors.empty())
         return errors;
       if (!full)
         return "time step " + std::to_string(frames[k].TimeStep) + " was not shown in full after " +
                std::to_string(MaximumRendersPerFrame) +
                " renders (is the GPU pool's upload budget too small?)";
-      output.Add(vtkISRScreenshot::Capture(window, transparent));
+      const auto image = vtkISRScreenshot::Capture(window, transparent);
+      const auto readBack = Clock::now();
+      output.Add(image);
+      const auto written = Clock::now();
+      if (spent.Frames++ == 0)
+        spent.FirstFrameMs = Milliseconds(start, written);
+      else
+      {
+        spent.Renders += renders;
+        spent.RenderMs += Milliseconds(start, rendered);
+        spent.ReadBackMs += Milliseconds(rendered, readBack);
+        spent.WriteMs += Milliseconds(readBack, written);
+      }
       if (progress && !progress(k + 1, total))
         return "cancelled";
     }

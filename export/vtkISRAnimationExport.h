@@ -33,15 +33,31 @@ namespace vtkISRAnimationExport
 /// Called after each frame with (frames done, frames in all); false cancels the export.
 using Progress = std::function<bool(int done, int total)>;
 
+/// Where an export's time went (wall clock, milliseconds): the first frame apart (it compiles
+/// the shaders and fills the caches), the others summed.
+struct Timing
+{
+  int Frames = 0;
+  double FirstFrameMs = 0.0;
+  int Renders = 0;         ///< after the first frame: renders until each step was shown in full
+  double RenderMs = 0.0;   ///< after the first frame: updates and renders (reads, uploads, drawing)
+  double ReadBackMs = 0.0; ///< after the first frame: frames read back from the window
+  double WriteMs = 0.0;    ///< after the first frame: encoding and writing by the output
+  /// "20 frames: the first 420 ms, then render 42.1 ms, read-back 1.0 ms, write 6.5 ms a frame
+  /// (1.00 renders)".
+  std::string Summary() const;
+};
+
 /// The most renders a frame may take to be shown in full before the export fails (a pool whose
 /// uploads cannot complete, e.g. a budget too small for one step).
 constexpr int MaximumRendersPerFrame = 1000;
 
 /// Exports `frames`; returns "" when every frame went to `output`, "cancelled" when `progress`
-/// said so, else the error (reader errors name their file). Throws nothing.
+/// said so, else the error (reader errors name their file). Throws nothing. `timing`, when
+/// given, receives where the time went.
 VTKISREXPORT_EXPORT std::string Run(vtkISRSceneView* view, vtkRenderWindow* window,
   const std::vector<vtkISRAnimationPlan::Frame>& frames, vtkISRFrameOutput& output, bool transparent,
-  const Progress& progress);
+  const Progress& progress, Timing* timing = nullptr);
 }
 
 #endif

@@ -142,12 +142,24 @@ foreach(test_function
     grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
     pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
     droppingASceneFileOpensIt aLargeViewSizeStillFitsTheWindowOnTheScreen screenshotWritesTheRenderArea
-    screenshotTakesItsFormatFromTheExtension exportAnimationDrawsAtItsSizeAndACancelLeavesNothing
-    gpuPoolReplacesProxiesWithoutInput
+    screenshotTakesItsFormatFromTheExtension gpuPoolReplacesProxiesWithoutInput
     settingsPersistUnderTheOptionNames depthCuesHoldOnAnyScaleAndPlace resetShowsAFlatMeshFaceOn
     timelineKeepsItsWidthsWhilePlayingAndStepping helpMenuShowsTheControlsAndTheVersions
     cutoffsTakeTypedValuesAndKeys aLogScaleOverZeroSaysWhereItsColoursStart opacitySlidersSetEachElementsOpacity)
   add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
+  set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
+    ENVIRONMENT "${display_test_environment}")
+endforeach()
+
+# The figures and movies the window saves.
+add_executable(isrViewerFiguresTests TestViewerAppFigures.cxx)
+set_target_properties(isrViewerFiguresTests PROPERTIES AUTOMOC ON)
+target_link_libraries(isrViewerFiguresTests PRIVATE isrViewerApp Qt5::Test VTK::RenderingCore VTK::CommonCore)
+add_dependencies(isrViewerFiguresTests isrXDisplayRetry)
+vtk_module_autoinit(TARGETS isrViewerFiguresTests
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
+foreach(test_function exportAnimationDrawsAtItsSizeAndACancelLeavesNothing savedImagesNeverShowTheFrameTimeOverlay)
+  add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerFiguresTests ${test_function})
   set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
     ENVIRONMENT "${display_test_environment}")
 endforeach()

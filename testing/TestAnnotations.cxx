@@ -65,9 +65,12 @@ TEST(TimeLabel, FontsAndTheLegendScaleWithTheViewport)
   EXPECT_EQ(vtkISRViewAnnotations::FontSize(720), 18);
   EXPECT_EQ(vtkISRViewAnnotations::FontSize(8192), 205);
   // The legend's strip is the same share of a picture of the same aspect at any size.
-  EXPECT_NEAR(
-    vtkISRViewAnnotations::LegendLeft(1280, 720), vtkISRViewAnnotations::LegendLeft(8192, 4608), 0.01);
-  EXPECT_GE(vtkISRViewAnnotations::LegendLeft(100, 1000), 0.5) << "never more than half the width";
+  vtkISRViewAnnotations annotations;
+  EXPECT_NEAR(annotations.LegendBox(1280, 720)[0], annotations.LegendBox(8192, 4608)[0], 0.01);
+  EXPECT_GE(annotations.LegendBox(100, 1000)[0], 0.5 - 1e-9) << "never more than half the width";
+  annotations.SetLegendPlacement(vtkISRViewAnnotations::Placement::Bottom);
+  EXPECT_NEAR(annotations.LegendBox(1280, 720)[3], annotations.LegendBox(8192, 4608)[3], 0.01);
+  EXPECT_THROW(vtkISRViewAnnotations::PlacementNamed("middle"), std::runtime_error);
 }
 
 namespace
@@ -124,13 +127,16 @@ std::string Annotations::Scene;
 }
 
 // The legend's box (bar, labels and title) and the top band of the title and time label hold no
-// pixel of the model, at wide, square, tall and very wide aspects, for both variants.
+// pixel of the model, at wide, square, tall and very wide aspects, with the legend at each side
+// (the bar's box and, above it, its title's lines).
 TEST_F(Annotations, TheLegendAndTheLabelsNeverCoverTheModel)
 {
+  using Placement = vtkISRViewAnnotations::Placement;
   for (const auto& size :
     std::vector<std::array<int, 2>>{ { 640, 360 }, { 400, 400 }, { 300, 600 }, { 900, 200 } })
-    for (const char* variant : { "full", "clipped" })
+    for (const Placement placement : { Placement::Right, Placement::Left, Placement::Bottom, Placement::Top })
     {
+      const char* variant = static_cast<int>(placement) % 2 ? "full" : "clipped";
       vtkNew<vtkRenderWindow> window;
       window->SetOffScreenRendering(1);
       window->SetMultiSamples(0);
@@ -145,6 +151,7 @@ TEST_F(Annotations, TheLegendAndTheLabelsNeverCoverTheModel)
       view->SetAttribute("thickness");
       view->SetTitle("A title");
       view->SetTimeLabel(true);
+      view->SetLegendPlacement(static_cast<int>(placement));
       view->SetTimeStep(1);
       view->Update();
       window->Render(); // the renderer knows its size
@@ -160,9 +167,10 @@ TEST_F(Annotations, TheLegendAndTheLabelsNeverCoverTheModel)
       ASSERT_TRUE(bar->GetVisibility()) << view->GetErrors().size();
       const double* at = bar->GetPosition();
       const double* extent = bar->GetPosition2();
-      const double legend[4] = { at[0], at[1], 1.0, std::min(1.0, at[1] + extent[1] + 0.06) };
+      const double legend[4] = { at[0], at[1], at[0] + extent[0], std::min(1.0, at[1] + extent[1] + 0.1) };
       const double band[4] = { 0.0, 0.92, 1.0, 1.0 };
-      const std::string where = std::to_string(size[0]) + "x" + std::to_string(size[1]) + " " + variant;
+      const std::string where = std::to_string(size[0]) + "x" + std::to_string(size[1]) + " " + variant +
+                                ", legend " + std::to_string(static_cast<int>(placement));
       EXPECT_EQ(view->GetTimeLabelText(), "t = 180 days") << where;
       EXPECT_EQ(ModelPixelsIn(window, view, legend), 0) << where << ": the legend";
       EXPECT_EQ(ModelPixelsIn(window, view, band), 0) << where << ": the top band";

@@ -87,14 +87,14 @@ TEST(ViewOptions, SettingsRoundTripThroughText)
 {
   // What QSettings stores is Format(); reading it back with Set() must give the same option.
   vtkISRViewOptions changed;
-  ASSERT_EQ(
-    Parse(changed, { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3",
-                     "--upload-budget", "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25",
-                     "--ssao-kernel-size", "64", "--ssao-intensity", "1.5", "--ssao-blur", "3", "--ssao-mode",
-                     "thesis", "--ssao-resolution", "0.5", "--ssao", "--shadow-cube",
-                     "--shadow-element-colors", "--frame-times", "--gpu-pool=false", "--cutoff-layers=false",
-                     "--shadow-strength", "0.45", "--shadow-padding", "0.3", "--ssao-relative-radius",
-                     "0.125", "--fps", "24", "--time-label", "--time-format", "day {time:.0f}" }),
+  ASSERT_EQ(Parse(changed,
+              { "--cache-budget", "512.5", "--prefetch-window", "5", "--io-threads", "3", "--upload-budget",
+                "32", "--shadow-resolution", "2048", "--ssao-radius", "0.25", "--ssao-kernel-size", "64",
+                "--ssao-intensity", "1.5", "--ssao-blur", "3", "--ssao-mode", "thesis", "--ssao-resolution",
+                "0.5", "--ssao", "--shadow-cube", "--shadow-element-colors", "--frame-times",
+                "--gpu-pool=false", "--cutoff-layers=false", "--shadow-strength", "0.45", "--shadow-padding",
+                "0.3", "--ssao-relative-radius", "0.125", "--fps", "24", "--time-label", "--time-format",
+                "day {time:.0f}", "--legend", "bottom" }),
     "");
   std::set<std::string> names;
   int settings = 0;

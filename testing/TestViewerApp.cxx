@@ -1,6 +1,5 @@
 // isr-viewer's window under Qt Test: loading, the timeline, toggles, and navigation with synthetic
 // mouse and touch events measured against VTK's own picking and projection.
-#include "isrExportDialog.h"
 #include "isrHelp.h"
 #include "isrImageDifference.h"
 #include "isrMainWindow.h"
@@ -13,7 +12,6 @@
 #include "vtkISRInteractorStyle.h"
 #include "vtkISRResidencyPool.h"
 #include "vtkISRSSAOPass.h"
-#include "vtkISRScene.h"
 #include "vtkISRSceneReader.h"
 #include "vtkISRSceneView.h"
 #include "vtkISRShadowCubePass.h"
@@ -34,11 +32,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkUniforms.h"
 #include "vtkXMLPolyDataWriter.h"
-
-#include <QDir>
-#include <QImage>
-#include <QProgressDialog>
-#include <QTimer>
 
 #include <QApplication>
 #include <QCheckBox>
@@ -79,20 +72,7 @@ class TestViewerApp : public isrViewerAppFixture
   Q_OBJECT
 
 private slots:
-  void initTestCase()
-  {
-    QVERIFY(this->Scratch.isValid());
-    qputenv("XDG_CACHE_HOME", this->Scratch.filePath("cache").toUtf8());
-    QStandardPaths::setTestModeEnabled(true);
-    QSettings().clear(); // settings persist between runs: start from the defaults
-    vtkISRViewOptions options;
-    options.Size = { { 640, 400 } };
-    this->Window = std::make_unique<isrMainWindow>(options);
-    this->Window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(this->Window.get()));
-    QVERIFY2(this->Window->OpenScene(QString(), false), qPrintable(this->Window->LastError()));
-    this->Touch = QTest::createTouchDevice();
-  }
+  void initTestCase() { this->OpenTheDemoInANewWindow(); }
 
   void loadsTheDemoScene()
   {
@@ -489,46 +469,6 @@ private slots:
     QVERIFY2(
       dialogText.contains(bitmap) && dialogText.contains("unknown image extension"), qPrintable(dialogText));
     QVERIFY(!QFileInfo::exists(bitmap));
-  }
-
-  // File > Export Animation draws offscreen at its own size with what the window shows, and a
-  // cancelled export leaves no file.
-  void exportAnimationDrawsAtItsSizeAndACancelLeavesNothing()
-  {
-    const auto& steps = this->Window->GetSceneView()->GetScene()->TimeSteps;
-    QVERIFY(steps.size() >= 10);
-    isrExportDialog::Request request;
-    request.Path = this->Scratch.filePath("frame_%02d.png");
-    request.Range.HasFirst = request.Range.HasLast = true;
-    request.Range.First = steps[2].Index;
-    request.Range.Last = steps[8].Index;
-    request.Range.Stride = 3;
-    request.Width = 320;
-    request.Height = 180;
-    this->Window->GetAttributeBox()->setCurrentText("thickness");
-    QCOMPARE(this->Window->ExportAnimation(request), QString());
-    QStringList frames;
-    for (int k = 0; k < 3; ++k)
-      frames << this->Scratch.filePath(QString("frame_%1.png").arg(k, 2, 10, QChar('0')));
-    for (const QString& frame : frames)
-      QCOMPARE(QImage(frame).size(), QSize(320, 180));
-    QVERIFY(!QFileInfo::exists(this->Scratch.filePath("frame_03.png")));
-    QVERIFY(QImage(frames[0]) != QImage(frames[2]));
-
-    request.Path = this->Scratch.filePath("cancelled.mp4");
-    request.Range = vtkISRAnimationPlan::Range();
-    QTimer::singleShot(0, this->Window.get(),
-      [this]
-      {
-        if (auto* progress = this->Window->findChild<QProgressDialog*>("exportProgress"))
-          progress->cancel();
-      });
-    QCOMPARE(this->Window->ExportAnimation(request), QString("cancelled"));
-    QCOMPARE(QDir(this->Scratch.path()).entryList(QDir::Files | QDir::Hidden).filter("cancelled").size(), 0);
-
-    request.Path = "/no/such/folder/x.mp4";
-    const QString message = this->AcceptMessageBoxesDuring([&] { this->Window->ExportAnimation(request); });
-    QVERIFY2(message.contains("/no/such/folder"), qPrintable(message));
   }
 
   void gpuPoolReplacesProxiesWithoutInput()

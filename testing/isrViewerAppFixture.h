@@ -17,9 +17,12 @@
 #include <QApplication>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QTouchDevice>
+#include <QtTest/QtTest>
 
 #include <cmath>
 #include <functional>
@@ -43,6 +46,23 @@ protected:
   QTouchDevice* Touch = nullptr;
 
   QVTKOpenGLNativeWidget* Widget() const { return this->Window->GetRenderWidget(); }
+
+  /// Every suite's initTestCase: default settings, a 640x400 window showing the built-in demo
+  /// (generated into the scratch folder's cache), a touch device.
+  void OpenTheDemoInANewWindow()
+  {
+    QVERIFY(this->Scratch.isValid());
+    qputenv("XDG_CACHE_HOME", this->Scratch.filePath("cache").toUtf8());
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().clear(); // settings persist between runs: start from the defaults
+    vtkISRViewOptions options;
+    options.Size = { { 640, 400 } };
+    this->Window = std::make_unique<isrMainWindow>(options);
+    this->Window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(this->Window.get()));
+    QVERIFY2(this->Window->OpenScene(QString(), false), qPrintable(this->Window->LastError()));
+    this->Touch = QTest::createTouchDevice();
+  }
   vtkRenderer* Renderer() const { return this->Window->GetRenderer(); }
 
   void RenderNow()

@@ -6,6 +6,7 @@
 #include "vtkRenderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace
@@ -37,8 +38,17 @@ void vtkISRCameraViews::Fit(vtkRenderer* renderer, const Box& box, double margin
   vtkMath::Cross(right, direction, up);
   const double tangent = std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle() / 2));
   const double aspect = std::max(1e-3, renderer->GetTiledAspectRatio());
-  const double keepWidth = 1.0 - std::min(std::max(free.Right, 0.0), 0.5);
-  const double keepHeight = 1.0 - std::min(std::max(free.Top, 0.0), 0.5);
+  // Shares of the viewport, each pair scaled down together to at most three quarters of it.
+  auto pair = [](double a, double b)
+  {
+    a = std::max(a, 0.0);
+    b = std::max(b, 0.0);
+    const double scale = a + b > 0.75 ? 0.75 / (a + b) : 1.0;
+    return std::array<double, 2>{ { a * scale, b * scale } };
+  };
+  const auto horizontal = pair(free.Left, free.Right), vertical = pair(free.Bottom, free.Top);
+  const double keepWidth = 1.0 - horizontal[0] - horizontal[1];
+  const double keepHeight = 1.0 - vertical[0] - vertical[1];
   // Each corner must lie inside the frustum: its lateral offsets over the distance along the
   // view direction, horizontally and vertically.
   double distance = 0;
@@ -55,10 +65,11 @@ void vtkISRCameraViews::Fit(vtkRenderer* renderer, const Box& box, double margin
   distance *= margin;
   if (!(distance > 0))
     return;
-  // The box's centre goes to the middle of the kept part: moving the camera right (up) by the
-  // free share of the half-frustum at the focal distance moves the picture left (down).
-  const double sideways = (1.0 - keepWidth) * distance * tangent * aspect;
-  const double upwards = (1.0 - keepHeight) * distance * tangent;
+  // The box's centre goes to the middle of the kept part, at NDC (left - right, bottom - top):
+  // moving the camera right (up) by a share of the half-frustum at the focal distance moves the
+  // picture left (down) by that share.
+  const double sideways = (horizontal[1] - horizontal[0]) * distance * tangent * aspect;
+  const double upwards = (vertical[1] - vertical[0]) * distance * tangent;
   double position[3];
   for (int i = 0; i < 3; ++i)
   {

@@ -20,17 +20,21 @@ namespace vtkISRCameraViews
 using Box = std::array<double, 6>;
 
 /// Parts of the viewport kept free of the model for the legend and the annotations: fractions of
-/// its width (at the right) and of its height (at the top), each in [0, 0.5].
+/// its width (at the left and the right) and of its height (at the bottom and the top); each pair
+/// together is scaled down to at most 0.75 (the model keeps at least a quarter).
 struct FreeArea
 {
+  double Left = 0.0;
   double Right = 0.0;
+  double Bottom = 0.0;
   double Top = 0.0;
 };
 
 /// Keeps the direction, sets the distance so that `box` fits (perspective), or what ResetCamera
 /// does (parallel). With a free area the box fits the rest of the viewport: the frustum's
-/// horizontal (vertical) extent is shrunk by 1 - Right (1 - Top) and the camera moved sideways so
-/// the box's centre is at the middle of the rest; the view direction does not change.
+/// horizontal (vertical) extent is shrunk by 1 - Left - Right (1 - Bottom - Top) and the camera
+/// moved sideways so the box's centre is at the middle of the rest; the view direction does not
+/// change.
 VTKISRVIEW_EXPORT void Fit(
   vtkRenderer* renderer, const Box& box, double margin = 1.08, const FreeArea& free = FreeArea());
 

@@ -572,6 +572,9 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
     this->SetElementOpacity(element, opacity);
   }
   this->SetTitle(options.Title);
+  this->SetScalarBarVisible(options.Legend != "off");
+  if (options.Legend != "off")
+    this->SetLegendPlacement(static_cast<int>(vtkISRViewAnnotations::PlacementNamed(options.Legend)));
   this->SetTimeLabel(options.TimeLabel);
   this->SetTimeFormat(options.TimeFormat);
   this->SetSSAO(options.SSAO);
@@ -648,6 +651,18 @@ void vtkISRSceneView::SetTimeFormat(const std::string& format)
 {
   this->Internal->Annotations.SetTimeFormat(format);
   this->Modified();
+}
+
+void vtkISRSceneView::SetLegendPlacement(int placement)
+{
+  this->Internal->Annotations.SetLegendPlacement(static_cast<vtkISRViewAnnotations::Placement>(
+    std::min(std::max(placement, 0), static_cast<int>(vtkISRViewAnnotations::Placement::Top))));
+  this->Modified();
+}
+
+int vtkISRSceneView::GetLegendPlacement() const
+{
+  return static_cast<int>(this->Internal->Annotations.GetLegendPlacement());
 }
 
 std::string vtkISRSceneView::GetTimeLabelText() const

@@ -159,6 +159,10 @@ public:
   void SetTimeFormat(const std::string& format);
   /// The time label's text as of the last Update ("" when it is off).
   std::string GetTimeLabelText() const;
+  /// Where the legend goes (vtkISRViewAnnotations::Placement, default at the right); the next
+  /// camera fit leaves its strip free.
+  void SetLegendPlacement(int placement);
+  int GetLegendPlacement() const;
   ///@}
 
   ///@{

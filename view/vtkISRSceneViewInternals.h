@@ -119,17 +119,12 @@ struct vtkISRSceneView::Internals
   bool ScalarBarWanted = true;
   vtkISRViewAnnotations Annotations;
 
-  /// What the camera's fit leaves free: the legend's strip at the right while an attribute is
-  /// mapped, a band at the top for the title and the time label.
+  /// What the camera's fit leaves free: the legend's strip while an attribute is mapped, the
+  /// band of the title and the time label.
   vtkISRCameraViews::FreeArea FreeArea() const
   {
-    vtkISRCameraViews::FreeArea free;
     const int* size = this->Renderer->GetSize();
-    if (!this->Attribute.empty() && this->ScalarBarWanted)
-      free.Right = 1.0 - vtkISRViewAnnotations::LegendLeft(size[0], size[1]) + 0.01;
-    if (!this->Annotations.GetTitle().empty() || this->Annotations.GetTimeLabel())
-      free.Top = 0.08;
-    return free;
+    return this->Annotations.FreeArea(size[0], size[1], !this->Attribute.empty() && this->ScalarBarWanted);
   }
   std::optional<vtkISRScalarBarState> ScalarBarConfigured; // empty: configure on the next frame
   std::string RangeNote;                                   ///< vtkISRColorRange's note for the range shown
@@ -347,8 +342,12 @@ struct vtkISRSceneView::Internals
       this->Annotations.GetTimeLabel()
         ? std::string()
         : "\n" + std::string(time) + (scene->TimeUnit.empty() ? "" : " " + scene->TimeUnit);
-    const std::string title =
-      this->Attribute + (unit.empty() ? "" : " (" + unit + ")") + (range.Constant ? ", constant" : "") + when;
+    // With cutoffs the legend says which values are shown: the bar only shades the rest.
+    char shown[96] = "";
+    if (this->HasCutoff)
+      std::snprintf(shown, sizeof(shown), "\nshown %.4g to %.4g", this->Cutoff[0], this->Cutoff[1]);
+    const std::string title = this->Attribute + (unit.empty() ? "" : " (" + unit + ")") +
+                              (range.Constant ? ", constant" : "") + when + shown;
     if (!this->ScalarBarConfigured || !(*this->ScalarBarConfigured == barState))
     {
       vtkISRColorMapping::ConfigureScalarBar(this->ScalarBar, settings, title, range.Constant);

@@ -61,6 +61,7 @@ void vtkISRSceneView::CopyPresentation(const vtkISRSceneView* other)
     this->ClearCutoff();
   this->SetScalarBarVisible(from.ScalarBarWanted);
   this->SetTitle(other->GetTitle());
+  this->SetLegendPlacement(other->GetLegendPlacement());
   this->SetTimeLabel(other->GetTimeLabel());
   this->SetTimeFormat(from.Annotations.GetTimeFormat());
   this->SetSSAO(other->GetSSAO());

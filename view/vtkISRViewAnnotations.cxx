@@ -12,6 +12,9 @@
 
 namespace
 {
+/// The share of the viewport's height at the top kept for the title and the time label.
+constexpr double TopBand = 0.08;
+
 /// Relative luminance (Rec. 709 weights) of a colour in [0, 1].
 double Luminance(const double rgb[3])
 {
@@ -21,7 +24,7 @@ double Luminance(const double rgb[3])
 
 vtkISRViewAnnotations::vtkISRViewAnnotations()
 {
-  for (vtkTextActor* actor : { this->TitleActor.Get(), this->TimeActor.Get() })
+  for (vtkTextActor* actor : { this->TitleActor.Get(), this->TimeActor.Get(), this->LegendTitleActor.Get() })
   {
     actor->SetTextScaleModeToNone();
     actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -33,6 +36,8 @@ vtkISRViewAnnotations::vtkISRViewAnnotations()
   this->TimeActor->GetTextProperty()->SetJustificationToLeft();
   this->TimeActor->GetTextProperty()->SetVerticalJustificationToTop();
   this->TimeActor->SetPosition(0.015, 0.97);
+  this->LegendTitleActor->GetTextProperty()->SetJustificationToCentered();
+  this->LegendTitleActor->GetTextProperty()->SetVerticalJustificationToBottom();
 }
 
 vtkISRViewAnnotations::~vtkISRViewAnnotations() = default;
@@ -41,12 +46,14 @@ void vtkISRViewAnnotations::AddTo(vtkRenderer* renderer)
 {
   renderer->AddActor2D(this->TitleActor);
   renderer->AddActor2D(this->TimeActor);
+  renderer->AddActor2D(this->LegendTitleActor);
 }
 
 void vtkISRViewAnnotations::RemoveFrom(vtkRenderer* renderer)
 {
   renderer->RemoveActor2D(this->TitleActor);
   renderer->RemoveActor2D(this->TimeActor);
+  renderer->RemoveActor2D(this->LegendTitleActor);
 }
 
 void vtkISRViewAnnotations::SetTitle(const std::string& title)
@@ -66,10 +73,66 @@ int vtkISRViewAnnotations::FontSize(int height)
   return std::max(12, static_cast<int>(std::lround(height / 40.0)));
 }
 
-double vtkISRViewAnnotations::LegendLeft(int width, int height)
+vtkISRViewAnnotations::Placement vtkISRViewAnnotations::PlacementNamed(const std::string& name)
+{
+  if (name == "right")
+    return Placement::Right;
+  if (name == "left")
+    return Placement::Left;
+  if (name == "bottom")
+    return Placement::Bottom;
+  if (name == "top")
+    return Placement::Top;
+  throw std::runtime_error("--legend: \"" + name + "\" is not right, left, bottom, top or off");
+}
+
+std::array<double, 4> vtkISRViewAnnotations::LegendBox(int width, int height) const
 {
   const double points = FontSize(height);
-  return std::max(0.5, 1.0 - 9.0 * points / std::max(width, 1));
+  const double w = std::max(width, 1), h = std::max(height, 1);
+  // A margin of a character (at most 5 %) and at most half the viewport for the legend.
+  const double marginX = std::min(0.05, points / w), marginY = std::min(0.05, points / h);
+  const double across = std::min(0.5 - marginX, 8.0 * points / w); // a vertical legend's width
+  const double tall = std::min(0.5 - marginY, 7.5 * points / h);   // a horizontal legend's height
+  switch (this->Legend)
+  {
+    case Placement::Left:
+      return { { marginX, 0.06, marginX + across, 0.84 } };
+    case Placement::Bottom:
+      return { { 0.15, marginY, 0.85, marginY + tall } };
+    case Placement::Top:
+      return { { 0.15, 1.0 - TopBand - tall, 0.85, 1.0 - TopBand } };
+    case Placement::Right:
+    default:
+      return { { 1.0 - marginX - across, 0.06, 1.0 - marginX, 0.84 } };
+  }
+}
+
+vtkISRCameraViews::FreeArea vtkISRViewAnnotations::FreeArea(int width, int height, bool legend) const
+{
+  vtkISRCameraViews::FreeArea free;
+  const bool band = !this->Title.empty() || this->TimeLabel;
+  free.Top = band ? TopBand : 0.0;
+  if (!legend)
+    return free;
+  const auto box = this->LegendBox(width, height);
+  const double gap = 0.01;
+  switch (this->Legend)
+  {
+    case Placement::Left:
+      free.Left = box[2] + gap;
+      break;
+    case Placement::Bottom:
+      free.Bottom = box[3] + gap;
+      break;
+    case Placement::Top:
+      free.Top = 1.0 - box[1] + gap;
+      break;
+    case Placement::Right:
+      free.Right = 1.0 - box[0] + gap;
+      break;
+  }
+  return free;
 }
 
 void vtkISRViewAnnotations::Style(vtkTextProperty* text, const double background[3], int size)
@@ -97,13 +160,35 @@ void vtkISRViewAnnotations::Update(
   this->TimeActor->SetVisibility(!time.empty());
   this->TimeActor->SetInput(time.c_str());
   Style(this->TimeActor->GetTextProperty(), background, points);
+  this->LegendTitleActor->SetVisibility(false);
   if (!bar)
     return;
-  const double left = LegendLeft(size[0], size[1]);
-  const double width = 8.0 * points / std::max(size[0], 1);
-  bar->SetPosition(left, 0.06);
-  bar->SetPosition2(std::min(width, 1.0 - left), 0.78);
-  bar->SetMaximumWidthInPixels(static_cast<int>(8 * points));
+  auto box = this->LegendBox(size[0], size[1]);
+  const bool vertical = this->Legend == Placement::Right || this->Legend == Placement::Left;
+  this->LegendTitleActor->SetVisibility(!vertical && bar->GetVisibility());
+  if (vertical)
+  {
+    bar->SetOrientationToVertical();
+    bar->SetTextPositionToSucceedScalarBar();
+  }
+  else
+  {
+    // A horizontal bar's own title shares the labels' lines: the title goes above the box's
+    // lower part, which holds the labels and the bar.
+    bar->SetOrientationToHorizontal();
+    bar->SetTextPositionToPrecedeScalarBar();
+    const double split = box[1] + 0.6 * (box[3] - box[1]);
+    if (const char* title = bar->GetTitle(); title && *title)
+      this->LegendTitleActor->SetInput(title);
+    bar->SetTitle("");
+    this->LegendTitleActor->SetPosition(0.5 * (box[0] + box[2]), split);
+    Style(this->LegendTitleActor->GetTextProperty(), background, points);
+    box[3] = split;
+  }
+  bar->SetPosition(box[0], box[1]);
+  bar->SetPosition2(box[2] - box[0], box[3] - box[1]);
+  bar->SetMaximumWidthInPixels(static_cast<int>(std::ceil((box[2] - box[0]) * size[0])) + 1);
+  bar->SetMaximumHeightInPixels(static_cast<int>(std::ceil((box[3] - box[1]) * size[1])) + 1);
   for (vtkTextProperty* text : { bar->GetLabelTextProperty(), bar->GetTitleTextProperty() })
   {
     Style(text, background, points);

@@ -8,7 +8,7 @@
  * follow the viewport's height (so an 8192-pixel figure's text is as large, relative to it, as a
  * 720-pixel frame's), never below 12 points.
  *
- * The legend is placed here too (LegendLeft), so the camera's fit can leave its strip free.
+ * The legend is placed here too (LegendBox), so the camera's fit can leave its strip free.
  *
  * Invariant: the time label's template always passed vtkISRTimeLabel::Check (SetTimeFormat throws
  * otherwise and keeps the previous one).
@@ -16,10 +16,12 @@
 #ifndef vtkISRViewAnnotations_h
 #define vtkISRViewAnnotations_h
 
+#include "vtkISRCameraViews.h"
 #include "vtkISRTimeLabel.h"
 #include "vtkISRViewModule.h"
 #include "vtkNew.h"
 
+#include <array>
 #include <string>
 
 class vtkRenderer;
@@ -53,9 +55,28 @@ public:
   std::string GetTimeText() const;
   /// Font size in points for a viewport `height` pixels high.
   static int FontSize(int height);
-  /// The legend's left edge as a fraction of the viewport's width: the legend (bar and labels) is
-  /// as wide as 8 characters of FontSize, one character from the right edge, whatever the width.
-  static double LegendLeft(int width, int height);
+  /// Where the legend goes: vertical at the right (the default) or the left, horizontal at the
+  /// bottom or below the top band.
+  enum class Placement
+  {
+    Right,
+    Left,
+    Bottom,
+    Top
+  };
+  void SetLegendPlacement(Placement placement) { this->Legend = placement; }
+  Placement GetLegendPlacement() const { return this->Legend; }
+  /// Reads "right", "left", "bottom" or "top"; throws std::runtime_error naming --legend.
+  static Placement PlacementNamed(const std::string& name);
+
+  /// The legend's box in normalized viewport coordinates (x0, y0, x1, y1) for a viewport of
+  /// `width` x `height`: a vertical legend is as wide as 8 characters of FontSize and a horizontal
+  /// one 7.5 lines high (a title of two lines, the labels, the bar), one character from the edge, whatever
+  /// the size.
+  std::array<double, 4> LegendBox(int width, int height) const;
+  /// What the camera's fit leaves free: the legend's strip (when `legend`) and the top band of
+  /// the title and the time label (when either is shown).
+  vtkISRCameraViews::FreeArea FreeArea(int width, int height, bool legend) const;
 
 private:
   vtkISRViewAnnotations(const vtkISRViewAnnotations&) = delete;
@@ -65,9 +86,11 @@ private:
 
   std::string Title;
   bool TimeLabel = false;
+  Placement Legend = Placement::Right;
   std::string TimeFormat = "t = {time} {unit}";
   vtkNew<vtkTextActor> TitleActor;
   vtkNew<vtkTextActor> TimeActor;
+  vtkNew<vtkTextActor> LegendTitleActor; ///< a horizontal legend's title, above its labels
 };
 
 #endif

@@ -102,8 +102,8 @@ const std::map<std::string, Member>& Members()
     { "ssao-blur", &Options::SSAOBlur }, { "frame-times", &Options::FrameTimes },
     { "movie", &Options::Movie }, { "frames", &Options::Frames }, { "fps", &Options::FramesPerSecond },
     { "orbit", &Options::Orbit }, { "transparent", &Options::Transparent }, { "title", &Options::Title },
-    { "time-label", &Options::TimeLabel }, { "time-format", &Options::TimeFormat },
-    { "help", &Options::Help } };
+    { "legend", &Options::Legend }, { "time-label", &Options::TimeLabel },
+    { "time-format", &Options::TimeFormat }, { "help", &Options::Help } };
   return members;
 }
 

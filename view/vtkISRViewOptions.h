@@ -62,6 +62,7 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   int FramesPerSecond = vtkISROptionSchema::fps::Default;
   double Orbit = vtkISROptionSchema::orbit::Default;
   bool Transparent = vtkISROptionSchema::transparent::Default;
+  std::string Legend = vtkISROptionSchema::legend::Default; ///< right, left, bottom, top or off
   std::string Title;
   bool TimeLabel = vtkISROptionSchema::time_label::Default;
   std::string TimeFormat = vtkISROptionSchema::time_format::Default;

@@ -11,6 +11,7 @@ and the first frame are not the export's rate: each side also exports one frame,
 """
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -64,8 +65,17 @@ def isr_viewer_seconds(viewer, workdir, timesteps):
                "thickness", "--size", "%dx%d" % tuple(SIZE), "--fps", str(RATE), "--timesteps", timesteps,
                "--movie", os.path.join(workdir, "isr.avi")]
     start = time.perf_counter()
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - start
+    run = subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                         universal_newlines=True)
+    seconds = time.perf_counter() - start
+    # isr-viewer's own account of the export: "... render R ms, read-back B ms, write W ms a frame"
+    stages = {}
+    for line in run.stderr.splitlines():
+        match = re.search(r"render ([0-9.]+) ms, read-back ([0-9.]+) ms, write ([0-9.]+) ms a frame", line)
+        if match:
+            stages = {"render": float(match.group(1)), "readback": float(match.group(2)),
+                      "write": float(match.group(3))}
+    return seconds, stages
 
 
 def run_paraview(plugin, workdir):
@@ -103,11 +113,13 @@ def driver(plugin, isr, workdir, size, repeats, as_json, viewer):
         Delete(surface)
     first = str(steps[0]["index"] if isinstance(steps[0], dict) else 0)
     frames = len(steps)
-    ours, theirs = [], []
+    ours, theirs, stages = [], [], {"render": [], "readback": [], "write": []}
     for repeat in range(repeats):
-        all_steps = isr_viewer_seconds(viewer, workdir, ":")
-        one_step = isr_viewer_seconds(viewer, workdir, first + ":" + first)
+        all_steps, spent = isr_viewer_seconds(viewer, workdir, ":")
+        one_step, _ = isr_viewer_seconds(viewer, workdir, first + ":" + first)
         ours.append((frames - 1) / max(all_steps - one_step, 1e-6))
+        for key in stages:
+            stages[key].append(spent[key])
         paraview = run_paraview(plugin, workdir)
         theirs.append((frames - 1) / max(paraview["all"] - paraview["one"], 1e-6))
     fps, fps_paraview = median(ours), median(theirs)
@@ -118,6 +130,11 @@ def driver(plugin, isr, workdir, size, repeats, as_json, viewer):
     # and the encoding; it cannot fall below the renderer's own frame time for this view.
     report("frame_ms", 1000.0 / fps, "ms")
     report("frame_ms_paraview", 1000.0 / fps_paraview, "ms")
+    report("stage_ms_render", median(stages["render"]), "ms")
+    report("stage_ms_readback", median(stages["readback"]), "ms")
+    report("stage_ms_write", median(stages["write"]), "ms")
+    # Even an exporter that cost nothing but its renders could not pass this on this machine.
+    report("speedup_bound_by_render", (1000.0 / fps_paraview) / median(stages["render"]), "x")
 
 
 if sys.argv[1] == "--player":
