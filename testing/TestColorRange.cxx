@@ -174,11 +174,13 @@ TEST_F(ColorRangeView, TheLegendFadesWhatTheCutoffHides)
   this->Labels();
   vtkScalarBarActor* bar = ScalarBar(this->Renderer);
   ASSERT_NE(bar, nullptr);
-  int rect[4];
-  bar->GetScalarBarRect(rect, this->Renderer);
-  const int x = rect[0] + rect[2] / 2;
+  // The bar's place is read at each look: the cutoff adds a line ("shown LO to HI") to the
+  // legend's title, which shortens the bar; a fraction of the bar is still the same value.
   auto brightnessAt = [&](double fraction)
   {
+    int rect[4];
+    bar->GetScalarBarRect(rect, this->Renderer);
+    const int x = rect[0] + rect[2] / 2;
     vtkNew<vtkUnsignedCharArray> pixel;
     const int y = rect[1] + static_cast<int>(fraction * rect[3]);
     this->Window->GetPixelData(x, y, x, y, 0, pixel);
@@ -189,7 +191,8 @@ TEST_F(ColorRangeView, TheLegendFadesWhatTheCutoffHides)
   this->View->SetCutoff(range[0], range[0] + 0.5 * (range[1] - range[0]));
   this->Labels();
   EXPECT_GT(brightnessAt(0.9), above + 60) << "the hidden values are not faded on the legend";
-  EXPECT_EQ(brightnessAt(0.3), inside) << "the shown values changed on the legend";
+  // Within a colour step: the shorter bar's pixel at 0.3 is not at exactly the same value.
+  EXPECT_NEAR(brightnessAt(0.3), inside, 12) << "the shown values changed on the legend";
   EXPECT_GT(brightnessAt(0.9), 3 * 200);
 }
 

@@ -149,6 +149,19 @@ TEST_F(ViewerExport, AnOrbitStartsFromTheViewAndTurnsEveryFrame)
       << "frame " << k;
 }
 
+// A figure's size does not depend on a window or a screen: 4096 pixels a side here (8192 is the
+// options' limit; docs/performance.md has what it costs).
+TEST_F(ViewerExport, AFigureIsAsLargeAsAskedWhateverTheScreen)
+{
+  const std::string shot = Out + "/large.png";
+  const auto run = Viewer({ "--size", "4096x2304", "--variant", "clipped", "--attribute", "wss",
+    "--time-label", "--screenshot", shot });
+  ASSERT_EQ(run.ExitCode, 0) << run.Output;
+  const auto image = ReadPNG(shot);
+  EXPECT_EQ(image->GetDimensions()[0], 4096);
+  EXPECT_EQ(image->GetDimensions()[1], 2304);
+}
+
 TEST_F(ViewerExport, TransparentFramesAreClearOnTheBackgroundAndOpaqueOnTheModel)
 {
   for (const bool ssao : { false, true })

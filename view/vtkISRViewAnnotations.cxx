@@ -187,6 +187,7 @@ void vtkISRViewAnnotations::Update(
   }
   bar->SetPosition(box[0], box[1]);
   bar->SetPosition2(box[2] - box[0], box[3] - box[1]);
+  bar->SetTextPad(std::max(4, points / 3)); // labels clear of the bar at any size
   bar->SetMaximumWidthInPixels(static_cast<int>(std::ceil((box[2] - box[0]) * size[0])) + 1);
   bar->SetMaximumHeightInPixels(static_cast<int>(std::ceil((box[3] - box[1]) * size[1])) + 1);
   for (vtkTextProperty* text : { bar->GetLabelTextProperty(), bar->GetTitleTextProperty() })
