@@ -22,20 +22,7 @@ namespace
 {
 bool IsMovie(const QString& path)
 {
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  return suffix == "mp4" || suffix == "avi" || suffix == "ogv";
-}
-
-vtkISRFrameOutput::Settings OutputSettings(const isrExportDialog::Request& request)
-{
-  vtkISRFrameOutput::Settings settings;
-  settings.Type = IsMovie(request.Path) ? vtkISRFrameOutput::Kind::Movie : vtkISRFrameOutput::Kind::Series;
-  settings.Path = request.Path.toStdString();
-  settings.FramesPerSecond = request.FramesPerSecond;
-  settings.Width = request.Width;
-  settings.Height = request.Height;
-  settings.Transparent = request.Transparent;
-  return settings;
+  return vtkISRFrameOutput::IsMovieName(path.toStdString());
 }
 }
 
@@ -149,6 +136,18 @@ QString isrExportDialog::WithFrameField(const QString& path)
   if (suffix.isEmpty())
     return path;
   return path.left(path.size() - suffix.size() - 1) + "_%04d." + suffix;
+}
+
+vtkISRFrameOutput::Settings isrExportDialog::OutputSettings(const Request& request)
+{
+  vtkISRFrameOutput::Settings settings;
+  settings.Type = IsMovie(request.Path) ? vtkISRFrameOutput::Kind::Movie : vtkISRFrameOutput::Kind::Series;
+  settings.Path = request.Path.toStdString();
+  settings.FramesPerSecond = request.FramesPerSecond;
+  settings.Width = request.Width;
+  settings.Height = request.Height;
+  settings.Transparent = request.Transparent;
+  return settings;
 }
 
 QString isrExportDialog::Check(const Request& request, const std::vector<long long>& indices)

@@ -12,6 +12,7 @@
 #define isrExportDialog_h
 
 #include "vtkISRAnimationPlan.h"
+#include "vtkISRFrameOutput.h"
 
 #include <QDialog>
 #include <QString>
@@ -46,6 +47,8 @@ public:
   Request GetRequest() const;
   /// "" when the request can be exported, else why not.
   static QString Check(const Request& request, const std::vector<long long>& indices);
+  /// The output the request asks for (a movie or a series, by the name's extension).
+  static vtkISRFrameOutput::Settings OutputSettings(const Request& request);
   /// A series name gets a frame number field when it has none ("a.png" -> "a_%04d.png").
   static QString WithFrameField(const QString& path);
   void accept() override;

@@ -38,19 +38,6 @@ std::vector<long long> IndicesOf(const vtkISRSceneView* view)
   return indices;
 }
 
-vtkISRFrameOutput::Settings OutputSettings(const isrExportDialog::Request& request)
-{
-  const QString suffix = QFileInfo(request.Path).suffix().toLower();
-  vtkISRFrameOutput::Settings settings;
-  settings.Type = suffix == "mp4" || suffix == "avi" || suffix == "ogv" ? vtkISRFrameOutput::Kind::Movie
-                                                                        : vtkISRFrameOutput::Kind::Series;
-  settings.Path = request.Path.toStdString();
-  settings.FramesPerSecond = request.FramesPerSecond;
-  settings.Width = request.Width;
-  settings.Height = request.Height;
-  settings.Transparent = request.Transparent;
-  return settings;
-}
 }
 
 void isrMainWindow::AddAnnotationActions(QMenu* view)
@@ -148,7 +135,7 @@ QString isrMainWindow::ExportAnimation(const isrExportDialog::Request& request)
       view->Open(this->SceneView->GetFileName());
       view->CopyPresentation(this->SceneView);
       renderer->SetBackgroundAlpha(request.Transparent ? 0.0 : 1.0);
-      auto output = vtkISRFrameOutput::Open(OutputSettings(request));
+      auto output = vtkISRFrameOutput::Open(isrExportDialog::OutputSettings(request));
       QProgressDialog progress(
         tr("Exporting %1").arg(request.Path), tr("Cancel"), 0, static_cast<int>(frames.size()), this);
       progress.setObjectName("exportProgress");

@@ -217,6 +217,12 @@ private:
 };
 }
 
+bool vtkISRFrameOutput::IsMovieName(const std::string& path)
+{
+  const std::string extension = LowerExtension(path);
+  return extension == ".mp4" || extension == ".avi" || extension == ".ogv";
+}
+
 std::string vtkISRFrameOutput::SeriesName(const std::string& pattern, int frame)
 {
   std::size_t at = 0, length = 0;
@@ -239,7 +245,7 @@ std::string vtkISRFrameOutput::Check(const Settings& settings)
   const std::string extension = LowerExtension(path);
   if (settings.Type == Kind::Movie)
   {
-    if (extension != ".mp4" && extension != ".avi" && extension != ".ogv")
+    if (!IsMovieName(path))
       return path + ": " +
              (extension.empty() ? "no extension" : "unknown movie extension \"" + extension + "\"") +
              " (.mp4, .avi or .ogv)";

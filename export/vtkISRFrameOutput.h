@@ -43,6 +43,8 @@ public:
     bool Transparent = false;
   };
 
+  /// Whether `path`'s extension is a movie's (.mp4, .avi, .ogv, any case).
+  static bool IsMovieName(const std::string& path);
   /// "" when `settings` can be written, else the message that says why not (naming the file).
   static std::string Check(const Settings& settings);
   /// The name of series frame `frame` for a pattern Check() accepted.

@@ -4,6 +4,7 @@
 #include "vtkISRTimeLabel.h"
 #include "vtkISRViewAnnotations.h"
 
+#include "isrDemoSceneSuite.h"
 #include "isrTestUtilities.h"
 
 #include "vtkActor2DCollection.h"
@@ -75,23 +76,9 @@ TEST(TimeLabel, FontsAndTheLegendScaleWithTheViewport)
 
 namespace
 {
-class Annotations : public ::testing::Test
+class Annotations : public isrTest::DemoSceneSuite<2>
 {
 protected:
-  static void SetUpTestSuite()
-  {
-    Scratch = new isrTest::ScratchDirectory;
-    vtkISRDemoScene::Options options;
-    options.TimeSteps = 2;
-    options.Proxies = false;
-    Scene = vtkISRDemoScene::Generate(Scratch->Path + "/demo", options);
-  }
-  static void TearDownTestSuite()
-  {
-    delete Scratch;
-    Scratch = nullptr;
-  }
-
   /// Pixels of the model (not the background) inside the normalized-viewport box, drawn with
   /// the legend and annotations hidden after the camera was placed for them.
   static int ModelPixelsIn(vtkRenderWindow* window, vtkISRSceneView* view, const double box[4])
@@ -117,13 +104,8 @@ protected:
     view->SetTimeLabel(true);
     return count;
   }
-
-  static isrTest::ScratchDirectory* Scratch;
-  static std::string Scene;
 };
 
-isrTest::ScratchDirectory* Annotations::Scratch = nullptr;
-std::string Annotations::Scene;
 }
 
 // The legend's box (bar, labels and title) and the top band of the title and time label hold no

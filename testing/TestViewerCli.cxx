@@ -1,4 +1,5 @@
 // isr-viewer's command line: headless screenshots against baselines, and bad arguments and scenes.
+#include "isrDemoSceneSuite.h"
 #include "isrTestUtilities.h"
 
 #include "vtkISRDemoScene.h"
@@ -71,23 +72,9 @@ ImageDifference Compare(const std::string& actualPath, const std::string& expect
   return result;
 }
 
-class ViewerCli : public ::testing::Test
+class ViewerCli : public isrTest::DemoSceneSuite<3>
 {
 protected:
-  static void SetUpTestSuite()
-  {
-    Scratch = new isrTest::ScratchDirectory;
-    vtkISRDemoScene::Options options;
-    options.TimeSteps = 3;
-    options.Proxies = false;
-    Scene = vtkISRDemoScene::Generate(Scratch->Path + "/demo", options);
-  }
-  static void TearDownTestSuite()
-  {
-    delete Scratch;
-    Scratch = nullptr;
-  }
-
   static isrTest::CommandResult Viewer(
     const std::vector<std::string>& arguments, const std::string& environment = "")
   {
@@ -118,13 +105,8 @@ protected:
     EXPECT_LT(difference.MeanAbsolute, 1.5) << name;
     EXPECT_LT(difference.FractionAbove24, 0.005) << name;
   }
-
-  static isrTest::ScratchDirectory* Scratch;
-  static std::string Scene;
 };
 
-isrTest::ScratchDirectory* ViewerCli::Scratch = nullptr;
-std::string ViewerCli::Scene;
 }
 
 TEST_F(ViewerCli, PlainScreenshotMatchesBaseline)
@@ -243,13 +225,7 @@ TEST_F(ViewerCli, BadArgumentsFailWithAClearMessage)
   };
   for (const auto& [arguments, expected] : cases)
   {
-    const auto run = Viewer(arguments);
-    std::string joined;
-    for (const auto& a : arguments)
-      joined += a + " ";
-    EXPECT_NE(run.ExitCode, 0) << joined;
-    EXPECT_LT(run.ExitCode, 128) << joined << ": crashed\n" << run.Output;
-    EXPECT_NE(run.Output.find(expected), std::string::npos) << joined << "\n" << run.Output;
+    const std::string joined = ExpectRefused(Viewer(arguments), arguments, expected);
     for (const char* name : { "/never.png", "/never.bmp", "/never" })
       EXPECT_FALSE(fs::exists(Scratch->Path + name)) << joined;
   }

@@ -1,4 +1,5 @@
 // isr-viewer --movie and --frames: what a user exports from the command line, read back.
+#include "isrDemoSceneSuite.h"
 #include "isrTestUtilities.h"
 
 #include "vtkISRDemoScene.h"
@@ -47,22 +48,9 @@ double MeanDifference(vtkImageData* a, vtkImageData* b)
   return sum / (3.0 * x->GetNumberOfTuples());
 }
 
-class ViewerExport : public ::testing::Test
+class ViewerExport : public isrTest::DemoSceneSuite<4>
 {
 protected:
-  static void SetUpTestSuite()
-  {
-    Scratch = new isrTest::ScratchDirectory;
-    vtkISRDemoScene::Options options;
-    options.TimeSteps = 4;
-    options.Proxies = false;
-    Scene = vtkISRDemoScene::Generate(Scratch->Path + "/demo", options);
-  }
-  static void TearDownTestSuite()
-  {
-    delete Scratch;
-    Scratch = nullptr;
-  }
   void SetUp() override
   {
     Out = Scratch->Path + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
@@ -75,13 +63,9 @@ protected:
     return isrTest::RunProgram(ISR_VIEWER_EXECUTABLE, arguments);
   }
 
-  static isrTest::ScratchDirectory* Scratch;
-  static std::string Scene;
   std::string Out;
 };
 
-isrTest::ScratchDirectory* ViewerExport::Scratch = nullptr;
-std::string ViewerExport::Scene;
 }
 
 // Each exported frame is the picture --screenshot draws of its step, and the frames change with
@@ -199,12 +183,7 @@ TEST_F(ViewerExport, BadExportArgumentsFailBeforeRenderingNamingTheProblem)
   for (const auto& [arguments, expected] : cases)
   {
     const auto run = Viewer(arguments);
-    std::string joined;
-    for (const auto& a : arguments)
-      joined += a + " ";
-    EXPECT_NE(run.ExitCode, 0) << joined;
-    EXPECT_LT(run.ExitCode, 128) << joined << ": crashed\n" << run.Output;
-    EXPECT_NE(run.Output.find(expected), std::string::npos) << joined << "\n" << run.Output;
+    const std::string joined = ExpectRefused(run, arguments, expected);
     EXPECT_EQ(run.Output.find("frame 1/"), std::string::npos) << joined << ": nothing is rendered";
   }
   EXPECT_TRUE(fs::is_empty(Out));

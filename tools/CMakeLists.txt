@@ -79,4 +79,5 @@ vtk_module_autoinit(TARGETS isr MODULES VTK::RenderingOpenGL2 VTK::InteractionSt
   VTK::RenderingContextOpenGL2)
 install(TARGETS isr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 target_compile_definitions(isr PRIVATE ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-install(FILES paraview/isr_bench_paraview.py DESTINATION "${CMAKE_INSTALL_DATADIR}/isr")
+install(FILES paraview/isr_bench_common.py paraview/isr_bench_export.py paraview/isr_bench_paraview.py
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/isr")

@@ -18,21 +18,11 @@ import time
 
 from paraview.simple import *
 
+from isr_bench_common import make_demo_and_pvd, median, reporter, run_player, scene_contents, step_index
+
 PLAYER_MARK = "isr-bench-export:"
 SIZE = [1280, 720]
 RATE = 10
-
-
-def median(values):
-    values = sorted(values)
-    return values[len(values) // 2]
-
-
-def scene_contents(scene_path):
-    with open(scene_path) as f:
-        scene = json.load(f)
-    elements = [e["name"] if isinstance(e, dict) else e for e in scene["elements"]]
-    return elements, scene["timesteps"]
 
 
 def paraview_player(plugin, workdir):
@@ -79,39 +69,15 @@ def isr_viewer_seconds(viewer, workdir, timesteps):
 
 
 def run_paraview(plugin, workdir):
-    output = subprocess.run(["pvpython", "--force-offscreen-rendering", os.path.abspath(__file__), "--player",
-                             plugin, workdir], check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout
-    for line in output.splitlines():
-        if line.startswith(PLAYER_MARK):
-            return json.loads(line[len(PLAYER_MARK):])
-    raise RuntimeError("the ParaView player printed no result:\n%s" % output)
+    return run_player(os.path.abspath(__file__), PLAYER_MARK, [plugin, workdir])
 
 
 def driver(plugin, isr, workdir, size, repeats, as_json, viewer):
-    def report(metric, value, unit):
-        if as_json:
-            print(json.dumps({"suite": "export", "metric": metric, "value": value, "unit": unit}), flush=True)
-        else:
-            print("%-12s%-28s%14.3f %s" % ("export", metric, value, unit), flush=True)
-
-    LoadPlugin(plugin, remote=False, ns=globals())
-    demo = os.path.join(workdir, "demo")
-    subprocess.run([isr, "demo", demo, "--size", size, "--timesteps", "20", "--force"], check=True,
-                   stdout=subprocess.DEVNULL)
-    scene_path = os.path.join(demo, "scene.isr")
+    report = reporter("export", as_json)
+    # The clipped variant's meshes and attributes, and the same as .vtp series, one .pvd per element.
+    scene_path = make_demo_and_pvd(plugin, isr, workdir, size, variant="clipped")
     elements, steps = scene_contents(scene_path)
-    # The clipped variant's meshes and attributes as .vtp series, one .pvd per element.
-    source = ISRSceneReader(FileName=scene_path)
-    source.Variant = "clipped"
-    source.UpdatePipelineInformation()
-    for element in elements:
-        source.Elements = [element]
-        surface = ExtractSurface(Input=MergeBlocks(Input=source))
-        path = os.path.join(workdir, "pvd", element + ".pvd")
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        SaveData(path, proxy=surface, WriteTimeSteps=1)
-        Delete(surface)
-    first = str(steps[0]["index"] if isinstance(steps[0], dict) else 0)
+    first = str(step_index(steps[0], 0))
     frames = len(steps)
     ours, theirs, stages = [], [], {"render": [], "readback": [], "write": []}
     for repeat in range(repeats):

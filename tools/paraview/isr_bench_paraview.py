@@ -16,19 +16,9 @@ import time
 
 from paraview.simple import *
 
+from isr_bench_common import make_demo_and_pvd, median, reporter, run_player, scene_contents, step_times
+
 PLAYER_MARK = "isr-bench-player:"
-
-
-def median(values):
-    values = sorted(values)
-    return values[len(values) // 2]
-
-
-def scene_contents(scene_path):
-    with open(scene_path) as f:
-        scene = json.load(f)
-    elements = [e["name"] if isinstance(e, dict) else e for e in scene["elements"]]
-    return elements, [t["time"] for t in scene["timesteps"]]
 
 
 def make_view():
@@ -51,7 +41,8 @@ def player(name, plugin, workdir):
     Prints the milliseconds of every step, read and still frame as one JSON line."""
     LoadPlugin(plugin, remote=False, ns=globals())
     scene_path = os.path.join(workdir, "demo", "scene.isr")
-    elements, times = scene_contents(scene_path)
+    elements, steps = scene_contents(scene_path)
+    times = step_times(steps)
     if name in ("isr", "isr-plain"):
         reader = ISRSceneReader(FileName=scene_path)
         reader.Prefetch = 1
@@ -112,44 +103,20 @@ def player(name, plugin, workdir):
     print(PLAYER_MARK + json.dumps(result), flush=True)
 
 
-def run_player(name, plugin, workdir):
-    output = subprocess.run(["pvpython", "--force-offscreen-rendering", os.path.abspath(__file__), "--player", name, plugin, workdir],
-                            check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout
-    for line in output.splitlines():
-        if line.startswith(PLAYER_MARK):
-            return json.loads(line[len(PLAYER_MARK):])
-    raise RuntimeError("the %s player printed no result:\n%s" % (name, output))
+def run_player_process(name, plugin, workdir):
+    return run_player(os.path.abspath(__file__), PLAYER_MARK, [name, plugin, workdir])
 
 
 def driver(plugin, isr, workdir, size, repeats, as_json):
-    def report(metric, value, unit):
-        if as_json:
-            print(json.dumps({"suite": "paraview", "metric": metric, "value": value, "unit": unit}), flush=True)
-        else:
-            print("%-12s%-28s%14.3f %s" % ("paraview", metric, value, unit), flush=True)
-
-    LoadPlugin(plugin, remote=False, ns=globals())
-    demo = os.path.join(workdir, "demo")
-    subprocess.run([isr, "demo", demo, "--size", size, "--timesteps", "20", "--force"], check=True,
-                   stdout=subprocess.DEVNULL)
-    scene_path = os.path.join(demo, "scene.isr")
-    elements, times = scene_contents(scene_path)
-    # The same meshes as .vtp series, one .pvd per element (what a ParaView user has today).
-    writer_source = ISRSceneReader(FileName=scene_path)
-    writer_source.UpdatePipelineInformation()
-    for element in elements:
-        writer_source.Elements = [element]
-        surface = ExtractSurface(Input=MergeBlocks(Input=writer_source))
-        path = os.path.join(workdir, "pvd", element + ".pvd")
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        SaveData(path, proxy=surface, WriteTimeSteps=1)
-        Delete(surface)
+    report = reporter("paraview", as_json)
+    # The medium demo, and the same meshes as .vtp series, one .pvd per element.
+    make_demo_and_pvd(plugin, isr, workdir, size)
 
     players = ("isr", "isr-plain", "pvd")
     results = {name: {"steps": [], "reads": [], "static": [], "ratios": []} for name in players}
     for repeat in range(repeats):
         for name in players:
-            played = run_player(name, plugin, workdir)
+            played = run_player_process(name, plugin, workdir)
             for key, values in played.items():
                 results[name][key] += values
             # A process's step over its own still frame: llvmpipe's speed differs between
