@@ -4,10 +4,12 @@
 
 #include "vtkISRDemoScene.h"
 #include "vtkISRMovieInfo.h"
+#include "vtkISRSceneReader.h"
 #include "vtkISRSceneView.h"
 
 #include "vtkCamera.h"
 #include "vtkMath.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 #include "vtkDataArray.h"
@@ -209,17 +211,34 @@ TEST_F(ViewerExport, AStepThatCannotBeReadMidExportLeavesNoFileBehind)
   }
 }
 
-TEST_F(ViewerExport, OrbitCameraTurnsAboutTheFocalPointAtTheSameDistance)
+// The turn is about the axis through the model's centre along the view up: the camera keeps its
+// distance to the centre and to its focal point, which the fit moved aside for the legend (an
+// attribute is mapped here) and which stays aside, and four quarter turns come back to the start.
+TEST_F(ViewerExport, OrbitCameraTurnsAboutTheModelsCentreAtTheSameDistance)
 {
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(640, 360);
   vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
   vtkNew<vtkISRSceneView> view;
   view->SetRenderer(renderer);
   view->Open(Scene);
+  view->SetAttribute("wss");
+  view->ResetCamera();
   vtkCamera* camera = renderer->GetActiveCamera();
+  double bounds[6];
+  ASSERT_TRUE(view->GetReader()->GetSeriesBounds(bounds));
+  double centre[3];
+  for (int i = 0; i < 3; ++i)
+    centre[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
   double start[3], focal[3];
   camera->GetPosition(start);
   camera->GetFocalPoint(focal);
   const double distance = camera->GetDistance();
+  const double fromCentre = std::sqrt(vtkMath::Distance2BetweenPoints(start, centre));
+  const double aside = std::sqrt(vtkMath::Distance2BetweenPoints(focal, centre));
+  EXPECT_GT(aside, 1e-3 * distance) << "the fit moves the model aside for the legend";
   double previous[3] = { start[0], start[1], start[2] };
   for (int turn = 1; turn <= 4; ++turn)
   {
@@ -228,10 +247,9 @@ TEST_F(ViewerExport, OrbitCameraTurnsAboutTheFocalPointAtTheSameDistance)
     camera->GetPosition(position);
     camera->GetFocalPoint(now);
     EXPECT_NEAR(camera->GetDistance(), distance, 1e-9 * distance) << turn;
-    EXPECT_NEAR(std::sqrt(vtkMath::Distance2BetweenPoints(now, focal)), 0.0, 1e-9 * distance) << turn;
-    EXPECT_NEAR(std::sqrt(vtkMath::Distance2BetweenPoints(position, previous)), std::sqrt(2.0) * distance,
-      1e-6 * distance)
-      << "a quarter turn: " << turn;
+    EXPECT_NEAR(std::sqrt(vtkMath::Distance2BetweenPoints(position, centre)), fromCentre, 1e-9 * distance);
+    EXPECT_NEAR(std::sqrt(vtkMath::Distance2BetweenPoints(now, centre)), aside, 1e-9 * distance) << turn;
+    EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(position, previous)), distance) << "turn " << turn;
     std::copy(position, position + 3, previous);
   }
   EXPECT_NEAR(std::sqrt(vtkMath::Distance2BetweenPoints(previous, start)), 0.0, 1e-6 * distance);
