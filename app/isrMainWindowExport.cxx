@@ -8,7 +8,6 @@
 #include "vtkISRFrameOutput.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneView.h"
-#include "vtkISRViewAnnotations.h"
 
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
@@ -79,10 +78,7 @@ void isrMainWindow::AddAnnotationActions(QMenu* view)
       [this, name]
       {
         this->Options.Legend = name.toStdString();
-        this->SceneView->SetScalarBarVisible(name != "off");
-        if (name != "off")
-          this->SceneView->SetLegendPlacement(
-            static_cast<int>(vtkISRViewAnnotations::PlacementNamed(name.toStdString())));
+        this->SceneView->SetLegend(name.toStdString());
         this->SceneView->ResetCamera(); // the model is fitted beside the legend's new place
         this->Render();
       });

@@ -572,9 +572,7 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
     this->SetElementOpacity(element, opacity);
   }
   this->SetTitle(options.Title);
-  this->SetScalarBarVisible(options.Legend != "off");
-  if (options.Legend != "off")
-    this->SetLegendPlacement(static_cast<int>(vtkISRViewAnnotations::PlacementNamed(options.Legend)));
+  this->SetLegend(options.Legend);
   this->SetTimeLabel(options.TimeLabel);
   this->SetTimeFormat(options.TimeFormat);
   this->SetSSAO(options.SSAO);
@@ -658,6 +656,13 @@ void vtkISRSceneView::SetLegendPlacement(int placement)
   this->Internal->Annotations.SetLegendPlacement(static_cast<vtkISRViewAnnotations::Placement>(
     std::min(std::max(placement, 0), static_cast<int>(vtkISRViewAnnotations::Placement::Top))));
   this->Modified();
+}
+
+void vtkISRSceneView::SetLegend(const std::string& name)
+{
+  if (name != "off")
+    this->SetLegendPlacement(static_cast<int>(vtkISRViewAnnotations::PlacementNamed(name)));
+  this->SetScalarBarVisible(name != "off");
 }
 
 int vtkISRSceneView::GetLegendPlacement() const

@@ -163,6 +163,9 @@ public:
   /// camera fit leaves its strip free.
   void SetLegendPlacement(int placement);
   int GetLegendPlacement() const;
+  /// The --legend option: "off" hides the legend, another name shows it there (throws
+  /// std::runtime_error for an unknown one).
+  void SetLegend(const std::string& name);
   ///@}
 
   ///@{

@@ -353,7 +353,8 @@ struct vtkISRSceneView::Internals
       vtkISRColorMapping::ConfigureScalarBar(this->ScalarBar, settings, title, range.Constant);
       this->ScalarBarConfigured = barState;
     }
-    this->ScalarBar->SetTitle(title.c_str());
+    // The annotations put the title on the bar or, for a horizontal legend, above it.
+    this->Annotations.SetLegendTitle(title);
     this->BarCutoff->SetMapping(settings.Scale, settings.Range, settings.Cutoff);
   }
 

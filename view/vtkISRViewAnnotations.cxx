@@ -166,6 +166,8 @@ void vtkISRViewAnnotations::Update(
   auto box = this->LegendBox(size[0], size[1]);
   const bool vertical = this->Legend == Placement::Right || this->Legend == Placement::Left;
   this->LegendTitleActor->SetVisibility(!vertical && bar->GetVisibility());
+  // Set once a frame to the same text, so the bar is not laid out again unless it changed.
+  bar->SetTitle(vertical ? this->LegendTitle.c_str() : "");
   if (vertical)
   {
     bar->SetOrientationToVertical();
@@ -178,9 +180,7 @@ void vtkISRViewAnnotations::Update(
     bar->SetOrientationToHorizontal();
     bar->SetTextPositionToPrecedeScalarBar();
     const double split = box[1] + 0.6 * (box[3] - box[1]);
-    if (const char* title = bar->GetTitle(); title && *title)
-      this->LegendTitleActor->SetInput(title);
-    bar->SetTitle("");
+    this->LegendTitleActor->SetInput(this->LegendTitle.c_str());
     this->LegendTitleActor->SetPosition(0.5 * (box[0] + box[2]), split);
     Style(this->LegendTitleActor->GetTextProperty(), background, points);
     box[3] = split;

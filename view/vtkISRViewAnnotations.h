@@ -44,6 +44,8 @@ public:
   /// The time label at the top left (default off).
   void SetTimeLabel(bool on) { this->TimeLabel = on; }
   bool GetTimeLabel() const { return this->TimeLabel; }
+  /// The legend's title (attribute, unit, time, cutoffs), set by the scene view before Update.
+  void SetLegendTitle(const std::string& title) { this->LegendTitle = title; }
   /// Throws std::runtime_error with vtkISRTimeLabel::Check's message for a bad template.
   void SetTimeFormat(const std::string& format);
   const std::string& GetTimeFormat() const { return this->TimeFormat; }
@@ -87,6 +89,7 @@ private:
   std::string Title;
   bool TimeLabel = false;
   Placement Legend = Placement::Right;
+  std::string LegendTitle;
   std::string TimeFormat = "t = {time} {unit}";
   vtkNew<vtkTextActor> TitleActor;
   vtkNew<vtkTextActor> TimeActor;
