@@ -1,4 +1,5 @@
 set(classes
+  vtkISRClipShader
   vtkISRColorMapping
   vtkISRCutoffLayersPass
   vtkISRCutoffMapper

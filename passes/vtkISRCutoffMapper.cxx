@@ -1,5 +1,6 @@
 #include "vtkISRCutoffMapper.h"
 
+#include "vtkISRClipShader.h"
 #include "vtkISRColorMapping.h"
 #include "vtkISRCutoffLayersPass.h"
 
@@ -15,6 +16,7 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShader.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 
@@ -231,8 +233,90 @@ bool vtkISRCutoffMapper::UpdateOrders(vtkDataArray* values)
   return true;
 }
 
+void vtkISRCutoffMapper::SetClipPlanes(const std::vector<vtkISRClipPlane>& planes)
+{
+  const std::string problem = vtkISRClipPlane::CheckAll(planes);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< "SetClipPlanes: " << problem << "; the planes are not changed");
+    return;
+  }
+  if (planes != this->ClipPlanes)
+  {
+    this->ClipPlanes = planes;
+    this->ClipTime.Modified();
+  }
+}
+
+void vtkISRCutoffMapper::SetCapClipped(bool cap)
+{
+  if (cap != this->CapClipped)
+  {
+    this->CapClipped = cap;
+    this->ClipTime.Modified();
+  }
+}
+
+void vtkISRCutoffMapper::SetCapFrontFaces(bool front)
+{
+  if (front != this->CapFrontFaces)
+  {
+    this->CapFrontFaces = front;
+    this->ClipTime.Modified();
+  }
+}
+
+void vtkISRCutoffMapper::UpdateClipState(vtkActor* actor)
+{
+  const bool clip = !this->ClipPlanes.empty();
+  vtkProperty* property = actor->GetProperty();
+  const bool cap =
+    clip && this->CapClipped && property->GetRepresentation() == VTK_SURFACE && property->GetOpacity() >= 1.0;
+  if (clip != this->ClipWanted || cap != this->CapsWanted)
+  {
+    this->ClipWanted = clip;
+    this->CapsWanted = cap;
+    this->ClipShaderTime.Modified();
+  }
+}
+
+void vtkISRCutoffMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* renderer, vtkActor* actor)
+{
+  std::string fragment = shaders[vtkShader::Fragment]->GetSource();
+  vtkISRClipShader::InsertTags(fragment);
+  shaders[vtkShader::Fragment]->SetSource(fragment);
+  this->Superclass::ReplaceShaderValues(shaders, renderer, actor);
+}
+
+void vtkISRCutoffMapper::ReplaceShaderPositionVC(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* renderer, vtkActor* actor)
+{
+  this->Superclass::ReplaceShaderPositionVC(shaders, renderer, actor);
+  // Here, not after all replacements: the passes' own replacements that follow (the cutoff
+  // layers') must see whether the shader writes its depth.
+  std::string fragment = shaders[vtkShader::Fragment]->GetSource();
+  this->CapsCompiled = vtkISRClipShader::ResolveTags(fragment, this->ClipWanted, this->CapsWanted);
+  shaders[vtkShader::Fragment]->SetSource(fragment);
+}
+
+bool vtkISRCutoffMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* renderer, vtkActor* actor)
+{
+  const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, renderer, actor);
+  return rebuild || cellBO.ShaderSourceTime < this->ClipShaderTime;
+}
+
+void vtkISRCutoffMapper::SetCameraShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* renderer, vtkActor* actor)
+{
+  this->Superclass::SetCameraShaderParameters(cellBO, renderer, actor);
+  vtkISRClipShader::SetUniforms(cellBO.Program, renderer, actor, this->ClipPlanes, this->CapFrontFaces);
+}
+
 void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
 {
+  this->UpdateClipState(actor);
   float low = 0, high = 0;
   vtkDataArray* values = this->CulledValues(renderer, actor, low, high);
   vtkOpenGLIndexBufferObject* own = this->Primitives[PrimitiveTris].IBO;
@@ -301,4 +385,5 @@ void vtkISRCutoffMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Bands: " << this->Bands << ", MaximumCulledFraction: " << this->MaximumCulledFraction
      << ", BuildAfterDraws: " << this->BuildAfterDraws << "\n";
   os << indent << "LastDrawnTriangles: " << this->LastDrawnTriangles << "\n";
+  os << indent << "ClipPlanes: " << this->ClipPlanes.size() << ", CapClipped: " << this->CapClipped << "\n";
 }

@@ -31,10 +31,19 @@
  *
  * The SSAO and shadow-cube passes render props through their mappers, so they draw the culled
  * set too (cut-off parts already cast no shadow).
+ *
+ * Clip planes (SetClipPlanes) clip in the fragment shader with planes set per draw
+ * (vtkISRClipShader), not through VTK's mapper clipping planes, whose collection is part of the
+ * mapper's time: adding one would rebuild and upload every mapper's buffers. Here neither a new
+ * plane nor a moved one changes the mapper's time; a shader is rebuilt only when clipping or
+ * capping starts or stops. With SetCapClipped, for an input that bounds a volume (alone or with
+ * the other elements' surfaces: vtkISRSurfaceTopology, the caller's decision), an opaque surface
+ * gets caps on its cuts; a translucent one (depth peeling compares the rasterised depth) does not.
  */
 #ifndef vtkISRCutoffMapper_h
 #define vtkISRCutoffMapper_h
 
+#include "vtkISRClipPlane.h"
 #include "vtkISRPassesModule.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
@@ -77,12 +86,36 @@ public:
   /// Triangles the last draw of the surface submitted (tests and benchmarks).
   vtkGetMacro(LastDrawnTriangles, vtkIdType);
 
+  ///@{
+  /// Clip planes in world coordinates (at most vtkISRClipPlane::MaximumCount, each usable:
+  /// vtkISRClipPlane::CheckAll; others are ignored with an error). Neither changes the mapper's time.
+  void SetClipPlanes(const std::vector<vtkISRClipPlane>& planes);
+  const std::vector<vtkISRClipPlane>& GetClipPlanes() const { return this->ClipPlanes; }
+  /// Fill the cuts of the surface, which must bound a volume (default off): opaque surfaces only.
+  void SetCapClipped(bool cap);
+  bool GetCapClipped() const { return this->CapClipped; }
+  /// The surface's winding points into the volume it bounds: its front faces show the inside.
+  void SetCapFrontFaces(bool front);
+  bool GetCapFrontFaces() const { return this->CapFrontFaces; }
+  /// When the planes or the capping last changed (frame keys of passes that cache a frame).
+  vtkMTimeType GetClipTime() const { return this->ClipTime.GetMTime(); }
+  /// Whether the last draw capped its cuts.
+  bool GetLastDrawCapped() const { return this->CapsCompiled; }
+  ///@}
+
   void RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
   vtkISRCutoffMapper();
   ~vtkISRCutoffMapper() override;
+
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* renderer, vtkActor* actor) override;
+  void ReplaceShaderPositionVC(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* renderer, vtkActor* actor) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* renderer, vtkActor* actor) override;
+  void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* renderer, vtkActor* actor) override;
 
 private:
   vtkISRCutoffMapper(const vtkISRCutoffMapper&) = delete;
@@ -95,6 +128,16 @@ private:
   bool UpdateOrders(vtkDataArray* values);
   /// Frees the sorted copies (in the context they were uploaded in).
   void ReleaseOrders();
+  /// Whether this draw clips and caps; marks the shaders for a rebuild when that changed.
+  void UpdateClipState(vtkActor* actor);
+
+  std::vector<vtkISRClipPlane> ClipPlanes;
+  bool CapClipped = false;
+  bool CapFrontFaces = false;
+  vtkTimeStamp ClipTime;
+  vtkTimeStamp ClipShaderTime;                 ///< when clipping or capping started or stopped
+  bool ClipWanted = false, CapsWanted = false; ///< for the shaders built next
+  bool CapsCompiled = false;
 
   bool CullCutOffTriangles = true;
   int Bands = 64;

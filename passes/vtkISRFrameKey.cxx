@@ -1,5 +1,7 @@
 #include "vtkISRFrameKey.h"
 
+#include "vtkISRCutoffMapper.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCollectionIterator.h"
@@ -120,6 +122,8 @@ void vtkISRFrameKey::AppendActor(
   key.insert(key.end(), { Identity(actor), actor->GetMTime(), Identity(mapper), mapper->GetMTime(),
                           Identity(input), input ? input->GetMTime() : 0, shaders->GetMTime(),
                           mapper->GetScalarVisibility() ? mapper->GetLookupTable()->GetMTime() : 0 });
+  if (auto* ours = vtkISRCutoffMapper::SafeDownCast(mapper))
+    key.push_back(ours->GetClipTime()); // its clip planes are its own, outside VTK's collection
   if (vtkPlaneCollection* planes = mapper->GetClippingPlanes())
   {
     vtkCollectionSimpleIterator it;

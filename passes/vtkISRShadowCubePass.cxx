@@ -1,5 +1,7 @@
 #include "vtkISRShadowCubePass.h"
 
+#include "vtkISRCutoffMapper.h"
+
 #include "vtkISRPassUtilities.h"
 
 #include "vtkActor.h"
@@ -200,6 +202,8 @@ void AppendShapeTimes(vtkProp* prop, std::vector<double>& signature)
   signature.push_back(input ? static_cast<double>(input->GetMTime()) : 0.0);
   vtkPlaneCollection* planes = mapper->GetClippingPlanes();
   signature.push_back(planes ? static_cast<double>(planes->GetMTime()) : 0.0);
+  if (auto* ours = vtkISRCutoffMapper::SafeDownCast(mapper))
+    signature.push_back(static_cast<double>(ours->GetClipTime()));
   if (auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(mapper))
     if (vtkCompositeDataDisplayAttributes* blocks = composite->GetCompositeDataDisplayAttributes())
       signature.push_back(static_cast<double>(blocks->GetMTime()));

@@ -23,6 +23,7 @@ add_executable(isrCoreTests
   TestBinFormat.cxx
   TestChangingSceneFiles.cxx
   TestCli.cxx
+  TestClipPlane.cxx
   TestColorMaps.cxx
   TestConvert.cxx
   TestConvertOptions.cxx
@@ -46,6 +47,7 @@ target_link_libraries(isrCoreTests PRIVATE
   VTK::FiltersCore
   VTK::FiltersGeneral
   VTK::FiltersGeometry
+  VTK::FiltersModeling
   VTK::FiltersSources
   VTK::IOGeometry
   VTK::IOXML
@@ -74,7 +76,7 @@ target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_
 gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
 
 # Rendering: passes measured on synthetic scenes and compared with baselines (testing/baselines).
-add_executable(isrRenderTests TestColorMapping.cxx TestDepthCueInvariance.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestShadowCubePass.cxx)
+add_executable(isrRenderTests TestClipCaps.cxx TestColorMapping.cxx TestDepthCueInvariance.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestShadowCubePass.cxx)
 target_link_libraries(isrRenderTests PRIVATE
   ISR::Core
   ISR::Passes
@@ -83,6 +85,7 @@ target_link_libraries(isrRenderTests PRIVATE
   VTK::CommonDataModel
   VTK::FiltersCore
   VTK::FiltersGeneral
+  VTK::FiltersModeling
   VTK::FiltersSources
   VTK::InteractionStyle
   VTK::RenderingAnnotation
@@ -114,7 +117,7 @@ gtest_discover_tests(isrAOTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
   ENVIRONMENT "${display_test_environment}")
 
 # isr-viewer's command line, headless screenshots against baselines.
-add_executable(isrViewerCliTests TestAnnotations.cxx TestColorRange.cxx TestFrameOutput.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerExport.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
+add_executable(isrViewerCliTests TestAnnotations.cxx TestColorRange.cxx TestSceneClipping.cxx TestFrameOutput.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerExport.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE
   ISR::Core ISR::Export ISR::Passes ISR::Reader ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
   VTK::IOXML VTK::IOXMLParser VTK::opengl GTest::gtest_main)

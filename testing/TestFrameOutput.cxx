@@ -62,20 +62,6 @@ Output::Settings Series(const std::string& pattern)
   return settings;
 }
 
-/// The message of the VTK error `action` raises on `object` (which must raise one).
-std::string VtkError(vtkObject* object, const std::function<void()>& action)
-{
-  std::string message;
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetClientData(&message);
-  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
-    { *static_cast<std::string*>(client) = call ? static_cast<const char*>(call) : ""; });
-  const unsigned long tag = object->AddObserver(vtkCommand::ErrorEvent, observer);
-  action();
-  object->RemoveObserver(tag);
-  return message;
-}
-
 /// Files in `folder` (hidden temporaries included).
 std::size_t FilesIn(const std::string& folder)
 {
@@ -225,12 +211,12 @@ TEST(MP4Writer, RefusesAnOddSizeAndAMissingInputWithAnError)
   isrTest::ScratchDirectory scratch;
   vtkNew<vtkISRMP4Writer> writer;
   writer->SetFileName((scratch.Path + "/odd.mp4").c_str());
-  EXPECT_NE(VtkError(writer, [&] { writer->Start(); }).find("no input image"), std::string::npos);
+  EXPECT_NE(isrTest::VtkError(writer, [&] { writer->Start(); }).find("no input image"), std::string::npos);
   EXPECT_NE(writer->GetError(), 0);
   writer->End();
   writer->SetInputData(Frame(95, 64, 0));
-  EXPECT_NE(
-    VtkError(writer, [&] { writer->Start(); }).find("width and height must be even"), std::string::npos);
+  EXPECT_NE(isrTest::VtkError(writer, [&] { writer->Start(); }).find("width and height must be even"),
+    std::string::npos);
   EXPECT_NE(writer->GetError(), 0);
   writer->End();
   EXPECT_FALSE(fs::exists(scratch.Path + "/odd.mp4"));

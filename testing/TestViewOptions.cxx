@@ -69,6 +69,23 @@ TEST(ViewOptions, OpacityIsRepeatablePerElement)
   }
 }
 
+TEST(ViewOptions, ClipPlanesAreRepeatableAndReadBack)
+{
+  vtkISRViewOptions o;
+  ASSERT_EQ(
+    Parse(o, { "--clip", "0,0,8,0,1,0", "--clip=1.5,0,0,-1,0,0", "--unclipped", "stent", "--caps=false" }),
+    "");
+  ASSERT_EQ(o.ClipPlanes.size(), 2u);
+  EXPECT_EQ(o.ClipPlanes[1].Origin[0], 1.5);
+  EXPECT_EQ(o.ClipPlanes[1].Normal[0], -1.0);
+  EXPECT_EQ(o.Unclipped, std::vector<std::string>{ "stent" });
+  EXPECT_FALSE(o.Caps);
+  EXPECT_EQ(o.Get("clip"), "0,0,8,0,1,0;1.5,0,0,-1,0,0");
+  vtkISRViewOptions defaults;
+  EXPECT_TRUE(defaults.Caps);
+  EXPECT_TRUE(defaults.ClipPlanes.empty());
+}
+
 TEST(ViewOptions, RejectsBadValuesNamingTheOption)
 {
   for (const auto& [arguments, expected] : std::vector<std::pair<std::vector<const char*>, std::string>>{

@@ -168,7 +168,9 @@ TEST_F(ViewerCli, OptionsChangeThePicture)
     std::vector<std::pair<std::string, std::vector<std::string>>>{ { "ssao", { "--step", "-1", "--ssao" } },
       { "cube", { "--step", "-1", "--shadow-cube" } }, { "wss", { "--step", "-1", "--attribute", "wss" } },
       { "step", { "--timestep", "0" } }, { "camera", { "--step", "-1", "--camera", "90,0,1" } },
-      { "opacity", { "--step", "-1", "--opacity", "wall=0.3" } } })
+      { "opacity", { "--step", "-1", "--opacity", "wall=0.3" } },
+      { "clip", { "--step", "-1", "--clip", "0,0,8,0,0,1" } },
+      { "caps", { "--step", "-1", "--clip", "0,0,8,0,0.3,1", "--caps=false" } } })
   {
     const auto difference = Compare(shot(arguments, name), base);
     EXPECT_GT(difference.FractionAbove8, 0.01) << "--" << name << " did not change the picture";
@@ -217,6 +219,14 @@ TEST_F(ViewerCli, BadArgumentsFailWithAClearMessage)
     { { Scene, "--opacity", "vessel=0.3", "--screenshot", out },
       "--opacity: the scene has no element \"vessel\" (its elements: stent, lumen, wall)" },
     { { "--opacity", "wall=2" }, "--opacity: \"wall=2\"" },
+    { { "--clip", "0,0,0,0,0,0" }, "--clip \"0,0,0,0,0,0\": the normal must not be zero" },
+    { { "--clip", "0,0,0,nan,0,1" }, "--clip \"0,0,0,nan,0,1\": the normal must be finite" },
+    { { "--clip", "0,0,1" }, "--clip \"0,0,1\": six numbers OX,OY,OZ,NX,NY,NZ" },
+    { { "--clip", "0,0,0,0,0,1", "--clip", "0,0,0,0,0,1", "--clip", "0,0,0,0,0,1", "--clip", "0,0,0,0,0,1",
+        "--clip", "0,0,0,0,0,1", "--clip", "0,0,0,0,0,1", "--clip", "0,0,0,1,0,0" },
+      "--clip \"0,0,0,1,0,0\": at most 6 clip planes" },
+    { { Scene, "--clip", "0,0,8,1,0,0", "--unclipped", "vessel", "--screenshot", out },
+      "--unclipped: the scene has no element \"vessel\" (its elements: stent, lumen, wall)" },
     { { "/nonexistent/scene.isr", "--screenshot", out }, "/nonexistent/scene.isr" },
     { { Scene, "--screenshot", "/nonexistent-folder/x.png" }, "/nonexistent-folder" },
     { { Scene, "--screenshot", Scratch->Path + "/never.bmp" },

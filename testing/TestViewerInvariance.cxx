@@ -5,7 +5,11 @@
 #include "isrImageDifference.h"
 #include "isrTestShapes.h"
 #include "isrTestUtilities.h"
+#include "isrTubeFixture.h"
 
+#include "vtkISRClipPlane.h"
+
+#include "vtkBoundingBox.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -131,6 +135,53 @@ TEST_F(ViewerInvariance, SamePictureAtEveryScaleAndPlace)
         EXPECT_LE(difference.FractionAbove24, 0.0025)
           << modelName << ", view " << v << ", " << placements[p].Name();
       }
+    }
+  }
+}
+
+// A closed tube cut along its length by a tilted plane, capped: the plane given in the placed
+// model's coordinates (as a user gives it for their data) cuts the same picture at every scale and
+// place, with SSAO and the shadow cube; the caps are a large part of the picture.
+TEST_F(ViewerInvariance, ClippedAndCappedTheSameAtEveryScaleAndPlace)
+{
+  auto tube = isrTest::ThickTube(0.6, 1.0, 4.0, 96);
+  const Placement placements[] = { { 1, 0 }, { 1e-4, 0 }, { 1, 3000 }, { 1e3, 1e4 } };
+  const double diagonal = vtkBoundingBox(tube->GetBounds()).GetDiagonalLength();
+  const auto direction = isrTestShapes::OffsetDirection();
+  auto clip = [&](const Placement& placement)
+  {
+    const double origin[3] = { 0, 0.1, 2 };
+    vtkISRClipPlane plane;
+    for (int c = 0; c < 3; ++c)
+      plane.Origin[c] =
+        placement.Scale * origin[c] + placement.Offset * placement.Scale * diagonal * direction[c];
+    plane.Normal = { { 0, 1, 0.3 } };
+    return plane.Format();
+  };
+  const std::vector<std::vector<std::string>> views = { { "--ssao", "--shadow-cube" },
+    { "--camera", "30,20,1.2" } };
+  std::vector<std::string> scenes;
+  for (std::size_t p = 0; p < std::size(placements); ++p)
+    scenes.push_back(this->Convert(tube, placements[p], "tube" + std::to_string(p)));
+  for (std::size_t v = 0; v < views.size(); ++v)
+  {
+    auto view = [&](std::size_t p, bool caps)
+    {
+      auto arguments = views[v];
+      arguments.insert(arguments.end(),
+        { "--clip", clip(placements[p]), std::string("--caps=") + (caps ? "true" : "false") });
+      return arguments;
+    };
+    const Picture reference = this->Screenshot(scenes[0], view(0, true), "reference");
+    const auto uncapped = Difference(this->Screenshot(scenes[0], view(0, false), "uncapped"), reference);
+    EXPECT_GE(uncapped.FractionAbove24, 0.03) << "view " << v << ": the caps are missing";
+    for (std::size_t p = 1; p < scenes.size(); ++p)
+    {
+      const auto difference = Difference(this->Screenshot(scenes[p], view(p, true), "placed"), reference);
+      std::cerr << "clipped tube, view " << v << ", " << placements[p].Name() << ": mean " << difference.Mean
+                << ", above 24: " << 100 * difference.FractionAbove24 << " %\n";
+      EXPECT_LE(difference.Mean, 0.5) << "view " << v << ", " << placements[p].Name();
+      EXPECT_LE(difference.FractionAbove24, 0.0025) << "view " << v << ", " << placements[p].Name();
     }
   }
 }

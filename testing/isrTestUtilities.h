@@ -52,6 +52,20 @@ public:
   std::string Path;
 };
 
+/// The message of the VTK error `action` raises on `object` ("" when it raises none).
+inline std::string VtkError(vtkObject* object, const std::function<void()>& action)
+{
+  std::string message;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&message);
+  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+    { *static_cast<std::string*>(client) = call ? static_cast<const char*>(call) : ""; });
+  const unsigned long tag = object->AddObserver(vtkCommand::ErrorEvent, observer);
+  action();
+  object->RemoveObserver(tag);
+  return message;
+}
+
 inline std::vector<char> ReadBytes(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);

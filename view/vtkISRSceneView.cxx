@@ -122,6 +122,9 @@ void vtkISRSceneView::Open(const std::string& path)
   in.Visible.assign(count, true);
   in.ColorMapped.assign(count, true);
   in.Opacity.assign(count, 1.0);
+  in.ClipMask.assign(count, ~0u);
+  in.Closed.assign(count, vtkISRSurfaceTopology::Closure());
+  in.ClosedFor.clear();
   in.AppliedColoring.assign(count, vtkISRAppliedColoring());
   in.ScalarBarConfigured.reset();
   if (!in.Attribute.empty() && scene->FindAttribute(in.Attribute) < 0)
@@ -140,6 +143,7 @@ void vtkISRSceneView::Open(const std::string& path)
     actor->GetProperty()->SetSpecularPower(element.SpecularPower);
     in.Actors.push_back(actor);
   }
+  in.ApplyClippingEverywhere();
   in.AttachActors();
   in.ConnectPool();
   this->Update();
@@ -535,6 +539,23 @@ void vtkISRSceneView::ViewAlongAxis(int axis, bool positive)
   in.Renderer->ResetCameraClippingRange(in.ClippingBounds().data());
 }
 
+namespace
+{
+/// The element an option names; throws std::runtime_error listing the scene's elements.
+int ElementForOption(const vtkISRSceneView* view, const char* option, const std::string& name)
+{
+  std::string names;
+  for (int e = 0; e < view->GetNumberOfElements(); ++e)
+  {
+    if (view->GetElementName(e) == name)
+      return e;
+    names += (names.empty() ? "" : ", ") + view->GetElementName(e);
+  }
+  throw std::runtime_error(
+    std::string(option) + ": the scene has no element \"" + name + "\" (its elements: " + names + ")");
+}
+}
+
 void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
 {
   if (!options.Variant.empty())
@@ -557,20 +578,13 @@ void vtkISRSceneView::Apply(const vtkISRViewOptions& options)
     this->SetCutoff(options.Cutoff[0], options.Cutoff[1]);
   }
   for (const auto& [name, opacity] : options.Opacities)
-  {
-    int element = 0;
-    while (element < this->GetNumberOfElements() && this->GetElementName(element) != name)
-      ++element;
-    if (element == this->GetNumberOfElements())
-    {
-      std::string names;
-      for (int e = 0; e < this->GetNumberOfElements(); ++e)
-        names += (names.empty() ? "" : ", ") + this->GetElementName(e);
-      throw std::runtime_error(
-        "--opacity: the scene has no element \"" + name + "\" (its elements: " + names + ")");
-    }
-    this->SetElementOpacity(element, opacity);
-  }
+    this->SetElementOpacity(ElementForOption(this, "--opacity", name), opacity);
+  this->SetClipPlanes(options.ClipPlanes);
+  this->SetClipCaps(options.Caps);
+  for (int e = 0; e < this->GetNumberOfElements(); ++e)
+    this->SetElementClipMask(e, ~0u);
+  for (const auto& name : options.Unclipped)
+    this->SetElementClipMask(ElementForOption(this, "--unclipped", name), 0u);
   this->SetTitle(options.Title);
   this->SetLegend(options.Legend);
   this->SetTimeLabel(options.TimeLabel);
@@ -610,6 +624,7 @@ void vtkISRSceneView::Update()
   in.UpdateSelections();
   in.Reader->UpdateTimeStep(scene->TimeSteps[in.TimeStep].Time);
   in.UpdateActors();
+  in.UpdateClosedElements();
   if (in.UsePool)
     in.UpdatePool();
   in.UpdatePasses();

@@ -28,6 +28,7 @@
 #ifndef vtkISRSceneView_h
 #define vtkISRSceneView_h
 
+#include "vtkISRClipPlane.h"
 #include "vtkISRColorMaps.h"
 #include "vtkISRViewModule.h"
 #include "vtkObject.h"
@@ -166,6 +167,22 @@ public:
   /// The --legend option: "off" hides the legend, another name shows it there (throws
   /// std::runtime_error for an unknown one).
   void SetLegend(const std::string& name);
+  ///@}
+
+  ///@{
+  /// Clip planes (vtkISRClipPlane: the side the normal points to is kept), clipping in the
+  /// elements' fragment shaders: a new or moved plane costs one frame, no upload, and time steps
+  /// keep playing through the GPU pool. Throws std::runtime_error for more than
+  /// vtkISRClipPlane::MaximumCount planes or an unusable one (the planes stay as they were).
+  void SetClipPlanes(const std::vector<vtkISRClipPlane>& planes);
+  const std::vector<vtkISRClipPlane>& GetClipPlanes() const;
+  /// Which planes clip an element: bit i for plane i (default all; 0: the element stays whole).
+  void SetElementClipMask(int element, unsigned int mask);
+  unsigned int GetElementClipMask(int element) const;
+  /// Fill the cuts of closed, opaque elements with their material colour (default on;
+  /// vtkISRClipShader). Open elements are never capped.
+  void SetClipCaps(bool on);
+  bool GetClipCaps() const;
   ///@}
 
   ///@{

@@ -11,6 +11,7 @@
 #include "vtkISRCameraViews.h"
 #include "vtkISRColorMapping.h"
 #include "vtkISRCutoffLayersPass.h"
+#include "vtkISRCutoffMapper.h"
 #include "vtkISRErrorCollector.h"
 #include "vtkISRRenderSteps.h"
 #include "vtkISRResidencyPool.h"
@@ -18,6 +19,7 @@
 #include "vtkISRScene.h"
 #include "vtkISRSceneReader.h"
 #include "vtkISRShadowCubePass.h"
+#include "vtkISRSurfaceTopology.h"
 #include "vtkISRViewOptions.h"
 
 #include "vtkActor.h"
@@ -99,8 +101,13 @@ struct vtkISRSceneView::Internals
   std::vector<vtkSmartPointer<vtkActor>> Actors;
   std::vector<bool> Visible;
   std::vector<bool> ColorMapped;
-  std::vector<double> Opacity;                        // per element, in [0, 1]
-  bool PeelingTranslucency = false;                   // the passes peel translucent elements (UpdatePasses)
+  std::vector<double> Opacity; // per element, in [0, 1]
+  std::vector<vtkISRClipPlane> ClipPlanes;
+  std::vector<unsigned int> ClipMask; // per element: bit i, plane i clips it
+  bool ClipCaps = true;
+  std::vector<vtkISRSurfaceTopology::Closure> Closed; // per element, with the other shown elements
+  std::string ClosedFor;            // the variant and shown elements Closed was found for ("": not yet)
+  bool PeelingTranslucency = false; // the passes peel translucent elements (UpdatePasses)
   std::vector<vtkISRAppliedColoring> AppliedColoring; // per actor
   vtkNew<vtkPolyData> Empty;
   int TimeStep = 0;
@@ -358,9 +365,63 @@ struct vtkISRSceneView::Internals
     this->BarCutoff->SetMapping(settings.Scale, settings.Range, settings.Cutoff);
   }
 
+  /// The planes that clip element `e`, and its caps, on the mapper of `actor`.
+  void ApplyClipping(int e, vtkActor* actor) const
+  {
+    auto* mapper = vtkISRCutoffMapper::SafeDownCast(actor->GetMapper());
+    if (!mapper)
+      return;
+    std::vector<vtkISRClipPlane> planes;
+    for (std::size_t i = 0; i < this->ClipPlanes.size(); ++i)
+      if (this->ClipMask[e] & (1u << i))
+        planes.push_back(this->ClipPlanes[i]);
+    mapper->SetClipPlanes(planes);
+    const bool known = e < static_cast<int>(this->Closed.size());
+    mapper->SetCapClipped(this->ClipCaps && known && this->Closed[e].Closed);
+    mapper->SetCapFrontFaces(known && this->Closed[e].Inverted);
+  }
+
+  /// Which elements bound a volume (vtkISRSurfaceTopology::ClosedTogether over the shown
+  /// elements' meshes of the step shown), found when caps are first needed for a variant and set of
+  /// shown elements: the meshes of a series change in shape, not in how they close.
+  void UpdateClosedElements()
+  {
+    if (this->ClipPlanes.empty() || !this->ClipCaps || !this->Reader)
+      return;
+    std::string key = this->Reader->GetVariant() ? this->Reader->GetVariant() : "";
+    key += ':';
+    for (bool visible : this->Visible)
+      key += visible ? '1' : '0';
+    if (key == this->ClosedFor)
+      return;
+    std::vector<vtkPolyData*> surfaces;
+    for (std::size_t e = 0; e < this->Actors.size(); ++e)
+    {
+      auto* data = vtkPolyData::SafeDownCast(this->Actors[e]->GetMapper()->GetInput());
+      surfaces.push_back(this->Visible[e] && data && data->GetNumberOfPolys() > 0 ? data : nullptr);
+    }
+    if (std::none_of(surfaces.begin(), surfaces.end(), [](vtkPolyData* s) { return s != nullptr; }))
+      return; // nothing read yet: decide at a later frame
+    this->Closed = vtkISRSurfaceTopology::ClosedTogether(surfaces);
+    this->ClosedFor = key;
+    this->ApplyClippingEverywhere();
+  }
+
+  /// Every actor of every element (the element's and the pool's) clipped as set.
+  void ApplyClippingEverywhere()
+  {
+    for (std::size_t e = 0; e < this->Actors.size(); ++e)
+    {
+      const int element = static_cast<int>(e);
+      this->ApplyClipping(element, this->Actors[e]);
+      this->Pool->ForEachActor(element, [&](vtkActor* actor) { this->ApplyClipping(element, actor); });
+    }
+  }
+
   /// A pool piece of element `e` looks like the element's actor (its material and colouring).
   void StylePiece(int e, vtkActor* piece)
   {
+    this->ApplyClipping(e, piece);
     vtkProperty* from = this->Actors[e]->GetProperty();
     piece->GetProperty()->SetColor(from->GetColor());
     piece->GetProperty()->SetSpecular(from->GetSpecular());

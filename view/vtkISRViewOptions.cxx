@@ -103,7 +103,7 @@ const std::map<std::string, Member>& Members()
     { "movie", &Options::Movie }, { "frames", &Options::Frames }, { "fps", &Options::FramesPerSecond },
     { "orbit", &Options::Orbit }, { "transparent", &Options::Transparent }, { "title", &Options::Title },
     { "legend", &Options::Legend }, { "time-label", &Options::TimeLabel },
-    { "time-format", &Options::TimeFormat }, { "help", &Options::Help } };
+    { "time-format", &Options::TimeFormat }, { "caps", &Options::Caps }, { "help", &Options::Help } };
   return members;
 }
 
@@ -242,6 +242,44 @@ void AddColourOptions(CustomParsers& custom)
     } };
 }
 
+/// Clip planes and the elements they leave whole.
+void AddClipOptions(CustomParsers& custom)
+{
+  custom["clip"] = { [](Options& o, const std::string& v) -> std::string
+    {
+      vtkISRClipPlane plane;
+      const std::string problem = vtkISRClipPlane::Parse(v, plane);
+      if (!problem.empty())
+        return "--clip \"" + v + "\": " + problem;
+      if (o.ClipPlanes.size() >= static_cast<std::size_t>(vtkISRClipPlane::MaximumCount))
+        return "--clip \"" + v + "\": at most " + std::to_string(vtkISRClipPlane::MaximumCount) +
+               " clip planes";
+      o.ClipPlanes.push_back(plane);
+      return "";
+    },
+    [](const Options& o)
+    {
+      std::string text;
+      for (const auto& plane : o.ClipPlanes)
+        text += (text.empty() ? "" : ";") + plane.Format();
+      return text;
+    } };
+  custom["unclipped"] = { [](Options& o, const std::string& v) -> std::string
+    {
+      if (v.empty())
+        return "--unclipped needs an element name";
+      o.Unclipped.push_back(v);
+      return "";
+    },
+    [](const Options& o)
+    {
+      std::string text;
+      for (const auto& element : o.Unclipped)
+        text += (text.empty() ? "" : ",") + element;
+      return text;
+    } };
+}
+
 /// The picture: the camera and the size.
 void AddFrameOptions(CustomParsers& custom)
 {
@@ -278,6 +316,7 @@ CustomParsers CustomOptions()
   CustomParsers custom;
   AddTimeStepOptions(custom);
   AddColourOptions(custom);
+  AddClipOptions(custom);
   AddFrameOptions(custom);
   return custom;
 }

@@ -15,6 +15,7 @@
 #define vtkISRViewOptions_h
 
 #include "vtkISRAnimationPlan.h"
+#include "vtkISRClipPlane.h"
 #include "vtkISROptionSchema.h"
 #include "vtkISRViewModule.h"
 
@@ -48,6 +49,9 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   /// --opacity ELEMENT=F, repeatable: (element name, opacity in [0, 1]); checked against the
   /// scene when applied.
   std::vector<std::pair<std::string, double>> Opacities;
+  std::vector<vtkISRClipPlane> ClipPlanes; ///< --clip, repeatable (checked when parsed)
+  std::vector<std::string> Unclipped;      ///< --unclipped ELEMENT, repeatable
+  bool Caps = vtkISROptionSchema::caps::Default;
   bool SSAO = vtkISROptionSchema::ssao::Default;
   bool ShadowCube = vtkISROptionSchema::shadow_cube::Default;
   bool ShadowElementColors = vtkISROptionSchema::shadow_element_colors::Default;

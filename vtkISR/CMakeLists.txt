@@ -5,6 +5,7 @@ set(classes
   vtkISRBinWriter
   vtkISRCache
   vtkISRChecksum
+  vtkISRClipPlane
   vtkISRColorMaps
   vtkISRDemoScene
   vtkISRErrorCollector
@@ -21,6 +22,7 @@ set(classes
   vtkISRElementFiles
   vtkISRSceneVerify
   vtkISRStagingFolder
+  vtkISRSurfaceTopology
   vtkISRVertexClustering
   vtkISRZeroCopy)
 

@@ -1,0 +1,157 @@
+#include "vtkISRClipShader.h"
+
+#include "vtkActor.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkOpenGLCamera.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+
+#include <algorithm>
+
+namespace
+{
+const char* DeclarationsTag = "//ISR::Clip::Dec";
+const char* ImplementationTag = "//ISR::Clip::Impl";
+const char* ColorTag = "//ISR::Clip::Color";
+const char* NormalTag = "//ISR::Clip::Normal";
+
+const char* Declarations = R"(
+uniform int isrClipCount;
+uniform vec4 isrClipPlanesVC[6];
+)";
+
+const char* CapDeclarations = R"(
+uniform int isrClipParallel;
+uniform int isrCapFrontFaces;
+uniform vec3 isrCapAmbient;
+uniform vec3 isrCapDiffuse;
+)";
+
+const char* Discard = R"(
+  for (int isrPlane = 0; isrPlane < isrClipCount; ++isrPlane)
+  {
+    if (dot(isrClipPlanesVC[isrPlane], vec4(vertexVC.xyz, 1.0)) < 0.0)
+      discard;
+  }
+)";
+
+// The ray from the eye (origin O) to the fragment P is O + s (P - O), s in [0, 1]. A plane's
+// value along it is a + s b; the kept side is >= 0, so the ray enters the plane's kept side at
+// s = -a / b when it starts outside (a < 0) and heads inside (b > 0). The kept region is the
+// intersection of the sides: the ray enters it at the largest such s, through that plane.
+const char* Cap = R"(
+  bool isrCapFragment = false;
+  vec3 isrCapNormal = vec3(0.0, 0.0, 1.0);
+  if (gl_FrontFacing == (isrCapFrontFaces == 1))
+  {
+    vec3 isrOrigin = isrClipParallel == 1 ? vec3(vertexVC.xy, 0.0) : vec3(0.0);
+    vec3 isrRay = vertexVC.xyz - isrOrigin;
+    float isrEntry = -1.0;
+    for (int isrPlane = 0; isrPlane < isrClipCount; ++isrPlane)
+    {
+      float a = dot(isrClipPlanesVC[isrPlane], vec4(isrOrigin, 1.0));
+      float b = dot(isrClipPlanesVC[isrPlane].xyz, isrRay);
+      if (a < 0.0 && b > 0.0 && -a / b > isrEntry)
+      {
+        isrEntry = -a / b;
+        isrCapNormal = -normalize(isrClipPlanesVC[isrPlane].xyz);
+      }
+    }
+    isrCapFragment = isrEntry >= 0.0;
+  }
+)";
+
+// After the colour mapping: a cap shows the material, not the value of the surface behind it.
+const char* CapColor = R"(
+  if (isrCapFragment)
+  {
+    ambientColor = isrCapAmbient;
+    diffuseColor = isrCapDiffuse;
+  }
+)";
+
+// After VTK's normal (which flips back faces): lit as the flat cut face.
+const char* CapNormal = R"(
+  if (isrCapFragment)
+    normalVCVSOutput = isrCapNormal;
+)";
+}
+
+void vtkISRClipShader::InsertTags(std::string& fragmentShader)
+{
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::Clip::Dec", std::string("//VTK::Clip::Dec\n") + DeclarationsTag, false);
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::Depth::Impl", std::string("//VTK::Depth::Impl\n  ") + ImplementationTag, false);
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::Normal::Impl", std::string(ColorTag) + "\n  //VTK::Normal::Impl", false);
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::Light::Impl", std::string(NormalTag) + "\n  //VTK::Light::Impl", false);
+}
+
+bool vtkISRClipShader::ResolveTags(std::string& fragmentShader, bool clip, bool cap)
+{
+  const bool positioned = fragmentShader.find("vec4 vertexVC =") != std::string::npos;
+  clip = clip && positioned;
+  cap = cap && clip;
+  vtkShaderProgram::Substitute(fragmentShader, DeclarationsTag,
+    clip ? std::string(Declarations) + (cap ? CapDeclarations : "") : "", false);
+  vtkShaderProgram::Substitute(
+    fragmentShader, ImplementationTag, clip ? std::string(Discard) + (cap ? Cap : "") : "", false);
+  vtkShaderProgram::Substitute(fragmentShader, ColorTag, cap ? CapColor : "", false);
+  vtkShaderProgram::Substitute(fragmentShader, NormalTag, cap ? CapNormal : "", false);
+  return cap;
+}
+
+void vtkISRClipShader::SetUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,
+  const std::vector<vtkISRClipPlane>& planes, bool capFrontFaces)
+{
+  if (!program->IsUniformUsed("isrClipCount"))
+    return;
+  auto* camera = static_cast<vtkOpenGLCamera*>(renderer->GetActiveCamera());
+  vtkMatrix4x4 *worldToView, *viewToDisplay, *worldToDisplay;
+  vtkMatrix3x3* normals;
+  camera->GetKeyMatrices(renderer, worldToView, normals, viewToDisplay, worldToDisplay);
+  // The key matrices are stored transposed for OpenGL: with K = transpose(view), a plane's
+  // covector p (world) becomes inverse(transpose(view)) p = inverse(K) p in view coordinates.
+  vtkNew<vtkMatrix4x4> fromWorld;
+  vtkMatrix4x4::Invert(worldToView, fromWorld);
+  float inView[6][4] = {};
+  // A plane that keeps all of the prop discards nothing of it and is left out: the prop is drawn
+  // as without it, caps included.
+  const double* bounds = actor->GetBounds();
+  int count = 0;
+  for (std::size_t i = 0; i < planes.size() && count < vtkISRClipPlane::MaximumCount; ++i)
+  {
+    if (bounds && vtkMath::AreBoundsInitialized(bounds) && planes[i].KeepsAll(bounds))
+      continue;
+    const int slot = count++;
+    const auto world = planes[i].Equation();
+    double view[4];
+    fromWorld->MultiplyPoint(world.data(), view);
+    for (int c = 0; c < 4; ++c)
+      inView[slot][c] = static_cast<float>(view[c]);
+  }
+  program->SetUniformi("isrClipCount", count);
+  program->SetUniform4fv("isrClipPlanesVC", 6, inView);
+  if (program->IsUniformUsed("isrCapDiffuse"))
+  {
+    program->SetUniformi("isrClipParallel", camera->GetParallelProjection() ? 1 : 0);
+    program->SetUniformi("isrCapFrontFaces", capFrontFaces ? 1 : 0);
+    vtkProperty* property = actor->GetProperty();
+    const double* ambient = property->GetAmbientColor();
+    const double* diffuse = property->GetDiffuseColor();
+    const float ambientColor[3] = { static_cast<float>(property->GetAmbient() * ambient[0]),
+      static_cast<float>(property->GetAmbient() * ambient[1]),
+      static_cast<float>(property->GetAmbient() * ambient[2]) };
+    const float diffuseColor[3] = { static_cast<float>(property->GetDiffuse() * diffuse[0]),
+      static_cast<float>(property->GetDiffuse() * diffuse[1]),
+      static_cast<float>(property->GetDiffuse() * diffuse[2]) };
+    program->SetUniform3f("isrCapAmbient", ambientColor);
+    program->SetUniform3f("isrCapDiffuse", diffuseColor);
+  }
+}

@@ -1,0 +1,55 @@
+/**
+ * @brief   Clip planes and their caps in a polydata mapper's fragment shader (vtkISRCutoffMapper).
+ *
+ * Clipping: a fragment whose view-space position lies on the cut side of a plane is discarded.
+ * The planes are uniforms in view coordinates, set for each draw from the camera of that draw,
+ * so moving a plane costs one frame (no upload, no new shader), and every camera that renders
+ * the props (the view's, the shadow cube's bake, the SSAO G-buffer pass) clips the same model.
+ *
+ * Caps: where a plane cuts a set of surfaces that bounds a volume, with the faces' winding
+ * pointing out of it, the cut exposes the volume's inside exactly where the first surface behind
+ * the cut is seen from behind: the pixels of the cross-section are the back-face fragments in the
+ * kept region that the ray from the eye reached after entering the kept region through a plane.
+ * Those fragments are shaded as the cut face: the entering plane's normal towards the viewer and
+ * the surface's material colour, lit as a flat face; the picture is that of a filled cut, with no
+ * extra geometry, no stencil and no second pass. A surface wound the other way round (normals
+ * into the volume) shows its inside through its front faces (SetUniforms' capFrontFaces). Back
+ * faces the eye sees without a plane between (a camera inside the kept region) stay back faces.
+ * The cap is drawn where the surface behind the cut is drawn: a cutoff that hides that surface
+ * hides its cap there too.
+ *
+ * Limit: a cap pixel keeps the depth of the surface behind it, not of the plane (moving the
+ * depth forward would let it pass the depth test in front of nearer surfaces): SSAO reads the
+ * cap's normal but that depth, and the shadow cube's silhouettes, which do not depend on depth,
+ * show the cut. The code needs the fragment's view-space position, which VTK's shaders compute
+ * for lit surfaces; an unlit prop is clipped without caps.
+ */
+#ifndef vtkISRClipShader_h
+#define vtkISRClipShader_h
+
+#include "vtkISRClipPlane.h"
+#include "vtkISRPassesModule.h"
+
+#include <string>
+#include <vector>
+
+class vtkActor;
+class vtkRenderer;
+class vtkShaderProgram;
+
+namespace vtkISRClipShader
+{
+/// Marks the places the code goes in a fragment shader template (before VTK's replacements).
+VTKISRPASSES_EXPORT void InsertTags(std::string& fragmentShader);
+/// Replaces the tags: `clip` adds the planes' discard, `cap` the caps. After VTK's PositionVC
+/// replacement; returns whether the caps could be added (false: no view-space position).
+VTKISRPASSES_EXPORT bool ResolveTags(std::string& fragmentShader, bool clip, bool cap);
+/// Sets the uniforms for one draw: the planes (world coordinates) that cut the bounds of `actor`,
+/// in the view coordinates of
+/// the renderer's active camera, its kind, the cap colour of `actor` and which faces of it
+/// show its inside (`capFrontFaces`: its winding points into the volume).
+VTKISRPASSES_EXPORT void SetUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,
+  const std::vector<vtkISRClipPlane>& planes, bool capFrontFaces);
+}
+
+#endif
