@@ -70,6 +70,7 @@ find_package(VTK REQUIRED COMPONENTS
   ImagingCore
   ImagingHybrid
   InteractionStyle
+  InteractionWidgets
   RenderingAnnotation
   RenderingContextOpenGL2
   RenderingCore

@@ -4,6 +4,7 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets)
 add_library(isrViewerApp STATIC
   isrExportDialog.cxx
   isrHeadless.cxx
+  isrClipPanel.cxx
   isrHelp.cxx
   isrMainWindow.cxx
   isrMainWindowExport.cxx
@@ -28,6 +29,7 @@ target_link_libraries(isrViewerApp PUBLIC
   VTK::GUISupportQt
   VTK::IOImage
   VTK::InteractionStyle
+  VTK::InteractionWidgets
   VTK::RenderingAnnotation
   VTK::RenderingCore
   VTK::RenderingFreeType

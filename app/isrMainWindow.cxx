@@ -3,6 +3,7 @@
 
 #include "vtkISRHeapPolicy.h"
 
+#include "isrClipPanel.h"
 #include "isrHeadless.h"
 #include "isrHelp.h"
 #include "isrSettingsDialog.h"
@@ -30,6 +31,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDateTime>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -268,6 +270,19 @@ void isrMainWindow::BuildMenus()
       });
   }
   view->addSeparator();
+  // View > Clip Planes: a dock with the planes (isrClipPanel), hidden until asked for.
+  auto* clipDock = new QDockWidget(tr("Clip Planes"), this);
+  clipDock->setObjectName("clipDock");
+  this->ClipPanel = new isrClipPanel(
+    this->SceneView, [this] { this->Render(); }, clipDock);
+  this->ClipPanel->SetInteractor(this->Window->GetInteractor());
+  clipDock->setWidget(this->ClipPanel);
+  this->addDockWidget(Qt::RightDockWidgetArea, clipDock);
+  clipDock->hide();
+  QAction* clip = clipDock->toggleViewAction();
+  clip->setText(tr("&Clip Planes"));
+  clip->setShortcut(QKeySequence(tr("Ctrl+K")));
+  view->addAction(clip);
   this->OverlayAction = view->addAction(tr("&Frame Times"));
   this->OverlayAction->setCheckable(true);
   this->OverlayAction->setChecked(this->Options.FrameTimes);
@@ -345,7 +360,10 @@ bool isrMainWindow::OpenScene(const QString& path, bool showErrors)
     this->Options.HasStep = false;
     this->Options.Attribute.clear();
     this->Options.Variant.clear();
+    this->Options.ClipPlanes.clear(); // planes are in the scene's coordinates
+    this->Options.Unclipped.clear();
     this->PopulateScenePanel();
+    this->ClipPanel->Refresh();
     if (!path.isEmpty())
       this->AddRecent(QFileInfo(path).absoluteFilePath());
     this->setWindowTitle(QString("ISR Viewer - %1").arg(QString::fromStdString(file)));

@@ -22,6 +22,7 @@
 #include <QStringList>
 
 class QAction;
+class isrClipPanel;
 class QCheckBox;
 class QGroupBox;
 class QComboBox;
@@ -64,6 +65,7 @@ public:
   /// For tests and scripting: the parts the window wires together.
   vtkISRSceneView* GetSceneView() const { return this->SceneView; }
   vtkRenderer* GetRenderer() const { return this->Renderer; }
+  isrClipPanel* GetClipPanel() const { return this->ClipPanel; }
   vtkISRInteractorStyle* GetStyle() const { return this->Style; }
   QVTKOpenGLNativeWidget* GetRenderWidget() const { return this->RenderWidget; }
   QSlider* GetTimeSlider() const { return this->TimeSlider; }
@@ -155,6 +157,7 @@ private:
     nullptr; ///< after two seconds without a frame: the heap's free memory back (vtkISRHeapPolicy)
   QMenu* RecentMenu = nullptr;
   QAction* OverlayAction = nullptr;
+  isrClipPanel* ClipPanel = nullptr; ///< View > Clip Planes
   QStringList Recent;
 
   QComboBox* VariantBox = nullptr;

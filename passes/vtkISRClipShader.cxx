@@ -108,7 +108,7 @@ bool vtkISRClipShader::ResolveTags(std::string& fragmentShader, bool clip, bool 
 }
 
 void vtkISRClipShader::SetUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,
-  const std::vector<vtkISRClipPlane>& planes, bool capFrontFaces)
+  const std::vector<vtkISRClipPlane>& planes, bool capFrontFaces, const double* capColor)
 {
   if (!program->IsUniformUsed("isrClipCount"))
     return;
@@ -143,8 +143,8 @@ void vtkISRClipShader::SetUniforms(vtkShaderProgram* program, vtkRenderer* rende
     program->SetUniformi("isrClipParallel", camera->GetParallelProjection() ? 1 : 0);
     program->SetUniformi("isrCapFrontFaces", capFrontFaces ? 1 : 0);
     vtkProperty* property = actor->GetProperty();
-    const double* ambient = property->GetAmbientColor();
-    const double* diffuse = property->GetDiffuseColor();
+    const double* ambient = capColor ? capColor : property->GetAmbientColor();
+    const double* diffuse = capColor ? capColor : property->GetDiffuseColor();
     const float ambientColor[3] = { static_cast<float>(property->GetAmbient() * ambient[0]),
       static_cast<float>(property->GetAmbient() * ambient[1]),
       static_cast<float>(property->GetAmbient() * ambient[2]) };

@@ -46,10 +46,11 @@ VTKISRPASSES_EXPORT void InsertTags(std::string& fragmentShader);
 VTKISRPASSES_EXPORT bool ResolveTags(std::string& fragmentShader, bool clip, bool cap);
 /// Sets the uniforms for one draw: the planes (world coordinates) that cut the bounds of `actor`,
 /// in the view coordinates of
-/// the renderer's active camera, its kind, the cap colour of `actor` and which faces of it
-/// show its inside (`capFrontFaces`: its winding points into the volume).
+/// the renderer's active camera, its kind, which faces of `actor` show its inside
+/// (`capFrontFaces`: its winding points into the volume) and the cap colour (`capColor`, RGB, or
+/// null: the actor's), lit with the actor's ambient and diffuse coefficients.
 VTKISRPASSES_EXPORT void SetUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,
-  const std::vector<vtkISRClipPlane>& planes, bool capFrontFaces);
+  const std::vector<vtkISRClipPlane>& planes, bool capFrontFaces, const double* capColor);
 }
 
 #endif

@@ -266,6 +266,15 @@ void vtkISRCutoffMapper::SetCapFrontFaces(bool front)
   }
 }
 
+void vtkISRCutoffMapper::SetCapColor(const std::array<double, 3>& color)
+{
+  if (this->CapColor != color)
+  {
+    this->CapColor = color;
+    this->ClipTime.Modified();
+  }
+}
+
 void vtkISRCutoffMapper::UpdateClipState(vtkActor* actor)
 {
   const bool clip = !this->ClipPlanes.empty();
@@ -311,7 +320,8 @@ void vtkISRCutoffMapper::SetCameraShaderParameters(
   vtkOpenGLHelper& cellBO, vtkRenderer* renderer, vtkActor* actor)
 {
   this->Superclass::SetCameraShaderParameters(cellBO, renderer, actor);
-  vtkISRClipShader::SetUniforms(cellBO.Program, renderer, actor, this->ClipPlanes, this->CapFrontFaces);
+  vtkISRClipShader::SetUniforms(cellBO.Program, renderer, actor, this->ClipPlanes, this->CapFrontFaces,
+    this->CapColor ? this->CapColor->data() : nullptr);
 }
 
 void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)

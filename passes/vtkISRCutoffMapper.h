@@ -49,6 +49,8 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkWeakPointer.h"
 
+#include <array>
+#include <optional>
 #include <vector>
 
 class vtkCellArray;
@@ -94,6 +96,10 @@ public:
   /// Fill the cuts of the surface, which must bound a volume (default off): opaque surfaces only.
   void SetCapClipped(bool cap);
   bool GetCapClipped() const { return this->CapClipped; }
+  /// The caps' colour (default: the actor's own): a cut through surfaces that bound one volume
+  /// together is one material.
+  void SetCapColor(const std::array<double, 3>& color);
+  const std::optional<std::array<double, 3>>& GetCapColor() const { return this->CapColor; }
   /// The surface's winding points into the volume it bounds: its front faces show the inside.
   void SetCapFrontFaces(bool front);
   bool GetCapFrontFaces() const { return this->CapFrontFaces; }
@@ -134,6 +140,7 @@ private:
   std::vector<vtkISRClipPlane> ClipPlanes;
   bool CapClipped = false;
   bool CapFrontFaces = false;
+  std::optional<std::array<double, 3>> CapColor;
   vtkTimeStamp ClipTime;
   vtkTimeStamp ClipShaderTime;                 ///< when clipping or capping started or stopped
   bool ClipWanted = false, CapsWanted = false; ///< for the shaders built next

@@ -167,6 +167,20 @@ foreach(test_function exportAnimationDrawsAtItsSizeAndACancelLeavesNothing saved
     ENVIRONMENT "${display_test_environment}")
 endforeach()
 
+# View > Clip Planes.
+add_executable(isrViewerClippingTests TestViewerAppClipping.cxx)
+set_target_properties(isrViewerClippingTests PROPERTIES AUTOMOC ON)
+target_link_libraries(isrViewerClippingTests PRIVATE isrViewerApp Qt5::Test VTK::RenderingCore VTK::CommonCore)
+add_dependencies(isrViewerClippingTests isrXDisplayRetry)
+vtk_module_autoinit(TARGETS isrViewerClippingTests
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
+foreach(test_function theMenuShowsThePanelAndAddCutsTheNearHalf fieldsAndSliderMoveTheSelectedPlane
+    elementsAndCapsFollowTheirCheckBoxes exportedFramesShowTheCut removeAndReopenClearThePlanes)
+  add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerClippingTests ${test_function})
+  set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
+    ENVIRONMENT "${display_test_environment}")
+endforeach()
+
 # The settings dialog alone (no window, no scene).
 add_executable(isrSettingsDialogTests TestSettingsDialog.cxx)
 set_target_properties(isrSettingsDialogTests PROPERTIES AUTOMOC ON)

@@ -162,6 +162,8 @@ TEST(SurfaceTopology, TwoOpenSurfacesThatMeetAtTheirEdgesCloseTogether)
   EXPECT_FALSE(pair[0].Inverted);
   EXPECT_TRUE(pair[1].Closed);
   EXPECT_TRUE(pair[1].Inverted);
+  EXPECT_EQ(pair[0].Outer, 0); // the wall encloses the tissue and the lumen both
+  EXPECT_EQ(pair[1].Outer, 0);
   // With an unrelated closed surface in the set, the pair's answer stays.
   vtkNew<vtkSphereSource> sphere;
   sphere->SetCenter(10, 0, 0);
@@ -169,5 +171,7 @@ TEST(SurfaceTopology, TwoOpenSurfacesThatMeetAtTheirEdgesCloseTogether)
   const auto three = vtkISRSurfaceTopology::ClosedTogether({ sphere->GetOutput(), wall, lumenOutwards });
   EXPECT_TRUE(three[0].Closed && !three[0].Inverted);
   EXPECT_TRUE(three[1].Closed && !three[1].Inverted);
-  EXPECT_TRUE(three[2].Closed && three[2].Inverted) << three[2].Closed << three[2].Inverted;
+  EXPECT_TRUE(three[2].Closed && three[2].Inverted);
+  EXPECT_EQ(three[0].Outer, 0);
+  EXPECT_EQ(three[2].Outer, 1);
 }

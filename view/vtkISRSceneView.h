@@ -215,7 +215,8 @@ public:
   ///@}
 
   /// Shows what `other` shows, for a second view of the same scene (an export at another size):
-  /// its variant, per-element visibility, colour mapping and opacity, colouring, range, cutoffs,
+  /// its variant, per-element visibility, colour mapping, opacity and clip planes, the clip planes
+  /// and caps, colouring, range, cutoffs,
   /// passes and their settings, annotations and legend, its time step, and its camera. Open the
   /// same scene first; throws std::runtime_error when the scenes differ in their elements.
   void CopyPresentation(const vtkISRSceneView* other);

@@ -379,6 +379,12 @@ struct vtkISRSceneView::Internals
     const bool known = e < static_cast<int>(this->Closed.size());
     mapper->SetCapClipped(this->ClipCaps && known && this->Closed[e].Closed);
     mapper->SetCapFrontFaces(known && this->Closed[e].Inverted);
+    // A cut through surfaces that close one volume together (the wall with the lumen) is one
+    // material: the colour of the one enclosing the others.
+    const int outer = known ? this->Closed[e].Outer : -1;
+    std::array<double, 3> color;
+    this->Actors[outer >= 0 ? outer : e]->GetProperty()->GetColor(color.data());
+    mapper->SetCapColor(color);
   }
 
   /// Which elements bound a volume (vtkISRSurfaceTopology::ClosedTogether over the shown

@@ -49,7 +49,10 @@ void vtkISRSceneView::CopyPresentation(const vtkISRSceneView* other)
     this->SetElementVisible(e, other->GetElementVisible(e));
     this->SetElementColorMapped(e, other->GetElementColorMapped(e));
     this->SetElementOpacity(e, other->GetElementOpacity(e));
+    this->SetElementClipMask(e, other->GetElementClipMask(e));
   }
+  this->SetClipPlanes(other->GetClipPlanes());
+  this->SetClipCaps(other->GetClipCaps());
   this->SetAttribute(from.Attribute);
   this->SetColorMap(from.ColorMap);
   this->SetScale(from.Scale);

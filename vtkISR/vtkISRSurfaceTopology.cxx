@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <unordered_map>
@@ -145,11 +146,15 @@ std::vector<vtkISRSurfaceTopology::Closure> vtkISRSurfaceTopology::ClosedTogethe
           members.push_back(other);
         }
     }
+    std::size_t outer = first;
+    for (std::size_t s : members)
+      outer = std::abs(volume[s]) > std::abs(volume[outer]) ? s : outer;
     for (std::size_t s : members)
     {
       if (total < 0)
         result[s].Inverted = !result[s].Inverted;
       result[s].Closed = !open[s];
+      result[s].Outer = static_cast<int>(outer);
     }
   }
   return result;

@@ -30,6 +30,9 @@ struct Closure
 {
   bool Closed = false;   ///< within the set
   bool Inverted = false; ///< its winding points into the volume (meaningful when closed)
+  /// The surface of its group that encloses the most volume (its outer boundary: the wall, not
+  /// the lumen): a cut through the group is one material, drawn in that surface's colour.
+  int Outer = -1;
 };
 
 /// One entry per surface (null: open).
