@@ -29,6 +29,7 @@ add_executable(isr
   isrBench.cxx
   ${isr_ao_sources}
   isrBenchCache.cxx
+  isrBenchClip.cxx
   isrBenchConvert.cxx
   isrBenchISR3D.cxx
   isrBenchCutoff.cxx

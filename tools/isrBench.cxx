@@ -86,7 +86,7 @@ int isrBench(int argc, char** argv)
     { "cache", &isrBenchCache }, { "ao", &isrBenchAO }, { "ssao", &isrBenchSSAO },
     { "shadowcube", &isrBenchShadowCube }, { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak },
     { "paraview", &isrBenchParaView }, { "export", &isrBenchExport }, { "scrub", &isrBenchScrub },
-    { "convert", &isrBenchConvert }, { "isr3d", &isrBenchISR3D } };
+    { "convert", &isrBenchConvert }, { "isr3d", &isrBenchISR3D }, { "clip", &isrBenchClip } };
   std::vector<std::string> names;
   for (const auto& suite : suites)
     names.push_back(suite.first);

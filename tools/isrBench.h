@@ -82,6 +82,7 @@ void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& 
 int isrBenchSoak(const isrBenchContext& context);
 int isrBenchParaView(const isrBenchContext& context);
 int isrBenchExport(const isrBenchContext& context);
+int isrBenchClip(const isrBenchContext& context);
 int isrBenchScrub(const isrBenchContext& context);
 int isrBenchConvert(const isrBenchContext& context);
 int isrBenchISR3D(const isrBenchContext& context);
