@@ -25,6 +25,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLTexture.h"
+#include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -202,6 +203,14 @@ void AppendShapeTimes(vtkProp* prop, std::vector<double>& signature)
   signature.push_back(input ? static_cast<double>(input->GetMTime()) : 0.0);
   vtkPlaneCollection* planes = mapper->GetClippingPlanes();
   signature.push_back(planes ? static_cast<double>(planes->GetMTime()) : 0.0);
+  if (planes)
+  {
+    // A plane moved in place changes its own time, not the collection's.
+    vtkCollectionSimpleIterator it;
+    planes->InitTraversal(it);
+    while (vtkPlane* plane = planes->GetNextPlane(it))
+      signature.push_back(static_cast<double>(plane->GetMTime()));
+  }
   if (auto* ours = vtkISRCutoffMapper::SafeDownCast(mapper))
     signature.push_back(static_cast<double>(ours->GetClipTime()));
   if (auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(mapper))

@@ -211,7 +211,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
   add_library(isrRefuseDisplayProbe SHARED isrRefuseDisplayProbe.c)
   target_link_libraries(isrRefuseDisplayProbe PRIVATE ${CMAKE_DL_LIBS})
-  foreach(case reader images invariance backgrounds materials playback client-server serial-reference)
+  foreach(case reader images clip invariance backgrounds materials playback client-server serial-reference)
     add_test(NAME ParaView.${case}
       COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
         ${plugin_arguments})

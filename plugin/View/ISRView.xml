@@ -64,6 +64,9 @@
         <BooleanDomain name="bool"/>
         <Documentation>Each shadow in the colour of its representation (its solid colour), not grey.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ISRClipPlanes" label="Clip Planes" command="AddISRClipPlane" clean_command="RemoveAllISRClipPlanes" repeat_command="1" number_of_elements_per_command="6" number_of_elements="0" default_values="none">
+        <Documentation>Clip planes, six numbers each: a point on the plane, then its normal; the side the normal points to is kept (at most 6). The shaders clip: moving a plane re-executes nothing. The cut is drawn open (isr-viewer fills it).</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="ISR Depth Cues">
         <Property name="ISRSSAO"/>
         <Property name="ISRSSAORadius"/>
@@ -78,6 +81,9 @@
         <Property name="ISRShadowCubeResolution"/>
         <Property name="ISRShadowCubeStrength"/>
         <Property name="ISRShadowCubeElementColors"/>
+      </PropertyGroup>
+      <PropertyGroup label="ISR Clip Planes">
+        <Property name="ISRClipPlanes"/>
       </PropertyGroup>
     </RenderViewProxy>
   </ProxyGroup>

@@ -21,6 +21,8 @@
 #include "vtkOpenGLFXAAPass.h"
 #include "vtkPVDefaultPass.h"
 #include "vtkPVSynchronizedRenderer.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderPass.h"
 #include "vtkRenderer.h"
@@ -241,9 +243,71 @@ void vtkISRPVRenderView::Update()
     this->RenderEmptyImages = true;
 }
 
+void vtkISRPVRenderView::AddISRClipPlane(double ox, double oy, double oz, double nx, double ny, double nz)
+{
+  const vtkISRClipPlane plane{ { { ox, oy, oz } }, { { nx, ny, nz } } };
+  const std::string problem = plane.Problem();
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< "ISRClipPlanes: " << plane.Format() << ": " << problem << "; the plane is left out");
+    return;
+  }
+  if (this->ClipPlanes.size() >= static_cast<std::size_t>(vtkISRClipPlane::MaximumCount))
+  {
+    vtkErrorMacro(<< "ISRClipPlanes: at most " << vtkISRClipPlane::MaximumCount << " planes; "
+                  << plane.Format() << " is left out");
+    return;
+  }
+  this->ClipPlanes.push_back(plane);
+  this->Modified();
+}
+
+void vtkISRPVRenderView::RemoveAllISRClipPlanes()
+{
+  if (!this->ClipPlanes.empty())
+  {
+    this->ClipPlanes.clear();
+    this->Modified();
+  }
+}
+
+void vtkISRPVRenderView::ApplyClipPlanes()
+{
+  if (this->ClipCollection->GetNumberOfItems() != static_cast<int>(this->ClipPlanes.size()))
+  {
+    this->ClipCollection->RemoveAllItems();
+    for (std::size_t i = 0; i < this->ClipPlanes.size(); ++i)
+    {
+      vtkNew<vtkPlane> plane;
+      this->ClipCollection->AddItem(plane);
+    }
+  }
+  for (std::size_t i = 0; i < this->ClipPlanes.size(); ++i)
+  {
+    const auto e = this->ClipPlanes[i].Equation();
+    vtkPlane* plane = this->ClipCollection->GetItem(static_cast<int>(i));
+    plane->SetNormal(e[0], e[1], e[2]);
+    plane->SetOrigin(this->ClipPlanes[i].Origin.data());
+  }
+  vtkPlaneCollection* wanted = this->ClipPlanes.empty() ? nullptr : this->ClipCollection.Get();
+  vtkCollectionSimpleIterator it;
+  vtkPropCollection* props = this->GetRenderer()->GetViewProps();
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+    // Only the planes this view set: a mapper with planes of its own keeps them.
+    if (mapper && mapper->GetClippingPlanes() != wanted &&
+        (!mapper->GetClippingPlanes() || mapper->GetClippingPlanes() == this->ClipCollection.Get()))
+      mapper->SetClippingPlanes(wanted);
+  }
+}
+
 void vtkISRPVRenderView::AboutToRenderOnLocalProcess(bool interactive)
 {
   this->Superclass::AboutToRenderOnLocalProcess(interactive);
+  this->ApplyClipPlanes();
   // Collective calls only when every rank renders this frame: ParaView also renders on the first
   // rank alone (for example an image capture of geometry delivered to it), and a collective
   // there waits for ranks that never come (seen as a hang of the parallel test).

@@ -21,6 +21,7 @@
 #ifndef vtkISRPVRenderView_h
 #define vtkISRPVRenderView_h
 
+#include "vtkISRClipPlane.h"
 #include "vtkISROptionSchema.h"
 #include "vtkISRParaViewViewModule.h"
 #include "vtkNew.h"
@@ -28,9 +29,11 @@
 #include "vtkSmartPointer.h"
 
 #include <memory>
+#include <vector>
 
 class vtkISRElementMaterials;
 class vtkOpenGLFXAAPass;
+class vtkPlaneCollection;
 class vtkProp;
 class vtkRenderPass;
 class vtkISRSSAOPass;
@@ -67,6 +70,18 @@ public:
   void SetISRShadowCubeElementColors(bool on);
   ///@}
 
+  ///@{
+  /// Clip planes (the ISRClipPlanes property: an origin and a normal, six numbers a plane, at most
+  /// vtkISRClipPlane::MaximumCount), on every actor of the view as VTK's mapper clipping planes:
+  /// the shaders clip, so a moved plane re-renders and re-executes nothing, on every rank. A plane
+  /// with a zero or non-finite normal is refused with an error and left out. Caps are isr-viewer's
+  /// (vtkISRCutoffMapper): ParaView's composite mapper draws the cut open.
+  void AddISRClipPlane(double ox, double oy, double oz, double nx, double ny, double nz);
+  void RemoveAllISRClipPlanes();
+  /// The planes the next render clips with.
+  const std::vector<vtkISRClipPlane>& GetISRClipPlanes() const { return this->ClipPlanes; }
+  ///@}
+
   /// The passes (tests).
   vtkISRSSAOPass* GetSSAOPass();
   vtkISRShadowCubePass* GetShadowCubePass();
@@ -85,6 +100,9 @@ private:
   void operator=(const vtkISRPVRenderView&) = delete;
 
   void InstallPasses();
+  /// The planes onto every actor's mapper (VTK's collection updated in place when only positions
+  /// changed, so no mapper rebuilds its buffers).
+  void ApplyClipPlanes();
   void RenderWithoutCompositing(bool local);
   bool SceneBounds(double bounds[6]);
 
@@ -110,6 +128,8 @@ private:
   vtkSmartPointer<vtkProp> BoxProp;                  ///< the cube's box as bounds (see the .cxx)
   std::unique_ptr<vtkISRElementMaterials> Materials; ///< element colours as default block colours
   unsigned long MaterialsObserver = 0;
+  std::vector<vtkISRClipPlane> ClipPlanes;
+  vtkNew<vtkPlaneCollection> ClipCollection;
 };
 
 #endif
