@@ -129,57 +129,46 @@ add_dependencies(isrViewerCliTests isr-viewer isrXDisplayRetry)
 gtest_discover_tests(isrViewerCliTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
   ENVIRONMENT "${display_test_environment}")
 
-# isr-viewer's window under Qt Test (one ctest test per test function).
 find_package(Qt5 REQUIRED COMPONENTS Test)
-add_executable(isrViewerAppTests TestViewerApp.cxx)
-set_target_properties(isrViewerAppTests PROPERTIES AUTOMOC ON)
-target_link_libraries(isrViewerAppTests PRIVATE isrViewerApp Qt5::Test
-  VTK::RenderingCore VTK::CommonCore VTK::FiltersCore VTK::FiltersSources VTK::IOXML)
+# A Qt Test executable of the window's (isrViewerApp), one ctest test a test function, run
+# alone (each opens a window of its own and renders).
+function(isr_add_window_tests target source)
+  add_executable(${target} ${source})
+  set_target_properties(${target} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${target} PRIVATE isrViewerApp Qt5::Test VTK::RenderingCore VTK::CommonCore)
+  add_dependencies(${target} isrXDisplayRetry)
+  vtk_module_autoinit(TARGETS ${target}
+    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
+  foreach(test_function ${ARGN})
+    add_test(NAME isrViewerApp.${test_function} COMMAND ${target} ${test_function})
+    set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
+      ENVIRONMENT "${display_test_environment}")
+  endforeach()
+endfunction()
+
+# isr-viewer's window: navigation, panels, settings, screenshots.
+isr_add_window_tests(isrViewerAppTests TestViewerApp.cxx
+  loadsTheDemoScene sliderChangesTheTimeStep togglesChangeThePipeline grabKeepsThePointUnderTheCursor
+  grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
+  pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
+  droppingASceneFileOpensIt aLargeViewSizeStillFitsTheWindowOnTheScreen screenshotWritesTheRenderArea
+  screenshotTakesItsFormatFromTheExtension gpuPoolReplacesProxiesWithoutInput
+  settingsPersistUnderTheOptionNames depthCuesHoldOnAnyScaleAndPlace resetShowsAFlatMeshFaceOn
+  timelineKeepsItsWidthsWhilePlayingAndStepping helpMenuShowsTheControlsAndTheVersions
+  cutoffsTakeTypedValuesAndKeys aLogScaleOverZeroSaysWhereItsColoursStart opacitySlidersSetEachElementsOpacity)
+target_link_libraries(isrViewerAppTests PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::IOXML)
 target_compile_definitions(isrViewerAppTests PRIVATE ISR_EXECUTABLE="$<TARGET_FILE:isr>"
   ISR_TEST_VERSION="${PROJECT_VERSION}")
-add_dependencies(isrViewerAppTests isr isrXDisplayRetry)
-vtk_module_autoinit(TARGETS isrViewerAppTests
-  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
-foreach(test_function
-    loadsTheDemoScene sliderChangesTheTimeStep togglesChangeThePipeline grabKeepsThePointUnderTheCursor
-    grabOnTheBackgroundPans wheelZoomKeepsThePointUnderTheCursor zoomMovesTheLookAtPointOntoTheSurface
-    pinchZoomsAboutItsCentre touchHoldThenDragGrabs corruptSceneShowsAnErrorAndKeepsThePrevious
-    droppingASceneFileOpensIt aLargeViewSizeStillFitsTheWindowOnTheScreen screenshotWritesTheRenderArea
-    screenshotTakesItsFormatFromTheExtension gpuPoolReplacesProxiesWithoutInput
-    settingsPersistUnderTheOptionNames depthCuesHoldOnAnyScaleAndPlace resetShowsAFlatMeshFaceOn
-    timelineKeepsItsWidthsWhilePlayingAndStepping helpMenuShowsTheControlsAndTheVersions
-    cutoffsTakeTypedValuesAndKeys aLogScaleOverZeroSaysWhereItsColoursStart opacitySlidersSetEachElementsOpacity)
-  add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerAppTests ${test_function})
-  set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
-    ENVIRONMENT "${display_test_environment}")
-endforeach()
+add_dependencies(isrViewerAppTests isr)
 
 # The figures and movies the window saves.
-add_executable(isrViewerFiguresTests TestViewerAppFigures.cxx)
-set_target_properties(isrViewerFiguresTests PROPERTIES AUTOMOC ON)
-target_link_libraries(isrViewerFiguresTests PRIVATE isrViewerApp Qt5::Test VTK::RenderingCore VTK::CommonCore)
-add_dependencies(isrViewerFiguresTests isrXDisplayRetry)
-vtk_module_autoinit(TARGETS isrViewerFiguresTests
-  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
-foreach(test_function exportAnimationDrawsAtItsSizeAndACancelLeavesNothing savedImagesNeverShowTheFrameTimeOverlay)
-  add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerFiguresTests ${test_function})
-  set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
-    ENVIRONMENT "${display_test_environment}")
-endforeach()
+isr_add_window_tests(isrViewerFiguresTests TestViewerAppFigures.cxx
+  exportAnimationDrawsAtItsSizeAndACancelLeavesNothing savedImagesNeverShowTheFrameTimeOverlay)
 
 # View > Clip Planes.
-add_executable(isrViewerClippingTests TestViewerAppClipping.cxx)
-set_target_properties(isrViewerClippingTests PROPERTIES AUTOMOC ON)
-target_link_libraries(isrViewerClippingTests PRIVATE isrViewerApp Qt5::Test VTK::RenderingCore VTK::CommonCore)
-add_dependencies(isrViewerClippingTests isrXDisplayRetry)
-vtk_module_autoinit(TARGETS isrViewerClippingTests
-  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
-foreach(test_function theMenuShowsThePanelAndAddCutsTheNearHalf fieldsAndSliderMoveTheSelectedPlane
-    elementsAndCapsFollowTheirCheckBoxes exportedFramesShowTheCut removeAndReopenClearThePlanes)
-  add_test(NAME isrViewerApp.${test_function} COMMAND isrViewerClippingTests ${test_function})
-  set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
-    ENVIRONMENT "${display_test_environment}")
-endforeach()
+isr_add_window_tests(isrViewerClippingTests TestViewerAppClipping.cxx
+  theMenuShowsThePanelAndAddCutsTheNearHalf fieldsAndSliderMoveTheSelectedPlane
+  elementsAndCapsFollowTheirCheckBoxes exportedFramesShowTheCut removeAndReopenClearThePlanes)
 
 # The settings dialog alone (no window, no scene).
 add_executable(isrSettingsDialogTests TestSettingsDialog.cxx)

@@ -21,6 +21,7 @@ from paraview import servermanager
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from isr_images import difference  # noqa: E402
+import isr_plugin_clip  # noqa: E402
 
 CASE, PLUGIN, ISR, WORKDIR, BASELINES = sys.argv[1:6]
 MISSING = []  # baselines to create: every image is written first, then the case fails
@@ -778,63 +779,8 @@ def case_backgrounds():
     print("backgrounds: ok")
 
 
-def case_clip():
-    """ISR View > Clip Planes: the near half of the full vessel cut away by a plane through its
-    axis shows the inside as the precomputed clipped variant does (less its built-in cut faces);
-    a moved plane moves the cut, a plane that misses changes nothing, a zero normal is refused and
-    left out, no planes give the uncut picture again."""
-    scene, document = demo_scene()
-    reader = open_scene(scene)
-    reader.Variant = "full"
-    last = document["timesteps"][-1]["time"]
-    reader.UpdatePipeline(last)
-    animation = GetAnimationScene()
-    animation.UpdateAnimationUsingDataTimeSteps()
-    animation.AnimationTime = last
-    view = isr_view(reader, False, False)
-
-    def shot(name):
-        Render(view)
-        fixed_camera(view)
-        path = os.path.join(WORKDIR, name + ".png")
-        SaveScreenshot(path, view, ImageResolution=[480, 270], TransparentBackground=0)
-        return path
-
-    whole = shot("clip-whole")
-    view.ClipPlanes = [0, 0, 8, 0, 1, 0]  # keeps y >= 0: the half away from the camera
-    cut = expect_baseline(view, "paraview_clip")
-    mean, fraction = difference(cut, whole)
-    check(fraction > 0.05, "the plane cuts nothing away (%.4f of the pixels differ)" % fraction)
-    reader.Variant = "clipped"  # the same cut, precomputed, with its cut faces
-    reader.UpdatePipeline(last)
-    view.ClipPlanes = []
-    precomputed = shot("clip-precomputed")
-    mean, fraction = difference(cut, precomputed)
-    print("clip against the clipped variant: mean %.3f, above 24: %.4f" % (mean, fraction))
-    # They differ where the variant has cut faces and the open cut shows the wall's inside: the
-    # bands above and below the lumen (14 % of the picture when this was written); a cut in the
-    # wrong place or none differs in over a third.
-    check(fraction < 0.2, "the cut differs from the clipped variant in %.4f of the pixels" % fraction)
-    reader.Variant = "full"
-    reader.UpdatePipeline(last)
-    view.ClipPlanes = [0, 0.8, 8, 0, 1, 0]
-    moved = shot("clip-moved")
-    check(difference(moved, cut)[1] > 0.005, "moving the plane changes nothing")
-    view.ClipPlanes = [0, -50, 8, 0, 1, 0]  # every point of the vessel is on its kept side
-    missed = shot("clip-missed")
-    mean, fraction = difference(missed, whole)
-    check(mean < 0.05 and fraction == 0, "a plane that misses changes the picture (mean %.3f)" % mean)
-    view.ClipPlanes = [0, 0, 8, 0, 0, 0]
-    refused = shot("clip-refused")
-    check(difference(refused, whole)[1] == 0, "a zero normal clips")
-    view.ClipPlanes = []
-    again = shot("clip-none")
-    check(difference(again, whole)[1] == 0, "without planes the picture is not the uncut one")
-    print("clip: ok")
-
-
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
-{"reader": case_reader, "images": case_images, "clip": case_clip, "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+{"reader": case_reader, "images": case_images, "clip": lambda: isr_plugin_clip.case_clip(sys.modules[__name__]), "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))
