@@ -338,6 +338,12 @@ def case_parallel():
     expect_baseline(both, "paraview_both", mean_limit=2.0, fraction_limit=0.01)
     # Each rank's GPU pool drew its piece (ISR Surface, the reader's default representation).
     check(pool_drawing(GetDisplayProperties(reader, both)), "the GPU pool did not draw in parallel")
+    # Clip planes on every rank's pieces: the serial clip case's picture (ParaView.clip).
+    reader.Variant = "full"
+    reader.UpdatePipeline(last)
+    cut = isr_view(reader, False, False)
+    cut.ClipPlanes = [0, 0, 8, 0, 1, 0]
+    expect_baseline(cut, "paraview_clip", mean_limit=2.0, fraction_limit=0.01)
     print("parallel: ok")
 
 
