@@ -234,6 +234,7 @@ void isrMainWindow::BuildMenus()
   file->addAction(tr("&Open..."), this, &isrMainWindow::OpenDialog, QKeySequence::Open);
   this->RecentMenu = file->addMenu(tr("Open &Recent"));
   file->addAction(tr("Open the &Demo Scene"), this, [this] { this->OpenScene(QString()); });
+  this->AddReloadActions(file);
   file->addSeparator();
   file->addAction(
     tr("Save &Screenshot..."), this, [this] { this->SaveScreenshot(); }, QKeySequence(tr("Ctrl+P")));
@@ -364,6 +365,7 @@ bool isrMainWindow::OpenScene(const QString& path, bool showErrors)
     this->Options.Unclipped.clear();
     this->PopulateScenePanel();
     this->ClipPanel->Refresh();
+    this->SetFollow(this->Options.Follow); // the new scene's file
     if (!path.isEmpty())
       this->AddRecent(QFileInfo(path).absoluteFilePath());
     this->setWindowTitle(QString("ISR Viewer - %1").arg(QString::fromStdString(file)));

@@ -18,10 +18,12 @@
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
+#include <QDateTime>
 #include <QMainWindow>
 #include <QStringList>
 
 class QAction;
+class QFileSystemWatcher;
 class isrClipPanel;
 class QCheckBox;
 class QGroupBox;
@@ -83,6 +85,11 @@ public:
 
 public slots:
   void OpenDialog();
+  /// Reads the scene file again, the view kept (vtkISRSceneView::Reload); `following`: the newest
+  /// step when the last was shown, errors on the status bar instead of a message box.
+  bool ReloadScene(bool following = false);
+  /// Reload whenever the scene file changes (--follow).
+  void SetFollow(bool on);
   void SaveScreenshot(const QString& path = QString());
   void ShowExportDialog();
   /// Exports `request` (isrMainWindowExport.cxx) with a progress dialog; returns "" when written,
@@ -101,6 +108,9 @@ private:
   void BuildMenus();
   /// View > Time Label, Title... and Legend (isrMainWindowExport.cxx): what saved figures carry.
   void AddAnnotationActions(QMenu* view);
+  void AddReloadActions(QMenu* file);
+  void RememberSceneFile();
+  void ReloadIfChanged();
   QWidget* BuildTimeline();
   void LoadSettings();
   void SaveSettings();
@@ -158,6 +168,12 @@ private:
   QMenu* RecentMenu = nullptr;
   QAction* OverlayAction = nullptr;
   isrClipPanel* ClipPanel = nullptr; ///< View > Clip Planes
+  // isrMainWindowReload.cxx: File > Reload, File > Follow the Scene File.
+  QAction* FollowAction = nullptr;
+  QFileSystemWatcher* Watcher = nullptr;
+  QTimer* ReloadTimer = nullptr;
+  QDateTime WatchedTime, WatchedInode; ///< the scene file as last read (modified, changed)
+  qint64 WatchedSize = -1;
   QStringList Recent;
 
   QComboBox* VariantBox = nullptr;

@@ -117,7 +117,7 @@ gtest_discover_tests(isrAOTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
   ENVIRONMENT "${display_test_environment}")
 
 # isr-viewer's command line, headless screenshots against baselines.
-add_executable(isrViewerCliTests TestAnnotations.cxx TestColorRange.cxx TestSceneClipping.cxx TestFrameOutput.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerExport.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
+add_executable(isrViewerCliTests TestAnnotations.cxx TestColorRange.cxx TestSceneClipping.cxx TestSceneReload.cxx TestFrameOutput.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerExport.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE
   ISR::Core ISR::Export ISR::Passes ISR::Reader ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
   VTK::IOXML VTK::IOXMLParser VTK::opengl GTest::gtest_main)
@@ -170,6 +170,10 @@ isr_add_window_tests(isrViewerClippingTests TestViewerAppClipping.cxx
   theMenuShowsThePanelAndAddCutsTheNearHalf fieldsAndSliderMoveTheSelectedPlane
   elementsAndCapsFollowTheirCheckBoxes exportedFramesShowTheCut removeAndReopenClearThePlanes)
 
+# File > Reload and --follow.
+isr_add_window_tests(isrViewerReloadTests TestViewerAppReload.cxx
+  reloadShowsAddedStepsOnTheTimeline followingPicksUpARewriteAndShowsTheNewestStep)
+
 # The settings dialog alone (no window, no scene).
 add_executable(isrSettingsDialogTests TestSettingsDialog.cxx)
 set_target_properties(isrSettingsDialogTests PROPERTIES AUTOMOC ON)
@@ -200,7 +204,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
   add_library(isrRefuseDisplayProbe SHARED isrRefuseDisplayProbe.c)
   target_link_libraries(isrRefuseDisplayProbe PRIVATE ${CMAKE_DL_LIBS})
-  foreach(case reader images clip invariance backgrounds materials playback client-server serial-reference)
+  foreach(case reader images clip reload invariance backgrounds materials playback client-server serial-reference)
     add_test(NAME ParaView.${case}
       COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
         ${plugin_arguments})

@@ -17,5 +17,5 @@ set(classes
 
 vtk_module_add_module(ISR::View
   CLASSES ${classes}
-  SOURCES vtkISRSceneViewClipping.cxx vtkISRSceneViewPresentation.cxx
+  SOURCES vtkISRSceneViewClipping.cxx vtkISRSceneViewPresentation.cxx vtkISRSceneViewReload.cxx
   PRIVATE_HEADERS vtkISRResidencyPoolInternals.h vtkISRSceneViewInternals.h)

@@ -84,6 +84,13 @@ public:
   /// Opens a scene; throws std::runtime_error (naming the file) and keeps the previous one.
   void Open(const std::string& path);
   bool IsOpen() const;
+  /// Reads the open scene's file again (a conversion added time steps or elements) and shows it
+  /// as before: the variant, each element's visibility, colouring, opacity and clip planes (by
+  /// name), the colouring, cutoffs, planes, passes and camera, and the time step of the same
+  /// index (else the nearest in time; with `newestIfAtLast`, the newest when the last was shown:
+  /// following a running simulation). Throws std::runtime_error naming the file, the scene as it
+  /// was still shown. Returns how many time steps the scene gained (negative: lost).
+  int Reload(bool newestIfAtLast = false);
   const std::string& GetFileName() const;
   const vtkISRScene* GetScene() const;
   vtkISRSceneReader* GetReader() const;

@@ -103,7 +103,8 @@ const std::map<std::string, Member>& Members()
     { "movie", &Options::Movie }, { "frames", &Options::Frames }, { "fps", &Options::FramesPerSecond },
     { "orbit", &Options::Orbit }, { "transparent", &Options::Transparent }, { "title", &Options::Title },
     { "legend", &Options::Legend }, { "time-label", &Options::TimeLabel },
-    { "time-format", &Options::TimeFormat }, { "caps", &Options::Caps }, { "help", &Options::Help } };
+    { "time-format", &Options::TimeFormat }, { "caps", &Options::Caps }, { "follow", &Options::Follow },
+    { "help", &Options::Help } };
   return members;
 }
 

@@ -66,6 +66,7 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   int FramesPerSecond = vtkISROptionSchema::fps::Default;
   double Orbit = vtkISROptionSchema::orbit::Default;
   bool Transparent = vtkISROptionSchema::transparent::Default;
+  bool Follow = vtkISROptionSchema::follow::Default;        ///< reload when the scene file changes
   std::string Legend = vtkISROptionSchema::legend::Default; ///< right, left, bottom, top or off
   std::string Title;
   bool TimeLabel = vtkISROptionSchema::time_label::Default;

@@ -3,7 +3,7 @@
 usage: pvpython|pvbatch --dr isr_plugin_test.py CASE PLUGIN ISR_EXECUTABLE WORKDIR BASELINES
 
 CASE: reader (the scene reader against the scene file's own counts), images (ISR View
-screenshots against baselines), clip (the ISR View's clip planes), parallel (under mpiexec -n 2: pieces on both ranks, their union
+screenshots against baselines), clip (the ISR View's clip planes), reload (File > Reload Files), parallel (under mpiexec -n 2: pieces on both ranks, their union
 against the serial data, the image against the serial baseline), parallel-alone (the same with
 ParaView rendering on the first rank alone, after the second rank's display probe is refused), client-server (a pvserver on
 a loopback port, started and stopped here), pvd (isr convert of a .pvd series of .vtp files,
@@ -22,6 +22,7 @@ from paraview import servermanager
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from isr_images import difference  # noqa: E402
 import isr_plugin_clip  # noqa: E402
+import isr_plugin_reload  # noqa: E402
 
 CASE, PLUGIN, ISR, WORKDIR, BASELINES = sys.argv[1:6]
 MISSING = []  # baselines to create: every image is written first, then the case fails
@@ -787,6 +788,7 @@ def case_backgrounds():
 
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
-{"reader": case_reader, "images": case_images, "clip": lambda: isr_plugin_clip.case_clip(sys.modules[__name__]), "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+{"reader": case_reader, "images": case_images, "clip": lambda: isr_plugin_clip.case_clip(sys.modules[__name__]),
+ "reload": lambda: isr_plugin_reload.case_reload(sys.modules[__name__]), "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))

@@ -1,0 +1,113 @@
+// isr-viewer's File > Reload and File > Follow the Scene File (--follow): a scene that a
+// conversion rewrote with more time steps shows them, the view kept; following, the newest step
+// is shown when the last one was (Qt Test; a ctest test a function).
+#include "isrMainWindow.h"
+#include "isrViewerAppFixture.h"
+
+#include "vtkISRDemoScene.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneView.h"
+
+#include <QAction>
+#include <QSlider>
+#include <QStatusBar>
+#include <QtTest/QtTest>
+
+#include <filesystem>
+
+class TestViewerAppReload : public isrViewerAppFixture
+{
+  Q_OBJECT
+
+  std::filesystem::path Live;
+
+  /// The demo of `steps` steps into the live folder, its scene file renamed in last.
+  void WriteLive(int steps)
+  {
+    namespace fs = std::filesystem;
+    const fs::path from = this->Scratch.filePath(QString("steps%1").arg(steps)).toStdString();
+    for (const auto& entry : fs::recursive_directory_iterator(from))
+    {
+      const fs::path to = this->Live / fs::relative(entry.path(), from);
+      if (entry.is_directory())
+        fs::create_directories(to);
+      else if (entry.path().filename() != "scene.isr")
+        fs::copy_file(entry.path(), to, fs::copy_options::overwrite_existing);
+    }
+    fs::copy_file(from / "scene.isr", this->Live / "scene.isr.new", fs::copy_options::overwrite_existing);
+    fs::rename(this->Live / "scene.isr.new", this->Live / "scene.isr");
+  }
+
+  QAction* Action(const QString& text) const
+  {
+    for (QAction* action : this->Window->findChildren<QAction*>())
+      if (action->text() == text)
+        return action;
+    return nullptr;
+  }
+
+  vtkISRSceneView* View() const { return this->Window->GetSceneView(); }
+  long long ShownIndex() const
+  {
+    return this->View()->GetScene()->TimeSteps[this->View()->GetTimeStep()].Index;
+  }
+
+private slots:
+  void initTestCase()
+  {
+    this->OpenTheDemoInANewWindow();
+    for (const int steps : { 3, 5 })
+    {
+      vtkISRDemoScene::Options options;
+      options.TimeSteps = steps;
+      options.Proxies = false;
+      vtkISRDemoScene::Generate(this->Scratch.filePath(QString("steps%1").arg(steps)).toStdString(), options);
+    }
+  }
+
+  void init()
+  {
+    static int count = 0;
+    this->Live = this->Scratch.filePath(QString("live%1").arg(count++)).toStdString();
+    std::filesystem::create_directories(this->Live);
+    this->WriteLive(3);
+    QVERIFY2(this->Window->OpenScene(QString::fromStdString((this->Live / "scene.isr").string()), false),
+      qPrintable(this->Window->LastError()));
+  }
+
+  // File > Reload (F5) shows the added steps on the timeline; the step shown stays.
+  void reloadShowsAddedStepsOnTheTimeline()
+  {
+    this->Window->SetTimeStep(1);
+    this->WriteLive(5);
+    QAction* reload = this->Action("&Reload");
+    QVERIFY(reload);
+    QCOMPARE(reload->shortcut(), QKeySequence(Qt::Key_F5));
+    reload->trigger();
+    QCOMPARE(this->View()->GetNumberOfTimeSteps(), 5);
+    QCOMPARE(this->Window->GetTimeSlider()->maximum(), 4);
+    QCOMPARE(this->ShownIndex(), 1LL);
+    QCOMPARE(this->Window->GetTimeSlider()->value(), 1);
+    const QString message = this->Window->statusBar()->currentMessage();
+    QVERIFY2(message.contains("2 new"), qPrintable(message));
+  }
+
+  // Following, a rewrite is picked up without a click, and the newest step is shown when the last
+  // one was.
+  void followingPicksUpARewriteAndShowsTheNewestStep()
+  {
+    QAction* follow = this->Action("&Follow the Scene File");
+    QVERIFY(follow && follow->isCheckable());
+    follow->setChecked(true);
+    this->Window->SetTimeStep(-1);
+    QCOMPARE(this->ShownIndex(), 2LL);
+    this->WriteLive(5);
+    QTRY_COMPARE_WITH_TIMEOUT(this->View()->GetNumberOfTimeSteps(), 5, 10000);
+    QCOMPARE(this->ShownIndex(), 4LL);
+    QCOMPARE(this->Window->GetTimeSlider()->value(), 4);
+    follow->setChecked(false);
+  }
+};
+
+QTEST_MAIN(TestViewerAppReload)
+#include "TestViewerAppReload.moc"
