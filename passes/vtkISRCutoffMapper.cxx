@@ -257,6 +257,15 @@ void vtkISRCutoffMapper::SetCapClipped(bool cap)
   }
 }
 
+void vtkISRCutoffMapper::SetCapAllowed(bool allowed)
+{
+  if (allowed != this->CapAllowed)
+  {
+    this->CapAllowed = allowed;
+    this->ClipTime.Modified();
+  }
+}
+
 void vtkISRCutoffMapper::SetCapFrontFaces(bool front)
 {
   if (front != this->CapFrontFaces)
@@ -279,8 +288,8 @@ void vtkISRCutoffMapper::UpdateClipState(vtkActor* actor)
 {
   const bool clip = !this->ClipPlanes.empty();
   vtkProperty* property = actor->GetProperty();
-  const bool cap =
-    clip && this->CapClipped && property->GetRepresentation() == VTK_SURFACE && property->GetOpacity() >= 1.0;
+  const bool cap = clip && this->CapClipped && this->CapAllowed &&
+                   property->GetRepresentation() == VTK_SURFACE && property->GetOpacity() >= 1.0;
   if (clip != this->ClipWanted || cap != this->CapsWanted)
   {
     this->ClipWanted = clip;

@@ -96,6 +96,10 @@ public:
   /// Fill the cuts of the surface, which must bound a volume (default off): opaque surfaces only.
   void SetCapClipped(bool cap);
   bool GetCapClipped() const { return this->CapClipped; }
+  /// Whether this mapper's input may be capped at all, whatever SetCapClipped says (default on;
+  /// off for inputs that are not the element's real surface, such as the GPU pool's proxies).
+  void SetCapAllowed(bool allowed);
+  bool GetCapAllowed() const { return this->CapAllowed; }
   /// The caps' colour (default: the actor's own): a cut through surfaces that bound one volume
   /// together is one material.
   void SetCapColor(const std::array<double, 3>& color);
@@ -140,6 +144,7 @@ private:
   std::vector<vtkISRClipPlane> ClipPlanes;
   bool CapClipped = false;
   bool CapFrontFaces = false;
+  bool CapAllowed = true;
   std::optional<std::array<double, 3>> CapColor;
   vtkTimeStamp ClipTime;
   vtkTimeStamp ClipShaderTime;                 ///< when clipping or capping started or stopped

@@ -5,6 +5,7 @@
 
 #include "vtkISRBinWriter.h"
 #include "vtkISRCache.h"
+#include "vtkISRCutoffMapper.h"
 #include "vtkISRDemoScene.h"
 #include "vtkISRGPUFrameTimes.h"
 #include "vtkISRResidencyPool.h"
@@ -464,5 +465,44 @@ TEST_F(ResidencyPool, AnElementWhoseAttributeFileIsBrokenIsDrawnWithoutItLikeThe
     EXPECT_NE(errors.find(broken), std::string::npos) << errors;
     EXPECT_NE(errors.find("lumen is shown without wss"), std::string::npos) << errors;
     view->SetRenderer(nullptr);
+  }
+}
+
+// A proxy is a simplified stand-in that need not close where its element does: clipped, it is
+// cut open, while the full meshes that replace it are capped.
+TEST_F(ResidencyPool, ClippedProxiesAreCutOpenAndTheFullMeshesCapped)
+{
+  this->Pool()->SetFrameBudgetBytes(3 * MiB);
+  this->View->SetClipPlanes({ vtkISRClipPlane{ { { 0, 0, 8 } }, { { 0, 1, 0 } } } });
+  const int wall = [&]
+  {
+    for (int e = 0; e < this->View->GetNumberOfElements(); ++e)
+      if (this->View->GetElementName(e) == "wall")
+        return e;
+    return -1;
+  }();
+  auto mappers = [&]
+  {
+    std::vector<vtkISRCutoffMapper*> all;
+    this->Pool()->ForEachActor(
+      wall, [&](vtkActor* actor) { all.push_back(vtkISRCutoffMapper::SafeDownCast(actor->GetMapper())); });
+    return all;
+  };
+  this->Frame();
+  ASSERT_EQ(this->Pool()->GetShown(), Shown::Proxy);
+  int proxies = 0;
+  for (auto* mapper : mappers())
+    if (!mapper->GetCapAllowed())
+    {
+      ++proxies;
+      EXPECT_EQ(mapper->GetClipPlanes().size(), 1u); // clipped all the same
+      EXPECT_FALSE(mapper->GetLastDrawCapped());
+    }
+  EXPECT_EQ(proxies, 1) << "the wall's proxy";
+  ASSERT_GT(this->FramesUntilFull(), 0);
+  for (auto* mapper : mappers())
+  {
+    EXPECT_TRUE(mapper->GetCapAllowed());
+    EXPECT_TRUE(mapper->GetCapClipped());
   }
 }

@@ -4,6 +4,7 @@
 // play on with the planes and their caps.
 #include "isrDemoSceneSuite.h"
 
+#include "vtkISRCutoffLayersPass.h"
 #include "vtkISRCutoffMapper.h"
 #include "vtkISRResidencyPool.h"
 #include "vtkISRSceneView.h"
@@ -25,6 +26,7 @@ protected:
   void SetUp() override
   {
     this->Window->SetOffScreenRendering(1);
+    this->Window->SetMultiSamples(0); // as isr-viewer's window (the cutoff layers need it)
     this->Window->SetSize(320, 200);
     this->Window->AddRenderer(this->Renderer);
     this->View->SetRenderer(this->Renderer);
@@ -140,4 +142,26 @@ TEST_F(SceneClipping, NoPlanesNoClippingAndNoCaps)
     EXPECT_TRUE(this->Mappers(e)[0]->GetClipPlanes().empty());
     EXPECT_FALSE(this->Mappers(e)[0]->GetLastDrawCapped());
   }
+}
+
+// The cutoff layers composite frames while only a cutoff moves; a moved plane is not a cutoff:
+// that frame is drawn anew, showing the new cut.
+TEST_F(SceneClipping, AMovedPlaneEndsTheCutoffLayersCompositing)
+{
+  this->View->SetGPUPool(false);
+  this->View->SetAttribute("wss");
+  this->View->SetClipPlanes({ Along });
+  vtkISRCutoffLayersPass* layers = this->View->GetCutoffLayersPass();
+  const auto range = this->View->GetColorRange();
+  for (int frame = 0; frame < 40 && !layers->GetLastFrameComposited(); ++frame)
+  {
+    this->View->SetCutoff(range[0], range[1] - (frame + 1) * 1e-3 * (range[1] - range[0]));
+    this->Render();
+  }
+  ASSERT_TRUE(layers->GetLastFrameComposited()) << "the cutoff drag never composited";
+  vtkISRClipPlane moved = Along;
+  moved.Origin[1] = 0.5;
+  this->View->SetClipPlanes({ moved });
+  this->Render();
+  EXPECT_FALSE(layers->GetLastFrameComposited()) << "a frame composited from layers of the old cut";
 }

@@ -225,6 +225,8 @@ struct vtkISRResidencyPool::Internals
           throw std::runtime_error(problems.empty() ? "proxy not readable" : problems.front());
         this->Proxies.push_back(
           this->MakePiece(e, vtkISRZeroCopy::MakePolyData(files.GetMesh(), files.GetAttributeFiles())));
+        // A proxy is a simplified mesh that need not close where its element does: cut open.
+        this->Proxies.back().Mapper->SetCapAllowed(false);
         for (auto& pin : files.GetPins())
           pins.push_back(std::move(pin));
       }
