@@ -104,6 +104,11 @@ bool vtkISRClipShader::ResolveTags(std::string& fragmentShader, bool clip, bool 
     fragmentShader, ImplementationTag, clip ? std::string(Discard) + (cap ? Cap : "") : "", false);
   vtkShaderProgram::Substitute(fragmentShader, ColorTag, cap ? CapColor : "", false);
   vtkShaderProgram::Substitute(fragmentShader, NormalTag, cap ? CapNormal : "", false);
+  // SSAO (when its pass added its hook) reads a cap's depth, which is the surface's behind it:
+  // a cap writes no normal, which leaves it out of the occlusion as translucent props are.
+  if (cap)
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::ISRSSAO::Impl",
+      "//VTK::ISRSSAO::Impl\n  if (isrCapFragment)\n    gl_FragData[1] = vec4(0.0);\n", false);
   return cap;
 }
 

@@ -19,9 +19,10 @@
  * hides its cap there too.
  *
  * Limit: a cap pixel keeps the depth of the surface behind it, not of the plane (moving the
- * depth forward would let it pass the depth test in front of nearer surfaces): SSAO reads the
- * cap's normal but that depth, and the shadow cube's silhouettes, which do not depend on depth,
- * show the cut. The code needs the fragment's view-space position, which VTK's shaders compute
+ * depth forward would let it pass the depth test in front of nearer surfaces). SSAO, which
+ * would read that depth as the cap's, leaves caps out (they write no normal, as translucent props
+ * do: no occlusion on them); the shadow cube's silhouettes, which do not depend on depth, show
+ * the cut. The code needs the fragment's view-space position, which VTK's shaders compute
  * for lit surfaces; an unlit prop is clipped without caps.
  */
 #ifndef vtkISRClipShader_h

@@ -7,12 +7,15 @@
 
 #include "vtkISRClipPlane.h"
 #include "vtkISRCutoffMapper.h"
+#include "vtkISRRenderSteps.h"
+#include "vtkISRSSAOPass.h"
 #include "vtkISRSurfaceTopology.h"
 
 #include "vtkCamera.h"
 #include "vtkCutter.h"
 #include "vtkPlane.h"
 #include "vtkPolygon.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkStripper.h"
 
 #include <gtest/gtest.h>
@@ -219,4 +222,36 @@ TEST(ClipCaps, BadPlanesAreRefusedAndTheOldOnesKept)
     std::string::npos);
   ASSERT_EQ(mapper->GetClipPlanes().size(), 1u);
   EXPECT_EQ(mapper->GetClipPlanes()[0], good);
+}
+
+// SSAO would read a cap's depth, the surface's behind it, as the cap's: it leaves caps out, so
+// the cap's pixels keep their full colour with SSAO on (without that, under 2 % of them do).
+// 93 % do here, not all: at this oblique view of the tube's inside, SSAO frames show cap pixels
+// differing from the plain frame's next to the hole (an open question, see the notes of #27).
+TEST(ClipCaps, SSAOLeavesTheCapUnoccluded)
+{
+  auto tube = ThickTube(1.0, { { 0, 0, 0 } });
+  const auto plane = MiddlePlane(1.0, { { 0, 0, 0 } });
+  CapView view(tube);
+  view.Mapper->SetClipPlanes({ plane });
+  view.LookAt(plane, 1.25);
+  const auto plain = view.Frame.Pixels();
+  vtkNew<vtkISRSSAOPass> ssao;
+  ssao->SetIntensity(4.0);
+  double bounds[6];
+  tube->GetBounds(bounds);
+  ssao->SetBounds(bounds);
+  view.Frame.Renderer->SetPass(vtkISRRenderSteps::Make(ssao));
+  const auto occluded = view.Frame.Pixels();
+  auto full = [](const std::vector<unsigned char>& rgb, std::size_t i)
+  { return rgb[i] >= 250 && rgb[i + 1] <= 5 && rgb[i + 2] <= 5; };
+  int cap = 0, kept = 0;
+  for (std::size_t i = 0; i + 2 < plain.size(); i += 3)
+    if (full(plain, i))
+    {
+      ++cap;
+      kept += full(occluded, i);
+    }
+  ASSERT_GT(cap, 10000);
+  EXPECT_GE(kept, 0.9 * cap) << kept << " of " << cap << " cap pixels kept their colour";
 }
