@@ -137,6 +137,7 @@ function(isr_add_window_tests target source)
   set_target_properties(${target} PROPERTIES AUTOMOC ON)
   target_link_libraries(${target} PRIVATE isrViewerApp Qt5::Test VTK::RenderingCore VTK::CommonCore)
   add_dependencies(${target} isrXDisplayRetry)
+  target_compile_definitions(${target} PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}")
   vtk_module_autoinit(TARGETS ${target}
     MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
   foreach(test_function ${ARGN})
@@ -173,6 +174,7 @@ isr_add_window_tests(isrViewerClippingTests TestViewerAppClipping.cxx
 # File > Reload and --follow.
 isr_add_window_tests(isrViewerReloadTests TestViewerAppReload.cxx
   reloadShowsAddedStepsOnTheTimeline followingPicksUpARewriteAndShowsTheNewestStep)
+target_compile_definitions(isrViewerReloadTests PRIVATE ISR_EXECUTABLE="$<TARGET_FILE:isr>")
 
 # The settings dialog alone (no window, no scene).
 add_executable(isrSettingsDialogTests TestSettingsDialog.cxx)

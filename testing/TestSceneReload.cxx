@@ -46,17 +46,7 @@ protected:
   /// commits it).
   void WriteLive(int steps)
   {
-    const fs::path from = Scratch->Path + "/steps" + std::to_string(steps);
-    for (const auto& entry : fs::recursive_directory_iterator(from))
-    {
-      const fs::path to = this->Live / fs::relative(entry.path(), from);
-      if (entry.is_directory())
-        fs::create_directories(to);
-      else if (entry.path().filename() != "scene.isr")
-        fs::copy_file(entry.path(), to, fs::copy_options::overwrite_existing);
-    }
-    fs::copy_file(from / "scene.isr", this->Live / "scene.isr.new", fs::copy_options::overwrite_existing);
-    fs::rename(this->Live / "scene.isr.new", this->Live / "scene.isr");
+    isrTest::CopySceneCommittingLast(Scratch->Path + "/steps" + std::to_string(steps), this->Live);
   }
 
   void SetUp() override

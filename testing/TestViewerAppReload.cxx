@@ -2,6 +2,7 @@
 // conversion rewrote with more time steps shows them, the view kept; following, the newest step
 // is shown when the last one was (Qt Test; a ctest test a function).
 #include "isrMainWindow.h"
+#include "isrTestUtilities.h"
 #include "isrViewerAppFixture.h"
 
 #include "vtkISRDemoScene.h"
@@ -24,18 +25,8 @@ class TestViewerAppReload : public isrViewerAppFixture
   /// The demo of `steps` steps into the live folder, its scene file renamed in last.
   void WriteLive(int steps)
   {
-    namespace fs = std::filesystem;
-    const fs::path from = this->Scratch.filePath(QString("steps%1").arg(steps)).toStdString();
-    for (const auto& entry : fs::recursive_directory_iterator(from))
-    {
-      const fs::path to = this->Live / fs::relative(entry.path(), from);
-      if (entry.is_directory())
-        fs::create_directories(to);
-      else if (entry.path().filename() != "scene.isr")
-        fs::copy_file(entry.path(), to, fs::copy_options::overwrite_existing);
-    }
-    fs::copy_file(from / "scene.isr", this->Live / "scene.isr.new", fs::copy_options::overwrite_existing);
-    fs::rename(this->Live / "scene.isr.new", this->Live / "scene.isr");
+    isrTest::CopySceneCommittingLast(
+      this->Scratch.filePath(QString("steps%1").arg(steps)).toStdString(), this->Live);
   }
 
   QAction* Action(const QString& text) const

@@ -52,6 +52,23 @@ public:
   std::string Path;
 };
 
+/// Copies a scene folder `from` over `to`, the scene file last and by a rename, as a conversion
+/// commits a scene (a reader of `to` sees the old scene until the new one is complete).
+inline void CopySceneCommittingLast(const std::filesystem::path& from, const std::filesystem::path& to)
+{
+  namespace fs = std::filesystem;
+  for (const auto& entry : fs::recursive_directory_iterator(from))
+  {
+    const fs::path target = to / fs::relative(entry.path(), from);
+    if (entry.is_directory())
+      fs::create_directories(target);
+    else if (entry.path().filename() != "scene.isr")
+      fs::copy_file(entry.path(), target, fs::copy_options::overwrite_existing);
+  }
+  fs::copy_file(from / "scene.isr", to / "scene.isr.new", fs::copy_options::overwrite_existing);
+  fs::rename(to / "scene.isr.new", to / "scene.isr");
+}
+
 /// The message of the VTK error `action` raises on `object` ("" when it raises none).
 inline std::string VtkError(vtkObject* object, const std::function<void()>& action)
 {
