@@ -32,6 +32,8 @@ QString isrHelp::ControlsText()
     "<tr><td>X, Y, Z (Shift: the other way)</td><td>look along an axis</td></tr>"
     "<tr><td>Ctrl+O, Ctrl+P, Ctrl+E, Ctrl+Q</td><td>open, save a screenshot, export an animation, "
     "quit</td></tr>"
+    "<tr><td>F5</td><td>reload the scene file (File &gt; Follow the Scene File: whenever it changes)</td></tr>"
+    "<tr><td>Ctrl+K</td><td>the clip planes (View &gt; Clip Planes)</td></tr>"
     "</table>"
     "<h3>Cutoff slider (click it first)</h3>"
     "<table>"
