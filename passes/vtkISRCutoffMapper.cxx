@@ -241,47 +241,27 @@ void vtkISRCutoffMapper::SetClipPlanes(const std::vector<vtkISRClipPlane>& plane
     vtkErrorMacro(<< "SetClipPlanes: " << problem << "; the planes are not changed");
     return;
   }
-  if (planes != this->ClipPlanes)
-  {
-    this->ClipPlanes = planes;
-    this->ClipTime.Modified();
-  }
+  this->SetClipSetting(this->ClipPlanes, planes);
 }
 
 void vtkISRCutoffMapper::SetCapClipped(bool cap)
 {
-  if (cap != this->CapClipped)
-  {
-    this->CapClipped = cap;
-    this->ClipTime.Modified();
-  }
+  this->SetClipSetting(this->CapClipped, cap);
 }
 
 void vtkISRCutoffMapper::SetCapAllowed(bool allowed)
 {
-  if (allowed != this->CapAllowed)
-  {
-    this->CapAllowed = allowed;
-    this->ClipTime.Modified();
-  }
+  this->SetClipSetting(this->CapAllowed, allowed);
 }
 
 void vtkISRCutoffMapper::SetCapFrontFaces(bool front)
 {
-  if (front != this->CapFrontFaces)
-  {
-    this->CapFrontFaces = front;
-    this->ClipTime.Modified();
-  }
+  this->SetClipSetting(this->CapFrontFaces, front);
 }
 
 void vtkISRCutoffMapper::SetCapColor(const std::array<double, 3>& color)
 {
-  if (this->CapColor != color)
-  {
-    this->CapColor = color;
-    this->ClipTime.Modified();
-  }
+  this->SetClipSetting(this->CapColor, color);
 }
 
 void vtkISRCutoffMapper::UpdateClipState(vtkActor* actor)

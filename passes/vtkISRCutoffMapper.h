@@ -138,6 +138,16 @@ private:
   bool UpdateOrders(vtkDataArray* values);
   /// Frees the sorted copies (in the context they were uploaded in).
   void ReleaseOrders();
+  /// Sets a clip or cap setting; a change is a new clip time (the frame keys of passes see it).
+  template<typename T, typename V>
+  void SetClipSetting(T& setting, const V& value)
+  {
+    if (!(setting == value))
+    {
+      setting = value;
+      this->ClipTime.Modified();
+    }
+  }
   /// Whether this draw clips and caps; marks the shaders for a rebuild when that changed.
   void UpdateClipState(vtkActor* actor);
 

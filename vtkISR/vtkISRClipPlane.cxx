@@ -1,22 +1,18 @@
 #include "vtkISRClipPlane.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 namespace
 {
+/// The shortest text that reads back as `value` (C locale).
 std::string Shortest(double value)
 {
   char text[32];
-  for (int digits = 1; digits <= 17; ++digits)
-  {
-    std::snprintf(text, sizeof(text), "%.*g", digits, value);
-    if (std::strtod(text, nullptr) == value)
-      break;
-  }
-  return text;
+  const auto result = std::to_chars(text, text + sizeof(text), value);
+  return std::string(text, result.ptr);
 }
 }
 
