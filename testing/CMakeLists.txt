@@ -36,7 +36,8 @@ add_executable(isrCoreTests
   TestDemoScene.cxx
   TestElementFiles.cxx
   TestExpatFix.cxx
-  TestISR3D.cxx)
+  TestISR3D.cxx
+  TestISR3DFollow.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix
   ISR::Core
@@ -173,7 +174,8 @@ isr_add_window_tests(isrViewerClippingTests TestViewerAppClipping.cxx
 
 # File > Reload and --follow.
 isr_add_window_tests(isrViewerReloadTests TestViewerAppReload.cxx
-  reloadShowsAddedStepsOnTheTimeline followingPicksUpARewriteAndShowsTheNewestStep)
+  reloadShowsAddedStepsOnTheTimeline followingPicksUpARewriteAndShowsTheNewestStep
+  followingARunningISR3DSimulationShowsWhatEachConversionAdds)
 target_compile_definitions(isrViewerReloadTests PRIVATE ISR_EXECUTABLE="$<TARGET_FILE:isr>")
 
 # The settings dialog alone (no window, no scene).

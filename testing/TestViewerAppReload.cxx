@@ -9,9 +9,14 @@
 #include "vtkISRScene.h"
 #include "vtkISRSceneView.h"
 
+#include "vtkActor.h"
+#include "vtkMapper.h"
+#include "vtkPolyData.h"
+
 #include <QAction>
 #include <QSlider>
 #include <QStatusBar>
+#include <QTreeWidget>
 #include <QtTest/QtTest>
 
 #include <filesystem>
@@ -96,6 +101,46 @@ private slots:
     QTRY_COMPARE_WITH_TIMEOUT(this->View()->GetNumberOfTimeSteps(), 5, 10000);
     QCOMPARE(this->ShownIndex(), 4LL);
     QCOMPARE(this->Window->GetTimeSlider()->value(), 4);
+    follow->setChecked(false);
+  }
+
+  // Following a running simulation: each `isr convert` of its run adds the new outputs, shown
+  // without a click, and an agent type that first appears (the neointima) joins the elements.
+  void followingARunningISR3DSimulationShowsWhatEachConversionAdds()
+  {
+    namespace fs = std::filesystem;
+    const fs::path run = this->Scratch.filePath("isr3d-run").toStdString();
+    const fs::path growing = this->Scratch.filePath("isr3d-growing").toStdString();
+    const fs::path scene = this->Scratch.filePath("isr3d-scene").toStdString();
+    QCOMPARE(isrTest::RunIsr({ "demo", "--isr3d", run.string(), "--timesteps", "2" }).ExitCode, 0);
+    fs::create_directories(growing);
+    const auto addOutput = [&](const std::vector<std::string>& names)
+    {
+      for (const auto& name : names)
+        fs::copy_file(run / name, growing / name);
+      return isrTest::RunIsr({ "convert", growing.string(), "-o", scene.string() });
+    };
+    QCOMPARE(addOutput({ "input_stage4.ymmsl", "vessel_000000.vtp" }).ExitCode, 0);
+    QVERIFY2(this->Window->OpenScene(QString::fromStdString((scene / "scene.isr").string()), false),
+      qPrintable(this->Window->LastError()));
+    QAction* follow = this->Action("&Follow the Scene File");
+    follow->setChecked(true);
+    auto* elements = this->Window->findChild<QTreeWidget*>();
+    QVERIFY(elements);
+    QVERIFY(elements->findItems("neointima", Qt::MatchExactly).isEmpty());
+
+    const auto converted = addOutput({ "vessel_000240.vtp" });
+    QVERIFY2(converted.ExitCode == 0, converted.Output.c_str());
+    QTRY_COMPARE_WITH_TIMEOUT(this->View()->GetNumberOfTimeSteps(), 2, 10000);
+    QCOMPARE(this->ShownIndex(), 240LL);
+    QCOMPARE(elements->findItems("neointima", Qt::MatchExactly).size(), 1);
+    int neointima = 0;
+    while (this->View()->GetElementName(neointima) != "neointima")
+      ++neointima;
+    QVERIFY(this->View()->GetElementVisible(neointima));
+    auto* shown =
+      vtkPolyData::SafeDownCast(this->View()->GetElementActor(neointima)->GetMapper()->GetInput());
+    QVERIFY(shown && shown->GetNumberOfCells() > 0);
     follow->setChecked(false);
   }
 };

@@ -43,9 +43,11 @@ add_executable(isr
   isrBenchScrub.cxx
   isrBenchPlot.cxx
   isrConvert.cxx
+  isrConvertRun.cxx
   isrDemo.cxx
   isrInfo.cxx
   isrISR3D.cxx
+  isrISR3DRecord.cxx
   isrISR3DRun.cxx
   isrMeshImport.cxx
   isrVerify.cxx)

@@ -1,6 +1,7 @@
 // `isr convert`: meshes VTK can read and .pvd series -> BIN files + a scene with cached limits.
 #include "isrCommandLine.h"
 #include "isrCommands.h"
+#include "isrConvertCommon.h"
 #include "isrConvertOutput.h"
 #include "isrISR3D.h"
 #include "isrMeshImport.h"
@@ -31,15 +32,10 @@ using isrConvertOutput::NoticeBoard;
 using isrConvertOutput::RangeMap;
 using isrConvertOutput::WriteImported;
 
+using namespace isrConvertCommon;
+
 namespace
 {
-/// One element's input: a file per time step (a single file for static inputs).
-struct ElementSource
-{
-  std::string Name;
-  std::vector<double> Times;
-  std::vector<std::string> Files;
-};
 
 std::string Lower(std::string s)
 {
@@ -197,23 +193,6 @@ vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh, bo
   return existing;
 }
 
-/// What the command line asks for.
-struct ConvertArguments
-{
-  std::vector<std::string> Inputs;
-  std::string Output;
-  std::vector<std::string> Elements; ///< comma-separated lists, as given
-  std::string Variant = "default";
-  std::string Name; ///< empty: the output folder's name
-  double ProxyFraction = 0.1;
-  int Threads = 2;
-  std::string CellData = "points";
-  std::string Nan, Time, Dt; ///< empty: not given (checked when used, with the option's name)
-  std::vector<std::string> Units;
-  std::string TimeUnit, LengthUnit;
-  isrISR3D::SurfaceOptions Agents; ///< ISR3D runs: how agents become tissue surfaces
-};
-
 /// -1 to go on, else the exit code (isrParse).
 int ParseArguments(int argc, char** argv, ConvertArguments& a)
 {
@@ -225,7 +204,8 @@ int ParseArguments(int argc, char** argv, ConvertArguments& a)
     "adds (or replaces) the variant. An ISR3D run (its output folder, or its <base>_<iteration>.vtp "
     "files) becomes a scene of its own: outputs are time steps at iteration * smc.dt hours (the "
     "run's .ymmsl, or --dt), agent types are elements holding the tissue surface of their agents, "
-    "in the variants full and clipped.",
+    "in the variants full and clipped; converting the run again into its folder adds only the outputs "
+    "it lacks, made as the first were (isr3d-run.json records how).",
     "isr convert");
   app.add_option("INPUT", a.Inputs, "the meshes and series")->required();
   app.add_option("-o,--output", a.Output, "the scene's folder")->required();
@@ -264,8 +244,56 @@ int ParseArguments(int argc, char** argv, ConvertArguments& a)
   app.add_option("--threads", a.Threads, "files converted at once")
     ->check(CLI::Range(1, 64))
     ->capture_default_str();
-  return isrParse(app, argc, argv);
+  const int exit = isrParse(app, argc, argv);
+  for (const CLI::Option* option : app.get_options())
+    if (option->count() > 0 && !option->get_lnames().empty())
+      a.Given.insert("--" + option->get_lnames().front());
+  return exit;
 }
+
+/// One input file of an element converted: its mesh, attributes and proxy, and for a static
+/// input (one file for the whole series) links for every other time step.
+struct ConvertJob
+{
+  int Element, TimeStep;
+};
+
+void RunConvertJob(const ConvertJob& job, const vtkISRScene& scene, const ElementSource& source,
+  std::size_t timeSteps, const isrMeshImport::ImportOptions& importOptions, double proxyFraction,
+  RangeMap& ranges, NoticeBoard& notices)
+{
+  const std::string& input = source.Files[job.TimeStep];
+  isrMeshImport::Notices notes;
+  vtkSmartPointer<vtkPolyData> surface = isrMeshImport::ReadSurface(input, importOptions, &notes);
+  const isrMeshImport::ImportedMesh mesh = isrMeshImport::ToBuffers(surface, input, importOptions, &notes);
+  notices.Add(source.Name, notes);
+  const std::string meshPath = scene.MeshPath(0, job.Element, job.TimeStep);
+  WriteImported(mesh, meshPath);
+  for (const auto& attribute : mesh.Attributes)
+    ranges.Add(source.Name, attribute);
+  if (scene.HasProxies())
+    WriteImported(
+      isrMeshImport::MakeProxy(mesh, proxyFraction), scene.ProxyPath(0, job.Element, job.TimeStep));
+  if (source.Files.size() != 1)
+    return;
+  for (int t = 1; t < static_cast<int>(timeSteps); ++t)
+    for (const bool proxy : { false, true })
+    {
+      if (proxy && !scene.HasProxies())
+        continue;
+      const std::string from = proxy ? scene.ProxyPath(0, job.Element, 0) : meshPath;
+      const std::string to = proxy ? scene.ProxyPath(0, job.Element, t) : scene.MeshPath(0, job.Element, t);
+      LinkOrCopy(from, to);
+      for (const auto& attribute : mesh.Attributes)
+        LinkOrCopy(
+          vtkISRScene::AttributePath(from, attribute.Name), vtkISRScene::AttributePath(to, attribute.Name));
+    }
+}
+
+}
+
+namespace isrConvertCommon
+{
 
 double ParseNumber(const std::string& text, const char* option)
 {
@@ -408,46 +436,6 @@ vtkISRScene MakeScene(
     scene.ProxyPattern = "{variant}/{element}/{element}_{timestep:04}.proxy.bin";
   return scene;
 }
-
-/// One input file of an element converted: its mesh, attributes and proxy, and for a static
-/// input (one file for the whole series) links for every other time step.
-struct ConvertJob
-{
-  int Element, TimeStep;
-};
-
-void RunConvertJob(const ConvertJob& job, const vtkISRScene& scene, const ElementSource& source,
-  std::size_t timeSteps, const isrMeshImport::ImportOptions& importOptions, double proxyFraction,
-  RangeMap& ranges, NoticeBoard& notices)
-{
-  const std::string& input = source.Files[job.TimeStep];
-  isrMeshImport::Notices notes;
-  vtkSmartPointer<vtkPolyData> surface = isrMeshImport::ReadSurface(input, importOptions, &notes);
-  const isrMeshImport::ImportedMesh mesh = isrMeshImport::ToBuffers(surface, input, importOptions, &notes);
-  notices.Add(source.Name, notes);
-  const std::string meshPath = scene.MeshPath(0, job.Element, job.TimeStep);
-  WriteImported(mesh, meshPath);
-  for (const auto& attribute : mesh.Attributes)
-    ranges.Add(source.Name, attribute);
-  if (scene.HasProxies())
-    WriteImported(
-      isrMeshImport::MakeProxy(mesh, proxyFraction), scene.ProxyPath(0, job.Element, job.TimeStep));
-  if (source.Files.size() != 1)
-    return;
-  for (int t = 1; t < static_cast<int>(timeSteps); ++t)
-    for (const bool proxy : { false, true })
-    {
-      if (proxy && !scene.HasProxies())
-        continue;
-      const std::string from = proxy ? scene.ProxyPath(0, job.Element, 0) : meshPath;
-      const std::string to = proxy ? scene.ProxyPath(0, job.Element, t) : scene.MeshPath(0, job.Element, t);
-      LinkOrCopy(from, to);
-      for (const auto& attribute : mesh.Attributes)
-        LinkOrCopy(
-          vtkISRScene::AttributePath(from, attribute.Name), vtkISRScene::AttributePath(to, attribute.Name));
-    }
-}
-
 /// The scene's attributes from the converted files' ranges. An element carries an attribute only
 /// if every one of its time steps has it: a step without it is an error naming its input.
 void AddAttributes(vtkISRScene& scene, RangeMap& ranges, const std::vector<ElementSource>& sources)
@@ -460,7 +448,10 @@ void AddAttributes(vtkISRScene& scene, RangeMap& ranges, const std::vector<Eleme
     attribute.Range = { { range.first, range.second } };
     const double positive = ranges.SmallestPositive[name];
     attribute.SmallestPositive = std::isfinite(positive) ? positive : 0.0;
-    attribute.Elements = ranges.Elements[name];
+    const std::vector<std::string>& carriers = ranges.Elements[name];
+    for (const auto& element : scene.Elements) // the scene's order, not the jobs'
+      if (std::find(carriers.begin(), carriers.end(), element.Name) != carriers.end())
+        attribute.Elements.push_back(element.Name);
     if (attribute.Elements.size() == scene.Elements.size())
       attribute.Elements.clear();
     scene.Attributes.push_back(attribute);
@@ -475,196 +466,6 @@ void AddAttributes(vtkISRScene& scene, RangeMap& ranges, const std::vector<Eleme
                                      ": has no point array \"" + attribute.Name +
                                      "\" that other time steps of element \"" + scene.Elements[e].Name +
                                      "\" have");
-}
-
-/// Times of an ISR3D run: iteration k at k * dt hours (dt from --dt or the run's .ymmsl), or
-/// --time as given.
-std::vector<double> RunTimes(const ConvertArguments& args, const isrISR3D::Run& run)
-{
-  if (!args.Time.empty())
-    return TimesFromArguments(args, std::vector<double>(run.Iterations.size(), 0.0));
-  std::string source = "--dt";
-  const double dt = args.Dt.empty() ? isrISR3D::ReadTimeStep(run, &source) : ParseNumber(args.Dt, "dt");
-  if (!(dt > 0))
-    throw std::runtime_error(run.Folder + ": no .ymmsl with smc.dt beside the run's files or above them: "
-                                          "give --dt HOURS (the run's smc.dt)");
-  std::cerr << "isr convert: ISR3D run \"" << run.BaseName << "\": " << run.Files.size()
-            << " outputs, iterations " << run.Iterations.front() << " to " << run.Iterations.back()
-            << ", smc.dt = " << dt << " h (" << source << ")\n";
-  std::vector<double> times;
-  for (const std::int64_t iteration : run.Iterations)
-    times.push_back(static_cast<double>(iteration) * dt);
-  return times;
-}
-
-/// The path of an element's mesh (or proxy) in variant v at step t, by the scene's patterns.
-std::string ElementPath(const vtkISRScene& scene, const std::string& element, int v, int t, bool proxy)
-{
-  vtkISRScene one = scene;
-  one.Elements = { { element, { { 0.8, 0.8, 0.8 } }, 0.3, 30.0 } };
-  return proxy ? one.ProxyPath(v, 0, t) : one.MeshPath(v, 0, t);
-}
-
-/// Per variant and step, the elements that have a surface there.
-using Presence = std::vector<std::vector<std::set<std::string>>>;
-
-/// Writes one output's surfaces (and proxies) for every variant and notes what is present.
-void WriteRunOutput(const vtkISRScene& scene, const std::vector<isrISR3D::Surfaces>& surfaces, int t,
-  double proxyFraction, RangeMap& ranges, Presence& present, std::mutex& mutex)
-{
-  for (int v = 0; v < static_cast<int>(surfaces.size()); ++v)
-    for (const auto& [element, mesh] : surfaces[v])
-    {
-      const std::string path = ElementPath(scene, element, v, t, false);
-      fs::create_directories(fs::path(path).parent_path());
-      WriteImported(mesh, path);
-      if (scene.HasProxies())
-        WriteImported(isrMeshImport::MakeProxy(mesh, proxyFraction), ElementPath(scene, element, v, t, true));
-      for (const auto& attribute : mesh.Attributes)
-        ranges.Add(element, attribute);
-      std::lock_guard<std::mutex> lock(mutex);
-      present[v][t].insert(element);
-    }
-}
-
-/// The run's elements in ISR3D's type order, and empty meshes (with empty attribute files)
-/// wherever a type is absent.
-void AddRunElements(vtkISRScene& scene, const Presence& present, RangeMap& ranges, const isrISR3D::Run& run)
-{
-  std::vector<int> order{ 1, 2, 3, 4, isrISR3D::NeointimaType };
-  for (int id = 5; id < 64; ++id)
-    order.push_back(id);
-  for (const int id : order)
-  {
-    const isrISR3D::AgentType type = isrISR3D::TypeOf(id);
-    if (std::none_of(present[0].begin(), present[0].end(),
-          [&type](const std::set<std::string>& step) { return step.count(type.Element) > 0; }))
-      continue;
-    scene.Elements.push_back({ type.Element, type.Color, type.Specular, 30.0 });
-    isrMeshImport::ImportedMesh empty;
-    for (const auto& [name, elements] : ranges.Elements)
-      if (std::find(elements.begin(), elements.end(), type.Element) != elements.end())
-        empty.Attributes.push_back({ name, {} });
-    for (int v = 0; v < static_cast<int>(present.size()); ++v)
-      for (int t = 0; t < static_cast<int>(present[v].size()); ++t)
-        for (const bool proxy : { false, true })
-          if (!present[v][t].count(type.Element) && (!proxy || scene.HasProxies()))
-          {
-            const std::string path = ElementPath(scene, type.Element, v, t, proxy);
-            fs::create_directories(fs::path(path).parent_path());
-            WriteImported(empty, path);
-          }
-  }
-  if (scene.Elements.empty())
-    throw std::runtime_error(run.Folder + ": no agent type of run \"" + run.BaseName + "\" has a surface");
-}
-
-/// An ISR3D run: each output file becomes a time step, each agent type an element holding the
-/// tissue surface of its agents (isrISR3D), the agents' scalars its attributes. A type absent at
-/// a step has an empty mesh there.
-/// The clipped variant's plane, from the first output that can be read (the others say why).
-double RunCut(const isrISR3D::Run& run)
-{
-  for (const auto& file : run.Files)
-  {
-    try
-    {
-      return isrISR3D::CutOf(file);
-    }
-    catch (const std::exception&)
-    {
-    }
-  }
-  return 0.0;
-}
-
-/// Drops the outputs that could not be read from the scene's steps and the bookkeeping; their
-/// files (iterations as indices) were never written, and the others keep their paths.
-void LeaveOut(
-  const std::vector<bool>& failed, vtkISRScene& scene, Presence& present, std::vector<std::string>& files)
-{
-  for (std::size_t t = failed.size(); t-- > 0;)
-    if (failed[t])
-    {
-      scene.TimeSteps.erase(scene.TimeSteps.begin() + static_cast<std::ptrdiff_t>(t));
-      files.erase(files.begin() + static_cast<std::ptrdiff_t>(t));
-      for (auto& steps : present)
-        steps.erase(steps.begin() + static_cast<std::ptrdiff_t>(t));
-    }
-}
-
-/// An ISR3D run: each output file becomes a time step (its iteration the step's index), each
-/// agent type an element holding the tissue surface of its agents (isrISR3D), the agents'
-/// scalars its attributes. An output that cannot be read is left out, naming the file and its
-/// iteration, and the others convert (exit status 1). A type absent at a step has an empty mesh.
-int ConvertRun(const ConvertArguments& args, const isrISR3D::Run& run)
-{
-  isrISR3D::SurfaceOptions options = args.Agents;
-  options.Import = ImportOptionsFromArguments(args);
-  options.CutY = RunCut(run);
-  const std::vector<double> times = RunTimes(args, run);
-  ConvertArguments named = args;
-  named.LengthUnit = args.LengthUnit.empty() ? "mm" : args.LengthUnit;
-  named.TimeUnit = args.TimeUnit.empty() ? "h" : args.TimeUnit;
-  vtkISRScene scene = MakeScene(named, {}, times);
-  scene.Variants = isrISR3D::Variants();
-  for (std::size_t t = 0; t < times.size(); ++t)
-    scene.TimeSteps[t].Index = run.Iterations[t];
-  const std::string scenePath = (fs::path(args.Output) / "scene.isr").string();
-  if (fs::exists(scenePath))
-    throw std::runtime_error(scenePath + ": an ISR3D run is converted into a folder of its own");
-  vtkISRStagingFolder staging(args.Output);
-  scene.Directory = staging.GetPath();
-
-  RangeMap ranges;
-  NoticeBoard notices;
-  Presence present(scene.Variants.size(), std::vector<std::set<std::string>>(times.size()));
-  std::vector<bool> failed(times.size(), false);
-  std::vector<std::string> problems; // outputs left out
-  std::mutex mutex;                  // `problems`, `failed` and `present`
-  // An input that cannot be read is left out; an error writing (the disk) stops the conversion.
-  const std::string fatal = RunJobs(times.size(), args.Threads, "outputs",
-    [&](std::size_t t)
-    {
-      std::vector<isrISR3D::Surfaces> surfaces;
-      try
-      {
-        isrMeshImport::Notices notes;
-        surfaces = isrISR3D::TissueSurfaces(run.Files[t], options, &notes);
-        for (const auto& [element, mesh] : surfaces[0])
-          notices.Add(element, notes);
-      }
-      catch (const std::exception& e)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        failed[t] = true;
-        problems.push_back(std::string(e.what()) + " (iteration " + std::to_string(run.Iterations[t]) + ")");
-        return;
-      }
-      WriteRunOutput(scene, surfaces, static_cast<int>(t), args.ProxyFraction, ranges, present, mutex);
-    });
-  if (!fatal.empty())
-    throw std::runtime_error(staging.Translate(fatal));
-  if (problems.size() == times.size())
-    throw std::runtime_error(problems.front());
-  std::sort(problems.begin(), problems.end());
-  for (const auto& problem : problems)
-    std::cerr << "isr convert: error: " << problem << ": left out\n";
-  notices.Print(std::cerr);
-  std::vector<std::string> files = run.Files;
-  LeaveOut(failed, scene, present, files);
-  AddRunElements(scene, present, ranges, run);
-  scene.Validate();
-  std::vector<ElementSource> sources;
-  for (const auto& element : scene.Elements)
-    sources.push_back({ element.Name, {}, files });
-  AddAttributes(scene, ranges, sources);
-  ApplyUnits(scene, args.Units);
-  vtkISRSceneVerify::ReadLimits(scene, args.Threads);
-  scene.Save((fs::path(staging.GetPath()) / "scene.isr").string());
-  staging.Commit("scene.isr");
-  std::cout << scenePath << "\n";
-  return problems.empty() ? 0 : 1;
 }
 }
 
