@@ -1,5 +1,7 @@
 #include "vtkISRClipShader.h"
 
+#include "vtkISRSSAOShaders.h"
+
 #include "vtkActor.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
@@ -108,7 +110,9 @@ bool vtkISRClipShader::ResolveTags(std::string& fragmentShader, bool clip, bool 
   // a cap writes no normal, which leaves it out of the occlusion as translucent props are.
   if (cap)
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::ISRSSAO::Impl",
-      "//VTK::ISRSSAO::Impl\n  if (isrCapFragment)\n    gl_FragData[1] = vec4(0.0);\n", false);
+      std::string("//VTK::ISRSSAO::Impl\n  if (isrCapFragment)\n    gl_FragData[1] = ") +
+        vtkISRSSAOShaders::NoNormal + ";\n",
+      false);
   return cap;
 }
 

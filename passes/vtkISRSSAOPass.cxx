@@ -492,11 +492,17 @@ void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded, vtkTextureO
     vtkErrorMacro("Cannot build the SSAO composite shader.");
     return;
   }
+  const bool geometryNormals = !this->NormalsFromDepth;
   gl.Color.Get()->Activate();
   gl.Depth.Get()->Activate();
+  if (geometryNormals)
+    gl.Normal.Get()->Activate();
   occlusion->Activate();
   program->SetUniformi("texColor", gl.Color.Get()->GetTextureUnit());
   program->SetUniformi("texDepth", gl.Depth.Get()->GetTextureUnit());
+  // Without normals the sampler still names a bound texture, which the shader does not read.
+  program->SetUniformi("texNormal", (geometryNormals ? gl.Normal.Get() : gl.Depth.Get())->GetTextureUnit());
+  program->SetUniformf("normalsWritten", geometryNormals ? 1.0f : 0.0f);
   program->SetUniformi("texAO", occlusion->GetTextureUnit());
   program->SetUniformf("aoWeight", occluded ? 1.0f : 0.0f);
   state->vtkglViewport(gl.X, gl.Y, gl.Width, gl.Height);
@@ -507,6 +513,8 @@ void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded, vtkTextureO
   state->vtkglDisable(GL_BLEND);
   gl.CombineQuad->Render();
   occlusion->Deactivate();
+  if (geometryNormals)
+    gl.Normal.Get()->Deactivate();
   gl.Depth.Get()->Deactivate();
   gl.Color.Get()->Deactivate();
 }
@@ -528,13 +536,16 @@ bool vtkISRSSAOPass::PostReplaceShaderValues(
   if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
     return true;
   // The mapper's own lit normal: flat shading, missing normals and back faces are already
-  // handled there. Alpha 1: the opaque pass may blend, and alpha 0 would keep the cleared zero. Translucent
-  // props write no normal, which leaves them (and what they cover) unoccluded, as in the thesis.
+  // handled there. Alpha 1: the opaque pass may blend, and only alpha 1 writes exactly what it
+  // writes (alpha 0 would keep whatever a fragment drawn before left). Translucent props write
+  // no normal (vtkISRSSAOShaders::NoNormal), which leaves them (and what they cover)
+  // unoccluded, as in the thesis.
   const bool translucent = prop && prop->HasTranslucentPolygonalGeometry();
-  std::string normal = "vec4(0.0)";
+  const std::string none = vtkISRSSAOShaders::NoNormal;
+  std::string normal = none;
   auto declares = [&](const char* text) { return fragmentShader.find(text) != std::string::npos; };
   if (translucent)
-    normal = "vec4(0.0)";
+    normal = none;
   else if (declares("vec3 normalVC =") || declares("vec3 normalVC;"))
     normal = "vec4(normalVC * 0.5 + 0.5, 1.0)";
   else if (declares("normalVCVSOutput"))
@@ -542,7 +553,8 @@ bool vtkISRSSAOPass::PostReplaceShaderValues(
     // occlusion) rather than NaN when the mapper declares it without computing it.
     normal =
       "(dot(normalVCVSOutput, normalVCVSOutput) > 1e-6 ? vec4(normalize(normalVCVSOutput) * 0.5 + 0.5, "
-      "1.0) : vec4(0.0))";
+      "1.0) : " +
+      none + ")";
   else if (declares("vertexVC"))
     normal = "vec4(normalize(cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))) * 0.5 + 0.5, 1.0)";
   // A prop that knows its normal better (the shadow cube's unlit walls) defines ISR_SSAO_NORMAL.

@@ -2,8 +2,17 @@
 
 namespace vtkISRSSAOShaders
 {
+// The opaque pass may blend, so every normal is written with alpha 1, which blending keeps exact;
+// "no normal here" (a cap, a pixel without a normal) is written as black, which no encoded unit
+// normal is (n * 0.5 + 0.5 has a component of at least 0.21). Cleared texels (alpha 0) have none.
+const char* const NoNormal = "vec4(0.0, 0.0, 0.0, 1.0)";
+
 const char* const EdgeKeyConstants = R"(
 const float NO_SURFACE = 3.0e38; // the edge key where there is no surface: no tap matches it
+bool hasNormal(vec4 encoded)
+{
+  return encoded.a > 0.5 && max(max(encoded.r, encoded.g), encoded.b) > 0.1;
+}
 )";
 
 // Rows of the projection P (VTK's: P01 = P10 = P30 = P31 = 0 for parallel and perspective
@@ -95,7 +104,7 @@ const char* const HemisphereImplementation = R"(
   float ao = 1.0;
   vec3 key = vec3(NO_SURFACE, 0.0, 0.0);
   // alpha 0: no normal was written here (background, translucent or non-polydata props)
-  if (depth < 1.0 && encoded.a > 0.5 && radius > 0.0)
+  if (depth < 1.0 && hasNormal(encoded) && radius > 0.0)
   {
     normal = normalize(normal);
     vec3 origin = viewPosition(texCoord, depth);
@@ -198,7 +207,7 @@ const char* const HorizonImplementation = R"(
 #endif
   float ao = 1.0;
   vec3 key = vec3(NO_SURFACE, 0.0, 0.0);
-  if (depth < 1.0 && encoded.a > 0.5 && radius > 0.0)
+  if (depth < 1.0 && hasNormal(encoded) && radius > 0.0)
   {
     vec3 normal = normalize(encoded.xyz * 2.0 - 1.0);
     vec3 origin = viewPosition(centre, depth);
@@ -328,14 +337,21 @@ uniform sampler2D texColor;
 uniform sampler2D texDepth;
 uniform sampler2D texAO;
 uniform float aoWeight; // 0: the occlusion could not be computed, the colour shows as it is
+uniform sampler2D texNormal;
+uniform float normalsWritten; // 1: the G-buffer has the geometry's normals (alpha 0: none written)
 )";
 
 // Replaces the target: the G-buffer started as a copy of it (RenderGBuffer). The background
-// keeps its colour: the upsampled occlusion of a silhouette must not darken it.
+// keeps its colour: the upsampled occlusion of a silhouette must not darken it. Nor may it darken
+// a pixel that has no normal (a clip plane's cap; EdgeKeyConstants), which the occlusion leaves
+// out: at a lower resolution its occlusion texel can be the surface's beside it.
 const char* const CompositeImplementation = R"(
   vec4 color = texture(texColor, texCoord);
   float depth = texture(texDepth, texCoord).r;
-  float ao = depth < 1.0 ? mix(1.0, texture(texAO, texCoord).r, aoWeight) : 1.0;
+  vec4 encoded = texture(texNormal, texCoord);
+  bool written = encoded.a > 0.5 && max(max(encoded.r, encoded.g), encoded.b) > 0.1;
+  bool occludable = depth < 1.0 && (normalsWritten < 0.5 || written);
+  float ao = occludable ? mix(1.0, texture(texAO, texCoord).r, aoWeight) : 1.0;
   gl_FragData[0] = vec4(color.rgb * ao, color.a);
   gl_FragDepth = depth;
 )";

@@ -18,7 +18,11 @@
 
 namespace vtkISRSSAOShaders
 {
-/// NO_SURFACE, which the occlusion stage writes and the blur tests: put before either.
+/// What a fragment writes to the G-buffer's normal target where it has no normal (a cap): black
+/// with alpha 1, which blending keeps exact and no encoded unit normal equals.
+extern const char* const NoNormal;
+/// NO_SURFACE, which the occlusion stage writes and the blur tests, and hasNormal(encoded), the
+/// test for NoNormal and cleared texels: put before either.
 extern const char* const EdgeKeyConstants;
 /// Uniforms and position reconstruction shared by the occlusion shaders.
 extern const char* const Reconstruction;

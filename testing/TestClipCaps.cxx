@@ -225,9 +225,10 @@ TEST(ClipCaps, BadPlanesAreRefusedAndTheOldOnesKept)
 }
 
 // SSAO would read a cap's depth, the surface's behind it, as the cap's: it leaves caps out, so
-// the cap's pixels keep their full colour with SSAO on (without that, under 2 % of them do).
-// 93 % do here, not all: at this oblique view of the tube's inside, SSAO frames show cap pixels
-// differing from the plain frame's next to the hole (an open question, see the notes of #27).
+// every cap pixel keeps its full colour with SSAO on, in either mode and at any resolution of the
+// occlusion. The oblique view of the tube's inside puts the far side of the lumen behind part of
+// the cap: drawn before the cap, its normal must not stay in the G-buffer under the cap's "no
+// normal" (the opaque pass blends), and its occlusion must not be upsampled onto the cap.
 TEST(ClipCaps, SSAOLeavesTheCapUnoccluded)
 {
   auto tube = ThickTube(1.0, { { 0, 0, 0 } });
@@ -236,22 +237,34 @@ TEST(ClipCaps, SSAOLeavesTheCapUnoccluded)
   view.Mapper->SetClipPlanes({ plane });
   view.LookAt(plane, 1.25);
   const auto plain = view.Frame.Pixels();
-  vtkNew<vtkISRSSAOPass> ssao;
-  ssao->SetIntensity(4.0);
-  double bounds[6];
-  tube->GetBounds(bounds);
-  ssao->SetBounds(bounds);
-  view.Frame.Renderer->SetPass(vtkISRRenderSteps::Make(ssao));
-  const auto occluded = view.Frame.Pixels();
   auto full = [](const std::vector<unsigned char>& rgb, std::size_t i)
   { return rgb[i] >= 250 && rgb[i + 1] <= 5 && rgb[i + 2] <= 5; };
-  int cap = 0, kept = 0;
-  for (std::size_t i = 0; i + 2 < plain.size(); i += 3)
-    if (full(plain, i))
+  for (const auto& [mode, resolution] : { std::pair{ vtkISRSSAOPass::Horizon, 0.75 },
+         std::pair{ vtkISRSSAOPass::Horizon, 0.5 }, std::pair{ vtkISRSSAOPass::Thesis, 0.75 } })
+  {
+    vtkNew<vtkISRSSAOPass> ssao;
+    ssao->SetMode(mode);
+    ssao->SetResolutionScale(resolution);
+    ssao->SetIntensity(4.0);
+    double bounds[6];
+    tube->GetBounds(bounds);
+    ssao->SetBounds(bounds);
+    view.Frame.Renderer->SetPass(vtkISRRenderSteps::Make(ssao));
+    const auto occluded = view.Frame.Pixels();
+    int cap = 0, kept = 0, darkened = 0;
+    for (std::size_t i = 0; i + 2 < plain.size(); i += 3)
     {
-      ++cap;
-      kept += full(occluded, i);
+      if (full(plain, i))
+      {
+        ++cap;
+        kept += full(occluded, i);
+      }
+      else
+        darkened += occluded[i] + 8 < plain[i];
     }
-  ASSERT_GT(cap, 10000);
-  EXPECT_GE(kept, 0.9 * cap) << kept << " of " << cap << " cap pixels kept their colour";
+    ASSERT_GT(cap, 10000);
+    EXPECT_EQ(kept, cap) << kept << " of " << cap << " cap pixels kept their colour (mode " << mode
+                         << ", resolution " << resolution << ")";
+    EXPECT_GT(darkened, 50) << "the occlusion of the tube's inside shows (mode " << mode << ")";
+  }
 }
