@@ -43,7 +43,7 @@ enum Column
 QWidget* isrMainWindow::BuildScenePanel()
 {
   auto* panel = new QWidget(this);
-  panel->setFixedWidth(300);
+  panel->setFixedWidth(344); // the element list shows names such as "endothelium" whole
   auto* layout = new QVBoxLayout(panel);
   layout->addWidget(this->BuildSceneGroup(panel));
   layout->addWidget(this->BuildColourGroup(panel));
@@ -76,9 +76,9 @@ QGroupBox* isrMainWindow::BuildSceneGroup(QWidget* parent)
   this->ElementList->header()->setSectionResizeMode(VisibleColumn, QHeaderView::ResizeToContents);
   this->ElementList->header()->setSectionResizeMode(MappedColumn, QHeaderView::ResizeToContents);
   this->ElementList->header()->setSectionResizeMode(OpacityColumn, QHeaderView::ResizeToContents);
+  connect(this->ElementList, &QTreeWidget::itemChanged, this, &isrMainWindow::OnElementChanged);
   this->ElementList->setMinimumHeight(110);
   this->ElementList->setMaximumHeight(160);
-  connect(this->ElementList, &QTreeWidget::itemChanged, this, &isrMainWindow::OnElementChanged);
   sceneForm->addRow(this->ElementList);
   return scene;
 }
@@ -263,6 +263,7 @@ void isrMainWindow::PopulateScenePanel()
     item->setCheckState(VisibleColumn, this->SceneView->GetElementVisible(e) ? Qt::Checked : Qt::Unchecked);
     item->setCheckState(
       MappedColumn, this->SceneView->GetElementColorMapped(e) ? Qt::Checked : Qt::Unchecked);
+    item->setToolTip(NameColumn, item->text(NameColumn));
     this->ElementList->setItemWidget(item, OpacityColumn, this->MakeOpacitySlider(e));
   }
 
