@@ -17,6 +17,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 using isrTest::Agent;
 using isrTest::RunIsr;
@@ -183,6 +184,40 @@ TEST(ISR3D, ATypeAbsentAtAStepHasAnEmptyMeshThere)
   EXPECT_EQ(vtkISRBinFile::Open(scene.MeshPath(0, endothelium, 0))->GetVertexCount(), 0u);
   EXPECT_GT(vtkISRBinFile::Open(scene.MeshPath(0, endothelium, 1))->GetVertexCount(), 0u);
   EXPECT_EQ(RunIsr({ "verify", folder / "scene/scene.isr" }).ExitCode, 0);
+}
+
+// ISR3D writes NaN for a quantity an agent's type does not have (getScalarByName): the stent's
+// age. Such a scalar is the attribute of the elements that have it; NaN at only some agents of a
+// type is still refused, naming the attribute.
+TEST(ISR3D, AScalarThatIsNaNForAWholeTypeIsNotThatElementsAttribute)
+{
+  ScratchDirectory folder;
+  const std::string run = folder / "run";
+  fs::create_directories(run);
+  WriteYmmsl(run, 1.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  WriteOutput(run + "/v_000000.vtp",
+    { { 0, 0, 0, 0.015, 4, 1.0, 12.0 }, { 0.02, 0, 0, 0.015, 4, 1.0, 14.0 },
+      { 0.1, 0, 0, 0.015, 6, 2.0, nan }, { 0.12, 0, 0, 0.015, 6, 2.0, nan } },
+    true, "age");
+  const auto convert = RunIsr({ "convert", run, "-o", folder / "scene" });
+  ASSERT_EQ(convert.ExitCode, 0) << convert.Output;
+  const vtkISRScene scene = vtkISRScene::Load(folder / "scene/scene.isr");
+  const int age = scene.FindAttribute("age"), wss = scene.FindAttribute("wssMax");
+  ASSERT_GE(age, 0);
+  EXPECT_TRUE(scene.ElementHasAttribute(scene.FindElement("media"), age));
+  EXPECT_FALSE(scene.ElementHasAttribute(scene.FindElement("stent"), age));
+  EXPECT_TRUE(scene.ElementHasAttribute(scene.FindElement("stent"), wss));
+  EXPECT_EQ(scene.Attributes[age].Range[0], 12.0);
+  EXPECT_EQ(scene.Attributes[age].Range[1], 14.0);
+  EXPECT_EQ(RunIsr({ "verify", folder / "scene/scene.isr" }).ExitCode, 0);
+
+  WriteOutput(run + "/v_000000.vtp", { { 0, 0, 0, 0.015, 4, 1.0, 12.0 }, { 0.02, 0, 0, 0.015, 4, 1.0, nan } },
+    true, "age");
+  const auto partial = RunIsr({ "convert", run, "-o", folder / "partial" });
+  EXPECT_NE(partial.ExitCode, 0);
+  EXPECT_NE(partial.Output.find("attribute \"age\" has"), std::string::npos) << partial.Output;
+  EXPECT_NE(partial.Output.find("--nan VALUE replaces them"), std::string::npos) << partial.Output;
 }
 
 TEST(ISR3D, BadRunsAreNamedWithWhatIsWrong)

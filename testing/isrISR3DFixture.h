@@ -16,10 +16,13 @@ struct Agent
   double X, Y, Z, Radius;
   int Type;
   double Wss;
+  double Extra = 0.0; ///< the value of the array named by WriteOutput's `extra`
 };
 
 /// An output file as ISR3D's vtkWriter.hh writes it (no format attribute, no cells).
-inline void WriteOutput(const std::string& path, const std::vector<Agent>& agents, bool withType = true)
+/// `extra`: the name of one more array, of the agents' Extra values (NaN as ISR3D prints it).
+inline void WriteOutput(const std::string& path, const std::vector<Agent>& agents, bool withType = true,
+  const char* extra = nullptr)
 {
   std::ofstream out(path);
   out.precision(9);
@@ -42,6 +45,12 @@ inline void WriteOutput(const std::string& path, const std::vector<Agent>& agent
   out << "\n</DataArray>\n<DataArray type=\"Float64\" Name=\"wssMax\">\n";
   for (const auto& a : agents)
     out << a.Wss << " ";
+  if (extra)
+  {
+    out << "\n</DataArray>\n<DataArray type=\"Float64\" Name=\"" << extra << "\">\n";
+    for (const auto& a : agents)
+      out << a.Extra << " ";
+  }
   out << "\n</DataArray>\n</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
 }
 

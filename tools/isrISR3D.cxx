@@ -233,6 +233,19 @@ vtkSmartPointer<vtkImageData> DistanceField(
 }
 
 /// The contour of the field with outward normals and, per vertex, the nearest member's values.
+/// Whether a scalar of the run is one of these agents' quantities: ISR3D writes NaN for a
+/// quantity an agent type does not have (the stent's age), so NaN at every agent of the type
+/// means the quantity is not its element's attribute. NaN at some of them is left to the
+/// import's rule (an error naming the attribute, or --nan).
+bool AppliesTo(vtkDataArray* array, const std::vector<vtkIdType>& members)
+{
+  for (const vtkIdType i : members)
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+      if (std::isfinite(array->GetComponent(i, c)))
+        return true;
+  return false;
+}
+
 vtkSmartPointer<vtkPolyData> Contour(
   vtkImageData* field, const Agents& agents, const std::vector<vtkIdType>& members)
 {
@@ -272,7 +285,7 @@ vtkSmartPointer<vtkPolyData> Contour(
   for (int a = 0; a < from->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* array = from->GetArray(a);
-    if (!array || !array->GetName() || array == agents.Type)
+    if (!array || !array->GetName() || array == agents.Type || !AppliesTo(array, members))
       continue;
     vtkNew<vtkFloatArray> values;
     values->SetName(array->GetName());

@@ -16,7 +16,9 @@
  * `RadiusScale` (so that neighbouring cells merge into tissue), is the zero level of a distance
  * field on a regular grid, contoured with vtkFlyingEdges3D. Every default is relative to the
  * data: the grid spacing is a fraction of the median radius, grown (with a notice) when the grid
- * would exceed `MaxVoxels`. Each surface vertex takes the values of the nearest agent.
+ * would exceed `MaxVoxels`. Each surface vertex takes the values of the nearest agent. A scalar
+ * that is NaN at every agent of a type (ISR3D's value for a quantity the type does not have) is
+ * not that element's attribute.
  */
 #ifndef isrISR3D_h
 #define isrISR3D_h

@@ -115,6 +115,12 @@ std::vector<Agent> AgentsAt(const Vessel& vessel, double growth, vtkISRRandom& r
     if (agent.Type == 8)
       agent.WssMax = 1.2 * std::pow(R / r, 3.0) + random.Uniform(-0.02, 0.02); // Pa: narrower, higher
     agent.Age = agent.Type == 4 ? growth * 1000 : 0;
+    // As ISR3D's getScalarByName: NaN for a quantity the agent's type does not have.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (agent.Type != 4 && agent.Type != 8)
+      agent.State = agent.Age = nan;
+    if (agent.Type == 6)
+      agent.NeoDist = nan;
   }
   return agents;
 }

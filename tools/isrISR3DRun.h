@@ -8,7 +8,8 @@
  * around the struts from one output to the next (the endothelium on top of it). Files as ISR3D
  * writes them (vtkWriter.hh): `<folder>/<base>_<iteration, 6 digits>.vtp`, ASCII, the centres
  * as `position` (Float64), no cells, `radius`, the scalars typeId, state, age, wssMax and
- * neoDist, the vector pos0; and `input_stage4.ymmsl` with smc.dt and smc.run_vtk_iter.
+ * neoDist (NaN where the agent's type does not have the quantity, as ISR3D writes), the vector
+ * pos0; and `input_stage4.ymmsl` with smc.dt and smc.run_vtk_iter.
  */
 #ifndef isrISR3DRun_h
 #define isrISR3DRun_h
