@@ -37,7 +37,8 @@ add_executable(isrCoreTests
   TestElementFiles.cxx
   TestExpatFix.cxx
   TestISR3D.cxx
-  TestISR3DFollow.cxx)
+  TestISR3DFollow.cxx
+  TestISR3DCheckpoints.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix
   ISR::Core

@@ -47,6 +47,7 @@ add_executable(isr
   isrDemo.cxx
   isrInfo.cxx
   isrISR3D.cxx
+  isrISR3DCheckpoint.cxx
   isrISR3DRecord.cxx
   isrISR3DRun.cxx
   isrMeshImport.cxx

@@ -201,8 +201,9 @@ int ParseArguments(int argc, char** argv, ConvertArguments& a)
     ".obj (surfaces, the outer surface of a volume mesh, flat images; not 3D images) and "
     ".pvd time series. Each input (each part of a .pvd) becomes one element; a single-file "
     "input is the same at every time step. Converting into a folder that has a scene.isr "
-    "adds (or replaces) the variant. An ISR3D run (its output folder, or its <base>_<iteration>.vtp "
-    "files) becomes a scene of its own: outputs are time steps at iteration * smc.dt hours (the "
+    "adds (or replaces) the variant. An ISR3D run (its output folder, its <base>_<iteration>.vtp "
+    "files, or its stage4.<base>_<iteration>.dat checkpoints) becomes a scene of its own: outputs are time "
+    "steps at iteration * smc.dt hours (the "
     "run's .ymmsl, or --dt), agent types are elements holding the tissue surface of their agents, "
     "in the variants full and clipped; converting the run again into its folder adds only the outputs "
     "it lacks, made as the first were (isr3d-run.json records how).",

@@ -47,8 +47,11 @@ std::vector<double> RunTimes(const ConvertArguments& args, const isrISR3D::Run& 
     throw std::runtime_error(run.Folder + ": no .ymmsl with smc.dt beside the run's files or above them: "
                                           "give --dt HOURS (the run's smc.dt)");
   std::cerr << "isr convert: ISR3D run \"" << run.BaseName << "\": " << run.Files.size()
-            << " outputs, iterations " << run.Iterations.front() << " to " << run.Iterations.back()
-            << ", smc.dt = " << dt << " h (" << source << ")\n";
+            << (run.Checkpoints ? " checkpoints" : " outputs") << ", iterations " << run.Iterations.front()
+            << " to " << run.Iterations.back() << ", smc.dt = " << dt << " h (" << source << ")\n";
+  if (run.CheckpointsBeside > 0)
+    std::cerr << "isr convert: the run's " << run.CheckpointsBeside
+              << " checkpoints (.dat) beside its outputs are left: give them as the files to convert them\n";
   std::vector<double> times;
   for (const std::int64_t iteration : run.Iterations)
     times.push_back(static_cast<double>(iteration) * dt);
@@ -274,6 +277,7 @@ int ConvertNewRun(const ConvertArguments& args, const isrISR3D::Run& run, const 
   vtkISRSceneVerify::ReadLimits(scene, args.Threads);
   isrISR3D::ConversionRecord record;
   record.BaseName = run.BaseName;
+  record.Checkpoints = run.Checkpoints;
   record.TimeStepHours = dt;
   record.CutY = options.CutY;
   record.RadiusScale = options.RadiusScale;
@@ -488,6 +492,12 @@ int AddNewOutputs(const ConvertArguments& given, const isrISR3D::Run& run, const
   if (record.BaseName != run.BaseName)
     throw std::runtime_error(scenePath + ": holds ISR3D run \"" + record.BaseName + "\", not \"" +
                              run.BaseName + "\": convert this run into a folder of its own");
+  if (record.Checkpoints != run.Checkpoints)
+    throw std::runtime_error(
+      scenePath + ": was converted from the run's " +
+      (record.Checkpoints ? "checkpoints (.dat)" : "outputs (.vtp)") + ", these are its " +
+      (run.Checkpoints ? "checkpoints" : "outputs") +
+      ": give the same kind of file (the folder's .dat files, or a folder of their own)");
   const ConvertArguments args = KeptArguments(given, record, recordPath);
   const vtkISRScene old = vtkISRScene::Load(scenePath);
   if (old.Variants != isrISR3D::Variants())

@@ -90,6 +90,9 @@ int isrDemo(int argc, char** argv)
   app.add_flag("--isr3d", isr3d,
     "write a synthetic ISR3D run instead (ISR3D's .vtp outputs and .ymmsl, for isr convert): "
     "--timesteps outputs, --size small, medium or large, --seed");
+  bool checkpoints = false;
+  app.add_flag("--checkpoints", checkpoints,
+    "with --isr3d: also ISR3D's .dat checkpoints of the same agents (stage4.<base>_<iteration>.dat)");
   if (const int exit = isrParse(app, argc, argv); exit >= 0)
     return exit;
   options.Seed = static_cast<std::uint64_t>(seed);
@@ -112,6 +115,7 @@ int isrDemo(int argc, char** argv)
     run.Outputs = options.TimeSteps;
     run.Scale = size == "small" ? 1.0 : size == "medium" ? 2.0 : 4.0;
     run.Seed = options.Seed;
+    run.Checkpoints = checkpoints;
     const std::uint64_t agents = isrISR3D::WriteSyntheticRun(folder.string(), run);
     std::cout << folder.string() << "\n";
     std::cerr << "isr demo: an ISR3D run of " << run.Outputs << " outputs, " << agents

@@ -1,4 +1,5 @@
 #include "isrISR3D.h"
+#include "isrISR3DCheckpoint.h"
 
 #include "vtkISRErrorCollector.h"
 
@@ -26,38 +27,60 @@ namespace fs = std::filesystem;
 
 namespace
 {
-/// `<base>_<6 digits>.vtp`: the name ISR3D's createFileName gives an output iteration.
-bool ParseOutputName(const fs::path& path, std::string& base, std::int64_t& iteration)
+/// What a file of a run holds: an output (`<base>_<6 digits>.vtp`, ISR3D's vtkWriter) or a
+/// checkpoint (`stage<N>.<base>_<6 digits>.dat`, its AgentContainer::writeFile: one agent a line).
+enum class FileKind
 {
-  static const std::regex pattern(R"(^(.+)_([0-9]{6})\.vtp$)");
+  Output,
+  Checkpoint
+};
+
+/// The base name, iteration and kind of a file ISR3D's createFileName named, or false. The
+/// checkpoints' neighbour lists (`stage<N>.<base>_nb_<6 digits>.dat`) hold no agents: false.
+bool ParseOutputName(const fs::path& path, std::string& base, std::int64_t& iteration, FileKind& kind)
+{
+  static const std::regex output(R"(^(.+)_([0-9]{6})\.vtp$)");
+  static const std::regex checkpoint(R"(^stage[0-9]+\.(.+)_([0-9]{6})\.dat$)");
   std::smatch match;
   const std::string name = path.filename().string();
-  if (!std::regex_match(name, match, pattern))
+  if (std::regex_match(name, match, output))
+    kind = FileKind::Output;
+  else if (std::regex_match(name, match, checkpoint) &&
+           !std::regex_match(match[1].str(), std::regex(".*_nb$")))
+    kind = FileKind::Checkpoint;
+  else
     return false;
   base = match[1];
   iteration = std::stoll(match[2]);
   return true;
 }
 
-/// The run of these files, or nothing when one of them is not an output of the same run.
+/// The run of these files, or nothing when one of them is not a file of the same run.
 std::optional<isrISR3D::Run> RunOfFiles(const std::vector<fs::path>& files)
 {
   std::map<std::int64_t, std::string> byIteration;
   isrISR3D::Run run;
+  std::set<FileKind> kinds;
   for (const auto& file : files)
   {
     std::string base;
     std::int64_t iteration = 0;
-    if (!ParseOutputName(file, base, iteration))
+    FileKind kind = FileKind::Output;
+    if (!ParseOutputName(file, base, iteration, kind))
       return std::nullopt;
     if (!run.BaseName.empty() && (base != run.BaseName || file.parent_path() != fs::path(run.Folder)))
       return std::nullopt;
+    kinds.insert(kind);
     run.BaseName = base;
     run.Folder = file.parent_path().string();
     byIteration[iteration] = file.string();
   }
   if (byIteration.empty())
     return std::nullopt;
+  if (kinds.size() > 1)
+    throw std::runtime_error(run.Folder + ": give the .vtp outputs or the .dat checkpoints of run \"" +
+                             run.BaseName + "\", not both");
+  run.Checkpoints = *kinds.begin() == FileKind::Checkpoint;
   for (const auto& [iteration, file] : byIteration)
   {
     run.Iterations.push_back(iteration);
@@ -94,10 +117,9 @@ struct Agents
   vtkDataArray* Type = nullptr;
 };
 
-Agents ReadAgents(const std::string& path)
+/// An output (.vtp) as VTK reads it; throws naming the file.
+vtkSmartPointer<vtkPolyData> ReadOutput(const std::string& path)
 {
-  if (!fs::is_regular_file(path))
-    throw std::runtime_error(path + ": no such file");
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(path.c_str());
   vtkISRErrorCollector errors;
@@ -109,8 +131,15 @@ Agents ReadAgents(const std::string& path)
   errors.ForgetAll();
   if (!errors.Empty())
     throw std::runtime_error(path + ": cannot read: " + errors.GetMessages().front());
+  return reader->GetOutput();
+}
+
+Agents ReadAgents(const std::string& path)
+{
+  if (!fs::is_regular_file(path))
+    throw std::runtime_error(path + ": no such file");
   Agents agents;
-  agents.Data = reader->GetOutput();
+  agents.Data = fs::path(path).extension() == ".dat" ? isrISR3D::ReadCheckpoint(path) : ReadOutput(path);
   vtkPointData* arrays = agents.Data->GetPointData();
   agents.Radius = arrays->GetArray("radius");
   agents.Type = arrays->GetArray("typeId");
@@ -370,25 +399,33 @@ std::optional<isrISR3D::Run> isrISR3D::Recognise(const std::vector<std::string>&
 {
   if (inputs.size() == 1 && fs::is_directory(inputs[0]))
   {
-    std::map<std::string, std::vector<fs::path>> byBase;
+    std::map<std::string, std::vector<fs::path>> byBase[2]; // outputs, checkpoints
     for (const auto& entry : fs::directory_iterator(inputs[0]))
     {
       std::string base;
       std::int64_t iteration = 0;
-      if (entry.is_regular_file() && ParseOutputName(entry.path(), base, iteration))
-        byBase[base].push_back(entry.path());
+      FileKind kind = FileKind::Output;
+      if (entry.is_regular_file() && ParseOutputName(entry.path(), base, iteration, kind))
+        byBase[kind == FileKind::Checkpoint][base].push_back(entry.path());
     }
-    if (byBase.empty())
-      throw std::runtime_error(inputs[0] + ": a folder without ISR3D output (files <base>_<iteration>.vtp)");
-    if (byBase.size() > 1)
+    // The outputs when there are any: they carry the run's vtp scalars.
+    const bool checkpoints = byBase[0].empty();
+    const auto& found = byBase[checkpoints];
+    if (found.empty())
+      throw std::runtime_error(inputs[0] + ": a folder without ISR3D output (files <base>_<iteration>.vtp, "
+                                           "or checkpoints stage4.<base>_<iteration>.dat)");
+    if (found.size() > 1)
     {
       std::string bases;
-      for (const auto& [base, files] : byBase)
+      for (const auto& [base, files] : found)
         bases += (bases.empty() ? "" : ", ") + base;
       throw std::runtime_error(
         inputs[0] + ": holds the output of several runs (" + bases + "): give the files of one");
     }
-    return RunOfFiles(byBase.begin()->second);
+    std::optional<Run> run = RunOfFiles(found.begin()->second);
+    if (run && !checkpoints && byBase[1].count(run->BaseName))
+      run->CheckpointsBeside = byBase[1].at(run->BaseName).size();
+    return run;
   }
   std::vector<fs::path> files(inputs.begin(), inputs.end());
   return RunOfFiles(files);

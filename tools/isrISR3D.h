@@ -11,6 +11,10 @@
  * A run is recognised by its file names alone: one folder given, or files given, whose `.vtp`
  * files are all `<base>_<6 digits>.vtp` of one base. What a file holds is checked when it is
  * read, and a file that is not what ISR3D writes is an error naming it and what is missing.
+ * A run's checkpoints, `stage<N>.<base>_<6 digits>.dat` (AgentContainer::writeFile: a line an
+ * agent, its type, position, pos0, radius and the fields of its type), are read the same way
+ * where a folder has no `.vtp` outputs (or when given as the files); every field is an
+ * attribute of the types that have it.
  *
  * Tissue surfaces: the agents of one type are spheres; their union, each radius scaled by
  * `RadiusScale` (so that neighbouring cells merge into tissue), is the zero level of a distance
@@ -26,6 +30,7 @@
 #include "isrMeshImport.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -40,6 +45,9 @@ struct Run
   std::string BaseName; ///< the run's base name (`<base>_<iteration>.vtp`)
   std::vector<std::int64_t> Iterations;
   std::vector<std::string> Files; ///< one per iteration, in increasing order
+  bool Checkpoints = false;       ///< the files are checkpoints (.dat), not outputs (.vtp)
+  /// Checkpoints (.dat) of the run beside its .vtp outputs in the folder given: not converted.
+  std::size_t CheckpointsBeside = 0;
 };
 
 /// The run among `inputs` (one folder, or files of one run), or nothing when they are not an

@@ -34,6 +34,7 @@ void isrISR3D::ConversionRecord::Save(const std::string& path) const
   document.Set("format", "isr3d-run");
   document.Set("version", FormatVersion);
   document.Set("base_name", this->BaseName);
+  document.Set("files", this->Checkpoints ? "checkpoints" : "outputs");
   document.Set("time_step_hours", this->TimeStepHours);
   document.Set("cut_y", this->CutY);
   document.Set("agent_scale", this->RadiusScale);
@@ -66,6 +67,10 @@ isrISR3D::ConversionRecord isrISR3D::ConversionRecord::Load(const std::string& p
                              " is newer than this isr reads (" + std::to_string(FormatVersion) + ")");
   ConversionRecord record;
   record.BaseName = Member(document, "base_name", vtkISRJson::Type::String, path).AsString();
+  const std::string files = Member(document, "files", vtkISRJson::Type::String, path).AsString();
+  if (files != "checkpoints" && files != "outputs")
+    throw std::runtime_error(path + ": \"files\" is \"" + files + "\", not \"outputs\" or \"checkpoints\"");
+  record.Checkpoints = files == "checkpoints";
   record.TimeStepHours = Number(document, "time_step_hours", path);
   record.CutY = Number(document, "cut_y", path);
   record.RadiusScale = Number(document, "agent_scale", path);

@@ -21,6 +21,7 @@ struct ConversionRecord
   static constexpr int FormatVersion = 1;
 
   std::string BaseName;
+  bool Checkpoints = false;     ///< converted from the run's checkpoints (.dat), not its outputs
   double TimeStepHours = 0.0;   ///< hours per iteration; 0: the times were given (--time)
   double CutY = 0.0;            ///< the clipped variant's plane
   double RadiusScale = 0.0;     ///< --agent-scale

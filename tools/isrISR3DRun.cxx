@@ -158,6 +158,32 @@ void WriteOutput(const std::string& path, const std::vector<Agent>& agents)
   if (!out)
     throw std::runtime_error(path + ": cannot write");
 }
+
+/// ISR3D's checkpoint (AgentContainer::writeFile, each type's print): a line an agent, numbers
+/// at 8 significant digits followed by a tab, the fields of its type (isrISR3DCheckpoint.h).
+void WriteCheckpoint(const std::string& path, const std::vector<Agent>& agents)
+{
+  std::ofstream out(path);
+  out.imbue(std::locale::classic());
+  out << std::setprecision(8);
+  for (const auto& a : agents)
+  {
+    out << a.Type << " \t";
+    for (int pass = 0; pass < 2; ++pass) // the position, then pos0 (the same here)
+      for (const double c : a.Position)
+        out << c << " \t";
+    out << a.Radius << " \t" << 0.0 << " \t" << 0.0 << " \t" << a.WssMax << " \t"; // drugConc, wssOsi
+    if (a.Type != 6)
+      out << a.NeoDist << " \t";
+    if (a.Type == 4 || a.Type == 8)
+      out << a.Age << " \t0 \t0 \t0 \t0 \t"; // age, clock, lengthG1, baFlag, ciFlag
+    if (a.Type == 4)
+      out << "0 \t"; // selectedForNOFlag
+    out << "\n";
+  }
+  if (!out)
+    throw std::runtime_error(path + ": cannot write");
+}
 }
 
 std::uint64_t isrISR3D::WriteSyntheticRun(const std::string& folder, const SyntheticRun& run)
@@ -175,6 +201,17 @@ std::uint64_t isrISR3D::WriteSyntheticRun(const std::string& folder, const Synth
     std::ostringstream name;
     name << run.BaseName << "_" << std::setw(6) << std::setfill('0') << k * run.IterationsPerOutput << ".vtp";
     WriteOutput((fs::path(folder) / name.str()).string(), agents);
+    if (run.Checkpoints)
+    {
+      std::ostringstream checkpoint, neighbours;
+      checkpoint << "stage4." << run.BaseName << "_" << std::setw(6) << std::setfill('0')
+                 << k * run.IterationsPerOutput << ".dat";
+      WriteCheckpoint((fs::path(folder) / checkpoint.str()).string(), agents);
+      // Beside each checkpoint ISR3D writes the agents' bonds, which are not agents.
+      neighbours << "stage4." << run.BaseName << "_nb_" << std::setw(6) << std::setfill('0')
+                 << k * run.IterationsPerOutput << ".dat";
+      std::ofstream((fs::path(folder) / neighbours.str()).string()) << "0 \t1 \t2 \t\n";
+    }
     count = agents.size();
   }
   std::ofstream ymmsl(fs::path(folder) / "input_stage4.ymmsl");

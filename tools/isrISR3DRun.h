@@ -27,6 +27,9 @@ struct SyntheticRun
   double TimeStepHours = 1.0;    ///< smc.dt
   double Scale = 1.0;            ///< vessel radius and length factor (agents keep their size)
   std::uint64_t Seed = 1;
+  /// Also the checkpoints ISR3D writes every run_dat_iter iterations, `stage4.<base>_<iteration>.dat`
+  /// (and their neighbour lists, `stage4.<base>_nb_<iteration>.dat`), of the same agents.
+  bool Checkpoints = false;
 };
 
 /// Writes the run into `folder` (created); returns the number of agents of the last output.
