@@ -321,10 +321,10 @@ int vtkISRSceneReader::RequestInformation(
     in.Blocks.clear();
     if (in.Cache)
       in.Cache->Clear();
-    // Keep the user's choices for names that still exist; new names start enabled.
+    // Keep the user's choices for names that still exist; new names start as the scene says.
     for (const auto& element : this->Scene->Elements)
       if (!this->ElementSelection->ArrayExists(element.Name.c_str()))
-        this->ElementSelection->AddArray(element.Name.c_str(), true);
+        this->ElementSelection->AddArray(element.Name.c_str(), element.Visible);
     for (const auto& attribute : this->Scene->Attributes)
       if (!this->AttributeSelection->ArrayExists(attribute.Name.c_str()))
         this->AttributeSelection->AddArray(attribute.Name.c_str(), true);

@@ -88,8 +88,8 @@ TEST(ISR3D, ASyntheticRunBecomesAScenePerAgentTypeInHours)
   for (const auto& element : scene.Elements)
     elements.push_back(element.Name);
   // Smooth muscle cells inside the IEL are the neointima, the others the media.
-  EXPECT_EQ(
-    elements, (std::vector<std::string>{ "media", "neointima", "iel", "stent", "eel", "endothelium" }));
+  EXPECT_EQ(elements,
+    (std::vector<std::string>{ "media", "neointima", "iel", "stent", "eel", "endothelium", "lumen" }));
   EXPECT_EQ(scene.TimeSteps[1].Index, 240) << "a step's index is its iteration";
   EXPECT_EQ(scene.Variants, (std::vector<std::string>{ "full", "clipped" }));
   ASSERT_EQ(scene.TimeSteps.size(), 3u);
@@ -303,7 +303,25 @@ TEST(ISR3D, TheLumenAtMidStentIsWhereTheAgentsAreWithinOneGridSpacingAtEveryStep
     }
     const double spacing = 0.5 * median; // --agent-spacing 0.5 of the median radius, at most
     EXPECT_NEAR(surface, lumen, spacing);
+    // The lumen element, the free space's boundary, lies there too.
+    const auto cast = vtkISRBinFile::Open(scene.MeshPath(0, scene.FindElement("lumen"), t));
+    double castRadius = 1e300;
+    for (std::uint64_t v = 0; v < cast->GetVertexCount(); ++v)
+    {
+      const float* p = cast->GetPositions() + 3 * v;
+      if (std::abs(p[0] - middle) < band)
+        castRadius = std::min<double>(castRadius, std::hypot(p[1], p[2]));
+    }
+    EXPECT_NEAR(castRadius, lumen, spacing);
   }
+  // The lumen is hidden when the scene opens (its closed cast would hide the vessel's inside),
+  // and carries the endothelium's shear stress.
+  const int lumenElement = scene.FindElement("lumen");
+  ASSERT_GE(lumenElement, 0);
+  EXPECT_FALSE(scene.Elements[lumenElement].Visible);
+  EXPECT_TRUE(scene.Elements[endothelium].Visible);
+  EXPECT_EQ(lumenElement, static_cast<int>(scene.Elements.size()) - 1) << "the lumen comes last";
+  EXPECT_TRUE(scene.ElementHasAttribute(lumenElement, scene.FindAttribute("wssMax")));
   // The endothelium's shear stress survives: its range on the surface is the agents'.
   const int wss = scene.FindAttribute("wssMax");
   ASSERT_GE(wss, 0);

@@ -195,7 +195,8 @@ TEST(ISR3DFollow, TheFirstConversionsOptionsAreKeptAndAnotherValueIsRefused)
     WriteOutput((run / name).string(), { { 0, 0, 0, 0.015, 4, 1.0 }, { 0.02, 0, 0, 0.015, 4, 2.0 } });
   CopyOutputs(run, growing, { "input_stage4.ymmsl", "v_000000.vtp" });
   const fs::path followed = folder / "a/scene", whole = folder / "b/scene";
-  const std::vector<std::string> options{ "--agent-scale", "2", "--proxy-fraction", "0", "--dt", "0.5" };
+  const std::vector<std::string> options{ "--agent-scale", "2", "--proxy-fraction", "0", "--dt", "0.5",
+    "--no-lumen" };
   auto command = [&](const fs::path& input, const fs::path& out, std::vector<std::string> extra)
   {
     std::vector<std::string> arguments{ "convert", input.string(), "-o", out.string() };
@@ -227,6 +228,8 @@ TEST(ISR3DFollow, TheFirstConversionsOptionsAreKeptAndAnotherValueIsRefused)
   const vtkISRScene scene = vtkISRScene::Load((followed / "scene.isr").string());
   EXPECT_FALSE(scene.HasProxies());
   EXPECT_EQ(scene.TimeSteps[1].Time, 0.5);
+  EXPECT_LT(scene.FindElement("lumen"), 0) << "--no-lumen was recorded";
+  EXPECT_GE(scene.FindElement("media"), 0);
 }
 
 TEST(ISR3DFollow, AFolderOfAnotherSceneOrAnotherRunIsRefusedNamingWhatItHolds)

@@ -114,6 +114,21 @@ TEST(Scene, SaveLoadRoundTripWithLimits)
   EXPECT_EQ(bounds[5], 16.0);
 }
 
+// An element may start hidden (an ISR3D run's lumen); files without the key open everything, and
+// a scene that hides nothing writes no key, so files written before it existed read the same.
+TEST(Scene, AnElementHiddenWhenTheSceneOpensRoundTrips)
+{
+  ScratchDirectory dir;
+  vtkISRScene scene = vtkISRScene::Load(WriteScene(dir, MinimalScene));
+  ASSERT_TRUE(scene.Elements[0].Visible && scene.Elements[1].Visible);
+  EXPECT_EQ(scene.ToJson().Dump().find("visible"), std::string::npos);
+  scene.Elements[1].Visible = false;
+  scene.Save(dir / "hidden.isr");
+  const vtkISRScene back = vtkISRScene::Load(dir / "hidden.isr");
+  EXPECT_TRUE(back.Elements[0].Visible);
+  EXPECT_FALSE(back.Elements[1].Visible);
+}
+
 TEST(Scene, RejectsPathsLeavingTheFolder)
 {
   ScratchDirectory dir;
@@ -146,6 +161,8 @@ TEST(Scene, RejectsInvalidContentNamingTheField)
     { Replace(MinimalScene, "\"lumen\"]", "\"a/b\"]"), "not allowed in names" },
     { Replace(MinimalScene, "{timestep:04}.bin\", \"proxy", "{step}.bin\", \"proxy"), "unknown placeholder" },
     { Replace(MinimalScene, "[0.5, 0.5, 0.6]", "[0.5, 2.0, 0.6]"), "color" },
+    { Replace(MinimalScene, "\"specular\": 0.8}", "\"specular\": 0.8, \"visible\": 0}"),
+      "elements[0].visible: expected true or false" },
     { Replace(MinimalScene, "[0.1, 4.0]", "[4.0, 0.1]"), "range" },
     { Replace(MinimalScene, "\"elements\": [\"lumen\"]", "\"elements\": [\"wall\"]"), "not an element" },
     { Replace(MinimalScene, "\"variants\": [\"full\", \"clipped\"]", "\"variants\": []"), "at least one" },

@@ -128,6 +128,9 @@ private slots:
     auto* elements = this->Window->findChild<QTreeWidget*>();
     QVERIFY(elements);
     QVERIFY(elements->findItems("neointima", Qt::MatchExactly).isEmpty());
+    const auto lumen = elements->findItems("lumen", Qt::MatchExactly);
+    QCOMPARE(lumen.size(), 1);
+    QCOMPARE(lumen[0]->checkState(1), Qt::Unchecked); // the scene opens with its cast hidden
 
     const auto converted = addOutput({ "vessel_000240.vtp" });
     QVERIFY2(converted.ExitCode == 0, converted.Output.c_str());

@@ -107,21 +107,28 @@ int isrBenchISR3D(const isrBenchContext& context)
   const std::uint64_t agents = isrISR3D::WriteSyntheticRun(run, synthetic);
   context.Report("isr3d", "agents_per_step", static_cast<double>(agents), "agents");
 
-  const std::string output = context.WorkDirectory + "/isr3d-scene";
-  fs::remove_all(output);
-  const std::string command =
-    "'" + SelfPath() + "' convert '" + run + "' -o '" + output + "' >/dev/null 2>&1";
-  const auto start = std::chrono::steady_clock::now();
-  if (std::system(command.c_str()) != 0)
-    throw std::runtime_error("isr convert failed: " + command);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // As a user runs it (with the lumen), and without the lumen; the peak is the larger run's.
+  for (const bool lumen : { true, false })
+  {
+    const std::string output = context.WorkDirectory + "/isr3d-scene";
+    fs::remove_all(output);
+    const std::string command = "'" + SelfPath() + "' convert '" + run + "' -o '" + output + "'" +
+                                (lumen ? "" : " --no-lumen") + " >/dev/null 2>&1";
+    const auto start = std::chrono::steady_clock::now();
+    if (std::system(command.c_str()) != 0)
+      throw std::runtime_error("isr convert failed: " + command);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    context.Report("isr3d", lumen ? "convert_s_per_step" : "convert_s_per_step_no_lumen",
+      seconds / synthetic.Outputs, "s");
+  }
   rusage usage{};
   getrusage(RUSAGE_CHILDREN, &usage); // the largest child's peak (kilobytes on Linux)
-  context.Report("isr3d", "convert_s_per_step", seconds / synthetic.Outputs, "s");
   context.Report("isr3d", "peak_rss_mb", static_cast<double>(usage.ru_maxrss) / 1024.0, "MB");
 
+  // VTK's route makes the tissues' surfaces: ours are compared without the lumen.
   const std::string file = run + "/vessel_000240.vtp";
-  const isrISR3D::SurfaceOptions options;
+  isrISR3D::SurfaceOptions options;
+  options.Lumen = false;
   const int repeats = std::max(1, context.Repeats / 2);
   const double oursMs = isrMedianMs(repeats, [&] { isrISR3D::TissueSurfaces(file, options); });
   const double vtkMs = isrMedianMs(repeats, [&] { VtkSurfaces(file, options); });

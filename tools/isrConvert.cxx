@@ -233,6 +233,8 @@ int ParseArguments(int argc, char** argv, ConvertArguments& a)
       "ISR3D runs: the surface grid's spacing as a fraction of the agents' median radius")
     ->check(CLI::Range(0.1, 4.0))
     ->capture_default_str();
+  app.add_flag("--no-lumen", a.NoLumen,
+    "ISR3D runs: no lumen element (the free lumen's boundary; about half again the conversion's time)");
   app.add_option("--cell-data", a.CellData, "cell arrays averaged onto the points, or left out")
     ->check(CLI::IsMember({ "points", "skip" }))
     ->capture_default_str();

@@ -45,6 +45,7 @@ struct ConvertArguments
   std::vector<std::string> Units;
   std::string TimeUnit, LengthUnit;
   isrISR3D::SurfaceOptions Agents; ///< ISR3D runs: how agents become tissue surfaces
+  bool NoLumen = false;            ///< ISR3D runs: no lumen element
   std::set<std::string> Given;     ///< the options given, by long name ("--dt")
 };
 

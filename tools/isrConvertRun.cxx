@@ -97,6 +97,7 @@ const std::vector<isrISR3D::AgentType>& RunTypes()
     std::vector<int> ids{ 1, 2, 3, 4, isrISR3D::NeointimaType };
     for (int id = 5; id < 64; ++id)
       ids.push_back(id);
+    ids.push_back(isrISR3D::LumenType);
     std::vector<isrISR3D::AgentType> ordered;
     for (const int id : ids)
       ordered.push_back(isrISR3D::TypeOf(id));
@@ -139,7 +140,9 @@ void AddRunElements(vtkISRScene& scene, const Presence& present, RangeMap& range
     if (std::none_of(present[0].begin(), present[0].end(),
           [&type](const std::set<std::string>& step) { return step.count(type.Element) > 0; }))
       continue;
-    scene.Elements.push_back({ type.Element, type.Color, type.Specular, 30.0 });
+    // The lumen is a closed cast of the fluid: shown, it would hide the vessel's inside.
+    scene.Elements.push_back(
+      { type.Element, type.Color, type.Specular, 30.0, type.Id != isrISR3D::LumenType });
     std::vector<std::string> attributes;
     for (const auto& [name, elements] : ranges.Elements)
       if (std::find(elements.begin(), elements.end(), type.Element) != elements.end())
@@ -256,6 +259,7 @@ int ConvertNewRun(const ConvertArguments& args, const isrISR3D::Run& run, const 
   isrISR3D::SurfaceOptions options = args.Agents;
   options.Import = isrConvertCommon::ImportOptionsFromArguments(args);
   options.CutY = RunCut(run);
+  options.Lumen = !args.NoLumen;
   double dt = 0;
   const std::vector<double> times = RunTimes(args, run, dt);
   ConvertArguments named = args;
@@ -285,6 +289,7 @@ int ConvertNewRun(const ConvertArguments& args, const isrISR3D::Run& run, const 
   record.ProxyFraction = args.ProxyFraction;
   record.CellData = args.CellData;
   record.Nan = args.Nan;
+  record.Lumen = !args.NoLumen;
   record.Save((fs::path(staging.GetPath()) / isrISR3D::ConversionRecord::FileName).string());
   scene.Save((fs::path(staging.GetPath()) / "scene.isr").string());
   staging.Commit("scene.isr");
@@ -329,6 +334,10 @@ ConvertArguments KeptArguments(
                                             "into a new folder)");
     refuse("--nan", record.Nan);
   }
+  if (given("--no-lumen") && record.Lumen)
+    throw std::runtime_error(recordPath +
+                             ": the run was converted with its lumen, and outputs added to it are "
+                             "made the same way (to change it, convert the run into a new folder)");
   args.Dt = FormatNumber(record.TimeStepHours);
   args.Agents.RadiusScale = record.RadiusScale;
   args.Agents.SpacingOfRadius = record.SpacingOfRadius;
@@ -518,6 +527,7 @@ int AddNewOutputs(const ConvertArguments& given, const isrISR3D::Run& run, const
   isrISR3D::SurfaceOptions options = args.Agents;
   options.Import = isrConvertCommon::ImportOptionsFromArguments(args);
   options.CutY = record.CutY;
+  options.Lumen = record.Lumen;
   std::vector<double> times;
   for (const std::int64_t iteration : added.Iterations)
     times.push_back(static_cast<double>(iteration) * record.TimeStepHours);

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -342,6 +343,75 @@ void KeepAboveCut(vtkImageData* field, const Grid& grid, double cut)
     }
 }
 
+/// The free lumen as a field negative inside it: the connected free voxels (outside every
+/// agent's scaled sphere) reached from the vessel's axis (the centre of each x layer's agents)
+/// without leaving the agents' extent along x, so that the fill cannot go round the vessel's
+/// open ends to the outside. Its boundary is the tissue's inner surface, at the distance field's
+/// zero, and flat at the two ends. False when no axis voxel is free (an occluded vessel).
+bool LumenField(vtkImageData* field, const Agents& agents, const Grid& grid)
+{
+  float* values = vtkFloatArray::SafeDownCast(field->GetPointData()->GetScalars())->GetPointer(0);
+  const int nx = grid.Size[0], ny = grid.Size[1], nz = grid.Size[2];
+  auto index = [&](int x, int y, int z) { return (static_cast<vtkIdType>(z) * ny + y) * nx + x; };
+  std::vector<std::array<double, 3>> layer(nx, { 0.0, 0.0, 0.0 }); // sum of y, sum of z, count
+  int first = nx, last = -1;
+  for (vtkIdType i = 0; i < agents.Data->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    agents.Data->GetPoint(i, p);
+    const int x =
+      std::clamp(static_cast<int>(std::lround((p[0] - grid.Origin[0]) / grid.Spacing)), 0, nx - 1);
+    layer[x] = { layer[x][0] + p[1], layer[x][1] + p[2], layer[x][2] + 1 };
+    first = std::min(first, x);
+    last = std::max(last, x);
+  }
+  std::vector<unsigned char> lumen(static_cast<std::size_t>(nx) * ny * nz, 0);
+  std::vector<vtkIdType> front;
+  for (int x = first; x <= last; ++x)
+  {
+    if (layer[x][2] == 0)
+      continue;
+    const int y = static_cast<int>(std::lround((layer[x][0] / layer[x][2] - grid.Origin[1]) / grid.Spacing));
+    const int z = static_cast<int>(std::lround((layer[x][1] / layer[x][2] - grid.Origin[2]) / grid.Spacing));
+    if (y >= 0 && y < ny && z >= 0 && z < nz && values[index(x, y, z)] > 0 && !lumen[index(x, y, z)])
+    {
+      lumen[index(x, y, z)] = 1;
+      front.push_back(index(x, y, z));
+    }
+  }
+  if (front.empty())
+    return false;
+  while (!front.empty()) // 6-connected flood fill over free voxels
+  {
+    const vtkIdType i = front.back();
+    front.pop_back();
+    const int x = static_cast<int>(i % nx), y = static_cast<int>((i / nx) % ny),
+              z = static_cast<int>(i / nx / ny);
+    const int neighbours[6][3] = { { x - 1, y, z }, { x + 1, y, z }, { x, y - 1, z }, { x, y + 1, z },
+      { x, y, z - 1 }, { x, y, z + 1 } };
+    for (const auto& n : neighbours)
+    {
+      // Not the grid's outer layer either: where a gap in the tissue lets the fill through, the
+      // lumen still closes (flat, at the grid's side).
+      if (n[0] < first || n[0] > last || n[1] < 1 || n[1] >= ny - 1 || n[2] < 1 || n[2] >= nz - 1)
+        continue;
+      const vtkIdType j = index(n[0], n[1], n[2]);
+      if (!lumen[j] && values[j] > 0)
+      {
+        lumen[j] = 1;
+        front.push_back(j);
+      }
+    }
+  }
+  // Tissue keeps its distance (the boundary stays at the field's zero); other free space (the
+  // vessel's outside, beyond its ends) is a voxel away.
+  const float outside = static_cast<float>(grid.Spacing);
+  for (std::size_t i = 0; i < lumen.size(); ++i)
+    values[i] = lumen[i] || values[i] <= 0 ? -values[i] : outside;
+  field->GetPointData()->GetScalars()->Modified();
+  return true;
+}
+
 /// Each agent's element type: its ISR3D type, but NeointimaType for smooth muscle cells inside
 /// the IEL. The IEL's local centre (y, z) and radius come from slabs along x a few cells thick.
 std::vector<int> ElementTypes(const Agents& agents)
@@ -470,7 +540,8 @@ isrISR3D::AgentType isrISR3D::TypeOf(int id)
     { 4, "media", { { 0.85, 0.45, 0.45 } }, 0.2 }, { 5, "iel", { { 0.95, 0.85, 0.55 } }, 0.2 },
     { 6, "stent", { { 0.72, 0.74, 0.78 } }, 0.8 }, { 7, "eel", { { 0.6, 0.7, 0.9 } }, 0.2 },
     { 8, "endothelium", { { 0.95, 0.65, 0.75 } }, 0.3 }, { 9, "ecm", { { 0.7, 0.85, 0.6 } }, 0.2 },
-    { NeointimaType, "neointima", { { 0.95, 0.55, 0.35 } }, 0.2 } };
+    { NeointimaType, "neointima", { { 0.95, 0.55, 0.35 } }, 0.2 },
+    { LumenType, "lumen", { { 0.8, 0.25, 0.25 } }, 0.4 } };
   for (const auto& type : types)
     if (type.Id == id)
       return type;
@@ -489,6 +560,48 @@ double isrISR3D::CutOf(const std::string& firstOutput)
   double bounds[6];
   agents.Data->GetBounds(bounds);
   return (bounds[2] + bounds[3]) / 2;
+}
+
+namespace
+{
+/// The lumen's surfaces (LumenField) into both variants, with the values of the nearest
+/// endothelial agents (of any agents when there are none).
+void AddLumen(const Agents& agents, const std::string& path, const isrISR3D::SurfaceOptions& options,
+  isrMeshImport::Notices* notices, std::vector<isrISR3D::Surfaces>& surfaces)
+{
+  std::vector<vtkIdType> all(static_cast<std::size_t>(agents.Data->GetNumberOfPoints())), lining;
+  std::iota(all.begin(), all.end(), vtkIdType{ 0 });
+  for (const vtkIdType i : all)
+    if (agents.Type->GetComponent(i, 0) == 8)
+      lining.push_back(i);
+  const std::string element = isrISR3D::TypeOf(isrISR3D::LumenType).Element;
+  // The lumen lies inside the lining: a grid over the endothelium and a few cells beyond (the
+  // next layers close a gap in it) costs a fraction of one over the whole vessel.
+  Grid grid = MakeGrid(agents, lining.empty() ? all : lining, options, path, element, notices);
+  if (!lining.empty())
+  {
+    const int pad = static_cast<int>(
+      std::ceil(4 * options.RadiusScale * agents.Radius->GetComponent(lining[0], 0) / grid.Spacing));
+    for (int c = 1; c < 3; ++c) // across the vessel (x, along it, already spans the lining)
+    {
+      grid.Origin[c] -= pad * grid.Spacing;
+      grid.Size[c] += 2 * pad;
+    }
+  }
+  vtkSmartPointer<vtkImageData> field = DistanceField(agents, all, grid, options.RadiusScale);
+  if (!LumenField(field, agents, grid))
+    return;
+  auto clipped = vtkSmartPointer<vtkImageData>::New();
+  clipped->DeepCopy(field);
+  KeepAboveCut(clipped, grid, options.CutY);
+  const vtkSmartPointer<vtkImageData> fields[] = { field, clipped };
+  for (std::size_t v = 0; v < surfaces.size(); ++v)
+  {
+    vtkSmartPointer<vtkPolyData> surface = Contour(fields[v], agents, lining.empty() ? all : lining);
+    if (surface->GetNumberOfPolys() > 0)
+      surfaces[v][element] = isrMeshImport::ToBuffers(surface, path, options.Import, notices);
+  }
+}
 }
 
 std::vector<isrISR3D::Surfaces> isrISR3D::TissueSurfaces(
@@ -519,5 +632,7 @@ std::vector<isrISR3D::Surfaces> isrISR3D::TissueSurfaces(
       surfaces[v][element] = isrMeshImport::ToBuffers(surface, path, options.Import, notices);
     }
   }
+  if (options.Lumen)
+    AddLumen(agents, path, options, notices, surfaces);
   return surfaces;
 }

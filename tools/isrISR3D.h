@@ -78,6 +78,7 @@ struct SurfaceOptions
   /// The clipped variant keeps y >= CutY, the cut face closed flat: the same plane at every
   /// step (CutOf the first output), so that time steps compare.
   double CutY = 0.0;
+  bool Lumen = true; ///< the lumen element too (about half again the time of the tissues)
   isrMeshImport::ImportOptions Import;
 };
 
@@ -92,13 +93,19 @@ double CutOf(const std::string& firstOutput);
 /// media: split by the IEL's local radius around the local centre of slabs along x (ISR3D's
 /// vessel axis). Without IEL agents every SMC is media.
 constexpr int NeointimaType = 104; ///< an element of its own, not an ISR3D type id
+/// The free lumen (LumenSurface) is an element too: the fluid's boundary, where ISR3D's wall
+/// shear stress (wssMax) lives.
+constexpr int LumenType = 105;
 
 /// One variant's surfaces at one output, keyed by element name.
 using Surfaces = std::map<std::string, isrMeshImport::ImportedMesh>;
 
 /// Reads one output file of a run and returns, per variant (Variants() order), the tissue
 /// surface of each agent type present, with the agents' scalars as attributes (`typeId` left
-/// out). Throws naming the file when it cannot be read or lacks what ISR3D writes.
+/// out), and the lumen: the boundary of the free space (outside every agent's scaled sphere)
+/// that holds the vessel's axis, closed flat at the first and last agents along x, its values
+/// those of the nearest endothelial agent (of any agent without endothelium). Throws naming the
+/// file when it cannot be read or lacks what ISR3D writes.
 std::vector<Surfaces> TissueSurfaces(
   const std::string& path, const SurfaceOptions& options = {}, isrMeshImport::Notices* notices = nullptr);
 }

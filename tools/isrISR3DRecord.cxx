@@ -42,6 +42,7 @@ void isrISR3D::ConversionRecord::Save(const std::string& path) const
   document.Set("proxy_fraction", this->ProxyFraction);
   document.Set("cell_data", this->CellData);
   document.Set("nan", this->Nan);
+  document.Set("lumen", this->Lumen);
   const std::string text = document.Dump() + "\n";
   vtkISRReplaceFile::Write(
     path, [&text](std::FILE* file) { return std::fwrite(text.data(), 1, text.size(), file) == text.size(); });
@@ -78,5 +79,6 @@ isrISR3D::ConversionRecord isrISR3D::ConversionRecord::Load(const std::string& p
   record.ProxyFraction = Number(document, "proxy_fraction", path);
   record.CellData = Member(document, "cell_data", vtkISRJson::Type::String, path).AsString();
   record.Nan = Member(document, "nan", vtkISRJson::Type::String, path).AsString();
+  record.Lumen = Member(document, "lumen", vtkISRJson::Type::Bool, path).AsBool();
   return record;
 }

@@ -28,6 +28,7 @@ struct ConversionRecord
   double SpacingOfRadius = 0.0; ///< --agent-spacing
   double ProxyFraction = 0.0;   ///< --proxy-fraction
   std::string CellData;         ///< --cell-data
+  bool Lumen = true;            ///< not --no-lumen
   std::string Nan;              ///< --nan as given; empty: not given
 
   /// Writes the record (replacing a file there); throws naming the file.

@@ -119,7 +119,9 @@ void vtkISRSceneView::Open(const std::string& path)
   in.FileName = path;
   in.TimeStep = 0;
   const std::size_t count = scene->Elements.size();
-  in.Visible.assign(count, true);
+  in.Visible.clear();
+  for (const auto& element : scene->Elements)
+    in.Visible.push_back(element.Visible); // the scene says which elements it opens with
   in.ColorMapped.assign(count, true);
   in.Opacity.assign(count, 1.0);
   in.ClipMask.assign(count, ~0u);

@@ -271,6 +271,12 @@ std::vector<vtkISRScene::Element> ReadElements(const vtkISRJson& document, const
         element.Specular = GetNumber(*specular, ectx + ".specular");
       if (const vtkISRJson* power = e.Find("specular_power"))
         element.SpecularPower = GetNumber(*power, ectx + ".specular_power");
+      if (const vtkISRJson* visible = e.Find("visible"))
+      {
+        if (!visible->IsBool())
+          Fail(ectx + ".visible: expected true or false");
+        element.Visible = visible->AsBool();
+      }
     }
     else
     {
@@ -545,6 +551,8 @@ vtkISRJson vtkISRScene::ToJson() const
     element.Set("color", color);
     element.Set("specular", e.Specular);
     element.Set("specular_power", e.SpecularPower);
+    if (!e.Visible)
+      element.Set("visible", false); // absent: shown, as in files written before it existed
     elements.Append(element);
   }
   document.Set("elements", elements);

@@ -37,6 +37,7 @@ public:
     std::array<double, 3> Color{ { 0.8, 0.8, 0.8 } };
     double Specular = 0.3;
     double SpecularPower = 30.0;
+    bool Visible = true; ///< shown when the scene opens (optional "visible" in the file)
   };
 
   struct TimeStep

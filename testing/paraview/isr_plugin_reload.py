@@ -71,6 +71,9 @@ def reload_growing_isr3d_run(t):
     reader = t.open_scene(os.path.join(scene, "scene.isr"))
     reader.Variant = "clipped"
     t.check(list(reader.TimestepValues) == [0.0, 240.0], "the run's steps in hours: %s" % list(reader.TimestepValues))
+    # The lumen's closed cast starts hidden, as the scene file says; the tissues are shown.
+    shown = list(reader.Elements)
+    t.check("lumen" not in shown and "endothelium" in shown, "elements shown when opened: %s" % shown)
     UpdatePipeline(240.0, reader)
     add_outputs("vessel_000480.vtp")
     ReloadFiles(reader)
@@ -80,7 +83,7 @@ def reload_growing_isr3d_run(t):
     UpdatePipeline(480.0, reader)
     with open(os.path.join(scene, "scene.isr")) as f:
         document = json.load(f)
-    elements = [element["name"] for element in document["elements"]]
+    elements = [element["name"] for element in document["elements"] if element.get("visible", True)]
     points, cells = t.expected_counts(document, "clipped", elements, 2)
     info = reader.GetDataInformation()
     t.check(cells > 0 and info.GetNumberOfCells() == cells, "the added step has %d cells, the scene file says %d"
