@@ -249,6 +249,20 @@ void AddElementsAndAttributes(vtkISRScene& scene, const Presence& present, Range
   isrConvertCommon::AddAttributes(scene, ranges, sources);
 }
 
+/// The outputs of `run` (one per step of `scene`) written into the staging folder, with the
+/// scene's elements and attributes; returns how many outputs were left out.
+std::size_t StageOutputs(vtkISRScene& scene, const isrISR3D::Run& run, const ConvertArguments& args,
+  const isrISR3D::SurfaceOptions& options, const vtkISRStagingFolder& staging)
+{
+  scene.Directory = staging.GetPath();
+  RangeMap ranges;
+  Presence present;
+  std::vector<std::string> files = run.Files;
+  const std::size_t leftOut = ConvertOutputs(scene, files, args, options, staging, ranges, present);
+  AddElementsAndAttributes(scene, present, ranges, run, files);
+  return leftOut;
+}
+
 /// A run into a new scene: each output file becomes a time step (its iteration the step's
 /// index), each agent type an element holding the tissue surface of its agents, the agents'
 /// scalars its attributes; with the record of how, for adding outputs later. An output that
@@ -270,13 +284,7 @@ int ConvertNewRun(const ConvertArguments& args, const isrISR3D::Run& run, const 
   for (std::size_t t = 0; t < times.size(); ++t)
     scene.TimeSteps[t].Index = run.Iterations[t];
   vtkISRStagingFolder staging(args.Output);
-  scene.Directory = staging.GetPath();
-
-  RangeMap ranges;
-  Presence present;
-  std::vector<std::string> files = run.Files;
-  const std::size_t leftOut = ConvertOutputs(scene, files, args, options, staging, ranges, present);
-  AddElementsAndAttributes(scene, present, ranges, run, files);
+  const std::size_t leftOut = StageOutputs(scene, run, args, options, staging);
   isrConvertCommon::ApplyUnits(scene, args.Units);
   vtkISRSceneVerify::ReadLimits(scene, args.Threads);
   isrISR3D::ConversionRecord record;
@@ -538,13 +546,7 @@ int AddNewOutputs(const ConvertArguments& given, const isrISR3D::Run& run, const
   for (std::size_t t = 0; t < times.size(); ++t)
     scene.TimeSteps[t].Index = added.Iterations[t];
   vtkISRStagingFolder staging(args.Output);
-  scene.Directory = staging.GetPath();
-
-  RangeMap ranges;
-  Presence present;
-  std::vector<std::string> files = added.Files;
-  const std::size_t leftOut = ConvertOutputs(scene, files, args, options, staging, ranges, present);
-  AddElementsAndAttributes(scene, present, ranges, added, files);
+  const std::size_t leftOut = StageOutputs(scene, added, args, options, staging);
   vtkISRScene merged = MergeSteps(old, scene, staging.GetPath(), run.Folder);
   if (given.Given.count("--name"))
     merged.Name = given.Name;

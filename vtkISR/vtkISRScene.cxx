@@ -272,11 +272,8 @@ std::vector<vtkISRScene::Element> ReadElements(const vtkISRJson& document, const
       if (const vtkISRJson* power = e.Find("specular_power"))
         element.SpecularPower = GetNumber(*power, ectx + ".specular_power");
       if (const vtkISRJson* visible = e.Find("visible"))
-      {
-        if (!visible->IsBool())
-          Fail(ectx + ".visible: expected true or false");
-        element.Visible = visible->AsBool();
-      }
+        element.Visible =
+          visible->IsBool() ? visible->AsBool() : (Fail(ectx + ".visible: expected true or false"), true);
     }
     else
     {
