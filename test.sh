@@ -11,14 +11,14 @@ isr_install_packages
 isr_build
 (cd "$ISR_BUILD" && isr_with_display ctest --output-on-failure -j2 "$@")
 
-echo "==> libFuzzer: BIN files, scene files, colormap files (${ISR_FUZZ_SECONDS:-30} s each)"
+echo "==> libFuzzer: BIN files, scene files, colormap files, ISR3D checkpoints (${ISR_FUZZ_SECONDS:-30} s each)"
 fuzz="$ISR_ROOT/build-fuzz"
 if [ ! -f "$fuzz/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$ISR_ROOT" -B "$fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DISR_BUILD_FUZZERS=ON -DISR_BUILD_TESTING=OFF
 fi
-cmake --build "$fuzz" -j2 --target FuzzBinFile FuzzScene FuzzColorMaps
-for pair in bin:FuzzBinFile scene:FuzzScene colormaps:FuzzColorMaps; do
+cmake --build "$fuzz" -j2 --target FuzzBinFile FuzzScene FuzzColorMaps FuzzISR3DCheckpoint
+for pair in bin:FuzzBinFile scene:FuzzScene colormaps:FuzzColorMaps isr3d:FuzzISR3DCheckpoint; do
   corpus="${pair%%:*}" target="${pair##*:}"
   # New inputs go to a scratch folder; the checked-in corpus (seeds and every crash ever found,
   # kept as regressions) is only read.

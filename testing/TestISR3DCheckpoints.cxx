@@ -107,6 +107,7 @@ TEST(ISR3DCheckpoints, ACheckpointNotAsISR3DWritesItIsNamedWithItsLineAndTheOthe
   std::ofstream(run / "stage4.v_000002.dat") << smc << "2 \t0 \t0 \t0.015 \t\n"; // a 2D type
   std::ofstream(run / "stage4.v_000003.dat") << smc << "4 \t0 \tzero \t0 \t\n";
   std::ofstream(run / "stage4.v_000004.dat") << "\n";
+  std::ofstream(run / "stage4.v_000005.dat") << smc << "1e300 \t0 \t0 \t0 \t\n"; // no int
   const auto result = RunIsr({ "convert", run, "-o", folder / "scene" });
   EXPECT_EQ(result.ExitCode, 1) << result.Output;
   const std::string prefix = (run / "stage4.v_00000").string();
@@ -115,7 +116,8 @@ TEST(ISR3DCheckpoints, ACheckpointNotAsISR3DWritesItIsNamedWithItsLineAndTheOthe
         "1.dat: line 2: an agent of type 4 has 12 numbers, ISR3D writes 18 (a checkpoint cut off while "
         "written?) (iteration 1): left out",
       prefix + "2.dat: line 2: agent type 2 is not one of ISR3D's 3D types (4 to 9)",
-      prefix + "3.dat: line 2: \"zero\" is not a number", prefix + "4.dat: no agents" })
+      prefix + "3.dat: line 2: \"zero\" is not a number", prefix + "4.dat: no agents",
+      prefix + "5.dat: line 2: agent type 1e+300 is not one of ISR3D's 3D types" })
     EXPECT_NE(result.Output.find(message), std::string::npos) << message << "\n" << result.Output;
   const vtkISRScene scene = vtkISRScene::Load(folder / "scene/scene.isr");
   ASSERT_EQ(scene.TimeSteps.size(), 1u);

@@ -243,9 +243,11 @@ vtkSmartPointer<vtkImageData> DistanceField(
     int from[3], to[3];
     for (int c = 0; c < 3; ++c)
     {
-      from[c] = std::max(0, static_cast<int>(std::floor((p[c] - r - 2 * h - grid.Origin[c]) / h)));
-      to[c] =
-        std::min(grid.Size[c] - 1, static_cast<int>(std::ceil((p[c] + r + 2 * h - grid.Origin[c]) / h)));
+      // Clamped before the conversion: an agent far outside this grid (the lumen's) is no int.
+      from[c] = static_cast<int>(std::clamp(
+        std::floor((p[c] - r - 2 * h - grid.Origin[c]) / h), 0.0, static_cast<double>(grid.Size[c])));
+      to[c] = static_cast<int>(
+        std::clamp(std::ceil((p[c] + r + 2 * h - grid.Origin[c]) / h), -1.0, grid.Size[c] - 1.0));
     }
     for (int z = from[2]; z <= to[2]; ++z)
       for (int y = from[1]; y <= to[1]; ++y)
@@ -360,7 +362,7 @@ bool LumenField(vtkImageData* field, const Agents& agents, const Grid& grid)
     double p[3];
     agents.Data->GetPoint(i, p);
     const int x =
-      std::clamp(static_cast<int>(std::lround((p[0] - grid.Origin[0]) / grid.Spacing)), 0, nx - 1);
+      static_cast<int>(std::clamp(std::round((p[0] - grid.Origin[0]) / grid.Spacing), 0.0, nx - 1.0));
     layer[x] = { layer[x][0] + p[1], layer[x][1] + p[2], layer[x][2] + 1 };
     first = std::min(first, x);
     last = std::max(last, x);
@@ -371,8 +373,13 @@ bool LumenField(vtkImageData* field, const Agents& agents, const Grid& grid)
   {
     if (layer[x][2] == 0)
       continue;
-    const int y = static_cast<int>(std::lround((layer[x][0] / layer[x][2] - grid.Origin[1]) / grid.Spacing));
-    const int z = static_cast<int>(std::lround((layer[x][1] / layer[x][2] - grid.Origin[2]) / grid.Spacing));
+    // The layer's centre as a voxel, -1 when it lies off the grid.
+    auto voxel = [&](double coordinate, int c, int size)
+    {
+      const double i = std::round((coordinate - grid.Origin[c]) / grid.Spacing);
+      return i >= 0 && i < size ? static_cast<int>(i) : -1;
+    };
+    const int y = voxel(layer[x][0] / layer[x][2], 1, ny), z = voxel(layer[x][1] / layer[x][2], 2, nz);
     if (y >= 0 && y < ny && z >= 0 && z < nz && values[index(x, y, z)] > 0 && !lumen[index(x, y, z)])
     {
       lumen[index(x, y, z)] = 1;

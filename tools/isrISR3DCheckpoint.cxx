@@ -110,7 +110,7 @@ vtkSmartPointer<vtkPolyData> isrISR3D::ReadCheckpoint(const std::string& path)
     const std::vector<double> numbers = Numbers(text, path, line);
     if (numbers.empty())
       continue;
-    const int id = static_cast<int>(numbers[0]);
+    const int id = numbers[0] >= 0 && numbers[0] <= 64 ? static_cast<int>(numbers[0]) : -1; // no overflow
     const std::vector<std::string>& own = FieldsOf(id);
     if (own.empty() || numbers[0] != id)
     {
