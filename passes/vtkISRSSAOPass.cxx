@@ -486,7 +486,8 @@ void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded, vtkTextureO
   vtkOpenGLState* state = window->GetState();
   Resources& gl = *this->GL;
   vtkShaderProgram* program = vtkISRPassUtilities::ReadyQuad(window, gl.CombineQuad,
-    vtkISRSSAOShaders::CompositeDeclarations, vtkISRSSAOShaders::CompositeImplementation);
+    std::string(vtkISRSSAOShaders::EdgeKeyConstants) + vtkISRSSAOShaders::CompositeDeclarations,
+    vtkISRSSAOShaders::CompositeImplementation);
   if (!program)
   {
     vtkErrorMacro("Cannot build the SSAO composite shader.");

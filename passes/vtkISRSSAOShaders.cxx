@@ -348,9 +348,7 @@ uniform float normalsWritten; // 1: the G-buffer has the geometry's normals (alp
 const char* const CompositeImplementation = R"(
   vec4 color = texture(texColor, texCoord);
   float depth = texture(texDepth, texCoord).r;
-  vec4 encoded = texture(texNormal, texCoord);
-  bool written = encoded.a > 0.5 && max(max(encoded.r, encoded.g), encoded.b) > 0.1;
-  bool occludable = depth < 1.0 && (normalsWritten < 0.5 || written);
+  bool occludable = depth < 1.0 && (normalsWritten < 0.5 || hasNormal(texture(texNormal, texCoord)));
   float ao = occludable ? mix(1.0, texture(texAO, texCoord).r, aoWeight) : 1.0;
   gl_FragData[0] = vec4(color.rgb * ao, color.a);
   gl_FragDepth = depth;

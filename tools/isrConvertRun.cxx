@@ -6,12 +6,12 @@
 #include "isrISR3DRecord.h"
 
 #include "vtkISRBinFile.h"
+#include "vtkISRJson.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneVerify.h"
 #include "vtkISRStagingFolder.h"
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -27,11 +27,10 @@ using isrConvertOutput::WriteImported;
 
 namespace
 {
+/// A number as the record writes it (the shortest text that reads back the same).
 std::string FormatNumber(double value)
 {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
+  return vtkISRJson(value).DumpCompact();
 }
 
 /// Times of an ISR3D run: iteration k at k * dt hours (dt from --dt or the run's .ymmsl), or

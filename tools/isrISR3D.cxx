@@ -47,7 +47,7 @@ bool ParseOutputName(const fs::path& path, std::string& base, std::int64_t& iter
   if (std::regex_match(name, match, output))
     kind = FileKind::Output;
   else if (std::regex_match(name, match, checkpoint) &&
-           !std::regex_match(match[1].str(), std::regex(".*_nb$")))
+           !(match[1].length() >= 3 && match[1].str().compare(match[1].length() - 3, 3, "_nb") == 0))
     kind = FileKind::Checkpoint;
   else
     return false;
