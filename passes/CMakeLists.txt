@@ -1,4 +1,5 @@
 set(classes
+  vtkISRCapMask
   vtkISRClipShader
   vtkISRColorMapping
   vtkISRCutoffLayersPass

@@ -33,6 +33,15 @@ uniform vec3 isrCapAmbient;
 uniform vec3 isrCapDiffuse;
 )";
 
+// vtkISRCapMask's parity, and the projection that puts a cap at the plane's depth.
+const char* MaskDeclarations = R"(
+uniform usampler2D isrCapMask;
+uniform ivec2 isrCapMaskOrigin;
+uniform int isrCapMaskValid;
+uniform int isrCapGroup;
+uniform mat4 isrVCDC;
+)";
+
 const char* Discard = R"(
   for (int isrPlane = 0; isrPlane < isrClipCount; ++isrPlane)
   {
@@ -47,12 +56,13 @@ const char* Discard = R"(
 // intersection of the sides: the ray enters it at the largest such s, through that plane.
 const char* Cap = R"(
   bool isrCapFragment = false;
+  bool isrCapAtPlane = false;
   vec3 isrCapNormal = vec3(0.0, 0.0, 1.0);
+  vec3 isrOrigin = isrClipParallel == 1 ? vec3(vertexVC.xy, 0.0) : vec3(0.0);
+  vec3 isrRay = vertexVC.xyz - isrOrigin;
+  float isrEntry = -1.0;
   if (gl_FrontFacing == (isrCapFrontFaces == 1))
   {
-    vec3 isrOrigin = isrClipParallel == 1 ? vec3(vertexVC.xy, 0.0) : vec3(0.0);
-    vec3 isrRay = vertexVC.xyz - isrOrigin;
-    float isrEntry = -1.0;
     for (int isrPlane = 0; isrPlane < isrClipCount; ++isrPlane)
     {
       float a = dot(isrClipPlanesVC[isrPlane], vec4(isrOrigin, 1.0));
@@ -64,6 +74,25 @@ const char* Cap = R"(
       }
     }
     isrCapFragment = isrEntry >= 0.0;
+  }
+)";
+
+// Where the mask applies, a back face is a cap only if the ray is inside its group's volume at
+// the entry point, and the cap is drawn there. Caps of overlapping groups meet at the plane's
+// depth: the lower group is drawn in front by a few depth steps, so the overlap is not noise.
+const char* MaskedCap = R"(
+  if (isrCapFragment && isrCapMaskValid == 1)
+  {
+    uint isrInside = texelFetch(isrCapMask, ivec2(gl_FragCoord.xy) - isrCapMaskOrigin, 0).r;
+    isrCapFragment = (isrInside & (1u << uint(isrCapGroup))) != 0u;
+    isrCapAtPlane = isrCapFragment;
+  }
+  float isrCapDepth = gl_FragCoord.z;
+  if (isrCapAtPlane)
+  {
+    vec4 isrEntryDC = isrVCDC * vec4(isrOrigin + isrEntry * isrRay, 1.0);
+    isrCapDepth = 0.5 * (gl_DepthRange.diff * isrEntryDC.z / isrEntryDC.w + gl_DepthRange.near +
+      gl_DepthRange.far) + float(isrCapGroup) * 2.4e-7;
   }
 )";
 
@@ -95,32 +124,42 @@ void vtkISRClipShader::InsertTags(std::string& fragmentShader)
     fragmentShader, "//VTK::Light::Impl", std::string(NormalTag) + "\n  //VTK::Light::Impl", false);
 }
 
-bool vtkISRClipShader::ResolveTags(std::string& fragmentShader, bool clip, bool cap)
+bool vtkISRClipShader::ResolveTags(std::string& fragmentShader, bool clip, bool cap, bool masked)
 {
   const bool positioned = fragmentShader.find("vec4 vertexVC =") != std::string::npos;
   clip = clip && positioned;
   cap = cap && clip;
+  masked = masked && cap;
+  // Every path writes gl_FragDepth once one does; VTK's own write (coincident topology), made
+  // before the tag, is kept where the cap is not at the plane.
+  const bool ownDepth = fragmentShader.find("gl_FragDepth =") != std::string::npos;
+  std::string implementation;
+  if (clip)
+    implementation = std::string(Discard) + (cap ? Cap : "");
+  if (masked)
+    implementation +=
+      std::string(MaskedCap) + (ownDepth ? "  if (isrCapAtPlane)\n    gl_FragDepth = isrCapDepth;\n"
+                                         : "  gl_FragDepth = isrCapDepth;\n");
   vtkShaderProgram::Substitute(fragmentShader, DeclarationsTag,
-    clip ? std::string(Declarations) + (cap ? CapDeclarations : "") : "", false);
-  vtkShaderProgram::Substitute(
-    fragmentShader, ImplementationTag, clip ? std::string(Discard) + (cap ? Cap : "") : "", false);
+    clip ? std::string(Declarations) + (cap ? CapDeclarations : "") + (masked ? MaskDeclarations : "") : "",
+    false);
+  vtkShaderProgram::Substitute(fragmentShader, ImplementationTag, implementation, false);
   vtkShaderProgram::Substitute(fragmentShader, ColorTag, cap ? CapColor : "", false);
   vtkShaderProgram::Substitute(fragmentShader, NormalTag, cap ? CapNormal : "", false);
-  // SSAO (when its pass added its hook) reads a cap's depth, which is the surface's behind it:
-  // a cap writes no normal, which leaves it out of the occlusion as translucent props are.
+  // SSAO (when its pass added its hook) reads a cap's depth: a cap at the plane is the flat cut
+  // face and has its normal; one at the depth of the surface behind it writes no normal, which
+  // leaves it out of the occlusion as translucent props are.
   if (cap)
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::ISRSSAO::Impl",
-      std::string("//VTK::ISRSSAO::Impl\n  if (isrCapFragment)\n    gl_FragData[1] = ") +
+      std::string("//VTK::ISRSSAO::Impl\n  if (isrCapFragment && !isrCapAtPlane)\n    gl_FragData[1] = ") +
         vtkISRSSAOShaders::NoNormal + ";\n",
       false);
   return cap;
 }
 
-void vtkISRClipShader::SetUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,
-  const std::vector<vtkISRClipPlane>& planes, bool capFrontFaces, const double* capColor)
+void vtkISRClipShader::SetPlaneUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,
+  const std::vector<vtkISRClipPlane>& planes)
 {
-  if (!program->IsUniformUsed("isrClipCount"))
-    return;
   auto* camera = static_cast<vtkOpenGLCamera*>(renderer->GetActiveCamera());
   vtkMatrix4x4 *worldToView, *viewToDisplay, *worldToDisplay;
   vtkMatrix3x3* normals;
@@ -147,9 +186,20 @@ void vtkISRClipShader::SetUniforms(vtkShaderProgram* program, vtkRenderer* rende
   }
   program->SetUniformi("isrClipCount", count);
   program->SetUniform4fv("isrClipPlanesVC", 6, inView);
+  if (program->IsUniformUsed("isrClipParallel"))
+    program->SetUniformi("isrClipParallel", camera->GetParallelProjection() ? 1 : 0);
+  if (program->IsUniformUsed("isrVCDC"))
+    program->SetUniformMatrix("isrVCDC", viewToDisplay);
+}
+
+void vtkISRClipShader::SetUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,
+  const std::vector<vtkISRClipPlane>& planes, bool capFrontFaces, const double* capColor)
+{
+  if (!program->IsUniformUsed("isrClipCount"))
+    return;
+  SetPlaneUniforms(program, renderer, actor, planes);
   if (program->IsUniformUsed("isrCapDiffuse"))
   {
-    program->SetUniformi("isrClipParallel", camera->GetParallelProjection() ? 1 : 0);
     program->SetUniformi("isrCapFrontFaces", capFrontFaces ? 1 : 0);
     vtkProperty* property = actor->GetProperty();
     const double* ambient = capColor ? capColor : property->GetAmbientColor();

@@ -12,18 +12,22 @@
  * kept region that the ray from the eye reached after entering the kept region through a plane.
  * Those fragments are shaded as the cut face: the entering plane's normal towards the viewer and
  * the surface's material colour, lit as a flat face; the picture is that of a filled cut, with no
- * extra geometry, no stencil and no second pass. A surface wound the other way round (normals
+ * extra geometry and no stencil. A surface wound the other way round (normals
  * into the volume) shows its inside through its front faces (SetUniforms' capFrontFaces). Back
  * faces the eye sees without a plane between (a camera inside the kept region) stay back faces.
  * The cap is drawn where the surface behind the cut is drawn: a cutoff that hides that surface
  * hides its cap there too.
  *
- * Limit: a cap pixel keeps the depth of the surface behind it, not of the plane (moving the
- * depth forward would let it pass the depth test in front of nearer surfaces). SSAO, which
- * would read that depth as the cap's, leaves caps out (they write no normal, as translucent props
- * do: no occlusion on them); the shadow cube's silhouettes, which do not depend on depth, show
- * the cut. The code needs the fragment's view-space position, which VTK's shaders compute
- * for lit surfaces; an unlit prop is clipped without caps.
+ * Depth: with a vtkISRCapMask (built once per render for the view's camera), a cap fragment is
+ * drawn only where the ray is inside its volume at the entry point, and at that point's depth:
+ * surfaces between the plane and the face behind it (neighbours that interpenetrate the volume)
+ * stay hidden, and SSAO reads the cut face with its normal. Without a mask, or for other cameras
+ * (the shadow cube's bakes), a cap pixel keeps the depth of the surface behind it (moving it
+ * forward there would let it pass the depth test in front of nearer surfaces, since without the
+ * parity a back face cannot tell whether the ray was inside at the plane); SSAO then leaves caps
+ * out (no normal, as translucent props), and the shadow cube's silhouettes, which do not depend
+ * on depth, show the cut either way. The code needs the fragment's view-space position, which
+ * VTK's shaders compute for lit surfaces; an unlit prop is clipped without caps.
  */
 #ifndef vtkISRClipShader_h
 #define vtkISRClipShader_h
@@ -42,9 +46,14 @@ namespace vtkISRClipShader
 {
 /// Marks the places the code goes in a fragment shader template (before VTK's replacements).
 VTKISRPASSES_EXPORT void InsertTags(std::string& fragmentShader);
-/// Replaces the tags: `clip` adds the planes' discard, `cap` the caps. After VTK's PositionVC
-/// replacement; returns whether the caps could be added (false: no view-space position).
-VTKISRPASSES_EXPORT bool ResolveTags(std::string& fragmentShader, bool clip, bool cap);
+/// Replaces the tags: `clip` adds the planes' discard, `cap` the caps, `masked` the caps at the
+/// plane's depth where a vtkISRCapMask applies. After VTK's PositionVC replacement; returns
+/// whether the caps could be added (false: no view-space position).
+VTKISRPASSES_EXPORT bool ResolveTags(std::string& fragmentShader, bool clip, bool cap, bool masked);
+/// Sets the planes (those that cut the bounds of `actor`), in the view coordinates of the
+/// renderer's active camera, and the projection: what any program with the planes' uniforms reads.
+VTKISRPASSES_EXPORT void SetPlaneUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,
+  const std::vector<vtkISRClipPlane>& planes);
 /// Sets the uniforms for one draw: the planes (world coordinates) that cut the bounds of `actor`,
 /// in the view coordinates of
 /// the renderer's active camera, its kind, which faces of `actor` show its inside

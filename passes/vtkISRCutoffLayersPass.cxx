@@ -1,6 +1,7 @@
 #include "vtkISRCutoffLayersPass.h"
 
 #include "vtkISRColorMapping.h"
+#include "vtkISRCutoffMapper.h"
 #include "vtkISRFrameKey.h"
 #include "vtkISRPassUtilities.h"
 
@@ -451,6 +452,14 @@ vtkISRCutoffLayersPass::CaptureState vtkISRCutoffLayersPass::Capture(
     in.PeelEnd = in.End[(k + 1) % 2].Get();
     in.PeelDepth->Activate();
     in.PeelEnd->Activate();
+    // A cap mask built inside the query would count as the probe's samples: built before it.
+    for (vtkProp* prop : in.Peeled)
+    {
+      auto* actor = vtkActor::SafeDownCast(prop);
+      auto* mapper = actor ? vtkISRCutoffMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+      if (mapper && mapper->GetCapMask() && mapper->GetCapClipped() && !mapper->GetClipPlanes().empty())
+        mapper->GetCapMask()->Prepare(renderer);
+    }
     glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
     this->DelegatePass->Render(&peel);
     glEndQuery(GL_ANY_SAMPLES_PASSED);

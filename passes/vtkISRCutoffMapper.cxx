@@ -1,5 +1,6 @@
 #include "vtkISRCutoffMapper.h"
 
+#include "vtkISRCapMask.h"
 #include "vtkISRClipShader.h"
 #include "vtkISRColorMapping.h"
 #include "vtkISRCutoffLayersPass.h"
@@ -8,17 +9,25 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLActor.h"
+#include "vtkOpenGLCamera.h"
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShader.h"
+#include "vtkShaderProgram.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
@@ -264,18 +273,85 @@ void vtkISRCutoffMapper::SetCapColor(const std::array<double, 3>& color)
   this->SetClipSetting(this->CapColor, color);
 }
 
+void vtkISRCutoffMapper::SetCapMask(vtkISRCapMask* mask, int group)
+{
+  this->SetClipSetting(this->CapMask, vtkSmartPointer<vtkISRCapMask>(mask));
+  this->SetClipSetting(this->CapGroup, group);
+}
+
+bool vtkISRCutoffMapper::CapsFor(vtkActor* actor) const
+{
+  vtkProperty* property = actor->GetProperty();
+  return !this->ClipPlanes.empty() && this->CapClipped && this->CapAllowed &&
+         property->GetRepresentation() == VTK_SURFACE && property->GetOpacity() >= 1.0;
+}
+
 void vtkISRCutoffMapper::UpdateClipState(vtkActor* actor)
 {
   const bool clip = !this->ClipPlanes.empty();
-  vtkProperty* property = actor->GetProperty();
-  const bool cap = clip && this->CapClipped && this->CapAllowed &&
-                   property->GetRepresentation() == VTK_SURFACE && property->GetOpacity() >= 1.0;
-  if (clip != this->ClipWanted || cap != this->CapsWanted)
+  const bool cap = this->CapsFor(actor);
+  const bool masked = cap && this->CapMask;
+  if (clip != this->ClipWanted || cap != this->CapsWanted || masked != this->MaskWanted)
   {
     this->ClipWanted = clip;
     this->CapsWanted = cap;
+    this->MaskWanted = masked;
     this->ClipShaderTime.Modified();
   }
+}
+
+bool vtkISRCutoffMapper::DrawIntoCapMask(vtkRenderer* renderer, vtkActor* actor, vtkShaderProgram* program)
+{
+  if (!this->CapsFor(actor) || !this->GetInput())
+    return false;
+  // The buffers this render's draw of the actor will use (a new time step's mesh included).
+  this->CurrentInput = this->GetInput();
+  if (!this->Static)
+    this->GetInputAlgorithm()->Update();
+  if (!this->CurrentInput->GetPoints() || this->CurrentInput->GetNumberOfPolys() == 0)
+    return false;
+  this->UpdateCameraShiftScale(renderer, actor);
+  this->UpdateBufferObjects(renderer, actor);
+  vtkOpenGLVertexBufferObject* positions = this->VBOs->GetVBO("vertexMC");
+  vtkOpenGLIndexBufferObject* triangles = this->Primitives[PrimitiveTris].IBO;
+  if (!positions || triangles->IndexCount == 0)
+    return false;
+
+  // The matrices of SetCameraShaderParameters: the buffer's shift and scale, the actor's matrix.
+  auto* camera = static_cast<vtkOpenGLCamera*>(renderer->GetActiveCamera());
+  vtkMatrix4x4 *worldToView, *viewToDisplay, *worldToDisplay;
+  vtkMatrix3x3* normals;
+  camera->GetKeyMatrices(renderer, worldToView, normals, viewToDisplay, worldToDisplay);
+  vtkNew<vtkMatrix4x4> toWorld, toView, toDisplay;
+  if (positions->GetCoordShiftAndScaleEnabled())
+    toWorld->DeepCopy(this->VBOShiftScale);
+  if (!actor->GetIsIdentity())
+  {
+    vtkMatrix4x4* modelToWorld;
+    vtkMatrix3x3* actorNormals;
+    static_cast<vtkOpenGLActor*>(actor)->GetKeyMatrices(modelToWorld, actorNormals);
+    vtkMatrix4x4::Multiply4x4(toWorld, modelToWorld, toWorld);
+  }
+  vtkMatrix4x4::Multiply4x4(toWorld, worldToView, toView);
+  vtkMatrix4x4::Multiply4x4(toWorld, worldToDisplay, toDisplay);
+  program->SetUniformMatrix("MCVCMatrix", toView);
+  program->SetUniformMatrix("MCDCMatrix", toDisplay);
+  vtkISRClipShader::SetPlaneUniforms(program, renderer, actor, this->ClipPlanes);
+  program->SetUniformi("isrCapGroup", this->CapGroup % 32);
+
+  if (this->CapMaskProgram != static_cast<int>(program->GetHandle()))
+  {
+    this->CapMaskArrays->ShaderProgramChanged();
+    this->CapMaskProgram = static_cast<int>(program->GetHandle());
+  }
+  this->CapMaskArrays->Bind();
+  this->CapMaskArrays->AddAttributeArray(program, positions, "vertexMC", 0, false);
+  triangles->Bind();
+  glDrawRangeElements(GL_TRIANGLES, 0, static_cast<GLuint>(positions->GetNumberOfTuples() - 1),
+    static_cast<GLsizei>(triangles->IndexCount), GL_UNSIGNED_INT, nullptr);
+  triangles->Release();
+  this->CapMaskArrays->Release();
+  return true;
 }
 
 void vtkISRCutoffMapper::ReplaceShaderValues(
@@ -294,7 +370,8 @@ void vtkISRCutoffMapper::ReplaceShaderPositionVC(
   // Here, not after all replacements: the passes' own replacements that follow (the cutoff
   // layers') must see whether the shader writes its depth.
   std::string fragment = shaders[vtkShader::Fragment]->GetSource();
-  this->CapsCompiled = vtkISRClipShader::ResolveTags(fragment, this->ClipWanted, this->CapsWanted);
+  this->CapsCompiled =
+    vtkISRClipShader::ResolveTags(fragment, this->ClipWanted, this->CapsWanted, this->MaskWanted);
   shaders[vtkShader::Fragment]->SetSource(fragment);
 }
 
@@ -311,11 +388,22 @@ void vtkISRCutoffMapper::SetCameraShaderParameters(
   this->Superclass::SetCameraShaderParameters(cellBO, renderer, actor);
   vtkISRClipShader::SetUniforms(cellBO.Program, renderer, actor, this->ClipPlanes, this->CapFrontFaces,
     this->CapColor ? this->CapColor->data() : nullptr);
+  if (this->CapMask)
+    this->CapMask->SetUniforms(cellBO.Program, this->CapMaskApplies, this->CapGroup);
 }
 
 void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
 {
   this->UpdateClipState(actor);
+  // Before VTK's draw binds its program: building the mask draws with another.
+  this->CapMaskApplies = this->MaskWanted && this->CapMask->Prepare(renderer);
+  this->DrawPiece(renderer, actor);
+  if (this->MaskWanted)
+    this->CapMask->FinishDraw();
+}
+
+void vtkISRCutoffMapper::DrawPiece(vtkRenderer* renderer, vtkActor* actor)
+{
   float low = 0, high = 0;
   vtkDataArray* values = this->CulledValues(renderer, actor, low, high);
   vtkOpenGLIndexBufferObject* own = this->Primitives[PrimitiveTris].IBO;
@@ -374,6 +462,10 @@ void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
 void vtkISRCutoffMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->ReleaseOrders();
+  this->CapMaskArrays->ReleaseGraphicsResources();
+  this->CapMaskProgram = 0;
+  if (this->CapMask)
+    this->CapMask->ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

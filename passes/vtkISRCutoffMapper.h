@@ -39,14 +39,19 @@
  * capping starts or stops. With SetCapClipped, for an input that bounds a volume (alone or with
  * the other elements' surfaces: vtkISRSurfaceTopology, the caller's decision), an opaque surface
  * gets caps on its cuts; a translucent one (depth peeling compares the rasterised depth) does not.
+ * With SetCapMask, the caps are drawn at the plane's depth where the mask's parity says the ray is
+ * inside the surface's group there (vtkISRCapMask), which draws this mapper's triangles into it
+ * (DrawIntoCapMask).
  */
 #ifndef vtkISRCutoffMapper_h
 #define vtkISRCutoffMapper_h
 
+#include "vtkISRCapMask.h"
 #include "vtkISRClipPlane.h"
 #include "vtkISRPassesModule.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
 #include <array>
@@ -55,6 +60,8 @@
 
 class vtkCellArray;
 class vtkDataArray;
+class vtkOpenGLVertexArrayObject;
+class vtkShaderProgram;
 class vtkOpenGLIndexBufferObject;
 class vtkOpenGLRenderWindow;
 
@@ -107,6 +114,15 @@ public:
   /// The surface's winding points into the volume it bounds: its front faces show the inside.
   void SetCapFrontFaces(bool front);
   bool GetCapFrontFaces() const { return this->CapFrontFaces; }
+  /// The mask that puts the caps at the plane's depth (vtkISRCapMask; null: at the depth of the
+  /// surface behind the cut) and the group of surfaces closing one volume this input belongs to.
+  void SetCapMask(vtkISRCapMask* mask, int group);
+  vtkISRCapMask* GetCapMask() const { return this->CapMask; }
+  int GetCapGroup() const { return this->CapGroup; }
+  /// Draws this mapper's triangles for `actor` into the cap mask being built (vtkISRCapMask, with
+  /// its program bound), if the actor's draw caps its cuts; VTK's buffers are brought up to date
+  /// for the input as the draw would. Returns whether it drew.
+  bool DrawIntoCapMask(vtkRenderer* renderer, vtkActor* actor, vtkShaderProgram* program);
   /// When the planes or the capping last changed (frame keys of passes that cache a frame).
   vtkMTimeType GetClipTime() const { return this->ClipTime.GetMTime(); }
   /// Whether the last draw capped its cuts.
@@ -134,6 +150,8 @@ private:
   /// The attribute values the cutoff applies to, or null when culling does not apply.
   vtkDataArray* CulledValues(vtkRenderer* renderer, vtkActor* actor, float& low, float& high);
   bool OrdersCurrent(vtkDataArray* values) const;
+  /// The draw of the triangles (culled by a cutoff where that applies), VTK's otherwise.
+  void DrawPiece(vtkRenderer* renderer, vtkActor* actor);
   /// Sorts and uploads the two orders for the current input and `values`, if not current.
   bool UpdateOrders(vtkDataArray* values);
   /// Frees the sorted copies (in the context they were uploaded in).
@@ -148,6 +166,8 @@ private:
       this->ClipTime.Modified();
     }
   }
+  /// Whether a draw of `actor` caps its cuts (planes, capping allowed, an opaque surface).
+  bool CapsFor(vtkActor* actor) const;
   /// Whether this draw clips and caps; marks the shaders for a rebuild when that changed.
   void UpdateClipState(vtkActor* actor);
 
@@ -157,9 +177,14 @@ private:
   bool CapAllowed = true;
   std::optional<std::array<double, 3>> CapColor;
   vtkTimeStamp ClipTime;
-  vtkTimeStamp ClipShaderTime;                 ///< when clipping or capping started or stopped
-  bool ClipWanted = false, CapsWanted = false; ///< for the shaders built next
+  vtkTimeStamp ClipShaderTime; ///< when clipping or capping started or stopped
+  bool ClipWanted = false, CapsWanted = false, MaskWanted = false; ///< for the shaders built next
   bool CapsCompiled = false;
+  vtkSmartPointer<vtkISRCapMask> CapMask;
+  int CapGroup = 0;
+  bool CapMaskApplies = false; ///< for the draw under way
+  vtkNew<vtkOpenGLVertexArrayObject> CapMaskArrays;
+  int CapMaskProgram = 0; ///< the program CapMaskArrays was set up for
 
   bool CullCutOffTriangles = true;
   int Bands = 64;

@@ -5,10 +5,12 @@
 #include "isrTestUtilities.h"
 #include "isrTubeFixture.h"
 
+#include "vtkISRCapMask.h"
 #include "vtkISRClipPlane.h"
 #include "vtkISRCutoffMapper.h"
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
+#include "vtkISRShadowCubePass.h"
 #include "vtkISRSurfaceTopology.h"
 
 #include "vtkCamera.h"
@@ -16,6 +18,7 @@
 #include "vtkPlane.h"
 #include "vtkPolygon.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkSphereSource.h"
 #include "vtkStripper.h"
 
 #include <gtest/gtest.h>
@@ -80,9 +83,12 @@ struct CapView
   Scene Frame{ Side, Side };
   vtkNew<vtkISRCutoffMapper> Mapper;
   vtkNew<vtkActor> Actor;
+  vtkNew<vtkISRCapMask> Mask; // as the scene view sets it: caps at the plane's depth
 
   explicit CapView(vtkPolyData* tube)
   {
+    this->Mask->SetRenderer(this->Frame.Renderer);
+    this->Mapper->SetCapMask(this->Mask, 0);
     this->Mapper->SetInputData(tube);
     this->Mapper->ScalarVisibilityOff();
     this->Actor->SetMapper(this->Mapper);
@@ -224,21 +230,34 @@ TEST(ClipCaps, BadPlanesAreRefusedAndTheOldOnesKept)
   EXPECT_EQ(mapper->GetClipPlanes()[0], good);
 }
 
-// SSAO would read a cap's depth, the surface's behind it, as the cap's: it leaves caps out, so
-// every cap pixel keeps its full colour with SSAO on, in either mode and at any resolution of the
-// occlusion. The oblique view of the tube's inside puts the far side of the lumen behind part of
-// the cap: drawn before the cap, its normal must not stay in the G-buffer under the cap's "no
-// normal" (the opaque pass blends), and its occlusion must not be upsampled onto the cap.
-TEST(ClipCaps, SSAOLeavesTheCapUnoccluded)
+// A cap at the plane (the mask applies) is the flat cut face, open towards the viewer: SSAO leaves
+// its colour everywhere but on a rim along its edges, where the depth steps to the surfaces seen
+// through the cut and the occlusion's blur and upsampling reach across the step. In either mode
+// and at any resolution of the occlusion. The oblique view of the tube's inside puts the far side of
+// the lumen behind part of the cap, drawn before it: its normal must not stay in the G-buffer under
+// the cap (the opaque pass blends).
+TEST(ClipCaps, SSAOLeavesTheCapUnoccludedButForARimAtItsEdges)
 {
+  constexpr int Rim = 3; // pixels
   auto tube = ThickTube(1.0, { { 0, 0, 0 } });
   const auto plane = MiddlePlane(1.0, { { 0, 0, 0 } });
   CapView view(tube);
   view.Mapper->SetClipPlanes({ plane });
   view.LookAt(plane, 1.25);
   const auto plain = view.Frame.Pixels();
-  auto full = [](const std::vector<unsigned char>& rgb, std::size_t i)
-  { return rgb[i] >= 250 && rgb[i + 1] <= 5 && rgb[i + 2] <= 5; };
+  auto full = [](const std::vector<unsigned char>& rgb, int x, int y)
+  {
+    const std::size_t i = 3 * (static_cast<std::size_t>(y) * Side + x);
+    return rgb[i] >= 250 && rgb[i + 1] <= 5 && rgb[i + 2] <= 5;
+  };
+  auto interior = [&](int x, int y)
+  {
+    for (int dy = -Rim; dy <= Rim; ++dy)
+      for (int dx = -Rim; dx <= Rim; ++dx)
+        if (x + dx < 0 || y + dy < 0 || x + dx >= Side || y + dy >= Side || !full(plain, x + dx, y + dy))
+          return false;
+    return true;
+  };
   for (const auto& [mode, resolution] : { std::pair{ vtkISRSSAOPass::Horizon, 0.75 },
          std::pair{ vtkISRSSAOPass::Horizon, 0.5 }, std::pair{ vtkISRSSAOPass::Thesis, 0.75 } })
   {
@@ -251,20 +270,156 @@ TEST(ClipCaps, SSAOLeavesTheCapUnoccluded)
     ssao->SetBounds(bounds);
     view.Frame.Renderer->SetPass(vtkISRRenderSteps::Make(ssao));
     const auto occluded = view.Frame.Pixels();
-    int cap = 0, kept = 0, darkened = 0;
-    for (std::size_t i = 0; i + 2 < plain.size(); i += 3)
-    {
-      if (full(plain, i))
+    int cap = 0, kept = 0, rim = 0, rimKept = 0;
+    for (int y = 0; y < Side; ++y)
+      for (int x = 0; x < Side; ++x)
       {
-        ++cap;
-        kept += full(occluded, i);
+        if (!full(plain, x, y))
+          continue;
+        const bool inside = interior(x, y);
+        (inside ? cap : rim) += 1;
+        (inside ? kept : rimKept) += full(occluded, x, y);
       }
-      else
-        darkened += occluded[i] + 8 < plain[i];
-    }
     ASSERT_GT(cap, 10000);
-    EXPECT_EQ(kept, cap) << kept << " of " << cap << " cap pixels kept their colour (mode " << mode
+    EXPECT_EQ(kept, cap) << kept << " of " << cap
+                         << " cap pixels away from its edges kept their colour (mode " << mode
                          << ", resolution " << resolution << ")";
-    EXPECT_GT(darkened, 50) << "the occlusion of the tube's inside shows (mode " << mode << ")";
+    EXPECT_GT(rimKept, rim / 2) << "most of the rim is unoccluded too";
+    view.Frame.Renderer->SetPass(nullptr);
   }
+}
+
+namespace
+{
+/// The tube cut as in CapView, and a closed sphere wholly on the kept side of the plane, mostly in
+/// the wall (radially 0.5 to 0.9 of the wall's 0.6 to 1): a ray through the cut face meets the
+/// sphere's front before the wall's far side; its part in the lumen is seen through the lumen.
+struct NeighbourView : CapView
+{
+  vtkNew<vtkISRCutoffMapper> SphereMapper;
+  vtkNew<vtkActor> Sphere;
+
+  NeighbourView(vtkPolyData* tube, bool masked)
+    : CapView(tube)
+  {
+    vtkNew<vtkSphereSource> source;
+    source->SetCenter(0.7, 0.0, 2.6);
+    source->SetRadius(0.2);
+    source->SetThetaResolution(48);
+    source->SetPhiResolution(48);
+    source->Update();
+    this->SphereMapper->SetInputData(source->GetOutput());
+    this->Sphere->SetMapper(this->SphereMapper);
+    this->Sphere->GetProperty()->SetColor(0, 1, 0);
+    this->Sphere->GetProperty()->SetAmbient(0);
+    this->Sphere->GetProperty()->SetDiffuse(1);
+    this->Sphere->GetProperty()->SetSpecular(0);
+    this->Frame.Renderer->AddActor(this->Sphere);
+    this->SphereMapper->SetCapClipped(true);
+    const auto plane = MiddlePlane(1.0, { { 0, 0, 0 } });
+    this->Mapper->SetClipPlanes({ plane });
+    this->SphereMapper->SetClipPlanes({ plane });
+    this->Mapper->SetCapMask(masked ? this->Mask.GetPointer() : nullptr, 0);
+    this->SphereMapper->SetCapMask(masked ? this->Mask.GetPointer() : nullptr, 1);
+    this->LookAt(plane, 1.25);
+  }
+
+  static int GreenPixels(const std::vector<unsigned char>& rgb)
+  {
+    int count = 0;
+    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
+      count += rgb[i + 1] > rgb[i] + 40;
+    return count;
+  }
+};
+}
+
+// A cut is a solid cut: a surface that reaches into the cut volume behind the plane (ISR3D's
+// overlapping tissues) stays behind the cap, which the mask puts at the plane's depth. Without the
+// mask the cap is at the depth of the wall's far face and the sphere shows through it.
+TEST(ClipCaps, ASurfaceReachingIntoTheCutVolumeStaysBehindTheCap)
+{
+  auto tube = ThickTube(1.0, { { 0, 0, 0 } });
+  for (const bool parallel : { true, false })
+  {
+    // The perspective camera is the parallel one's, with the view angle that frames the same.
+    auto project = [parallel](CapView& view)
+    {
+      vtkCamera* camera = view.Frame.Renderer->GetActiveCamera();
+      camera->SetParallelProjection(parallel);
+      camera->SetViewAngle(2 * vtkMath::DegreesFromRadians(std::atan(1.25 / camera->GetDistance())));
+      view.Frame.Renderer->ResetCameraClippingRange();
+    };
+    CapView alone(tube);
+    alone.Mapper->SetClipPlanes({ MiddlePlane(1.0, { { 0, 0, 0 } }) });
+    alone.LookAt(MiddlePlane(1.0, { { 0, 0, 0 } }), 1.25);
+    project(alone);
+    const auto capOnly = alone.Frame.Pixels();
+    const int capAlone = CapView::FacingPixels(capOnly);
+    ASSERT_GT(capAlone, 10000);
+    // Cap pixels of the tube alone that are not the cap's colour with the sphere there.
+    auto coveredCap = [&](const std::vector<unsigned char>& rgb)
+    {
+      int covered = 0;
+      for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
+        covered += CapView::FacingPixels({ capOnly[i], capOnly[i + 1], capOnly[i + 2] }) == 1 &&
+                   CapView::FacingPixels({ rgb[i], rgb[i + 1], rgb[i + 2] }) == 0;
+      return covered;
+    };
+
+    NeighbourView masked(tube, true);
+    project(masked);
+    const auto solid = masked.Frame.Pixels();
+    EXPECT_EQ(coveredCap(solid), 0) << (parallel ? "parallel" : "perspective");
+    EXPECT_EQ(CapView::FacingPixels(solid), capAlone) << (parallel ? "parallel" : "perspective");
+    EXPECT_GE(masked.Mask->GetBuildCount(), 1);
+
+    NeighbourView unmasked(tube, false);
+    project(unmasked);
+    EXPECT_GT(coveredCap(unmasked.Frame.Pixels()), 1000) << "the scene tests nothing";
+  }
+}
+
+// Where the ray at the plane is outside the wall (in the lumen), the sphere's side in the lumen is
+// seen as usual: the mask hides only what lies inside the cut volume.
+TEST(ClipCaps, TheMaskLeavesWhatIsOutsideTheCutVolumeVisible)
+{
+  auto tube = ThickTube(1.0, { { 0, 0, 0 } });
+  NeighbourView masked(tube, true);
+  masked.Mapper->SetClipPlanes({});
+  masked.SphereMapper->SetClipPlanes({});
+  const int wholeGreen = NeighbourView::GreenPixels(masked.Frame.Pixels());
+  EXPECT_EQ(wholeGreen, 0) << "uncut, the tube hides the sphere";
+  const auto plane = MiddlePlane(1.0, { { 0, 0, 0 } });
+  masked.Mapper->SetClipPlanes({ plane });
+  masked.SphereMapper->SetClipPlanes({ plane });
+  EXPECT_GT(NeighbourView::GreenPixels(masked.Frame.Pixels()), 100);
+}
+
+// The mask is built once per render for the view's camera, shared by the SSAO pass's G-buffer;
+// the shadow cube's bakes (their own cameras) draw the caps without it.
+TEST(ClipCaps, TheMaskIsBuiltOncePerRenderAndSharedByThePasses)
+{
+  auto tube = ThickTube(1.0, { { 0, 0, 0 } });
+  const auto plane = MiddlePlane(1.0, { { 0, 0, 0 } });
+  CapView view(tube);
+  view.Mapper->SetClipPlanes({ plane });
+  view.LookAt(plane, 1.25);
+  vtkNew<vtkISRSSAOPass> ssao;
+  vtkNew<vtkISRShadowCubePass> cube;
+  double bounds[6];
+  tube->GetBounds(bounds);
+  ssao->SetBounds(bounds);
+  cube->SetBounds(bounds);
+  view.Frame.Renderer->SetPass(vtkISRRenderSteps::Make(cube, ssao));
+  view.Frame.Pixels();
+  const int first = view.Mask->GetBuildCount();
+  EXPECT_EQ(first, 1);
+  // A moved plane bakes the shadows again: still one build a render.
+  auto moved = plane;
+  moved.Origin[2] += 0.1;
+  view.Mapper->SetClipPlanes({ moved });
+  for (int i = 0; i < 3; ++i)
+    view.Frame.Pixels();
+  EXPECT_EQ(view.Mask->GetBuildCount() - first, 3);
 }

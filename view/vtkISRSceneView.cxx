@@ -62,6 +62,7 @@ void vtkISRSceneView::SetRenderer(vtkRenderer* renderer)
   }
   in.Renderer = renderer;
   in.Pool->SetRenderer(renderer);
+  in.CapMask->SetRenderer(renderer);
   in.Pool->SetStyler([&in](int e, vtkActor* actor) { in.StylePiece(e, actor); });
   if (renderer)
   {

@@ -9,6 +9,7 @@
 #include "vtkISRSceneView.h"
 
 #include "vtkISRCameraViews.h"
+#include "vtkISRCapMask.h"
 #include "vtkISRColorMapping.h"
 #include "vtkISRCutoffLayersPass.h"
 #include "vtkISRCutoffMapper.h"
@@ -105,6 +106,7 @@ struct vtkISRSceneView::Internals
   std::vector<vtkISRClipPlane> ClipPlanes;
   std::vector<unsigned int> ClipMask; // per element: bit i, plane i clips it
   bool ClipCaps = true;
+  vtkNew<vtkISRCapMask> CapMask; // puts the caps at the plane's depth, for the view's camera
   std::vector<vtkISRSurfaceTopology::Closure> Closed; // per element, with the other shown elements
   std::string ClosedFor;            // the variant and shown elements Closed was found for ("": not yet)
   bool PeelingTranslucency = false; // the passes peel translucent elements (UpdatePasses)
@@ -380,8 +382,9 @@ struct vtkISRSceneView::Internals
     mapper->SetCapClipped(this->ClipCaps && known && this->Closed[e].Closed);
     mapper->SetCapFrontFaces(known && this->Closed[e].Inverted);
     // A cut through surfaces that close one volume together (the wall with the lumen) is one
-    // material: the colour of the one enclosing the others.
+    // material: the colour of the one enclosing the others, which also names the group.
     const int outer = known ? this->Closed[e].Outer : -1;
+    mapper->SetCapMask(this->CapMask, outer >= 0 ? outer : e);
     std::array<double, 3> color;
     this->Actors[outer >= 0 ? outer : e]->GetProperty()->GetColor(color.data());
     mapper->SetCapColor(color);

@@ -16,7 +16,7 @@
  *
  * Why not VTK's decimators: quadric decimation costs many times the conversion itself, and
  * vtkQuadricClustering (the same grid, with a quadric per triangle) still cost more than
- * everything else a conversion does (docs/performance.md, "isr convert").
+ * everything else a conversion does (docs/performance-conversion.md, `convert`).
  */
 #ifndef vtkISRVertexClustering_h
 #define vtkISRVertexClustering_h
