@@ -96,14 +96,20 @@ vtk_module_scan(
   PROVIDES_MODULES isr_modules
   ENABLE_TESTS OFF)
 
+# The modules' CMake package (find_package(ISRViewer), in the build tree and the install tree):
+# VTK's module system writes the targets (ISR::Core, ...) and their module properties; the
+# configuration and version files below find their VTK for the consumer.
+set(isr_package_destination "${CMAKE_INSTALL_LIBDIR}/cmake/ISRViewer")
 vtk_module_build(
   MODULES ${isr_modules}
   INSTALL_HEADERS ON
+  INSTALL_EXPORT ISR
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/isr"
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/isr"
+  CMAKE_DESTINATION "${isr_package_destination}"
   PACKAGE ISR
   VERSION "${PROJECT_VERSION}"
   SOVERSION 1)
+include(cmake/isrPackage.cmake)
 
 # The ParaView plugin. Not in sanitizer or fuzzer builds: pvpython and pvbatch are not
 # instrumented, and an instrumented plugin cannot load into them.
@@ -130,6 +136,9 @@ endif()
 
 add_subdirectory(tools)
 add_subdirectory(app)
+# Built with the project so that they never rot; also built on their own against an install
+# (testing/isrPackageConsumer.cmake).
+add_subdirectory(examples/passes)
 if(ISR_BUILD_FUZZERS)
   add_subdirectory(testing/fuzz)
 endif()

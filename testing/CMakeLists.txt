@@ -237,6 +237,13 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
       "ISR_TEST_WORKDIR=${plugin_work}" "ISR_TEST_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/baselines"
       "ISR_TEST_SCRIPTS=${CMAKE_CURRENT_SOURCE_DIR}/paraview" "${ISR_PARAVIEW}" --dr
       "--script=${CMAKE_CURRENT_SOURCE_DIR}/paraview/isr_gui_test.py")
+  # examples/paraview: the plugin from a user's pvpython script, on a demo scene.
+  add_test(NAME Examples.ParaViewScreenshot
+    COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" sh -c
+      "rm -rf \"$0/demo\" && \"$1\" demo --timesteps 2 \"$0/demo\" >/dev/null && \"$2\" --dr \"$3\" \"$4\" \"$0/demo/scene.isr\" \"$0/example.png\" wss && test -s \"$0/example.png\""
+      "${CMAKE_BINARY_DIR}/Testing/paraview-example" "$<TARGET_FILE:isr>" "${ISR_PVPYTHON}"
+      "${PROJECT_SOURCE_DIR}/examples/paraview/isr_view_screenshot.py" "${plugin_file}")
+  set_tests_properties(Examples.ParaViewScreenshot PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
   set_tests_properties(ParaView.reader ParaView.images ParaView.invariance ParaView.backgrounds ParaView.materials ParaView.playback
     ParaView.parallel-backgrounds ParaView.client-server ParaView.pvd
     ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone ParaView.gui PROPERTIES
@@ -244,4 +251,22 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set_tests_properties(ParaView.serial-reference PROPERTIES FIXTURES_SETUP isr_paraview_serial)
   set_tests_properties(ParaView.parallel ParaView.parallel-rank0-alone PROPERTIES
     FIXTURES_REQUIRED isr_paraview_serial)
+endif()
+
+# The example's regression-image test, the VTK way (a missing baseline fails and leaves the image
+# in Testing/Temporary).
+add_test(NAME Examples.TestPassesImage
+  COMMAND env "LD_PRELOAD=$<TARGET_FILE:isrXDisplayRetry>" $<TARGET_FILE:TestPassesImage>
+    -V "${PROJECT_SOURCE_DIR}/examples/passes/Baseline/TestPassesImage.png" -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+
+# The library as a VTK developer uses it: installed into a new prefix, examples/passes configured,
+# built and run against it as a separate project (testing/isrPackageConsumer.cmake). Not in
+# sanitizer builds, whose libraries a plain consumer cannot link.
+if(NOT ISR_SANITIZE_ADDRESS AND NOT ISR_SANITIZE_THREAD AND NOT ISR_BUILD_FUZZERS)
+  add_test(NAME Package.AProgramOutsideTheTreeFindsBuildsAndRendersWithTheInstalledLibrary
+    COMMAND env "LD_PRELOAD=$<TARGET_FILE:isrXDisplayRetry>" "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+      "-DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/passes" "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/package-consumer"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/isrPackageConsumer.cmake")
+  set_tests_properties(Package.AProgramOutsideTheTreeFindsBuildsAndRendersWithTheInstalledLibrary PROPERTIES
+    RUN_SERIAL TRUE TIMEOUT 600)
 endif()

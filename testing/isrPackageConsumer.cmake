@@ -1,0 +1,58 @@
+# A VTK developer's use of the library, from outside the tree: installs the build into a new prefix,
+# then configures, builds and runs examples/passes as a separate project that finds the library
+# with find_package(ISRViewer) on that prefix alone, and checks that what it runs with is the
+# prefix's libraries (nothing of the build tree).
+#   cmake -DBUILD_DIR=build -DEXAMPLE_DIR=examples/passes -DWORK_DIR=dir -P isrPackageConsumer.cmake
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${status}):\n${out}\n${err}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+run("installing the build" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
+if(NOT EXISTS "${prefix}/lib/cmake/ISRViewer/ISRViewerConfig.cmake")
+  message(FATAL_ERROR "the install has no lib/cmake/ISRViewer/ISRViewerConfig.cmake")
+endif()
+run("configuring the example against the prefix" "${CMAKE_COMMAND}" -S "${EXAMPLE_DIR}"
+  -B "${WORK_DIR}/build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}")
+# The package the example found is the prefix's, not the build tree's (which has one too).
+file(STRINGS "${WORK_DIR}/build/CMakeCache.txt" found REGEX "^ISRViewer_DIR:")
+if(NOT found STREQUAL "ISRViewer_DIR:PATH=${prefix}/lib/cmake/ISRViewer")
+  message(FATAL_ERROR "the example found another package: ${found}")
+endif()
+run("building the example" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build" -j2)
+
+# A scene from the installed isr, and one of its meshes rendered with the passes.
+run("writing a demo scene with the installed isr" "${prefix}/bin/isr" demo --timesteps 1 "${WORK_DIR}/demo")
+set(mesh "${WORK_DIR}/demo/full/stent/stent_0000.bin")
+run("running the example" "${WORK_DIR}/build/isrPassesExample" "${mesh}" "${WORK_DIR}/picture.png")
+file(SIZE "${WORK_DIR}/picture.png" bytes)
+# 800x600: a blank picture compresses to a few kilobytes, the model with its shadows to many more.
+if(bytes LESS 20000)
+  message(FATAL_ERROR "the example's picture has ${bytes} bytes: nothing rendered?")
+endif()
+
+# The example's regression-image test, built against the prefix, against its baseline.
+set(baseline "${EXAMPLE_DIR}/Baseline/TestPassesImage.png")
+if(NOT EXISTS "${baseline}")
+  message(FATAL_ERROR "no baseline ${baseline}")
+endif()
+run("the example's regression-image test" "${WORK_DIR}/build/TestPassesImage" -V "${baseline}" -T "${WORK_DIR}")
+
+# The ISR libraries it ran with are the prefix's.
+run("listing the example's libraries" ldd "${WORK_DIR}/build/isrPassesExample")
+string(REGEX MATCHALL "libvtkISR[A-Za-z]+[^ ]* => [^ ]+" isr_libraries "${run_output}")
+list(LENGTH isr_libraries count)
+if(count LESS 3)
+  message(FATAL_ERROR "the example links fewer ISR libraries than expected:\n${run_output}")
+endif()
+foreach(library IN LISTS isr_libraries)
+  if(NOT library MATCHES " => ${prefix}/")
+    message(FATAL_ERROR "not from the prefix: ${library}")
+  endif()
+endforeach()
+message(STATUS "the example rendered ${mesh} (${bytes} bytes) with ${count} ISR libraries from ${prefix}")
