@@ -132,6 +132,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
     PLUGINS_FILE_NAME "isr.plugins.xml"
     TARGET isr_paraview_plugins
     ADD_INSTALL_RPATHS ON)
+  include(cmake/isrPython.cmake)
 endif()
 
 add_subdirectory(tools)

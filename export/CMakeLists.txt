@@ -1,11 +1,14 @@
+# vtkObject classes, wrapped for Python (cmake/isrPython.cmake), and plain C++.
 set(classes
+  vtkISRMP4Writer)
+set(plain_classes
   vtkISRAnimationExport
   vtkISRFrameOutput
-  vtkISRMovieInfo
-  vtkISRMP4Writer)
+  vtkISRMovieInfo)
 
 vtk_module_add_module(ISR::Export
-  CLASSES ${classes})
+  CLASSES ${classes}
+  NOWRAP_CLASSES ${plain_classes})
 
 # The MP4 writer and the movie reader use FFmpeg's libraries, the ones VTK::IOFFMPEG links.
 find_package(PkgConfig REQUIRED)

@@ -120,6 +120,11 @@ void vtkISRCapMask::SetRenderer(vtkRenderer* renderer)
   this->Modified();
 }
 
+vtkRenderer* vtkISRCapMask::GetRenderer() const
+{
+  return this->Renderer;
+}
+
 void vtkISRCapMask::RenderStarts(vtkObject* renderer, unsigned long, void* self, void*)
 {
   auto* mask = static_cast<vtkISRCapMask*>(self);

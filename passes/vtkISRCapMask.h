@@ -49,7 +49,7 @@ public:
 
   /// The renderer whose renders the mask follows (it observes its start of render); null detaches.
   void SetRenderer(vtkRenderer* renderer);
-  vtkRenderer* GetRenderer() const { return this->Renderer; }
+  vtkRenderer* GetRenderer() const;
 
   /// Called by a capped mapper before it draws in `renderer` (OpenGL context current): builds the
   /// mask if this render has none for the current camera and viewport size. Returns whether the

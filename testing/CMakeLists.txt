@@ -244,6 +244,15 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
       "${CMAKE_BINARY_DIR}/Testing/paraview-example" "$<TARGET_FILE:isr>" "${ISR_PVPYTHON}"
       "${PROJECT_SOURCE_DIR}/examples/paraview/isr_view_screenshot.py" "${plugin_file}")
   set_tests_properties(Examples.ParaViewScreenshot PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+  # The modules wrapped for Python (cmake/isrPython.cmake), in pvpython.
+  add_test(NAME Python.ThePassesFromPythonGiveTheCppExamplesPictureAndTheReaderReadsAScene
+    COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "PYTHONPATH=${ISR_PYTHON_PATH}" sh -c
+      "rm -rf \"$0\" && \"$1\" demo --timesteps 1 \"$0/demo\" >/dev/null && \"$2\" --dr \"$3\" \"$4\" \"$0\" \"$0/demo/scene.isr\""
+      "${CMAKE_BINARY_DIR}/Testing/python" "$<TARGET_FILE:isr>" "${ISR_PVPYTHON}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/python/isr_python_test.py"
+      "${PROJECT_SOURCE_DIR}/examples/passes/Baseline/TestPassesImage.png")
+  set_tests_properties(Python.ThePassesFromPythonGiveTheCppExamplesPictureAndTheReaderReadsAScene PROPERTIES
+    TIMEOUT 300)
   set_tests_properties(ParaView.reader ParaView.images ParaView.invariance ParaView.backgrounds ParaView.materials ParaView.playback
     ParaView.parallel-backgrounds ParaView.client-server ParaView.pvd
     ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone ParaView.gui PROPERTIES
@@ -266,6 +275,7 @@ if(NOT ISR_SANITIZE_ADDRESS AND NOT ISR_SANITIZE_THREAD AND NOT ISR_BUILD_FUZZER
   add_test(NAME Package.AProgramOutsideTheTreeFindsBuildsAndRendersWithTheInstalledLibrary
     COMMAND env "LD_PRELOAD=$<TARGET_FILE:isrXDisplayRetry>" "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
       "-DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/passes" "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/package-consumer"
+      "-DPVPYTHON=${ISR_PVPYTHON}" "-DPYTHON_PACKAGE_DIR=${isr_python_destination}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/isrPackageConsumer.cmake")
   set_tests_properties(Package.AProgramOutsideTheTreeFindsBuildsAndRendersWithTheInstalledLibrary PROPERTIES
     RUN_SERIAL TRUE TIMEOUT 600)

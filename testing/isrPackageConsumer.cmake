@@ -2,7 +2,8 @@
 # then configures, builds and runs examples/passes as a separate project that finds the library
 # with find_package(ISRViewer) on that prefix alone, and checks that what it runs with is the
 # prefix's libraries (nothing of the build tree).
-#   cmake -DBUILD_DIR=build -DEXAMPLE_DIR=examples/passes -DWORK_DIR=dir -P isrPackageConsumer.cmake
+#   cmake -DBUILD_DIR=build -DEXAMPLE_DIR=examples/passes -DWORK_DIR=dir
+#         [-DPVPYTHON=pvpython -DPYTHON_PACKAGE_DIR=lib/python3.X/dist-packages] -P isrPackageConsumer.cmake
 function(run what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT status EQUAL 0)
@@ -55,4 +56,13 @@ foreach(library IN LISTS isr_libraries)
     message(FATAL_ERROR "not from the prefix: ${library}")
   endif()
 endforeach()
+# With the ParaView plugin, the Python package: importable from the prefix alone.
+if(PVPYTHON AND PYTHON_PACKAGE_DIR)
+  set(package "${prefix}/${PYTHON_PACKAGE_DIR}")
+  if(NOT EXISTS "${package}/isr/__init__.py")
+    message(FATAL_ERROR "the install has no Python package ${package}/isr")
+  endif()
+  run("importing the installed Python package" env "PYTHONPATH=${package}" "${PVPYTHON}" --dr -c
+    "import isr, sys; p = isr.vtkISRSSAOPass(); sys.exit(0 if isr.__file__.startswith('${prefix}') else 1)")
+endif()
 message(STATUS "the example rendered ${mesh} (${bytes} bytes) with ${count} ISR libraries from ${prefix}")

@@ -1,13 +1,16 @@
+# vtkObject classes, wrapped for Python (cmake/isrPython.cmake).
 set(classes
+  vtkISRInteractorStyle
+  vtkISRResidencyPool
+  vtkISRResidentMapper
+  vtkISRSceneView)
+# Plain C++ (namespaces, structs).
+set(plain_classes
   vtkISRCameraViews
   vtkISRColorRange
   vtkISRFrameTimes
   vtkISRGPUFrameTimes
   vtkISRHeapPolicy
-  vtkISRInteractorStyle
-  vtkISRResidencyPool
-  vtkISRResidentMapper
-  vtkISRSceneView
   vtkISRScreenshot
   vtkISRUploadBudget
   vtkISRUploadScheduler
@@ -17,5 +20,6 @@ set(classes
 
 vtk_module_add_module(ISR::View
   CLASSES ${classes}
+  NOWRAP_CLASSES ${plain_classes}
   SOURCES vtkISRSceneViewClipping.cxx vtkISRSceneViewPresentation.cxx vtkISRSceneViewReload.cxx
   PRIVATE_HEADERS vtkISRResidencyPoolInternals.h vtkISRSceneViewInternals.h)
