@@ -1,6 +1,7 @@
 #include "vtkISRCapMask.h"
 
 #include "vtkISRCutoffMapper.h"
+#include "vtkISRPassUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -61,35 +62,8 @@ void main()
 
 struct vtkISRCapMask::Resources
 {
-  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkISRPassUtilities::Texture Mask; // R32UI: one bit per group
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
-  int Width = 0, Height = 0;
-
-  /// An R32UI texture of the size, in `window`.
-  void Ensure(vtkOpenGLRenderWindow* window, int width, int height)
-  {
-    if (this->Texture && this->Texture->GetContext() == window)
-    {
-      if (width != this->Width || height != this->Height)
-        this->Texture->Resize(width, height);
-    }
-    else
-    {
-      this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-      this->Texture->SetContext(window);
-      // Integer textures are read with texelFetch and are never filtered.
-      this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
-      this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-      this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-      this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-      this->Texture->SetInternalFormat(GL_R32UI);
-      this->Texture->SetFormat(GL_RED_INTEGER);
-      this->Texture->SetDataType(GL_UNSIGNED_INT);
-      this->Texture->Allocate2D(width, height, 1, VTK_UNSIGNED_INT);
-    }
-    this->Width = width;
-    this->Height = height;
-  }
 };
 
 vtkISRCapMask::vtkISRCapMask()
@@ -166,7 +140,7 @@ void vtkISRCapMask::Build(vtkRenderer* renderer, int width, int height)
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
   Resources& gl = *this->GL;
-  gl.Ensure(window, width, height);
+  gl.Mask.Ensure(window, width, height, vtkISRPassUtilities::Texture::R32UI);
   ++this->BuildCount;
 
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
@@ -179,7 +153,7 @@ void vtkISRCapMask::Build(vtkRenderer* renderer, int width, int height)
   gl.Framebuffer->SetContext(window);
   gl.Framebuffer->SaveCurrentBindingsAndBuffers();
   gl.Framebuffer->Bind();
-  gl.Framebuffer->AddColorAttachment(0, gl.Texture);
+  gl.Framebuffer->AddColorAttachment(0, gl.Mask.Get());
   gl.Framebuffer->ActivateDrawBuffers(1);
   state->vtkglViewport(0, 0, width, height);
   state->vtkglDisable(GL_SCISSOR_TEST);
@@ -220,16 +194,16 @@ void vtkISRCapMask::SetUniforms(vtkShaderProgram* program, bool applies, int gro
   Resources& gl = *this->GL;
   // The sampler is bound even when the mask does not apply: an integer sampler left on a unit
   // that holds a float texture fails the draw.
-  if (!gl.Texture)
+  if (!gl.Mask.Get())
   {
     if (!this->Renderer)
       return;
     auto* window = vtkOpenGLRenderWindow::SafeDownCast(this->Renderer->GetRenderWindow());
-    gl.Ensure(window, 1, 1);
+    gl.Mask.Ensure(window, 1, 1, vtkISRPassUtilities::Texture::R32UI);
     applies = false; // released since it was built
   }
-  gl.Texture->Activate();
-  program->SetUniformi("isrCapMask", gl.Texture->GetTextureUnit());
+  gl.Mask.Get()->Activate();
+  program->SetUniformi("isrCapMask", gl.Mask.Get()->GetTextureUnit());
   program->SetUniformi("isrCapMaskValid", applies ? 1 : 0);
   program->SetUniformi("isrCapGroup", group % 32);
   const int origin[2] = { this->DrawOrigin[0], this->DrawOrigin[1] };
@@ -238,18 +212,15 @@ void vtkISRCapMask::SetUniforms(vtkShaderProgram* program, bool applies, int gro
 
 void vtkISRCapMask::FinishDraw()
 {
-  if (this->GL->Texture)
-    this->GL->Texture->Deactivate();
+  if (vtkTextureObject* mask = this->GL->Mask.Get())
+    mask->Deactivate();
 }
 
 void vtkISRCapMask::ReleaseGraphicsResources(vtkWindow* window)
 {
   Resources& gl = *this->GL;
-  if (gl.Texture)
-    gl.Texture->ReleaseGraphicsResources(window);
-  gl.Texture = nullptr;
+  gl.Mask.Release(window);
   gl.Framebuffer->ReleaseGraphicsResources(window);
-  gl.Width = gl.Height = 0;
   this->Built = false;
 }
 

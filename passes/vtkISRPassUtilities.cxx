@@ -72,6 +72,14 @@ bool Texture::Ensure(vtkOpenGLRenderWindow* window, int width, int height, Forma
       this->Object->SetMagnificationFilter(vtkTextureObject::Nearest);
       this->Object->AllocateDepth(width, height, vtkTextureObject::Float32);
       break;
+    case R32UI:
+      this->Object->SetMinificationFilter(vtkTextureObject::Nearest);
+      this->Object->SetMagnificationFilter(vtkTextureObject::Nearest);
+      this->Object->SetInternalFormat(GL_R32UI);
+      this->Object->SetFormat(GL_RED_INTEGER);
+      this->Object->SetDataType(GL_UNSIGNED_INT);
+      this->Object->Allocate2D(width, height, 1, VTK_UNSIGNED_INT);
+      break;
   }
   this->Width = width;
   this->Height = height;

@@ -38,7 +38,8 @@ public:
     RGBA8Linear,   ///< colours sampled between texels
     RGBA32F,       ///< exact floats, sampled without filtering
     RGBA32FLinear, ///< floats, sampled between texels (resizes stay smooth)
-    Depth32F
+    Depth32F,
+    R32UI ///< unsigned integers (read with texelFetch; never filtered)
   };
   /// Allocates or resizes; returns true when the storage is new.
   bool Ensure(vtkOpenGLRenderWindow* window, int width, int height, Format format);

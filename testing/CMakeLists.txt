@@ -265,18 +265,19 @@ endif()
 # The example's regression-image test, the VTK way (a missing baseline fails and leaves the image
 # in Testing/Temporary).
 add_test(NAME Examples.TestPassesImage
-  COMMAND env "LD_PRELOAD=$<TARGET_FILE:isrXDisplayRetry>" $<TARGET_FILE:TestPassesImage>
+  COMMAND $<TARGET_FILE:TestPassesImage>
     -V "${PROJECT_SOURCE_DIR}/examples/passes/Baseline/TestPassesImage.png" -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Examples.TestPassesImage PROPERTIES ENVIRONMENT "${display_test_environment}")
 
 # The library as a VTK developer uses it: installed into a new prefix, examples/passes configured,
 # built and run against it as a separate project (testing/isrPackageConsumer.cmake). Not in
 # sanitizer builds, whose libraries a plain consumer cannot link.
 if(NOT ISR_SANITIZE_ADDRESS AND NOT ISR_SANITIZE_THREAD AND NOT ISR_BUILD_FUZZERS)
   add_test(NAME Package.AProgramOutsideTheTreeFindsBuildsAndRendersWithTheInstalledLibrary
-    COMMAND env "LD_PRELOAD=$<TARGET_FILE:isrXDisplayRetry>" "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
       "-DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/passes" "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/package-consumer"
-      "-DPVPYTHON=${ISR_PVPYTHON}" "-DPYTHON_PACKAGE_DIR=${isr_python_destination}"
+      "-DPVPYTHON=${ISR_PVPYTHON}" "-DPVBATCH=${ISR_PVBATCH}" "-DPYTHON_PACKAGE_DIR=${isr_python_destination}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/isrPackageConsumer.cmake")
   set_tests_properties(Package.AProgramOutsideTheTreeFindsBuildsAndRendersWithTheInstalledLibrary PROPERTIES
-    RUN_SERIAL TRUE TIMEOUT 600)
+    ENVIRONMENT "${display_test_environment}" RUN_SERIAL TRUE TIMEOUT 600)
 endif()

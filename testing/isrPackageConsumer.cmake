@@ -1,9 +1,10 @@
 # A VTK developer's use of the library, from outside the tree: installs the build into a new prefix,
 # then configures, builds and runs examples/passes as a separate project that finds the library
 # with find_package(ISRViewer) on that prefix alone, and checks that what it runs with is the
-# prefix's libraries (nothing of the build tree).
+# prefix's libraries (nothing of the build tree); then the same against the build tree.
 #   cmake -DBUILD_DIR=build -DEXAMPLE_DIR=examples/passes -DWORK_DIR=dir
-#         [-DPVPYTHON=pvpython -DPYTHON_PACKAGE_DIR=lib/python3.X/dist-packages] -P isrPackageConsumer.cmake
+#         [-DPVPYTHON=pvpython -DPVBATCH=pvbatch -DPYTHON_PACKAGE_DIR=lib/python3.X/dist-packages]
+#         -P isrPackageConsumer.cmake
 function(run what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT status EQUAL 0)
@@ -56,13 +57,30 @@ foreach(library IN LISTS isr_libraries)
     message(FATAL_ERROR "not from the prefix: ${library}")
   endif()
 endforeach()
-# With the ParaView plugin, the Python package: importable from the prefix alone.
+# With the ParaView plugin, the Python package: importable from the prefix alone, in pvpython
+# and in pvbatch.
 if(PVPYTHON AND PYTHON_PACKAGE_DIR)
   set(package "${prefix}/${PYTHON_PACKAGE_DIR}")
   if(NOT EXISTS "${package}/isr/__init__.py")
     message(FATAL_ERROR "the install has no Python package ${package}/isr")
   endif()
-  run("importing the installed Python package" env "PYTHONPATH=${package}" "${PVPYTHON}" --dr -c
-    "import isr, sys; p = isr.vtkISRSSAOPass(); sys.exit(0 if isr.__file__.startswith('${prefix}') else 1)")
+  file(WRITE "${WORK_DIR}/import_isr.py" "import sys\nimport isr\np = isr.vtkISRSSAOPass()\nr = isr.vtkISRSceneReader()\nsys.exit(0 if isr.__file__.startswith('${prefix}/') else 1)\n")
+  run("importing the installed Python package in pvpython" env "PYTHONPATH=${package}" "${PVPYTHON}" --dr
+    "${WORK_DIR}/import_isr.py")
+  if(PVBATCH)
+    run("importing the installed Python package in pvbatch" env "PYTHONPATH=${package}"
+      OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "${PVBATCH}" --dr "${WORK_DIR}/import_isr.py")
+  endif()
 endif()
+
+# The build tree is a package too: the example configured and built against it.
+run("configuring the example against the build tree" "${CMAKE_COMMAND}" -S "${EXAMPLE_DIR}"
+  -B "${WORK_DIR}/build-from-tree" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${BUILD_DIR}")
+file(STRINGS "${WORK_DIR}/build-from-tree/CMakeCache.txt" found REGEX "^ISRViewer_DIR:")
+if(NOT found STREQUAL "ISRViewer_DIR:PATH=${BUILD_DIR}/lib/cmake/ISRViewer")
+  message(FATAL_ERROR "against the build tree, the example found another package: ${found}")
+endif()
+run("building the example against the build tree" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build-from-tree" -j2)
+run("running the example built against the build tree" "${WORK_DIR}/build-from-tree/isrPassesExample" "${mesh}"
+  "${WORK_DIR}/picture-from-tree.png")
 message(STATUS "the example rendered ${mesh} (${bytes} bytes) with ${count} ISR libraries from ${prefix}")
