@@ -128,14 +128,14 @@ bool vtkISRCapMask::Prepare(vtkRenderer* renderer)
   key[17] = viewport[3];
   if (!this->Built || key != this->Key)
   {
-    this->Build(renderer, viewport[2], viewport[3]);
+    this->Usable = this->Build(renderer, viewport[2], viewport[3]);
     this->Key = key;
     this->Built = true;
   }
-  return true;
+  return this->Usable;
 }
 
-void vtkISRCapMask::Build(vtkRenderer* renderer, int width, int height)
+bool vtkISRCapMask::Build(vtkRenderer* renderer, int width, int height)
 {
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
@@ -185,6 +185,7 @@ void vtkISRCapMask::Build(vtkRenderer* renderer, int width, int height)
   }
   gl.Framebuffer->RemoveColorAttachment(0);
   gl.Framebuffer->RestorePreviousBindingsAndBuffers();
+  return program != nullptr;
 }
 
 void vtkISRCapMask::SetUniforms(vtkShaderProgram* program, bool applies, int group)
@@ -194,18 +195,20 @@ void vtkISRCapMask::SetUniforms(vtkShaderProgram* program, bool applies, int gro
   Resources& gl = *this->GL;
   // The sampler is bound even when the mask does not apply: an integer sampler left on a unit
   // that holds a float texture fails the draw.
-  if (!gl.Mask.Get())
+  // (Mappers compile the mask's sampler only for draws in its renderer: MaskedIn.)
+  auto* window =
+    this->Renderer ? vtkOpenGLRenderWindow::SafeDownCast(this->Renderer->GetRenderWindow()) : nullptr;
+  if (!window)
+    return;
+  if (!gl.Mask.Get() || gl.Mask.Get()->GetContext() != window)
   {
-    if (!this->Renderer)
-      return;
-    auto* window = vtkOpenGLRenderWindow::SafeDownCast(this->Renderer->GetRenderWindow());
     gl.Mask.Ensure(window, 1, 1, vtkISRPassUtilities::Texture::R32UI);
     applies = false; // released since it was built
   }
   gl.Mask.Get()->Activate();
   program->SetUniformi("isrCapMask", gl.Mask.Get()->GetTextureUnit());
   program->SetUniformi("isrCapMaskValid", applies ? 1 : 0);
-  program->SetUniformi("isrCapGroup", group % 32);
+  program->SetUniformi("isrCapGroup", group);
   const int origin[2] = { this->DrawOrigin[0], this->DrawOrigin[1] };
   program->SetUniform2i("isrCapMaskOrigin", origin);
 }
@@ -219,6 +222,9 @@ void vtkISRCapMask::FinishDraw()
 void vtkISRCapMask::ReleaseGraphicsResources(vtkWindow* window)
 {
   Resources& gl = *this->GL;
+  // Only with the window it was made in (a mapper drawn in another window releases its own).
+  if (gl.Mask.Get() && gl.Mask.Get()->GetContext() != window)
+    return;
   gl.Mask.Release(window);
   gl.Framebuffer->ReleaseGraphicsResources(window);
   this->Built = false;

@@ -43,6 +43,10 @@ class vtkWindow;
 class VTKISRPASSES_EXPORT vtkISRCapMask : public vtkObject
 {
 public:
+  /// Groups 0 to MaximumGroups - 1 have a bit; surfaces of other groups are capped at their
+  /// faces' depth, as without a mask.
+  static constexpr int MaximumGroups = 32;
+
   static vtkISRCapMask* New();
   vtkTypeMacro(vtkISRCapMask, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -77,8 +81,9 @@ private:
   void operator=(const vtkISRCapMask&) = delete;
 
   static void RenderStarts(vtkObject* renderer, unsigned long, void* self, void*);
-  /// Draws the mask for the current camera into a texture of `width` x `height`.
-  void Build(vtkRenderer* renderer, int width, int height);
+  /// Draws the mask for the current camera into a texture of `width` x `height`; false when its
+  /// program does not compile (the caps then stay at the faces' depth).
+  bool Build(vtkRenderer* renderer, int width, int height);
 
   struct Resources;
   std::unique_ptr<Resources> GL;
@@ -86,6 +91,7 @@ private:
   unsigned long StartTag = 0;
   vtkWeakPointer<vtkCamera> RenderCamera; ///< active when the render started
   bool Built = false;                     ///< for this render
+  bool Usable = false;                    ///< the build drew (its program compiled)
   std::array<double, 18> Key{};           ///< camera matrix and viewport size of the build
   std::array<int, 2> DrawOrigin{};        ///< corner of the viewport of the current draw
   int BuildCount = 0;

@@ -87,7 +87,7 @@ const char* MaskedCap = R"(
     isrCapFragment = (isrInside & (1u << uint(isrCapGroup))) != 0u;
     isrCapAtPlane = isrCapFragment;
   }
-  float isrCapDepth = gl_FragCoord.z;
+  float isrCapDepth = ISR_CAP_SURFACE_DEPTH;
   if (isrCapAtPlane)
   {
     vec4 isrEntryDC = isrVCDC * vec4(isrOrigin + isrEntry * isrRay, 1.0);
@@ -130,16 +130,14 @@ bool vtkISRClipShader::ResolveTags(std::string& fragmentShader, bool clip, bool 
   clip = clip && positioned;
   cap = cap && clip;
   masked = masked && cap;
-  // Every path writes gl_FragDepth once one does; VTK's own write (coincident topology), made
-  // before the tag, is kept where the cap is not at the plane.
-  const bool ownDepth = fragmentShader.find("gl_FragDepth =") != std::string::npos;
+  // Every path writes gl_FragDepth once one does: the cap's, or the surface's depth as VTK left
+  // it (ResolveSurfaceDepth, after VTK's replacements, which may write a coincident offset
+  // before this code).
   std::string implementation;
   if (clip)
     implementation = std::string(Discard) + (cap ? Cap : "");
   if (masked)
-    implementation +=
-      std::string(MaskedCap) + (ownDepth ? "  if (isrCapAtPlane)\n    gl_FragDepth = isrCapDepth;\n"
-                                         : "  gl_FragDepth = isrCapDepth;\n");
+    implementation += std::string(MaskedCap) + "  gl_FragDepth = isrCapDepth;\n";
   vtkShaderProgram::Substitute(fragmentShader, DeclarationsTag,
     clip ? std::string(Declarations) + (cap ? CapDeclarations : "") + (masked ? MaskDeclarations : "") : "",
     false);
@@ -155,6 +153,16 @@ bool vtkISRClipShader::ResolveTags(std::string& fragmentShader, bool clip, bool 
         vtkISRSSAOShaders::NoNormal + ";\n",
       false);
   return cap;
+}
+
+void vtkISRClipShader::ResolveSurfaceDepth(std::string& fragmentShader)
+{
+  const std::size_t at = fragmentShader.find("float isrCapDepth = ISR_CAP_SURFACE_DEPTH;");
+  if (at == std::string::npos)
+    return;
+  const bool written = fragmentShader.substr(0, at).find("gl_FragDepth =") != std::string::npos;
+  vtkShaderProgram::Substitute(
+    fragmentShader, "ISR_CAP_SURFACE_DEPTH", written ? "gl_FragDepth" : "gl_FragCoord.z", false);
 }
 
 void vtkISRClipShader::SetPlaneUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,

@@ -50,6 +50,9 @@ VTKISRPASSES_EXPORT void InsertTags(std::string& fragmentShader);
 /// plane's depth where a vtkISRCapMask applies. After VTK's PositionVC replacement; returns
 /// whether the caps could be added (false: no view-space position).
 VTKISRPASSES_EXPORT bool ResolveTags(std::string& fragmentShader, bool clip, bool cap, bool masked);
+/// After all of VTK's replacements: a fragment that is not a cap at the plane keeps the depth
+/// VTK gave it (its coincident-topology offset, written before the caps' code), or its own.
+VTKISRPASSES_EXPORT void ResolveSurfaceDepth(std::string& fragmentShader);
 /// Sets the planes (those that cut the bounds of `actor`), in the view coordinates of the
 /// renderer's active camera, and the projection: what any program with the planes' uniforms reads.
 VTKISRPASSES_EXPORT void SetPlaneUniforms(vtkShaderProgram* program, vtkRenderer* renderer, vtkActor* actor,

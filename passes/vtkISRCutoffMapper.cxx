@@ -16,6 +16,7 @@
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
@@ -279,18 +280,28 @@ void vtkISRCutoffMapper::SetCapMask(vtkISRCapMask* mask, int group)
   this->SetClipSetting(this->CapGroup, group);
 }
 
-bool vtkISRCutoffMapper::CapsFor(vtkActor* actor) const
+bool vtkISRCutoffMapper::InCapGroup(vtkActor* actor) const
 {
-  vtkProperty* property = actor->GetProperty();
   return !this->ClipPlanes.empty() && this->CapClipped && this->CapAllowed &&
-         property->GetRepresentation() == VTK_SURFACE && property->GetOpacity() >= 1.0;
+         actor->GetProperty()->GetRepresentation() == VTK_SURFACE;
 }
 
-void vtkISRCutoffMapper::UpdateClipState(vtkActor* actor)
+bool vtkISRCutoffMapper::CapsFor(vtkActor* actor) const
+{
+  return this->InCapGroup(actor) && actor->GetProperty()->GetOpacity() >= 1.0;
+}
+
+bool vtkISRCutoffMapper::MaskedIn(vtkRenderer* renderer) const
+{
+  return this->CapMask && this->CapMask->GetRenderer() == renderer && this->CapGroup >= 0 &&
+         this->CapGroup < vtkISRCapMask::MaximumGroups;
+}
+
+void vtkISRCutoffMapper::UpdateClipState(vtkRenderer* renderer, vtkActor* actor)
 {
   const bool clip = !this->ClipPlanes.empty();
   const bool cap = this->CapsFor(actor);
-  const bool masked = cap && this->CapMask;
+  const bool masked = cap && this->MaskedIn(renderer);
   if (clip != this->ClipWanted || cap != this->CapsWanted || masked != this->MaskWanted)
   {
     this->ClipWanted = clip;
@@ -302,16 +313,19 @@ void vtkISRCutoffMapper::UpdateClipState(vtkActor* actor)
 
 bool vtkISRCutoffMapper::DrawIntoCapMask(vtkRenderer* renderer, vtkActor* actor, vtkShaderProgram* program)
 {
-  if (!this->CapsFor(actor) || !this->GetInput())
+  // A translucent surface draws no cap but still bounds its group's volume.
+  if (!this->InCapGroup(actor) || !this->MaskedIn(renderer) || !this->GetInput())
     return false;
-  // The buffers this render's draw of the actor will use (a new time step's mesh included).
-  this->CurrentInput = this->GetInput();
-  if (!this->Static)
-    this->GetInputAlgorithm()->Update();
-  if (!this->CurrentInput->GetPoints() || this->CurrentInput->GetNumberOfPolys() == 0)
+  // VTK's render of the piece without its draw: the buffers this render's draw of the actor
+  // will use (a new time step's mesh included), registered with the window as any draw's are.
+  this->PreparingCapMask = true;
+  this->RenderPiece(renderer, actor);
+  this->PreparingCapMask = false;
+  if (!this->CurrentInput || !this->CurrentInput->GetPoints() || this->CurrentInput->GetNumberOfPolys() == 0)
     return false;
-  this->UpdateCameraShiftScale(renderer, actor);
-  this->UpdateBufferObjects(renderer, actor);
+  static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow())
+    ->GetShaderCache()
+    ->ReadyShaderProgram(program);
   vtkOpenGLVertexBufferObject* positions = this->VBOs->GetVBO("vertexMC");
   vtkOpenGLIndexBufferObject* triangles = this->Primitives[PrimitiveTris].IBO;
   if (!positions || triangles->IndexCount == 0)
@@ -337,7 +351,7 @@ bool vtkISRCutoffMapper::DrawIntoCapMask(vtkRenderer* renderer, vtkActor* actor,
   program->SetUniformMatrix("MCVCMatrix", toView);
   program->SetUniformMatrix("MCDCMatrix", toDisplay);
   vtkISRClipShader::SetPlaneUniforms(program, renderer, actor, this->ClipPlanes);
-  program->SetUniformi("isrCapGroup", this->CapGroup % 32);
+  program->SetUniformi("isrCapGroup", this->CapGroup);
 
   if (this->CapMaskProgram != static_cast<int>(program->GetHandle()))
   {
@@ -361,6 +375,9 @@ void vtkISRCutoffMapper::ReplaceShaderValues(
   vtkISRClipShader::InsertTags(fragment);
   shaders[vtkShader::Fragment]->SetSource(fragment);
   this->Superclass::ReplaceShaderValues(shaders, renderer, actor);
+  fragment = shaders[vtkShader::Fragment]->GetSource();
+  vtkISRClipShader::ResolveSurfaceDepth(fragment);
+  shaders[vtkShader::Fragment]->SetSource(fragment);
 }
 
 void vtkISRCutoffMapper::ReplaceShaderPositionVC(
@@ -394,7 +411,9 @@ void vtkISRCutoffMapper::SetCameraShaderParameters(
 
 void vtkISRCutoffMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
 {
-  this->UpdateClipState(actor);
+  if (this->PreparingCapMask)
+    return;
+  this->UpdateClipState(renderer, actor);
   // Before VTK's draw binds its program: building the mask draws with another.
   this->CapMaskApplies = this->MaskWanted && this->CapMask->Prepare(renderer);
   this->DrawPiece(renderer, actor);

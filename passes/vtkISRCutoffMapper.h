@@ -166,10 +166,15 @@ private:
       this->ClipTime.Modified();
     }
   }
-  /// Whether a draw of `actor` caps its cuts (planes, capping allowed, an opaque surface).
+  /// Whether `actor`'s surface bounds its cap group's volume (planes, capping allowed, a surface,
+  /// at any opacity), so that the cap mask counts it.
+  bool InCapGroup(vtkActor* actor) const;
+  /// Whether a draw of `actor` caps its cuts (in its group, and opaque).
   bool CapsFor(vtkActor* actor) const;
+  /// Whether the cap mask serves draws in `renderer` (its renderer, a group it has a bit for).
+  bool MaskedIn(vtkRenderer* renderer) const;
   /// Whether this draw clips and caps; marks the shaders for a rebuild when that changed.
-  void UpdateClipState(vtkActor* actor);
+  void UpdateClipState(vtkRenderer* renderer, vtkActor* actor);
 
   std::vector<vtkISRClipPlane> ClipPlanes;
   bool CapClipped = false;
@@ -182,7 +187,8 @@ private:
   bool CapsCompiled = false;
   vtkSmartPointer<vtkISRCapMask> CapMask;
   int CapGroup = 0;
-  bool CapMaskApplies = false; ///< for the draw under way
+  bool CapMaskApplies = false;   ///< for the draw under way
+  bool PreparingCapMask = false; ///< RenderPiece without the draw, for DrawIntoCapMask
   vtkNew<vtkOpenGLVertexArrayObject> CapMaskArrays;
   int CapMaskProgram = 0; ///< the program CapMaskArrays was set up for
 

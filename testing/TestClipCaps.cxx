@@ -14,6 +14,7 @@
 #include "vtkISRSurfaceTopology.h"
 
 #include "vtkCamera.h"
+#include "vtkCubeSource.h"
 #include "vtkCutter.h"
 #include "vtkPlane.h"
 #include "vtkPolygon.h"
@@ -422,4 +423,137 @@ TEST(ClipCaps, TheMaskIsBuiltOncePerRenderAndSharedByThePasses)
   for (int i = 0; i < 3; ++i)
     view.Frame.Pixels();
   EXPECT_EQ(view.Mask->GetBuildCount() - first, 3);
+}
+
+namespace
+{
+/// The tube as two surfaces that close its volume only together: the wall (outer side and end
+/// rings) and the lumen's side.
+std::pair<vtkSmartPointer<vtkPolyData>, vtkSmartPointer<vtkPolyData>> SplitTube(vtkPolyData* tube)
+{
+  auto part = [tube]
+  {
+    auto surface = vtkSmartPointer<vtkPolyData>::New();
+    surface->SetPoints(tube->GetPoints());
+    surface->SetPolys(vtkSmartPointer<vtkCellArray>::New());
+    return surface;
+  };
+  auto wall = part(), lumen = part();
+  for (vtkIdType c = 0; c < tube->GetNumberOfCells(); ++c)
+  {
+    vtkIdType count;
+    const vtkIdType* ids;
+    tube->GetCellPoints(c, count, ids);
+    bool inside = true, endRing = true;
+    double first[3];
+    tube->GetPoint(ids[0], first);
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      double p[3];
+      tube->GetPoint(ids[k], p);
+      inside = inside && std::hypot(p[0], p[1]) < 0.8;
+      endRing = endRing && p[2] == first[2];
+    }
+    (inside && !endRing ? lumen : wall)->GetPolys()->InsertNextCell(count, ids);
+  }
+  return { wall, lumen };
+}
+}
+
+// A translucent surface draws no cap but still bounds its group's volume: the wall and a
+// translucent lumen side cut together cap the tissue, never the lumen. (Where the ray leaves the
+// tissue only through the translucent surface, out of the lumen's open end, no opaque face is
+// behind the cut to draw the cap: the cut shows no cap there.)
+TEST(ClipCaps, ATranslucentSurfaceOfAGroupStillBoundsItsCap)
+{
+  auto tube = ThickTube(1.0, { { 0, 0, 0 } });
+  const auto plane = MiddlePlane(1.0, { { 0, 0, 0 } });
+  CapView whole(tube);
+  whole.Mapper->SetClipPlanes({ plane });
+  whole.LookAt(plane, 1.25);
+  const auto wholePixels = whole.Frame.Pixels();
+  const int capWhole = CapView::FacingPixels(wholePixels);
+  ASSERT_GT(capWhole, 10000);
+
+  const auto [wall, lumen] = SplitTube(tube);
+  CapView split(wall);
+  const auto closure = vtkISRSurfaceTopology::ClosedTogether({ wall, lumen });
+  ASSERT_TRUE(closure[0].Closed && closure[1].Closed);
+  vtkNew<vtkISRCutoffMapper> lumenMapper;
+  lumenMapper->SetInputData(lumen);
+  vtkNew<vtkActor> lumenActor;
+  lumenActor->SetMapper(lumenMapper);
+  lumenActor->GetProperty()->SetColor(1, 0, 0);
+  lumenActor->GetProperty()->SetOpacity(0.4);
+  split.Frame.Renderer->AddActor(lumenActor);
+  split.Mapper->SetCapClipped(true);
+  split.Mapper->SetCapFrontFaces(closure[0].Inverted);
+  split.Mapper->SetCapMask(split.Mask, closure[0].Outer);
+  lumenMapper->SetCapClipped(true);
+  lumenMapper->SetCapFrontFaces(closure[1].Inverted);
+  lumenMapper->SetCapMask(split.Mask, closure[1].Outer);
+  split.Mapper->SetClipPlanes({ plane });
+  lumenMapper->SetClipPlanes({ plane });
+  split.LookAt(plane, 1.25);
+  const auto splitPixels = split.Frame.Pixels();
+  int outside = 0;
+  for (std::size_t i = 0; i + 2 < splitPixels.size(); i += 3)
+    outside += CapView::FacingPixels({ splitPixels[i], splitPixels[i + 1], splitPixels[i + 2] }) == 1 &&
+               CapView::FacingPixels({ wholePixels[i], wholePixels[i + 1], wholePixels[i + 2] }) == 0;
+  EXPECT_LE(outside, 0.001 * capWhole) << "cap pixels where the whole tube has none (the lumen)";
+  EXPECT_GT(CapView::FacingPixels(splitPixels), 0.7 * capWhole);
+}
+
+// The cap code writes gl_FragDepth; a fragment that is not a cap keeps the depth VTK gave it, its
+// coincident-topology offset included: of two closed boxes with one face in common, the one
+// pulled forward by its offset is seen there, the other one without it.
+TEST(ClipCaps, SurfacesThatAreNotCutKeepTheirCoincidentTopologyOffset)
+{
+  const int resolve = vtkMapper::GetResolveCoincidentTopology();
+  vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+  for (const bool offset : { false, true })
+  {
+    Scene frame(200, 200);
+    vtkNew<vtkISRCapMask> mask;
+    mask->SetRenderer(frame.Renderer);
+    vtkNew<vtkCubeSource> large, small;
+    large->SetBounds(-1, 1, -1, 1, -1, 0);
+    small->SetBounds(-0.5, 0.5, -0.5, 0.5, -0.5, 0);
+    const vtkISRClipPlane missing{ { { 0, 0, -5 } }, { { 0, 0, 1 } } }; // keeps both boxes whole
+    std::vector<vtkSmartPointer<vtkISRCutoffMapper>> mappers;
+    int group = 0;
+    for (auto& [source, green] : { std::pair{ large.Get(), 0.0 }, std::pair{ small.Get(), 1.0 } })
+    {
+      source->Update();
+      auto mapper = vtkSmartPointer<vtkISRCutoffMapper>::New();
+      mapper->SetInputData(source->GetOutput());
+      mapper->SetClipPlanes({ missing });
+      mapper->SetCapClipped(true);
+      mapper->SetCapMask(mask, group++);
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(1 - green, green, 0);
+      actor->GetProperty()->SetAmbient(1);
+      actor->GetProperty()->SetDiffuse(0);
+      frame.Renderer->AddActor(actor);
+      mappers.push_back(mapper);
+    }
+    if (offset)
+      mappers[0]->SetRelativeCoincidentTopologyPolygonOffsetParameters(-4, -4);
+    vtkCamera* camera = frame.Renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetPosition(0, 0, 10);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelScale(1.5);
+    frame.Renderer->ResetCameraClippingRange();
+    const auto pixels = frame.Pixels();
+    const std::size_t centre = 3 * (100 * 200 + 100);
+    EXPECT_TRUE(mappers[0]->GetLastDrawCapped());
+    if (offset)
+      EXPECT_GT(pixels[centre], 200) << "the large box, pulled forward, is in front";
+    else
+      EXPECT_GT(pixels[centre + 1], 200) << "at equal depth the box drawn last is seen";
+  }
+  vtkMapper::SetResolveCoincidentTopology(resolve);
 }
