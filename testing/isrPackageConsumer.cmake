@@ -13,20 +13,25 @@ function(run what)
   set(run_output "${out}" PARENT_SCOPE)
 endfunction()
 
+# Configures and builds the example in BINARY with PACKAGE_ROOT as its only CMAKE_PREFIX_PATH, and
+# checks that the ISRViewer package it found is PACKAGE_ROOT's (the build tree has one too).
+function(build_example binary package_root)
+  run("configuring the example against ${package_root}" "${CMAKE_COMMAND}" -S "${EXAMPLE_DIR}"
+    -B "${binary}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${package_root}")
+  file(STRINGS "${binary}/CMakeCache.txt" found REGEX "^ISRViewer_DIR:")
+  if(NOT found STREQUAL "ISRViewer_DIR:PATH=${package_root}/lib/cmake/ISRViewer")
+    message(FATAL_ERROR "against ${package_root}, the example found another package: ${found}")
+  endif()
+  run("building the example against ${package_root}" "${CMAKE_COMMAND}" --build "${binary}" -j2)
+endfunction()
+
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 run("installing the build" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
 if(NOT EXISTS "${prefix}/lib/cmake/ISRViewer/ISRViewerConfig.cmake")
   message(FATAL_ERROR "the install has no lib/cmake/ISRViewer/ISRViewerConfig.cmake")
 endif()
-run("configuring the example against the prefix" "${CMAKE_COMMAND}" -S "${EXAMPLE_DIR}"
-  -B "${WORK_DIR}/build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}")
-# The package the example found is the prefix's, not the build tree's (which has one too).
-file(STRINGS "${WORK_DIR}/build/CMakeCache.txt" found REGEX "^ISRViewer_DIR:")
-if(NOT found STREQUAL "ISRViewer_DIR:PATH=${prefix}/lib/cmake/ISRViewer")
-  message(FATAL_ERROR "the example found another package: ${found}")
-endif()
-run("building the example" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build" -j2)
+build_example("${WORK_DIR}/build" "${prefix}")
 
 # A scene from the installed isr, and one of its meshes rendered with the passes.
 run("writing a demo scene with the installed isr" "${prefix}/bin/isr" demo --timesteps 1 "${WORK_DIR}/demo")
@@ -74,13 +79,7 @@ if(PVPYTHON AND PYTHON_PACKAGE_DIR)
 endif()
 
 # The build tree is a package too: the example configured and built against it.
-run("configuring the example against the build tree" "${CMAKE_COMMAND}" -S "${EXAMPLE_DIR}"
-  -B "${WORK_DIR}/build-from-tree" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${BUILD_DIR}")
-file(STRINGS "${WORK_DIR}/build-from-tree/CMakeCache.txt" found REGEX "^ISRViewer_DIR:")
-if(NOT found STREQUAL "ISRViewer_DIR:PATH=${BUILD_DIR}/lib/cmake/ISRViewer")
-  message(FATAL_ERROR "against the build tree, the example found another package: ${found}")
-endif()
-run("building the example against the build tree" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build-from-tree" -j2)
+build_example("${WORK_DIR}/build-from-tree" "${BUILD_DIR}")
 run("running the example built against the build tree" "${WORK_DIR}/build-from-tree/isrPassesExample" "${mesh}"
   "${WORK_DIR}/picture-from-tree.png")
 message(STATUS "the example rendered ${mesh} (${bytes} bytes) with ${count} ISR libraries from ${prefix}")
