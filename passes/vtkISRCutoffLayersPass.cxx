@@ -457,8 +457,8 @@ vtkISRCutoffLayersPass::CaptureState vtkISRCutoffLayersPass::Capture(
     {
       auto* actor = vtkActor::SafeDownCast(prop);
       auto* mapper = actor ? vtkISRCutoffMapper::SafeDownCast(actor->GetMapper()) : nullptr;
-      if (mapper && mapper->GetCapMask() && mapper->GetCapClipped() && !mapper->GetClipPlanes().empty())
-        mapper->GetCapMask()->Prepare(renderer);
+      if (mapper)
+        mapper->PrepareCapMask(renderer, actor);
     }
     glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
     this->DelegatePass->Render(&peel);

@@ -311,6 +311,12 @@ void vtkISRCutoffMapper::UpdateClipState(vtkRenderer* renderer, vtkActor* actor)
   }
 }
 
+void vtkISRCutoffMapper::PrepareCapMask(vtkRenderer* renderer, vtkActor* actor)
+{
+  if (this->CapsFor(actor) && this->MaskedIn(renderer))
+    this->CapMask->Prepare(renderer);
+}
+
 bool vtkISRCutoffMapper::DrawIntoCapMask(vtkRenderer* renderer, vtkActor* actor, vtkShaderProgram* program)
 {
   // A translucent surface draws no cap but still bounds its group's volume.

@@ -123,6 +123,9 @@ public:
   /// its program bound), if the actor's draw caps its cuts; VTK's buffers are brought up to date
   /// for the input as the draw would. Returns whether it drew.
   bool DrawIntoCapMask(vtkRenderer* renderer, vtkActor* actor, vtkShaderProgram* program);
+  /// Builds the cap mask now if `actor`'s draw in `renderer` would (for a pass that must not have
+  /// the build inside its own draws, such as an occlusion query around them).
+  void PrepareCapMask(vtkRenderer* renderer, vtkActor* actor);
   /// When the planes or the capping last changed (frame keys of passes that cache a frame).
   vtkMTimeType GetClipTime() const { return this->ClipTime.GetMTime(); }
   /// Whether the last draw capped its cuts.
