@@ -8,6 +8,7 @@
 #include "vtkCamera.h"
 #include "vtkHardwareSelector.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMatrixToHomogeneousTransform.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
@@ -17,14 +18,17 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderState.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -87,6 +91,59 @@ struct StageClock
   std::chrono::steady_clock::time_point Start;
 };
 
+/// A guard band's width on each side of a tile, in pixels.
+enum Side
+{
+  Left,
+  Right,
+  Bottom,
+  Top
+};
+using GuardBand = std::array<int, 4>;
+
+/**
+ * For the G-buffer and the occlusion of a tile with a guard band: the camera's clip x and y
+ * mapped (its UserTransform, which VTK applies after the projection) so that the tile's frustum
+ * covers the buffer's pixels from band[Left] to band[Left] + width and from band[Bottom] to
+ * band[Bottom] + height: x' = x width / W + w ((2 band[Left] + width) / W - 1) for a buffer W
+ * wide, and so for y. Depth is unchanged, so the composite writes the depth the tile would have
+ * had. Restored on destruction.
+ */
+class WidenedProjection
+{
+public:
+  WidenedProjection(vtkCamera* camera, const GuardBand& band, int width, int height)
+  {
+    const int bufferWidth = width + band[Left] + band[Right],
+              bufferHeight = height + band[Bottom] + band[Top];
+    if (!camera || (bufferWidth == width && bufferHeight == height))
+      return;
+    this->Camera = camera;
+    this->Saved = camera->GetUserTransform();
+    vtkNew<vtkMatrix4x4> map;
+    map->SetElement(0, 0, static_cast<double>(width) / bufferWidth);
+    map->SetElement(0, 3, (2.0 * band[Left] + width) / bufferWidth - 1.0);
+    map->SetElement(1, 1, static_cast<double>(height) / bufferHeight);
+    map->SetElement(1, 3, (2.0 * band[Bottom] + height) / bufferHeight - 1.0);
+    if (this->Saved)
+      vtkMatrix4x4::Multiply4x4(map, this->Saved->GetMatrix(), map);
+    vtkNew<vtkMatrixToHomogeneousTransform> widened;
+    widened->SetInput(map);
+    camera->SetUserTransform(widened);
+  }
+  ~WidenedProjection()
+  {
+    if (this->Camera)
+      this->Camera->SetUserTransform(this->Saved);
+  }
+  WidenedProjection(const WidenedProjection&) = delete;
+  WidenedProjection& operator=(const WidenedProjection&) = delete;
+
+private:
+  vtkCamera* Camera = nullptr;
+  vtkSmartPointer<vtkHomogeneousTransform> Saved;
+};
+
 /// The depth texture's filter, sent when it is next bound (linear only for the horizon samples).
 void SetDepthFiltering(vtkTextureObject* depth, int filter)
 {
@@ -101,6 +158,9 @@ struct vtkISRSSAOPass::Resources
   vtkISRPassUtilities::Texture Color, Normal, Depth, AO, AOHalfBlurred, AOBlurred, Noise;
   std::unique_ptr<vtkOpenGLQuadHelper> AOQuad, BlurQuad, CombineQuad;
   int Width = 0, Height = 0, X = 0, Y = 0; ///< the viewport (tiled) the pass renders
+  GuardBand Band{};                        ///< around the viewport in the G-buffer
+  int BufferWidth() const { return this->Width + this->Band[Left] + this->Band[Right]; }
+  int BufferHeight() const { return this->Height + this->Band[Bottom] + this->Band[Top]; }
   int AOWidth = 0, AOHeight = 0;
   int CompiledKernelSize = 0;
   bool CompiledNormalsFromDepth = false;
@@ -196,19 +256,94 @@ void vtkISRSSAOPass::ClearBounds()
   }
 }
 
+bool vtkISRSSAOPass::SceneBounds(vtkRenderer* renderer, double bounds[6]) const
+{
+  if (this->HasBounds)
+    std::copy(this->Bounds, this->Bounds + 6, bounds);
+  else
+    renderer->ComputeVisiblePropBounds(bounds);
+  return bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5];
+}
+
 double vtkISRSSAOPass::ComputeRadius(vtkRenderer* renderer)
 {
   if (this->Radius > 0.0)
     return this->Radius;
   double bounds[6];
-  if (this->HasBounds)
-    std::copy(this->Bounds, this->Bounds + 6, bounds);
-  else
-    renderer->ComputeVisiblePropBounds(bounds);
-  if (!(bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5]))
+  if (!this->SceneBounds(renderer, bounds))
     return 0.0;
   const double diagonal = vtkBoundingBox(bounds).GetDiagonalLength();
   return std::isfinite(diagonal) ? this->RelativeRadius * diagonal : 0.0;
+}
+
+int vtkISRSSAOPass::GuardBandPixels(double radiusPixels, int blurRadius, double resolutionScale, int limit)
+{
+  const int largest = limit / 4 * 4;
+  if (largest <= 0)
+    return 0;
+  if (!(radiusPixels < largest)) // also NaN
+    return largest;
+  const double blur = blurRadius > 0 ? (blurRadius + 1) / std::max(resolutionScale, 1e-3) : 0.0;
+  const int reach = static_cast<int>(std::ceil(std::max(radiusPixels, 0.0) + blur + 2.0));
+  // The first width at least `reach` whose occlusion texels are a whole multiple of 4 (tried over
+  // a few tiles' widths; a scale like 0.7 has none near and takes the multiple of 4).
+  for (int pixels = reach; pixels <= std::min(largest, reach + 64); ++pixels)
+  {
+    const double texels = pixels * resolutionScale;
+    if (pixels % 4 == 0 && std::abs(texels - 4.0 * std::round(texels / 4.0)) < 1e-6)
+      return pixels;
+  }
+  return std::min(largest, 4 * ((reach + 3) / 4));
+}
+
+int vtkISRSSAOPass::GetLastGuardBand() const
+{
+  const GuardBand& band = this->GL->Band;
+  return *std::max_element(band.begin(), band.end());
+}
+
+GuardBand vtkISRSSAOPass::ComputeGuardBand(vtkRenderer* renderer, int width, int height)
+{
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  int tileScale[2];
+  window->GetTileScale(tileScale);
+  double bounds[6];
+  const double radius = this->ComputeRadius(renderer);
+  if (!this->TiledGuardBand || (tileScale[0] <= 1 && tileScale[1] <= 1) || !(radius > 0.0) ||
+      !this->SceneBounds(renderer, bounds))
+    return {};
+  // The nearest view distance of the scene's box is at one of its corners (depth is affine), and
+  // no less than the near plane's (the camera may be inside the box); a sample a radius nearer
+  // than a surface projects farthest.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[3] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
+      bounds[4 + ((corner >> 2) & 1)] };
+    const double z = view->GetElement(2, 0) * p[0] + view->GetElement(2, 1) * p[1] +
+                     view->GetElement(2, 2) * p[2] + view->GetElement(2, 3);
+    nearest = std::min(nearest, -z);
+  }
+  const double distance = std::max(nearest - radius, camera->GetClippingRange()[0]);
+  const double pixelsPerUnit =
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1)->GetElement(1, 1) * height /
+    2.0;
+  const double radiusPixels =
+    camera->GetParallelProjection() ? radius * pixelsPerUnit : radius * pixelsPerUnit / distance;
+  GLint maximumSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maximumSize);
+  const int side = std::max(width, height);
+  const int limit = std::min(side / 2, (static_cast<int>(maximumSize) - side) / 2);
+  const int pixels = GuardBandPixels(radiusPixels, this->BlurRadius, this->ResolutionScale, limit);
+  // Only towards the neighbouring tiles: at the image's own edges the tiles see what an untiled
+  // render of the whole image would see.
+  const double* tile = window->GetTileViewport();
+  const double* viewport = renderer->GetViewport();
+  const double epsilon = 1e-9;
+  return { tile[0] > viewport[0] + epsilon ? pixels : 0, tile[2] < viewport[2] - epsilon ? pixels : 0,
+    tile[1] > viewport[1] + epsilon ? pixels : 0, tile[3] < viewport[3] - epsilon ? pixels : 0 };
 }
 
 void vtkISRSSAOPass::Render(const vtkRenderState* s)
@@ -240,10 +375,15 @@ void vtkISRSSAOPass::Render(const vtkRenderState* s)
 
   StageClock clock{ this->MeasureStages };
   this->AllocateTargets(renderer);
-  this->RenderGBuffer(s);
-  this->LastStageTimes.GBuffer = clock.Lap();
-  const bool occluded = this->ComputeOcclusion(renderer);
-  this->LastStageTimes.Occlusion = clock.Lap();
+  bool occluded = false;
+  {
+    const WidenedProjection band(
+      renderer->GetActiveCamera(), this->GL->Band, this->GL->Width, this->GL->Height);
+    this->RenderGBuffer(s);
+    this->LastStageTimes.GBuffer = clock.Lap();
+    occluded = this->ComputeOcclusion(renderer);
+    this->LastStageTimes.Occlusion = clock.Lap();
+  }
   // BlurRadius 0: no blur at all, the composite reads the occlusion as computed.
   const bool blurred = occluded && this->BlurRadius > 0;
   if (blurred)
@@ -260,13 +400,15 @@ void vtkISRSSAOPass::AllocateTargets(vtkRenderer* renderer)
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   Resources& gl = *this->GL;
   renderer->GetTiledSizeAndOrigin(&gl.Width, &gl.Height, &gl.X, &gl.Y);
+  gl.Band = this->ComputeGuardBand(renderer, gl.Width, gl.Height);
+  const int width = gl.BufferWidth(), height = gl.BufferHeight();
   using vtkISRPassUtilities::Texture;
-  gl.Color.Ensure(window, gl.Width, gl.Height, Texture::RGBA8);
-  gl.Normal.Ensure(window, gl.Width, gl.Height, Texture::RGBA8);
-  gl.Depth.Ensure(window, gl.Width, gl.Height, Texture::Depth32F);
+  gl.Color.Ensure(window, width, height, Texture::RGBA8);
+  gl.Normal.Ensure(window, width, height, Texture::RGBA8);
+  gl.Depth.Ensure(window, width, height, Texture::Depth32F);
   // Occlusion is low-frequency: computed and blurred at ResolutionScale, upsampled bilinearly.
-  gl.AOWidth = std::max(1, static_cast<int>(std::lround(gl.Width * this->ResolutionScale)));
-  gl.AOHeight = std::max(1, static_cast<int>(std::lround(gl.Height * this->ResolutionScale)));
+  gl.AOWidth = std::max(1, static_cast<int>(std::lround(width * this->ResolutionScale)));
+  gl.AOHeight = std::max(1, static_cast<int>(std::lround(height * this->ResolutionScale)));
   gl.AO.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::RGBA32FLinear);
   gl.AOHalfBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::RGBA32FLinear);
   gl.AOBlurred.Ensure(window, gl.AOWidth, gl.AOHeight, Texture::RGBA32FLinear);
@@ -295,15 +437,18 @@ void vtkISRSSAOPass::RenderGBuffer(const vtkRenderState* s)
     gl.FrameBuffer->AddColorAttachment(1, gl.Normal.Get());
   gl.FrameBuffer->AddDepthAttachment(gl.Depth.Get());
   gl.FrameBuffer->ActivateDrawBuffers(geometryNormals ? 2 : 1);
-  gl.FrameBuffer->StartNonOrtho(gl.Width, gl.Height);
+  gl.FrameBuffer->StartNonOrtho(gl.BufferWidth(), gl.BufferHeight());
+  // The whole buffer (a camera pass before this one set the renderer's viewport in the window).
+  state->vtkglViewport(0, 0, gl.BufferWidth(), gl.BufferHeight());
+  state->vtkglScissor(0, 0, gl.BufferWidth(), gl.BufferHeight());
   // The colour starts as what the target holds, so whatever the delegate does with the
   // background (leave it: the opaque slot, where the renderer cleared the target; clear it with
   // the background colour at alpha 0: a camera or compositing pass) the composite can replace
   // the target with the G-buffer and never blend onto a stale frame.
   state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, target);
   state->vtkglReadBuffer(targetBuffer);
-  state->vtkglBlitFramebuffer(gl.X, gl.Y, gl.X + gl.Width, gl.Y + gl.Height, 0, 0, gl.Width, gl.Height,
-    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  state->vtkglBlitFramebuffer(gl.X, gl.Y, gl.X + gl.Width, gl.Y + gl.Height, gl.Band[Left], gl.Band[Bottom],
+    gl.Band[Left] + gl.Width, gl.Band[Bottom] + gl.Height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   gl.FrameBuffer->Bind();
   const float noNormal[4] = { 0, 0, 0, 0 };
   if (geometryNormals)
@@ -311,8 +456,14 @@ void vtkISRSSAOPass::RenderGBuffer(const vtkRenderState* s)
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglClearDepth(1.0);
   state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  // With a guard band the delegate draws the whole buffer: a camera pass among its steps takes
+  // its viewport from the framebuffer of the state it is given (else the renderer's tile).
+  vtkRenderState banded(renderer);
+  banded.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  banded.SetFrameBuffer(gl.FrameBuffer);
+  banded.SetRequiredKeys(s->GetRequiredKeys());
   gl.RenderingDelegate = true;
-  this->DelegatePass->Render(s);
+  this->DelegatePass->Render(gl.BufferWidth() != gl.Width || gl.BufferHeight() != gl.Height ? &banded : s);
   gl.RenderingDelegate = false;
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
   if (geometryNormals)
@@ -506,6 +657,10 @@ void vtkISRSSAOPass::Composite(vtkRenderer* renderer, bool occluded, vtkTextureO
   program->SetUniformf("normalsWritten", geometryNormals ? 1.0f : 0.0f);
   program->SetUniformi("texAO", occlusion->GetTextureUnit());
   program->SetUniformf("aoWeight", occluded ? 1.0f : 0.0f);
+  const float width = static_cast<float>(gl.BufferWidth()), height = static_cast<float>(gl.BufferHeight());
+  const float target[4] = { gl.Band[Left] / width, gl.Band[Bottom] / height, gl.Width / width,
+    gl.Height / height };
+  program->SetUniform4f("targetInBuffer", target);
   state->vtkglViewport(gl.X, gl.Y, gl.Width, gl.Height);
   state->vtkglScissor(gl.X, gl.Y, gl.Width, gl.Height);
   state->vtkglEnable(GL_DEPTH_TEST);

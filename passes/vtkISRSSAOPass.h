@@ -53,6 +53,7 @@
 #include "vtkISRPassesModule.h"
 #include "vtkImageProcessingPass.h"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -158,6 +159,33 @@ public:
   vtkSetMacro(NormalsFromDepth, bool);
   vtkGetMacro(NormalsFromDepth, bool);
   vtkBooleanMacro(NormalsFromDepth, bool);
+  /**
+   * Tiled renders (the window's TileScale above 1: vtkWindowToImageFilter with a scale,
+   * ParaView's screenshots larger than the view) render each tile with a guard band: the
+   * G-buffer extends GuardBandPixels() beyond the tile on every side, through a camera whose
+   * projection is widened for the time of the G-buffer and the occlusion (its UserTransform
+   * scaled), so the samples and blur taps of pixels at the tile's border read the neighbouring
+   * tile's geometry and the tiles join without seams. It needs a delegate that draws props
+   * (any camera pass among them takes its viewport from the framebuffer it is given); a
+   * delegate that draws an image of the tile's size (parallel compositing) cannot draw the
+   * band: turn it off there (the tiles then show their borders). On by default.
+   */
+  vtkSetMacro(TiledGuardBand, bool);
+  vtkGetMacro(TiledGuardBand, bool);
+  vtkBooleanMacro(TiledGuardBand, bool);
+  /**
+   * The guard band's width in pixels on each side of a tile: the radius projected at the
+   * geometry's nearest distance (`radiusPixels`), plus the blur's half-width (BlurRadius + 1
+   * occlusion texels) in pixels, plus 2 (the depth differences of normals from depth), rounded up
+   * to the first multiple of 4 that is also a multiple of 4 occlusion texels (times
+   * `resolutionScale`: the occlusion texels keep their places and the 4x4 noise tile its phase
+   * across the tiles; 16 at 0.75), else, when none is within 64 pixels, to a multiple of 4; at
+   * most `limit` rounded down to a multiple of 4.
+   */
+  static int GuardBandPixels(double radiusPixels, int blurRadius, double resolutionScale, int limit);
+  /// The widest side of the last frame's guard band (0: not tiled, or off); a side of the tile
+  /// that is an edge of the image has none (the tiles see what an untiled render would).
+  int GetLastGuardBand() const;
   /// The radius the last frame used (world units).
   vtkGetMacro(EffectiveRadius, double);
 
@@ -199,6 +227,11 @@ private:
   void Composite(vtkRenderer* renderer, bool occluded, vtkTextureObject* occlusion);
   ///@}
   double ComputeRadius(vtkRenderer* renderer);
+  /// The bounds the radius is relative to (SetBounds, else the visible props'); false if empty.
+  bool SceneBounds(vtkRenderer* renderer, double bounds[6]) const;
+  /// This frame's guard band, left, right, bottom, top: GuardBandPixels on the sides with a
+  /// neighbouring tile, 0 on the others (all 0 when not tiled or off).
+  std::array<int, 4> ComputeGuardBand(vtkRenderer* renderer, int width, int height);
   vtkShaderProgram* ReadyOcclusionShader(vtkOpenGLRenderWindow* window);
   void SetOcclusionUniforms(vtkShaderProgram* program);
 
@@ -215,6 +248,7 @@ private:
   double ResolutionScale = vtkISROptionSchema::ssao_resolution::Default;
   double EffectiveRadius = 0.0;
   bool NormalsFromDepth = false;
+  bool TiledGuardBand = true;
   int ShaderBuilds = 0;
   bool MeasureStages = false;
   StageTimes LastStageTimes;

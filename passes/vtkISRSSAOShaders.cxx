@@ -339,6 +339,7 @@ uniform sampler2D texAO;
 uniform float aoWeight; // 0: the occlusion could not be computed, the colour shows as it is
 uniform sampler2D texNormal;
 uniform float normalsWritten; // 1: the G-buffer has the geometry's normals (alpha 0: none written)
+uniform vec4 targetInBuffer; // the target's origin and size in the G-buffer (a guard band around it)
 )";
 
 // Replaces the target: the G-buffer started as a copy of it (RenderGBuffer). The background
@@ -346,10 +347,11 @@ uniform float normalsWritten; // 1: the G-buffer has the geometry's normals (alp
 // a pixel that has no normal (a clip plane's cap; EdgeKeyConstants), which the occlusion leaves
 // out: at a lower resolution its occlusion texel can be the surface's beside it.
 const char* const CompositeImplementation = R"(
-  vec4 color = texture(texColor, texCoord);
-  float depth = texture(texDepth, texCoord).r;
-  bool occludable = depth < 1.0 && (normalsWritten < 0.5 || hasNormal(texture(texNormal, texCoord)));
-  float ao = occludable ? mix(1.0, texture(texAO, texCoord).r, aoWeight) : 1.0;
+  vec2 uv = targetInBuffer.xy + texCoord * targetInBuffer.zw;
+  vec4 color = texture(texColor, uv);
+  float depth = texture(texDepth, uv).r;
+  bool occludable = depth < 1.0 && (normalsWritten < 0.5 || hasNormal(texture(texNormal, uv)));
+  float ao = occludable ? mix(1.0, texture(texAO, uv).r, aoWeight) : 1.0;
   gl_FragData[0] = vec4(color.rgb * ao, color.a);
   gl_FragDepth = depth;
 )";

@@ -78,7 +78,7 @@ target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_
 gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
 
 # Rendering: passes measured on synthetic scenes and compared with baselines (testing/baselines).
-add_executable(isrRenderTests TestClipCaps.cxx TestColorMapping.cxx TestDepthCueInvariance.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestShadowCubePass.cxx)
+add_executable(isrRenderTests TestClipCaps.cxx TestColorMapping.cxx TestDepthCueInvariance.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestSSAOTiles.cxx TestShadowCubePass.cxx)
 target_link_libraries(isrRenderTests PRIVATE
   ISR::Core
   ISR::Passes
@@ -209,7 +209,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set(x_retry "$<TARGET_FILE:isrXDisplayRetry>")
   add_library(isrRefuseDisplayProbe SHARED isrRefuseDisplayProbe.c)
   target_link_libraries(isrRefuseDisplayProbe PRIVATE ${CMAKE_DL_LIBS})
-  foreach(case reader images clip reload invariance backgrounds materials playback client-server serial-reference)
+  foreach(case reader images clip reload tiles invariance backgrounds materials playback client-server serial-reference)
     add_test(NAME ParaView.${case}
       COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
         ${plugin_arguments})

@@ -143,6 +143,9 @@ void vtkISRPVRenderView::InstallPasses()
   // After compositing, with the composited depth.
   renderers->SetImageProcessingPass(this->ISRSSAO ? this->SSAO.GetPointer() : nullptr);
   renderers->SetUseDepthBuffer(this->ISRSSAO);
+  // A tiled screenshot's guard band needs a delegate that draws props (a camera pass: one
+  // process); IceT's compositing draws the tile's image only.
+  this->SSAO->SetTiledGuardBand(Parallel() == nullptr);
 }
 
 void vtkISRPVRenderView::RenderWithoutCompositing(bool alone)
@@ -170,6 +173,7 @@ void vtkISRPVRenderView::RenderWithoutCompositing(bool alone)
     if (this->ISRSSAO)
     {
       this->SSAO->SetDelegatePass(chain);
+      this->SSAO->SetTiledGuardBand(true);
       chain = this->SSAO;
     }
     // As ParaView's own chain without compositing has it (IceT's applies it on the image).
@@ -184,6 +188,7 @@ void vtkISRPVRenderView::RenderWithoutCompositing(bool alone)
   else
   {
     this->SSAO->SetDelegatePass(this->CompositedSSAODelegate);
+    this->SSAO->SetTiledGuardBand(Parallel() == nullptr);
     renderer->SetPass(this->CompositedChain);
     this->CompositedChain = nullptr;
     this->CompositedSSAODelegate = nullptr;

@@ -5,7 +5,8 @@ scripts given with --test-script) and passes it no arguments: ISR_TEST_PLUGIN, I
 ISR_TEST_WORKDIR, ISR_TEST_BASELINES and ISR_TEST_SCRIPTS (this folder: __file__ is not set in
 the GUI's shell), set by ctest, say where things are. The scene is opened the way File > Open
 does (the reader factory picks the reader by extension), shown in an ISR View in the GUI's
-layout (a Qt render widget), and the screenshot must match the pvpython baseline.
+layout (a Qt render widget), and the screenshot must match the pvpython baseline; a screenshot
+at twice the view's size (tiles) must match one of a view of that size.
 """
 import os
 import subprocess
@@ -65,6 +66,19 @@ def main():
     sys.__stdout__.write("paraview_gui_both: mean %.3f, above 24: %.4f\n" % (mean, fraction))
     # The pvpython baseline's threshold (the same passes and camera; only the GUI's window differs).
     check(mean <= 1.5 and fraction <= 0.005, "the GUI's ISR View differs from the baseline: mean %.3f, %.4f above 24" % (mean, fraction))
+    # File > Save Screenshot at twice the view's size (rendered in 2 x 2 tiles) against a view of
+    # that size: no tile borders (isr_plugin_tiles.py, the same check in pvpython).
+    from isr_plugin_tiles import seams_and_elsewhere
+    shots = {}
+    for name, size in (("whole", [960, 540]), ("2x2", [480, 270])):
+        view.ViewSize = size
+        Render(view)
+        shots[name] = os.path.join(WORKDIR, "paraview_gui_tiles_%s.png" % name)
+        SaveScreenshot(shots[name], view, ImageResolution=[960, 540], TransparentBackground=0)
+    seams, elsewhere = seams_and_elsewhere(shots["2x2"], shots["whole"], (480, 270))
+    sys.__stdout__.write("gui tiles: %.3f at the tile borders, %.3f elsewhere\n" % (seams, elsewhere))
+    check(elsewhere < 1.0 and seams < 0.5 + 1.5 * elsewhere,
+          "the GUI's tiled screenshot: %.3f at the tile borders, %.3f elsewhere" % (seams, elsewhere))
     sys.__stdout__.write("gui: ok\n")
 
 

@@ -23,6 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from isr_images import difference  # noqa: E402
 import isr_plugin_clip  # noqa: E402
 import isr_plugin_reload  # noqa: E402
+import isr_plugin_tiles  # noqa: E402
 
 CASE, PLUGIN, ISR, WORKDIR, BASELINES = sys.argv[1:6]
 MISSING = []  # baselines to create: every image is written first, then the case fails
@@ -789,6 +790,6 @@ def case_backgrounds():
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
 {"reader": case_reader, "images": case_images, "clip": lambda: isr_plugin_clip.case_clip(sys.modules[__name__]),
- "reload": lambda: isr_plugin_reload.case_reload(sys.modules[__name__]), "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+ "reload": lambda: isr_plugin_reload.case_reload(sys.modules[__name__]), "tiles": lambda: isr_plugin_tiles.case_tiles(sys.modules[__name__]), "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))
