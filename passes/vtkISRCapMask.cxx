@@ -107,6 +107,11 @@ void vtkISRCapMask::RenderStarts(vtkObject* renderer, unsigned long, void* self,
   mask->RenderCamera = static_cast<vtkRenderer*>(renderer)->GetActiveCamera();
 }
 
+void vtkISRCapMask::SetCombiner(Combiner combiner)
+{
+  this->CombineTexels = std::move(combiner);
+}
+
 bool vtkISRCapMask::Prepare(vtkRenderer* renderer)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
@@ -182,6 +187,19 @@ bool vtkISRCapMask::Build(vtkRenderer* renderer, int width, int height)
     }
     glLogicOp(GL_COPY);
     glDisable(GL_COLOR_LOGIC_OP);
+  }
+  // Collective: every process combines, whether its program compiled or not.
+  if (this->CombineTexels)
+  {
+    std::vector<std::uint32_t> texels(static_cast<std::size_t>(width) * height);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, texels.data());
+    this->CombineTexels(texels);
+    gl.Mask.Get()->Activate();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, texels.data());
+    gl.Mask.Get()->Deactivate();
   }
   gl.Framebuffer->RemoveColorAttachment(0);
   gl.Framebuffer->RestorePreviousBindingsAndBuffers();

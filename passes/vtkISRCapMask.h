@@ -24,6 +24,11 @@
  * bakes with their own cameras) gets the caps at the faces' depth, whose silhouettes are the same.
  * The pixel of a draw is looked up relative to its viewport's corner, so the SSAO pass's G-buffer
  * and the window share one build.
+ *
+ * In a parallel render where each process draws a piece of the surfaces (ParaView's ranks), a
+ * process's crossings are only its own: SetCombiner gives a function that combines the texels
+ * across processes with XOR at every build, which makes the build collective (every process
+ * must build exactly once per render; vtkISRPVRenderView makes sure it does).
  */
 #ifndef vtkISRCapMask_h
 #define vtkISRCapMask_h
@@ -33,7 +38,10 @@
 #include "vtkWeakPointer.h"
 
 #include <array>
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <vector>
 
 class vtkCamera;
 class vtkRenderer;
@@ -65,6 +73,11 @@ public:
   /// Unbinds the texture after the draw.
   void FinishDraw();
 
+  /// Called at every build with the mask's texels (rows bottom up) to replace them by their XOR
+  /// over the processes of a parallel render; null (default): one process.
+  using Combiner = std::function<void(std::vector<std::uint32_t>& texels)>;
+  void SetCombiner(Combiner combiner);
+
   /// How many times the mask was built (tests: once per render, shared by passes).
   int GetBuildCount() const { return this->BuildCount; }
 
@@ -95,6 +108,7 @@ private:
   std::array<double, 18> Key{};           ///< camera matrix and viewport size of the build
   std::array<int, 2> DrawOrigin{};        ///< corner of the viewport of the current draw
   int BuildCount = 0;
+  Combiner CombineTexels;
 };
 
 #endif

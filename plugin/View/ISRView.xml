@@ -65,8 +65,12 @@
         <Documentation>Each shadow in the colour of its representation (its solid colour), not grey.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ISRClipPlanes" label="Clip Planes" command="AddISRClipPlane" clean_command="RemoveAllISRClipPlanes" repeat_command="1" number_of_elements_per_command="6" number_of_elements="0" default_values="none">
-        <Documentation>Clip planes, six numbers each: a point on the plane, then its normal; the side the normal points to is kept (at most 6). The shaders clip: moving a plane re-executes nothing. The cut is drawn open (isr-viewer fills it).</Documentation>
+        <Documentation>Clip planes, six numbers each: a point on the plane, then its normal; the side the normal points to is kept (at most 6). The shaders clip: moving a plane re-executes nothing.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ISRClipCaps" label="Clip Caps" command="SetISRClipCaps" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fill the cut faces of the elements that bound a volume (alone or together: the wall with the lumen), in the colour of the outer one, as isr-viewer does. For an ISR Surface drawn from the GPU pool (serial and parallel); behind a filter, and for other representations, the cut stays open.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="ISR Depth Cues">
         <Property name="ISRSSAO"/>
         <Property name="ISRSSAORadius"/>
@@ -84,6 +88,7 @@
       </PropertyGroup>
       <PropertyGroup label="ISR Clip Planes">
         <Property name="ISRClipPlanes"/>
+        <Property name="ISRClipCaps"/>
       </PropertyGroup>
     </RenderViewProxy>
   </ProxyGroup>

@@ -32,7 +32,8 @@ public:
 
 private:
   using Colors = std::map<vtkDataObject*, std::array<double, 3>>;
-  void ApplyToMapper(vtkMapper* mapper, bool scalarColoring, std::map<vtkCompositeDataDisplayAttributes*, Colors>& set);
+  void ApplyToMapper(
+    vtkMapper* mapper, bool scalarColoring, std::map<vtkCompositeDataDisplayAttributes*, Colors>& set);
   void Visit(vtkDataObject* block, vtkCompositeDataDisplayAttributes* attributes, bool chosenAbove,
     bool scalarColoring, const Colors& before, Colors& now);
 

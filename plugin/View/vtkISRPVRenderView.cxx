@@ -1,6 +1,9 @@
 #include "vtkISRPVRenderView.h"
 
+#include "vtkISRCapMask.h"
+#include "vtkISRCutoffMapper.h"
 #include "vtkISRElementMaterials.h"
+#include "vtkISRPlaybackRepresentation.h"
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
 #include "vtkISRShadowCubePass.h"
@@ -27,8 +30,11 @@
 #include "vtkRenderPass.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkViewport.h"
 
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 vtkStandardNewMacro(vtkISRPVRenderView);
@@ -49,6 +55,27 @@ public:
   double Box[6] = { -1, 1, -1, 1, -1, 1 };
 };
 vtkStandardNewMacro(BoxBoundsProp);
+
+/// In a parallel render with caps, makes every rank build the cap mask once per render whether
+/// or not it draws a capped piece (a build combines the ranks' masks: a collective). It has no
+/// bounds, so VTK keeps it first among the props and never culls it.
+class CapMaskTrigger : public vtkProp
+{
+public:
+  static CapMaskTrigger* New();
+  vtkTypeMacro(CapMaskTrigger, vtkProp);
+  vtkTypeBool HasOpaqueGeometry() override { return 1; }
+  int RenderOpaqueGeometry(vtkViewport* viewport) override
+  {
+    auto* renderer = vtkRenderer::SafeDownCast(viewport);
+    if (renderer && !renderer->GetSelector() && this->Mask && this->Active && this->Active())
+      this->Mask->Prepare(renderer);
+    return 0;
+  }
+  vtkISRCapMask* Mask = nullptr;
+  std::function<bool()> Active;
+};
+vtkStandardNewMacro(CapMaskTrigger);
 
 /// The controller of a parallel (MPI) run, or nullptr in a single process.
 vtkMultiProcessController* Parallel()
@@ -111,6 +138,26 @@ vtkISRPVRenderView::vtkISRPVRenderView()
         maps.data(), all.data(), static_cast<vtkIdType>(maps.size()), vtkCommunicator::MAX_OP);
       maps.swap(all);
     });
+  this->CapMask->SetRenderer(this->GetRenderer());
+  // Each rank draws its pieces into its mask; the parity is the XOR over the ranks.
+  this->CapMask->SetCombiner(
+    [this](std::vector<std::uint32_t>& texels)
+    {
+      vtkMultiProcessController* controller = this->RenderingTogether ? Parallel() : nullptr;
+      if (!controller)
+        return;
+      std::vector<std::uint32_t> all(texels.size());
+      controller->AllReduce(reinterpret_cast<const unsigned int*>(texels.data()),
+        reinterpret_cast<unsigned int*>(all.data()), static_cast<vtkIdType>(texels.size()),
+        vtkCommunicator::BITWISE_XOR_OP);
+      texels.swap(all);
+    });
+  auto trigger = vtkSmartPointer<CapMaskTrigger>::New();
+  trigger->Mask = this->CapMask;
+  trigger->Active = [this] { return this->RenderingTogether && Parallel() && this->CapsShown(); };
+  trigger->SetPickable(0);
+  this->CapTrigger = trigger;
+  this->GetRenderer()->AddViewProp(this->CapTrigger);
   this->BoxProp = vtkSmartPointer<BoxBoundsProp>::New();
   this->BoxProp->SetPickable(0);
   this->BoxProp->SetVisibility(0);
@@ -243,8 +290,8 @@ void vtkISRPVRenderView::Update()
 {
   this->Superclass::Update();
   // IceT skips the render pass on ranks whose bounds are empty or culled; the shadow cube's
-  // combination of coverage maps is collective, so every rank must take part.
-  if (this->ISRShadowCube)
+  // combination of coverage maps and the cap mask's are collective, so every rank must take part.
+  if (this->ISRShadowCube || (this->ISRClipCaps && !this->ClipPlanes.empty()))
     this->RenderEmptyImages = true;
 }
 
@@ -265,6 +312,26 @@ void vtkISRPVRenderView::AddISRClipPlane(double ox, double oy, double oz, double
   }
   this->ClipPlanes.push_back(plane);
   this->Modified();
+}
+
+bool vtkISRPVRenderView::CapsShown()
+{
+  if (!this->ISRClipCaps || this->ClipPlanes.empty())
+    return false;
+  for (int i = 0; i < this->GetNumberOfRepresentations(); ++i)
+    if (auto* surface = vtkISRPlaybackRepresentation::SafeDownCast(this->GetRepresentation(i)))
+      if (surface->GetPoolDrawing() && !surface->GetCappedElements().empty())
+        return true;
+  return false;
+}
+
+void vtkISRPVRenderView::SetISRClipCaps(bool on)
+{
+  if (on != this->ISRClipCaps)
+  {
+    this->ISRClipCaps = on;
+    this->Modified();
+  }
 }
 
 void vtkISRPVRenderView::RemoveAllISRClipPlanes()
@@ -302,11 +369,16 @@ void vtkISRPVRenderView::ApplyClipPlanes()
   {
     auto* actor = vtkActor::SafeDownCast(prop);
     vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+    // The pool's pieces clip in their own shaders (their representation sets them, below).
+    vtkPlaneCollection* planes = vtkISRCutoffMapper::SafeDownCast(mapper) ? nullptr : wanted;
     // Only the planes this view set: a mapper with planes of its own keeps them.
-    if (mapper && mapper->GetClippingPlanes() != wanted &&
+    if (mapper && mapper->GetClippingPlanes() != planes &&
         (!mapper->GetClippingPlanes() || mapper->GetClippingPlanes() == this->ClipCollection.Get()))
-      mapper->SetClippingPlanes(wanted);
+      mapper->SetClippingPlanes(planes);
   }
+  for (int i = 0; i < this->GetNumberOfRepresentations(); ++i)
+    if (auto* surface = vtkISRPlaybackRepresentation::SafeDownCast(this->GetRepresentation(i)))
+      surface->SetClipping(this->ClipPlanes, this->ISRClipCaps, this->CapMask);
 }
 
 void vtkISRPVRenderView::AboutToRenderOnLocalProcess(bool interactive)

@@ -31,6 +31,7 @@
 #include <memory>
 #include <vector>
 
+class vtkISRCapMask;
 class vtkISRElementMaterials;
 class vtkOpenGLFXAAPass;
 class vtkPlaneCollection;
@@ -74,10 +75,17 @@ public:
   /// Clip planes (the ISRClipPlanes property: an origin and a normal, six numbers a plane, at most
   /// vtkISRClipPlane::MaximumCount), on every actor of the view as VTK's mapper clipping planes:
   /// the shaders clip, so a moved plane re-renders and re-executes nothing, on every rank. A plane
-  /// with a zero or non-finite normal is refused with an error and left out. Caps are isr-viewer's
-  /// (vtkISRCutoffMapper): ParaView's composite mapper draws the cut open.
+  /// with a zero or non-finite normal is refused with an error and left out. The pieces of an
+  /// ISR Surface drawn from the GPU pool clip in their own shaders (vtkISRCutoffMapper) and, with
+  /// ISRClipCaps (default on, as isr-viewer's --caps), fill the cut faces of closed elements
+  /// (vtkISRPlaybackRepresentation::SetClipping), also in parallel: each rank draws its pieces
+  /// into its cap mask and the masks are combined with XOR (an all-reduce at the mask's build,
+  /// which every rank makes once a render: see CapMaskTrigger); ParaView's own actors (a filter
+  /// in between, another representation) draw the cut open.
   void AddISRClipPlane(double ox, double oy, double oz, double nx, double ny, double nz);
   void RemoveAllISRClipPlanes();
+  void SetISRClipCaps(bool on);
+  vtkGetMacro(ISRClipCaps, bool);
   /// The planes the next render clips with.
   const std::vector<vtkISRClipPlane>& GetISRClipPlanes() const { return this->ClipPlanes; }
   ///@}
@@ -104,6 +112,8 @@ private:
   /// changed, so no mapper rebuilds its buffers).
   void ApplyClipPlanes();
   void RenderWithoutCompositing(bool local);
+  /// Whether an ISR Surface this frame fills a cut (the ranks build the cap mask together).
+  bool CapsShown();
   bool SceneBounds(double bounds[6]);
 
   // Until ParaView applies the properties' defaults (ISRView.xml, checked against the schema).
@@ -111,6 +121,7 @@ private:
   double ISRSSAORadius = vtkISROptionSchema::ssao_radius::Default;
   double ISRSSAORelativeRadius = vtkISROptionSchema::ssao_relative_radius::Default;
   bool ISRShadowCube = vtkISROptionSchema::shadow_cube::ParaViewDefault;
+  bool ISRClipCaps = vtkISROptionSchema::caps::ParaViewDefault;
   bool RenderingTogether = false; ///< every rank renders the current frame (distributed rendering)
   vtkNew<vtkISRSSAOPass> SSAO;
   vtkNew<vtkISRShadowCubePass> ShadowCube;
@@ -130,6 +141,8 @@ private:
   unsigned long MaterialsObserver = 0;
   std::vector<vtkISRClipPlane> ClipPlanes;
   vtkNew<vtkPlaneCollection> ClipCollection;
+  vtkNew<vtkISRCapMask> CapMask;       ///< the caps at the plane's depth, for the view's camera
+  vtkSmartPointer<vtkProp> CapTrigger; ///< every rank builds the mask (see the .cxx)
 };
 
 #endif

@@ -1,9 +1,14 @@
 #include "vtkISRPlaybackRepresentation.h"
 
+#include "vtkISRCapMask.h"
+#include "vtkISRCutoffMapper.h"
+#include "vtkISRElementFiles.h"
 #include "vtkISRHeapPolicy.h"
 #include "vtkISRResidencyPool.h"
 #include "vtkISRScene.h"
 #include "vtkISRSceneReader.h"
+#include "vtkISRSurfaceTopology.h"
+#include "vtkISRZeroCopy.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -17,6 +22,7 @@
 #include "vtkPVLODActor.h"
 #include "vtkPVPostFilter.h"
 #include "vtkPVRenderView.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
@@ -78,6 +84,16 @@ struct vtkISRPlaybackRepresentation::Internals
       return Property == o.Property && Colors == o.Colors && Blocks == o.Blocks && Matrix == o.Matrix;
     }
   } Styled;
+  ///@{
+  /// The view's clipping (SetClipping) and which elements bound a volume, for what.
+  std::vector<vtkISRClipPlane> ClipPlanes;
+  bool Caps = false;
+  vtkSmartPointer<vtkISRCapMask> CapMask;
+  std::vector<vtkISRSurfaceTopology::Closure> Closed;
+  std::string ClosedFor;              ///< the variant and shown elements Closed was found for
+  int Variant = 0;                    ///< the variant of the frame being prepared
+  std::shared_ptr<vtkISRCache> Cache; ///< the reader's, for the whole meshes
+  ///@}
 };
 
 vtkISRPlaybackRepresentation::vtkISRPlaybackRepresentation()
@@ -99,6 +115,7 @@ vtkISRPlaybackRepresentation::vtkISRPlaybackRepresentation()
       this->Actor->GetMatrix(matrix);
       actor->SetUserMatrix(matrix->IsIdentity() ? nullptr : matrix.Get());
       actor->SetPickable(false);
+      this->ApplyClipping(element, actor);
     });
   in.StartObserver->SetClientData(this);
   in.StartObserver->SetCallback([](vtkObject*, unsigned long, void* self, void*)
@@ -160,6 +177,7 @@ bool vtkISRPlaybackRepresentation::RemoveFromView(vtkView* view)
   in.Pool->SetRenderer(nullptr);
   in.Renderer = nullptr;
   in.Scene = nullptr;
+  in.Cache = nullptr;
   this->PoolDrawing = false;
   return this->Superclass::RemoveFromView(view);
 }
@@ -237,6 +255,8 @@ void vtkISRPlaybackRepresentation::PrepareFrame(bool lod)
     double bounds[6];
     in.Pool->SetScene(&scene, reader->GetCache(), reader->GetSeriesBounds(bounds) ? bounds : nullptr);
     in.Scene = &scene;
+    in.Cache = reader->GetCache();
+    in.ClosedFor.clear();
     in.LastStep = -1;
   }
 
@@ -277,6 +297,7 @@ void vtkISRPlaybackRepresentation::PrepareFrame(bool lod)
   }
   in.Pool->SetContent(content);
   in.Pool->SetHiddenElements(hidden);
+  in.Variant = content.Variant;
   in.Pool->SetWindow(reader->GetPrefetchWindow());
 
   const double time = this->GetUpdateTimeValid()
@@ -308,6 +329,88 @@ void vtkISRPlaybackRepresentation::OnRenderStart()
   in.Pool->SetSuspended(!this->Visible);
   this->Actor->SetVisibility(false);
   this->Restyle();
+  // After the view's SetClipping for this frame (in its AboutToRenderOnLocalProcess).
+  this->UpdateClosedElements();
+  for (const auto& [element, data] : in.Blocks)
+    in.Pool->ForEachActor(element, [&, e = element](vtkActor* piece) { this->ApplyClipping(e, piece); });
+}
+
+void vtkISRPlaybackRepresentation::SetClipping(
+  const std::vector<vtkISRClipPlane>& planes, bool caps, vtkISRCapMask* mask)
+{
+  Internals& in = *this->Internal;
+  in.ClipPlanes = planes;
+  in.Caps = caps;
+  in.CapMask = mask;
+}
+
+std::vector<int> vtkISRPlaybackRepresentation::GetCappedElements() const
+{
+  const Internals& in = *this->Internal;
+  std::vector<int> capped;
+  if (in.Caps && !in.ClipPlanes.empty())
+    for (std::size_t e = 0; e < in.Closed.size(); ++e)
+      if (in.Closed[e].Closed && in.Blocks.count(static_cast<int>(e)))
+        capped.push_back(static_cast<int>(e));
+  return capped;
+}
+
+void vtkISRPlaybackRepresentation::UpdateClosedElements()
+{
+  Internals& in = *this->Internal;
+  if (!in.Caps || in.ClipPlanes.empty() || !in.Scene || !in.Cache || in.LastStep < 0)
+    return;
+  // The meshes of a series change in shape, not in how they close: found once per variant and
+  // set of shown elements. On the whole meshes of the step, not the delivered blocks: in a
+  // parallel run those are this rank's pieces, and every rank must find the same.
+  std::string key = std::to_string(in.Variant) + ':';
+  vtkCompositeDataDisplayAttributes* attributes = this->DisplayAttributes();
+  std::vector<int> shown;
+  for (const auto& [element, data] : in.Blocks)
+    if (!(attributes && data && attributes->HasBlockVisibility(data) &&
+          !attributes->GetBlockVisibility(data)))
+    {
+      shown.push_back(element);
+      key += std::to_string(element) + ',';
+    }
+  if (key == in.ClosedFor)
+    return;
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes(in.Scene->Elements.size());
+  std::vector<vtkPolyData*> surfaces(meshes.size(), nullptr);
+  std::vector<vtkISRElementFiles> pinned; // the meshes' memory stays theirs while in use
+  for (const int element : shown)
+  {
+    std::vector<std::string> problems; // a mesh that cannot be read is left open (the pool says why)
+    vtkISRElementFiles files = vtkISRElementFiles::Pin(*in.Cache, *in.Scene,
+      { in.Variant, element, in.LastStep, false, {} }, vtkISRElementFiles::Mode::Load, problems);
+    if (!files)
+      continue;
+    meshes[static_cast<std::size_t>(element)] = vtkISRZeroCopy::MakePolyData(files.GetMesh(), {});
+    surfaces[static_cast<std::size_t>(element)] = meshes[static_cast<std::size_t>(element)];
+    pinned.push_back(std::move(files));
+  }
+  in.Closed = vtkISRSurfaceTopology::ClosedTogether(surfaces);
+  in.ClosedFor = key;
+}
+
+void vtkISRPlaybackRepresentation::ApplyClipping(int element, vtkActor* piece)
+{
+  Internals& in = *this->Internal;
+  auto* mapper = vtkISRCutoffMapper::SafeDownCast(piece->GetMapper());
+  if (!mapper)
+    return;
+  mapper->SetClipPlanes(in.ClipPlanes);
+  const bool known = element >= 0 && element < static_cast<int>(in.Closed.size());
+  mapper->SetCapClipped(in.Caps && !in.ClipPlanes.empty() && known && in.Closed[element].Closed);
+  mapper->SetCapFrontFaces(known && in.Closed[element].Inverted);
+  // A cut through surfaces that close one volume together is one material: the colour of the
+  // one enclosing the others, which also names the group.
+  const int outer = known && in.Closed[element].Outer >= 0 ? in.Closed[element].Outer : element;
+  mapper->SetCapMask(in.CapMask, outer);
+  const auto own = in.OwnProperties.find(outer);
+  std::array<double, 3> color;
+  (own != in.OwnProperties.end() ? own->second.Get() : this->Property)->GetDiffuseColor(color.data());
+  mapper->SetCapColor(color);
 }
 
 void vtkISRPlaybackRepresentation::Restyle()

@@ -30,11 +30,15 @@
 #define vtkISRPlaybackRepresentation_h
 
 #include "vtkGeometryRepresentationWithFaces.h"
+#include "vtkISRClipPlane.h"
 #include "vtkISRParaViewViewModule.h"
 
 #include <memory>
+#include <vector>
 
+class vtkActor;
 class vtkCompositeDataDisplayAttributes;
+class vtkISRCapMask;
 class vtkISRResidencyPool;
 class vtkISRSceneReader;
 
@@ -55,6 +59,19 @@ public:
   bool GetPoolDrawing() const { return this->PoolDrawing; }
   /// The pool's buffer builds so far (tests: showing resident steps adds none).
   int GetPoolBufferBuilds();
+
+  /**
+   * The ISR View's clip planes and caps for the pool's pieces (the view gives ParaView's own
+   * actor VTK's clipping planes). The pieces clip in their shaders (vtkISRCutoffMapper); with
+   * `caps`, the cut faces of the shown elements that bound a volume, alone or together
+   * (vtkISRSurfaceTopology::ClosedTogether over the step's whole meshes from the reader's cache,
+   * so every rank of a parallel run finds the same; found again when the variant or the shown
+   * elements change), are filled at the plane's depth through `mask`, in the colour of the
+   * group's outer element, as isr-viewer does (in parallel the view combines the ranks' masks).
+   */
+  void SetClipping(const std::vector<vtkISRClipPlane>& planes, bool caps, vtkISRCapMask* mask);
+  /// Elements whose cut faces the pieces fill (tests).
+  std::vector<int> GetCappedElements() const;
 
   ///@{
   /// The most the pool uploads in one frame (MB, default 64) and its share of a frame's time
@@ -84,6 +101,10 @@ private:
   void OnRenderStart();
   /// The pieces' style (property, colouring, block colours, transform), when it changed.
   void Restyle();
+  /// Which shown elements bound a volume (for the caps), when the variant or shown set changed.
+  void UpdateClosedElements();
+  /// The planes and caps of element `element` on a piece's mapper.
+  void ApplyClipping(int element, vtkActor* piece);
   vtkCompositeDataDisplayAttributes* DisplayAttributes();
 
   struct Internals;

@@ -9,9 +9,10 @@ from isr_images import difference
 
 def case_clip(t):
     """ISR View > Clip Planes: the near half of the full vessel cut away by a plane through its
-    axis shows the inside as the precomputed clipped variant does (less its built-in cut faces);
-    a moved plane moves the cut, a plane that misses changes nothing, a zero normal is refused and
-    left out, no planes give the uncut picture again."""
+    axis shows the inside as the precomputed clipped variant does, its cut faces filled by the
+    caps (Clip Caps, on by default; off, the cut is open); a moved plane moves the cut, a plane
+    that misses changes nothing, a zero normal is refused and left out, no planes give the uncut
+    picture again."""
     scene, document = t.demo_scene()
     reader = t.open_scene(scene)
     reader.Variant = "full"
@@ -34,16 +35,22 @@ def case_clip(t):
     cut = t.expect_baseline(view, "paraview_clip")
     mean, fraction = difference(cut, whole)
     t.check(fraction > 0.05, "the plane cuts nothing away (%.4f of the pixels differ)" % fraction)
+    view.ClipCaps = 0
+    open_cut = shot("clip-open")
+    view.ClipCaps = 1
     reader.Variant = "clipped"  # the same cut, precomputed, with its cut faces
     reader.UpdatePipeline(last)
     view.ClipPlanes = []
     precomputed = shot("clip-precomputed")
-    mean, fraction = difference(cut, precomputed)
-    print("clip against the clipped variant: mean %.3f, above 24: %.4f" % (mean, fraction))
-    # They differ where the variant has cut faces and the open cut shows the wall's inside: the
-    # bands above and below the lumen (14 % of the picture when this was written); a cut in the
-    # wrong place or none differs in over a third.
-    t.check(fraction < 0.2, "the cut differs from the clipped variant in %.4f of the pixels" % fraction)
+    for name, path, limit in (("capped", cut, 0.01), ("open", open_cut, 0.2)):
+        mean, fraction = difference(path, precomputed)
+        print("%s cut against the clipped variant: mean %.3f, above 24: %.4f" % (name, mean, fraction))
+        # The open cut differs where the variant has cut faces and it shows the wall's inside: the
+        # bands above and below the lumen (14 % of the picture when this was written); the caps
+        # fill them as the variant's faces do (the struts' sections and the shading of the
+        # bands' edges differ a little); a cut in the wrong place or none differs in over a third.
+        t.check(fraction < limit, "the %s cut differs from the clipped variant in %.4f of the pixels" % (name, fraction))
+    t.check(difference(open_cut, cut)[1] > 0.05, "Clip Caps off changes nothing")
     reader.Variant = "full"
     reader.UpdatePipeline(last)
     view.ClipPlanes = [0, 0.8, 8, 0, 1, 0]

@@ -22,6 +22,7 @@ from paraview import servermanager
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from isr_images import difference  # noqa: E402
 import isr_plugin_clip  # noqa: E402
+import isr_plugin_invariance  # noqa: E402
 import isr_plugin_reload  # noqa: E402
 import isr_plugin_tiles  # noqa: E402
 
@@ -340,7 +341,8 @@ def case_parallel():
     expect_baseline(both, "paraview_both", mean_limit=2.0, fraction_limit=0.01)
     # Each rank's GPU pool drew its piece (ISR Surface, the reader's default representation).
     check(pool_drawing(GetDisplayProperties(reader, both)), "the GPU pool did not draw in parallel")
-    # Clip planes on every rank's pieces: the serial clip case's picture (ParaView.clip).
+    # Clip planes and caps on every rank's pieces (the ranks' cap masks combined): the serial clip
+    # case's picture (ParaView.clip), no seam in the caps where the pieces meet.
     reader.Variant = "full"
     reader.UpdatePipeline(last)
     cut = isr_view(reader, False, False)
@@ -479,54 +481,6 @@ def case_pvd():
         rb = b.GetPointDataInformation().GetArrayInformation("wss").GetComponentRange(0)
         check(abs(ra[0] - rb[0]) <= 1e-5 and abs(ra[1] - rb[1]) <= 1e-5, "t=%g: wss %s vs %s" % (t, ra, rb))
     print("pvd: ok")
-
-
-def look_at_bounds(view, bounds):
-    """The same view of any placement: a fixed direction, a fixed multiple of the diagonal."""
-    b = bounds
-    diagonal = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
-    centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
-    direction = [-0.55, -0.75, -0.45]
-    n = sum(c * c for c in direction) ** 0.5
-    view.CameraFocalPoint = centre
-    view.CameraPosition = [centre[i] - 2.6 * diagonal * direction[i] / n for i in range(3)]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.CameraViewAngle = 30.0
-    view.OrientationAxesVisibility = 0
-
-
-def case_invariance():
-    """The ISR View with SSAO and the shadow cube on the same model scaled and moved far from the
-    origin (a .vtp from another tool through isr convert): the same picture, a one-pixel shift
-    allowed (isr_images.shift_tolerant_difference), within mean 0.5 and 0.25 % of the pixels."""
-    from isr_shapes import sphere_on_slab_with_post, write_placed
-    from isr_images import shift_tolerant_difference
-    model = sphere_on_slab_with_post()
-    shots = []
-    for k, (scale, offset) in enumerate([(1.0, 0.0), (1e-3, 3000.0), (1e3, 1e4), (1e-4, 0.0)]):
-        vtp = os.path.join(WORKDIR, "placed%d.vtp" % k)
-        write_placed(model, scale, offset, vtp)
-        out = os.path.join(WORKDIR, "placed%d" % k)
-        subprocess.run([ISR, "convert", vtp, "-o", out, "--element", "model"], check=True, stdout=subprocess.DEVNULL)
-        reader = open_scene(os.path.join(out, "scene.isr"))
-        view = isr_view(reader, True, True)
-        view.Background = [0.32, 0.34, 0.43]
-        reader.UpdatePipeline()
-        look_at_bounds(view, reader.GetDataInformation().GetBounds())
-        Render(view)
-        look_at_bounds(view, reader.GetDataInformation().GetBounds())
-        shot = os.path.join(WORKDIR, "invariance%d.png" % k)
-        SaveScreenshot(shot, view, ImageResolution=[480, 270], TransparentBackground=0)
-        shots.append((scale, offset, shot))
-        Delete(view)
-        Delete(reader)
-    for scale, offset, shot in shots[1:]:
-        mean, fraction = shift_tolerant_difference(shot, shots[0][2])
-        print("scale %g, %g diagonals away: mean %.3f, above 24: %.4f" % (scale, offset, mean, fraction))
-        check(mean <= 0.5 and fraction <= 0.0025,
-              "scale %g, %g diagonals away differs from scale 1 at the origin: mean %.3f, %.4f of the pixels"
-              % (scale, offset, mean, fraction))
-    print("invariance: ok")
 
 
 def background_mismatch(isr_shot, plain_shot):
@@ -790,6 +744,6 @@ def case_backgrounds():
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
 {"reader": case_reader, "images": case_images, "clip": lambda: isr_plugin_clip.case_clip(sys.modules[__name__]),
- "reload": lambda: isr_plugin_reload.case_reload(sys.modules[__name__]), "tiles": lambda: isr_plugin_tiles.case_tiles(sys.modules[__name__]), "invariance": case_invariance, "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+ "reload": lambda: isr_plugin_reload.case_reload(sys.modules[__name__]), "tiles": lambda: isr_plugin_tiles.case_tiles(sys.modules[__name__]), "invariance": lambda: isr_plugin_invariance.case_invariance(sys.modules[__name__]), "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))
