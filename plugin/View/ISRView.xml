@@ -67,6 +67,9 @@
       <DoubleVectorProperty name="ISRClipPlanes" label="Clip Planes" command="AddISRClipPlane" clean_command="RemoveAllISRClipPlanes" repeat_command="1" number_of_elements_per_command="6" number_of_elements="0" default_values="none">
         <Documentation>Clip planes, six numbers each: a point on the plane, then its normal; the side the normal points to is kept (at most 6). The shaders clip: moving a plane re-executes nothing.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="ISRUnclippedElements" label="Unclipped Elements" command="AddISRUnclippedElement" clean_command="RemoveAllISRUnclippedElements" repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>Elements the clip planes leave whole, by name (e.g. stent), as isr-viewer's --unclipped: for an ISR Surface drawn from the GPU pool (ParaView's own actor clips every block alike). A name no shown scene has is reported once.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="ISRClipCaps" label="Clip Caps" command="SetISRClipCaps" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Fill the cut faces of the elements that bound a volume (alone or together: the wall with the lumen), in the colour of the outer one, as isr-viewer does. For an ISR Surface drawn from the GPU pool (serial and parallel); behind a filter, and for other representations, the cut stays open.</Documentation>
@@ -88,6 +91,7 @@
       </PropertyGroup>
       <PropertyGroup label="ISR Clip Planes">
         <Property name="ISRClipPlanes"/>
+        <Property name="ISRUnclippedElements"/>
         <Property name="ISRClipCaps"/>
       </PropertyGroup>
     </RenderViewProxy>

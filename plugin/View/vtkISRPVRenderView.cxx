@@ -32,6 +32,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkViewport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -325,6 +326,24 @@ bool vtkISRPVRenderView::CapsShown()
   return false;
 }
 
+void vtkISRPVRenderView::AddISRUnclippedElement(const char* name)
+{
+  if (name && *name)
+  {
+    this->Unclipped.emplace_back(name);
+    this->Modified();
+  }
+}
+
+void vtkISRPVRenderView::RemoveAllISRUnclippedElements()
+{
+  if (!this->Unclipped.empty())
+  {
+    this->Unclipped.clear();
+    this->Modified();
+  }
+}
+
 void vtkISRPVRenderView::SetISRClipCaps(bool on)
 {
   if (on != this->ISRClipCaps)
@@ -376,9 +395,21 @@ void vtkISRPVRenderView::ApplyClipPlanes()
         (!mapper->GetClippingPlanes() || mapper->GetClippingPlanes() == this->ClipCollection.Get()))
       mapper->SetClippingPlanes(planes);
   }
+  std::vector<std::string> unknown = this->Unclipped;
   for (int i = 0; i < this->GetNumberOfRepresentations(); ++i)
     if (auto* surface = vtkISRPlaybackRepresentation::SafeDownCast(this->GetRepresentation(i)))
-      surface->SetClipping(this->ClipPlanes, this->ISRClipCaps, this->CapMask);
+    {
+      surface->SetClipping(this->ClipPlanes, this->ISRClipCaps, this->CapMask, this->Unclipped);
+      unknown.erase(std::remove_if(unknown.begin(), unknown.end(),
+                      [surface](const std::string& name) { return surface->HasElement(name); }),
+        unknown.end());
+    }
+  std::string report;
+  for (const auto& name : unknown)
+    report += (report.empty() ? "" : ", ") + name;
+  if (report != this->UnknownReported && !report.empty())
+    vtkErrorMacro(<< "ISRUnclippedElements: no element named " << report << " in the scenes shown");
+  this->UnknownReported = report;
 }
 
 void vtkISRPVRenderView::AboutToRenderOnLocalProcess(bool interactive)

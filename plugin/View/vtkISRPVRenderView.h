@@ -29,6 +29,7 @@
 #include "vtkSmartPointer.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 class vtkISRCapMask;
@@ -85,6 +86,9 @@ public:
   void AddISRClipPlane(double ox, double oy, double oz, double nx, double ny, double nz);
   void RemoveAllISRClipPlanes();
   void SetISRClipCaps(bool on);
+  /// Elements (by name) the planes leave whole on the pool's pieces (ISRUnclippedElements).
+  void AddISRUnclippedElement(const char* name);
+  void RemoveAllISRUnclippedElements();
   vtkGetMacro(ISRClipCaps, bool);
   /// The planes the next render clips with.
   const std::vector<vtkISRClipPlane>& GetISRClipPlanes() const { return this->ClipPlanes; }
@@ -141,6 +145,8 @@ private:
   unsigned long MaterialsObserver = 0;
   std::vector<vtkISRClipPlane> ClipPlanes;
   vtkNew<vtkPlaneCollection> ClipCollection;
+  std::vector<std::string> Unclipped;
+  std::string UnknownReported;         ///< the unclipped names last reported as matching no element
   vtkNew<vtkISRCapMask> CapMask;       ///< the caps at the plane's depth, for the view's camera
   vtkSmartPointer<vtkProp> CapTrigger; ///< every rank builds the mask (see the .cxx)
 };

@@ -29,6 +29,7 @@
 #include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <string>
@@ -87,6 +88,7 @@ struct vtkISRPlaybackRepresentation::Internals
   ///@{
   /// The view's clipping (SetClipping) and which elements bound a volume, for what.
   std::vector<vtkISRClipPlane> ClipPlanes;
+  std::vector<std::string> Unclipped; ///< element names the planes leave whole
   bool Caps = false;
   vtkSmartPointer<vtkISRCapMask> CapMask;
   std::vector<vtkISRSurfaceTopology::Closure> Closed;
@@ -335,13 +337,20 @@ void vtkISRPlaybackRepresentation::OnRenderStart()
     in.Pool->ForEachActor(element, [&, e = element](vtkActor* piece) { this->ApplyClipping(e, piece); });
 }
 
-void vtkISRPlaybackRepresentation::SetClipping(
-  const std::vector<vtkISRClipPlane>& planes, bool caps, vtkISRCapMask* mask)
+void vtkISRPlaybackRepresentation::SetClipping(const std::vector<vtkISRClipPlane>& planes, bool caps,
+  vtkISRCapMask* mask, const std::vector<std::string>& unclipped)
 {
   Internals& in = *this->Internal;
   in.ClipPlanes = planes;
   in.Caps = caps;
   in.CapMask = mask;
+  in.Unclipped = unclipped;
+}
+
+bool vtkISRPlaybackRepresentation::HasElement(const std::string& name) const
+{
+  const Internals& in = *this->Internal;
+  return in.Scene && in.Scene->FindElement(name) >= 0;
 }
 
 std::vector<int> vtkISRPlaybackRepresentation::GetCappedElements() const
@@ -399,7 +408,10 @@ void vtkISRPlaybackRepresentation::ApplyClipping(int element, vtkActor* piece)
   auto* mapper = vtkISRCutoffMapper::SafeDownCast(piece->GetMapper());
   if (!mapper)
     return;
-  mapper->SetClipPlanes(in.ClipPlanes);
+  const bool whole = in.Scene && element >= 0 && element < static_cast<int>(in.Scene->Elements.size()) &&
+                     std::find(in.Unclipped.begin(), in.Unclipped.end(), in.Scene->Elements[element].Name) !=
+                       in.Unclipped.end();
+  mapper->SetClipPlanes(whole ? std::vector<vtkISRClipPlane>() : in.ClipPlanes);
   const bool known = element >= 0 && element < static_cast<int>(in.Closed.size());
   mapper->SetCapClipped(in.Caps && !in.ClipPlanes.empty() && known && in.Closed[element].Closed);
   mapper->SetCapFrontFaces(known && in.Closed[element].Inverted);

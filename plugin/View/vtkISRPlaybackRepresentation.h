@@ -34,6 +34,7 @@
 #include "vtkISRParaViewViewModule.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 class vtkActor;
@@ -68,8 +69,12 @@ public:
    * so every rank of a parallel run finds the same; found again when the variant or the shown
    * elements change), are filled at the plane's depth through `mask`, in the colour of the
    * group's outer element, as isr-viewer does (in parallel the view combines the ranks' masks).
+   * Elements named in `unclipped` are left whole.
    */
-  void SetClipping(const std::vector<vtkISRClipPlane>& planes, bool caps, vtkISRCapMask* mask);
+  void SetClipping(const std::vector<vtkISRClipPlane>& planes, bool caps, vtkISRCapMask* mask,
+    const std::vector<std::string>& unclipped = {});
+  /// Whether the scene drawn has an element of that name (false before the first frame).
+  bool HasElement(const std::string& name) const;
   /// Elements whose cut faces the pieces fill (tests).
   std::vector<int> GetCappedElements() const;
 

@@ -10,7 +10,8 @@ from isr_images import difference
 def case_clip(t):
     """ISR View > Clip Planes: the near half of the full vessel cut away by a plane through its
     axis shows the inside as the precomputed clipped variant does, its cut faces filled by the
-    caps (Clip Caps, on by default; off, the cut is open); a moved plane moves the cut, a plane
+    caps (Clip Caps, on by default; off, the cut is open); Unclipped Elements keeps elements whole;
+    a moved plane moves the cut, a plane
     that misses changes nothing, a zero normal is refused and left out, no planes give the uncut
     picture again."""
     scene, document = t.demo_scene()
@@ -38,6 +39,16 @@ def case_clip(t):
     view.ClipCaps = 0
     open_cut = shot("clip-open")
     view.ClipCaps = 1
+    # Unclipped Elements: the stent kept whole shows its struts in front of the cut; every element
+    # whole is the uncut picture; a name no element has changes nothing (and is reported).
+    view.UnclippedElements = ["stent"]
+    whole_stent = shot("clip-whole-stent")
+    t.check(difference(whole_stent, cut)[1] > 0.005, "the stent kept whole changes nothing")
+    view.UnclippedElements = document["element_names"]
+    t.check(difference(shot("clip-all-whole"), whole)[0] < 0.05, "every element kept whole is not the uncut picture")
+    view.UnclippedElements = ["no-such-element"]
+    t.check(difference(shot("clip-unknown"), cut)[1] == 0, "an unknown element name changes the cut")
+    view.UnclippedElements = []
     reader.Variant = "clipped"  # the same cut, precomputed, with its cut faces
     reader.UpdatePipeline(last)
     view.ClipPlanes = []
