@@ -192,12 +192,11 @@ bool vtkISRCapMask::Build(vtkRenderer* renderer, int width, int height)
   if (this->CombineTexels)
   {
     std::vector<std::uint32_t> texels(static_cast<std::size_t>(width) * height);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    // Rows of 32-bit texels need no alignment other than VTK's (1), which is left as it is.
+    state->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, texels.data());
     this->CombineTexels(texels);
     gl.Mask.Get()->Activate();
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, texels.data());
     gl.Mask.Get()->Deactivate();
   }

@@ -17,6 +17,8 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkProp.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderState.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -285,8 +287,8 @@ int vtkISRSSAOPass::GuardBandPixels(double radiusPixels, int blurRadius, double 
     return largest;
   const double blur = blurRadius > 0 ? (blurRadius + 1) / std::max(resolutionScale, 1e-3) : 0.0;
   const int reach = static_cast<int>(std::ceil(std::max(radiusPixels, 0.0) + blur + 2.0));
-  // The first width at least `reach` whose occlusion texels are a whole multiple of 4 (tried over
-  // a few tiles' widths; a scale like 0.7 has none near and takes the multiple of 4).
+  // The first width at least `reach` whose occlusion texels are a whole multiple of 4, tried up to
+  // 64 pixels further (0.7 finds 40; a scale like 0.63 has none near and takes the multiple of 4).
   for (int pixels = reach; pixels <= std::min(largest, reach + 64); ++pixels)
   {
     const double texels = pixels * resolutionScale;
@@ -307,10 +309,11 @@ GuardBand vtkISRSSAOPass::ComputeGuardBand(vtkRenderer* renderer, int width, int
   vtkRenderWindow* window = renderer->GetRenderWindow();
   int tileScale[2];
   window->GetTileScale(tileScale);
+  if (!this->TiledGuardBand || (tileScale[0] <= 1 && tileScale[1] <= 1))
+    return {};
   double bounds[6];
   const double radius = this->ComputeRadius(renderer);
-  if (!this->TiledGuardBand || (tileScale[0] <= 1 && tileScale[1] <= 1) || !(radius > 0.0) ||
-      !this->SceneBounds(renderer, bounds))
+  if (!(radius > 0.0) || !this->SceneBounds(renderer, bounds))
     return {};
   // The nearest view distance of the scene's box is at one of its corners (depth is affine), and
   // no less than the near plane's (the camera may be inside the box); a sample a radius nearer
@@ -456,14 +459,11 @@ void vtkISRSSAOPass::RenderGBuffer(const vtkRenderState* s)
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglClearDepth(1.0);
   state->vtkglClear(GL_DEPTH_BUFFER_BIT);
-  // With a guard band the delegate draws the whole buffer: a camera pass among its steps takes
-  // its viewport from the framebuffer of the state it is given (else the renderer's tile).
-  vtkRenderState banded(renderer);
-  banded.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
-  banded.SetFrameBuffer(gl.FrameBuffer);
-  banded.SetRequiredKeys(s->GetRequiredKeys());
   gl.RenderingDelegate = true;
-  this->DelegatePass->Render(gl.BufferWidth() != gl.Width || gl.BufferHeight() != gl.Height ? &banded : s);
+  if (gl.BufferWidth() != gl.Width || gl.BufferHeight() != gl.Height)
+    this->RenderDelegateWithBand(s);
+  else
+    this->DelegatePass->Render(s);
   gl.RenderingDelegate = false;
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
   if (geometryNormals)
@@ -472,6 +472,43 @@ void vtkISRSSAOPass::RenderGBuffer(const vtkRenderState* s)
     gl.FrameBuffer->ActivateDrawBuffers(1);
     this->PostRender(s);
   }
+}
+
+void vtkISRSSAOPass::RenderDelegateWithBand(const vtkRenderState* s)
+{
+  vtkRenderer* renderer = s->GetRenderer();
+  vtkOpenGLState* state = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow())->GetState();
+  Resources& gl = *this->GL;
+  // The renderer culled its props against the tile's frustum: the band needs those beside it.
+  std::vector<vtkProp*> visible;
+  vtkCollectionSimpleIterator it;
+  vtkPropCollection* props = renderer->GetViewProps();
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+    if (prop->GetVisibility())
+      visible.push_back(prop);
+  // The renderer's background over the tile's part only (a gradient or texture is drawn over the
+  // viewport), instead of a camera pass's clear over the whole buffer; the band's colour is
+  // never shown.
+  const vtkTypeBool erase = renderer->GetErase();
+  if (erase && renderer->GetRenderWindow()->GetErase())
+  {
+    state->vtkglViewport(gl.Band[Left], gl.Band[Bottom], gl.Width, gl.Height);
+    state->vtkglScissor(gl.Band[Left], gl.Band[Bottom], gl.Width, gl.Height);
+    renderer->Clear();
+    state->vtkglViewport(0, 0, gl.BufferWidth(), gl.BufferHeight());
+    state->vtkglScissor(0, 0, gl.BufferWidth(), gl.BufferHeight());
+    state->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  }
+  renderer->SetErase(false);
+  // The delegate draws the whole buffer: a camera pass among its steps takes its viewport from the
+  // framebuffer of the state it is given (else the renderer's tile).
+  vtkRenderState banded(renderer);
+  banded.SetPropArrayAndCount(visible.data(), static_cast<int>(visible.size()));
+  banded.SetFrameBuffer(gl.FrameBuffer);
+  banded.SetRequiredKeys(s->GetRequiredKeys());
+  this->DelegatePass->Render(&banded);
+  renderer->SetErase(erase);
 }
 
 bool vtkISRSSAOPass::ComputeOcclusion(vtkRenderer* renderer)

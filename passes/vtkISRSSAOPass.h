@@ -162,7 +162,9 @@ public:
   /**
    * Tiled renders (the window's TileScale above 1: vtkWindowToImageFilter with a scale,
    * ParaView's screenshots larger than the view) render each tile with a guard band: the
-   * G-buffer extends GuardBandPixels() beyond the tile on every side, through a camera whose
+   * G-buffer extends GuardBandPixels() beyond the tile on each side that has a neighbouring tile
+   * (none at the image's own edges), with all the visible props (the renderer culled them
+   * against the tile's frustum), through a camera whose
    * projection is widened for the time of the G-buffer and the occlusion (its UserTransform
    * scaled), so the samples and blur taps of pixels at the tile's border read the neighbouring
    * tile's geometry and the tiles join without seams. It needs a delegate that draws props
@@ -222,6 +224,8 @@ private:
   /// The steps of Render(), in order; each owns its targets and GL state.
   void AllocateTargets(vtkRenderer* renderer);
   void RenderGBuffer(const vtkRenderState* s);
+  /// RenderGBuffer's delegate in a tiled render with a guard band (see TiledGuardBand).
+  void RenderDelegateWithBand(const vtkRenderState* s);
   bool ComputeOcclusion(vtkRenderer* renderer);
   void BlurOcclusion(vtkOpenGLRenderWindow* window);
   void Composite(vtkRenderer* renderer, bool occluded, vtkTextureObject* occlusion);

@@ -9,6 +9,7 @@
 #include "vtkISRRenderSteps.h"
 #include "vtkISRSSAOPass.h"
 
+#include "vtkActorCollection.h"
 #include "vtkCameraPass.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
@@ -22,8 +23,8 @@ namespace
 using isrTestShapes::Placement;
 
 /// A slab with a 6 x 4 grid of posts and a sphere among them: creases (occlusion) all over the
-/// image, so every tile border crosses some.
-vtkSmartPointer<vtkPolyData> PostField()
+/// image, so every tile border crosses some. Its parts, or all of them in one mesh.
+std::vector<vtkSmartPointer<vtkPolyData>> PostFieldParts()
 {
   std::vector<vtkSmartPointer<vtkPolyData>> parts{ isrTestShapes::Box({ -3, -2, -0.2 }, { 3, 2, 0 }) };
   for (int i = 0; i < 6; ++i)
@@ -33,8 +34,35 @@ vtkSmartPointer<vtkPolyData> PostField()
       parts.push_back(isrTestShapes::Box({ x - 0.2, y - 0.2, 0 }, { x + 0.2, y + 0.2, h }));
     }
   parts.push_back(isrTestShapes::Sphere({ 0.5, 0.0, 0.5 }, 0.5));
-  return isrTestShapes::Append(parts);
+  return parts;
 }
+
+vtkSmartPointer<vtkPolyData> PostField()
+{
+  return isrTestShapes::Append(PostFieldParts());
+}
+
+/// The slab with a dense 24 x 16 grid of thin posts, each a part: many lie wholly outside a tile
+/// yet within the radius of its border pixels.
+std::vector<vtkSmartPointer<vtkPolyData>> DensePostParts()
+{
+  std::vector<vtkSmartPointer<vtkPolyData>> parts{ isrTestShapes::Box({ -3, -2, -0.2 }, { 3, 2, 0 }) };
+  for (int i = 0; i < 24; ++i)
+    for (int j = 0; j < 16; ++j)
+    {
+      const double x = -2.875 + 0.25 * i, y = -1.875 + 0.25 * j, h = 0.3 + 0.1 * ((i + 2 * j) % 4);
+      parts.push_back(isrTestShapes::Box({ x - 0.06, y - 0.06, 0 }, { x + 0.06, y + 0.06, h }));
+    }
+  return parts;
+}
+
+/// How the scene is set up besides the arrangement: one actor or one per part (each of which
+/// the renderer may cull against a tile's frustum), a plain or a gradient background.
+struct SceneSetup
+{
+  bool ActorPerPart = false;
+  bool Gradient = false;
+};
 
 enum class Arrangement
 {
@@ -47,12 +75,22 @@ struct TiledScene
   isrRenderTest::Scene Scene;
   vtkNew<vtkISRSSAOPass> Pass;
 
-  TiledScene(
-    int width, int height, Arrangement arrangement, int mode, const Placement& placement, bool parallel)
+  TiledScene(int width, int height, Arrangement arrangement, int mode, const Placement& placement,
+    bool parallel, const SceneSetup& setup = {})
     : Scene(width, height)
   {
     vtkSmartPointer<vtkPolyData> model = isrTestShapes::Placed(PostField(), placement);
-    this->Scene.Add(model);
+    if (setup.ActorPerPart) // in reference units only: Placed moves each part by its own size
+      for (const auto& part : DensePostParts())
+        this->Scene.Add(isrTestShapes::Placed(part, Placement{}));
+    else
+      this->Scene.Add(model);
+    if (setup.Gradient)
+    {
+      this->Scene.Renderer->GradientBackgroundOn();
+      this->Scene.Renderer->SetBackground(0.1, 0.1, 0.3);
+      this->Scene.Renderer->SetBackground2(0.9, 0.9, 1.0);
+    }
     double bounds[6], centre[3];
     model->GetBounds(bounds);
     const double diagonal = vtkBoundingBox(bounds).GetDiagonalLength();
@@ -132,24 +170,25 @@ Difference Compare(const std::vector<unsigned char>& a, const std::vector<unsign
   return { seams / seamCount, elsewhere / otherCount };
 }
 
-void ExpectTiledMatchesWhole(Arrangement arrangement, int mode, const Placement& placement, bool parallel)
+void ExpectTiledMatchesWhole(
+  Arrangement arrangement, int mode, const Placement& placement, bool parallel, const SceneSetup& setup = {})
 {
   const int width = 240, height = 160, scale = 2;
   const std::string what =
     std::string(arrangement == Arrangement::OpaqueSlot ? "opaque slot" : "after compositing") + ", " +
     vtkISRSSAOPass::ModeName(mode) + ", " + placement.Name() + (parallel ? ", parallel" : ", perspective");
-  TiledScene whole(scale * width, scale * height, arrangement, mode, placement, parallel);
+  TiledScene whole(scale * width, scale * height, arrangement, mode, placement, parallel, setup);
   const auto reference = whole.Capture(1);
   EXPECT_EQ(whole.Pass->GetLastGuardBand(), 0) << what << ": an untiled render has no guard band";
   // The occlusion darkens the image enough for a seam to show.
-  TiledScene plain(scale * width, scale * height, arrangement, mode, placement, parallel);
+  TiledScene plain(scale * width, scale * height, arrangement, mode, placement, parallel, setup);
   plain.Scene.Renderer->SetPass(nullptr);
   const Difference occlusion =
     Compare(reference, plain.Capture(1), scale * width, scale * height, width, height);
   EXPECT_GT(occlusion.Seams, 2.0) << what << ": too little occlusion at the borders to test";
   for (const bool band : { false, true })
   {
-    TiledScene tiled(width, height, arrangement, mode, placement, parallel);
+    TiledScene tiled(width, height, arrangement, mode, placement, parallel, setup);
     tiled.Pass->SetTiledGuardBand(band);
     const auto tiles = tiled.Capture(scale);
     ASSERT_EQ(tiles.size(), reference.size()) << what;
@@ -160,6 +199,13 @@ void ExpectTiledMatchesWhole(Arrangement arrangement, int mode, const Placement&
     if (band)
     {
       EXPECT_GT(tiled.Pass->GetLastGuardBand(), 0) << what;
+      // The renderer culls props against the tile's frustum; the band's are drawn all the same.
+      if (setup.ActorPerPart)
+      {
+        EXPECT_EQ(
+          tiled.Pass->GetNumberOfRenderedProps(), tiled.Scene.Renderer->GetActors()->GetNumberOfItems())
+          << what;
+      }
       EXPECT_LT(d.Elsewhere, 1.0) << what;
       EXPECT_LT(d.Seams, 0.5 + 1.5 * d.Elsewhere) << what << ": the tiles' borders show";
     }
@@ -183,6 +229,20 @@ TEST(SSAOTiles, ATiledImageIsTheWholeImageWithoutSeamsAfterCompositing)
       Arrangement::AfterCompositing, vtkISRSSAOPass::Horizon, Placement{ 1.0, 0.0 }, parallel);
 }
 
+// The renderer culls props against a tile's own frustum: those beside the tile are drawn into its
+// band all the same. A gradient background, which a camera pass draws over its viewport, fills
+// the tile as in the whole image, not the band's width squeezed into it.
+TEST(SSAOTiles, PropsBesideTheTileAndAGradientBackgroundAreTheWholeImages)
+{
+  for (const Arrangement arrangement : { Arrangement::OpaqueSlot, Arrangement::AfterCompositing })
+  {
+    ExpectTiledMatchesWhole(
+      arrangement, vtkISRSSAOPass::Horizon, Placement{}, false, SceneSetup{ true, false });
+    ExpectTiledMatchesWhole(
+      arrangement, vtkISRSSAOPass::Horizon, Placement{}, false, SceneSetup{ false, true });
+  }
+}
+
 TEST(SSAOTiles, TheGuardBandFollowsTheModelsScaleAndPlace)
 {
   for (const Placement placement : { Placement{ 1e-4, 50.0 }, Placement{ 1e4, 50.0 } })
@@ -195,7 +255,7 @@ TEST(SSAOTiles, TheGuardBandCoversTheRadiusAndTheBlurAndKeepsTheOcclusionTexelsI
   EXPECT_EQ(vtkISRSSAOPass::GuardBandPixels(10.0, 1, 0.75, 400), 16);
   EXPECT_EQ(vtkISRSSAOPass::GuardBandPixels(10.0, 1, 0.5, 400), 16);  // 15 -> 16 (8 texels)
   EXPECT_EQ(vtkISRSSAOPass::GuardBandPixels(10.0, 0, 1.0, 400), 12);  // no blur: 12
-  EXPECT_EQ(vtkISRSSAOPass::GuardBandPixels(17.0, 1, 0.75, 400), 32); // 23 -> 32 (24 texels)
+  EXPECT_EQ(vtkISRSSAOPass::GuardBandPixels(17.0, 1, 0.75, 400), 32); // 22 -> 32 (24 texels)
   EXPECT_EQ(vtkISRSSAOPass::GuardBandPixels(10.0, 1, 0.7, 400), 40);  // 16 -> 40 (28 texels)
   EXPECT_EQ(vtkISRSSAOPass::GuardBandPixels(10.0, 1, 0.63, 400), 16); // none within 64: 16
   EXPECT_EQ(vtkISRSSAOPass::GuardBandPixels(1e9, 1, 0.75, 401), 400); // at most the limit

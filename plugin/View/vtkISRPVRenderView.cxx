@@ -59,7 +59,7 @@ vtkStandardNewMacro(BoxBoundsProp);
 
 /// In a parallel render with caps, makes every rank build the cap mask once per render whether
 /// or not it draws a capped piece (a build combines the ranks' masks: a collective). It has no
-/// bounds, so VTK keeps it first among the props and never culls it.
+/// bounds, so VTK never culls it.
 class CapMaskTrigger : public vtkProp
 {
 public:
@@ -140,19 +140,21 @@ vtkISRPVRenderView::vtkISRPVRenderView()
       maps.swap(all);
     });
   this->CapMask->SetRenderer(this->GetRenderer());
-  // Each rank draws its pieces into its mask; the parity is the XOR over the ranks.
-  this->CapMask->SetCombiner(
-    [this](std::vector<std::uint32_t>& texels)
-    {
-      vtkMultiProcessController* controller = this->RenderingTogether ? Parallel() : nullptr;
-      if (!controller)
-        return;
-      std::vector<std::uint32_t> all(texels.size());
-      controller->AllReduce(reinterpret_cast<const unsigned int*>(texels.data()),
-        reinterpret_cast<unsigned int*>(all.data()), static_cast<vtkIdType>(texels.size()),
-        vtkCommunicator::BITWISE_XOR_OP);
-      texels.swap(all);
-    });
+  // Each rank draws its pieces into its mask; the parity is the XOR over the ranks (one process
+  // needs no combiner, which would read the mask back at every build).
+  if (Parallel())
+    this->CapMask->SetCombiner(
+      [this](std::vector<std::uint32_t>& texels)
+      {
+        vtkMultiProcessController* controller = this->RenderingTogether ? Parallel() : nullptr;
+        if (!controller)
+          return;
+        std::vector<std::uint32_t> all(texels.size());
+        controller->AllReduce(reinterpret_cast<const unsigned int*>(texels.data()),
+          reinterpret_cast<unsigned int*>(all.data()), static_cast<vtkIdType>(texels.size()),
+          vtkCommunicator::BITWISE_XOR_OP);
+        texels.swap(all);
+      });
   auto trigger = vtkSmartPointer<CapMaskTrigger>::New();
   trigger->Mask = this->CapMask;
   trigger->Active = [this] { return this->RenderingTogether && Parallel() && this->CapsShown(); };
@@ -177,6 +179,10 @@ vtkISRPVRenderView::vtkISRPVRenderView()
 vtkISRPVRenderView::~vtkISRPVRenderView()
 {
   this->GetRenderer()->RemoveObserver(this->MaterialsObserver);
+  // The mask outlives the view in the mappers that hold it: nothing of it may call back here.
+  this->CapMask->SetCombiner(nullptr);
+  static_cast<CapMaskTrigger*>(this->CapTrigger.Get())->Active = nullptr;
+  this->GetRenderer()->RemoveViewProp(this->CapTrigger);
 }
 
 void vtkISRPVRenderView::InstallPasses()

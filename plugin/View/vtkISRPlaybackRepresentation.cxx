@@ -12,6 +12,7 @@
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCommunicator.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataArraySelection.h"
@@ -94,6 +95,7 @@ struct vtkISRPlaybackRepresentation::Internals
   std::vector<vtkISRSurfaceTopology::Closure> Closed;
   std::string ClosedFor;              ///< the variant and shown elements Closed was found for
   int Variant = 0;                    ///< the variant of the frame being prepared
+  std::vector<int> Hidden;            ///< the shown elements' blocks the user hid, this frame
   std::shared_ptr<vtkISRCache> Cache; ///< the reader's, for the whole meshes
   ///@}
 };
@@ -299,6 +301,7 @@ void vtkISRPlaybackRepresentation::PrepareFrame(bool lod)
   }
   in.Pool->SetContent(content);
   in.Pool->SetHiddenElements(hidden);
+  in.Hidden = hidden;
   in.Variant = content.Variant;
   in.Pool->SetWindow(reader->GetPrefetchWindow());
 
@@ -347,20 +350,27 @@ void vtkISRPlaybackRepresentation::SetClipping(const std::vector<vtkISRClipPlane
   in.Unclipped = unclipped;
 }
 
-bool vtkISRPlaybackRepresentation::HasElement(const std::string& name) const
+bool vtkISRPlaybackRepresentation::HasElement(const std::string& name)
 {
-  const Internals& in = *this->Internal;
-  return in.Scene && in.Scene->FindElement(name) >= 0;
+  // The reader's scene, not the one the pool last drew (it may have been reloaded since).
+  vtkISRSceneReader* reader = this->FindReader();
+  return reader && reader->GetScene() && reader->GetScene()->FindElement(name) >= 0;
 }
 
 std::vector<int> vtkISRPlaybackRepresentation::GetCappedElements() const
 {
   const Internals& in = *this->Internal;
   std::vector<int> capped;
-  if (in.Caps && !in.ClipPlanes.empty())
-    for (std::size_t e = 0; e < in.Closed.size(); ++e)
-      if (in.Closed[e].Closed && in.Blocks.count(static_cast<int>(e)))
-        capped.push_back(static_cast<int>(e));
+  if (in.Caps && !in.ClipPlanes.empty() && in.Scene)
+    for (std::size_t e = 0; e < in.Closed.size() && e < in.Scene->Elements.size(); ++e)
+    {
+      const int element = static_cast<int>(e);
+      const bool whole =
+        std::find(in.Unclipped.begin(), in.Unclipped.end(), in.Scene->Elements[e].Name) != in.Unclipped.end();
+      const bool hidden = std::find(in.Hidden.begin(), in.Hidden.end(), element) != in.Hidden.end();
+      if (in.Closed[e].Closed && in.Blocks.count(element) && !whole && !hidden)
+        capped.push_back(element);
+    }
   return capped;
 }
 
@@ -372,34 +382,48 @@ void vtkISRPlaybackRepresentation::UpdateClosedElements()
   // The meshes of a series change in shape, not in how they close: found once per variant and
   // set of shown elements. On the whole meshes of the step, not the delivered blocks: in a
   // parallel run those are this rank's pieces, and every rank must find the same.
-  std::string key = std::to_string(in.Variant) + ':';
-  vtkCompositeDataDisplayAttributes* attributes = this->DisplayAttributes();
-  std::vector<int> shown;
+  // Shown: selected in the reader and not hidden (PrepareFrame's rule). In parallel the ranks
+  // agree on it (a rank without a block of an element falls back to the root's visibility): an
+  // element counts only where every rank shows it.
+  std::vector<int> shown(in.Scene->Elements.size(), 0);
   for (const auto& [element, data] : in.Blocks)
-    if (!(attributes && data && attributes->HasBlockVisibility(data) &&
-          !attributes->GetBlockVisibility(data)))
-    {
-      shown.push_back(element);
-      key += std::to_string(element) + ',';
-    }
+    shown[static_cast<std::size_t>(element)] =
+      std::find(in.Hidden.begin(), in.Hidden.end(), element) == in.Hidden.end() ? 1 : 0;
+  if (vtkMultiProcessController* controller = Parallel())
+  {
+    std::vector<int> everywhere(shown.size(), 0);
+    controller->AllReduce(
+      shown.data(), everywhere.data(), static_cast<vtkIdType>(shown.size()), vtkCommunicator::MIN_OP);
+    shown.swap(everywhere);
+  }
+  std::string key = std::to_string(in.Variant) + ':';
+  for (std::size_t e = 0; e < shown.size(); ++e)
+    if (shown[e])
+      key += std::to_string(e) + ',';
   if (key == in.ClosedFor)
     return;
   std::vector<vtkSmartPointer<vtkPolyData>> meshes(in.Scene->Elements.size());
   std::vector<vtkPolyData*> surfaces(meshes.size(), nullptr);
   std::vector<vtkISRElementFiles> pinned; // the meshes' memory stays theirs while in use
-  for (const int element : shown)
+  bool complete = true;
+  for (int element = 0; element < static_cast<int>(shown.size()); ++element)
   {
+    if (!shown[static_cast<std::size_t>(element)])
+      continue;
     std::vector<std::string> problems; // a mesh that cannot be read is left open (the pool says why)
     vtkISRElementFiles files = vtkISRElementFiles::Pin(*in.Cache, *in.Scene,
       { in.Variant, element, in.LastStep, false, {} }, vtkISRElementFiles::Mode::Load, problems);
     if (!files)
+    {
+      complete = false; // tried again at the next frame
       continue;
+    }
     meshes[static_cast<std::size_t>(element)] = vtkISRZeroCopy::MakePolyData(files.GetMesh(), {});
     surfaces[static_cast<std::size_t>(element)] = meshes[static_cast<std::size_t>(element)];
     pinned.push_back(std::move(files));
   }
   in.Closed = vtkISRSurfaceTopology::ClosedTogether(surfaces);
-  in.ClosedFor = key;
+  in.ClosedFor = complete ? key : std::string();
 }
 
 void vtkISRPlaybackRepresentation::ApplyClipping(int element, vtkActor* piece)

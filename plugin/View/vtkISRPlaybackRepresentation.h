@@ -65,16 +65,16 @@ public:
    * The ISR View's clip planes and caps for the pool's pieces (the view gives ParaView's own
    * actor VTK's clipping planes). The pieces clip in their shaders (vtkISRCutoffMapper); with
    * `caps`, the cut faces of the shown elements that bound a volume, alone or together
-   * (vtkISRSurfaceTopology::ClosedTogether over the step's whole meshes from the reader's cache,
-   * so every rank of a parallel run finds the same; found again when the variant or the shown
-   * elements change), are filled at the plane's depth through `mask`, in the colour of the
-   * group's outer element, as isr-viewer does (in parallel the view combines the ranks' masks).
-   * Elements named in `unclipped` are left whole.
+   * (vtkISRSurfaceTopology::ClosedTogether over the step's whole meshes from the reader's cache
+   * and the elements every rank shows, so every rank of a parallel run finds the same; found
+   * again when the variant or the shown elements change, or a mesh could not be read), are filled at the
+   * plane's depth through `mask`, in the colour of the group's outer element, as isr-viewer does (in parallel
+   * the view combines the ranks' masks). Elements named in `unclipped` are left whole.
    */
   void SetClipping(const std::vector<vtkISRClipPlane>& planes, bool caps, vtkISRCapMask* mask,
     const std::vector<std::string>& unclipped = {});
   /// Whether the scene drawn has an element of that name (false before the first frame).
-  bool HasElement(const std::string& name) const;
+  bool HasElement(const std::string& name);
   /// Elements whose cut faces the pieces fill (tests).
   std::vector<int> GetCappedElements() const;
 
