@@ -31,10 +31,8 @@ def difference(actual_path, expected_path):
     return total / (3.0 * pixels), above / float(pixels)
 
 
-def shift_tolerant_difference(actual_path, expected_path):
-    """As difference(), but each pixel against the nearest colour in the 3x3 neighbourhood of the
-    other image, both ways (testing/isrImageDifference.h): an edge a pixel over costs nothing,
-    a wrong area counts in full."""
+def rgb_pair(actual_path, expected_path):
+    """The two images' RGB as numpy int arrays (rows, columns, 3), which must have one size."""
     import numpy
 
     def pixels(path):
@@ -44,6 +42,16 @@ def shift_tolerant_difference(actual_path, expected_path):
     a, b = pixels(actual_path), pixels(expected_path)
     if a.shape != b.shape:
         raise AssertionError("%s is %s, the other %s" % (actual_path, a.shape, b.shape))
+    return a, b
+
+
+def shift_tolerant_difference(actual_path, expected_path):
+    """As difference(), but each pixel against the nearest colour in the 3x3 neighbourhood of the
+    other image, both ways (testing/isrImageDifference.h): an edge a pixel over costs nothing,
+    a wrong area counts in full."""
+    import numpy
+
+    a, b = rgb_pair(actual_path, expected_path)
 
     def nearest(x, y):
         height, width = x.shape[:2]

@@ -4,7 +4,7 @@ import os
 
 from paraview.simple import Render, SaveScreenshot
 
-from isr_images import read_png
+from isr_images import rgb_pair
 
 
 def seams_and_elsewhere(actual_path, expected_path, tile):
@@ -12,13 +12,7 @@ def seams_and_elsewhere(actual_path, expected_path, tile):
     multiples of `tile`, width and height) and over the other pixels."""
     import numpy
 
-    def pixels(path):
-        (width, height), components, data = read_png(path)
-        return numpy.frombuffer(data, dtype=numpy.uint8).reshape(height, width, components)[:, :, :3].astype(float)
-
-    a, b = pixels(actual_path), pixels(expected_path)
-    if a.shape != b.shape:
-        raise AssertionError("%s is %s, the other %s" % (actual_path, a.shape, b.shape))
+    a, b = rgb_pair(actual_path, expected_path)
     d = numpy.abs(a - b).mean(axis=2)
     near = numpy.zeros(d.shape, dtype=bool)
     for border in range(tile[0], d.shape[1], tile[0]):
