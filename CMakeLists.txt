@@ -92,7 +92,8 @@ vtk_module_scan(
     "${CMAKE_CURRENT_SOURCE_DIR}/passes/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/view/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/export/vtk.module"
-  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes ISR::View ISR::Export
+    "${CMAKE_CURRENT_SOURCE_DIR}/analysis/vtk.module"
+  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes ISR::View ISR::Export ISR::Analysis
   PROVIDES_MODULES isr_modules
   ENABLE_TESTS OFF)
 

@@ -38,9 +38,12 @@ add_executable(isrCoreTests
   TestExpatFix.cxx
   TestISR3D.cxx
   TestISR3DFollow.cxx
-  TestISR3DCheckpoints.cxx)
+  TestISR3DCheckpoints.cxx
+  TestSurfaceProbe.cxx
+  TestVesselQuantities.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix
+  ISR::Analysis
   ISR::Core
   ISR::Reader
   VTK::CommonCore

@@ -202,10 +202,12 @@ TEST(ConvertOptions, UnitsAndTimesComeFromTheCommandLine)
   }
   WriteCollection(dir / "lumen.pvd", files);
 
-  const auto result = RunIsr({ "convert", dir / "lumen.pvd", "-o", dir / "out", "--unit", "Elevation=Pa",
-    "--unit", "Velocity=mm/s", "--length-unit", "mm", "--time-unit", "days", "--time", "0,2.5,7" });
+  const auto result = RunIsr(
+    { "convert", dir / "lumen.pvd", "-o", dir / "out", "--unit", "Elevation=Pa", "--unit", "Velocity=mm/s",
+      "--length-unit", "mm", "--time-unit", "days", "--time", "0,2.5,7", "--axis", "0,1,0" });
   ASSERT_EQ(result.ExitCode, 0) << result.Output;
   const vtkISRScene scene = vtkISRScene::Load(dir / "out/scene.isr");
+  EXPECT_EQ(scene.Axis, (std::array<double, 3>{ { 0.0, 1.0, 0.0 } }));
   EXPECT_EQ(scene.LengthUnit, "mm");
   EXPECT_EQ(scene.TimeUnit, "days");
   EXPECT_EQ(scene.Attributes[scene.FindAttribute("Elevation")].Unit, "Pa");
@@ -224,18 +226,24 @@ TEST(ConvertOptions, UnitsAndTimesComeFromTheCommandLine)
     "--length-unit", "m", "--time", "0,2.5,7" });
   EXPECT_EQ(other.ExitCode, 1);
   EXPECT_NE(other.Output.find("the length unit is \"mm\" there"), std::string::npos) << other.Output;
+  const auto otherAxis = RunIsr({ "convert", dir / "lumen.pvd", "-o", dir / "out", "--variant", "clipped",
+    "--axis", "1,0,0", "--time", "0,2.5,7" });
+  EXPECT_EQ(otherAxis.ExitCode, 1);
+  EXPECT_NE(otherAxis.Output.find("has another axis than this conversion's --axis"), std::string::npos)
+    << otherAxis.Output;
 
   struct Refusal
   {
     std::vector<std::string> Arguments;
     std::string Message;
   };
-  for (const Refusal& bad :
-    std::vector<Refusal>{
-      { { "--unit", "pressure=Pa" }, "no attribute \"pressure\" (the attributes: Elevation" },
-      { { "--unit", "Pa" }, "is not NAME=UNIT" }, { { "--time", "0,1" }, "2 times for 3 time steps" },
-      { { "--time", "0,2,1" }, "times must increase (1 follows 2)" }, { { "--dt", "0" }, "must be positive" },
-      { { "--dt", "1", "--time", "0,1,2" }, "give one of them" } })
+  for (const Refusal& bad : std::vector<Refusal>{
+         { { "--unit", "pressure=Pa" }, "no attribute \"pressure\" (the attributes: Elevation" },
+         { { "--unit", "Pa" }, "is not NAME=UNIT" }, { { "--time", "0,1" }, "2 times for 3 time steps" },
+         { { "--time", "0,2,1" }, "times must increase (1 follows 2)" },
+         { { "--dt", "0" }, "must be positive" }, { { "--dt", "1", "--time", "0,1,2" }, "give one of them" },
+         { { "--axis", "1,0" }, "option --axis: \"1,0\" is not three numbers X,Y,Z" },
+         { { "--axis", "0,0,0" }, "option --axis: a direction cannot be zero" } })
   {
     std::vector<std::string> arguments{ "convert", dir / "lumen.pvd", "-o", dir / "refused" };
     arguments.insert(arguments.end(), bad.Arguments.begin(), bad.Arguments.end());

@@ -129,6 +129,20 @@ TEST(Scene, AnElementHiddenWhenTheSceneOpensRoundTrips)
   EXPECT_FALSE(back.Elements[1].Visible);
 }
 
+TEST(Scene, TheVesselsAxisIsOptionalAndRoundTrips)
+{
+  ScratchDirectory dir;
+  vtkISRScene scene = vtkISRScene::Load(WriteScene(dir, MinimalScene));
+  EXPECT_FALSE(scene.HasAxis());
+  EXPECT_EQ(scene.ToJson().Dump().find("axis"), std::string::npos);
+  const vtkISRScene given = vtkISRScene::Load(WriteScene(dir,
+    Replace(MinimalScene, "\"name\": \"test\",", "\"name\": \"test\", \"axis\": [1, 0, 0.5],"), "axis.isr"));
+  ASSERT_TRUE(given.HasAxis());
+  EXPECT_EQ(given.Axis, (std::array<double, 3>{ { 1.0, 0.0, 0.5 } }));
+  given.Save(dir / "saved.isr");
+  EXPECT_EQ(vtkISRScene::Load(dir / "saved.isr").Axis, given.Axis);
+}
+
 TEST(Scene, RejectsPathsLeavingTheFolder)
 {
   ScratchDirectory dir;
@@ -163,6 +177,12 @@ TEST(Scene, RejectsInvalidContentNamingTheField)
     { Replace(MinimalScene, "[0.5, 0.5, 0.6]", "[0.5, 2.0, 0.6]"), "color" },
     { Replace(MinimalScene, "\"specular\": 0.8}", "\"specular\": 0.8, \"visible\": 0}"),
       "elements[0].visible: expected true or false" },
+    { Replace(MinimalScene, "\"name\": \"test\",", "\"name\": \"test\", \"axis\": [0, 0, 0],"),
+      "axis: a direction cannot be zero" },
+    { Replace(MinimalScene, "\"name\": \"test\",", "\"name\": \"test\", \"axis\": [1, 0],"),
+      "axis: expected three components" },
+    { Replace(MinimalScene, "\"name\": \"test\",", "\"name\": \"test\", \"axis\": [1, 0, \"z\"],"),
+      "axis: expected a number" },
     { Replace(MinimalScene, "[0.1, 4.0]", "[4.0, 0.1]"), "range" },
     { Replace(MinimalScene, "\"elements\": [\"lumen\"]", "\"elements\": [\"wall\"]"), "not an element" },
     { Replace(MinimalScene, "\"variants\": [\"full\", \"clipped\"]", "\"variants\": []"), "at least one" },

@@ -51,10 +51,13 @@ add_executable(isr
   isrISR3DRecord.cxx
   isrISR3DRun.cxx
   isrMeshImport.cxx
+  isrProbe.cxx
+  isrStats.cxx
   isrVerify.cxx)
 target_link_libraries(isr PRIVATE
   -Wl,--no-as-needed isrExpatFix
   $<$<BOOL:${embree_FOUND}>:isrAOTruth>
+  ISR::Analysis
   ISR::Core
   ISR::Passes
   ISR::Reader

@@ -26,6 +26,10 @@ commands:
       run a benchmark suite (isr bench --help lists the suites)
   colormaps [--load FILE.json]... [--export-paraview PRESETS.json]
       list colormaps and scales; export them as ParaView colour presets
+  probe SCENE --point X,Y,Z [--element E] [--attribute A]
+      the attribute on the surface nearest a point at every time step, as CSV
+  stats SCENE [--csv] [--attribute A] [--axis X,Y,Z]
+      lumen volume, narrowest section, stenosis, neointima volume, attribute statistics per step
 
 Run 'isr COMMAND --help' for the options of one command.
 )";
@@ -59,6 +63,10 @@ int main(int argc, char** argv)
       return isrBench(argc - 2, argv + 2);
     if (command == "colormaps")
       return isrColormaps(argc - 2, argv + 2);
+    if (command == "probe")
+      return isrProbe(argc - 2, argv + 2);
+    if (command == "stats")
+      return isrStats(argc - 2, argv + 2);
   }
   catch (const std::exception& e)
   {

@@ -10,5 +10,7 @@ int isrInfo(int argc, char** argv);
 int isrVerify(int argc, char** argv);
 int isrBench(int argc, char** argv);
 int isrColormaps(int argc, char** argv);
+int isrProbe(int argc, char** argv);
+int isrStats(int argc, char** argv);
 
 #endif

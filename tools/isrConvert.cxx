@@ -156,6 +156,10 @@ vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh, bo
   };
   mergeUnit(existing.LengthUnit, fresh.LengthUnit, "the length unit");
   mergeUnit(existing.TimeUnit, fresh.TimeUnit, "the time unit");
+  if (fresh.HasAxis() && existing.HasAxis() && fresh.Axis != existing.Axis)
+    throw std::runtime_error(scenePath + ": has another axis than this conversion's --axis");
+  if (fresh.HasAxis())
+    existing.Axis = fresh.Axis;
   if (!checkAttributes)
     return existing;
   // Attributes belong to elements in every variant: the new variant must carry the same ones.
@@ -220,6 +224,8 @@ int ParseArguments(int argc, char** argv, ConvertArguments& a)
     ->take_all();
   app.add_option("--length-unit", a.LengthUnit, "the unit of the coordinates, e.g. mm");
   app.add_option("--time-unit", a.TimeUnit, "the unit of the times, e.g. days");
+  app.add_option("--axis", a.Axis,
+    "the vessel's axis direction X,Y,Z, for isr stats (default: the lumen's principal axis)");
   app.add_option("--time", a.Time, "the time of each step, T0,T1,... (instead of the inputs' own)");
   app.add_option("--dt", a.Dt, "step k at time k * D (instead of the inputs' own)");
   app
@@ -306,6 +312,21 @@ double ParseNumber(const std::string& text, const char* option)
   if (!(in >> value) || !in.eof() || !std::isfinite(value))
     throw std::runtime_error(std::string("option --") + option + ": \"" + text + "\" is not a finite number");
   return value;
+}
+
+std::array<double, 3> AxisFromArguments(const ConvertArguments& args)
+{
+  std::array<double, 3> axis{ { 0.0, 0.0, 0.0 } };
+  if (args.Axis.empty())
+    return axis;
+  const std::vector<std::string> items = isrSplitLists({ args.Axis });
+  if (items.size() != 3)
+    throw std::runtime_error("option --axis: \"" + args.Axis + "\" is not three numbers X,Y,Z");
+  for (std::size_t i = 0; i < 3; ++i)
+    axis[i] = ParseNumber(items[i], "axis");
+  if (axis[0] == 0.0 && axis[1] == 0.0 && axis[2] == 0.0)
+    throw std::runtime_error("option --axis: a direction cannot be zero");
+  return axis;
 }
 
 /// Times from --time T0,T1,... or --dt D (step k at k*D), replacing the inputs' own times.
@@ -430,6 +451,7 @@ vtkISRScene MakeScene(
   scene.Variants = { args.Variant };
   scene.LengthUnit = args.LengthUnit;
   scene.TimeUnit = args.TimeUnit;
+  scene.Axis = AxisFromArguments(args);
   for (const auto& source : sources)
     scene.Elements.push_back({ source.Name, { { 0.8, 0.8, 0.8 } }, 0.3, 30.0 });
   for (std::size_t t = 0; t < times.size(); ++t)

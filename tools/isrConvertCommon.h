@@ -14,6 +14,7 @@
 
 #include "vtkISRScene.h"
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <set>
@@ -44,6 +45,7 @@ struct ConvertArguments
   std::string Nan, Time, Dt; ///< empty: not given (checked when used, with the option's name)
   std::vector<std::string> Units;
   std::string TimeUnit, LengthUnit;
+  std::string Axis;                ///< --axis X,Y,Z: the vessel's axis direction (empty: not given)
   isrISR3D::SurfaceOptions Agents; ///< ISR3D runs: how agents become tissue surfaces
   bool NoLumen = false;            ///< ISR3D runs: no lumen element
   std::set<std::string> Given;     ///< the options given, by long name ("--dt")
@@ -51,6 +53,9 @@ struct ConvertArguments
 
 /// `text` as a finite number; throws naming `--option`.
 double ParseNumber(const std::string& text, const char* option);
+
+/// --axis X,Y,Z as a direction (all zero when not given); throws naming the option.
+std::array<double, 3> AxisFromArguments(const ConvertArguments& args);
 
 /// Times from --time T0,T1,... or --dt D (step k at k*D), replacing the inputs' own times.
 std::vector<double> TimesFromArguments(const ConvertArguments& args, std::vector<double> times);

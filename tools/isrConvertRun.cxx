@@ -279,6 +279,8 @@ int ConvertNewRun(const ConvertArguments& args, const isrISR3D::Run& run, const 
   named.LengthUnit = args.LengthUnit.empty() ? "mm" : args.LengthUnit;
   named.TimeUnit = args.TimeUnit.empty() ? "h" : args.TimeUnit;
   vtkISRScene scene = isrConvertCommon::MakeScene(named, {}, times);
+  if (!scene.HasAxis())
+    scene.Axis = { { 1.0, 0.0, 0.0 } }; // ISR3D's vessel runs along x
   scene.Variants = isrISR3D::Variants();
   for (std::size_t t = 0; t < times.size(); ++t)
     scene.TimeSteps[t].Index = run.Iterations[t];

@@ -33,5 +33,7 @@ isr_generate_option_schema("${CMAKE_CURRENT_SOURCE_DIR}/isrOptions.json"
 
 vtk_module_add_module(ISR::Core
   CLASSES ${classes}
-  HEADERS vtkISRRandom.h "${CMAKE_CURRENT_BINARY_DIR}/vtkISROptionSchema.h")
+  HEADERS vtkISRRandom.h "${CMAKE_CURRENT_BINARY_DIR}/vtkISROptionSchema.h"
+  SOURCES vtkISRSceneFields.cxx
+  PRIVATE_HEADERS vtkISRSceneFields.h)
 

@@ -466,6 +466,7 @@ vtkISRScene MakeSceneDescription(const vtkISRDemoScene::Options& options, bool p
                ", seed " + std::to_string(options.Seed) + ")";
   scene.LengthUnit = "mm";
   scene.TimeUnit = "days";
+  scene.Axis = { { 0.0, 0.0, 1.0 } };
   scene.Variants = { "full", "clipped" };
   vtkISRScene::Element stent{ "stent", { { 0.72, 0.73, 0.78 } }, 0.9, 80.0 };
   vtkISRScene::Element lumen{ "lumen", { { 0.86, 0.42, 0.40 } }, 0.25, 20.0 };

@@ -79,6 +79,11 @@ public:
   std::vector<Attribute> Attributes;
   std::string MeshPattern;
   std::string ProxyPattern; ///< empty: the scene has no proxies
+  /// The vessel's axis direction (optional "axis" in the file; ISR3D's runs are along x): what
+  /// the quantities along the vessel are measured on. All zero: not given (then found from the
+  /// lumen, see vtkISRVesselQuantities).
+  std::array<double, 3> Axis{ { 0.0, 0.0, 0.0 } };
+  bool HasAxis() const { return this->Axis[0] != 0.0 || this->Axis[1] != 0.0 || this->Axis[2] != 0.0; }
 
   /// Folder that relative paths are resolved against (the scene file's folder).
   std::string Directory;

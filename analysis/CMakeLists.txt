@@ -1,0 +1,9 @@
+# Plain C++ (namespaces, structs): not wrapped (vtk.module: EXCLUDE_WRAP).
+set(classes
+  vtkISRPointHistory
+  vtkISRSurfaceProbe
+  vtkISRVesselQuantities
+  vtkISRVesselSections)
+
+vtk_module_add_module(ISR::Analysis
+  CLASSES ${classes})

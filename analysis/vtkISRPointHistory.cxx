@@ -1,0 +1,103 @@
+#include "vtkISRPointHistory.h"
+
+#include "vtkISRBinFile.h"
+#include "vtkISRCache.h"
+#include "vtkISRElementFiles.h"
+#include "vtkISRScene.h"
+#include "vtkISRSceneRequests.h"
+
+#include <cstddef>
+#include <limits>
+
+namespace
+{
+/// How many steps ahead are prefetched: enough to keep both IO threads reading while one step is
+/// scanned, few enough to stay far inside the cache's budget.
+constexpr std::size_t PrefetchDepth = 4;
+
+std::vector<vtkISRCache::Request> StepRequests(const vtkISRScene& scene,
+  const vtkISRPointHistory::Query& query, const std::vector<int>& elements, int step)
+{
+  std::vector<vtkISRCache::Request> requests;
+  for (const int element : elements)
+  {
+    std::vector<int> attributes;
+    if (query.Attribute >= 0 && scene.ElementHasAttribute(element, query.Attribute))
+      attributes.push_back(query.Attribute);
+    for (auto& request :
+      vtkISRSceneRequests::ForElement(scene, query.Variant, element, step, false, attributes))
+      requests.push_back(std::move(request));
+  }
+  return requests;
+}
+
+vtkISRPointHistory::Row ProbeStep(vtkISRCache& cache, const vtkISRScene& scene,
+  const vtkISRPointHistory::Query& query, const std::vector<int>& elements, int step,
+  std::vector<std::string>& errors)
+{
+  vtkISRPointHistory::Row row;
+  row.TimeStep = step;
+  row.Value = std::numeric_limits<double>::quiet_NaN();
+  for (const int element : elements)
+  {
+    vtkISRElementFiles::Selection selection;
+    selection.Variant = query.Variant;
+    selection.Element = element;
+    selection.TimeStep = step;
+    if (query.Attribute >= 0)
+      selection.Attributes = { query.Attribute };
+    const vtkISRElementFiles files =
+      vtkISRElementFiles::Pin(cache, scene, selection, vtkISRElementFiles::Mode::Load, errors);
+    if (!files)
+      continue;
+    const vtkISRBinFile& mesh = *files.GetMesh();
+    const auto sample = vtkISRSurfaceProbe::Nearest(
+      mesh.GetPositions(), mesh.GetIndices(), mesh.GetTriangleCount(), query.Point);
+    if (!sample.Found || (row.Found && sample.Distance >= row.Sample.Distance))
+      continue;
+    row.Found = true;
+    row.Element = element;
+    row.Sample = sample;
+    row.Value = files.GetAttributeFiles().empty()
+                  ? std::numeric_limits<double>::quiet_NaN()
+                  : vtkISRSurfaceProbe::Interpolate(files.GetAttributeFiles().front()->GetValues(), sample);
+  }
+  return row;
+}
+}
+
+namespace vtkISRPointHistory
+{
+std::vector<int> ElementsWith(const vtkISRScene& scene, int attribute)
+{
+  std::vector<int> elements;
+  for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+    if (attribute < 0 || scene.ElementHasAttribute(e, attribute))
+      elements.push_back(e);
+  return elements;
+}
+
+std::vector<Row> Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
+  std::vector<std::string>& errors, const std::function<bool()>& cancelled)
+{
+  std::vector<int> steps = query.TimeSteps;
+  if (steps.empty())
+    for (int t = 0; t < static_cast<int>(scene.TimeSteps.size()); ++t)
+      steps.push_back(t);
+  const std::vector<int> elements = query.Elements.empty() ? ElementsWith(scene, -1) : query.Elements;
+  std::vector<Row> rows;
+  rows.reserve(steps.size());
+  for (std::size_t k = 0; k < steps.size(); ++k)
+  {
+    if (cancelled && cancelled())
+      break;
+    std::vector<vtkISRCache::Request> ahead;
+    for (std::size_t j = k + 1; j < steps.size() && j <= k + PrefetchDepth; ++j)
+      for (auto& request : StepRequests(scene, query, elements, steps[j]))
+        ahead.push_back(std::move(request));
+    cache.Prefetch(ahead);
+    rows.push_back(ProbeStep(cache, scene, query, elements, steps[k], errors));
+  }
+  return rows;
+}
+}

@@ -1,0 +1,139 @@
+#include "vtkISRSurfaceProbe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+using Vec = std::array<double, 3>;
+
+Vec Sub(const Vec& a, const Vec& b)
+{
+  return { { a[0] - b[0], a[1] - b[1], a[2] - b[2] } };
+}
+
+double Dot(const Vec& a, const Vec& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+Vec VertexAt(const float* positions, std::uint32_t vertex)
+{
+  const float* p = positions + 3 * static_cast<std::uint64_t>(vertex);
+  return { { p[0], p[1], p[2] } };
+}
+
+/// Barycentric weights of the point of triangle abc nearest p, by the Voronoi region of p
+/// (vertex, edge or face): exact also for degenerate triangles, which fall to an edge or vertex.
+Vec NearestWeights(const Vec& a, const Vec& b, const Vec& c, const Vec& p)
+{
+  const Vec ab = Sub(b, a), ac = Sub(c, a), ap = Sub(p, a);
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0)
+    return { { 1, 0, 0 } };
+  const Vec bp = Sub(p, b);
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3)
+    return { { 0, 1, 0 } };
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    const double t = d1 / (d1 - d3);
+    return { { 1 - t, t, 0 } };
+  }
+  const Vec cp = Sub(p, c);
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6)
+    return { { 0, 0, 1 } };
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    const double t = d2 / (d2 - d6);
+    return { { 1 - t, 0, t } };
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return { { 0, 1 - t, t } };
+  }
+  const double denominator = va + vb + vc;
+  const double v = vb / denominator, w = vc / denominator;
+  return { { 1 - v - w, v, w } };
+}
+
+/// Squared distance from p to the bounding box of the triangle's vertices.
+double BoxDistance2(const Vec& a, const Vec& b, const Vec& c, const Vec& p)
+{
+  double d2 = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double lo = std::min({ a[i], b[i], c[i] }), hi = std::max({ a[i], b[i], c[i] });
+    const double d = p[i] < lo ? lo - p[i] : (p[i] > hi ? p[i] - hi : 0.0);
+    d2 += d * d;
+  }
+  return d2;
+}
+
+vtkISRSurfaceProbe::Sample MakeSample(const float* positions, const std::uint32_t* indices,
+  std::uint64_t triangle, const Vec& point, double* distance2 = nullptr)
+{
+  vtkISRSurfaceProbe::Sample sample;
+  const std::uint32_t* t = indices + 3 * triangle;
+  const Vec a = VertexAt(positions, t[0]), b = VertexAt(positions, t[1]), c = VertexAt(positions, t[2]);
+  sample.Found = true;
+  sample.Triangle = triangle;
+  sample.Vertices = { { t[0], t[1], t[2] } };
+  sample.Weights = NearestWeights(a, b, c, point);
+  for (int i = 0; i < 3; ++i)
+    sample.Position[i] = sample.Weights[0] * a[i] + sample.Weights[1] * b[i] + sample.Weights[2] * c[i];
+  const Vec d = Sub(sample.Position, point);
+  const double d2 = Dot(d, d);
+  sample.Distance = std::sqrt(d2);
+  if (distance2)
+    *distance2 = d2;
+  return sample;
+}
+}
+
+namespace vtkISRSurfaceProbe
+{
+Sample Nearest(const float* positions, const std::uint32_t* indices, std::uint64_t triangleCount,
+  const std::array<double, 3>& point)
+{
+  Sample best;
+  double best2 = std::numeric_limits<double>::infinity();
+  for (std::uint64_t k = 0; k < triangleCount; ++k)
+  {
+    const std::uint32_t* t = indices + 3 * k;
+    if (BoxDistance2(
+          VertexAt(positions, t[0]), VertexAt(positions, t[1]), VertexAt(positions, t[2]), point) >= best2)
+      continue;
+    double d2 = 0;
+    const Sample candidate = MakeSample(positions, indices, k, point, &d2);
+    if (d2 < best2)
+    {
+      best2 = d2;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+Sample OnTriangle(const float* positions, const std::uint32_t* indices, std::uint64_t triangle,
+  const std::array<double, 3>& point)
+{
+  return MakeSample(positions, indices, triangle, point);
+}
+
+double Interpolate(const float* values, const Sample& sample)
+{
+  if (!sample.Found)
+    return std::numeric_limits<double>::quiet_NaN();
+  double value = 0;
+  for (int i = 0; i < 3; ++i)
+    value += sample.Weights[i] * values[sample.Vertices[i]];
+  return value;
+}
+}

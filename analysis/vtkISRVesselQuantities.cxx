@@ -1,0 +1,316 @@
+#include "vtkISRVesselQuantities.h"
+
+#include "vtkISRBinFile.h"
+#include "vtkISRCache.h"
+#include "vtkISRElementFiles.h"
+#include "vtkISRScene.h"
+#include "vtkISRSurfaceTopology.h"
+#include "vtkISRZeroCopy.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkMassProperties.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace
+{
+using Vec = std::array<double, 3>;
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+double ClosedVolume(vtkPolyData* surface)
+{
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(surface);
+  mass->Update();
+  return std::fabs(mass->GetVolume());
+}
+
+/// [lo, hi] of the surface's points along the unit axis.
+std::pair<double, double> Extent(vtkPolyData* surface, const Vec& axis)
+{
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    const double s = vtkMath::Dot(surface->GetPoint(i), axis.data());
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return { lo, hi };
+}
+
+/// Distances from the section's centre, across the axis, of the stent points in each slab.
+std::vector<std::vector<double>> StentDistances(
+  vtkPolyData* stent, const vtkISRVesselSections::Sections& sections)
+{
+  const int count = static_cast<int>(sections.List.size());
+  std::vector<std::vector<double>> distances(count);
+  for (vtkIdType i = 0; i < stent->GetNumberOfPoints(); ++i)
+  {
+    const double* p = stent->GetPoint(i);
+    const double s = vtkMath::Dot(p, sections.Axis.data());
+    const int k = static_cast<int>(std::floor((s - sections.Start) / sections.SlabLength));
+    if (k < 0 || k >= count || std::isnan(sections.List[k].Area))
+      continue;
+    Vec d{ {} };
+    for (int j = 0; j < 3; ++j)
+      d[j] = p[j] - sections.List[k].Centre[j];
+    const double along = vtkMath::Dot(d.data(), sections.Axis.data());
+    for (int j = 0; j < 3; ++j)
+      d[j] -= along * sections.Axis[j];
+    distances[k].push_back(vtkMath::Norm(d.data()));
+  }
+  return distances;
+}
+
+/// The stent's mid-surface radius per slab (rule in the header); a slab in the stented segment
+/// without stent points (between a strut's vertices, in a cell of the mesh) takes the nearest
+/// slab's that has some.
+std::vector<double> StentRadii(vtkPolyData* stent, const vtkISRVesselSections::Sections& sections)
+{
+  const auto distances = StentDistances(stent, sections);
+  const int count = static_cast<int>(distances.size());
+  std::vector<double> radii(count, NaN);
+  for (int k = 0; k < count; ++k)
+    if (!distances[k].empty())
+    {
+      const auto [inner, outer] = std::minmax_element(distances[k].begin(), distances[k].end());
+      radii[k] = 0.5 * (*inner + *outer);
+    }
+  std::vector<double> filled = radii;
+  for (int k = 0; k < count; ++k)
+    for (int d = 1; std::isnan(filled[k]) && d < count; ++d)
+    {
+      if (k - d >= 0 && !std::isnan(radii[k - d]))
+        filled[k] = radii[k - d];
+      else if (k + d < count && !std::isnan(radii[k + d]))
+        filled[k] = radii[k + d];
+    }
+  return filled;
+}
+
+double DerivedNeointimaVolume(
+  vtkPolyData* stent, const vtkISRVesselSections::Sections& sections, double stentLo, double stentHi)
+{
+  const std::vector<double> radii = StentRadii(stent, sections);
+  double volume = 0;
+  for (std::size_t k = 0; k < sections.List.size(); ++k)
+  {
+    const auto& section = sections.List[k];
+    if (section.Position < stentLo || section.Position > stentHi)
+      continue;
+    if (std::isnan(section.Area) || std::isnan(radii[k]))
+      return NaN; // an open section in the stented segment: the area inside is not known
+    volume += std::max(0.0, vtkMath::Pi() * radii[k] * radii[k] - section.Area) * sections.SlabLength;
+  }
+  return volume;
+}
+
+void MeasureStenosis(vtkISRVesselQuantities::Step& step, double lo, double hi, bool haveStent)
+{
+  double minimum = std::numeric_limits<double>::infinity(), where = NaN;
+  double proximal = 0, distal = 0;
+  int proximalCount = 0, distalCount = 0;
+  for (const auto& section : step.Sections.List)
+  {
+    if (std::isnan(section.Area))
+      continue;
+    if (section.Position < lo)
+      proximal += section.Area, ++proximalCount;
+    else if (section.Position > hi)
+      distal += section.Area, ++distalCount;
+    else if (section.Area < minimum)
+      minimum = section.Area, where = section.Position;
+  }
+  step.MinimumArea = std::isinf(minimum) ? NaN : minimum;
+  step.MinimumAreaPosition = where;
+  if (!haveStent || (proximalCount == 0 && distalCount == 0))
+    step.ReferenceArea = NaN;
+  else if (proximalCount && distalCount)
+    step.ReferenceArea = 0.5 * (proximal / proximalCount + distal / distalCount);
+  else
+    step.ReferenceArea = proximalCount ? proximal / proximalCount : distal / distalCount;
+  step.AreaStenosisPercent = 100.0 * (1.0 - step.MinimumArea / step.ReferenceArea);
+}
+
+vtkSmartPointer<vtkPolyData> PinSurface(vtkISRCache& cache, const vtkISRScene& scene, int variant,
+  int element, int step, const std::vector<int>& attributes, std::vector<std::string>& errors,
+  vtkISRElementFiles& files)
+{
+  if (element < 0)
+    return nullptr;
+  vtkISRElementFiles::Selection selection;
+  selection.Variant = variant;
+  selection.Element = element;
+  selection.TimeStep = step;
+  selection.Attributes = attributes;
+  files = vtkISRElementFiles::Pin(cache, scene, selection, vtkISRElementFiles::Mode::Load, errors);
+  return files ? vtkISRZeroCopy::MakePolyData(files.GetMesh()) : nullptr;
+}
+
+Vec ChooseAxis(const vtkISRScene& scene, const vtkISRVesselQuantities::Query& query, vtkPolyData* lumen,
+  std::string& source)
+{
+  const bool given = query.Axis[0] != 0 || query.Axis[1] != 0 || query.Axis[2] != 0;
+  if (given)
+    return source = "query", vtkISRVesselSections::Normalized(query.Axis);
+  if (scene.HasAxis())
+    return source = "scene", vtkISRVesselSections::Normalized(scene.Axis);
+  source = "lumen principal axis";
+  return vtkISRVesselSections::PrincipalAxis(lumen);
+}
+}
+
+namespace vtkISRVesselQuantities
+{
+AttributeStatistics Statistics(vtkPolyData* surface, const float* values)
+{
+  AttributeStatistics statistics;
+  const vtkIdType n = surface->GetNumberOfPoints();
+  std::vector<double> weight(n, 0.0);
+  auto cells = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    cells->GetCurrentCell(size, ids);
+    if (size != 3)
+      continue;
+    double a[3], b[3], c[3];
+    surface->GetPoint(ids[0], a);
+    surface->GetPoint(ids[1], b);
+    surface->GetPoint(ids[2], c);
+    const double third = vtkTriangle::TriangleArea(a, b, c) / 3.0;
+    for (int i = 0; i < 3; ++i)
+      weight[ids[i]] += third;
+  }
+  std::vector<std::pair<double, double>> sorted;
+  double total = 0, sum = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+    if (weight[i] > 0)
+    {
+      sorted.emplace_back(values[i], weight[i]);
+      total += weight[i];
+      sum += weight[i] * values[i];
+    }
+  if (!(total > 0))
+  {
+    statistics.Mean = statistics.P05 = statistics.P50 = statistics.P95 = NaN;
+    return statistics;
+  }
+  std::sort(sorted.begin(), sorted.end());
+  statistics.Mean = sum / total;
+  double* targets[3] = { &statistics.P05, &statistics.P50, &statistics.P95 };
+  const double fractions[3] = { 0.05, 0.5, 0.95 };
+  double cumulative = 0;
+  std::size_t next = 0;
+  for (const auto& [value, w] : sorted)
+  {
+    cumulative += w;
+    while (next < 3 && cumulative >= fractions[next] * total)
+      *targets[next++] = value;
+  }
+  while (next < 3)
+    *targets[next++] = sorted.back().first;
+  return statistics;
+}
+
+Step Measure(vtkPolyData* lumen, vtkPolyData* stent, vtkPolyData* neointima, const Vec& axis, int sections)
+{
+  Step step;
+  step.Sections = vtkISRVesselSections::Cut(lumen, axis, sections);
+  const auto& list = step.Sections.List;
+  if (vtkISRSurfaceTopology::IsClosed(lumen))
+    step.LumenVolume = ClosedVolume(lumen);
+  else
+  {
+    step.LumenVolume = list.empty() ? NaN : 0.0;
+    for (const auto& section : list)
+      step.LumenVolume += section.Area * step.Sections.SlabLength;
+  }
+  const bool haveStent = stent && stent->GetNumberOfPoints() > 0;
+  const auto [lo, hi] = haveStent ? Extent(stent, step.Sections.Axis)
+                                  : std::pair<double, double>(-std::numeric_limits<double>::infinity(),
+                                      std::numeric_limits<double>::infinity());
+  MeasureStenosis(step, lo, hi, haveStent);
+  if (neointima && neointima->GetNumberOfPolys() > 0 && vtkISRSurfaceTopology::IsClosed(neointima))
+    step.NeointimaVolume = ClosedVolume(neointima);
+  else if (haveStent && !neointima)
+    step.NeointimaVolume = DerivedNeointimaVolume(stent, step.Sections, lo, hi);
+  else
+    step.NeointimaVolume = neointima && neointima->GetNumberOfPolys() == 0 ? 0.0 : NaN;
+  return step;
+}
+
+Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
+  std::vector<std::string>& errors, const std::function<void(double)>& progress)
+{
+  const int lumenElement = scene.FindElement("lumen");
+  if (lumenElement < 0)
+    throw std::runtime_error("the scene has no element named \"lumen\": the quantities are measured on it");
+  if (query.Variant < 0 || query.Variant >= static_cast<int>(scene.Variants.size()))
+    throw std::runtime_error("no such variant");
+  if (query.Sections < 1)
+    throw std::runtime_error("the number of sections must be at least 1");
+  const int stentElement = scene.FindElement("stent"), neointimaElement = scene.FindElement("neointima");
+  std::vector<int> attributes = query.Attributes;
+  if (attributes.empty())
+    for (int a = 0; a < static_cast<int>(scene.Attributes.size()); ++a)
+      attributes.push_back(a);
+  std::vector<int> steps = query.TimeSteps;
+  if (steps.empty())
+    for (int t = 0; t < static_cast<int>(scene.TimeSteps.size()); ++t)
+      steps.push_back(t);
+  Result result;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+  {
+    if (progress)
+      progress(static_cast<double>(k) / steps.size());
+    std::vector<vtkISRElementFiles> pinned(scene.Elements.size());
+    auto surface = [&](int element, const std::vector<int>& wanted)
+    { return PinSurface(cache, scene, query.Variant, element, steps[k], wanted, errors, pinned[element]); };
+    const auto lumen = surface(lumenElement, {});
+    if (!lumen)
+    {
+      Step missing;
+      missing.TimeStep = steps[k];
+      missing.LumenVolume = missing.MinimumArea = missing.MinimumAreaPosition = missing.ReferenceArea =
+        missing.AreaStenosisPercent = missing.NeointimaVolume = NaN;
+      result.Steps.push_back(missing);
+      continue;
+    }
+    if (result.AxisSource.empty())
+      result.Axis = ChooseAxis(scene, query, lumen, result.AxisSource);
+    const auto stent = stentElement >= 0 ? surface(stentElement, {}) : nullptr;
+    const auto neointima = neointimaElement >= 0 ? surface(neointimaElement, {}) : nullptr;
+    Step step = Measure(lumen, stent, neointima, result.Axis, query.Sections);
+    step.TimeStep = steps[k];
+    for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+    {
+      vtkISRElementFiles files;
+      const auto mesh = PinSurface(cache, scene, query.Variant, e, steps[k], attributes, errors, files);
+      for (std::size_t a = 0; mesh && a < files.GetAttributeIndices().size(); ++a)
+      {
+        AttributeStatistics statistics = Statistics(mesh, files.GetAttributeFiles()[a]->GetValues());
+        statistics.Element = e;
+        statistics.Attribute = files.GetAttributeIndices()[a];
+        step.Attributes.push_back(statistics);
+      }
+    }
+    result.Steps.push_back(std::move(step));
+  }
+  if (progress)
+    progress(1.0);
+  return result;
+}
+}

@@ -1,0 +1,96 @@
+/**
+ * @brief   Quantities of a stented vessel per time step, from its surfaces: lumen volume, the
+ *          narrowest cross-section and where it is, percent area stenosis, neointima volume, and
+ *          each attribute's area-weighted mean and percentiles per element.
+ *
+ * The rules (lengths and areas in the scene's length unit):
+ * - Elements by name: `lumen` (required), `stent` and `neointima` (optional).
+ * - Axis: the query's, else the scene's (`axis` in the scene file), else the lumen's principal
+ *   axis at the first step computed, kept for every step so positions compare over time.
+ * - Sections: vtkISRVesselSections::Cut of the lumen, `Sections` slabs over its extent.
+ * - Lumen volume: vtkMassProperties when the lumen is closed (a cast), else the sections' sum of
+ *   area x slab length (an open tube between its ends). NaN when neither applies (the lumen of a
+ *   clipped variant, open and cut open).
+ * - The stented segment is the stent's extent along the axis (no stent: the whole lumen). The
+ *   minimum area is the smallest section area in it; the reference area is the mean of the
+ *   sections' areas on each side outside it (proximal and distal means averaged; one side alone
+ *   when the other has none; NaN without a stent); percent area stenosis is
+ *   100 x (1 - minimum / reference).
+ * - Neointima volume: a closed `neointima` element's vtkMassProperties volume; else, within the
+ *   stented segment, per slab the area inside the stent's mid-surface (a circle halfway between
+ *   the slab's innermost and outermost stent points, measured across the axis from the section's
+ *   centre: a strut's centreline, whatever its mesh's vertex spacing) less the lumen's, at least
+ *   0, times the slab length. NaN without a stent or neointima.
+ * - Attribute statistics: per element and attribute the element has, vertex values weighted by
+ *   a third of the area of their triangles, so the numbers do not depend on how finely a region
+ *   is meshed: the mean and the 5th, 50th and 95th percentiles (the smallest value whose
+ *   cumulative weight reaches the fraction).
+ * A file that cannot be read leaves that step's quantities that need it NaN, with an error
+ * naming the file.
+ */
+#ifndef vtkISRVesselQuantities_h
+#define vtkISRVesselQuantities_h
+
+#include "vtkISRAnalysisModule.h"
+#include "vtkISRVesselSections.h"
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkISRCache;
+class vtkISRScene;
+class vtkPolyData;
+
+namespace vtkISRVesselQuantities
+{
+struct Query
+{
+  int Variant = 0;
+  int Sections = 200;
+  std::array<double, 3> Axis{ {} }; ///< all zero: the scene's, else the lumen's principal axis
+  std::vector<int> Attributes;      ///< scene indices; empty: every attribute
+  std::vector<int> TimeSteps;       ///< scene indices; empty: every step
+};
+
+struct AttributeStatistics
+{
+  int Element = -1;
+  int Attribute = -1;
+  double Mean = 0.0, P05 = 0.0, P50 = 0.0, P95 = 0.0;
+};
+
+struct Step
+{
+  int TimeStep = 0;
+  double LumenVolume = 0.0;
+  double MinimumArea = 0.0;
+  double MinimumAreaPosition = 0.0; ///< along the unit axis
+  double ReferenceArea = 0.0;
+  double AreaStenosisPercent = 0.0;
+  double NeointimaVolume = 0.0;
+  std::vector<AttributeStatistics> Attributes;
+  vtkISRVesselSections::Sections Sections;
+};
+
+struct Result
+{
+  std::array<double, 3> Axis{ {} }; ///< unit
+  std::string AxisSource;           ///< "query", "scene" or "lumen principal axis"
+  std::vector<Step> Steps;
+};
+
+/// Throws std::runtime_error when the scene has no `lumen` element or the query is invalid.
+VTKISRANALYSIS_EXPORT Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
+  std::vector<std::string>& errors, const std::function<void(double)>& progress = {});
+
+/// The area-weighted statistics of one per-vertex attribute on a triangle surface (rule above).
+VTKISRANALYSIS_EXPORT AttributeStatistics Statistics(vtkPolyData* surface, const float* values);
+
+/// The quantities of one step from its surfaces (stent and neointima may be null).
+VTKISRANALYSIS_EXPORT Step Measure(vtkPolyData* lumen, vtkPolyData* stent, vtkPolyData* neointima,
+  const std::array<double, 3>& axis, int sections);
+}
+
+#endif

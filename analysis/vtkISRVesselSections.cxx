@@ -1,0 +1,179 @@
+#include "vtkISRVesselSections.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCutter.h"
+#include "vtkDataArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPlane.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStripper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace
+{
+using Vec = std::array<double, 3>;
+
+/// One polyline of the cut: closed when it returns to its first point.
+struct Loop
+{
+  int Section = -1;
+  bool Closed = false;
+  double Area = 0.0;
+  Vec Mean{ {} };
+};
+
+Loop MeasureLoop(vtkPoints* points, vtkIdType count, const vtkIdType* ids, const Vec& axis)
+{
+  Loop loop;
+  loop.Closed = count >= 4 && ids[0] == ids[count - 1];
+  if (!loop.Closed)
+    return loop;
+  Vec normal{ {} }, first{ {} };
+  points->GetPoint(ids[0], first.data());
+  for (vtkIdType k = 0; k + 1 < count; ++k)
+  {
+    Vec a{ {} }, b{ {} };
+    points->GetPoint(ids[k], a.data());
+    points->GetPoint(ids[k + 1], b.data());
+    for (int i = 0; i < 3; ++i)
+    {
+      // Relative to the first point, so that far from the origin the sum keeps its precision.
+      a[i] -= first[i];
+      b[i] -= first[i];
+      loop.Mean[i] += a[i] + first[i];
+    }
+    Vec cross{ {} };
+    vtkMath::Cross(a.data(), b.data(), cross.data());
+    for (int i = 0; i < 3; ++i)
+      normal[i] += cross[i];
+  }
+  for (int i = 0; i < 3; ++i)
+    loop.Mean[i] /= static_cast<double>(count - 1);
+  loop.Area = 0.5 * std::fabs(vtkMath::Dot(normal.data(), axis.data()));
+  return loop;
+}
+}
+
+namespace vtkISRVesselSections
+{
+Vec Normalized(const Vec& axis)
+{
+  const double length = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  if (!(length > 0) || !std::isfinite(length))
+    throw std::invalid_argument("the axis must be a finite direction, not zero");
+  return { { axis[0] / length, axis[1] / length, axis[2] / length } };
+}
+
+Sections Cut(vtkPolyData* surface, const Vec& direction, int count)
+{
+  Sections result;
+  result.Axis = Normalized(direction);
+  const vtkIdType n = surface ? surface->GetNumberOfPoints() : 0;
+  if (n == 0 || count < 1)
+    return result;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double s = vtkMath::Dot(surface->GetPoint(i), result.Axis.data());
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  result.Start = lo;
+  result.SlabLength = (hi - lo) / count;
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(0, 0, 0);
+  plane->SetNormal(result.Axis.data());
+  vtkNew<vtkCutter> cutter;
+  cutter->SetInputData(surface);
+  cutter->SetCutFunction(plane);
+  cutter->GenerateCutScalarsOn();
+  for (int k = 0; k < count; ++k)
+  {
+    Section section;
+    section.Position = lo + (k + 0.5) * result.SlabLength;
+    cutter->SetValue(k, section.Position);
+    result.List.push_back(section);
+  }
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputConnection(cutter->GetOutputPort());
+  stripper->JoinContiguousSegmentsOn();
+  stripper->SetMaximumLength(100000); // VTK's limit: a loop of up to that many segments stays whole
+  stripper->Update();
+  vtkPolyData* cut = stripper->GetOutput();
+  vtkDataArray* values = cut->GetPointData()->GetScalars();
+  std::vector<bool> open(count, false);
+  std::vector<double> weight(count, 0.0);
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  auto lines = vtk::TakeSmartPointer(cut->GetLines()->NewIterator());
+  for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
+  {
+    lines->GetCurrentCell(size, ids);
+    if (size < 2 || !values)
+      continue;
+    const double s = values->GetTuple1(ids[0]);
+    const int k = std::clamp(static_cast<int>(std::lround((s - lo) / result.SlabLength - 0.5)), 0, count - 1);
+    const Loop loop = MeasureLoop(cut->GetPoints(), size, ids, result.Axis);
+    Section& section = result.List[k];
+    open[k] = open[k] || !loop.Closed;
+    section.Loops += 1;
+    section.Area += loop.Area;
+    for (int i = 0; i < 3; ++i)
+      section.Centre[i] += loop.Area * loop.Mean[i];
+    weight[k] += loop.Area;
+  }
+  for (int k = 0; k < count; ++k)
+  {
+    Section& section = result.List[k];
+    if (open[k] || section.Loops == 0)
+      section.Area = std::numeric_limits<double>::quiet_NaN();
+    else if (weight[k] > 0)
+      for (int i = 0; i < 3; ++i)
+        section.Centre[i] /= weight[k];
+  }
+  return result;
+}
+
+Vec PrincipalAxis(vtkPolyData* surface)
+{
+  const vtkIdType n = surface ? surface->GetNumberOfPoints() : 0;
+  if (n < 2)
+    throw std::invalid_argument("a principal axis needs at least two points");
+  Vec mean{ {} };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = surface->GetPoint(i);
+    for (int j = 0; j < 3; ++j)
+      mean[j] += p[j] / static_cast<double>(n);
+  }
+  double covariance[3][3] = {};
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = surface->GetPoint(i);
+    const double d[3] = { p[0] - mean[0], p[1] - mean[1], p[2] - mean[2] };
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        covariance[a][b] += d[a] * d[b];
+  }
+  double* rows[3] = { covariance[0], covariance[1], covariance[2] };
+  double eigenvalues[3], vectors[3][3];
+  double* columns[3] = { vectors[0], vectors[1], vectors[2] };
+  vtkMath::Jacobi(rows, eigenvalues, columns); // sorted by decreasing eigenvalue, as columns
+  Vec axis{ { vectors[0][0], vectors[1][0], vectors[2][0] } };
+  const int largest = static_cast<int>(std::max_element(axis.begin(), axis.end(),
+                                         [](double a, double b) { return std::fabs(a) < std::fabs(b); }) -
+                                       axis.begin());
+  if (axis[largest] < 0)
+    for (double& c : axis)
+      c = -c;
+  return Normalized(axis);
+}
+}
