@@ -22,16 +22,6 @@ struct ProbeArguments
   std::string Attribute;
 };
 
-/// Shortest text that reads back as the same float-precision value; "" for NaN (an empty cell).
-std::string Cell(double value)
-{
-  if (std::isnan(value))
-    return "";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.9g", value);
-  return text;
-}
-
 vtkISRPointHistory::Query MakeQuery(const vtkISRScene& scene, const ProbeArguments& args)
 {
   vtkISRPointHistory::Query query;
@@ -83,15 +73,17 @@ int isrProbe(int argc, char** argv)
   for (const auto& row : rows)
   {
     const auto& step = scene.TimeSteps[row.TimeStep];
-    std::cout << step.Index << "," << Cell(step.Time) << ",";
+    std::cout << step.Index << "," << isrSceneArguments::CsvCell(step.Time) << ",";
     if (row.Found)
-      std::cout << scene.Elements[row.Element].Name << "," << Cell(row.Sample.Position[0]) << ","
-                << Cell(row.Sample.Position[1]) << "," << Cell(row.Sample.Position[2]) << ","
-                << Cell(row.Sample.Distance);
+      std::cout << scene.Elements[row.Element].Name << ","
+                << isrSceneArguments::CsvCell(row.Sample.Position[0]) << ","
+                << isrSceneArguments::CsvCell(row.Sample.Position[1]) << ","
+                << isrSceneArguments::CsvCell(row.Sample.Position[2]) << ","
+                << isrSceneArguments::CsvCell(row.Sample.Distance);
     else
       std::cout << ",,,,";
     if (query.Attribute >= 0)
-      std::cout << "," << Cell(row.Value);
+      std::cout << "," << isrSceneArguments::CsvCell(row.Value);
     std::cout << "\n";
   }
   for (const auto& error : errors)

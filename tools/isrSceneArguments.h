@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,6 +48,17 @@ inline std::vector<std::string> AttributeNames(const vtkISRScene& scene)
   for (const auto& attribute : scene.Attributes)
     names.push_back(attribute.Name);
   return names;
+}
+
+/// A number for a CSV cell: 9 significant digits (a float's value read back the same); "" for
+/// NaN (an empty cell: not measured).
+inline std::string CsvCell(double value)
+{
+  if (std::isnan(value))
+    return "";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.9g", value);
+  return text;
 }
 
 /// "X,Y,Z" as three finite numbers; throws naming the option.

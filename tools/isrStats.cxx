@@ -26,15 +26,6 @@ struct StatsArguments
   std::string Profile;
 };
 
-std::string Cell(double value)
-{
-  if (std::isnan(value))
-    return "";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.9g", value);
-  return text;
-}
-
 /// The (element, attribute) pairs of the scene in its order: the statistics' columns.
 std::vector<std::pair<int, int>> AttributeColumns(
   const vtkISRScene& scene, const std::vector<int>& attributes)
@@ -59,10 +50,13 @@ void WriteCsv(std::ostream& out, const vtkISRScene& scene, const vtkISRVesselQua
   out << "\n";
   for (const auto& step : result.Steps)
   {
-    out << scene.TimeSteps[step.TimeStep].Index << "," << Cell(scene.TimeSteps[step.TimeStep].Time) << ","
-        << Cell(step.LumenVolume) << "," << Cell(step.MinimumArea) << "," << Cell(step.MinimumAreaPosition)
-        << "," << Cell(step.ReferenceArea) << "," << Cell(step.AreaStenosisPercent) << ","
-        << Cell(step.NeointimaVolume);
+    out << scene.TimeSteps[step.TimeStep].Index << ","
+        << isrSceneArguments::CsvCell(scene.TimeSteps[step.TimeStep].Time) << ","
+        << isrSceneArguments::CsvCell(step.LumenVolume) << "," << isrSceneArguments::CsvCell(step.MinimumArea)
+        << "," << isrSceneArguments::CsvCell(step.MinimumAreaPosition) << ","
+        << isrSceneArguments::CsvCell(step.ReferenceArea) << ","
+        << isrSceneArguments::CsvCell(step.AreaStenosisPercent) << ","
+        << isrSceneArguments::CsvCell(step.NeointimaVolume);
     for (const auto& [e, a] : columns)
     {
       const vtkISRVesselQuantities::AttributeStatistics* found = nullptr;
@@ -71,7 +65,7 @@ void WriteCsv(std::ostream& out, const vtkISRScene& scene, const vtkISRVesselQua
           found = &statistics;
       for (const double value : { found ? found->Mean : NAN, found ? found->P05 : NAN,
              found ? found->P50 : NAN, found ? found->P95 : NAN })
-        out << "," << Cell(value);
+        out << "," << isrSceneArguments::CsvCell(value);
     }
     out << "\n";
   }
@@ -80,9 +74,10 @@ void WriteCsv(std::ostream& out, const vtkISRScene& scene, const vtkISRVesselQua
 void WriteTable(std::ostream& out, const vtkISRScene& scene, const vtkISRVesselQuantities::Result& result)
 {
   const std::string length = scene.LengthUnit.empty() ? "" : " " + scene.LengthUnit;
-  out << "axis " << Cell(result.Axis[0]) << "," << Cell(result.Axis[1]) << "," << Cell(result.Axis[2]) << " ("
-      << result.AxisSource << "); volumes in" << (length.empty() ? " length units" : length) << "^3, areas in"
-      << (length.empty() ? " length units" : length) << "^2\n";
+  out << "axis " << isrSceneArguments::CsvCell(result.Axis[0]) << ","
+      << isrSceneArguments::CsvCell(result.Axis[1]) << "," << isrSceneArguments::CsvCell(result.Axis[2])
+      << " (" << result.AxisSource << "); volumes in" << (length.empty() ? " length units" : length)
+      << "^3, areas in" << (length.empty() ? " length units" : length) << "^2\n";
   char line[256];
   std::snprintf(line, sizeof(line), "%8s %12s %14s %12s %12s %12s %10s %14s\n", "index", "time", "lumen_vol",
     "min_area", "at", "ref_area", "stenosis%", "neointima_vol");
@@ -106,8 +101,10 @@ void WriteProfile(
   out << "index,time,position,area\n";
   for (const auto& step : result.Steps)
     for (const auto& section : step.Sections.List)
-      out << scene.TimeSteps[step.TimeStep].Index << "," << Cell(scene.TimeSteps[step.TimeStep].Time) << ","
-          << Cell(section.Position) << "," << Cell(section.Area) << "\n";
+      out << scene.TimeSteps[step.TimeStep].Index << ","
+          << isrSceneArguments::CsvCell(scene.TimeSteps[step.TimeStep].Time) << ","
+          << isrSceneArguments::CsvCell(section.Position) << "," << isrSceneArguments::CsvCell(section.Area)
+          << "\n";
   if (!out.flush())
     throw std::runtime_error(path + ": write failed");
 }
