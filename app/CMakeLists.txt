@@ -9,6 +9,7 @@ add_library(isrViewerApp STATIC
   isrMainWindow.cxx
   isrMainWindowExport.cxx
   isrMainWindowPanels.cxx
+  isrMainWindowProbe.cxx
   isrMainWindowReload.cxx
   isrRangeSlider.cxx
   isrSettingsDialog.cxx

@@ -295,6 +295,7 @@ void isrMainWindow::BuildMenus()
       this->Render();
     });
   this->AddAnnotationActions(view);
+  this->SetUpProbe(view);
 
   isrHelp::AddTo(this->menuBar()->addMenu(tr("&Help")), this);
 }
@@ -537,6 +538,7 @@ void isrMainWindow::OnRenderEnd()
 {
   this->FrameTimes.Add(1000.0 * (vtkTimerLog::GetUniversalTime() - this->RenderStartSeconds));
   this->IdleTrim->start(2000);
+  this->ProbeAfterFrame();
   // The window renders on demand; the pool's uploads need frames to progress (and the full
   // meshes to replace the proxies), so it gets them while it has work.
   if (this->SceneView->GetGPUPool() && this->SceneView->GetResidencyPool()->WantsFrame())

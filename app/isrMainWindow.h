@@ -76,6 +76,9 @@ public:
   QTreeWidget* GetElementList() const { return this->ElementList; }
   QCheckBox* GetSSAOBox() const { return this->SSAOBox; }
   QCheckBox* GetShadowCubeBox() const { return this->ShadowCubeBox; }
+  QLabel* GetProbeStatus() const { return this->ProbeStatus; }
+  QAction* GetProbeLabelAction() const { return this->ProbeLabelAction; }
+  vtkTextActor* GetProbeLabel() const { return this->ProbeLabel; }
   isrRangeSlider* GetCutoffSlider() const { return this->CutoffSlider; }
   QLineEdit* GetCutoffLowEdit() const { return this->CutoffLowEdit; }
   QLineEdit* GetCutoffHighEdit() const { return this->CutoffHighEdit; }
@@ -123,6 +126,10 @@ private:
   void OnRenderEnd();
   void ApplyResidencySettings();
   void ShowSettingsDialog();
+  // isrMainWindowProbe.cxx: the probe under the cursor.
+  void SetUpProbe(QMenu* view);
+  void UpdateProbe();
+  void ProbeAfterFrame();
   // isrMainWindowPanels.cxx: the scene panel and its wiring.
   QWidget* BuildScenePanel();
   QGroupBox* BuildSceneGroup(QWidget* parent);
@@ -160,6 +167,13 @@ private:
   QToolButton* PlayButton = nullptr;
   QDoubleSpinBox* SpeedBox = nullptr;
   QLabel* TimeLabel = nullptr;
+  // isrMainWindowProbe.cxx: the probe under the cursor.
+  QLabel* ProbeStatus = nullptr; ///< the status bar's probe text
+  QTimer* ProbeTimer = nullptr;
+  QAction* ProbeLabelAction = nullptr; ///< View > Probe Label
+  vtkNew<vtkTextActor> ProbeLabel;
+  int ProbeX = 0, ProbeY = 0; ///< the cursor in display pixels
+  bool ProbeInside = false;   ///< the cursor is over the view
   QTimer* PlayTimer = nullptr;
   QTimer* UploadTimer = nullptr; ///< one more frame for the GPU pool's uploads
   QTimer* UploadPoll = nullptr;  ///< looks for prefetched data while the window is idle

@@ -122,7 +122,7 @@ gtest_discover_tests(isrAOTests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE
   ENVIRONMENT "${display_test_environment}")
 
 # isr-viewer's command line, headless screenshots against baselines.
-add_executable(isrViewerCliTests TestAnnotations.cxx TestColorRange.cxx TestSceneClipping.cxx TestSceneReload.cxx TestFrameOutput.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerExport.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
+add_executable(isrViewerCliTests TestAnnotations.cxx TestColorRange.cxx TestSceneClipping.cxx TestSceneProbe.cxx TestSceneReload.cxx TestFrameOutput.cxx TestOptionSchema.cxx TestTranslucency.cxx TestViewerCli.cxx TestViewerExport.cxx TestViewerInvariance.cxx TestViewOptions.cxx TestUploadScheduler.cxx TestResidencyPool.cxx)
 target_link_libraries(isrViewerCliTests PRIVATE
   ISR::Core ISR::Export ISR::Passes ISR::Reader ISR::View VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
   VTK::IOXML VTK::IOXMLParser VTK::opengl GTest::gtest_main)
@@ -170,6 +170,11 @@ add_dependencies(isrViewerAppTests isr)
 # The figures and movies the window saves.
 isr_add_window_tests(isrViewerFiguresTests TestViewerAppFigures.cxx
   exportAnimationDrawsAtItsSizeAndACancelLeavesNothing savedImagesNeverShowTheFrameTimeOverlay)
+
+# The probe under the cursor.
+isr_add_window_tests(isrViewerProbeTests TestViewerAppProbe.cxx
+  theStatusBarSaysWhatTheCursorRestsOnAndFollowsTheTimeStep
+  theProbeLabelShowsTheSameTextBesideTheCursorAndGoesWhenItLeaves)
 
 # View > Clip Planes.
 isr_add_window_tests(isrViewerClippingTests TestViewerAppClipping.cxx

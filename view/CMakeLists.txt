@@ -21,5 +21,6 @@ set(plain_classes
 vtk_module_add_module(ISR::View
   CLASSES ${classes}
   NOWRAP_CLASSES ${plain_classes}
-  SOURCES vtkISRSceneViewClipping.cxx vtkISRSceneViewPresentation.cxx vtkISRSceneViewReload.cxx
+  SOURCES vtkISRSceneViewClipping.cxx vtkISRSceneViewPresentation.cxx vtkISRSceneViewProbe.cxx
+    vtkISRSceneViewReload.cxx
   PRIVATE_HEADERS vtkISRResidencyPoolInternals.h vtkISRSceneViewInternals.h)

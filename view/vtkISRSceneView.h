@@ -232,6 +232,34 @@ public:
   /// The passes' parameters of `options` only (SSAO and shadow cube settings; Apply does this too).
   void ApplyPassSettings(const vtkISRViewOptions& options);
 
+  ///@{
+  /// What is under a pixel, for the probe under the cursor: the element, the point on it, the
+  /// time step and the mapped attribute's value there (vtkISRSurfaceProbe: interpolated on the
+  /// triangle as drawn). The drawn point comes from the depth buffer of the last frame, so it is
+  /// what is seen with SSAO, the shadow cube, cutoffs (a discarded fragment shows what is behind)
+  /// and the GPU pool; the nearest point of the shown elements' full meshes at the current step
+  /// then names the element and gives the value (proxies on screen are not what is measured).
+  /// Not Found over the background or while the step's full meshes are not in memory (Pending).
+  struct ProbeResult
+  {
+    bool Found = false;
+    bool Pending = false; ///< the step's full meshes are still being read: ask again
+    int Element = -1;
+    std::array<double, 3> Position{ {} };
+    double Distance = 0.0; ///< from the point asked about to the surface
+    int TimeStep = 0;
+    std::string Attribute; ///< the mapped attribute ("": none mapped)
+    double Value = 0.0;    ///< NaN when none is mapped or the element lacks it
+  };
+  /// (x, y) in display pixels of the render window (origin at the bottom left).
+  ProbeResult Probe(int x, int y);
+  /// The same for a point in world coordinates (the nearest shown surface to it).
+  ProbeResult ProbePoint(const std::array<double, 3>& point);
+  /// "lumen: wss 1.23 Pa at (0.1, 2.3, 4.5) mm, t = 9.47 days (step 2 of 20)": for the status bar
+  /// and the in-view label; "" when not found.
+  std::string DescribeProbe(const ProbeResult& result) const;
+  ///@}
+
   /// Brings the reader and the actors up to date; call before rendering.
   void Update();
 

@@ -1,0 +1,114 @@
+// isrMainWindow: the probe under the cursor (vtkISRSceneView::Probe), in the status bar and,
+// with View > Probe Label, beside the cursor.
+#include "isrMainWindow.h"
+
+#include "vtkISRInteractorStyle.h"
+#include "vtkISRSceneView.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkInteractorStyle.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QMenu>
+#include <QStatusBar>
+#include <QTimer>
+
+namespace
+{
+/// How long the cursor rests before it is probed: a scan of the shown meshes per pause, not per
+/// mouse event.
+constexpr int ProbeDelayMs = 40;
+/// How soon a probe is tried again while the step's files are being read.
+constexpr int ProbeRetryMs = 100;
+}
+
+void isrMainWindow::SetUpProbe(QMenu* view)
+{
+  this->ProbeStatus = new QLabel(this);
+  this->ProbeStatus->setObjectName("probe");
+  this->statusBar()->addPermanentWidget(this->ProbeStatus);
+  this->ProbeTimer = new QTimer(this);
+  this->ProbeTimer->setSingleShot(true);
+  connect(this->ProbeTimer, &QTimer::timeout, this, &isrMainWindow::UpdateProbe);
+  this->ProbeLabelAction = view->addAction(tr("&Probe Label"));
+  this->ProbeLabelAction->setCheckable(true);
+  connect(this->ProbeLabelAction, &QAction::toggled, this, &isrMainWindow::UpdateProbe);
+
+  this->ProbeLabel->GetTextProperty()->SetFontSize(13);
+  this->ProbeLabel->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+  this->ProbeLabel->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
+  this->ProbeLabel->GetTextProperty()->SetBackgroundOpacity(0.8);
+  this->ProbeLabel->GetTextProperty()->SetFrame(true);
+  this->ProbeLabel->GetTextProperty()->SetFrameColor(0.5, 0.5, 0.5);
+  this->ProbeLabel->SetVisibility(false);
+  this->Renderer->AddActor2D(this->ProbeLabel);
+
+  vtkNew<vtkCallbackCommand> moved;
+  moved->SetClientData(this);
+  moved->SetCallback(
+    [](vtkObject* caller, unsigned long event, void* self, void*)
+    {
+      auto* window = static_cast<isrMainWindow*>(self);
+      auto* interactor = static_cast<vtkRenderWindowInteractor*>(caller);
+      window->ProbeInside = event == vtkCommand::MouseMoveEvent;
+      window->ProbeX = interactor->GetEventPosition()[0];
+      window->ProbeY = interactor->GetEventPosition()[1];
+      window->ProbeTimer->start(ProbeDelayMs);
+    });
+  this->Window->GetInteractor()->AddObserver(vtkCommand::MouseMoveEvent, moved);
+  this->Window->GetInteractor()->AddObserver(vtkCommand::LeaveEvent, moved);
+}
+
+void isrMainWindow::UpdateProbe()
+{
+  vtkISRSceneView::ProbeResult result;
+  // While the view is dragged or zoomed the cursor stays on the same point of the model: the
+  // probe waits for the hand to rest.
+  const bool interacting = this->Style->GetState() != VTKIS_NONE;
+  if (this->ProbeInside && !interacting && this->SceneView->IsOpen())
+  {
+    result = this->SceneView->Probe(this->ProbeX, this->ProbeY);
+    if (result.Pending)
+    {
+      this->ProbeTimer->start(ProbeRetryMs);
+      return;
+    }
+  }
+  else if (interacting)
+  {
+    this->ProbeTimer->start(ProbeRetryMs);
+    return;
+  }
+  const std::string text = this->SceneView->DescribeProbe(result);
+  this->ProbeStatus->setText(QString::fromStdString(text));
+  const bool label = this->ProbeLabelAction->isChecked() && !text.empty();
+  const bool changed = label != static_cast<bool>(this->ProbeLabel->GetVisibility()) ||
+                       (label && text != this->ProbeLabel->GetInput());
+  if (!changed)
+    return;
+  this->ProbeLabel->SetInput(text.c_str());
+  // Above and right of the cursor, kept inside the view.
+  const int* size = this->Renderer->GetSize();
+  double box[4];
+  this->ProbeLabel->GetBoundingBox(this->Renderer, box);
+  const int width = static_cast<int>(box[1] - box[0]), height = static_cast<int>(box[3] - box[2]);
+  const int x = std::min(this->ProbeX + 14, std::max(0, size[0] - width - 4));
+  const int y = std::min(this->ProbeY + 14, std::max(0, size[1] - height - 4));
+  this->ProbeLabel->SetDisplayPosition(x, y);
+  this->ProbeLabel->SetVisibility(label);
+  this->Render();
+}
+
+void isrMainWindow::ProbeAfterFrame()
+{
+  // The step or the view changed under a resting cursor: what it points at may have too.
+  if (this->ProbeInside && !this->ProbeTimer->isActive())
+    this->ProbeTimer->start(ProbeDelayMs);
+}

@@ -1,0 +1,152 @@
+// vtkISRSceneView: the probe under the cursor (vtkISRSurfaceProbe on the shown elements' files).
+#include "vtkISRSceneView.h"
+
+#include "vtkISRSceneViewInternals.h"
+
+#include "vtkISRBinFile.h"
+#include "vtkISRElementFiles.h"
+#include "vtkISRSceneRequests.h"
+#include "vtkISRSurfaceProbe.h"
+
+#include "vtkRenderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace
+{
+double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+}
+
+vtkISRSceneView::ProbeResult vtkISRSceneView::Probe(int x, int y)
+{
+  Internals& in = *this->Internal;
+  if (!in.Renderer || !in.Renderer->GetRenderWindow() || !this->IsOpen())
+    return ProbeResult();
+  // The depth of the last frame: 1 is the far plane, where nothing was drawn.
+  const double depth = in.Renderer->GetZ(x, y);
+  if (!(depth < 1.0))
+    return ProbeResult();
+  auto toWorld = [&](double dx, double dy, double z)
+  {
+    // The pixel's depth is its centre's.
+    in.Renderer->SetDisplayPoint(x + 0.5 + dx, y + 0.5 + dy, z);
+    in.Renderer->DisplayToWorld();
+    double world[4];
+    in.Renderer->GetWorldPoint(world);
+    const double w = world[3] != 0.0 ? world[3] : 1.0;
+    return std::array<double, 3>{ { world[0] / w, world[1] / w, world[2] / w } };
+  };
+  const std::array<double, 3> drawn = toWorld(0, 0, depth);
+  // How far the drawn point can be from the surface it was drawn from: a pixel across, plus a
+  // few steps of the 24-bit depth along the ray. Farther, the pixel shows something that is not
+  // an element (the shadow cube's walls).
+  constexpr double depthSteps = 8.0 / 16777216.0;
+  const double tolerance = Distance(drawn, toWorld(1, 0, depth)) + Distance(drawn, toWorld(0, 1, depth)) +
+                           Distance(drawn, toWorld(0, 0, std::min(1.0, depth + depthSteps)));
+  ProbeResult result = this->ProbePoint(drawn);
+  if (result.Found && result.Distance > tolerance)
+    return ProbeResult();
+  return result;
+}
+
+vtkISRSceneView::ProbeResult vtkISRSceneView::ProbePoint(const std::array<double, 3>& point)
+{
+  Internals& in = *this->Internal;
+  ProbeResult result;
+  const vtkISRScene* scene = in.Scene();
+  if (!scene)
+    return result;
+  result.TimeStep = in.TimeStep;
+  result.Attribute = in.Attribute;
+  result.Value = std::numeric_limits<double>::quiet_NaN();
+  const int variant = std::max(0, scene->FindVariant(this->GetVariant()));
+  const int attribute = in.Attribute.empty() ? -1 : scene->FindAttribute(in.Attribute);
+  vtkISRCache& cache = *in.Reader->GetCache();
+  std::vector<vtkISRCache::Request> missing;
+  std::vector<std::string> errors; // Resident never reads: nothing to report
+  for (int e = 0; e < static_cast<int>(scene->Elements.size()); ++e)
+  {
+    if (!in.Visible[e] || in.Opacity[e] <= 0.0)
+      continue;
+    vtkISRElementFiles::Selection selection;
+    selection.Variant = variant;
+    selection.Element = e;
+    selection.TimeStep = in.TimeStep;
+    if (attribute >= 0)
+      selection.Attributes = { attribute };
+    const auto files =
+      vtkISRElementFiles::Pin(cache, *scene, selection, vtkISRElementFiles::Mode::Resident, errors);
+    if (!files)
+    {
+      for (auto& request :
+        vtkISRSceneRequests::ForElement(*scene, variant, e, in.TimeStep, false, selection.Attributes))
+        missing.push_back(std::move(request));
+      continue;
+    }
+    const vtkISRBinFile& mesh = *files.GetMesh();
+    const auto sample =
+      vtkISRSurfaceProbe::Nearest(mesh.GetPositions(), mesh.GetIndices(), mesh.GetTriangleCount(), point);
+    if (!sample.Found || (result.Found && sample.Distance >= result.Distance))
+      continue;
+    result.Found = true;
+    result.Element = e;
+    result.Position = sample.Position;
+    result.Distance = sample.Distance;
+    result.Value =
+      files.GetAttributeFiles().empty()
+        ? std::numeric_limits<double>::quiet_NaN()
+        : vtkISRSurfaceProbe::Interpolate(files.GetAttributeFiles().front()->GetValues(), sample);
+  }
+  if (!missing.empty())
+  {
+    // Read what is missing so that the next probe finds it; this one cannot say which is nearest.
+    cache.Prefetch(missing);
+    result = ProbeResult();
+    result.Pending = true;
+  }
+  return result;
+}
+
+std::string vtkISRSceneView::DescribeProbe(const ProbeResult& result) const
+{
+  const vtkISRScene* scene = this->GetScene();
+  if (!result.Found || !scene)
+    return std::string();
+  auto number = [](double value)
+  {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.4g", value);
+    return std::string(text);
+  };
+  std::string text = scene->Elements[result.Element].Name + ":";
+  if (!result.Attribute.empty())
+  {
+    text += " " + result.Attribute + " ";
+    if (std::isnan(result.Value))
+      text += "-";
+    else
+    {
+      const int a = scene->FindAttribute(result.Attribute);
+      text += number(result.Value);
+      if (a >= 0 && !scene->Attributes[a].Unit.empty())
+        text += " " + scene->Attributes[a].Unit;
+    }
+  }
+  text += " at (" + number(result.Position[0]) + ", " + number(result.Position[1]) + ", " +
+          number(result.Position[2]) + ")";
+  if (!scene->LengthUnit.empty())
+    text += " " + scene->LengthUnit;
+  text += ", t = " + number(scene->TimeSteps[result.TimeStep].Time);
+  if (!scene->TimeUnit.empty())
+    text += " " + scene->TimeUnit;
+  text +=
+    " (step " + std::to_string(result.TimeStep + 1) + " of " + std::to_string(scene->TimeSteps.size()) + ")";
+  return text;
+}
