@@ -63,19 +63,6 @@ Vec NearestWeights(const Vec& a, const Vec& b, const Vec& c, const Vec& p)
   return { { 1 - v - w, v, w } };
 }
 
-/// Squared distance from p to the bounding box of the triangle's vertices.
-double BoxDistance2(const Vec& a, const Vec& b, const Vec& c, const Vec& p)
-{
-  double d2 = 0;
-  for (int i = 0; i < 3; ++i)
-  {
-    const double lo = std::min({ a[i], b[i], c[i] }), hi = std::max({ a[i], b[i], c[i] });
-    const double d = p[i] < lo ? lo - p[i] : (p[i] > hi ? p[i] - hi : 0.0);
-    d2 += d * d;
-  }
-  return d2;
-}
-
 vtkISRSurfaceProbe::Sample MakeSample(const float* positions, const std::uint32_t* indices,
   std::uint64_t triangle, const Vec& point, double* distance2 = nullptr)
 {
@@ -104,18 +91,39 @@ Sample Nearest(const float* positions, const std::uint32_t* indices, std::uint64
 {
   Sample best;
   double best2 = std::numeric_limits<double>::infinity();
+  // The box test in floats relative to the point, branch-free: most triangles end here, so it is
+  // what a scan costs. A triangle whose box is nearer than the best so far is measured exactly.
+  const float px = static_cast<float>(point[0]), py = static_cast<float>(point[1]),
+              pz = static_cast<float>(point[2]);
+  float bound2 = std::numeric_limits<float>::infinity();
+  const double slack = 4.0 * std::numeric_limits<float>::epsilon() *
+                       std::max({ std::fabs(point[0]), std::fabs(point[1]), std::fabs(point[2]), 1e-30 });
   for (std::uint64_t k = 0; k < triangleCount; ++k)
   {
     const std::uint32_t* t = indices + 3 * k;
-    if (BoxDistance2(
-          VertexAt(positions, t[0]), VertexAt(positions, t[1]), VertexAt(positions, t[2]), point) >= best2)
-      continue;
-    double d2 = 0;
-    const Sample candidate = MakeSample(positions, indices, k, point, &d2);
-    if (d2 < best2)
+    const float* a = positions + 3 * static_cast<std::uint64_t>(t[0]);
+    const float* b = positions + 3 * static_cast<std::uint64_t>(t[1]);
+    const float* c = positions + 3 * static_cast<std::uint64_t>(t[2]);
+    const float q[3] = { px, py, pz };
+    float d2 = 0.0f;
+    for (int i = 0; i < 3; ++i)
     {
-      best2 = d2;
+      const float lo = std::min(a[i], std::min(b[i], c[i])), hi = std::max(a[i], std::max(b[i], c[i]));
+      const float d = std::max(0.0f, std::max(lo - q[i], q[i] - hi));
+      d2 += d * d;
+    }
+    if (d2 > bound2)
+      continue;
+    double exact2 = 0;
+    const Sample candidate = MakeSample(positions, indices, k, point, &exact2);
+    if (exact2 < best2)
+    {
+      best2 = exact2;
       best = candidate;
+      // The float box distance may round above the exact one (the point rounded to floats, by
+      // up to half a unit in the last place of its largest coordinate): the bound has a margin.
+      const double bound = std::sqrt(exact2) + slack;
+      bound2 = static_cast<float>(bound * bound * (1.0 + 1e-6));
     }
   }
   return best;

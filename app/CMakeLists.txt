@@ -6,6 +6,7 @@ add_library(isrViewerApp STATIC
   isrHeadless.cxx
   isrClipPanel.cxx
   isrHelp.cxx
+  isrHistoryPanel.cxx
   isrMainWindow.cxx
   isrMainWindowExport.cxx
   isrMainWindowPanels.cxx
@@ -19,12 +20,14 @@ target_include_directories(isrViewerApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(isrViewerApp PRIVATE ISR_VERSION="${PROJECT_VERSION}"
   ISR_DOCUMENTATION_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(isrViewerApp PUBLIC
+  ISR::Analysis
   ISR::Core
   ISR::Export
   ISR::Passes
   ISR::Reader
   ISR::View
   Qt5::Widgets
+  VTK::ChartsCore
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonSystem
@@ -33,12 +36,15 @@ target_link_libraries(isrViewerApp PUBLIC
   VTK::InteractionStyle
   VTK::InteractionWidgets
   VTK::RenderingAnnotation
+  VTK::RenderingContextOpenGL2
   VTK::RenderingCore
   VTK::RenderingFreeType
-  VTK::RenderingOpenGL2)
+  VTK::RenderingOpenGL2
+  VTK::ViewsContext2D)
 
 add_executable(isr-viewer main.cxx)
 target_link_libraries(isr-viewer PRIVATE isrViewerApp)
 vtk_module_autoinit(TARGETS isr-viewer isrViewerApp
-  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt
+    VTK::RenderingContextOpenGL2)
 install(TARGETS isr-viewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -22,9 +22,14 @@
 #include <QMainWindow>
 #include <QStringList>
 
+#include <vector>
+
 class QAction;
 class QFileSystemWatcher;
 class isrClipPanel;
+class isrHistoryPanel;
+class vtkActor;
+class vtkCommand;
 class QCheckBox;
 class QGroupBox;
 class QComboBox;
@@ -130,6 +135,17 @@ private:
   void SetUpProbe(QMenu* view);
   void UpdateProbe();
   void ProbeAfterFrame();
+  void SetUpPins(QMenu* view);
+  void UpdateHistorySource();
+  void UpdatePinMarkers();
+
+public:
+  /// Pins the point under the display pixel (x, y) (Ctrl+click): false over the background.
+  bool PinAt(int x, int y);
+  isrHistoryPanel* GetHistoryPanel() const { return this->History; }
+  const std::vector<vtkSmartPointer<vtkActor>>& GetPinMarkers() const { return this->PinMarkers; }
+
+private:
   // isrMainWindowPanels.cxx: the scene panel and its wiring.
   QWidget* BuildScenePanel();
   QGroupBox* BuildSceneGroup(QWidget* parent);
@@ -172,8 +188,11 @@ private:
   QTimer* ProbeTimer = nullptr;
   QAction* ProbeLabelAction = nullptr; ///< View > Probe Label
   vtkNew<vtkTextActor> ProbeLabel;
-  int ProbeX = 0, ProbeY = 0; ///< the cursor in display pixels
-  bool ProbeInside = false;   ///< the cursor is over the view
+  int ProbeX = 0, ProbeY = 0;         ///< the cursor in display pixels
+  bool ProbeInside = false;           ///< the cursor is over the view
+  isrHistoryPanel* History = nullptr; ///< View > Point History
+  vtkSmartPointer<vtkCommand> PinCommand;
+  std::vector<vtkSmartPointer<vtkActor>> PinMarkers;
   QTimer* PlayTimer = nullptr;
   QTimer* UploadTimer = nullptr; ///< one more frame for the GPU pool's uploads
   QTimer* UploadPoll = nullptr;  ///< looks for prefetched data while the window is idle

@@ -2,19 +2,27 @@
 // with View > Probe Label, beside the cursor.
 #include "isrMainWindow.h"
 
+#include "isrHistoryPanel.h"
+
 #include "vtkISRInteractorStyle.h"
 #include "vtkISRSceneView.h"
 
+#include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkISRSceneReader.h"
 #include "vtkInteractorStyle.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
+#include "vtkSphereSource.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 
 #include <QAction>
+#include <QDockWidget>
 #include <QLabel>
 #include <QMenu>
 #include <QStatusBar>
@@ -64,6 +72,91 @@ void isrMainWindow::SetUpProbe(QMenu* view)
     });
   this->Window->GetInteractor()->AddObserver(vtkCommand::MouseMoveEvent, moved);
   this->Window->GetInteractor()->AddObserver(vtkCommand::LeaveEvent, moved);
+  this->SetUpPins(view);
+}
+
+void isrMainWindow::SetUpPins(QMenu* view)
+{
+  // View > Point History: a dock with the pins' plot, shown when the first point is pinned.
+  auto* dock = new QDockWidget(tr("Point History"), this);
+  dock->setObjectName("historyDock");
+  this->History = new isrHistoryPanel(dock);
+  dock->setWidget(this->History);
+  this->addDockWidget(Qt::RightDockWidgetArea, dock);
+  dock->hide();
+  QAction* show = dock->toggleViewAction();
+  show->setShortcut(QKeySequence(tr("Ctrl+H")));
+  view->addAction(show);
+  connect(this->History, &isrHistoryPanel::PinsChanged, this, &isrMainWindow::UpdatePinMarkers);
+
+  // Ctrl+click pins the point under the cursor; before the style, which would start a rotation.
+  vtkNew<vtkCallbackCommand> press;
+  press->SetClientData(this);
+  press->SetCallback(
+    [](vtkObject* caller, unsigned long, void* self, void*)
+    {
+      auto* window = static_cast<isrMainWindow*>(self);
+      auto* interactor = static_cast<vtkRenderWindowInteractor*>(caller);
+      if (!interactor->GetControlKey())
+        return;
+      window->PinAt(interactor->GetEventPosition()[0], interactor->GetEventPosition()[1]);
+      window->PinCommand->SetAbortFlag(1);
+    });
+  this->PinCommand = press;
+  this->Window->GetInteractor()->AddObserver(vtkCommand::LeftButtonPressEvent, press, 1.0f);
+}
+
+bool isrMainWindow::PinAt(int x, int y)
+{
+  auto result = this->SceneView->Probe(x, y);
+  for (int tries = 0; result.Pending && tries < 50; ++tries)
+    result = this->SceneView->Probe(x, y); // the step's meshes are being read: a short wait
+  if (!result.Found)
+    return false;
+  this->UpdateHistorySource();
+  this->History->AddPin(result.Position, result.Element);
+  this->History->parentWidget()->show();
+  return true;
+}
+
+void isrMainWindow::UpdateHistorySource()
+{
+  const vtkISRScene* scene = this->SceneView->GetScene();
+  const int variant = scene ? std::max(0, scene->FindVariant(this->SceneView->GetVariant())) : 0;
+  this->History->SetSource(scene, scene ? this->SceneView->GetReader()->GetCache() : nullptr, variant,
+    this->SceneView->GetAttribute());
+  if (scene)
+    this->History->SetCurrentTime(this->SceneView->GetTime(this->SceneView->GetTimeStep()));
+}
+
+void isrMainWindow::UpdatePinMarkers()
+{
+  for (const auto& marker : this->PinMarkers)
+    this->Renderer->RemoveActor(marker);
+  this->PinMarkers.clear();
+  const vtkISRScene* scene = this->SceneView->GetScene();
+  if (!scene)
+    return;
+  // A marker's size is the scene's: a hundredth of its diagonal.
+  const auto bounds = scene->GetSeriesBounds();
+  const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+                                    std::pow(bounds[5] - bounds[4], 2));
+  for (const auto& pin : this->History->GetPins())
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(pin.Point.data());
+    sphere->SetRadius(0.006 * diagonal);
+    sphere->SetThetaResolution(16);
+    sphere->SetPhiResolution(12);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    auto marker = vtkSmartPointer<vtkActor>::New();
+    marker->SetMapper(mapper);
+    marker->GetProperty()->SetColor(pin.Color.redF(), pin.Color.greenF(), pin.Color.blueF());
+    this->Renderer->AddActor(marker);
+    this->PinMarkers.push_back(marker);
+  }
+  this->Render();
 }
 
 void isrMainWindow::UpdateProbe()
@@ -108,6 +201,7 @@ void isrMainWindow::UpdateProbe()
 
 void isrMainWindow::ProbeAfterFrame()
 {
+  this->UpdateHistorySource();
   // The step or the view changed under a resting cursor: what it points at may have too.
   if (this->ProbeInside && !this->ProbeTimer->isActive())
     this->ProbeTimer->start(ProbeDelayMs);

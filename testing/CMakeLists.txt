@@ -144,7 +144,8 @@ function(isr_add_window_tests target source)
   add_dependencies(${target} isrXDisplayRetry)
   target_compile_definitions(${target} PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}")
   vtk_module_autoinit(TARGETS ${target}
-    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt)
+    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType VTK::GUISupportQt
+      VTK::RenderingContextOpenGL2)
   foreach(test_function ${ARGN})
     add_test(NAME isrViewerApp.${test_function} COMMAND ${target} ${test_function})
     set_tests_properties(isrViewerApp.${test_function} PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
@@ -174,7 +175,9 @@ isr_add_window_tests(isrViewerFiguresTests TestViewerAppFigures.cxx
 # The probe under the cursor.
 isr_add_window_tests(isrViewerProbeTests TestViewerAppProbe.cxx
   theStatusBarSaysWhatTheCursorRestsOnAndFollowsTheTimeStep
-  theProbeLabelShowsTheSameTextBesideTheCursorAndGoesWhenItLeaves)
+  theProbeLabelShowsTheSameTextBesideTheCursorAndGoesWhenItLeaves
+  ctrlClickPinsAPointWhoseHistoryIsPlottedWithAMarkerOfItsColour)
+target_link_libraries(isrViewerProbeTests PRIVATE VTK::ChartsCore)
 
 # View > Clip Planes.
 isr_add_window_tests(isrViewerClippingTests TestViewerAppClipping.cxx

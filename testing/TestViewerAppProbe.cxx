@@ -1,9 +1,15 @@
 // isr-viewer's probe under the cursor: the status bar and View > Probe Label say what the cursor
 // rests on, follow the time step and clear when it leaves (Qt Test; one ctest test per function).
+#include "isrHistoryPanel.h"
 #include "isrMainWindow.h"
 #include "isrViewerAppFixture.h"
 
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkCamera.h"
+#include "vtkChartXY.h"
 #include "vtkISRSceneView.h"
+#include "vtkProperty.h"
 #include "vtkTextActor.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -11,6 +17,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QtTest/QtTest>
 
 class TestViewerAppProbe : public isrViewerAppFixture
@@ -22,6 +29,24 @@ class TestViewerAppProbe : public isrViewerAppFixture
   {
     this->Mouse(QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
     QTest::qWait(300);
+  }
+
+  /// A widget position where the probe finds `element` (clipped variant: the lumen is in view).
+  QPoint PixelOn(const std::string& element)
+  {
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    for (int y = this->Widget()->height() / 3; y < this->Widget()->height() * 2 / 3; y += 8)
+      for (int x = this->Widget()->width() / 4; x < this->Widget()->width() * 3 / 4; x += 8)
+      {
+        const QPointF d = this->Display(QPoint(x, y));
+        auto probe = view->Probe(static_cast<int>(d.x()), static_cast<int>(d.y()));
+        for (int tries = 0; probe.Pending && tries < 100; ++tries)
+          probe = view->Probe(static_cast<int>(d.x()), static_cast<int>(d.y()));
+        if (probe.Found && view->GetElementName(probe.Element) == element)
+          return QPoint(x, y);
+      }
+    qFatal("no pixel on %s", element.c_str());
+    return QPoint();
   }
 
   QString Status() const { return this->Window->GetProbeStatus()->text(); }
@@ -75,6 +100,62 @@ private slots:
     QTRY_VERIFY_WITH_TIMEOUT(!this->Window->GetProbeLabel()->GetVisibility(), 5000);
     QVERIFY(this->Status().isEmpty());
     this->Window->GetProbeLabelAction()->setChecked(false);
+  }
+
+  void ctrlClickPinsAPointWhoseHistoryIsPlottedWithAMarkerOfItsColour()
+  {
+    this->Window->GetVariantBox()->setCurrentText("clipped");
+    this->Window->GetAttributeBox()->setCurrentText("wss (Pa)");
+    this->Window->SetTimeStep(0);
+    this->RenderNow();
+    const QPoint surface = this->PixelOn("lumen");
+    auto* camera = this->Renderer()->GetActiveCamera();
+    double before[3];
+    camera->GetPosition(before);
+    QTest::mouseClick(this->Widget(), Qt::LeftButton, Qt::ControlModifier, surface);
+    isrHistoryPanel* history = this->Window->GetHistoryPanel();
+    QCOMPARE(history->GetPins().size(), std::size_t(1));
+    QVERIFY(history->parentWidget()->isVisible());
+    // A click that pins does not turn the view.
+    double after[3];
+    camera->GetPosition(after);
+    QCOMPARE(after[0], before[0]);
+    // Its marker, in the pin's colour, in the view.
+    QCOMPARE(this->Window->GetPinMarkers().size(), std::size_t(1));
+    vtkActor* marker = this->Window->GetPinMarkers()[0];
+    QVERIFY(this->Renderer()->GetActors()->IsItemPresent(marker));
+    QCOMPARE(marker->GetProperty()->GetColor()[0], history->GetPins()[0].Color.redF());
+    QTRY_VERIFY_WITH_TIMEOUT(history->GetPins()[0].Ready, 10000);
+    const auto& pin = history->GetPins()[0];
+    QCOMPARE(pin.Values.size(), std::size_t(20));
+    // The history's first value is what the probe reads there at the first step.
+    const auto probe = this->Window->GetSceneView()->ProbePoint(pin.Point);
+    QVERIFY(probe.Found && probe.Element == pin.Element);
+    QVERIFY2(std::fabs(pin.Values[0] - probe.Value) < 1e-9, qPrintable(QString::number(pin.Values[0])));
+    // The demo's shear stress at a point changes as the neointima grows.
+    QVERIFY(std::fabs(pin.Values[19] - pin.Values[0]) > 1e-3);
+    // One line a ready pin and the current time's marker.
+    QCOMPARE(history->GetChart()->GetNumberOfPlots(), vtkIdType(2));
+
+    // A second pin, another colour; another attribute computes both again.
+    // (The first pin's marker now covers its pixel: the probe does not find a surface there.)
+    this->RenderNow();
+    QTest::mouseClick(this->Widget(), Qt::LeftButton, Qt::ControlModifier, this->PixelOn("lumen"));
+    QCOMPARE(history->GetPins().size(), std::size_t(2));
+    QVERIFY(history->GetPins()[1].Color != history->GetPins()[0].Color);
+    this->Window->GetAttributeBox()->setCurrentText("thickness (mm)");
+    this->RenderNow();
+    QTRY_VERIFY_WITH_TIMEOUT(history->GetPins()[0].Ready && history->GetPins()[1].Ready, 10000);
+    QVERIFY(std::fabs(history->GetPins()[0].Values[0] - pin.Values[0]) > 1e-6 || pin.Values[0] == 0);
+
+    // Clear Pins: no pins, no markers.
+    history->findChild<QPushButton*>("clearPins")->click();
+    QVERIFY(history->GetPins().empty());
+    QVERIFY(this->Window->GetPinMarkers().empty());
+    QVERIFY(!this->Renderer()->GetActors()->IsItemPresent(marker));
+    // Ctrl+click on the background pins nothing.
+    QTest::mouseClick(this->Widget(), Qt::LeftButton, Qt::ControlModifier, QPoint(3, 3));
+    QVERIFY(history->GetPins().empty());
   }
 };
 

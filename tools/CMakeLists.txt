@@ -40,6 +40,7 @@ add_executable(isr
   isrBenchShadowCube.cxx
   isrBenchSoak.cxx
   isrBenchParaView.cxx
+  isrBenchProbe.cxx
   isrBenchScrub.cxx
   isrBenchPlot.cxx
   isrConvert.cxx
@@ -66,6 +67,7 @@ target_link_libraries(isr PRIVATE
   VTK::cli11
   VTK::CommonCore
   VTK::CommonDataModel
+  VTK::CommonSystem
   VTK::FiltersCore
   VTK::FiltersGeometry
   VTK::FiltersSources
@@ -87,4 +89,5 @@ vtk_module_autoinit(TARGETS isr MODULES VTK::RenderingOpenGL2 VTK::InteractionSt
 install(TARGETS isr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 target_compile_definitions(isr PRIVATE ISR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(FILES paraview/isr_bench_common.py paraview/isr_bench_export.py paraview/isr_bench_paraview.py
+  paraview/isr_bench_probe.py
   DESTINATION "${CMAKE_INSTALL_DATADIR}/isr")

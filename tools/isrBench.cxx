@@ -85,8 +85,9 @@ int isrBench(int argc, char** argv)
   static const std::map<std::string, int (*)(const isrBenchContext&)> suites = { { "read", &isrBenchRead },
     { "cache", &isrBenchCache }, { "ao", &isrBenchAO }, { "ssao", &isrBenchSSAO },
     { "shadowcube", &isrBenchShadowCube }, { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak },
-    { "paraview", &isrBenchParaView }, { "export", &isrBenchExport }, { "scrub", &isrBenchScrub },
-    { "convert", &isrBenchConvert }, { "isr3d", &isrBenchISR3D }, { "clip", &isrBenchClip } };
+    { "paraview", &isrBenchParaView }, { "export", &isrBenchExport }, { "probe", &isrBenchProbe },
+    { "scrub", &isrBenchScrub }, { "convert", &isrBenchConvert }, { "isr3d", &isrBenchISR3D },
+    { "clip", &isrBenchClip } };
   std::vector<std::string> names;
   for (const auto& suite : suites)
     names.push_back(suite.first);

@@ -82,6 +82,11 @@ void isrBenchCutoffSceneView(const isrBenchContext& context, const std::string& 
 int isrBenchSoak(const isrBenchContext& context);
 int isrBenchParaView(const isrBenchContext& context);
 int isrBenchExport(const isrBenchContext& context);
+int isrBenchProbe(const isrBenchContext& context);
+/// Runs tools/paraview/SCRIPT in pvpython with the plugin: PLUGIN ISR WORKDIR SIZE REPEATS JSON
+/// EXTRA... (the scripts print their figures); throws when it fails.
+int isrRunParaViewBenchScript(
+  const isrBenchContext& context, const std::string& script, const std::vector<std::string>& extra);
 int isrBenchClip(const isrBenchContext& context);
 int isrBenchScrub(const isrBenchContext& context);
 int isrBenchConvert(const isrBenchContext& context);

@@ -1,4 +1,5 @@
-// `isr bench paraview` and `isr bench export`: their pvpython scripts (tools/paraview) with the plugin.
+// `isr bench paraview` and `isr bench export`, and the ParaView half of `isr bench probe`: pvpython scripts
+// (tools/paraview) with the plugin.
 #include "isrBench.h"
 
 #include <cstdlib>
@@ -74,4 +75,10 @@ int isrBenchExport(const isrBenchContext& context)
   if (!fs::exists(viewer))
     throw std::runtime_error("cannot find isr-viewer beside " + bin.string());
   return RunParaViewScript(context, "isr_bench_export.py", { viewer.string() });
+}
+
+int isrRunParaViewBenchScript(
+  const isrBenchContext& context, const std::string& script, const std::vector<std::string>& extra)
+{
+  return RunParaViewScript(context, script, extra);
 }

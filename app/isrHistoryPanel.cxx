@@ -1,0 +1,239 @@
+#include "isrHistoryPanel.h"
+
+#include "vtkISRCache.h"
+#include "vtkISRPointHistory.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkAxis.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkPen.h"
+#include "vtkPlot.h"
+#include "vtkRenderer.h"
+#include "vtkTable.h"
+#include "vtkTimerLog.h"
+
+#include <QLabel>
+#include <QMetaObject>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+/// Distinct colours for the pins, in order (then repeated).
+const QColor PinColors[] = { QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
+  QColor(214, 39, 40), QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194),
+  QColor(23, 190, 207) };
+}
+
+isrHistoryPanel::isrHistoryPanel(QWidget* parent)
+  : QWidget(parent)
+{
+  this->Workers.setMaxThreadCount(1);
+  auto* layout = new QVBoxLayout(this);
+  this->Title = new QLabel(tr("Ctrl+click the model to pin a point"), this);
+  this->Title->setWordWrap(true);
+  layout->addWidget(this->Title);
+  this->PlotWidget = new QVTKOpenGLNativeWidget(this);
+  this->PlotWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  this->PlotWidget->setRenderWindow(this->PlotWindow);
+  this->PlotWidget->setMinimumSize(280, 200);
+  this->View->SetRenderWindow(this->PlotWindow);
+  this->View->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  this->View->GetScene()->AddItem(this->Chart);
+  this->Chart->SetShowLegend(true);
+  layout->addWidget(this->PlotWidget, 1);
+  this->ClearButton = new QPushButton(tr("Clear Pins"), this);
+  this->ClearButton->setObjectName("clearPins");
+  connect(this->ClearButton, &QPushButton::clicked, this, &isrHistoryPanel::ClearPins);
+  layout->addWidget(this->ClearButton);
+}
+
+isrHistoryPanel::~isrHistoryPanel()
+{
+  ++this->Generation;
+  this->Workers.waitForDone();
+}
+
+void isrHistoryPanel::SetSource(
+  const vtkISRScene* scene, std::shared_ptr<vtkISRCache> cache, int variant, const std::string& attribute)
+{
+  const std::string key = scene ? scene->Directory + "\n" + std::to_string(variant) + "\n" + attribute +
+                                    "\n" + std::to_string(scene->TimeSteps.size())
+                                : std::string();
+  if (key == this->SceneKey)
+    return;
+  const bool sameScene = scene && this->HasScene && scene->Directory == this->Scene.Directory;
+  this->SceneKey = key;
+  this->HasScene = scene != nullptr;
+  if (scene)
+    this->Scene = *scene;
+  this->Cache = std::move(cache);
+  this->Variant = variant;
+  this->Attribute = attribute;
+  ++this->Generation;
+  if (!sameScene)
+    this->Pins.clear();
+  for (std::size_t p = 0; p < this->Pins.size(); ++p)
+    this->Compute(p);
+  this->Plot();
+  emit this->PinsChanged();
+}
+
+void isrHistoryPanel::AddPin(const std::array<double, 3>& point, int element)
+{
+  if (!this->HasScene || element < 0)
+    return;
+  Pin pin;
+  pin.Point = point;
+  pin.Element = element;
+  pin.Color = PinColors[this->Pins.size() % (sizeof(PinColors) / sizeof(PinColors[0]))];
+  this->Pins.push_back(pin);
+  this->Compute(this->Pins.size() - 1);
+  this->Plot();
+  emit this->PinsChanged();
+}
+
+void isrHistoryPanel::ClearPins()
+{
+  ++this->Generation;
+  this->Pins.clear();
+  this->Plot();
+  emit this->PinsChanged();
+}
+
+void isrHistoryPanel::Compute(std::size_t index)
+{
+  Pin& pin = this->Pins[index];
+  pin.Ready = false;
+  pin.Values.clear();
+  vtkISRPointHistory::Query query;
+  query.Point = pin.Point;
+  query.Variant = this->Variant;
+  query.Elements = { pin.Element };
+  query.Attribute = this->Attribute.empty() ? -1 : this->Scene.FindAttribute(this->Attribute);
+  const unsigned generation = this->Generation;
+  auto scene = std::make_shared<vtkISRScene>(this->Scene);
+  auto cache = this->Cache;
+  this->Workers.start(
+    [this, index, query, generation, scene, cache]()
+    {
+      if (generation != this->Generation)
+        return;
+      const double start = vtkTimerLog::GetUniversalTime();
+      std::vector<std::string> errors;
+      const auto rows = vtkISRPointHistory::Compute(
+        *cache, *scene, query, errors, [this, generation] { return generation != this->Generation; });
+      std::vector<double> values;
+      for (const auto& row : rows)
+        values.push_back(row.Found ? row.Value : std::numeric_limits<double>::quiet_NaN());
+      const double ms = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+      QMetaObject::invokeMethod(
+        this,
+        [this, index, generation, values, ms]()
+        {
+          if (generation != this->Generation || index >= this->Pins.size())
+            return;
+          this->Pins[index].Values = values;
+          this->Pins[index].Ready = true;
+          this->Pins[index].MillisecondsToCompute = ms;
+          this->Plot();
+          emit this->PinsChanged();
+        },
+        Qt::QueuedConnection);
+    });
+}
+
+void isrHistoryPanel::SetCurrentTime(double time)
+{
+  if (time == this->CurrentTime)
+    return;
+  this->CurrentTime = time;
+  this->Plot();
+}
+
+void isrHistoryPanel::Plot()
+{
+  this->Chart->ClearPlots();
+  const int a = this->HasScene && !this->Attribute.empty() ? this->Scene.FindAttribute(this->Attribute) : -1;
+  if (this->Pins.empty())
+    this->Title->setText(tr("Ctrl+click the model to pin a point"));
+  else if (a < 0)
+    this->Title->setText(tr("Map an attribute to plot it at the pinned points"));
+  else
+  {
+    const auto& attribute = this->Scene.Attributes[a];
+    this->Title->setText(
+      tr("%1%2 at the pinned points")
+        .arg(QString::fromStdString(attribute.Name))
+        .arg(attribute.Unit.empty() ? QString() : " (" + QString::fromStdString(attribute.Unit) + ")"));
+  }
+  const std::size_t steps = this->HasScene ? this->Scene.TimeSteps.size() : 0;
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> times;
+  times->SetName("time");
+  table->AddColumn(times);
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (std::size_t p = 0; p < this->Pins.size(); ++p)
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(("pin " + std::to_string(p + 1)).c_str());
+    table->AddColumn(column);
+  }
+  table->SetNumberOfRows(static_cast<vtkIdType>(steps));
+  for (std::size_t t = 0; t < steps; ++t)
+  {
+    table->SetValue(static_cast<vtkIdType>(t), 0, this->Scene.TimeSteps[t].Time);
+    for (std::size_t p = 0; p < this->Pins.size(); ++p)
+    {
+      const Pin& pin = this->Pins[p];
+      const double v =
+        pin.Ready && t < pin.Values.size() ? pin.Values[t] : std::numeric_limits<double>::quiet_NaN();
+      table->SetValue(static_cast<vtkIdType>(t), static_cast<vtkIdType>(p + 1), v);
+      if (std::isfinite(v))
+        low = std::min(low, v), high = std::max(high, v);
+    }
+  }
+  for (std::size_t p = 0; p < this->Pins.size() && a >= 0; ++p)
+  {
+    if (!this->Pins[p].Ready)
+      continue;
+    vtkPlot* line = this->Chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(table, 0, static_cast<vtkIdType>(p + 1));
+    const QColor c = this->Pins[p].Color;
+    line->SetColor(c.red(), c.green(), c.blue(), 255);
+    line->SetWidth(2.0);
+  }
+  if (a >= 0 && std::isfinite(low) && steps > 0)
+  {
+    // The current time: a vertical line over the values' range.
+    vtkNew<vtkTable> now;
+    vtkNew<vtkDoubleArray> x, y;
+    x->SetName("now");
+    y->SetName("current time");
+    x->InsertNextValue(this->CurrentTime);
+    x->InsertNextValue(this->CurrentTime);
+    y->InsertNextValue(low);
+    y->InsertNextValue(high > low ? high : low + 1);
+    now->AddColumn(x);
+    now->AddColumn(y);
+    vtkPlot* marker = this->Chart->AddPlot(vtkChart::LINE);
+    marker->SetInputData(now, 0, 1);
+    marker->SetColor(90, 90, 90, 255);
+    marker->GetPen()->SetLineType(vtkPen::DASH_LINE);
+  }
+  const std::string timeUnit = this->HasScene ? this->Scene.TimeUnit : std::string();
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(timeUnit.empty() ? "time" : "time (" + timeUnit + ")");
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle(this->Attribute);
+  this->Chart->RecalculateBounds();
+  this->ClearButton->setEnabled(!this->Pins.empty());
+  if (this->PlotWidget->isVisible())
+    this->PlotWidget->renderWindow()->Render();
+}
