@@ -137,6 +137,7 @@ private slots:
     // One line a ready pin and the current time's marker.
     QCOMPARE(history->GetChart()->GetNumberOfPlots(), vtkIdType(2));
 
+    const std::vector<double> wss = pin.Values;
     // A second pin, another colour; another attribute computes both again.
     // (The first pin's marker now covers its pixel: the probe does not find a surface there.)
     this->RenderNow();
@@ -146,7 +147,9 @@ private slots:
     this->Window->GetAttributeBox()->setCurrentText("thickness (mm)");
     this->RenderNow();
     QTRY_VERIFY_WITH_TIMEOUT(history->GetPins()[0].Ready && history->GetPins()[1].Ready, 10000);
-    QVERIFY(std::fabs(history->GetPins()[0].Values[0] - pin.Values[0]) > 1e-6 || pin.Values[0] == 0);
+    // The demo's neointima thickness at the last step, not its shear stress.
+    QVERIFY(std::fabs(history->GetPins()[0].Values[19] - wss[19]) > 1e-3);
+    QVERIFY(history->GetPins()[0].Values[19] > 0 && history->GetPins()[0].Values[19] < 1);
 
     // Clear Pins: no pins, no markers.
     history->findChild<QPushButton*>("clearPins")->click();
