@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <stdexcept>
 
 namespace
 {
@@ -58,9 +59,16 @@ vtkISRPointHistory::Row ProbeStep(vtkISRCache& cache, const vtkISRScene& scene,
     row.Found = true;
     row.Element = element;
     row.Sample = sample;
-    row.Value = files.GetAttributeFiles().empty()
-                  ? std::numeric_limits<double>::quiet_NaN()
-                  : vtkISRSurfaceProbe::Interpolate(files.GetAttributeFiles().front()->GetValues(), sample);
+    row.Value = std::numeric_limits<double>::quiet_NaN();
+    if (!files.GetAttributeFiles().empty())
+    {
+      const vtkISRBinFile& values = *files.GetAttributeFiles().front();
+      if (values.GetVertexCount() == mesh.GetVertexCount())
+        row.Value = vtkISRSurfaceProbe::Interpolate(values.GetValues(), sample);
+      else
+        errors.push_back(vtkISRPointHistory::CountProblem(scene, query.Variant, element, step,
+          query.Attribute, values.GetVertexCount(), mesh.GetVertexCount()));
+    }
   }
   return row;
 }
@@ -77,9 +85,30 @@ std::vector<int> ElementsWith(const vtkISRScene& scene, int attribute)
   return elements;
 }
 
+std::string CountProblem(const vtkISRScene& scene, int variant, int element, int step, int attribute,
+  std::uint64_t values, std::uint64_t vertices)
+{
+  return vtkISRScene::AttributePath(
+           scene.MeshPath(variant, element, step), scene.Attributes[attribute].Name) +
+         ": " + std::to_string(values) + " values for the mesh's " + std::to_string(vertices) +
+         " vertices: not read";
+}
+
 std::vector<Row> Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
   std::vector<std::string>& errors, const std::function<bool()>& cancelled)
 {
+  auto inside = [](int index, std::size_t count)
+  { return index >= 0 && static_cast<std::size_t>(index) < count; };
+  if (!inside(query.Variant, scene.Variants.size()))
+    throw std::invalid_argument("the point history's variant is not one of the scene's");
+  if (query.Attribute >= 0 && !inside(query.Attribute, scene.Attributes.size()))
+    throw std::invalid_argument("the point history's attribute is not one of the scene's");
+  for (const int element : query.Elements)
+    if (!inside(element, scene.Elements.size()))
+      throw std::invalid_argument("the point history's element is not one of the scene's");
+  for (const int step : query.TimeSteps)
+    if (!inside(step, scene.TimeSteps.size()))
+      throw std::invalid_argument("the point history's time step is not one of the scene's");
   std::vector<int> steps = query.TimeSteps;
   if (steps.empty())
     for (int t = 0; t < static_cast<int>(scene.TimeSteps.size()); ++t)
@@ -91,11 +120,15 @@ std::vector<Row> Compute(vtkISRCache& cache, const vtkISRScene& scene, const Que
   {
     if (cancelled && cancelled())
       break;
-    std::vector<vtkISRCache::Request> ahead;
-    for (std::size_t j = k + 1; j < steps.size() && j <= k + PrefetchDepth; ++j)
-      for (auto& request : StepRequests(scene, query, elements, steps[j]))
-        ahead.push_back(std::move(request));
-    cache.Prefetch(ahead);
+    if (query.PrefetchAhead)
+    {
+      std::vector<vtkISRCache::Request> ahead;
+      for (std::size_t j = k + 1; j < steps.size() && j <= k + PrefetchDepth; ++j)
+        for (auto& request : StepRequests(scene, query, elements, steps[j]))
+          ahead.push_back(std::move(request));
+      if (!ahead.empty())
+        cache.Prefetch(ahead);
+    }
     rows.push_back(ProbeStep(cache, scene, query, elements, steps[k], errors));
   }
   return rows;

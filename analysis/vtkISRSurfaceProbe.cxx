@@ -24,11 +24,51 @@ Vec VertexAt(const float* positions, std::uint32_t vertex)
   return { { p[0], p[1], p[2] } };
 }
 
+/// The parameter in [0, 1] of the point of segment from-to nearest p (0 for a zero-length one).
+double SegmentParameter(const Vec& from, const Vec& to, const Vec& p)
+{
+  const Vec d = Sub(to, from);
+  const double length2 = Dot(d, d);
+  return length2 > 0 ? std::clamp(Dot(Sub(p, from), d) / length2, 0.0, 1.0) : 0.0;
+}
+
+/// A degenerate triangle (its vertices on a line or a point) is its three sides: the weights of
+/// the nearest point of the nearest side.
+Vec NearestWeightsOnSides(const Vec& a, const Vec& b, const Vec& c, const Vec& p)
+{
+  const Vec corners[3] = { a, b, c };
+  Vec best{ { 1, 0, 0 } };
+  double best2 = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i)
+  {
+    const int j = (i + 1) % 3;
+    const double t = SegmentParameter(corners[i], corners[j], p);
+    Vec q{};
+    for (int k = 0; k < 3; ++k)
+      q[k] = (1 - t) * corners[i][k] + t * corners[j][k];
+    const Vec d = Sub(q, p);
+    if (Dot(d, d) < best2)
+    {
+      best2 = Dot(d, d);
+      best = { { 0, 0, 0 } };
+      best[i] = 1 - t;
+      best[j] = t;
+    }
+  }
+  return best;
+}
+
 /// Barycentric weights of the point of triangle abc nearest p, by the Voronoi region of p
-/// (vertex, edge or face): exact also for degenerate triangles, which fall to an edge or vertex.
+/// (vertex, edge or face); a degenerate triangle falls to its sides.
 Vec NearestWeights(const Vec& a, const Vec& b, const Vec& c, const Vec& p)
 {
   const Vec ab = Sub(b, a), ac = Sub(c, a), ap = Sub(p, a);
+  // Degenerate when the area is negligible against the sides' lengths: the region formulas
+  // below would divide by (nearly) zero.
+  const Vec normal{ { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+    ab[0] * ac[1] - ab[1] * ac[0] } };
+  if (!(Dot(normal, normal) > 1e-12 * Dot(ab, ab) * Dot(ac, ac)))
+    return NearestWeightsOnSides(a, b, c, p);
   const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
   if (d1 <= 0 && d2 <= 0)
     return { { 1, 0, 0 } };

@@ -12,7 +12,7 @@
  * triangle), so a history over hundreds of steps builds no polydata. Nearest() scans the mesh
  * once: one query a mesh costs less than building a locator (vtkStaticCellLocator, which the
  * tests use as the reference); the scan rejects a triangle by its bounding box before measuring
- * it. Degenerate triangles (zero area) count as their nearest edge or vertex.
+ * it. Degenerate triangles (their vertices on a line or a point) count as their nearest side.
  */
 #ifndef vtkISRSurfaceProbe_h
 #define vtkISRSurfaceProbe_h
@@ -26,7 +26,7 @@ namespace vtkISRSurfaceProbe
 {
 struct Sample
 {
-  bool Found = false; ///< false: the mesh has no triangles
+  bool Found = false; ///< false: the mesh has no triangles (or the point is not finite)
   std::array<double, 3> Position{ {} };
   double Distance = 0.0;
   std::uint64_t Triangle = 0;

@@ -3,6 +3,7 @@
 #include "vtkISRBinFile.h"
 #include "vtkISRCache.h"
 #include "vtkISRElementFiles.h"
+#include "vtkISRPointHistory.h"
 #include "vtkISRScene.h"
 #include "vtkISRSurfaceTopology.h"
 #include "vtkISRZeroCopy.h"
@@ -104,6 +105,7 @@ double DerivedNeointimaVolume(
 {
   const std::vector<double> radii = StentRadii(stent, sections);
   double volume = 0;
+  bool measured = false;
   for (std::size_t k = 0; k < sections.List.size(); ++k)
   {
     const auto& section = sections.List[k];
@@ -112,8 +114,9 @@ double DerivedNeointimaVolume(
     if (std::isnan(section.Area) || std::isnan(radii[k]))
       return NaN; // an open section in the stented segment: the area inside is not known
     volume += std::max(0.0, vtkMath::Pi() * radii[k] * radii[k] - section.Area) * sections.SlabLength;
+    measured = true;
   }
-  return volume;
+  return measured ? volume : NaN;
 }
 
 void MeasureStenosis(vtkISRVesselQuantities::Step& step, double lo, double hi, bool haveStent)
@@ -197,7 +200,7 @@ AttributeStatistics Statistics(vtkPolyData* surface, const float* values)
   std::vector<std::pair<double, double>> sorted;
   double total = 0, sum = 0;
   for (vtkIdType i = 0; i < n; ++i)
-    if (weight[i] > 0)
+    if (weight[i] > 0 && std::isfinite(values[i]))
     {
       sorted.emplace_back(values[i], weight[i]);
       total += weight[i];
@@ -225,9 +228,10 @@ AttributeStatistics Statistics(vtkPolyData* surface, const float* values)
   return statistics;
 }
 
-Step Measure(vtkPolyData* lumen, vtkPolyData* stent, vtkPolyData* neointima, const Vec& axis, int sections)
+Step Measure(const Surfaces& surfaces, const Vec& axis, int sections)
 {
   Step step;
+  vtkPolyData* lumen = surfaces.Lumen;
   step.Sections = vtkISRVesselSections::Cut(lumen, axis, sections);
   const auto& list = step.Sections.List;
   if (vtkISRSurfaceTopology::IsClosed(lumen))
@@ -238,18 +242,101 @@ Step Measure(vtkPolyData* lumen, vtkPolyData* stent, vtkPolyData* neointima, con
     for (const auto& section : list)
       step.LumenVolume += section.Area * step.Sections.SlabLength;
   }
-  const bool haveStent = stent && stent->GetNumberOfPoints() > 0;
-  const auto [lo, hi] = haveStent ? Extent(stent, step.Sections.Axis)
+  const bool haveStent = surfaces.Stent && surfaces.Stent->GetNumberOfPoints() > 0;
+  const auto [lo, hi] = haveStent ? Extent(surfaces.Stent, step.Sections.Axis)
                                   : std::pair<double, double>(-std::numeric_limits<double>::infinity(),
                                       std::numeric_limits<double>::infinity());
   MeasureStenosis(step, lo, hi, haveStent);
-  if (neointima && neointima->GetNumberOfPolys() > 0 && vtkISRSurfaceTopology::IsClosed(neointima))
+  if (surfaces.StentUnreadable)
+    step.MinimumArea = step.MinimumAreaPosition = step.ReferenceArea = step.AreaStenosisPercent = NaN;
+  vtkPolyData* neointima = surfaces.Neointima;
+  if (surfaces.NeointimaUnreadable)
+    step.NeointimaVolume = NaN;
+  else if (neointima && neointima->GetNumberOfPolys() == 0)
+    step.NeointimaVolume = 0.0; // none yet (ISR3D: no SMC inside the IEL at this step)
+  else if (neointima && vtkISRSurfaceTopology::IsClosed(neointima))
     step.NeointimaVolume = ClosedVolume(neointima);
-  else if (haveStent && !neointima)
-    step.NeointimaVolume = DerivedNeointimaVolume(stent, step.Sections, lo, hi);
+  else if (haveStent && !surfaces.StentUnreadable)
+    step.NeointimaVolume = DerivedNeointimaVolume(surfaces.Stent, step.Sections, lo, hi);
   else
-    step.NeointimaVolume = neointima && neointima->GetNumberOfPolys() == 0 ? 0.0 : NaN;
+    step.NeointimaVolume = NaN;
   return step;
+}
+
+namespace
+{
+Step MissingStep(int timeStep)
+{
+  Step missing;
+  missing.TimeStep = timeStep;
+  missing.LumenVolume = missing.MinimumArea = missing.MinimumAreaPosition = missing.ReferenceArea =
+    missing.AreaStenosisPercent = missing.NeointimaVolume = NaN;
+  return missing;
+}
+
+/// Appends the problems of `more` that `errors` does not have yet (a file pinned twice in a step).
+void AddNew(std::vector<std::string>& errors, const std::vector<std::string>& more)
+{
+  for (const auto& error : more)
+    if (std::find(errors.begin(), errors.end(), error) == errors.end())
+      errors.push_back(error);
+}
+
+/// Each element's attributes' statistics at a step (attribute files that do not fit their mesh
+/// are left out, with an error).
+void MeasureAttributes(vtkISRCache& cache, const vtkISRScene& scene, int variant, int timeStep,
+  const std::vector<int>& attributes, std::vector<std::string>& errors, Step& step)
+{
+  std::vector<std::string> problems;
+  for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+  {
+    vtkISRElementFiles files;
+    const auto mesh = PinSurface(cache, scene, variant, e, timeStep, attributes, problems, files);
+    for (std::size_t a = 0; mesh && a < files.GetAttributeIndices().size(); ++a)
+    {
+      const vtkISRBinFile& values = *files.GetAttributeFiles()[a];
+      const int attribute = files.GetAttributeIndices()[a];
+      if (values.GetVertexCount() != files.GetMesh()->GetVertexCount())
+      {
+        problems.push_back(vtkISRPointHistory::CountProblem(scene, variant, e, timeStep, attribute,
+          values.GetVertexCount(), files.GetMesh()->GetVertexCount()));
+        continue;
+      }
+      AttributeStatistics statistics = Statistics(mesh, values.GetValues());
+      statistics.Element = e;
+      statistics.Attribute = attribute;
+      step.Attributes.push_back(statistics);
+    }
+  }
+  AddNew(errors, problems);
+}
+
+Step MeasureStep(vtkISRCache& cache, const vtkISRScene& scene, const Query& query, int timeStep,
+  const std::vector<int>& attributes, std::vector<std::string>& errors, Result& result)
+{
+  const int lumenElement = scene.FindElement("lumen");
+  const int stentElement = scene.FindElement("stent"), neointimaElement = scene.FindElement("neointima");
+  std::vector<vtkISRElementFiles> pinned(scene.Elements.size());
+  auto surface = [&](int element)
+  { return PinSurface(cache, scene, query.Variant, element, timeStep, {}, errors, pinned[element]); };
+  const auto lumen = surface(lumenElement);
+  if (!lumen || lumen->GetNumberOfPoints() < 2)
+    return MissingStep(timeStep); // the axis, when found from the lumen, waits for a step with one
+  if (result.AxisSource.empty())
+    result.Axis = ChooseAxis(scene, query, lumen, result.AxisSource);
+  Surfaces surfaces;
+  surfaces.Lumen = lumen;
+  const auto stent = stentElement >= 0 ? surface(stentElement) : nullptr;
+  surfaces.Stent = stent;
+  surfaces.StentUnreadable = stentElement >= 0 && !stent;
+  const auto neointima = neointimaElement >= 0 ? surface(neointimaElement) : nullptr;
+  surfaces.Neointima = neointima;
+  surfaces.NeointimaUnreadable = neointimaElement >= 0 && !neointima;
+  Step step = Measure(surfaces, result.Axis, query.Sections);
+  step.TimeStep = timeStep;
+  MeasureAttributes(cache, scene, query.Variant, timeStep, attributes, errors, step);
+  return step;
+}
 }
 
 Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
@@ -262,7 +349,12 @@ Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
     throw std::runtime_error("no such variant");
   if (query.Sections < 1)
     throw std::runtime_error("the number of sections must be at least 1");
-  const int stentElement = scene.FindElement("stent"), neointimaElement = scene.FindElement("neointima");
+  for (const int a : query.Attributes)
+    if (a < 0 || a >= static_cast<int>(scene.Attributes.size()))
+      throw std::runtime_error("no such attribute");
+  for (const int t : query.TimeSteps)
+    if (t < 0 || t >= static_cast<int>(scene.TimeSteps.size()))
+      throw std::runtime_error("no such time step");
   std::vector<int> attributes = query.Attributes;
   if (attributes.empty())
     for (int a = 0; a < static_cast<int>(scene.Attributes.size()); ++a)
@@ -276,38 +368,16 @@ Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
   {
     if (progress)
       progress(static_cast<double>(k) / steps.size());
-    std::vector<vtkISRElementFiles> pinned(scene.Elements.size());
-    auto surface = [&](int element, const std::vector<int>& wanted)
-    { return PinSurface(cache, scene, query.Variant, element, steps[k], wanted, errors, pinned[element]); };
-    const auto lumen = surface(lumenElement, {});
-    if (!lumen)
+    try
     {
-      Step missing;
-      missing.TimeStep = steps[k];
-      missing.LumenVolume = missing.MinimumArea = missing.MinimumAreaPosition = missing.ReferenceArea =
-        missing.AreaStenosisPercent = missing.NeointimaVolume = NaN;
-      result.Steps.push_back(missing);
-      continue;
+      result.Steps.push_back(MeasureStep(cache, scene, query, steps[k], attributes, errors, result));
     }
-    if (result.AxisSource.empty())
-      result.Axis = ChooseAxis(scene, query, lumen, result.AxisSource);
-    const auto stent = stentElement >= 0 ? surface(stentElement, {}) : nullptr;
-    const auto neointima = neointimaElement >= 0 ? surface(neointimaElement, {}) : nullptr;
-    Step step = Measure(lumen, stent, neointima, result.Axis, query.Sections);
-    step.TimeStep = steps[k];
-    for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+    catch (const std::exception& e)
     {
-      vtkISRElementFiles files;
-      const auto mesh = PinSurface(cache, scene, query.Variant, e, steps[k], attributes, errors, files);
-      for (std::size_t a = 0; mesh && a < files.GetAttributeIndices().size(); ++a)
-      {
-        AttributeStatistics statistics = Statistics(mesh, files.GetAttributeFiles()[a]->GetValues());
-        statistics.Element = e;
-        statistics.Attribute = files.GetAttributeIndices()[a];
-        step.Attributes.push_back(statistics);
-      }
+      // A file the cache read but that cannot be made polydata (another kind): that step only.
+      errors.push_back(e.what());
+      result.Steps.push_back(MissingStep(steps[k]));
     }
-    result.Steps.push_back(std::move(step));
   }
   if (progress)
     progress(1.0);

@@ -16,17 +16,22 @@
  *   sections' areas on each side outside it (proximal and distal means averaged; one side alone
  *   when the other has none; NaN without a stent); percent area stenosis is
  *   100 x (1 - minimum / reference).
- * - Neointima volume: a closed `neointima` element's vtkMassProperties volume; else, within the
+ * - Neointima volume: 0 for an empty `neointima` element (none yet), a closed one's
+ *   vtkMassProperties volume; else (no such element, or an open one), within the
  *   stented segment, per slab the area inside the stent's mid-surface (a circle halfway between
  *   the slab's innermost and outermost stent points, measured across the axis from the section's
  *   centre: a strut's centreline, whatever its mesh's vertex spacing) less the lumen's, at least
- *   0, times the slab length. NaN without a stent or neointima.
+ *   0, times the slab length (NaN when no closed section lies in the stented segment). NaN
+ *   without a stent or neointima.
  * - Attribute statistics: per element and attribute the element has, vertex values weighted by
  *   a third of the area of their triangles, so the numbers do not depend on how finely a region
  *   is meshed: the mean and the 5th, 50th and 95th percentiles (the smallest value whose
  *   cumulative weight reaches the fraction).
  * A file that cannot be read leaves that step's quantities that need it NaN, with an error
- * naming the file.
+ * naming the file: no lumen, every quantity; an unreadable stent, those of the stented segment
+ * and the neointima found from it; an unreadable neointima, its volume. A step whose lumen has
+ * fewer than two points is all NaN (and the axis, when found from the lumen, is found at the next
+ * step that has one). An attribute file whose value count is not its mesh's is left out.
  */
 #ifndef vtkISRVesselQuantities_h
 #define vtkISRVesselQuantities_h
@@ -88,9 +93,18 @@ VTKISRANALYSIS_EXPORT Result Compute(vtkISRCache& cache, const vtkISRScene& scen
 /// The area-weighted statistics of one per-vertex attribute on a triangle surface (rule above).
 VTKISRANALYSIS_EXPORT AttributeStatistics Statistics(vtkPolyData* surface, const float* values);
 
-/// The quantities of one step from its surfaces (stent and neointima may be null).
-VTKISRANALYSIS_EXPORT Step Measure(vtkPolyData* lumen, vtkPolyData* stent, vtkPolyData* neointima,
-  const std::array<double, 3>& axis, int sections);
+/// One step's surfaces.
+struct Surfaces
+{
+  vtkPolyData* Lumen = nullptr;
+  vtkPolyData* Stent = nullptr;     ///< null: the scene has none (or it could not be read)
+  vtkPolyData* Neointima = nullptr; ///< null: the scene has none (or it could not be read)
+  bool StentUnreadable = false;     ///< the scene has a stent whose file could not be read
+  bool NeointimaUnreadable = false; ///< the same for the neointima
+};
+
+/// The quantities of one step from its surfaces (rules above).
+VTKISRANALYSIS_EXPORT Step Measure(const Surfaces& surfaces, const std::array<double, 3>& axis, int sections);
 }
 
 #endif

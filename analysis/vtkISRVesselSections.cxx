@@ -24,13 +24,14 @@ using Vec = std::array<double, 3>;
 /// One polyline of the cut: closed when it returns to its first point.
 struct Loop
 {
-  int Section = -1;
   bool Closed = false;
-  double Area = 0.0;
+  double Area = 0.0; ///< unsigned
   Vec Mean{ {} };
+  std::vector<std::array<double, 2>> Outline; ///< in the plane, relative to the section's origin
 };
 
-Loop MeasureLoop(vtkPoints* points, vtkIdType count, const vtkIdType* ids, const Vec& axis)
+Loop MeasureLoop(vtkPoints* points, vtkIdType count, const vtkIdType* ids, const Vec& axis,
+  const std::array<Vec, 2>& across, const Vec& origin)
 {
   Loop loop;
   loop.Closed = count >= 4 && ids[0] == ids[count - 1];
@@ -43,13 +44,17 @@ Loop MeasureLoop(vtkPoints* points, vtkIdType count, const vtkIdType* ids, const
     Vec a{ {} }, b{ {} };
     points->GetPoint(ids[k], a.data());
     points->GetPoint(ids[k + 1], b.data());
+    Vec fromOrigin{ {} };
     for (int i = 0; i < 3; ++i)
     {
+      fromOrigin[i] = a[i] - origin[i];
       // Relative to the first point, so that far from the origin the sum keeps its precision.
       a[i] -= first[i];
       b[i] -= first[i];
       loop.Mean[i] += a[i] + first[i];
     }
+    loop.Outline.push_back({ { vtkMath::Dot(fromOrigin.data(), across[0].data()),
+      vtkMath::Dot(fromOrigin.data(), across[1].data()) } });
     Vec cross{ {} };
     vtkMath::Cross(a.data(), b.data(), cross.data());
     for (int i = 0; i < 3; ++i)
@@ -60,13 +65,68 @@ Loop MeasureLoop(vtkPoints* points, vtkIdType count, const vtkIdType* ids, const
   loop.Area = 0.5 * std::fabs(vtkMath::Dot(normal.data(), axis.data()));
   return loop;
 }
+
+/// Whether a point lies inside a closed outline (crossings of a ray along +u).
+bool Inside(const std::array<double, 2>& point, const std::vector<std::array<double, 2>>& outline)
+{
+  bool inside = false;
+  for (std::size_t i = 0, j = outline.size() - 1; i < outline.size(); j = i++)
+  {
+    const auto& a = outline[i];
+    const auto& b = outline[j];
+    if ((a[1] > point[1]) != (b[1] > point[1]) &&
+        point[0] < a[0] + (point[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]))
+      inside = !inside;
+  }
+  return inside;
+}
+
+/// A section's area and centre from its closed loops: a loop inside an odd number of others is
+/// a hole (an island of tissue or a strut inside the lumen), its area subtracted.
+void Combine(vtkISRVesselSections::Section& section, const std::vector<Loop>& loops)
+{
+  double area = 0;
+  Vec centre{ {} };
+  for (std::size_t i = 0; i < loops.size(); ++i)
+  {
+    int depth = 0;
+    for (std::size_t j = 0; j < loops.size(); ++j)
+      if (j != i && !loops[i].Outline.empty() && Inside(loops[i].Outline.front(), loops[j].Outline))
+        ++depth;
+    const double signedArea = depth % 2 ? -loops[i].Area : loops[i].Area;
+    area += signedArea;
+    for (int k = 0; k < 3; ++k)
+      centre[k] += signedArea * loops[i].Mean[k];
+  }
+  section.Area = area;
+  if (area > 0)
+    for (int k = 0; k < 3; ++k)
+      section.Centre[k] = centre[k] / area;
+}
+
+/// Two unit vectors across the unit axis.
+std::array<Vec, 2> Across(const Vec& axis)
+{
+  const Vec helper = std::fabs(axis[0]) < 0.9 ? Vec{ { 1, 0, 0 } } : Vec{ { 0, 1, 0 } };
+  Vec u{ {} }, v{ {} };
+  vtkMath::Cross(axis.data(), helper.data(), u.data());
+  vtkMath::Normalize(u.data());
+  vtkMath::Cross(axis.data(), u.data(), v.data());
+  return { { u, v } };
+}
 }
 
 namespace vtkISRVesselSections
 {
 Vec Normalized(const Vec& axis)
 {
-  const double length = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  // Scaled by the largest component first: 1e200 components do not overflow the length.
+  const double largest = std::max({ std::fabs(axis[0]), std::fabs(axis[1]), std::fabs(axis[2]) });
+  if (!(largest > 0) || !std::isfinite(largest))
+    throw std::invalid_argument("the axis must be a finite direction, not zero");
+  const Vec scaled{ { axis[0] / largest, axis[1] / largest, axis[2] / largest } };
+  const double length =
+    largest * std::sqrt(scaled[0] * scaled[0] + scaled[1] * scaled[1] + scaled[2] * scaled[2]);
   if (!(length > 0) || !std::isfinite(length))
     throw std::invalid_argument("the axis must be a finite direction, not zero");
   return { { axis[0] / length, axis[1] / length, axis[2] / length } };
@@ -88,6 +148,8 @@ Sections Cut(vtkPolyData* surface, const Vec& direction, int count)
   }
   result.Start = lo;
   result.SlabLength = (hi - lo) / count;
+  if (!(result.SlabLength > 0)) // flat across the axis: no extent to cut along
+    return result;
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(0, 0, 0);
   plane->SetNormal(result.Axis.data());
@@ -110,7 +172,10 @@ Sections Cut(vtkPolyData* surface, const Vec& direction, int count)
   vtkPolyData* cut = stripper->GetOutput();
   vtkDataArray* values = cut->GetPointData()->GetScalars();
   std::vector<bool> open(count, false);
-  std::vector<double> weight(count, 0.0);
+  std::vector<std::vector<Loop>> loops(count);
+  const std::array<Vec, 2> across = Across(result.Axis);
+  Vec origin{ {} };
+  surface->GetPoint(0, origin.data());
   vtkIdType size = 0;
   const vtkIdType* ids = nullptr;
   auto lines = vtk::TakeSmartPointer(cut->GetLines()->NewIterator());
@@ -121,23 +186,18 @@ Sections Cut(vtkPolyData* surface, const Vec& direction, int count)
       continue;
     const double s = values->GetTuple1(ids[0]);
     const int k = std::clamp(static_cast<int>(std::lround((s - lo) / result.SlabLength - 0.5)), 0, count - 1);
-    const Loop loop = MeasureLoop(cut->GetPoints(), size, ids, result.Axis);
-    Section& section = result.List[k];
+    Loop loop = MeasureLoop(cut->GetPoints(), size, ids, result.Axis, across, origin);
     open[k] = open[k] || !loop.Closed;
-    section.Loops += 1;
-    section.Area += loop.Area;
-    for (int i = 0; i < 3; ++i)
-      section.Centre[i] += loop.Area * loop.Mean[i];
-    weight[k] += loop.Area;
+    result.List[k].Loops += 1;
+    loops[k].push_back(std::move(loop));
   }
   for (int k = 0; k < count; ++k)
   {
     Section& section = result.List[k];
     if (open[k] || section.Loops == 0)
       section.Area = std::numeric_limits<double>::quiet_NaN();
-    else if (weight[k] > 0)
-      for (int i = 0; i < 3; ++i)
-        section.Centre[i] /= weight[k];
+    else
+      Combine(section, loops[k]);
   }
   return result;
 }

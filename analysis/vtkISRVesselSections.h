@@ -5,10 +5,12 @@
  * the surface's extent along the axis (its points' positions on the axis), cut the surface in
  * one pass (vtkCutter with one contour value a plane); the contours are joined into polylines
  * (vtkStripper). A section's area is the sum of its closed loops' areas, each the loop's
- * vector area (Newell) projected on the axis; where any contour of a section is open (the cut of
- * a clipped variant, a hole in the mesh), the section has no area (NaN): an open contour encloses
- * nothing. The midpoint rule over the slabs, sum of area x slab length, is then the volume the
- * surface encloses between its ends, for open tubes as for closed casts.
+ * vector area (Newell) projected on the axis, less the areas of loops inside an odd number of
+ * others (holes: an island of tissue, a strut inside the lumen); where any contour of a section is
+ * open (the cut of a clipped variant, a hole in the mesh), the section has no area (NaN): an open
+ * contour encloses nothing. A surface flat across the axis (no extent along it) has no sections. The midpoint
+ * rule over the slabs, sum of area x slab length, is then the volume the surface encloses between its ends,
+ * for open tubes as for closed casts.
  *
  * Positions along the axis are the dot product with the unit axis: the same numbers as the
  * coordinate along x for an axis (1, 0, 0).

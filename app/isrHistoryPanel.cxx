@@ -20,9 +20,11 @@
 #include <QMetaObject>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <QtGlobal>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace
@@ -59,28 +61,37 @@ isrHistoryPanel::isrHistoryPanel(QWidget* parent)
 isrHistoryPanel::~isrHistoryPanel()
 {
   ++this->Generation;
+  this->Workers.clear(); // the queued ones never start
   this->Workers.waitForDone();
 }
 
 void isrHistoryPanel::SetSource(
   const vtkISRScene* scene, std::shared_ptr<vtkISRCache> cache, int variant, const std::string& attribute)
 {
-  const std::string key = scene ? scene->Directory + "\n" + std::to_string(variant) + "\n" + attribute +
-                                    "\n" + std::to_string(scene->TimeSteps.size())
+  char identity[32];
+  std::snprintf(identity, sizeof(identity), "%p", static_cast<const void*>(cache.get()));
+  const std::string key = scene ? scene->Directory + "\n" + identity + "\n" + std::to_string(variant) + "\n" +
+                                    attribute + "\n" + std::to_string(scene->TimeSteps.size())
                                 : std::string();
   if (key == this->SceneKey)
     return;
-  const bool sameScene = scene && this->HasScene && scene->Directory == this->Scene.Directory;
+  const bool sameFolder = scene && this->HasScene && scene->Directory == this->Scene.Directory;
   this->SceneKey = key;
   this->HasScene = scene != nullptr;
   if (scene)
     this->Scene = *scene;
-  this->Cache = std::move(cache);
+  this->Cache = scene ? std::move(cache) : nullptr;
   this->Variant = variant;
   this->Attribute = attribute;
   ++this->Generation;
-  if (!sameScene)
+  if (!sameFolder)
     this->Pins.clear();
+  // The scene may have been read again with other elements: each pin's by its name.
+  std::vector<Pin> kept;
+  for (Pin& pin : this->Pins)
+    if ((pin.Element = this->Scene.FindElement(pin.ElementName)) >= 0)
+      kept.push_back(pin);
+  this->Pins = std::move(kept);
   for (std::size_t p = 0; p < this->Pins.size(); ++p)
     this->Compute(p);
   this->Plot();
@@ -89,11 +100,12 @@ void isrHistoryPanel::SetSource(
 
 void isrHistoryPanel::AddPin(const std::array<double, 3>& point, int element)
 {
-  if (!this->HasScene || element < 0)
+  if (!this->HasScene || element < 0 || element >= static_cast<int>(this->Scene.Elements.size()))
     return;
   Pin pin;
   pin.Point = point;
   pin.Element = element;
+  pin.ElementName = this->Scene.Elements[element].Name;
   pin.Color = PinColors[this->Pins.size() % (sizeof(PinColors) / sizeof(PinColors[0]))];
   this->Pins.push_back(pin);
   this->Compute(this->Pins.size() - 1);
@@ -119,6 +131,11 @@ void isrHistoryPanel::Compute(std::size_t index)
   query.Variant = this->Variant;
   query.Elements = { pin.Element };
   query.Attribute = this->Attribute.empty() ? -1 : this->Scene.FindAttribute(this->Attribute);
+  if (query.Attribute < 0)
+  {
+    pin.Ready = true; // nothing to plot: no reading
+    return;
+  }
   const unsigned generation = this->Generation;
   auto scene = std::make_shared<vtkISRScene>(this->Scene);
   auto cache = this->Cache;
@@ -129,11 +146,20 @@ void isrHistoryPanel::Compute(std::size_t index)
         return;
       const double start = vtkTimerLog::GetUniversalTime();
       std::vector<std::string> errors;
-      const auto rows = vtkISRPointHistory::Compute(
-        *cache, *scene, query, errors, [this, generation] { return generation != this->Generation; });
       std::vector<double> values;
-      for (const auto& row : rows)
-        values.push_back(row.Found ? row.Value : std::numeric_limits<double>::quiet_NaN());
+      try
+      {
+        const auto rows = vtkISRPointHistory::Compute(
+          *cache, *scene, query, errors, [this, generation] { return generation != this->Generation; });
+        for (const auto& row : rows)
+          values.push_back(row.Found ? row.Value : std::numeric_limits<double>::quiet_NaN());
+      }
+      catch (const std::exception& e)
+      {
+        // Nothing may leave a pool's task (Qt would end the program): the pin plots nothing.
+        qWarning("isr-viewer: point history: %s", e.what());
+        values.clear();
+      }
       const double ms = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
       QMetaObject::invokeMethod(
         this,

@@ -42,7 +42,8 @@ public:
   struct Pin
   {
     std::array<double, 3> Point{ {} };
-    int Element = -1;
+    int Element = -1;        ///< in the current scene
+    std::string ElementName; ///< what finds it again after a reload
     QColor Color;
     bool Ready = false;         ///< the history has arrived
     std::vector<double> Values; ///< one a time step (NaN: none there)
@@ -53,7 +54,8 @@ public:
   ~isrHistoryPanel() override;
 
   /// The scene the pins are on, its cache, variant and mapped attribute ("": none): a change
-  /// computes every pin's history again; another scene removes the pins.
+  /// computes every pin's history again (a reload: a new cache; pins find their element again by
+  /// name, those whose element is gone are removed); a scene from another folder removes them.
   void SetSource(
     const vtkISRScene* scene, std::shared_ptr<vtkISRCache> cache, int variant, const std::string& attribute);
   void AddPin(const std::array<double, 3>& point, int element);

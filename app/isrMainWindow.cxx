@@ -198,6 +198,7 @@ bool isrMainWindow::eventFilter(QObject* watched, QEvent* event)
 isrMainWindow::~isrMainWindow()
 {
   qApp->removeEventFilter(this);
+  this->RemoveProbeObservers();
   this->GPUTimes.Detach();
   this->SaveSettings();
 }

@@ -136,6 +136,7 @@ private:
   void UpdateProbe();
   void ProbeAfterFrame();
   void SetUpPins(QMenu* view);
+  void RemoveProbeObservers();
   void UpdateHistorySource();
   void UpdatePinMarkers();
 
@@ -188,8 +189,10 @@ private:
   QTimer* ProbeTimer = nullptr;
   QAction* ProbeLabelAction = nullptr; ///< View > Probe Label
   vtkNew<vtkTextActor> ProbeLabel;
-  int ProbeX = 0, ProbeY = 0;         ///< the cursor in display pixels
-  bool ProbeInside = false;           ///< the cursor is over the view
+  int ProbeX = 0, ProbeY = 0; ///< the cursor in display pixels
+  bool ProbeInside = false;   ///< the cursor is over the view
+  int ProbeRetries = 0;       ///< pending probes asked again since the last move
+  std::vector<unsigned long> ProbeObservers;
   isrHistoryPanel* History = nullptr; ///< View > Point History
   vtkSmartPointer<vtkCommand> PinCommand;
   std::vector<vtkSmartPointer<vtkActor>> PinMarkers;

@@ -26,6 +26,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QStatusBar>
+#include <QThread>
 #include <QTimer>
 
 namespace
@@ -33,8 +34,9 @@ namespace
 /// How long the cursor rests before it is probed: a scan of the shown meshes per pause, not per
 /// mouse event.
 constexpr int ProbeDelayMs = 40;
-/// How soon a probe is tried again while the step's files are being read.
+/// How soon, and how often, a probe is tried again while the step's files are being read.
 constexpr int ProbeRetryMs = 100;
+constexpr int ProbeRetryLimit = 30;
 }
 
 void isrMainWindow::SetUpProbe(QMenu* view)
@@ -68,10 +70,13 @@ void isrMainWindow::SetUpProbe(QMenu* view)
       window->ProbeInside = event == vtkCommand::MouseMoveEvent;
       window->ProbeX = interactor->GetEventPosition()[0];
       window->ProbeY = interactor->GetEventPosition()[1];
+      window->ProbeRetries = 0;
       window->ProbeTimer->start(ProbeDelayMs);
     });
-  this->Window->GetInteractor()->AddObserver(vtkCommand::MouseMoveEvent, moved);
-  this->Window->GetInteractor()->AddObserver(vtkCommand::LeaveEvent, moved);
+  // The observers hold this window as client data: removed in its destructor (RemoveProbeObservers).
+  this->ProbeObservers.push_back(
+    this->Window->GetInteractor()->AddObserver(vtkCommand::MouseMoveEvent, moved));
+  this->ProbeObservers.push_back(this->Window->GetInteractor()->AddObserver(vtkCommand::LeaveEvent, moved));
   this->SetUpPins(view);
 }
 
@@ -103,14 +108,26 @@ void isrMainWindow::SetUpPins(QMenu* view)
       window->PinCommand->SetAbortFlag(1);
     });
   this->PinCommand = press;
-  this->Window->GetInteractor()->AddObserver(vtkCommand::LeftButtonPressEvent, press, 1.0f);
+  this->ProbeObservers.push_back(
+    this->Window->GetInteractor()->AddObserver(vtkCommand::LeftButtonPressEvent, press, 1.0f));
+}
+
+void isrMainWindow::RemoveProbeObservers()
+{
+  for (const unsigned long tag : this->ProbeObservers)
+    this->Window->GetInteractor()->RemoveObserver(tag);
+  this->ProbeObservers.clear();
 }
 
 bool isrMainWindow::PinAt(int x, int y)
 {
   auto result = this->SceneView->Probe(x, y);
-  for (int tries = 0; result.Pending && tries < 50; ++tries)
-    result = this->SceneView->Probe(x, y); // the step's meshes are being read: a short wait
+  // The step's full meshes are being read (the pool shows proxies): wait for them, up to a second.
+  for (int tries = 0; result.Pending && tries < 100; ++tries)
+  {
+    QThread::msleep(10);
+    result = this->SceneView->Probe(x, y);
+  }
   if (!result.Found)
     return false;
   this->UpdateHistorySource();
@@ -137,7 +154,7 @@ void isrMainWindow::UpdatePinMarkers()
   const vtkISRScene* scene = this->SceneView->GetScene();
   if (!scene)
     return;
-  // A marker's size is the scene's: a hundredth of its diagonal.
+  // A marker's size is the scene's: 0.6 % of its diagonal.
   const auto bounds = scene->GetSeriesBounds();
   const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
                                     std::pow(bounds[5] - bounds[4], 2));
@@ -168,7 +185,9 @@ void isrMainWindow::UpdateProbe()
   if (this->ProbeInside && !interacting && this->SceneView->IsOpen())
   {
     result = this->SceneView->Probe(this->ProbeX, this->ProbeY);
-    if (result.Pending)
+    // Asked again while the step's files are read; a file that cannot be read would keep it
+    // pending, so after a while the probe gives up until the cursor moves or the step changes.
+    if (result.Pending && ++this->ProbeRetries <= ProbeRetryLimit)
     {
       this->ProbeTimer->start(ProbeRetryMs);
       return;
@@ -201,8 +220,12 @@ void isrMainWindow::UpdateProbe()
 
 void isrMainWindow::ProbeAfterFrame()
 {
-  this->UpdateHistorySource();
+  // After the frame, not inside its end event: the history may render its plot and the markers.
+  QTimer::singleShot(0, this, &isrMainWindow::UpdateHistorySource);
   // The step or the view changed under a resting cursor: what it points at may have too.
   if (this->ProbeInside && !this->ProbeTimer->isActive())
+  {
+    this->ProbeRetries = 0;
     this->ProbeTimer->start(ProbeDelayMs);
+  }
 }

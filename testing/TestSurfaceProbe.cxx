@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -121,6 +122,26 @@ TEST(SurfaceProbe, TheValueIsTheTrianglesInterpolationSoALinearFieldIsReadExactl
   EXPECT_NEAR(onTriangle.Distance, 0.0, 1e-12);
 }
 
+TEST(SurfaceProbe, ADegenerateTriangleIsItsSidesForAnyPointAround)
+{
+  // Two coincident vertices, and three on a line: the nearest point is the nearest side's.
+  const float coincident[9] = { 0, 0, 0, 0, 0, 0, 1, 0, 0 };
+  const float collinear[9] = { 0, 0, 0, 1, 0, 0, 3, 0, 0 };
+  const std::uint32_t triangle[3] = { 0, 1, 2 };
+  for (const float* positions : { coincident, collinear })
+    for (const std::array<double, 3>& point : { std::array<double, 3>{ { 0.5, 1.0, 0.0 } },
+           std::array<double, 3>{ { -1.0, 0.0, 2.0 } }, std::array<double, 3>{ { 5.0, -2.0, 0.0 } } })
+    {
+      const auto sample = vtkISRSurfaceProbe::OnTriangle(positions, triangle, 0, point);
+      const double end = positions == coincident ? 1.0 : 3.0;
+      const double x = std::clamp(point[0], 0.0, end);
+      const double expected =
+        std::sqrt(std::pow(point[0] - x, 2) + point[1] * point[1] + point[2] * point[2]);
+      EXPECT_NEAR(sample.Distance, expected, 1e-12) << point[0] << " " << point[1] << " " << point[2];
+      EXPECT_NEAR(sample.Weights[0] + sample.Weights[1] + sample.Weights[2], 1.0, 1e-12);
+    }
+}
+
 TEST(SurfaceProbe, AMeshWithoutTrianglesHasNoNearestPointAndNoValue)
 {
   const float positions[3] = { 0, 0, 0 };
@@ -185,6 +206,30 @@ TEST(PointHistory, AStepWhoseMeshCannotBeReadIsReportedNamingTheFileAndTheOthers
   EXPECT_TRUE(rows[2].Found);
   ASSERT_FALSE(errors.empty());
   EXPECT_NE(errors.front().find(broken), std::string::npos) << errors.front();
+}
+
+TEST(PointHistory, AnAttributeFileThatDoesNotFitItsMeshIsNotReadAndIsNamed)
+{
+  isrTest::ScratchDirectory scratch;
+  const vtkISRScene scene = vtkISRScene::Load(isrVessel::WriteScene(scratch / "v", Shape(), Placement(), {}));
+  const std::string attribute = vtkISRScene::AttributePath(scene.MeshPath(0, 0, 0), "z");
+  const float three[3] = { 1, 2, 3 };
+  vtkISRBinWriter::WriteAttribute(attribute, "z", three, 3);
+  vtkISRCache cache;
+  std::vector<std::string> errors;
+  vtkISRPointHistory::Query query;
+  query.Point = { { 0, 0, 6 } };
+  query.Elements = { 0 };
+  query.Attribute = scene.FindAttribute("z");
+  const auto rows = vtkISRPointHistory::Compute(cache, scene, query, errors);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_TRUE(rows[0].Found);
+  EXPECT_TRUE(std::isnan(rows[0].Value));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find(attribute + ": 3 values for the mesh's"), std::string::npos) << errors[0];
+  // An element of another scene is refused, not read past the end.
+  query.Elements = { 7 };
+  EXPECT_THROW(vtkISRPointHistory::Compute(cache, scene, query, errors), std::invalid_argument);
 }
 
 TEST(PointHistory, IsrProbePrintsTheDemosWallShearStressAtEveryStepAsCsv)

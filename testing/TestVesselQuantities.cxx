@@ -8,6 +8,7 @@
 #include "vtkISRCache.h"
 #include "vtkISRScene.h"
 #include "vtkISRVesselQuantities.h"
+#include "vtkISRVesselSections.h"
 #include "vtkISRZeroCopy.h"
 
 #include "vtkPolyData.h"
@@ -150,6 +151,43 @@ TEST(VesselQuantities, WithoutAStentThereIsNoReferenceStenosisOrNeointima)
   EXPECT_TRUE(std::isnan(step.ReferenceArea));
   EXPECT_TRUE(std::isnan(step.AreaStenosisPercent));
   EXPECT_TRUE(std::isnan(step.NeointimaVolume));
+}
+
+TEST(VesselQuantities, AnIslandInsideTheLumenIsSubtractedFromItsSections)
+{
+  // A lumen of radius 1 around a rod of radius 0.4 (a strut along the vessel, its surface facing
+  // the lumen): every section is the ring between them.
+  Shape shape;
+  shape.Depth = 0;
+  const Placement where = Tilted(1.0);
+  vtkISRMeshBuffer lumen = isrVessel::Tube(
+    shape, where, [&](double) { return shape.R0; }, 0, 12, 60, true);
+  lumen.Append(isrVessel::Tube(
+    shape, where, [&](double) { return 0.4; }, 0, 12, 60, false));
+  isrTest::ScratchDirectory scratch;
+  vtkISRBinWriter::WriteMesh(scratch / "lumen.bin", lumen.View());
+  const auto surface = vtkISRZeroCopy::MakePolyData(vtkISRBinFile::Open(scratch / "lumen.bin"));
+  const auto sections = vtkISRVesselSections::Cut(surface, where.Axis, 20);
+  const double ring = shape.PolygonArea(shape.R0) - shape.PolygonArea(0.4);
+  for (const auto& section : sections.List)
+  {
+    EXPECT_EQ(section.Loops, 2);
+    EXPECT_NEAR(section.Area, ring, 1e-3 * ring);
+  }
+  // A surface flat across the axis has no sections (and no division by its zero extent).
+  vtkISRMeshBuffer flat;
+  flat.AddVertex(0, 0, 5);
+  flat.AddVertex(1, 0, 5);
+  flat.AddVertex(1, 1, 5);
+  flat.AddVertex(0, 1, 5);
+  flat.AddQuad(0, 1, 2, 3);
+  flat.ComputeNormals();
+  vtkISRBinWriter::WriteMesh(scratch / "flat.bin", flat.View());
+  const auto square = vtkISRZeroCopy::MakePolyData(vtkISRBinFile::Open(scratch / "flat.bin"));
+  EXPECT_TRUE(vtkISRVesselSections::Cut(square, { { 0, 0, 1 } }, 20).List.empty());
+  // Huge but finite axis components are a direction.
+  const auto big = vtkISRVesselSections::Normalized({ { 1e200, 1e200, 0 } });
+  EXPECT_NEAR(big[0], std::sqrt(0.5), 1e-12);
 }
 
 TEST(VesselQuantities, AttributeStatisticsAreWeightedByAreaNotByVertexCount)

@@ -74,6 +74,7 @@ void Measure(Series& series, int repeats)
   query.Point = series.Point;
   query.Elements = { scene.FindElement("lumen") };
   query.Attribute = scene.FindAttribute("wss");
+  query.PrefetchAhead = true; // a cache of its own, as isr probe
   std::vector<double> cold, warm;
   for (int r = 0; r < repeats; ++r)
   {

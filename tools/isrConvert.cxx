@@ -156,7 +156,15 @@ vtkISRScene MergeInto(const std::string& scenePath, const vtkISRScene& fresh, bo
   };
   mergeUnit(existing.LengthUnit, fresh.LengthUnit, "the length unit");
   mergeUnit(existing.TimeUnit, fresh.TimeUnit, "the time unit");
-  if (fresh.HasAxis() && existing.HasAxis() && fresh.Axis != existing.Axis)
+  auto sameDirection = [](const std::array<double, 3>& a, const std::array<double, 3>& b)
+  {
+    // Directions, not vectors: (2, 0, 0) is (1, 0, 0).
+    const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    return dot > (1.0 - 1e-12) * na * nb;
+  };
+  if (fresh.HasAxis() && existing.HasAxis() && !sameDirection(fresh.Axis, existing.Axis))
     throw std::runtime_error(scenePath + ": has another axis than this conversion's --axis");
   if (fresh.HasAxis())
     existing.Axis = fresh.Axis;

@@ -25,6 +25,7 @@ struct ProbeArguments
 vtkISRPointHistory::Query MakeQuery(const vtkISRScene& scene, const ProbeArguments& args)
 {
   vtkISRPointHistory::Query query;
+  query.PrefetchAhead = true; // its own cache
   query.Point = isrSceneArguments::ParseTriple(args.Point, "--point");
   if (!args.Variant.empty())
     query.Variant = isrSceneArguments::Find(args.Scene, scene.Variants, args.Variant, "variant");
@@ -68,14 +69,14 @@ int isrProbe(int argc, char** argv)
   const auto rows = vtkISRPointHistory::Compute(cache, scene, query, errors);
   std::cout << "index,time,element,x,y,z,distance";
   if (query.Attribute >= 0)
-    std::cout << "," << scene.Attributes[query.Attribute].Name;
+    std::cout << "," << isrSceneArguments::CsvText(scene.Attributes[query.Attribute].Name);
   std::cout << "\n";
   for (const auto& row : rows)
   {
     const auto& step = scene.TimeSteps[row.TimeStep];
     std::cout << step.Index << "," << isrSceneArguments::CsvCell(step.Time) << ",";
     if (row.Found)
-      std::cout << scene.Elements[row.Element].Name << ","
+      std::cout << isrSceneArguments::CsvText(scene.Elements[row.Element].Name) << ","
                 << isrSceneArguments::CsvCell(row.Sample.Position[0]) << ","
                 << isrSceneArguments::CsvCell(row.Sample.Position[1]) << ","
                 << isrSceneArguments::CsvCell(row.Sample.Position[2]) << ","

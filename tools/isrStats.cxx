@@ -46,7 +46,9 @@ void WriteCsv(std::ostream& out, const vtkISRScene& scene, const vtkISRVesselQua
          "neointima_volume";
   for (const auto& [e, a] : columns)
     for (const char* statistic : { "mean", "p05", "p50", "p95" })
-      out << "," << scene.Elements[e].Name << "." << scene.Attributes[a].Name << "." << statistic;
+      out << ","
+          << isrSceneArguments::CsvText(
+               scene.Elements[e].Name + "." + scene.Attributes[a].Name + "." + statistic);
   out << "\n";
   for (const auto& step : result.Steps)
   {
@@ -159,7 +161,7 @@ int isrStats(int argc, char** argv)
   {
     result = vtkISRVesselQuantities::Compute(cache, scene, query, errors);
   }
-  catch (const std::runtime_error& e)
+  catch (const std::exception& e)
   {
     throw std::runtime_error(args.Scene + ": " + e.what());
   }

@@ -99,15 +99,18 @@ vtkISRSceneView::ProbeResult vtkISRSceneView::ProbePoint(const std::array<double
     result.Element = e;
     result.Position = sample.Position;
     result.Distance = sample.Distance;
-    result.Value =
-      files.GetAttributeFiles().empty()
-        ? std::numeric_limits<double>::quiet_NaN()
-        : vtkISRSurfaceProbe::Interpolate(files.GetAttributeFiles().front()->GetValues(), sample);
+    result.Value = std::numeric_limits<double>::quiet_NaN();
+    // An attribute file that does not fit the mesh is not read (the renderer refuses it too).
+    if (!files.GetAttributeFiles().empty() &&
+        files.GetAttributeFiles().front()->GetVertexCount() == mesh.GetVertexCount())
+      result.Value = vtkISRSurfaceProbe::Interpolate(files.GetAttributeFiles().front()->GetValues(), sample);
   }
   if (!missing.empty())
   {
-    // Read what is missing so that the next probe finds it; this one cannot say which is nearest.
-    cache.Prefetch(missing);
+    // Ask for what is missing (ahead of prefetches, without replacing the reader's prefetch set)
+    // so that the next probe finds it; this one cannot say which is nearest.
+    for (const auto& request : missing)
+      cache.TryGet(request);
     result = ProbeResult();
     result.Pending = true;
   }

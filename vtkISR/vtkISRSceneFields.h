@@ -19,7 +19,7 @@ namespace vtkISRSceneFields
 const vtkISRJson& Require(const vtkISRJson& object, const char* key, const std::string& context);
 std::string GetString(const vtkISRJson& value, const std::string& context);
 double GetNumber(const vtkISRJson& value, const std::string& context);
-/// Shortest text that reads back as the same double.
+/// A number in the stream's default form (6 significant digits), for messages.
 std::string FormatNumber(double number);
 std::uint64_t GetCount(const vtkISRJson& value, const std::string& context);
 const vtkISRJson& GetArray(const vtkISRJson& value, const std::string& context);
