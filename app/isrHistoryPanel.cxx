@@ -5,6 +5,7 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkAxis.h"
+#include "vtkChartLegend.h"
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
@@ -51,6 +52,10 @@ isrHistoryPanel::isrHistoryPanel(QWidget* parent)
   this->View->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   this->View->GetScene()->AddItem(this->Chart);
   this->Chart->SetShowLegend(true);
+  // Beside the plot, not over it: a rising line would run under an inline legend's box.
+  this->Chart->GetLegend()->SetInline(false);
+  this->Chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  this->Chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   layout->addWidget(this->PlotWidget, 1);
   this->ClearButton = new QPushButton(tr("Clear Pins"), this);
   this->ClearButton->setObjectName("clearPins");
