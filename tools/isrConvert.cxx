@@ -6,6 +6,7 @@
 #include "isrISR3D.h"
 #include "isrMeshImport.h"
 #include "isrProgress.h"
+#include "isrSceneArguments.h"
 
 #include "vtkISRBinWriter.h"
 #include "vtkISRScene.h"
@@ -324,17 +325,9 @@ double ParseNumber(const std::string& text, const char* option)
 
 std::array<double, 3> AxisFromArguments(const ConvertArguments& args)
 {
-  std::array<double, 3> axis{ { 0.0, 0.0, 0.0 } };
   if (args.Axis.empty())
-    return axis;
-  const std::vector<std::string> items = isrSplitLists({ args.Axis });
-  if (items.size() != 3)
-    throw std::runtime_error("option --axis: \"" + args.Axis + "\" is not three numbers X,Y,Z");
-  for (std::size_t i = 0; i < 3; ++i)
-    axis[i] = ParseNumber(items[i], "axis");
-  if (axis[0] == 0.0 && axis[1] == 0.0 && axis[2] == 0.0)
-    throw std::runtime_error("option --axis: a direction cannot be zero");
-  return axis;
+    return { { 0.0, 0.0, 0.0 } };
+  return isrSceneArguments::ParseDirection(args.Axis, "--axis");
 }
 
 /// Times from --time T0,T1,... or --dt D (step k at k*D), replacing the inputs' own times.

@@ -98,6 +98,15 @@ inline std::array<double, 3> ParseTriple(const std::string& text, const char* op
   }
   return value;
 }
+
+/// "X,Y,Z" as a direction: ParseTriple, not all zero (--axis of isr convert and isr stats).
+inline std::array<double, 3> ParseDirection(const std::string& text, const char* option)
+{
+  const std::array<double, 3> direction = ParseTriple(text, option);
+  if (direction[0] == 0.0 && direction[1] == 0.0 && direction[2] == 0.0)
+    throw std::runtime_error(std::string("option ") + option + ": a direction cannot be zero");
+  return direction;
+}
 }
 
 #endif

@@ -21,7 +21,7 @@ struct StatsArguments
   std::string Variant;
   std::vector<std::string> Attributes;
   std::string Axis;
-  int Sections = 200;
+  int Sections = vtkISRVesselQuantities::Query().Sections;
   bool Csv = false;
   std::string Profile;
 };
@@ -142,9 +142,7 @@ int isrStats(int argc, char** argv)
     query.Variant = isrSceneArguments::Find(args.Scene, scene.Variants, args.Variant, "variant");
   if (!args.Axis.empty())
   {
-    query.Axis = isrSceneArguments::ParseTriple(args.Axis, "--axis");
-    if (query.Axis[0] == 0 && query.Axis[1] == 0 && query.Axis[2] == 0)
-      throw std::runtime_error("option --axis: a direction cannot be zero");
+    query.Axis = isrSceneArguments::ParseDirection(args.Axis, "--axis");
   }
   for (const auto& name : isrSplitLists(args.Attributes))
     query.Attributes.push_back(

@@ -8,21 +8,13 @@
 #include "vtkISRSceneRequests.h"
 #include "vtkISRSurfaceProbe.h"
 
+#include "vtkMath.h"
 #include "vtkRenderer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-
-namespace
-{
-double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return std::sqrt(
-    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
-}
 
 vtkISRSceneView::ProbeResult vtkISRSceneView::Probe(int x, int y)
 {
@@ -48,8 +40,10 @@ vtkISRSceneView::ProbeResult vtkISRSceneView::Probe(int x, int y)
   // few steps of the 24-bit depth along the ray. Farther, the pixel shows something that is not
   // an element (the shadow cube's walls).
   constexpr double depthSteps = 8.0 / 16777216.0;
-  const double tolerance = Distance(drawn, toWorld(1, 0, depth)) + Distance(drawn, toWorld(0, 1, depth)) +
-                           Distance(drawn, toWorld(0, 0, std::min(1.0, depth + depthSteps)));
+  auto distance = [&](const std::array<double, 3>& other)
+  { return std::sqrt(vtkMath::Distance2BetweenPoints(drawn.data(), other.data())); };
+  const double tolerance = distance(toWorld(1, 0, depth)) + distance(toWorld(0, 1, depth)) +
+                           distance(toWorld(0, 0, std::min(1.0, depth + depthSteps)));
   ProbeResult result = this->ProbePoint(drawn);
   if (result.Found && result.Distance > tolerance)
     return ProbeResult();
