@@ -93,7 +93,8 @@ vtk_module_scan(
     "${CMAKE_CURRENT_SOURCE_DIR}/view/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/export/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/analysis/vtk.module"
-  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes ISR::View ISR::Export ISR::Analysis
+    "${CMAKE_CURRENT_SOURCE_DIR}/filters/vtk.module"
+  REQUEST_MODULES ISR::Core ISR::Reader ISR::Passes ISR::View ISR::Export ISR::Analysis ISR::Filters
   PROVIDES_MODULES isr_modules
   ENABLE_TESTS OFF)
 

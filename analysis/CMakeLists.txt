@@ -1,9 +1,11 @@
 # Plain C++ (namespaces, structs): not wrapped (vtk.module: EXCLUDE_WRAP).
 set(classes
   vtkISRPointHistory
+  vtkISRQuantitiesTable
   vtkISRSurfaceProbe
   vtkISRVesselQuantities
   vtkISRVesselSections)
 
 vtk_module_add_module(ISR::Analysis
-  CLASSES ${classes})
+  CLASSES ${classes}
+  HEADERS vtkISRCsv.h)

@@ -263,9 +263,7 @@ Step Measure(const Surfaces& surfaces, const Vec& axis, int sections)
   return step;
 }
 
-namespace
-{
-Step MissingStep(int timeStep)
+Step Unmeasured(int timeStep)
 {
   Step missing;
   missing.TimeStep = timeStep;
@@ -273,6 +271,9 @@ Step MissingStep(int timeStep)
     missing.AreaStenosisPercent = missing.NeointimaVolume = NaN;
   return missing;
 }
+
+namespace
+{
 
 /// Appends the problems of `more` that `errors` does not have yet (a file pinned twice in a step).
 void AddNew(std::vector<std::string>& errors, const std::vector<std::string>& more)
@@ -321,7 +322,7 @@ Step MeasureStep(vtkISRCache& cache, const vtkISRScene& scene, const Query& quer
   { return PinSurface(cache, scene, query.Variant, element, timeStep, {}, errors, pinned[element]); };
   const auto lumen = surface(lumenElement);
   if (!lumen || lumen->GetNumberOfPoints() < 2)
-    return MissingStep(timeStep); // the axis, when found from the lumen, waits for a step with one
+    return Unmeasured(timeStep); // the axis, when found from the lumen, waits for a step with one
   if (result.AxisSource.empty())
     result.Axis = ChooseAxis(scene, query, lumen, result.AxisSource);
   Surfaces surfaces;
@@ -340,7 +341,8 @@ Step MeasureStep(vtkISRCache& cache, const vtkISRScene& scene, const Query& quer
 }
 
 Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
-  std::vector<std::string>& errors, const std::function<void(double)>& progress)
+  std::vector<std::string>& errors, const std::function<void(double)>& progress,
+  const std::function<bool()>& cancelled)
 {
   const int lumenElement = scene.FindElement("lumen");
   if (lumenElement < 0)
@@ -364,7 +366,7 @@ Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
     for (int t = 0; t < static_cast<int>(scene.TimeSteps.size()); ++t)
       steps.push_back(t);
   Result result;
-  for (std::size_t k = 0; k < steps.size(); ++k)
+  for (std::size_t k = 0; k < steps.size() && !(cancelled && cancelled()); ++k)
   {
     if (progress)
       progress(static_cast<double>(k) / steps.size());
@@ -376,7 +378,7 @@ Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
     {
       // A file the cache read but that cannot be made polydata (another kind): that step only.
       errors.push_back(e.what());
-      result.Steps.push_back(MissingStep(steps[k]));
+      result.Steps.push_back(Unmeasured(steps[k]));
     }
   }
   if (progress)

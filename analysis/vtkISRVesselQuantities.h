@@ -87,8 +87,11 @@ struct Result
 };
 
 /// Throws std::runtime_error when the scene has no `lumen` element or the query is invalid.
+/// `progress` gets the fraction done before each step; when `cancelled` says so (asked before
+/// each step) the steps measured so far are returned.
 VTKISRANALYSIS_EXPORT Result Compute(vtkISRCache& cache, const vtkISRScene& scene, const Query& query,
-  std::vector<std::string>& errors, const std::function<void(double)>& progress = {});
+  std::vector<std::string>& errors, const std::function<void(double)>& progress = {},
+  const std::function<bool()>& cancelled = {});
 
 /// The area-weighted statistics of one per-vertex attribute on a triangle surface (rule above).
 VTKISRANALYSIS_EXPORT AttributeStatistics Statistics(vtkPolyData* surface, const float* values);
@@ -102,6 +105,9 @@ struct Surfaces
   bool StentUnreadable = false;     ///< the scene has a stent whose file could not be read
   bool NeointimaUnreadable = false; ///< the same for the neointima
 };
+
+/// A step whose every quantity is NaN (not measured: no lumen).
+VTKISRANALYSIS_EXPORT Step Unmeasured(int timeStep);
 
 /// The quantities of one step from its surfaces (rules above).
 VTKISRANALYSIS_EXPORT Step Measure(const Surfaces& surfaces, const std::array<double, 3>& axis, int sections);

@@ -12,6 +12,7 @@ add_library(isrViewerApp STATIC
   isrMainWindowPanels.cxx
   isrMainWindowProbe.cxx
   isrMainWindowReload.cxx
+  isrQuantitiesPanel.cxx
   isrRangeSlider.cxx
   isrSettingsDialog.cxx
   isrTouchNavigation.cxx)

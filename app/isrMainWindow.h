@@ -14,6 +14,7 @@
 #include "isrExportDialog.h"
 #include "vtkISRFrameTimes.h"
 #include "vtkISRGPUFrameTimes.h"
+#include "vtkISRSceneView.h"
 #include "vtkISRViewOptions.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
@@ -28,6 +29,7 @@ class QAction;
 class QFileSystemWatcher;
 class isrClipPanel;
 class isrHistoryPanel;
+class isrQuantitiesPanel;
 class vtkActor;
 class vtkCommand;
 class QCheckBox;
@@ -49,7 +51,6 @@ class isrRangeSlider;
 class isrTouchNavigation;
 class vtkGenericOpenGLRenderWindow;
 class vtkISRInteractorStyle;
-class vtkISRSceneView;
 class vtkRenderer;
 class vtkTextActor;
 
@@ -137,13 +138,20 @@ private:
   void ProbeAfterFrame();
   void SetUpPins(QMenu* view);
   void RemoveProbeObservers();
-  void UpdateHistorySource();
+  void SetUpQuantities(QMenu* view);
+  /// The scene, cache, variant, attribute and time to the history and quantities panels.
+  void UpdateAnalysisSources();
   void UpdatePinMarkers();
 
 public:
-  /// Pins the point under the display pixel (x, y) (Ctrl+click): false over the background.
+  /// Pins the point under the display pixel (x, y) (Ctrl+click): false over the background and
+  /// over a pin's marker (that point is pinned).
   bool PinAt(int x, int y);
+  /// The probe at a display pixel; over a pin's marker (which hides the surface there) the pinned
+  /// point's, with `pin` its index (else -1).
+  vtkISRSceneView::ProbeResult ProbeAt(int x, int y, int& pin);
   isrHistoryPanel* GetHistoryPanel() const { return this->History; }
+  isrQuantitiesPanel* GetQuantitiesPanel() const { return this->Quantities; }
   const std::vector<vtkSmartPointer<vtkActor>>& GetPinMarkers() const { return this->PinMarkers; }
 
 private:
@@ -193,9 +201,11 @@ private:
   bool ProbeInside = false;   ///< the cursor is over the view
   int ProbeRetries = 0;       ///< pending probes asked again since the last move
   std::vector<unsigned long> ProbeObservers;
-  isrHistoryPanel* History = nullptr; ///< View > Point History
+  isrHistoryPanel* History = nullptr;       ///< View > Point History
+  isrQuantitiesPanel* Quantities = nullptr; ///< View > Quantities
   vtkSmartPointer<vtkCommand> PinCommand;
   std::vector<vtkSmartPointer<vtkActor>> PinMarkers;
+  double PinMarkerRadius = 0.0;
   QTimer* PlayTimer = nullptr;
   QTimer* UploadTimer = nullptr; ///< one more frame for the GPU pool's uploads
   QTimer* UploadPoll = nullptr;  ///< looks for prefetched data while the window is idle

@@ -1,8 +1,10 @@
 // isrMainWindow: the probe under the cursor (vtkISRSceneView::Probe), in the status bar and,
-// with View > Probe Label, beside the cursor.
+// with View > Probe Label, beside the cursor; pinned points (View > Point History) and the
+// vessel's quantities (View > Quantities).
 #include "isrMainWindow.h"
 
 #include "isrHistoryPanel.h"
+#include "isrQuantitiesPanel.h"
 
 #include "vtkISRInteractorStyle.h"
 #include "vtkISRSceneView.h"
@@ -13,6 +15,7 @@
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkISRSceneReader.h"
 #include "vtkInteractorStyle.h"
+#include "vtkMath.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindowInteractor.h"
@@ -78,6 +81,24 @@ void isrMainWindow::SetUpProbe(QMenu* view)
     this->Window->GetInteractor()->AddObserver(vtkCommand::MouseMoveEvent, moved));
   this->ProbeObservers.push_back(this->Window->GetInteractor()->AddObserver(vtkCommand::LeaveEvent, moved));
   this->SetUpPins(view);
+  this->SetUpQuantities(view);
+}
+
+void isrMainWindow::SetUpQuantities(QMenu* view)
+{
+  // View > Quantities: the vessel's quantities over time, measured while the dock is shown.
+  auto* dock = new QDockWidget(tr("Quantities"), this);
+  dock->setObjectName("quantitiesDock");
+  this->Quantities = new isrQuantitiesPanel(dock);
+  dock->setWidget(this->Quantities);
+  this->addDockWidget(Qt::RightDockWidgetArea, dock);
+  dock->hide();
+  QAction* show = dock->toggleViewAction();
+  show->setObjectName("showQuantities");
+  show->setShortcut(QKeySequence(tr("Ctrl+M")));
+  view->addAction(show);
+  // Its source before it first shows, so that showing it measures the scene in view.
+  connect(show, &QAction::triggered, this, &isrMainWindow::UpdateAnalysisSources);
 }
 
 void isrMainWindow::SetUpPins(QMenu* view)
@@ -119,31 +140,56 @@ void isrMainWindow::RemoveProbeObservers()
   this->ProbeObservers.clear();
 }
 
+vtkISRSceneView::ProbeResult isrMainWindow::ProbeAt(int x, int y, int& pin)
+{
+  pin = -1;
+  std::array<double, 3> drawn;
+  double tolerance = 0.0;
+  if (this->SceneView->DrawnPoint(x, y, drawn, &tolerance))
+  {
+    const auto& pins = this->History->GetPins();
+    for (std::size_t p = 0; p < pins.size() && p < this->PinMarkers.size(); ++p)
+      if (std::sqrt(vtkMath::Distance2BetweenPoints(drawn.data(), pins[p].Point.data())) <=
+          this->PinMarkerRadius + tolerance)
+      {
+        pin = static_cast<int>(p);
+        return this->SceneView->ProbePoint(pins[p].Point);
+      }
+  }
+  return this->SceneView->Probe(x, y);
+}
+
 bool isrMainWindow::PinAt(int x, int y)
 {
-  auto result = this->SceneView->Probe(x, y);
+  int onPin = -1;
+  auto result = this->ProbeAt(x, y, onPin);
   // The step's full meshes are being read (the pool shows proxies): wait for them, up to a second.
   for (int tries = 0; result.Pending && tries < 100; ++tries)
   {
     QThread::msleep(10);
-    result = this->SceneView->Probe(x, y);
+    result = this->ProbeAt(x, y, onPin);
   }
-  if (!result.Found)
-    return false;
-  this->UpdateHistorySource();
+  if (!result.Found || onPin >= 0)
+    return false; // nothing there, or a pin's marker: that point is pinned already
+  this->UpdateAnalysisSources();
   this->History->AddPin(result.Position, result.Element);
   this->History->parentWidget()->show();
   return true;
 }
 
-void isrMainWindow::UpdateHistorySource()
+void isrMainWindow::UpdateAnalysisSources()
 {
   const vtkISRScene* scene = this->SceneView->GetScene();
   const int variant = scene ? std::max(0, scene->FindVariant(this->SceneView->GetVariant())) : 0;
-  this->History->SetSource(scene, scene ? this->SceneView->GetReader()->GetCache() : nullptr, variant,
-    this->SceneView->GetAttribute());
+  const auto cache = scene ? this->SceneView->GetReader()->GetCache() : nullptr;
+  this->History->SetSource(scene, cache, variant, this->SceneView->GetAttribute());
+  this->Quantities->SetSource(scene, cache, variant);
   if (scene)
-    this->History->SetCurrentTime(this->SceneView->GetTime(this->SceneView->GetTimeStep()));
+  {
+    const double now = this->SceneView->GetTime(this->SceneView->GetTimeStep());
+    this->History->SetCurrentTime(now);
+    this->Quantities->SetCurrentTime(now);
+  }
 }
 
 void isrMainWindow::UpdatePinMarkers()
@@ -158,11 +204,12 @@ void isrMainWindow::UpdatePinMarkers()
   const auto bounds = scene->GetSeriesBounds();
   const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
                                     std::pow(bounds[5] - bounds[4], 2));
+  this->PinMarkerRadius = 0.006 * diagonal;
   for (const auto& pin : this->History->GetPins())
   {
     vtkNew<vtkSphereSource> sphere;
     sphere->SetCenter(pin.Point.data());
-    sphere->SetRadius(0.006 * diagonal);
+    sphere->SetRadius(this->PinMarkerRadius);
     sphere->SetThetaResolution(16);
     sphere->SetPhiResolution(12);
     vtkNew<vtkPolyDataMapper> mapper;
@@ -184,7 +231,8 @@ void isrMainWindow::UpdateProbe()
   const bool interacting = this->Style->GetState() != VTKIS_NONE;
   if (this->ProbeInside && !interacting && this->SceneView->IsOpen())
   {
-    result = this->SceneView->Probe(this->ProbeX, this->ProbeY);
+    int onPin = -1; // over a pin's marker: the pinned point
+    result = this->ProbeAt(this->ProbeX, this->ProbeY, onPin);
     // Asked again while the step's files are read; a file that cannot be read would keep it
     // pending, so after a while the probe gives up until the cursor moves or the step changes.
     if (result.Pending && ++this->ProbeRetries <= ProbeRetryLimit)
@@ -221,7 +269,7 @@ void isrMainWindow::UpdateProbe()
 void isrMainWindow::ProbeAfterFrame()
 {
   // After the frame, not inside its end event: the history may render its plot and the markers.
-  QTimer::singleShot(0, this, &isrMainWindow::UpdateHistorySource);
+  QTimer::singleShot(0, this, &isrMainWindow::UpdateAnalysisSources);
   // The step or the view changed under a resting cursor: what it points at may have too.
   if (this->ProbeInside && !this->ProbeTimer->isActive())
   {

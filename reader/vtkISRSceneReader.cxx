@@ -29,6 +29,7 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkTypeInt64Array.h"
 
 #include <algorithm>
 #include <array>
@@ -640,6 +641,19 @@ void vtkISRSceneReader::AssembleOutput(const Execution& execution,
   stepArray->SetName("ISRTimeStep");
   stepArray->InsertNextValue(execution.Step);
   output->GetFieldData()->AddArray(stepArray);
+  // The scene's own index of the step (ISR3D's iteration) and its axis: vtkISRQuantitiesOverTime.
+  vtkNew<vtkTypeInt64Array> indexArray;
+  indexArray->SetName("ISRTimeStepIndex");
+  indexArray->InsertNextValue(this->Scene->TimeSteps[execution.Step].Index);
+  output->GetFieldData()->AddArray(indexArray);
+  if (this->Scene->HasAxis())
+  {
+    vtkNew<vtkDoubleArray> axis;
+    axis->SetName("ISRAxis");
+    axis->SetNumberOfComponents(3);
+    axis->InsertNextTuple(this->Scene->Axis.data());
+    output->GetFieldData()->AddArray(axis);
+  }
 }
 
 void vtkISRSceneReader::PrefetchAround(const Execution& execution)

@@ -19,6 +19,10 @@
  * parallel. SERIES_BOUNDS() (and the field array `ISRSeriesBounds`) carry the bounds of the whole
  * series of the selected variant, so views can size themselves once.
  *
+ * The output's field data: `ISRSeriesBounds`, `ISRTimeStep` (the step's position in the series),
+ * `ISRTimeStepIndex` (the scene's index of it, e.g. ISR3D's iteration) and, when the scene has
+ * one, `ISRAxis` (the vessel's axis, which vtkISRQuantitiesOverTime measures along).
+ *
  * Data comes from a vtkISRCache (shared with the app when it provides one): whole meshes are
  * zero-copy, and after each execution the neighbouring time steps are prefetched in the playing
  * direction (vtkISRPrefetchPlan). Blocks whose inputs did not change keep their polydata object,

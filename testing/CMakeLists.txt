@@ -39,12 +39,14 @@ add_executable(isrCoreTests
   TestISR3D.cxx
   TestISR3DFollow.cxx
   TestISR3DCheckpoints.cxx
+  TestQuantitiesOverTime.cxx
   TestSurfaceProbe.cxx
   TestVesselQuantities.cxx)
 target_link_libraries(isrCoreTests PRIVATE
   -Wl,--no-as-needed isrExpatFix
   ISR::Analysis
   ISR::Core
+  ISR::Filters
   ISR::Reader
   VTK::CommonCore
   VTK::CommonDataModel
@@ -179,6 +181,14 @@ isr_add_window_tests(isrViewerProbeTests TestViewerAppProbe.cxx
   ctrlClickPinsAPointWhoseHistoryIsPlottedWithAMarkerOfItsColour)
 target_link_libraries(isrViewerProbeTests PRIVATE VTK::ChartsCore)
 
+# View > Quantities.
+isr_add_window_tests(isrViewerQuantitiesTests TestViewerAppQuantities.cxx
+  theDockMeasuresOnlyOnceShownAndPlotsEachQuantityWithTheCurrentTime
+  exportWritesTheCsvOfIsrStats
+  aClippedVariantSaysWhatItCannotMeasureAndTheFullOneMeasuresAgain)
+target_link_libraries(isrViewerQuantitiesTests PRIVATE VTK::ChartsCore)
+target_compile_definitions(isrViewerQuantitiesTests PRIVATE ISR_EXECUTABLE="$<TARGET_FILE:isr>")
+
 # View > Clip Planes.
 isr_add_window_tests(isrViewerClippingTests TestViewerAppClipping.cxx
   theMenuShowsThePanelAndAddCutsTheNearHalf fieldsAndSliderMoveTheSelectedPlane
@@ -225,11 +235,13 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
       COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_PVPYTHON}" --dr "${plugin_script}" ${case}
         ${plugin_arguments})
   endforeach()
-  # Only the .pvd case reads VTK XML files, through Debian's Expat: the same fix as our
-  # executables (docs/architecture.md), preloaded into pvpython only.
-  add_test(NAME ParaView.pvd
-    COMMAND ${own_display} env "LD_PRELOAD=$<TARGET_FILE:isrExpatFix>:${x_retry}" "${ISR_PVPYTHON}" --dr
-      "${plugin_script}" pvd ${plugin_arguments})
+  # Only the .pvd and quantities cases read VTK XML files, through Debian's Expat: the same fix
+  # as our executables (docs/architecture.md), preloaded into pvpython only.
+  foreach(case pvd quantities)
+    add_test(NAME ParaView.${case}
+      COMMAND ${own_display} env "LD_PRELOAD=$<TARGET_FILE:isrExpatFix>:${x_retry}" "${ISR_PVPYTHON}" --dr
+        "${plugin_script}" ${case} ${plugin_arguments})
+  endforeach()
   add_test(NAME ParaView.parallel
     COMMAND ${own_display} env "LD_PRELOAD=${x_retry}" "${ISR_MPIEXEC}" -x LD_PRELOAD -n 2 "${ISR_PVBATCH}" --dr
       "${plugin_script}" parallel ${plugin_arguments})
@@ -265,7 +277,7 @@ if(ISR_BUILD_PARAVIEW_PLUGIN)
   set_tests_properties(Python.ThePassesFromPythonGiveTheCppExamplesPictureAndTheReaderReadsAScene PROPERTIES
     TIMEOUT 300)
   set_tests_properties(ParaView.reader ParaView.images ParaView.invariance ParaView.backgrounds ParaView.materials ParaView.playback
-    ParaView.parallel-backgrounds ParaView.client-server ParaView.pvd
+    ParaView.parallel-backgrounds ParaView.client-server ParaView.pvd ParaView.quantities
     ParaView.serial-reference ParaView.parallel ParaView.parallel-rank0-alone ParaView.gui PROPERTIES
     ENVIRONMENT "${plugin_environment}" RUN_SERIAL TRUE TIMEOUT 300)
   set_tests_properties(ParaView.serial-reference PROPERTIES FIXTURES_SETUP isr_paraview_serial)

@@ -10,6 +10,7 @@
 #include "vtkChartXY.h"
 #include "vtkISRSceneView.h"
 #include "vtkProperty.h"
+#include "vtkRenderer.h"
 #include "vtkTextActor.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -50,6 +51,15 @@ class TestViewerAppProbe : public isrViewerAppFixture
   }
 
   QString Status() const { return this->Window->GetProbeStatus()->text(); }
+
+  /// The widget position where a world point is drawn.
+  QPoint WidgetPosition(const std::array<double, 3>& world)
+  {
+    this->Renderer()->SetWorldPoint(world[0], world[1], world[2], 1.0);
+    this->Renderer()->WorldToDisplay();
+    const double* d = this->Renderer()->GetDisplayPoint();
+    return QPoint(static_cast<int>(d[0]), this->Widget()->height() - 1 - static_cast<int>(d[1]));
+  }
 
 private slots:
   void initTestCase() { this->OpenTheDemoInANewWindow(); }
@@ -136,10 +146,19 @@ private slots:
     QVERIFY(std::fabs(pin.Values[19] - pin.Values[0]) > 1e-3);
     // One line a ready pin and the current time's marker.
     QCOMPARE(history->GetChart()->GetNumberOfPlots(), vtkIdType(2));
+    // Over its marker (which hides the surface there) the probe reads the pinned point, and a
+    // Ctrl+click there pins nothing more.
+    this->RenderNow(); // the dock took room: the view is narrower, the marker elsewhere
+    const QPoint onMarker = this->WidgetPosition(pin.Point);
+    this->RestOn(onMarker);
+    vtkISRSceneView* view = this->Window->GetSceneView();
+    QCOMPARE(this->Status(), QString::fromStdString(view->DescribeProbe(view->ProbePoint(pin.Point))));
+    QVERIFY(!this->Status().isEmpty());
+    QTest::mouseClick(this->Widget(), Qt::LeftButton, Qt::ControlModifier, onMarker);
+    QCOMPARE(history->GetPins().size(), std::size_t(1));
 
     const std::vector<double> wss = pin.Values;
     // A second pin, another colour; another attribute computes both again.
-    // (The first pin's marker now covers its pixel: the probe does not find a surface there.)
     this->RenderNow();
     QTest::mouseClick(this->Widget(), Qt::LeftButton, Qt::ControlModifier, this->PixelOn("lumen"));
     QCOMPARE(history->GetPins().size(), std::size_t(2));

@@ -4,6 +4,7 @@
 #include "isrSceneArguments.h"
 
 #include "vtkISRCache.h"
+#include "vtkISRCsv.h"
 #include "vtkISRPointHistory.h"
 #include "vtkISRScene.h"
 
@@ -69,22 +70,21 @@ int isrProbe(int argc, char** argv)
   const auto rows = vtkISRPointHistory::Compute(cache, scene, query, errors);
   std::cout << "index,time,element,x,y,z,distance";
   if (query.Attribute >= 0)
-    std::cout << "," << isrSceneArguments::CsvText(scene.Attributes[query.Attribute].Name);
+    std::cout << "," << vtkISRCsv::Text(scene.Attributes[query.Attribute].Name);
   std::cout << "\n";
   for (const auto& row : rows)
   {
     const auto& step = scene.TimeSteps[row.TimeStep];
-    std::cout << step.Index << "," << isrSceneArguments::CsvCell(step.Time) << ",";
+    std::cout << step.Index << "," << vtkISRCsv::Cell(step.Time) << ",";
     if (row.Found)
-      std::cout << isrSceneArguments::CsvText(scene.Elements[row.Element].Name) << ","
-                << isrSceneArguments::CsvCell(row.Sample.Position[0]) << ","
-                << isrSceneArguments::CsvCell(row.Sample.Position[1]) << ","
-                << isrSceneArguments::CsvCell(row.Sample.Position[2]) << ","
-                << isrSceneArguments::CsvCell(row.Sample.Distance);
+      std::cout << vtkISRCsv::Text(scene.Elements[row.Element].Name) << ","
+                << vtkISRCsv::Cell(row.Sample.Position[0]) << "," << vtkISRCsv::Cell(row.Sample.Position[1])
+                << "," << vtkISRCsv::Cell(row.Sample.Position[2]) << ","
+                << vtkISRCsv::Cell(row.Sample.Distance);
     else
       std::cout << ",,,,";
     if (query.Attribute >= 0)
-      std::cout << "," << isrSceneArguments::CsvCell(row.Value);
+      std::cout << "," << vtkISRCsv::Cell(row.Value);
     std::cout << "\n";
   }
   for (const auto& error : errors)

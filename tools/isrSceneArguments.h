@@ -50,28 +50,6 @@ inline std::vector<std::string> AttributeNames(const vtkISRScene& scene)
   return names;
 }
 
-/// A number for a CSV cell: 9 significant digits (a float's value read back the same); "" for
-/// NaN (an empty cell: not measured).
-inline std::string CsvCell(double value)
-{
-  if (std::isnan(value))
-    return "";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.9g", value);
-  return text;
-}
-
-/// A text for a CSV cell: quoted (quotes doubled) when it holds a comma, a quote or a line break.
-inline std::string CsvText(const std::string& text)
-{
-  if (text.find_first_of(",\"\r\n") == std::string::npos)
-    return text;
-  std::string quoted = "\"";
-  for (const char c : text)
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
 /// "X,Y,Z" as three finite numbers; throws naming the option.
 inline std::array<double, 3> ParseTriple(const std::string& text, const char* option)
 {

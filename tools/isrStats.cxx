@@ -4,8 +4,12 @@
 #include "isrSceneArguments.h"
 
 #include "vtkISRCache.h"
+#include "vtkISRCsv.h"
+#include "vtkISRQuantitiesTable.h"
 #include "vtkISRScene.h"
 #include "vtkISRVesselQuantities.h"
+
+#include "vtkTable.h"
 
 #include <cmath>
 #include <cstdio>
@@ -26,60 +30,13 @@ struct StatsArguments
   std::string Profile;
 };
 
-/// The (element, attribute) pairs of the scene in its order: the statistics' columns.
-std::vector<std::pair<int, int>> AttributeColumns(
-  const vtkISRScene& scene, const std::vector<int>& attributes)
-{
-  std::vector<std::pair<int, int>> columns;
-  for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
-    for (const int a : attributes)
-      if (scene.ElementHasAttribute(e, a))
-        columns.emplace_back(e, a);
-  return columns;
-}
-
-void WriteCsv(std::ostream& out, const vtkISRScene& scene, const vtkISRVesselQuantities::Result& result,
-  const std::vector<int>& attributes)
-{
-  const auto columns = AttributeColumns(scene, attributes);
-  out << "index,time,lumen_volume,minimum_area,minimum_area_position,reference_area,area_stenosis_percent,"
-         "neointima_volume";
-  for (const auto& [e, a] : columns)
-    for (const char* statistic : { "mean", "p05", "p50", "p95" })
-      out << ","
-          << isrSceneArguments::CsvText(
-               scene.Elements[e].Name + "." + scene.Attributes[a].Name + "." + statistic);
-  out << "\n";
-  for (const auto& step : result.Steps)
-  {
-    out << scene.TimeSteps[step.TimeStep].Index << ","
-        << isrSceneArguments::CsvCell(scene.TimeSteps[step.TimeStep].Time) << ","
-        << isrSceneArguments::CsvCell(step.LumenVolume) << "," << isrSceneArguments::CsvCell(step.MinimumArea)
-        << "," << isrSceneArguments::CsvCell(step.MinimumAreaPosition) << ","
-        << isrSceneArguments::CsvCell(step.ReferenceArea) << ","
-        << isrSceneArguments::CsvCell(step.AreaStenosisPercent) << ","
-        << isrSceneArguments::CsvCell(step.NeointimaVolume);
-    for (const auto& [e, a] : columns)
-    {
-      const vtkISRVesselQuantities::AttributeStatistics* found = nullptr;
-      for (const auto& statistics : step.Attributes)
-        if (statistics.Element == e && statistics.Attribute == a)
-          found = &statistics;
-      for (const double value : { found ? found->Mean : NAN, found ? found->P05 : NAN,
-             found ? found->P50 : NAN, found ? found->P95 : NAN })
-        out << "," << isrSceneArguments::CsvCell(value);
-    }
-    out << "\n";
-  }
-}
-
 void WriteTable(std::ostream& out, const vtkISRScene& scene, const vtkISRVesselQuantities::Result& result)
 {
   const std::string length = scene.LengthUnit.empty() ? "" : " " + scene.LengthUnit;
-  out << "axis " << isrSceneArguments::CsvCell(result.Axis[0]) << ","
-      << isrSceneArguments::CsvCell(result.Axis[1]) << "," << isrSceneArguments::CsvCell(result.Axis[2])
-      << " (" << result.AxisSource << "); volumes in" << (length.empty() ? " length units" : length)
-      << "^3, areas in" << (length.empty() ? " length units" : length) << "^2\n";
+  out << "axis " << vtkISRCsv::Cell(result.Axis[0]) << "," << vtkISRCsv::Cell(result.Axis[1]) << ","
+      << vtkISRCsv::Cell(result.Axis[2]) << " (" << result.AxisSource << "); volumes in"
+      << (length.empty() ? " length units" : length) << "^3, areas in"
+      << (length.empty() ? " length units" : length) << "^2\n";
   char line[256];
   std::snprintf(line, sizeof(line), "%8s %12s %14s %12s %12s %12s %10s %14s\n", "index", "time", "lumen_vol",
     "min_area", "at", "ref_area", "stenosis%", "neointima_vol");
@@ -104,9 +61,8 @@ void WriteProfile(
   for (const auto& step : result.Steps)
     for (const auto& section : step.Sections.List)
       out << scene.TimeSteps[step.TimeStep].Index << ","
-          << isrSceneArguments::CsvCell(scene.TimeSteps[step.TimeStep].Time) << ","
-          << isrSceneArguments::CsvCell(section.Position) << "," << isrSceneArguments::CsvCell(section.Area)
-          << "\n";
+          << vtkISRCsv::Cell(scene.TimeSteps[step.TimeStep].Time) << "," << vtkISRCsv::Cell(section.Position)
+          << "," << vtkISRCsv::Cell(section.Area) << "\n";
   if (!out.flush())
     throw std::runtime_error(path + ": write failed");
 }
@@ -164,7 +120,7 @@ int isrStats(int argc, char** argv)
     throw std::runtime_error(args.Scene + ": " + e.what());
   }
   if (args.Csv)
-    WriteCsv(std::cout, scene, result, attributes);
+    vtkISRQuantitiesTable::WriteCsv(std::cout, vtkISRQuantitiesTable::Make(scene, result, attributes));
   else
     WriteTable(std::cout, scene, result);
   if (!args.Profile.empty())

@@ -253,6 +253,10 @@ public:
   };
   /// (x, y) in display pixels of the render window (origin at the bottom left).
   ProbeResult Probe(int x, int y);
+  /// The world point the last frame drew at display pixel (x, y), from its depth (false where
+  /// nothing was drawn), and how far from it the surface it was drawn from can be (a pixel's
+  /// footprint plus a few depth steps).
+  bool DrawnPoint(int x, int y, std::array<double, 3>& point, double* tolerance = nullptr);
   /// The same for a point in world coordinates (the nearest shown surface to it).
   ProbeResult ProbePoint(const std::array<double, 3>& point);
   /// "lumen: wss 1.23 Pa at (0.1, 2.3, 4.5) mm, t = 9.47 days (step 2 of 20)": for the status bar

@@ -16,15 +16,15 @@
 #include <cstdio>
 #include <limits>
 
-vtkISRSceneView::ProbeResult vtkISRSceneView::Probe(int x, int y)
+bool vtkISRSceneView::DrawnPoint(int x, int y, std::array<double, 3>& point, double* tolerance)
 {
   Internals& in = *this->Internal;
   if (!in.Renderer || !in.Renderer->GetRenderWindow() || !this->IsOpen())
-    return ProbeResult();
+    return false;
   // The depth of the last frame: 1 is the far plane, where nothing was drawn.
   const double depth = in.Renderer->GetZ(x, y);
   if (!(depth < 1.0))
-    return ProbeResult();
+    return false;
   auto toWorld = [&](double dx, double dy, double z)
   {
     // The pixel's depth is its centre's.
@@ -35,15 +35,27 @@ vtkISRSceneView::ProbeResult vtkISRSceneView::Probe(int x, int y)
     const double w = world[3] != 0.0 ? world[3] : 1.0;
     return std::array<double, 3>{ { world[0] / w, world[1] / w, world[2] / w } };
   };
-  const std::array<double, 3> drawn = toWorld(0, 0, depth);
-  // How far the drawn point can be from the surface it was drawn from: a pixel across, plus a
-  // few steps of the 24-bit depth along the ray. Farther, the pixel shows something that is not
-  // an element (the shadow cube's walls).
-  constexpr double depthSteps = 8.0 / 16777216.0;
-  auto distance = [&](const std::array<double, 3>& other)
-  { return std::sqrt(vtkMath::Distance2BetweenPoints(drawn.data(), other.data())); };
-  const double tolerance = distance(toWorld(1, 0, depth)) + distance(toWorld(0, 1, depth)) +
-                           distance(toWorld(0, 0, std::min(1.0, depth + depthSteps)));
+  point = toWorld(0, 0, depth);
+  if (tolerance)
+  {
+    // A pixel across, plus a few steps of the 24-bit depth along the ray.
+    constexpr double depthSteps = 8.0 / 16777216.0;
+    auto distance = [&](const std::array<double, 3>& other)
+    { return std::sqrt(vtkMath::Distance2BetweenPoints(point.data(), other.data())); };
+    *tolerance = distance(toWorld(1, 0, depth)) + distance(toWorld(0, 1, depth)) +
+                 distance(toWorld(0, 0, std::min(1.0, depth + depthSteps)));
+  }
+  return true;
+}
+
+vtkISRSceneView::ProbeResult vtkISRSceneView::Probe(int x, int y)
+{
+  std::array<double, 3> drawn;
+  double tolerance = 0.0;
+  if (!this->DrawnPoint(x, y, drawn, &tolerance))
+    return ProbeResult();
+  // Farther than the tolerance from every element, the pixel shows something that is not one
+  // (the shadow cube's walls, the app's markers).
   ProbeResult result = this->ProbePoint(drawn);
   if (result.Found && result.Distance > tolerance)
     return ProbeResult();

@@ -1,5 +1,6 @@
 """ISR Viewer's VTK modules for Python (pvpython, pvbatch): the readers, the render passes, the
-scene view and the MP4 writer (the BIN format and scene model, plain C++, are not wrapped).
+scene view, the MP4 writer and the quantities over time (vtkISRQuantitiesOverTime); the BIN
+format, the scene model and the analyses, plain C++, are not wrapped.
 
     from isr import vtkISRSSAOPass, vtkISRShadowCubePass, vtkISRSceneReader
 
@@ -10,3 +11,4 @@ from .vtkISRReader import *  # noqa: F401,F403
 from .vtkISRPasses import *  # noqa: F401,F403
 from .vtkISRView import *  # noqa: F401,F403
 from .vtkISRExport import *  # noqa: F401,F403
+from .vtkISRFilters import *  # noqa: F401,F403

@@ -7,7 +7,7 @@ screenshots against baselines), clip (the ISR View's clip planes), reload (File 
 against the serial data, the image against the serial baseline), parallel-alone (the same with
 ParaView rendering on the first rank alone, after the second rank's display probe is refused), client-server (a pvserver on
 a loopback port, started and stopped here), pvd (isr convert of a .pvd series of .vtp files,
-opened both ways). Every failure raises; the exit code is then non-zero.
+opened both ways), quantities (ISR Quantities Over Time against isr stats). Every failure raises; the exit code is then non-zero.
 """
 import json
 import os
@@ -23,6 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from isr_images import difference  # noqa: E402
 import isr_plugin_clip  # noqa: E402
 import isr_plugin_invariance  # noqa: E402
+import isr_plugin_quantities  # noqa: E402
 import isr_plugin_reload  # noqa: E402
 import isr_plugin_tiles  # noqa: E402
 
@@ -348,6 +349,8 @@ def case_parallel():
     cut = isr_view(reader, False, False)
     cut.ClipPlanes = [0, 0, 8, 0, 1, 0]
     expect_baseline(cut, "paraview_clip", mean_limit=2.0, fraction_limit=0.01)
+    # ISR Quantities Over Time on both ranks: the serial table, each step once.
+    isr_plugin_quantities.check_table(sys.modules[__name__], scene, "full", ISRQuantitiesOverTime(Input=reader))
     print("parallel: ok")
 
 
@@ -744,6 +747,6 @@ def case_backgrounds():
 if CASE != "client-server":
     LoadPlugin(PLUGIN, remote=False, ns=globals())
 {"reader": case_reader, "images": case_images, "clip": lambda: isr_plugin_clip.case_clip(sys.modules[__name__]),
- "reload": lambda: isr_plugin_reload.case_reload(sys.modules[__name__]), "tiles": lambda: isr_plugin_tiles.case_tiles(sys.modules[__name__]), "invariance": lambda: isr_plugin_invariance.case_invariance(sys.modules[__name__]), "backgrounds": case_backgrounds, "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
+ "reload": lambda: isr_plugin_reload.case_reload(sys.modules[__name__]), "tiles": lambda: isr_plugin_tiles.case_tiles(sys.modules[__name__]), "invariance": lambda: isr_plugin_invariance.case_invariance(sys.modules[__name__]), "backgrounds": case_backgrounds, "quantities": lambda: isr_plugin_quantities.case_quantities(sys.modules[__name__]), "materials": case_materials, "playback": case_playback, "parallel": case_parallel, "parallel-alone": case_parallel_alone, "serial-reference": case_serial_reference,
  "client-server": case_client_server, "pvd": case_pvd}[CASE]()
 check(not MISSING, "\n".join(MISSING))

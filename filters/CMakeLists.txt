@@ -1,0 +1,5 @@
+set(classes
+  vtkISRQuantitiesOverTime)
+
+vtk_module_add_module(ISR::Filters
+  CLASSES ${classes})
