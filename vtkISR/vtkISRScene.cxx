@@ -342,6 +342,102 @@ void vtkISRScene::Validate() const
   }
 }
 
+namespace
+{
+template<typename Values>
+vtkISRJson NumberArray(const Values& values)
+{
+  vtkISRJson array = vtkISRJson::MakeArray();
+  for (const double value : values)
+    array.Append(value);
+  return array;
+}
+
+vtkISRJson TextArray(const std::vector<std::string>& texts)
+{
+  vtkISRJson array = vtkISRJson::MakeArray();
+  for (const auto& text : texts)
+    array.Append(text);
+  return array;
+}
+
+vtkISRJson ElementsJson(const std::vector<vtkISRScene::Element>& elements)
+{
+  vtkISRJson list = vtkISRJson::MakeArray();
+  for (const auto& e : elements)
+  {
+    vtkISRJson element = vtkISRJson::MakeObject();
+    element.Set("name", e.Name);
+    element.Set("color", NumberArray(e.Color));
+    element.Set("specular", e.Specular);
+    element.Set("specular_power", e.SpecularPower);
+    if (!e.Visible)
+      element.Set("visible", false); // absent: shown, as in files written before it existed
+    list.Append(element);
+  }
+  return list;
+}
+
+vtkISRJson TimeStepsJson(const std::vector<vtkISRScene::TimeStep>& steps)
+{
+  vtkISRJson list = vtkISRJson::MakeArray();
+  for (const auto& t : steps)
+  {
+    vtkISRJson step = vtkISRJson::MakeObject();
+    step.Set("index", static_cast<long long>(t.Index));
+    step.Set("time", t.Time);
+    list.Append(step);
+  }
+  return list;
+}
+
+vtkISRJson AttributesJson(const std::vector<vtkISRScene::Attribute>& attributes)
+{
+  vtkISRJson list = vtkISRJson::MakeArray();
+  for (const auto& a : attributes)
+  {
+    vtkISRJson attribute = vtkISRJson::MakeObject();
+    attribute.Set("name", a.Name);
+    if (!a.Unit.empty())
+      attribute.Set("unit", a.Unit);
+    if (a.HasRange)
+      attribute.Set("range", NumberArray(a.Range));
+    if (a.SmallestPositive > 0)
+      attribute.Set("smallest_positive", a.SmallestPositive);
+    if (!a.Elements.empty())
+      attribute.Set("elements", TextArray(a.Elements));
+    list.Append(attribute);
+  }
+  return list;
+}
+
+/// The cached limits: variant, then element, then a list over the steps.
+vtkISRJson LimitsJson(const vtkISRScene& scene)
+{
+  vtkISRJson limits = vtkISRJson::MakeObject();
+  for (int v = 0; v < static_cast<int>(scene.Variants.size()); ++v)
+  {
+    vtkISRJson perElement = vtkISRJson::MakeObject();
+    for (int e = 0; e < static_cast<int>(scene.Elements.size()); ++e)
+    {
+      vtkISRJson list = vtkISRJson::MakeArray();
+      for (int t = 0; t < static_cast<int>(scene.TimeSteps.size()); ++t)
+      {
+        const vtkISRScene::Limits& l = scene.GetLimits(v, e, t);
+        vtkISRJson entry = vtkISRJson::MakeObject();
+        entry.Set("bounds", NumberArray(l.Bounds));
+        entry.Set("vertices", static_cast<unsigned long long>(l.Vertices));
+        entry.Set("triangles", static_cast<unsigned long long>(l.Triangles));
+        list.Append(entry);
+      }
+      perElement.Set(scene.Elements[e].Name, list);
+    }
+    limits.Set(scene.Variants[v], perElement);
+  }
+  return limits;
+}
+}
+
 vtkISRJson vtkISRScene::ToJson() const
 {
   vtkISRJson document = vtkISRJson::MakeObject();
@@ -353,99 +449,18 @@ vtkISRJson vtkISRScene::ToJson() const
   if (!this->TimeUnit.empty())
     document.Set("time_unit", this->TimeUnit);
   if (this->HasAxis())
-  {
-    vtkISRJson axis = vtkISRJson::MakeArray();
-    for (double c : this->Axis)
-      axis.Append(c);
-    document.Set("axis", axis);
-  }
-  vtkISRJson variants = vtkISRJson::MakeArray();
-  for (const auto& v : this->Variants)
-    variants.Append(v);
-  document.Set("variants", variants);
-  vtkISRJson elements = vtkISRJson::MakeArray();
-  for (const auto& e : this->Elements)
-  {
-    vtkISRJson element = vtkISRJson::MakeObject();
-    element.Set("name", e.Name);
-    vtkISRJson color = vtkISRJson::MakeArray();
-    for (double c : e.Color)
-      color.Append(c);
-    element.Set("color", color);
-    element.Set("specular", e.Specular);
-    element.Set("specular_power", e.SpecularPower);
-    if (!e.Visible)
-      element.Set("visible", false); // absent: shown, as in files written before it existed
-    elements.Append(element);
-  }
-  document.Set("elements", elements);
-  vtkISRJson steps = vtkISRJson::MakeArray();
-  for (const auto& t : this->TimeSteps)
-  {
-    vtkISRJson step = vtkISRJson::MakeObject();
-    step.Set("index", static_cast<long long>(t.Index));
-    step.Set("time", t.Time);
-    steps.Append(step);
-  }
-  document.Set("timesteps", steps);
-  vtkISRJson attributes = vtkISRJson::MakeArray();
-  for (const auto& a : this->Attributes)
-  {
-    vtkISRJson attribute = vtkISRJson::MakeObject();
-    attribute.Set("name", a.Name);
-    if (!a.Unit.empty())
-      attribute.Set("unit", a.Unit);
-    if (a.HasRange)
-    {
-      vtkISRJson range = vtkISRJson::MakeArray();
-      range.Append(a.Range[0]);
-      range.Append(a.Range[1]);
-      attribute.Set("range", range);
-    }
-    if (a.SmallestPositive > 0)
-      attribute.Set("smallest_positive", a.SmallestPositive);
-    if (!a.Elements.empty())
-    {
-      vtkISRJson on = vtkISRJson::MakeArray();
-      for (const auto& e : a.Elements)
-        on.Append(e);
-      attribute.Set("elements", on);
-    }
-    attributes.Append(attribute);
-  }
-  document.Set("attributes", attributes);
+    document.Set("axis", NumberArray(this->Axis));
+  document.Set("variants", TextArray(this->Variants));
+  document.Set("elements", ElementsJson(this->Elements));
+  document.Set("timesteps", TimeStepsJson(this->TimeSteps));
+  document.Set("attributes", AttributesJson(this->Attributes));
   vtkISRJson files = vtkISRJson::MakeObject();
   files.Set("mesh", this->MeshPattern);
   if (!this->ProxyPattern.empty())
     files.Set("proxy", this->ProxyPattern);
   document.Set("files", files);
   if (this->HasCachedLimits())
-  {
-    vtkISRJson limits = vtkISRJson::MakeObject();
-    for (int v = 0; v < static_cast<int>(this->Variants.size()); ++v)
-    {
-      vtkISRJson perElement = vtkISRJson::MakeObject();
-      for (int e = 0; e < static_cast<int>(this->Elements.size()); ++e)
-      {
-        vtkISRJson list = vtkISRJson::MakeArray();
-        for (int t = 0; t < static_cast<int>(this->TimeSteps.size()); ++t)
-        {
-          const Limits& l = this->GetLimits(v, e, t);
-          vtkISRJson entry = vtkISRJson::MakeObject();
-          vtkISRJson bounds = vtkISRJson::MakeArray();
-          for (double b : l.Bounds)
-            bounds.Append(b);
-          entry.Set("bounds", bounds);
-          entry.Set("vertices", static_cast<unsigned long long>(l.Vertices));
-          entry.Set("triangles", static_cast<unsigned long long>(l.Triangles));
-          list.Append(entry);
-        }
-        perElement.Set(this->Elements[e].Name, list);
-      }
-      limits.Set(this->Variants[v], perElement);
-    }
-    document.Set("limits", limits);
-  }
+    document.Set("limits", LimitsJson(*this));
   return document;
 }
 
