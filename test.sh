@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds into build/ (Release) and runs every test. Then a short run of
 # each libFuzzer target (build-fuzz/, clang), and the tests again under the sanitizers: the
-# cache and its IO threads with ThreadSanitizer (build-tsan/), every test with AddressSanitizer
-# + UndefinedBehaviorSanitizer (build-asan/).
+# cache, its IO threads and the analyses on worker threads with ThreadSanitizer (build-tsan/),
+# every test with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/).
 # Extra arguments go to the first ctest run (e.g. -R Convert).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/scripts/setup.sh"
@@ -36,10 +36,10 @@ sanitizer_build() { # DIRECTORY OPTION TARGET...
   cmake --build "$directory" -j2 --target "$@"
 }
 
-echo "==> ThreadSanitizer: the cache and its IO threads"
+echo "==> ThreadSanitizer: the cache and its IO threads, the analyses on worker threads"
 sanitizer_build "$ISR_ROOT/build-tsan" ISR_SANITIZE_THREAD isrCacheTests
 (cd "$ISR_ROOT/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-  ctest --output-on-failure -R '^(Cache|PrefetchPlan|ChangingFiles)\.')
+  ctest --output-on-failure -R '^(Cache|PrefetchPlan|ChangingFiles|AnalysisThreads)\.')
 
 echo "==> AddressSanitizer + UndefinedBehaviorSanitizer: every test"
 sanitizer_build "$ISR_ROOT/build-asan" ISR_SANITIZE_ADDRESS isr isr-viewer isrCoreTests isrCacheTests \

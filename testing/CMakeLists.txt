@@ -66,8 +66,6 @@ target_compile_definitions(isrCoreTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_D
 add_dependencies(isrCoreTests isr isrXDisplayRetry isrReadVtkXml isrReadVtkXmlWithExpatFix)
 gtest_discover_tests(isrCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${display_test_environment}")
 
-# The cache and its IO threads: a small executable of its own, so that the ThreadSanitizer build
-# (./test.sh --tsan) builds and runs only what has threads.
 # Reads one VTK XML file in a process of its own, with and without the Expat fix
 # (TestConvert.cxx: whether Debian's libexpat still needs it).
 add_executable(isrReadVtkXml isrReadVtkXml.cxx)
@@ -77,8 +75,10 @@ foreach(probe isrReadVtkXml isrReadVtkXmlWithExpatFix)
 endforeach()
 target_link_libraries(isrReadVtkXmlWithExpatFix PRIVATE -Wl,--no-as-needed isrExpatFix)
 
-add_executable(isrCacheTests TestCache.cxx TestChangingFiles.cxx)
-target_link_libraries(isrCacheTests PRIVATE ISR::Core VTK::CommonCore GTest::gtest_main)
+# The cache and its IO threads, and the analyses on worker threads through it: a small executable
+# of its own, so that the ThreadSanitizer build builds and runs only what has threads.
+add_executable(isrCacheTests TestAnalysisThreads.cxx TestCache.cxx TestChangingFiles.cxx)
+target_link_libraries(isrCacheTests PRIVATE ISR::Analysis ISR::Core VTK::CommonCore GTest::gtest_main)
 target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_DIR}" ISR_EXECUTABLE="")
 gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
 
