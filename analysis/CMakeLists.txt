@@ -2,6 +2,8 @@
 set(classes
   vtkISRPointHistory
   vtkISRQuantitiesTable
+  vtkISRRunDifference
+  vtkISRStepPairing
   vtkISRSurfaceProbe
   vtkISRVesselQuantities
   vtkISRVesselSections)

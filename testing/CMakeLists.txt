@@ -40,6 +40,7 @@ add_executable(isrCoreTests
   TestISR3DFollow.cxx
   TestISR3DCheckpoints.cxx
   TestQuantitiesOverTime.cxx
+  TestRunDifference.cxx
   TestSurfaceProbe.cxx
   TestVesselQuantities.cxx)
 target_link_libraries(isrCoreTests PRIVATE

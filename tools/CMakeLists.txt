@@ -54,6 +54,7 @@ add_executable(isr
   isrMeshImport.cxx
   isrProbe.cxx
   isrStats.cxx
+  isrCompare.cxx
   isrVerify.cxx)
 target_link_libraries(isr PRIVATE
   -Wl,--no-as-needed isrExpatFix

@@ -30,6 +30,8 @@ commands:
       the attribute on the surface nearest a point at every time step, as CSV
   stats SCENE [--csv] [--attribute A] [--axis X,Y,Z]
       lumen volume, narrowest section, stenosis, neointima volume, attribute statistics per step
+  compare A B --element E [--attribute A] [--variant V] [--variant-b V]
+      what changed from run A to run B at each time (B's surface's distance, or B - A), as CSV
 
 Run 'isr COMMAND --help' for the options of one command.
 )";
@@ -67,6 +69,8 @@ int main(int argc, char** argv)
       return isrProbe(argc - 2, argv + 2);
     if (command == "stats")
       return isrStats(argc - 2, argv + 2);
+    if (command == "compare")
+      return isrCompare(argc - 2, argv + 2);
   }
   catch (const std::exception& e)
   {

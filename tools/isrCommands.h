@@ -12,5 +12,6 @@ int isrBench(int argc, char** argv);
 int isrColormaps(int argc, char** argv);
 int isrProbe(int argc, char** argv);
 int isrStats(int argc, char** argv);
+int isrCompare(int argc, char** argv);
 
 #endif

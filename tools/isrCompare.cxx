@@ -1,0 +1,139 @@
+// isr compare: what changed between two runs (or two variants), a row a common time step
+// (vtkISRStepPairing, vtkISRRunDifference).
+#include "isrCommandLine.h"
+#include "isrCommands.h"
+#include "isrSceneArguments.h"
+
+#include "vtkISRBinFile.h"
+#include "vtkISRCache.h"
+#include "vtkISRCsv.h"
+#include "vtkISRElementFiles.h"
+#include "vtkISRRunDifference.h"
+#include "vtkISRScene.h"
+#include "vtkISRStepPairing.h"
+
+#include <iostream>
+
+namespace
+{
+struct CompareArguments
+{
+  std::string A, B;
+  std::string Element;
+  std::string Attribute;
+  std::string VariantA, VariantB;
+};
+
+struct Run
+{
+  std::string Path;
+  vtkISRScene Scene;
+  int Variant = 0;
+  int Element = -1;
+  int Attribute = -1;
+};
+
+Run OpenRun(const std::string& path, const std::string& variant, const CompareArguments& args)
+{
+  Run run;
+  run.Path = path;
+  run.Scene = vtkISRScene::Load(path);
+  if (!variant.empty())
+    run.Variant = isrSceneArguments::Find(path, run.Scene.Variants, variant, "variant");
+  run.Element =
+    isrSceneArguments::Find(path, isrSceneArguments::ElementNames(run.Scene), args.Element, "element");
+  if (!args.Attribute.empty())
+  {
+    run.Attribute = isrSceneArguments::Find(
+      path, isrSceneArguments::AttributeNames(run.Scene), args.Attribute, "attribute");
+    if (!run.Scene.ElementHasAttribute(run.Element, run.Attribute))
+      throw std::runtime_error(
+        path + ": the element \"" + args.Element + "\" has no attribute \"" + args.Attribute + "\"");
+  }
+  return run;
+}
+
+std::vector<double> Times(const vtkISRScene& scene)
+{
+  std::vector<double> times;
+  for (const auto& step : scene.TimeSteps)
+    times.push_back(step.Time);
+  return times;
+}
+
+vtkISRElementFiles PinStep(vtkISRCache& cache, const Run& run, int step, std::vector<std::string>& errors)
+{
+  vtkISRElementFiles::Selection selection;
+  selection.Variant = run.Variant;
+  selection.Element = run.Element;
+  selection.TimeStep = step;
+  if (run.Attribute >= 0)
+    selection.Attributes = { run.Attribute };
+  return vtkISRElementFiles::Pin(cache, run.Scene, selection, vtkISRElementFiles::Mode::Load, errors);
+}
+
+/// One common time's differences on A's surface; false (with an error) when a file is missing.
+bool CompareStep(vtkISRCache& cache, const Run& a, const Run& b, const vtkISRStepPairing::StepPair& pair,
+  std::vector<std::string>& errors, vtkISRRunDifference::Summary& summary, bool& sameMesh)
+{
+  const auto filesA = PinStep(cache, a, pair.StepA, errors);
+  const auto filesB = PinStep(cache, b, pair.StepB, errors);
+  const bool attribute = a.Attribute >= 0;
+  if (!filesA || !filesB ||
+      (attribute && (filesA.GetAttributeFiles().empty() || filesB.GetAttributeFiles().empty())))
+    return false;
+  sameMesh = vtkISRRunDifference::SameTopology(*filesA.GetMesh(), *filesB.GetMesh());
+  summary = vtkISRRunDifference::Summarize(
+    attribute ? vtkISRRunDifference::Attribute(*filesA.GetMesh(), filesA.GetAttributeFiles()[0]->GetValues(),
+                  filesB.GetMesh(), filesB.GetAttributeFiles()[0]->GetValues())
+              : vtkISRRunDifference::SignedDistance(*filesA.GetMesh(), filesB.GetMesh()));
+  return true;
+}
+}
+
+int isrCompare(int argc, char** argv)
+{
+  CompareArguments args;
+  CLI::App app("What changed between run A and run B, at every time of either, as CSV: on A's surface of "
+               "the element, the signed distance of B's surface (positive along A's normals) or, with "
+               "--attribute, B's value minus A's (the same mesh: per vertex; else at B's surface nearest "
+               "each vertex of A); each run shows its step nearest the time",
+    "isr compare");
+  app.add_option("A", args.A, "run A: a scene file or its folder")->required();
+  app.add_option("B", args.B, "run B (the same scene for two of its variants)")->required();
+  app.add_option("--element", args.Element, "the element compared")->required();
+  app.add_option("--attribute", args.Attribute, "compare this attribute (default: the geometry)");
+  app.add_option("--variant", args.VariantA, "A's variant (default: its first)");
+  app.add_option("--variant-b", args.VariantB, "B's variant (default: --variant, else its first)");
+  if (const int code = isrParse(app, argc, argv); code >= 0)
+    return code;
+
+  const Run a = OpenRun(args.A, args.VariantA, args);
+  const Run b = OpenRun(args.B, args.VariantB.empty() ? args.VariantA : args.VariantB, args);
+  vtkISRCache cache;
+  std::vector<std::string> errors;
+  std::cout
+    << "time,index_a,index_b,at_time_a,at_time_b,same_mesh,vertices,mean,minimum,maximum,mean_magnitude\n";
+  for (const auto& pair : vtkISRStepPairing::Align(Times(a.Scene), Times(b.Scene)))
+  {
+    vtkISRRunDifference::Summary summary;
+    bool sameMesh = false;
+    const bool compared =
+      pair.StepA >= 0 && pair.StepB >= 0 && CompareStep(cache, a, b, pair, errors, summary, sameMesh);
+    if (!compared)
+      summary = vtkISRRunDifference::Summarize({});
+    std::cout << vtkISRCsv::Cell(pair.Time) << ","
+              << (pair.StepA >= 0 ? vtkISRCsv::Cell(static_cast<double>(a.Scene.TimeSteps[pair.StepA].Index))
+                                  : "")
+              << ","
+              << (pair.StepB >= 0 ? vtkISRCsv::Cell(static_cast<double>(b.Scene.TimeSteps[pair.StepB].Index))
+                                  : "")
+              << "," << pair.AtTimeA << "," << pair.AtTimeB << "," << (compared ? (sameMesh ? "1" : "0") : "")
+              << "," << summary.Count << "," << vtkISRCsv::Cell(summary.Mean) << ","
+              << vtkISRCsv::Cell(summary.Minimum) << "," << vtkISRCsv::Cell(summary.Maximum) << ","
+              << vtkISRCsv::Cell(summary.MeanMagnitude) << "\n";
+  }
+  for (const auto& error : errors)
+    std::cerr << "isr compare: " << error << "\n";
+  return errors.empty() ? 0 : 1;
+}
