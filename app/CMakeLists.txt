@@ -4,6 +4,7 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets)
 add_library(isrViewerApp STATIC
   isrExportDialog.cxx
   isrHeadless.cxx
+  isrHeadlessCompare.cxx
   isrClipPanel.cxx
   isrHelp.cxx
   isrHistoryPanel.cxx

@@ -150,6 +150,12 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
   {
     CheckOutput(options);
     const bool animation = options.Screenshot.empty();
+    if (!options.Compare.empty())
+    {
+      if (animation)
+        throw std::runtime_error("--compare writes a --screenshot only so far (not a movie or frames)");
+      return CompareScreenshot(options);
+    }
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(1);
     window->SetMultiSamples(0);

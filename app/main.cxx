@@ -27,6 +27,12 @@ int main(int argc, char* argv[])
   }
   if (!options.Screenshot.empty() || !options.Movie.empty() || !options.Frames.empty())
     return isrHeadless::Run(options);
+  if (!options.Compare.empty())
+  {
+    std::cerr
+      << "isr-viewer: --compare shows two runs with --screenshot only so far (the window shows one)\n";
+    return 2;
+  }
 
   vtkISRHeapPolicy::KeepFreedMemory();
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());

@@ -60,8 +60,9 @@ struct VTKISRVIEW_EXPORT vtkISRViewOptions
   std::array<int, 2> Size{ { 1280, 720 } };
   std::string
     Screenshot; ///< non-empty: render one frame offscreen into this PNG or JPEG (by its extension) and exit
-  std::string Movie;  ///< non-empty: export the time steps into this movie and exit
-  std::string Frames; ///< non-empty: export the time steps into this image series pattern and exit
+  std::string Compare; ///< non-empty: run B shown beside the scene (--compare)
+  std::string Movie;   ///< non-empty: export the time steps into this movie and exit
+  std::string Frames;  ///< non-empty: export the time steps into this image series pattern and exit
   vtkISRAnimationPlan::Range TimeSteps; ///< --timesteps (default: every step)
   int FramesPerSecond = vtkISROptionSchema::fps::Default;
   double Orbit = vtkISROptionSchema::orbit::Default;
