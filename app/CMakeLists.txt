@@ -16,6 +16,7 @@ add_library(isrViewerApp STATIC
   isrQuantitiesPanel.cxx
   isrRangeSlider.cxx
   isrSettingsDialog.cxx
+  isrTimePlot.cxx
   isrTouchNavigation.cxx)
 set_target_properties(isrViewerApp PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(isrViewerApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,19 +1,15 @@
 #include "isrHistoryPanel.h"
 
+#include "isrTimePlot.h"
+
 #include "vtkISRCache.h"
-#include "vtkISRPointHistory.h"
 
 #include "QVTKOpenGLNativeWidget.h"
-#include "vtkAxis.h"
-#include "vtkChartLegend.h"
+#include "vtkISRPointHistory.h"
+
 #include "vtkChartXY.h"
-#include "vtkContextScene.h"
-#include "vtkContextView.h"
 #include "vtkDoubleArray.h"
-#include "vtkGenericOpenGLRenderWindow.h"
-#include "vtkPen.h"
 #include "vtkPlot.h"
-#include "vtkRenderer.h"
 #include "vtkTable.h"
 #include "vtkTimerLog.h"
 
@@ -44,19 +40,9 @@ isrHistoryPanel::isrHistoryPanel(QWidget* parent)
   this->Title = new QLabel(tr("Ctrl+click the model to pin a point"), this);
   this->Title->setWordWrap(true);
   layout->addWidget(this->Title);
-  this->PlotWidget = new QVTKOpenGLNativeWidget(this);
-  this->PlotWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  this->PlotWidget->setRenderWindow(this->PlotWindow);
-  this->PlotWidget->setMinimumSize(280, 200);
-  this->View->SetRenderWindow(this->PlotWindow);
-  this->View->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  this->View->GetScene()->AddItem(this->Chart);
-  this->Chart->SetShowLegend(true);
-  // Beside the plot, not over it: a rising line would run under an inline legend's box.
-  this->Chart->GetLegend()->SetInline(false);
-  this->Chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  this->Chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  layout->addWidget(this->PlotWidget, 1);
+  this->TimePlot = std::make_unique<isrTimePlot>(this);
+  this->TimePlot->GetChart()->SetShowLegend(true);
+  layout->addWidget(this->TimePlot->GetWidget(), 1);
   this->ClearButton = new QPushButton(tr("Clear Pins"), this);
   this->ClearButton->setObjectName("clearPins");
   connect(this->ClearButton, &QPushButton::clicked, this, &isrHistoryPanel::ClearPins);
@@ -192,7 +178,7 @@ void isrHistoryPanel::SetCurrentTime(double time)
 
 void isrHistoryPanel::Plot()
 {
-  this->Chart->ClearPlots();
+  this->TimePlot->GetChart()->ClearPlots();
   const int a = this->HasScene && !this->Attribute.empty() ? this->Scene.FindAttribute(this->Attribute) : -1;
   if (this->Pins.empty())
     this->Title->setText(tr("Ctrl+click the model to pin a point"));
@@ -236,35 +222,14 @@ void isrHistoryPanel::Plot()
   {
     if (!this->Pins[p].Ready)
       continue;
-    vtkPlot* line = this->Chart->AddPlot(vtkChart::LINE);
+    vtkPlot* line = this->TimePlot->GetChart()->AddPlot(vtkChart::LINE);
     line->SetInputData(table, 0, static_cast<vtkIdType>(p + 1));
     const QColor c = this->Pins[p].Color;
     line->SetColor(c.red(), c.green(), c.blue(), 255);
     line->SetWidth(2.0);
   }
   if (a >= 0 && std::isfinite(low) && steps > 0)
-  {
-    // The current time: a vertical line over the values' range.
-    vtkNew<vtkTable> now;
-    vtkNew<vtkDoubleArray> x, y;
-    x->SetName("now");
-    y->SetName("current time");
-    x->InsertNextValue(this->CurrentTime);
-    x->InsertNextValue(this->CurrentTime);
-    y->InsertNextValue(low);
-    y->InsertNextValue(high > low ? high : low + 1);
-    now->AddColumn(x);
-    now->AddColumn(y);
-    vtkPlot* marker = this->Chart->AddPlot(vtkChart::LINE);
-    marker->SetInputData(now, 0, 1);
-    marker->SetColor(90, 90, 90, 255);
-    marker->GetPen()->SetLineType(vtkPen::DASH_LINE);
-  }
-  const std::string timeUnit = this->HasScene ? this->Scene.TimeUnit : std::string();
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(timeUnit.empty() ? "time" : "time (" + timeUnit + ")");
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle(this->Attribute);
-  this->Chart->RecalculateBounds();
+    this->TimePlot->MarkTime(this->CurrentTime, low, high);
   this->ClearButton->setEnabled(!this->Pins.empty());
-  if (this->PlotWidget->isVisible())
-    this->PlotWidget->renderWindow()->Render();
+  this->TimePlot->Finish(this->HasScene ? this->Scene.TimeUnit : std::string(), this->Attribute);
 }

@@ -12,6 +12,7 @@
 #ifndef isrHistoryPanel_h
 #define isrHistoryPanel_h
 
+#include "isrTimePlot.h"
 #include "vtkISRScene.h"
 
 #include "vtkNew.h"
@@ -29,10 +30,7 @@
 
 class QLabel;
 class QPushButton;
-class QVTKOpenGLNativeWidget;
 class vtkChartXY;
-class vtkContextView;
-class vtkGenericOpenGLRenderWindow;
 class vtkISRCache;
 
 class isrHistoryPanel : public QWidget
@@ -63,7 +61,7 @@ public:
   const std::vector<Pin>& GetPins() const { return this->Pins; }
   /// Marks `time` on the plot.
   void SetCurrentTime(double time);
-  vtkChartXY* GetChart() const { return this->Chart; }
+  vtkChartXY* GetChart() const { return this->TimePlot->GetChart(); }
 
 signals:
   /// A pin was added or removed (the markers), or a history arrived (the plot).
@@ -86,10 +84,7 @@ private:
 
   QLabel* Title = nullptr;
   QPushButton* ClearButton = nullptr;
-  QVTKOpenGLNativeWidget* PlotWidget = nullptr;
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> PlotWindow;
-  vtkNew<vtkContextView> View;
-  vtkNew<vtkChartXY> Chart;
+  std::unique_ptr<isrTimePlot> TimePlot;
 };
 
 #endif

@@ -1,20 +1,15 @@
 #include "isrQuantitiesPanel.h"
 
 #include "vtkISRCache.h"
+
+#include "QVTKOpenGLNativeWidget.h"
 #include "vtkISRQuantitiesTable.h"
 #include "vtkISRVesselQuantities.h"
 
-#include "QVTKOpenGLNativeWidget.h"
-#include "vtkAxis.h"
-#include "vtkChartLegend.h"
 #include "vtkChartXY.h"
-#include "vtkContextScene.h"
-#include "vtkContextView.h"
 #include "vtkDoubleArray.h"
-#include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkPen.h"
 #include "vtkPlot.h"
-#include "vtkRenderer.h"
 #include "vtkTable.h"
 
 #include <QComboBox>
@@ -64,17 +59,8 @@ isrQuantitiesPanel::isrQuantitiesPanel(QWidget* parent)
   this->Status->setObjectName("quantitiesStatus");
   this->Status->setWordWrap(true);
   layout->addWidget(this->Status);
-  this->PlotWidget = new QVTKOpenGLNativeWidget(this);
-  this->PlotWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  this->PlotWidget->setRenderWindow(this->PlotWindow);
-  this->PlotWidget->setMinimumSize(280, 200);
-  this->View->SetRenderWindow(this->PlotWindow);
-  this->View->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  this->View->GetScene()->AddItem(this->Chart);
-  this->Chart->GetLegend()->SetInline(false);
-  this->Chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  this->Chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  layout->addWidget(this->PlotWidget, 1);
+  this->TimePlot = std::make_unique<isrTimePlot>(this);
+  layout->addWidget(this->TimePlot->GetWidget(), 1);
   this->FillQuantityBox();
 }
 
@@ -246,7 +232,7 @@ std::string isrQuantitiesPanel::AxisTitle(const std::string& column) const
 
 void isrQuantitiesPanel::Plot()
 {
-  this->Chart->ClearPlots();
+  this->TimePlot->GetChart()->ClearPlots();
   this->ExportButton->setEnabled(this->Table != nullptr);
   const std::string base = this->QuantityBox->currentData().toString().toStdString();
   std::vector<std::pair<std::string, bool>> lines; // column, dashed
@@ -261,7 +247,7 @@ void isrQuantitiesPanel::Plot()
     for (vtkIdType r = 0; values && r < values->GetNumberOfValues(); ++r)
       if (std::isfinite(values->GetValue(r)))
         low = std::min(low, values->GetValue(r)), high = std::max(high, values->GetValue(r));
-    vtkPlot* line = this->Chart->AddPlot(vtkChart::LINE);
+    vtkPlot* line = this->TimePlot->GetChart()->AddPlot(vtkChart::LINE);
     line->SetInputData(this->Table, "time", column);
     line->SetColor(31, 119, 180, 255);
     const std::string suffix = column.substr(column.size() - std::min<std::size_t>(column.size(), 4));
@@ -281,32 +267,10 @@ void isrQuantitiesPanel::Plot()
                 .arg(this->QuantityBox->currentText());
   this->Status->setText(status);
   if (measured)
-  {
-    // The current time: a vertical line over the values' range.
-    vtkNew<vtkTable> now;
-    vtkNew<vtkDoubleArray> x, y;
-    x->SetName("now");
-    y->SetName("current time");
-    x->InsertNextValue(this->CurrentTime);
-    x->InsertNextValue(this->CurrentTime);
-    y->InsertNextValue(low);
-    y->InsertNextValue(high > low ? high : low + 1);
-    now->AddColumn(x);
-    now->AddColumn(y);
-    vtkPlot* marker = this->Chart->AddPlot(vtkChart::LINE);
-    marker->SetInputData(now, 0, 1);
-    marker->SetColor(90, 90, 90, 255);
-    marker->GetPen()->SetLineType(vtkPen::DASH_LINE);
-    marker->SetLegendVisibility(false);
-  }
+    this->TimePlot->MarkTime(this->CurrentTime, low, high);
   // Which line is which when a statistic's band is drawn; beside the plot, not over a line.
-  this->Chart->SetShowLegend(lines.size() > 1);
-  const std::string timeUnit = this->HasScene ? this->Scene.TimeUnit : std::string();
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(timeUnit.empty() ? "time" : "time (" + timeUnit + ")");
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle(this->AxisTitle(base));
-  this->Chart->RecalculateBounds();
-  if (this->PlotWidget->isVisible())
-    this->PlotWidget->renderWindow()->Render();
+  this->TimePlot->GetChart()->SetShowLegend(lines.size() > 1);
+  this->TimePlot->Finish(this->HasScene ? this->Scene.TimeUnit : std::string(), this->AxisTitle(base));
 }
 
 void isrQuantitiesPanel::SetCurrentTime(double time)

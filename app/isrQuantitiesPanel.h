@@ -14,6 +14,7 @@
 #ifndef isrQuantitiesPanel_h
 #define isrQuantitiesPanel_h
 
+#include "isrTimePlot.h"
 #include "vtkISRScene.h"
 
 #include "vtkNew.h"
@@ -31,10 +32,7 @@
 class QComboBox;
 class QLabel;
 class QPushButton;
-class QVTKOpenGLNativeWidget;
 class vtkChartXY;
-class vtkContextView;
-class vtkGenericOpenGLRenderWindow;
 class vtkISRCache;
 class vtkTable;
 
@@ -59,7 +57,7 @@ public:
 
   QComboBox* GetQuantityBox() const { return this->QuantityBox; }
   QLabel* GetStatus() const { return this->Status; }
-  vtkChartXY* GetChart() const { return this->Chart; }
+  vtkChartXY* GetChart() const { return this->TimePlot->GetChart(); }
 
 signals:
   /// A measurement finished and its table is in (GetTable).
@@ -92,10 +90,7 @@ private:
   QComboBox* QuantityBox = nullptr;
   QLabel* Status = nullptr;
   QPushButton* ExportButton = nullptr;
-  QVTKOpenGLNativeWidget* PlotWidget = nullptr;
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> PlotWindow;
-  vtkNew<vtkContextView> View;
-  vtkNew<vtkChartXY> Chart;
+  std::unique_ptr<isrTimePlot> TimePlot;
 };
 
 #endif
