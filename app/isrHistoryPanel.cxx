@@ -3,10 +3,9 @@
 #include "isrTimePlot.h"
 
 #include "vtkISRCache.h"
-
-#include "QVTKOpenGLNativeWidget.h"
 #include "vtkISRPointHistory.h"
 
+#include "QVTKOpenGLNativeWidget.h"
 #include "vtkChartXY.h"
 #include "vtkDoubleArray.h"
 #include "vtkPlot.h"

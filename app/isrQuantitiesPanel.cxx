@@ -1,11 +1,10 @@
 #include "isrQuantitiesPanel.h"
 
 #include "vtkISRCache.h"
-
-#include "QVTKOpenGLNativeWidget.h"
 #include "vtkISRQuantitiesTable.h"
 #include "vtkISRVesselQuantities.h"
 
+#include "QVTKOpenGLNativeWidget.h"
 #include "vtkChartXY.h"
 #include "vtkDoubleArray.h"
 #include "vtkPen.h"
