@@ -191,3 +191,48 @@ TEST(
   EXPECT_NE(unknown.Output.find(sceneA + ": no element \"wall\" (it has: lumen, stent)"), std::string::npos)
     << unknown.Output;
 }
+
+TEST(RunDifference, IsrCompareWritesADifferenceSceneOfAWithTheDistanceAsASymmetricAttribute)
+{
+  isrTest::ScratchDirectory scratch;
+  Shape a, b = a;
+  b.R0 += 0.01;
+  isrVessel::SceneOptions twoSteps;
+  twoSteps.TimeSteps = 2;
+  const std::string sceneA = isrVessel::WriteScene(scratch / "a", a, Placement(), twoSteps);
+  const std::string sceneB = isrVessel::WriteScene(scratch / "b", b, Placement(), twoSteps);
+  const std::string out = scratch / "difference";
+  const auto run = isrTest::RunIsr({ "compare", sceneA, sceneB, "--element", "lumen", "--scene", out });
+  ASSERT_EQ(run.ExitCode, 0) << run.Output;
+  const vtkISRScene difference = vtkISRScene::Load(out);
+  ASSERT_EQ(difference.TimeSteps.size(), 2u);
+  const int attribute = difference.FindAttribute("distance_from_b");
+  ASSERT_GE(attribute, 0);
+  EXPECT_EQ(difference.Attributes[attribute].Unit, "mm");
+  const auto& range = difference.Attributes[attribute].Range;
+  EXPECT_TRUE(difference.Attributes[attribute].HasRange);
+  EXPECT_DOUBLE_EQ(range[0], -range[1]);
+  EXPECT_NEAR(range[1], 0.01, 1e-5);
+  // Every step: A's lumen with B's distance at each vertex (against the inward normals: -0.01),
+  // and A's own attribute beside it.
+  vtkISRCache cache;
+  for (int t = 0; t < 2; ++t)
+  {
+    vtkISRElementFiles::Selection selection;
+    selection.Element = difference.FindElement("lumen");
+    selection.TimeStep = t;
+    selection.Attributes = { attribute, difference.FindAttribute("z") };
+    std::vector<std::string> errors;
+    const auto files =
+      vtkISRElementFiles::Pin(cache, difference, selection, vtkISRElementFiles::Mode::Load, errors);
+    ASSERT_TRUE(files && errors.empty());
+    ASSERT_EQ(files.GetAttributeFiles().size(), 2u);
+    const float* values = files.GetAttributeFiles()[0]->GetValues();
+    for (std::uint64_t v = 0; v < files.GetMesh()->GetVertexCount(); v += 97)
+      ASSERT_NEAR(values[v], -0.01, 1e-5) << "step " << t << ", vertex " << v;
+  }
+  EXPECT_EQ(isrTest::RunIsr({ "verify", out }).ExitCode, 0);
+  const auto again = isrTest::RunIsr({ "compare", sceneA, sceneB, "--element", "lumen", "--scene", out });
+  EXPECT_EQ(again.ExitCode, 1);
+  EXPECT_NE(again.Output.find(out + ": not empty"), std::string::npos) << again.Output;
+}

@@ -55,6 +55,7 @@ add_executable(isr
   isrProbe.cxx
   isrStats.cxx
   isrCompare.cxx
+  isrDifferenceScene.cxx
   isrVerify.cxx)
 target_link_libraries(isr PRIVATE
   -Wl,--no-as-needed isrExpatFix

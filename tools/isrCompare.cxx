@@ -2,6 +2,7 @@
 // (vtkISRStepPairing, vtkISRRunDifference).
 #include "isrCommandLine.h"
 #include "isrCommands.h"
+#include "isrDifferenceScene.h"
 #include "isrSceneArguments.h"
 
 #include "vtkISRBinFile.h"
@@ -22,6 +23,7 @@ struct CompareArguments
   std::string Element;
   std::string Attribute;
   std::string VariantA, VariantB;
+  std::string Scene; ///< --scene OUT: the difference scene's folder
 };
 
 struct Run
@@ -72,9 +74,10 @@ vtkISRElementFiles PinStep(vtkISRCache& cache, const Run& run, int step, std::ve
   return vtkISRElementFiles::Pin(cache, run.Scene, selection, vtkISRElementFiles::Mode::Load, errors);
 }
 
-/// One common time's differences on A's surface; false (with an error) when a file is missing.
+/// One common time's differences on A's surface, one a vertex of A; false (with an error) when
+/// a file is missing.
 bool CompareStep(vtkISRCache& cache, const Run& a, const Run& b, const vtkISRStepPairing::StepPair& pair,
-  std::vector<std::string>& errors, vtkISRRunDifference::Summary& summary, bool& sameMesh)
+  std::vector<std::string>& errors, std::vector<float>& values, bool& sameMesh)
 {
   const auto filesA = PinStep(cache, a, pair.StepA, errors);
   const auto filesB = PinStep(cache, b, pair.StepB, errors);
@@ -83,11 +86,16 @@ bool CompareStep(vtkISRCache& cache, const Run& a, const Run& b, const vtkISRSte
       (attribute && (filesA.GetAttributeFiles().empty() || filesB.GetAttributeFiles().empty())))
     return false;
   sameMesh = vtkISRRunDifference::SameTopology(*filesA.GetMesh(), *filesB.GetMesh());
-  summary = vtkISRRunDifference::Summarize(
-    attribute ? vtkISRRunDifference::Attribute(*filesA.GetMesh(), filesA.GetAttributeFiles()[0]->GetValues(),
-                  filesB.GetMesh(), filesB.GetAttributeFiles()[0]->GetValues())
-              : vtkISRRunDifference::SignedDistance(*filesA.GetMesh(), filesB.GetMesh()));
+  values = attribute
+             ? vtkISRRunDifference::Attribute(*filesA.GetMesh(), filesA.GetAttributeFiles()[0]->GetValues(),
+                 filesB.GetMesh(), filesB.GetAttributeFiles()[0]->GetValues())
+             : vtkISRRunDifference::SignedDistance(*filesA.GetMesh(), filesB.GetMesh());
   return true;
+}
+
+std::string Index(const vtkISRScene& scene, int step)
+{
+  return step >= 0 ? vtkISRCsv::Cell(static_cast<double>(scene.TimeSteps[step].Index)) : "";
 }
 }
 
@@ -105,34 +113,45 @@ int isrCompare(int argc, char** argv)
   app.add_option("--attribute", args.Attribute, "compare this attribute (default: the geometry)");
   app.add_option("--variant", args.VariantA, "A's variant (default: its first)");
   app.add_option("--variant-b", args.VariantB, "B's variant (default: --variant, else its first)");
+  app.add_option("--scene", args.Scene,
+    "also write a scene of A at the common times with the difference as an attribute of the element "
+    "(distance_from_b, or ATTRIBUTE_difference; its range symmetric about 0) into this new folder");
   if (const int code = isrParse(app, argc, argv); code >= 0)
     return code;
 
   const Run a = OpenRun(args.A, args.VariantA, args);
   const Run b = OpenRun(args.B, args.VariantB.empty() ? args.VariantA : args.VariantB, args);
+  const auto pairs = vtkISRStepPairing::Align(Times(a.Scene), Times(b.Scene));
+  isrDifferenceScene scene(a.Scene, a.Variant, a.Element, a.Attribute);
+  if (!args.Scene.empty())
+    scene.Begin(args.Scene, pairs);
   vtkISRCache cache;
   std::vector<std::string> errors;
   std::cout
     << "time,index_a,index_b,at_time_a,at_time_b,same_mesh,vertices,mean,minimum,maximum,mean_magnitude\n";
-  for (const auto& pair : vtkISRStepPairing::Align(Times(a.Scene), Times(b.Scene)))
+  for (std::size_t k = 0; k < pairs.size(); ++k)
   {
-    vtkISRRunDifference::Summary summary;
+    const auto& pair = pairs[k];
+    std::vector<float> values;
     bool sameMesh = false;
+    const std::size_t problems = errors.size();
     const bool compared =
-      pair.StepA >= 0 && pair.StepB >= 0 && CompareStep(cache, a, b, pair, errors, summary, sameMesh);
-    if (!compared)
-      summary = vtkISRRunDifference::Summarize({});
-    std::cout << vtkISRCsv::Cell(pair.Time) << ","
-              << (pair.StepA >= 0 ? vtkISRCsv::Cell(static_cast<double>(a.Scene.TimeSteps[pair.StepA].Index))
-                                  : "")
-              << ","
-              << (pair.StepB >= 0 ? vtkISRCsv::Cell(static_cast<double>(b.Scene.TimeSteps[pair.StepB].Index))
-                                  : "")
-              << "," << pair.AtTimeA << "," << pair.AtTimeB << "," << (compared ? (sameMesh ? "1" : "0") : "")
-              << "," << summary.Count << "," << vtkISRCsv::Cell(summary.Mean) << ","
-              << vtkISRCsv::Cell(summary.Minimum) << "," << vtkISRCsv::Cell(summary.Maximum) << ","
-              << vtkISRCsv::Cell(summary.MeanMagnitude) << "\n";
+      pair.StepA >= 0 && pair.StepB >= 0 && CompareStep(cache, a, b, pair, errors, values, sameMesh);
+    if (!compared && errors.size() == problems)
+      errors.push_back("t = " + vtkISRCsv::Cell(pair.Time) + ": nothing to compare there");
+    const auto summary = vtkISRRunDifference::Summarize(values);
+    std::cout << vtkISRCsv::Cell(pair.Time) << "," << Index(a.Scene, pair.StepA) << ","
+              << Index(b.Scene, pair.StepB) << "," << pair.AtTimeA << "," << pair.AtTimeB << ","
+              << (compared ? (sameMesh ? "1" : "0") : "") << "," << summary.Count << ","
+              << vtkISRCsv::Cell(summary.Mean) << "," << vtkISRCsv::Cell(summary.Minimum) << ","
+              << vtkISRCsv::Cell(summary.Maximum) << "," << vtkISRCsv::Cell(summary.MeanMagnitude) << "\n";
+    if (!args.Scene.empty() && compared)
+      scene.AddStep(static_cast<int>(k), pair.StepA, values);
   }
+  if (!args.Scene.empty() && errors.empty())
+    scene.Commit();
+  else if (!args.Scene.empty())
+    errors.push_back(args.Scene + ": not written (a step could not be compared)");
   for (const auto& error : errors)
     std::cerr << "isr compare: " << error << "\n";
   return errors.empty() ? 0 : 1;
