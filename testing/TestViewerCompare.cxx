@@ -126,3 +126,21 @@ TEST_F(ViewerCompare, WhatACompareCannotDoYetOrCannotOpenIsRefusedWithAMessage)
   EXPECT_EQ(absent.ExitCode, 1);
   EXPECT_NE(absent.Output.find(missing), std::string::npos) << absent.Output;
 }
+
+TEST_F(ViewerCompare, TheDifferenceSceneOpensColouredByTheDifferenceWithItsLongLegendTitleInsideTheView)
+{
+  const std::string out = Scratch->Path + "/difference";
+  const auto compare = isrTest::RunIsr({ "compare", Scene, Scene, "--element", "lumen", "--scene", out });
+  ASSERT_EQ(compare.ExitCode, 0) << compare.Output;
+  const std::string shot = Scratch->Path + "/difference.png";
+  const auto run =
+    Viewer({ out, "--attribute", "distance_from_b", "--size", "480x270", "--screenshot", shot });
+  ASSERT_EQ(run.ExitCode, 0) << run.Output;
+  const Image image = Load(shot);
+  // No ink in the last columns: "distance_from_b (mm)" on one line ran past the right edge.
+  int ink = 0;
+  for (int y = 0; y < image.Height; ++y)
+    for (int x = image.Width - 3; x < image.Width; ++x)
+      ink += image.At(x, y, 0) < 200 || image.At(x, y, 1) < 200 || image.At(x, y, 2) < 200 ? 1 : 0;
+  EXPECT_EQ(ink, 0);
+}

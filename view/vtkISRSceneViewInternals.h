@@ -355,7 +355,10 @@ struct vtkISRSceneView::Internals
     char shown[96] = "";
     if (this->HasCutoff)
       std::snprintf(shown, sizeof(shown), "\nshown %.4g to %.4g", this->Cutoff[0], this->Cutoff[1]);
-    const std::string title = this->Attribute + (unit.empty() ? "" : " (" + unit + ")") +
+    // A long name keeps its unit on a line of its own: the bar's title is centred over the bar
+    // and would run past the view's edge (ISR3D's selectedForNOFlag, a difference's name).
+    const bool longName = this->Attribute.size() + unit.size() + 3 > 16;
+    const std::string title = this->Attribute + (unit.empty() ? "" : (longName ? "\n(" : " (") + unit + ")") +
                               (range.Constant ? ", constant" : "") + when + shown;
     if (!this->ScalarBarConfigured || !(*this->ScalarBarConfigured == barState))
     {
