@@ -356,7 +356,7 @@ struct vtkISRSceneView::Internals
     if (this->HasCutoff)
       std::snprintf(shown, sizeof(shown), "\nshown %.4g to %.4g", this->Cutoff[0], this->Cutoff[1]);
     // A long name keeps its unit on a line of its own: the bar's title is centred over the bar
-    // and would run past the view's edge (ISR3D's selectedForNOFlag, a difference's name).
+    // and would run past the view's edge (distance_from_b (mm)).
     const bool longName = this->Attribute.size() + unit.size() + 3 > 16;
     const std::string title = this->Attribute + (unit.empty() ? "" : (longName ? "\n(" : " (") + unit + ")") +
                               (range.Constant ? ", constant" : "") + when + shown;
