@@ -97,9 +97,16 @@ std::vector<float> SignedDistance(const vtkISRBinFile& a, const std::shared_ptr<
   if (SameTopology(a, b))
     for (std::uint64_t v = 0; v < a.GetVertexCount(); ++v)
     {
-      const float* p = b.GetPositions() + 3 * v;
-      const double other[3] = { p[0], p[1], p[2] };
-      set(v, other);
+      // The displacement's component along the normal: a vertex that slid along an unchanged
+      // surface has not moved the surface.
+      double along = 0, length2 = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        along += (b.GetPositions()[3 * v + i] - positions[3 * v + i]) * normals[3 * v + i];
+        length2 += static_cast<double>(normals[3 * v + i]) * normals[3 * v + i];
+      }
+      const double d = length2 > 0 ? along / std::sqrt(length2) : NaN;
+      distance[v] = std::isfinite(d) ? static_cast<float>(d) : NaN;
     }
   else if (b.GetTriangleCount() > 0)
     ForEachNearest(a, mesh,

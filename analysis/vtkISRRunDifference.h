@@ -5,12 +5,14 @@
  * The rule:
  * - Same topology (the same vertex count and the same triangles, index for index: a run and its
  *   rerun with another parameter): per vertex, B's value minus A's; the geometry's difference is
- *   the length of the vertex's displacement from A to B, signed by the displacement's direction
- *   along A's vertex normal.
+ *   the vertex's displacement from A to B along A's unit vertex normal (a vertex sliding along an
+ *   unchanged surface does not count).
  * - Different meshes: at each vertex of A, the point of B's surface nearest it (exact, through a
  *   vtkStaticCellLocator over B's triangles); the attribute's difference is B's value there
  *   (interpolated on its triangle, as drawn) minus A's at the vertex; the geometry's difference is
  *   the distance to that point, positive when it lies on the side of A's normal.
+ * - The sign follows A's normals as its file has them (the demo's and ISR3D conversions' lumen
+ *   normals face the axis: a lumen that narrowed more in B is positive).
  * - Values are NaN where either value is not finite, or where B has no triangles.
  * The meshes are BIN files (vtkISRBinFile) as the cache holds them; nothing is copied (B's is
  * shared with the locator's polydata for the call).

@@ -24,8 +24,13 @@ std::vector<StepPair> Align(const std::vector<double>& timesA, const std::vector
   std::vector<double> all(timesA);
   all.insert(all.end(), timesB.begin(), timesB.end());
   std::sort(all.begin(), all.end());
-  const auto span = [](const std::vector<double>& t) { return t.empty() ? 0.0 : t.back() - t.front(); };
-  const double tolerance = 1e-9 * std::max(span(timesA), span(timesB));
+  // Relative to the spans, and to the times themselves for runs of one step each.
+  double scale = 0;
+  for (const auto* times : { &timesA, &timesB })
+    if (!times->empty())
+      scale = std::max(
+        { scale, times->back() - times->front(), std::fabs(times->front()), std::fabs(times->back()) });
+  const double tolerance = 1e-9 * scale;
   std::vector<StepPair> pairs;
   for (const double time : all)
   {

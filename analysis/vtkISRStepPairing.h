@@ -3,7 +3,7 @@
  *          written every 12 hours, run A every 24): which step of each to show at each time.
  *
  * The rule: the common times are the union of both series' times, in order (two times closer
- * than 1e-9 of the longer series' span count as one, the earlier kept). At each common time each
+ * than 1e-9 of the largest span or time count as one, the earlier kept). At each common time each
  * run shows its step nearest to it (the earlier on a tie), and says whether that step is at the
  * common time or only nearest to it. Series are in increasing time (as vtkISRScene validates); an
  * empty series has no steps to show (its index is -1 everywhere).

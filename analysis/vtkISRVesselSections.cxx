@@ -132,6 +132,9 @@ Vec Normalized(const Vec& axis)
   return { { axis[0] / length, axis[1] / length, axis[2] / length } };
 }
 
+/// Of a slab's length: far below any mesh's feature, far above a double's rounding there.
+constexpr double PlaneNudge = 1e-7;
+
 Sections Cut(vtkPolyData* surface, const Vec& direction, int count)
 {
   Sections result;
@@ -161,7 +164,9 @@ Sections Cut(vtkPolyData* surface, const Vec& direction, int count)
   {
     Section section;
     section.Position = lo + (k + 0.5) * result.SlabLength;
-    cutter->SetValue(k, section.Position);
+    // Cut a hair past the centre: a plane exactly through a ring of vertices (a regular mesh in
+    // doubles, rings at round numbers) gives degenerate, open contours.
+    cutter->SetValue(k, section.Position + PlaneNudge * result.SlabLength);
     result.List.push_back(section);
   }
   vtkNew<vtkStripper> stripper;

@@ -2,7 +2,8 @@
  * @brief   Cross-sections of a vessel's lumen by planes across its axis, and the axis itself.
  *
  * The rule: `count` planes normal to the axis, at the centres of `count` equal slabs that span
- * the surface's extent along the axis (its points' positions on the axis), cut the surface in
+ * the surface's extent along the axis (its points' positions on the axis; each plane 1e-7 of a
+ * slab past its centre, so that none runs exactly through a ring of vertices), cut the surface in
  * one pass (vtkCutter with one contour value a plane); the contours are joined into polylines
  * (vtkStripper). A section's area is the sum of its closed loops' areas, each the loop's
  * vector area (Newell) projected on the axis, less the areas of loops inside an odd number of

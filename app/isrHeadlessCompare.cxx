@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 namespace
@@ -76,7 +77,19 @@ std::string Title(const std::string& given, const vtkISRScene& scene, const char
 int isrHeadless::CompareScreenshot(const vtkISRViewOptions& options)
 {
   Half a(options, options.Scene.empty() ? DemoScene() : options.Scene);
-  Half b(options, options.Compare);
+  // B's step comes from A's time below: --step and --timestep name A's steps.
+  vtkISRViewOptions optionsB = options;
+  optionsB.HasStep = optionsB.HasTimeStepIndex = false;
+  std::unique_ptr<Half> opened;
+  try
+  {
+    opened = std::make_unique<Half>(optionsB, options.Compare);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error("--compare " + options.Compare + ": " + e.what());
+  }
+  Half& b = *opened;
   // One time: B's step nearest A's, said in B's title when it is not at A's time.
   const double time = a.View->GetTime(a.View->GetTimeStep());
   b.View->SetTimeStep(vtkISRStepPairing::Nearest(b.Times(), time));

@@ -103,8 +103,22 @@ void isrQuantitiesPanel::showEvent(QShowEvent* event)
     this->Measure();
 }
 
+void isrQuantitiesPanel::hideEvent(QHideEvent* event)
+{
+  QWidget::hideEvent(event);
+  if (this->Table || !this->HasScene)
+    return;
+  // Hidden before the table arrived: the measurement stops at its next step, and starts again
+  // when the panel shows.
+  ++this->Generation;
+  this->Stale = true;
+}
+
 void isrQuantitiesPanel::Measure()
 {
+  if (!this->HasScene)
+    return;
+  ++this->MeasurementsStarted;
   this->Stale = false;
   this->Note = tr("Measuring the vessel...");
   this->Plot();

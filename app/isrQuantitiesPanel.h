@@ -7,7 +7,8 @@
  *
  * The table is vtkISRQuantitiesTable's of vtkISRVesselQuantities::Compute on the shown variant,
  * computed on a worker thread from a copy of the scene and the reader's cache (thread-safe), only
- * while the panel is shown: opening a scene never waits for it. A result that arrives after the
+ * while the panel is shown (hidden before the table arrives, the measurement stops and starts
+ * again when shown): opening a scene never waits for it. A result that arrives after the
  * scene, its cache or the variant changed is dropped (a generation count) and the measurement
  * starts again; one that is superseded stops at its next step.
  */
@@ -58,6 +59,8 @@ public:
   QComboBox* GetQuantityBox() const { return this->QuantityBox; }
   QLabel* GetStatus() const { return this->Status; }
   vtkChartXY* GetChart() const { return this->TimePlot->GetChart(); }
+  /// How many measurements were started (a hidden panel starts none).
+  int GetMeasurementsStarted() const { return this->MeasurementsStarted; }
 
 signals:
   /// A measurement finished and its table is in (GetTable).
@@ -65,6 +68,7 @@ signals:
 
 protected:
   void showEvent(QShowEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
 
 private:
   void Measure();
@@ -84,6 +88,7 @@ private:
   vtkSmartPointer<vtkTable> Table;
   std::vector<std::string> Errors;
   QString Note; ///< what the status says of the measurement (progress, problems)
+  int MeasurementsStarted = 0;
   double CurrentTime = 0.0;
   QThreadPool Workers; ///< one thread; waited for on destruction
 

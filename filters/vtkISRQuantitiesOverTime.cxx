@@ -139,12 +139,17 @@ const float* FloatValues(vtkDataArray* array, std::vector<float>& copy)
   return copy.data();
 }
 
-/// The axis by the rule in the header; `source` says which applied.
+/// The axis by the rule in the header; `source` says which applied (set only when one did: a
+/// given axis that is not a direction throws and leaves it empty).
 std::array<double, 3> ChooseAxis(
   const double given[3], vtkDataObject* input, vtkPolyData* lumen, std::string& source)
 {
   if (given[0] != 0 || given[1] != 0 || given[2] != 0)
-    return source = "query", vtkISRVesselSections::Normalized({ { given[0], given[1], given[2] } });
+  {
+    const auto axis = vtkISRVesselSections::Normalized({ { given[0], given[1], given[2] } });
+    source = "query";
+    return axis;
+  }
   vtkDataArray* scene = input ? input->GetFieldData()->GetArray("ISRAxis") : nullptr;
   if (scene && scene->GetNumberOfComponents() == 3 && scene->GetNumberOfTuples() == 1)
   {
@@ -153,10 +158,14 @@ std::array<double, 3> ChooseAxis(
     const bool usable = std::isfinite(axis[0]) && std::isfinite(axis[1]) && std::isfinite(axis[2]) &&
                         (axis[0] != 0 || axis[1] != 0 || axis[2] != 0);
     if (usable)
-      return source = "scene", vtkISRVesselSections::Normalized(axis);
+    {
+      source = "scene";
+      return vtkISRVesselSections::Normalized(axis);
+    }
   }
+  const auto axis = vtkISRVesselSections::PrincipalAxis(lumen);
   source = "lumen principal axis";
-  return vtkISRVesselSections::PrincipalAxis(lumen);
+  return axis;
 }
 
 std::size_t IndexOf(std::vector<std::string>& names, const std::string& name)
@@ -296,11 +305,42 @@ int vtkISRQuantitiesOverTime::RequestData(
   if (in.Current == 0)
     in.Restart();
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  this->MeasureStep(input);
+  vtkTable* output = vtkTable::GetData(outputVector, 0);
+  if (this->GetAbortExecute())
+  {
+    // A table of some steps would pass for the series': none, and the next update starts over.
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    in.Current = 0;
+    output->Initialize();
+    vtkWarningMacro(
+      "aborted after " << in.Steps.size() << " of " << in.TimeSteps.size() << " time steps: no table");
+    return 1;
+  }
+  if (in.Current + 1 < in.TimeSteps.size())
+  {
+    ++in.Current;
+    this->UpdateProgress(static_cast<double>(in.Current) / in.TimeSteps.size());
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  in.Current = 0;
+  output->ShallowCopy(in.Table());
+  const int piece =
+    outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  if (piece > 0)
+    output->SetNumberOfRows(0);
+  return 1;
+}
+
+void vtkISRQuantitiesOverTime::MeasureStep(vtkDataObject* input)
+{
+  Internals& in = *this->Internal;
+  const int position = static_cast<int>(in.Current);
   const std::vector<ElementSurface> elements =
     ElementSurfaces(input, this->LumenElement ? this->LumenElement : "");
-  const int position = static_cast<int>(in.Current);
   const ElementSurface* lumen = FindElement(elements, this->LumenElement);
-  vtkISRVesselQuantities::Step step = vtkISRVesselQuantities::Unmeasured(position);
   if (!lumen && !in.ReportedMissingLumen)
   {
     std::string names;
@@ -312,44 +352,39 @@ int vtkISRQuantitiesOverTime::RequestData(
                   << (names.empty() ? "none" : names) << ")");
     in.ReportedMissingLumen = true;
   }
-  if (lumen && lumen->Surface->GetNumberOfPoints() >= 2)
+  // As vtkISRVesselQuantities::Compute: a step without a lumen of two points is all NaN.
+  vtkISRVesselQuantities::Step step = vtkISRVesselQuantities::Unmeasured(position);
+  try
   {
-    if (in.AxisSource.empty())
-      in.Axis = ChooseAxis(this->Axis, input, lumen->Surface, in.AxisSource);
-    vtkISRVesselQuantities::Surfaces surfaces;
-    surfaces.Lumen = lumen->Surface;
-    const ElementSurface* stent = FindElement(elements, this->StentElement);
-    const ElementSurface* neointima = FindElement(elements, this->NeointimaElement);
-    surfaces.Stent = stent ? stent->Surface.Get() : nullptr;
-    surfaces.Neointima = neointima ? neointima->Surface.Get() : nullptr;
-    step = vtkISRVesselQuantities::Measure(surfaces, in.Axis, this->Sections);
-    step.TimeStep = position;
+    if (lumen && lumen->Surface->GetNumberOfPoints() >= 2)
+    {
+      if (in.AxisSource.empty())
+        in.Axis = ChooseAxis(this->Axis, input, lumen->Surface, in.AxisSource);
+      vtkISRVesselQuantities::Surfaces surfaces;
+      surfaces.Lumen = lumen->Surface;
+      const ElementSurface* stent = FindElement(elements, this->StentElement);
+      const ElementSurface* neointima = FindElement(elements, this->NeointimaElement);
+      surfaces.Stent = stent ? stent->Surface.Get() : nullptr;
+      surfaces.Neointima = neointima ? neointima->Surface.Get() : nullptr;
+      step = vtkISRVesselQuantities::Measure(surfaces, in.Axis, this->Sections);
+      step.TimeStep = position;
+      in.MeasureAttributes(elements, step);
+    }
   }
-  in.MeasureAttributes(elements, step);
+  catch (const std::exception& e)
+  {
+    // A lumen whose axis cannot be found (all its points on one spot), an Axis that is not a
+    // direction: that step's row is NaN, the others are measured.
+    vtkErrorMacro("time step " << position << ": " << e.what());
+    step = vtkISRVesselQuantities::Unmeasured(position);
+  }
   in.Steps.push_back(std::move(step));
   vtkDataArray* index = input ? input->GetFieldData()->GetArray("ISRTimeStepIndex") : nullptr;
   in.Indices.push_back(index && index->GetNumberOfTuples() > 0 ? index->GetComponent(0, 0) : position);
-  in.Times.push_back(in.TimeSteps.empty()
-                       ? (input && input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
-                             ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
-                             : 0.0)
-                       : in.TimeSteps[in.Current]);
-  if (in.Current + 1 < in.TimeSteps.size() && !this->GetAbortExecute())
-  {
-    ++in.Current;
-    this->UpdateProgress(static_cast<double>(in.Current) / in.TimeSteps.size());
-    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
-    return 1;
-  }
-  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-  in.Current = 0;
-  vtkTable* output = vtkTable::GetData(outputVector, 0);
-  output->ShallowCopy(in.Table());
-  const int piece =
-    outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-  if (piece > 0)
-    output->SetNumberOfRows(0);
-  return 1;
+  const bool stamped = input && input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP());
+  in.Times.push_back(!in.TimeSteps.empty() ? in.TimeSteps[in.Current]
+                     : stamped             ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
+                                           : 0.0);
 }
 
 void vtkISRQuantitiesOverTime::PrintSelf(ostream& os, vtkIndent indent)

@@ -29,7 +29,8 @@
  * columns and no rows, so that gathering the pieces (ParaView) gives each step once.
  *
  * A step without a lumen block, or with a lumen of fewer than two points, is a row of NaN (an
- * error names the missing block and lists those present).
+ * error names the missing block and lists those present), as in `isr stats`; so is a step that
+ * cannot be measured (an error says why). An aborted update outputs no table (a warning says so).
  */
 #ifndef vtkISRQuantitiesOverTime_h
 #define vtkISRQuantitiesOverTime_h
@@ -83,6 +84,9 @@ protected:
 private:
   vtkISRQuantitiesOverTime(const vtkISRQuantitiesOverTime&) = delete;
   void operator=(const vtkISRQuantitiesOverTime&) = delete;
+
+  /// The input's current step, one more row (rules in the header's description).
+  void MeasureStep(vtkDataObject* input);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

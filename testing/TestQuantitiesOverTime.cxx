@@ -31,6 +31,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -234,7 +235,32 @@ TEST(QuantitiesOverTime, WithoutALumenBlockEveryRowIsNaNAndOneErrorNamesTheBlock
       "Stent struts, Lumen wall)"),
     std::string::npos)
     << errors.Joined();
+  // One row, every quantity NaN and no statistics (as isr stats has no row for them).
   vtkTable* table = quantities->GetOutput();
   ASSERT_EQ(table->GetNumberOfRows(), 1);
-  EXPECT_TRUE(std::isnan(table->GetValue(0, 2).ToDouble()));
+  ASSERT_EQ(
+    table->GetNumberOfColumns(), 2 + static_cast<vtkIdType>(vtkISRQuantitiesTable::Quantities().size()));
+  for (vtkIdType c = 2; c < table->GetNumberOfColumns(); ++c)
+    EXPECT_TRUE(std::isnan(table->GetValue(0, c).ToDouble())) << table->GetColumnName(c);
+}
+
+TEST(QuantitiesOverTime, AStepThatCannotBeMeasuredIsARowOfNaNWithAnErrorAndTheFilterCanRunAgain)
+{
+  vtkNew<vtkISRQuantitiesOverTime> quantities;
+  quantities->SetInputData(ForeignVessel(isrVessel::Shape(), isrVessel::Placement()));
+  quantities->SetLumenElement("Lumen wall");
+  quantities->SetAxis(std::numeric_limits<double>::infinity(), 0, 0); // not a direction
+  vtkISRErrorCollector errors;
+  errors.Observe(quantities);
+  errors.Observe(quantities->GetExecutive());
+  quantities->Update();
+  EXPECT_NE(errors.Joined().find("time step 0: the axis must be a finite direction"), std::string::npos)
+    << errors.Joined();
+  ASSERT_EQ(quantities->GetOutput()->GetNumberOfRows(), 1);
+  EXPECT_TRUE(std::isnan(quantities->GetOutput()->GetValue(0, 2).ToDouble()));
+  // A direction again: measured, from the first step (one row, not two).
+  quantities->SetAxis(0, 0, 1);
+  quantities->Update();
+  ASSERT_EQ(quantities->GetOutput()->GetNumberOfRows(), 1);
+  EXPECT_FALSE(std::isnan(quantities->GetOutput()->GetValue(0, 2).ToDouble()));
 }

@@ -58,27 +58,28 @@ struct Runs
   }
 };
 
-/// Every value of `values` is `expected` (up to `tolerance`), times the sign of A's normal
-/// against the outward radial direction at that vertex (the lumen's normals face its axis).
-void ExpectOffset(const Runs& runs, const std::vector<float>& values, double expected, double tolerance,
-  const Placement& where)
+/// Every value of `values` is B's offset from A across the axis, `offset`, seen along A's normal
+/// at that vertex (the distance of B's surface there; d where the wall is parallel to the axis),
+/// signed by the normal (the lumen's face its axis), up to `tolerance`.
+void ExpectOffset(
+  const Runs& runs, const std::vector<float>& values, double offset, double tolerance, const Placement& where)
 {
   const vtkISRBinFile& mesh = *runs.LumenA.GetMesh();
   ASSERT_EQ(values.size(), mesh.GetVertexCount());
   double worst = 0;
   for (std::uint64_t v = 0; v < mesh.GetVertexCount(); ++v)
   {
-    // Outward across the axis at the vertex.
-    double radial[3], along = 0;
+    // Outward across the axis at the vertex, as a unit vector.
+    double radial[3], along = 0, length = 0, facing = 0;
     for (int i = 0; i < 3; ++i)
       radial[i] = mesh.GetPositions()[3 * v + i] - where.Offset[i];
     for (int i = 0; i < 3; ++i)
       along += radial[i] * where.Axis[i];
-    double facing = 0;
     for (int i = 0; i < 3; ++i)
-      facing += (radial[i] - along * where.Axis[i]) * mesh.GetNormals()[3 * v + i];
-    const double signedExpected = facing < 0 ? -expected : expected;
-    worst = std::max(worst, std::fabs(values[v] - signedExpected));
+      length += std::pow(radial[i] - along * where.Axis[i], 2);
+    for (int i = 0; i < 3; ++i)
+      facing += (radial[i] - along * where.Axis[i]) / std::sqrt(length) * mesh.GetNormals()[3 * v + i];
+    worst = std::max(worst, std::fabs(values[v] - offset * facing));
   }
   EXPECT_LE(worst, tolerance);
 }
@@ -107,6 +108,8 @@ TEST(StepPairing, TimesThatDifferByRoundingAreOneAndARunThatEndsEarlyShowsItsLas
   EXPECT_EQ(pairs[4].StepA, 2);
   EXPECT_FALSE(pairs[4].AtTimeA);
   EXPECT_EQ(vtkISRStepPairing::Nearest({}, 1.0), -1);
+  // Runs of one step each: the same time up to rounding is one time.
+  EXPECT_EQ(vtkISRStepPairing::Align({ 24.0 }, { 24.0 + 1e-12 }).size(), 1u);
   EXPECT_EQ(vtkISRStepPairing::Align({}, { 1.0 })[0].StepA, -1);
 }
 
@@ -183,8 +186,10 @@ TEST(
   for (std::string c; std::getline(cells, c, ',');)
     cell.push_back(c);
   ASSERT_EQ(cell.size(), 11u);
-  EXPECT_NEAR(std::stod(cell[7]), -0.01, 1e-5);
-  EXPECT_NEAR(std::stod(cell[10]), 0.01, 1e-5);
+  // (A little less where the wall narrows: the distance is along the tilted normal, cos 0.988.)
+  EXPECT_NEAR(std::stod(cell[7]), -0.01, 2e-4);
+  EXPECT_NEAR(std::stod(cell[8]), -0.01, 1e-5); // the minimum: where the wall is straight
+  EXPECT_NEAR(std::stod(cell[10]), 0.01, 2e-4);
 
   const auto unknown = isrTest::RunIsr({ "compare", sceneA, sceneB, "--element", "wall" });
   EXPECT_EQ(unknown.ExitCode, 1);
@@ -229,7 +234,7 @@ TEST(RunDifference, IsrCompareWritesADifferenceSceneOfAWithTheDistanceAsASymmetr
     ASSERT_EQ(files.GetAttributeFiles().size(), 2u);
     const float* values = files.GetAttributeFiles()[0]->GetValues();
     for (std::uint64_t v = 0; v < files.GetMesh()->GetVertexCount(); v += 97)
-      ASSERT_NEAR(values[v], -0.01, 1e-5) << "step " << t << ", vertex " << v;
+      ASSERT_NEAR(values[v], -0.01, 1.5e-4) << "step " << t << ", vertex " << v; // cos 0.988 at most
   }
   EXPECT_EQ(isrTest::RunIsr({ "verify", out }).ExitCode, 0);
   const auto again = isrTest::RunIsr({ "compare", sceneA, sceneB, "--element", "lumen", "--scene", out });

@@ -11,6 +11,9 @@
 #include "vtkISRVesselSections.h"
 #include "vtkISRZeroCopy.h"
 
+#include "vtkCellArray.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
@@ -312,4 +315,34 @@ TEST(VesselQuantities, AConvertedISR3DRunIsMeasuredAlongXItsLumenNarrowingAsItsN
   EXPECT_EQ(table.ExitCode, 0) << table.Output;
   EXPECT_NE(table.Output.find("axis 1,0,0 (scene); volumes in mm^3, areas in mm^2"), std::string::npos)
     << table.Output;
+}
+
+TEST(VesselQuantities, APlaneThroughARingOfVerticesOfAMeshInDoublesStillGivesAClosedSection)
+{
+  // Rings every 0.05 along z, stored exactly in doubles: planes at 6.75 and 8.25 (slab centres
+  // of 200 slabs over 12) would run exactly through the vertices of a ring.
+  const Shape shape;
+  const vtkISRMeshBuffer mesh = isrVessel::Tube(
+    shape, Placement(), [&](double z) { return shape.Radius(z); }, 0, shape.Length, shape.Along, true);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int j = 0; j <= shape.Along; ++j)
+    for (int i = 0; i < shape.Around; ++i)
+    {
+      const double z = shape.Length * j / shape.Along, phi = 2 * M_PI * i / shape.Around;
+      points->InsertNextPoint(shape.Radius(z) * std::cos(phi), shape.Radius(z) * std::sin(phi), z);
+    }
+  vtkNew<vtkCellArray> triangles;
+  for (std::size_t t = 0; t + 3 <= mesh.Indices.size(); t += 3)
+    triangles->InsertNextCell({ mesh.Indices[t], mesh.Indices[t + 1], mesh.Indices[t + 2] });
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(points);
+  surface->SetPolys(triangles);
+  const auto sections = vtkISRVesselSections::Cut(surface, { { 0, 0, 1 } }, 200);
+  ASSERT_EQ(sections.List.size(), 200u);
+  for (const auto& section : sections.List)
+  {
+    const double expected = shape.PolygonArea(shape.Radius(section.Position));
+    ASSERT_NEAR(section.Area, expected, 0.01 * expected) << "at " << section.Position;
+  }
 }

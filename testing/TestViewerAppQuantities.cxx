@@ -56,10 +56,20 @@ private slots:
     this->RenderNow();
     // Hidden, it measures nothing: opening a scene does not wait for it.
     QVERIFY(!this->Panel()->isVisible());
-    QTest::qWait(500);
+    this->Window->SetTimeStep(3);
+    this->RenderNow();
+    QTest::qWait(300);
+    QCOMPARE(this->Panel()->GetMeasurementsStarted(), 0);
     QVERIFY(this->Panel()->GetTable() == nullptr);
+    // Shown and hidden at once: the measurement stops, and runs again when shown.
     this->ShowPanel();
+    QCOMPARE(this->Panel()->GetMeasurementsStarted(), 1);
+    this->Window->findChild<QAction*>("showQuantities")->trigger();
+    QVERIFY(!this->Panel()->isVisible());
     QSignalSpy measured(this->Panel(), &isrQuantitiesPanel::Measured);
+    QVERIFY(!measured.wait(3000)); // the stopped one's result is dropped
+    this->ShowPanel();
+    QCOMPARE(this->Panel()->GetMeasurementsStarted(), 2);
     QVERIFY(measured.wait(60000));
     vtkTable* table = this->Panel()->GetTable();
     QVERIFY(table);

@@ -109,6 +109,12 @@ TEST_F(ViewerCompare, ARunWrittenTwiceAsOftenShowsItsStepAtTheSameTime)
   EXPECT_LT(Differing(both, 320, b, 0, 320), 0.002);
   const Image notThat = Load(Shot(twice, { "--step", "0", "--title", "run (B)" }, "twice-b0"));
   EXPECT_GT(Differing(both, 320, notThat, 0, 320), 0.005);
+  // The other way round, at a step B does not have (3 of 5, 135 days): B shows its nearest, 90
+  // days (as near as 180: the earlier); --step names A's steps only.
+  const Image back = Load(Shot(twice, { "--compare", Scene, "--step", "3", "--title", "run" }, "back"));
+  const Image nearest =
+    Load(Shot(Scene, { "--step", "1", "--title", "run (B), nearest step: t = 90 days" }, "back-b"));
+  EXPECT_LT(Differing(back, 320, nearest, 0, 320), 0.002);
 }
 
 TEST_F(ViewerCompare, WhatACompareCannotDoYetOrCannotOpenIsRefusedWithAMessage)

@@ -9,6 +9,7 @@
 #include "vtkISRCache.h"
 #include "vtkISRCsv.h"
 #include "vtkISRElementFiles.h"
+#include "vtkISRPointHistory.h"
 #include "vtkISRRunDifference.h"
 #include "vtkISRScene.h"
 #include "vtkISRStepPairing.h"
@@ -74,8 +75,24 @@ vtkISRElementFiles PinStep(vtkISRCache& cache, const Run& run, int step, std::ve
   return vtkISRElementFiles::Pin(cache, run.Scene, selection, vtkISRElementFiles::Mode::Load, errors);
 }
 
+/// Whether the run's attribute file fits its mesh (else an error names it: no value is read past
+/// its end).
+bool AttributeFits(
+  const Run& run, int step, const vtkISRElementFiles& files, std::vector<std::string>& errors)
+{
+  if (files.GetAttributeFiles().empty())
+    return false;
+  const auto values = files.GetAttributeFiles()[0]->GetVertexCount(),
+             vertices = files.GetMesh()->GetVertexCount();
+  if (values == vertices)
+    return true;
+  errors.push_back(vtkISRPointHistory::CountProblem(
+    run.Scene, run.Variant, run.Element, step, run.Attribute, values, vertices));
+  return false;
+}
+
 /// One common time's differences on A's surface, one a vertex of A; false (with an error) when
-/// a file is missing.
+/// a file is missing or does not fit, or B's element has nothing there to compare with.
 bool CompareStep(vtkISRCache& cache, const Run& a, const Run& b, const vtkISRStepPairing::StepPair& pair,
   std::vector<std::string>& errors, std::vector<float>& values, bool& sameMesh)
 {
@@ -83,8 +100,15 @@ bool CompareStep(vtkISRCache& cache, const Run& a, const Run& b, const vtkISRSte
   const auto filesB = PinStep(cache, b, pair.StepB, errors);
   const bool attribute = a.Attribute >= 0;
   if (!filesA || !filesB ||
-      (attribute && (filesA.GetAttributeFiles().empty() || filesB.GetAttributeFiles().empty())))
+      (attribute &&
+        (!AttributeFits(a, pair.StepA, filesA, errors) || !AttributeFits(b, pair.StepB, filesB, errors))))
     return false;
+  if (filesB.GetMesh()->GetTriangleCount() == 0 && filesA.GetMesh()->GetVertexCount() > 0)
+  {
+    errors.push_back(b.Scene.MeshPath(b.Variant, b.Element, pair.StepB) +
+                     ": no triangles to compare with at t = " + vtkISRCsv::Cell(pair.Time));
+    return false;
+  }
   sameMesh = vtkISRRunDifference::SameTopology(*filesA.GetMesh(), *filesB.GetMesh());
   values = attribute
              ? vtkISRRunDifference::Attribute(*filesA.GetMesh(), filesA.GetAttributeFiles()[0]->GetValues(),

@@ -47,6 +47,9 @@ void isrDifferenceScene::Begin(
   for (std::size_t k = 0; k < pairs.size(); ++k)
     this->Out.TimeSteps.push_back({ static_cast<std::int64_t>(k), pairs[k].Time });
   this->Out.MeshPattern = "{element}_{timestep:04}.bin";
+  if (this->A.FindAttribute(difference.Name) >= 0)
+    throw std::runtime_error(this->A.Directory + ": the scene has an attribute named \"" + difference.Name +
+                             "\" already: the difference scene cannot add it");
   this->Staging = std::make_unique<vtkISRStagingFolder>(folder);
   this->Out.Directory = this->Staging->GetPath();
 }
@@ -60,6 +63,19 @@ void isrDifferenceScene::Link(const std::string& from, const std::string& to)
 }
 
 void isrDifferenceScene::AddStep(int k, int stepA, const std::vector<float>& differences)
+{
+  try
+  {
+    this->WriteStep(k, stepA, differences);
+  }
+  catch (const std::exception& e)
+  {
+    // The files are written in the staging folder: the message names where they were going.
+    throw std::runtime_error(this->Staging->Translate(e.what()));
+  }
+}
+
+void isrDifferenceScene::WriteStep(int k, int stepA, const std::vector<float>& differences)
 {
   for (int e = 0; e < static_cast<int>(this->A.Elements.size()); ++e)
   {
@@ -85,6 +101,13 @@ void isrDifferenceScene::Commit()
   difference.HasRange = true;
   const double m = this->Largest > 0 ? this->Largest : 1.0;
   difference.Range = { { -m, m } };
-  this->Out.Save(this->Staging->GetPath() + "/scene.isr");
-  this->Staging->Commit("scene.isr");
+  try
+  {
+    this->Out.Save(this->Staging->GetPath() + "/scene.isr");
+    this->Staging->Commit("scene.isr");
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error(this->Staging->Translate(e.what()));
+  }
 }

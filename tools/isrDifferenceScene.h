@@ -33,7 +33,8 @@ public:
   isrDifferenceScene(const vtkISRScene& a, int variant, int element, int attribute);
   ~isrDifferenceScene();
 
-  /// Starts the scene in `folder` (throws when it holds files) for these common times.
+  /// Starts the scene in `folder` for these common times; throws when the folder holds files or A
+  /// has an attribute of the difference's name.
   void Begin(const std::string& folder, const std::vector<vtkISRStepPairing::StepPair>& pairs);
   /// The common time `k`: A's step `stepA`'s files, and the differences on the compared element
   /// (one a vertex of A's mesh, finite: BIN attributes are).
@@ -45,6 +46,7 @@ public:
   static std::string AttributeName(const vtkISRScene& a, int attribute);
 
 private:
+  void WriteStep(int k, int stepA, const std::vector<float>& differences);
   void Link(const std::string& from, const std::string& relative);
 
   const vtkISRScene& A;
