@@ -161,21 +161,32 @@ vtkSmartPointer<vtkPolyData> PinSurface(vtkISRCache& cache, const vtkISRScene& s
   return files ? vtkISRZeroCopy::MakePolyData(files.GetMesh()) : nullptr;
 }
 
-Vec ChooseAxis(const vtkISRScene& scene, const vtkISRVesselQuantities::Query& query, vtkPolyData* lumen,
-  std::string& source)
-{
-  const bool given = query.Axis[0] != 0 || query.Axis[1] != 0 || query.Axis[2] != 0;
-  if (given)
-    return source = "query", vtkISRVesselSections::Normalized(query.Axis);
-  if (scene.HasAxis())
-    return source = "scene", vtkISRVesselSections::Normalized(scene.Axis);
-  source = "lumen principal axis";
-  return vtkISRVesselSections::PrincipalAxis(lumen);
-}
 }
 
 namespace vtkISRVesselQuantities
 {
+std::array<double, 3> ChooseAxis(const std::array<double, 3>& given, const std::array<double, 3>& scene,
+  vtkPolyData* lumen, std::string& source)
+{
+  auto any = [](const Vec& v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; };
+  auto finite = [](const Vec& v)
+  { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
+  if (any(given))
+  {
+    const Vec axis = vtkISRVesselSections::Normalized(given);
+    source = "query";
+    return axis;
+  }
+  if (any(scene) && finite(scene))
+  {
+    source = "scene";
+    return vtkISRVesselSections::Normalized(scene);
+  }
+  const Vec axis = vtkISRVesselSections::PrincipalAxis(lumen);
+  source = "lumen principal axis";
+  return axis;
+}
+
 AttributeStatistics Statistics(vtkPolyData* surface, const float* values)
 {
   AttributeStatistics statistics;
@@ -324,7 +335,7 @@ Step MeasureStep(vtkISRCache& cache, const vtkISRScene& scene, const Query& quer
   if (!lumen || lumen->GetNumberOfPoints() < 2)
     return Unmeasured(timeStep); // the axis, when found from the lumen, waits for a step with one
   if (result.AxisSource.empty())
-    result.Axis = ChooseAxis(scene, query, lumen, result.AxisSource);
+    result.Axis = ChooseAxis(query.Axis, scene.Axis, lumen, result.AxisSource);
   Surfaces surfaces;
   surfaces.Lumen = lumen;
   const auto stent = stentElement >= 0 ? surface(stentElement) : nullptr;

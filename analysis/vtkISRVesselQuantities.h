@@ -93,6 +93,12 @@ VTKISRANALYSIS_EXPORT Result Compute(vtkISRCache& cache, const vtkISRScene& scen
   std::vector<std::string>& errors, const std::function<void(double)>& progress = {},
   const std::function<bool()>& cancelled = {});
 
+/// The axis by the rule above: `given` unless zero (throws when it is not a direction), else
+/// `scene` unless zero or not finite, else the lumen's principal axis; `source` ("query", "scene"
+/// or "lumen principal axis") is set once one applied.
+VTKISRANALYSIS_EXPORT std::array<double, 3> ChooseAxis(const std::array<double, 3>& given,
+  const std::array<double, 3>& scene, vtkPolyData* lumen, std::string& source);
+
 /// The area-weighted statistics of one per-vertex attribute on a triangle surface (rule above).
 VTKISRANALYSIS_EXPORT AttributeStatistics Statistics(vtkPolyData* surface, const float* values);
 

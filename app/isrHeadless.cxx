@@ -8,10 +8,6 @@
 #include "vtkISRScreenshot.h"
 #include "vtkISRViewOptions.h"
 
-#include "vtkNew.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -80,16 +76,6 @@ void CheckOutput(const vtkISRViewOptions& options)
     throw std::runtime_error((options.Movie.empty() ? "--frames: " : "--movie: ") + error);
 }
 
-void ThrowReaderErrors(vtkISRSceneView* view)
-{
-  if (view->GetErrors().empty())
-    return;
-  std::string text;
-  for (const auto& error : view->GetErrors())
-    text += (text.empty() ? "" : "\n") + error;
-  throw std::runtime_error(text);
-}
-
 /// "frame K/N, S s left" on the terminal: rewritten in place on a terminal, else a line at each
 /// tenth of the export (logs stay short).
 class ProgressLine
@@ -144,6 +130,39 @@ void Export(vtkISRSceneView* view, vtkRenderWindow* window, const vtkISRViewOpti
 }
 }
 
+isrHeadless::OffscreenView::OffscreenView(
+  const vtkISRViewOptions& options, const std::string& scene, const std::array<int, 2>& size, bool animation)
+{
+  this->Window->SetOffScreenRendering(1);
+  this->Window->SetMultiSamples(0);
+  this->Window->SetAlphaBitPlanes(options.Transparent ? 1 : 0);
+  this->Window->SetSize(size[0], size[1]);
+  this->Renderer->SetBackground(1.0, 1.0, 1.0);
+  this->Renderer->SetBackgroundAlpha(options.Transparent ? 0.0 : 1.0);
+  this->Window->AddRenderer(this->Renderer);
+  this->View->SetRenderer(this->Renderer);
+  this->View->SetReaderSettings(
+    options.CacheBudgetMB, animation ? options.PrefetchWindow : 0, options.IOThreads);
+  this->View->SetGPUPool(animation && options.GPUPool);
+  for (const auto& warning : this->View->GetColorMapWarnings())
+    std::cerr << "isr-viewer: warning: " << warning << "\n";
+  for (const auto& file : options.ColorMapFiles)
+    this->View->LoadColorMapFile(file);
+  this->View->Open(scene);
+  this->View->Apply(options);
+}
+
+void isrHeadless::OffscreenView::Update()
+{
+  this->View->Update();
+  if (this->View->GetErrors().empty())
+    return;
+  std::string text;
+  for (const auto& error : this->View->GetErrors())
+    text += (text.empty() ? "" : "\n") + error;
+  throw std::runtime_error(text);
+}
+
 int isrHeadless::Run(const vtkISRViewOptions& options)
 {
   try
@@ -156,39 +175,19 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
         throw std::runtime_error("--compare writes a --screenshot only so far (not a movie or frames)");
       return CompareScreenshot(options);
     }
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetAlphaBitPlanes(options.Transparent ? 1 : 0);
-    window->SetSize(options.Size[0], options.Size[1]);
-    vtkNew<vtkRenderer> renderer;
-    renderer->SetBackground(1.0, 1.0, 1.0);
-    renderer->SetBackgroundAlpha(options.Transparent ? 0.0 : 1.0);
-    window->AddRenderer(renderer);
-    vtkNew<vtkISRSceneView> view;
-    view->SetRenderer(renderer);
-    // One frame has nothing to prefetch or spread, so no GPU pool (the view's default); an
-    // animation plays through the pool and the prefetching cache as the window does.
-    view->SetReaderSettings(options.CacheBudgetMB, animation ? options.PrefetchWindow : 0, options.IOThreads);
-    view->SetGPUPool(animation && options.GPUPool);
-    for (const auto& warning : view->GetColorMapWarnings())
-      std::cerr << "isr-viewer: warning: " << warning << "\n";
-    for (const auto& file : options.ColorMapFiles)
-      view->LoadColorMapFile(file);
-    view->Open(options.Scene.empty() ? DemoScene() : options.Scene);
-    view->Apply(options);
+    OffscreenView offscreen(
+      options, options.Scene.empty() ? DemoScene() : options.Scene, options.Size, animation);
     // Reader errors come from the update; Write renders the one frame.
-    view->Update();
-    ThrowReaderErrors(view);
-    if (!view->GetColorRangeNote().empty())
-      std::cerr << "isr-viewer: notice: " << view->GetColorRangeNote() << "\n";
+    offscreen.Update();
+    if (!offscreen.View->GetColorRangeNote().empty())
+      std::cerr << "isr-viewer: notice: " << offscreen.View->GetColorRangeNote() << "\n";
     if (animation)
-      Export(view, window, options);
+      Export(offscreen.View, offscreen.Window, options);
     else
     {
-      window->Render();
+      offscreen.Window->Render();
       if (!vtkISRScreenshot::WriteImage(
-            vtkISRScreenshot::Capture(window, options.Transparent), options.Screenshot))
+            vtkISRScreenshot::Capture(offscreen.Window, options.Transparent), options.Screenshot))
         throw std::runtime_error(options.Screenshot + ": cannot write the image");
     }
     return 0;

@@ -7,12 +7,35 @@
 #ifndef isrHeadless_h
 #define isrHeadless_h
 
+#include "vtkISRSceneView.h"
+
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <array>
 #include <string>
 
 struct vtkISRViewOptions;
 
 namespace isrHeadless
 {
+/// An offscreen window of `size` with its renderer and a scene view on it, `scene` opened and
+/// the options applied (colormap warnings on stderr): what Run and CompareScreenshot draw with.
+/// One frame has nothing to prefetch or spread, so no GPU pool (the view's default); an
+/// `animation` plays through the pool and the prefetching cache as the window does.
+struct OffscreenView
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkISRSceneView> View;
+
+  OffscreenView(const vtkISRViewOptions& options, const std::string& scene, const std::array<int, 2>& size,
+    bool animation);
+  /// Brings the view up to date; throws the reader's errors (each names its file).
+  void Update();
+};
+
 /// Renders and writes options.Screenshot, .Movie or .Frames (every name checked before the scene
 /// is read); returns the exit code, messages and the export's progress on stderr.
 int Run(const vtkISRViewOptions& options);

@@ -1,5 +1,6 @@
 #include "isrHistoryPanel.h"
 
+#include "isrAnalysisSource.h"
 #include "isrTimePlot.h"
 
 #include "vtkISRCache.h"
@@ -20,7 +21,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 namespace
@@ -58,11 +58,7 @@ isrHistoryPanel::~isrHistoryPanel()
 void isrHistoryPanel::SetSource(
   const vtkISRScene* scene, std::shared_ptr<vtkISRCache> cache, int variant, const std::string& attribute)
 {
-  char identity[32];
-  std::snprintf(identity, sizeof(identity), "%p", static_cast<const void*>(cache.get()));
-  const std::string key = scene ? scene->Directory + "\n" + identity + "\n" + std::to_string(variant) + "\n" +
-                                    attribute + "\n" + std::to_string(scene->TimeSteps.size())
-                                : std::string();
+  const std::string key = isrAnalysisSourceKey(scene, cache.get(), variant, attribute);
   if (key == this->SceneKey)
     return;
   const bool sameFolder = scene && this->HasScene && scene->Directory == this->Scene.Directory;

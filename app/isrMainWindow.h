@@ -26,6 +26,8 @@
 #include <vector>
 
 class QAction;
+class QDockWidget;
+class QKeySequence;
 class QFileSystemWatcher;
 class isrClipPanel;
 class isrHistoryPanel;
@@ -139,6 +141,8 @@ private:
   void SetUpPins(QMenu* view);
   void RemoveProbeObservers();
   void SetUpQuantities(QMenu* view);
+  /// A panel in a dock at the right, hidden, shown and hidden by its View menu action (returned).
+  QAction* AddPanelDock(QMenu* view, QDockWidget* dock, QWidget* panel, const QKeySequence& shortcut);
   /// The scene, cache, variant, attribute and time to the history and quantities panels.
   void UpdateAnalysisSources();
   void UpdatePinMarkers();

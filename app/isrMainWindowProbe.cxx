@@ -84,19 +84,26 @@ void isrMainWindow::SetUpProbe(QMenu* view)
   this->SetUpQuantities(view);
 }
 
+QAction* isrMainWindow::AddPanelDock(
+  QMenu* view, QDockWidget* dock, QWidget* panel, const QKeySequence& shortcut)
+{
+  dock->setWidget(panel);
+  this->addDockWidget(Qt::RightDockWidgetArea, dock);
+  dock->hide();
+  QAction* show = dock->toggleViewAction();
+  show->setShortcut(shortcut);
+  view->addAction(show);
+  return show;
+}
+
 void isrMainWindow::SetUpQuantities(QMenu* view)
 {
   // View > Quantities: the vessel's quantities over time, measured while the dock is shown.
   auto* dock = new QDockWidget(tr("Quantities"), this);
   dock->setObjectName("quantitiesDock");
   this->Quantities = new isrQuantitiesPanel(dock);
-  dock->setWidget(this->Quantities);
-  this->addDockWidget(Qt::RightDockWidgetArea, dock);
-  dock->hide();
-  QAction* show = dock->toggleViewAction();
+  QAction* show = this->AddPanelDock(view, dock, this->Quantities, QKeySequence(tr("Ctrl+M")));
   show->setObjectName("showQuantities");
-  show->setShortcut(QKeySequence(tr("Ctrl+M")));
-  view->addAction(show);
   // Its source before it first shows, so that showing it measures the scene in view.
   connect(show, &QAction::triggered, this, &isrMainWindow::UpdateAnalysisSources);
 }
@@ -107,12 +114,7 @@ void isrMainWindow::SetUpPins(QMenu* view)
   auto* dock = new QDockWidget(tr("Point History"), this);
   dock->setObjectName("historyDock");
   this->History = new isrHistoryPanel(dock);
-  dock->setWidget(this->History);
-  this->addDockWidget(Qt::RightDockWidgetArea, dock);
-  dock->hide();
-  QAction* show = dock->toggleViewAction();
-  show->setShortcut(QKeySequence(tr("Ctrl+H")));
-  view->addAction(show);
+  this->AddPanelDock(view, dock, this->History, QKeySequence(tr("Ctrl+H")));
   connect(this->History, &isrHistoryPanel::PinsChanged, this, &isrMainWindow::UpdatePinMarkers);
 
   // Ctrl+click pins the point under the cursor; before the style, which would start a rotation.

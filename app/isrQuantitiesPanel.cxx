@@ -1,5 +1,7 @@
 #include "isrQuantitiesPanel.h"
 
+#include "isrAnalysisSource.h"
+
 #include "vtkISRCache.h"
 #include "vtkISRQuantitiesTable.h"
 #include "vtkISRVesselQuantities.h"
@@ -20,7 +22,6 @@
 #include <QVBoxLayout>
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 
@@ -72,11 +73,7 @@ isrQuantitiesPanel::~isrQuantitiesPanel()
 
 void isrQuantitiesPanel::SetSource(const vtkISRScene* scene, std::shared_ptr<vtkISRCache> cache, int variant)
 {
-  char identity[32];
-  std::snprintf(identity, sizeof(identity), "%p", static_cast<const void*>(cache.get()));
-  const std::string key = scene ? scene->Directory + "\n" + identity + "\n" + std::to_string(variant) + "\n" +
-                                    std::to_string(scene->TimeSteps.size())
-                                : std::string();
+  const std::string key = isrAnalysisSourceKey(scene, cache.get(), variant);
   if (key == this->SourceKey)
     return;
   this->SourceKey = key;

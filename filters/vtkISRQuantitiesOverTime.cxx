@@ -139,33 +139,13 @@ const float* FloatValues(vtkDataArray* array, std::vector<float>& copy)
   return copy.data();
 }
 
-/// The axis by the rule in the header; `source` says which applied (set only when one did: a
-/// given axis that is not a direction throws and leaves it empty).
-std::array<double, 3> ChooseAxis(
-  const double given[3], vtkDataObject* input, vtkPolyData* lumen, std::string& source)
+/// The input's `ISRAxis` (the scene's, from the reader); zero without one.
+std::array<double, 3> SceneAxis(vtkDataObject* input)
 {
-  if (given[0] != 0 || given[1] != 0 || given[2] != 0)
-  {
-    const auto axis = vtkISRVesselSections::Normalized({ { given[0], given[1], given[2] } });
-    source = "query";
-    return axis;
-  }
-  vtkDataArray* scene = input ? input->GetFieldData()->GetArray("ISRAxis") : nullptr;
-  if (scene && scene->GetNumberOfComponents() == 3 && scene->GetNumberOfTuples() == 1)
-  {
-    const std::array<double, 3> axis{ { scene->GetComponent(0, 0), scene->GetComponent(0, 1),
-      scene->GetComponent(0, 2) } };
-    const bool usable = std::isfinite(axis[0]) && std::isfinite(axis[1]) && std::isfinite(axis[2]) &&
-                        (axis[0] != 0 || axis[1] != 0 || axis[2] != 0);
-    if (usable)
-    {
-      source = "scene";
-      return vtkISRVesselSections::Normalized(axis);
-    }
-  }
-  const auto axis = vtkISRVesselSections::PrincipalAxis(lumen);
-  source = "lumen principal axis";
-  return axis;
+  vtkDataArray* axis = input ? input->GetFieldData()->GetArray("ISRAxis") : nullptr;
+  if (!axis || axis->GetNumberOfComponents() != 3 || axis->GetNumberOfTuples() != 1)
+    return { {} };
+  return { { axis->GetComponent(0, 0), axis->GetComponent(0, 1), axis->GetComponent(0, 2) } };
 }
 
 std::size_t IndexOf(std::vector<std::string>& names, const std::string& name)
@@ -359,7 +339,8 @@ void vtkISRQuantitiesOverTime::MeasureStep(vtkDataObject* input)
     if (lumen && lumen->Surface->GetNumberOfPoints() >= 2)
     {
       if (in.AxisSource.empty())
-        in.Axis = ChooseAxis(this->Axis, input, lumen->Surface, in.AxisSource);
+        in.Axis = vtkISRVesselQuantities::ChooseAxis({ { this->Axis[0], this->Axis[1], this->Axis[2] } },
+          SceneAxis(input), lumen->Surface, in.AxisSource);
       vtkISRVesselQuantities::Surfaces surfaces;
       surfaces.Lumen = lumen->Surface;
       const ElementSurface* stent = FindElement(elements, this->StentElement);

@@ -332,9 +332,7 @@ int vtkISRSceneReader::RequestInformation(
   }
 
   vtkInformation* info = outputVector->GetInformationObject(0);
-  std::vector<double> times;
-  for (const auto& step : this->Scene->TimeSteps)
-    times.push_back(step.Time);
+  const std::vector<double> times = this->Scene->GetTimes();
   info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
   const double range[2] = { times.front(), times.back() };
   info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);

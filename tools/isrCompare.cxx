@@ -56,14 +56,6 @@ Run OpenRun(const std::string& path, const std::string& variant, const CompareAr
   return run;
 }
 
-std::vector<double> Times(const vtkISRScene& scene)
-{
-  std::vector<double> times;
-  for (const auto& step : scene.TimeSteps)
-    times.push_back(step.Time);
-  return times;
-}
-
 vtkISRElementFiles PinStep(vtkISRCache& cache, const Run& run, int step, std::vector<std::string>& errors)
 {
   vtkISRElementFiles::Selection selection;
@@ -145,7 +137,7 @@ int isrCompare(int argc, char** argv)
 
   const Run a = OpenRun(args.A, args.VariantA, args);
   const Run b = OpenRun(args.B, args.VariantB.empty() ? args.VariantA : args.VariantB, args);
-  const auto pairs = vtkISRStepPairing::Align(Times(a.Scene), Times(b.Scene));
+  const auto pairs = vtkISRStepPairing::Align(a.Scene.GetTimes(), b.Scene.GetTimes());
   isrDifferenceScene scene(a.Scene, a.Variant, a.Element, a.Attribute);
   if (!args.Scene.empty())
     scene.Begin(args.Scene, pairs);

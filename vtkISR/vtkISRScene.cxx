@@ -473,6 +473,14 @@ void vtkISRScene::Save(const std::string& path) const
     path, [&text](std::FILE* file) { return std::fwrite(text.data(), 1, text.size(), file) == text.size(); });
 }
 
+std::vector<double> vtkISRScene::GetTimes() const
+{
+  std::vector<double> times;
+  for (const auto& step : this->TimeSteps)
+    times.push_back(step.Time);
+  return times;
+}
+
 int vtkISRScene::FindVariant(const std::string& name) const
 {
   for (std::size_t i = 0; i < this->Variants.size(); ++i)

@@ -104,6 +104,8 @@ public:
   void Validate() const;
 
   int FindVariant(const std::string& name) const;
+  /// The time steps' times, in order.
+  std::vector<double> GetTimes() const;
   int FindElement(const std::string& name) const;
   int FindAttribute(const std::string& name) const;
   bool ElementHasAttribute(int element, int attribute) const;
