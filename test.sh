@@ -44,7 +44,7 @@ sanitizer_build "$ISR_ROOT/build-tsan" ISR_SANITIZE_THREAD isrCacheTests
 echo "==> AddressSanitizer + UndefinedBehaviorSanitizer: every test"
 sanitizer_build "$ISR_ROOT/build-asan" ISR_SANITIZE_ADDRESS isr isr-viewer isrCoreTests isrCacheTests \
   isrRenderTests isrViewerCliTests isrViewerAppTests isrViewerFiguresTests isrViewerClippingTests isrViewerReloadTests isrViewerProbeTests isrViewerQuantitiesTests isrSettingsDialogTests isrAOTests TestPassesImage
-render='^(Examples|AOGroundTruth|ClipCaps|SceneClipping|SceneProbe|SceneReload|SSAOPass|SSAOImages|SSAOTiles|ShadowCubePass|ShadowCubeImages|ColorMapping|ColorRangeView|Translucency|CutoffLayers|CutoffMapper|ViewerCli|ViewerCompare|ViewerExport|Annotations|ViewerInvariance|Models/DepthCueInvariance|Models/ExactShadows|BenchSoak|BenchCutoff|ResidencyPool|isrViewerApp)\.'
+render='^(Examples|AgentMapper|AOGroundTruth|ClipCaps|SceneClipping|SceneProbe|SceneReload|SSAOPass|SSAOImages|SSAOTiles|ShadowCubePass|ShadowCubeImages|ColorMapping|ColorRangeView|Translucency|CutoffLayers|CutoffMapper|ViewerCli|ViewerCompare|ViewerExport|Annotations|ViewerInvariance|Models/DepthCueInvariance|Models/ExactShadows|BenchSoak|BenchCutoff|ResidencyPool|isrViewerApp)\.'
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Leak checking everywhere but in the rendering tests (the passes, isr-viewer and its window),
 # whose only leaks are Mesa's own allocations from JIT-compiled code (no symbols, nothing of ours).

@@ -1,5 +1,6 @@
 # vtkObject classes, wrapped for Python (cmake/isrPython.cmake).
 set(classes
+  vtkISRAgentMapper
   vtkISRCapMask
   vtkISRCutoffLayersPass
   vtkISRCutoffMapper

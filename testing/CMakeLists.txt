@@ -84,7 +84,7 @@ target_compile_definitions(isrCacheTests PRIVATE ISR_BINARY_DIR="${CMAKE_BINARY_
 gtest_discover_tests(isrCacheTests DISCOVERY_TIMEOUT 60)
 
 # Rendering: passes measured on synthetic scenes and compared with baselines (testing/baselines).
-add_executable(isrRenderTests TestClipCaps.cxx TestColorMapping.cxx TestDepthCueInvariance.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestSSAOTiles.cxx TestShadowCubePass.cxx)
+add_executable(isrRenderTests TestAgentMapper.cxx TestClipCaps.cxx TestColorMapping.cxx TestDepthCueInvariance.cxx TestCutoffLayers.cxx TestCutoffMapper.cxx TestSSAOPass.cxx TestSSAOTiles.cxx TestShadowCubePass.cxx)
 target_link_libraries(isrRenderTests PRIVATE
   ISR::Core
   ISR::Passes

@@ -31,6 +31,7 @@ add_executable(isr
   isrBenchCache.cxx
   isrBenchClip.cxx
   isrBenchConvert.cxx
+  isrBenchAgents.cxx
   isrBenchISR3D.cxx
   isrBenchCutoff.cxx
   isrBenchCutoffView.cxx

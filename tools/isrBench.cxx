@@ -87,7 +87,7 @@ int isrBench(int argc, char** argv)
     { "shadowcube", &isrBenchShadowCube }, { "cutoff", &isrBenchCutoff }, { "soak", &isrBenchSoak },
     { "paraview", &isrBenchParaView }, { "export", &isrBenchExport }, { "probe", &isrBenchProbe },
     { "scrub", &isrBenchScrub }, { "convert", &isrBenchConvert }, { "isr3d", &isrBenchISR3D },
-    { "clip", &isrBenchClip } };
+    { "agents", &isrBenchAgents }, { "clip", &isrBenchClip } };
   std::vector<std::string> names;
   for (const auto& suite : suites)
     names.push_back(suite.first);

@@ -91,5 +91,8 @@ int isrBenchClip(const isrBenchContext& context);
 int isrBenchScrub(const isrBenchContext& context);
 int isrBenchConvert(const isrBenchContext& context);
 int isrBenchISR3D(const isrBenchContext& context);
+int isrBenchAgents(const isrBenchContext& context);
+/// One ISR3D output's agents drawn as impostors, glyphs and point Gaussians (`suite`'s figures).
+void isrBenchAgentFrames(const isrBenchContext& context, const std::string& suite, const std::string& file);
 
 #endif

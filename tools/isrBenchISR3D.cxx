@@ -4,7 +4,9 @@
 // variants, proxies) and the process's peak_rss_mb. Then one output's tissue surfaces in this
 // process, ours (isrISR3D::TissueSurfaces, both variants) against VTK's generic route at the same
 // grid spacing (per agent type vtkThresholdPoints, vtkGaussianSplatter, vtkFlyingEdges3D; the
-// full variant only): speedup_vs_vtk_surfaces, goal >= 5.
+// full variant only): speedup_vs_vtk_surfaces, goal >= 5. Last, that output's agents drawn as
+// impostors against glyphs and point Gaussians (isrBenchAgents.cxx): speedup_vs_glyphs, goal >= 10,
+// and ratio_to_point_gaussian, goal <= 1.
 #include "isrBench.h"
 #include "isrISR3D.h"
 #include "isrISR3DRun.h"
@@ -135,5 +137,6 @@ int isrBenchISR3D(const isrBenchContext& context)
   context.Report("isr3d", "surfaces_ms", oursMs, "ms");
   context.Report("isr3d", "vtk_surfaces_ms", vtkMs, "ms");
   context.Report("isr3d", "speedup_vs_vtk_surfaces", vtkMs / oursMs, "ratio");
+  isrBenchAgentFrames(context, "isr3d", file);
   return 0;
 }
