@@ -115,14 +115,16 @@
     </ISRSceneReaderProxy>
 
     <SourceProxy name="ISRBinReader" class="vtkISRBinReader" label="ISR BIN Reader">
-      <Documentation short_help="Reads one ISR BIN mesh and its attribute files."
-                     long_help="One mesh of the ISR BIN format (docs/bin-format.md) with the attribute files next to it.">
-        Positions, normals, triangles and per-vertex attributes, used in place from a memory map.
+      <Documentation short_help="Reads one ISR BIN mesh or agents file and its attribute files."
+                     long_help="One mesh or agents file of the ISR BIN format (docs/bin-format.md) with the attribute files next to it.">
+        Positions, normals, triangles and per-vertex attributes, used in place from a memory map. Agents (BIN version 2):
+        the centres as points with a vertex cell each, their radii as the point array radius (the Point Gaussian
+        representation scaled by radius draws them as spheres), and the agents' attributes.
       </Documentation>
       <StringVectorProperty name="FileName" label="File Name" command="SetFileName" number_of_elements="1"
                             animateable="0" panel_visibility="never">
         <FileListDomain name="files"/>
-        <Documentation>The mesh file (.bin).</Documentation>
+        <Documentation>The mesh or agents file (.bin).</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="AttributeInfo" command="GetAttributeSelection" number_of_elements_per_command="2"
                             information_only="1" si_class="vtkSIDataArraySelectionProperty"/>
@@ -142,7 +144,7 @@
         <Documentation>Map the file instead of reading it into memory (zero-copy). Off by default: a mapped file that another program truncates or rewrites loses its data (it then reads as zeros, with an error naming the file, until read again).</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ReaderFactory extensions="bin" file_description="ISR BIN Mesh Files"/>
+        <ReaderFactory extensions="bin" file_description="ISR BIN Files (meshes, agents)"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

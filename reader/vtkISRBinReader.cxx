@@ -137,8 +137,8 @@ int vtkISRBinReader::RequestInformation(
   try
   {
     const vtkISRBinFormat::Header header = vtkISRBinFile::ReadHeader(this->FileName);
-    if (header.Kind != vtkISRBinFormat::KindMesh)
-      return fail(std::string(this->FileName) + ": kind: an attribute file, not a mesh");
+    if (header.Kind == vtkISRBinFormat::KindAttribute)
+      return fail(std::string(this->FileName) + ": kind: an attribute file, not a mesh or agents");
   }
   catch (const std::exception& e)
   {
@@ -167,7 +167,7 @@ int vtkISRBinReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
   {
     vtkISRBinFile::OpenOptions options;
     options.Mode = this->UseMemoryMap ? vtkISRMappedFile::Mode::Map : vtkISRMappedFile::Mode::Read;
-    auto mesh = vtkISRBinFile::Open(this->FileName, options);
+    auto file = vtkISRBinFile::Open(this->FileName, options);
     std::vector<std::shared_ptr<vtkISRBinFile>> attributes;
     for (const auto& attribute : this->AttributeFiles)
     {
@@ -176,8 +176,9 @@ int vtkISRBinReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
         attributes.push_back(vtkISRBinFile::Open(attribute.second, options));
       }
     }
-    output->ShallowCopy(vtkISRZeroCopy::MakePolyData(mesh, attributes));
-    this->ReadFiles = { mesh->GetMapping() };
+    output->ShallowCopy(file->IsAgents() ? vtkISRZeroCopy::MakeAgentsPolyData(file, attributes)
+                                         : vtkISRZeroCopy::MakePolyData(file, attributes));
+    this->ReadFiles = { file->GetMapping() };
     for (const auto& attribute : attributes)
       this->ReadFiles.push_back(attribute->GetMapping());
   }

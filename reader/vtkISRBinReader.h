@@ -1,13 +1,17 @@
 /**
  * @class   vtkISRBinReader
- * @brief   Reads one ISR BIN mesh and its attribute files into render-ready vtkPolyData.
+ * @brief   Reads one ISR BIN mesh or agents file and its attribute files into render-ready
+ *          vtkPolyData.
  *
  * Attributes are found by the naming convention of docs/bin-format.md: next to `mesh.bin`, every
  * `mesh.<attribute>.bin` whose header says it is an attribute. They are listed in
  * RequestInformation (headers only) and selected through GetAttributeSelection().
  *
  * Output: triangles in 32-bit vtkCellArray storage over the file's indices, `Normals` as the
- * active point normals, one float point array per enabled attribute. Positions, normals,
+ * active point normals, one float point array per enabled attribute; for agents (BIN version 2)
+ * the centres as points with a vertex cell each and their radii as the point array `radius`
+ * (vtkISRZeroCopy::MakeAgentsPolyData; ParaView's Point Gaussian representation scaled by it, or
+ * vtkISRAgentMapper, draws them as spheres). Positions, normals,
  * indices and values are used in place from the file's bytes read into memory (vtkISRZeroCopy),
  * which live as long as any array using them: a file rewritten or truncated afterwards cannot
  * change or take away data in use. Errors name the file and the field.

@@ -20,6 +20,7 @@ set(display_test_environment "LD_PRELOAD=${display_preload}")
 add_executable(isrCoreTests
   TestAnimationPlan.cxx
   TestBadInput.cxx
+  TestBinAgents.cxx
   TestBinFormat.cxx
   TestChangingSceneFiles.cxx
   TestCli.cxx

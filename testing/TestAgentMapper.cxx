@@ -1,6 +1,10 @@
 // vtkISRAgentMapper: agents drawn as ray-cast spheres, with exact silhouettes and depth, at any
 // scale and place, coloured by value, and lit and occluded as surfaces are.
 #include "isrRenderTestUtilities.h"
+#include "isrTestUtilities.h"
+
+#include "vtkISRBinReader.h"
+#include "vtkISRBinWriter.h"
 
 #include "vtkISRAgentMapper.h"
 #include "vtkISRRenderSteps.h"
@@ -319,4 +323,23 @@ TEST(AgentMapper, AmbientOcclusionDarkensWhereAgentsMeetAndMatchesItsBaseline)
   EXPECT_GT(darker, CoveredPixels(without) / 20);
   EXPECT_EQ(lighter, 0);
   EXPECT_EQ(isrRenderTest::CompareWithBaseline(scene.Window, "agent_mapper_ssao", 0.05), vtkTesting::PASSED);
+}
+
+TEST(AgentMapper, DrawsTheAgentsOfABinFileAsTheBinReaderGivesThem)
+{
+  isrTest::ScratchDirectory dir;
+  const std::vector<float> centers = { 0, 0, 0, 1, 0, 0, 0, 1, 0 }, radii = { 0.3f, 0.2f, 0.4f };
+  const std::string path = dir / "agents.bin";
+  vtkISRBinWriter::WriteAgents(path, centers.data(), radii.data(), radii.size());
+  vtkNew<vtkISRBinReader> reader;
+  reader->SetFileName(path.c_str());
+  Scene scene;
+  vtkISRAgentMapper* mapper = nullptr;
+  vtkNew<vtkPolyData> agents;
+  reader->Update();
+  agents->ShallowCopy(reader->GetOutput());
+  AddAgents(scene, agents, &mapper);
+  scene.Renderer->ResetCamera();
+  EXPECT_GT(CoveredPixels(scene.Pixels()), 400 * 300 / 20);
+  EXPECT_EQ(mapper->GetNumberOfDrawnAgents(), 3);
 }

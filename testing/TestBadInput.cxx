@@ -46,6 +46,10 @@ TEST(BadInput, ControlsAreAccepted)
 {
   EXPECT_EQ(RunIsr({ "info", (Corpus / "good/tetrahedron.bin").string() }).ExitCode, 0);
   EXPECT_EQ(RunIsr({ "info", (Corpus / "good/tetrahedron.wss.bin").string() }).ExitCode, 0);
+  const auto agents = RunIsr({ "info", (Corpus / "good/agents.bin").string() });
+  EXPECT_EQ(agents.ExitCode, 0) << agents.Output;
+  EXPECT_NE(agents.Output.find("\"kind\": \"agents\""), std::string::npos) << agents.Output;
+  EXPECT_NE(agents.Output.find("\"radius_range\": [0.25, 1]"), std::string::npos) << agents.Output;
   const auto verify = RunIsr({ "verify", (Corpus / "good/scene/scene.isr").string() });
   EXPECT_EQ(verify.ExitCode, 0) << verify.Output;
   EXPECT_NE(verify.Output.find("2 files"), std::string::npos) << verify.Output;

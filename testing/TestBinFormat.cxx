@@ -204,7 +204,7 @@ INSTANTIATE_TEST_SUITE_P(EveryRule, BinRejection,
     Rejection{ "WrongMagic",
       [](const std::string& p) { PatchHeader(p, [](Header& h) { h.Magic[0] = 'X'; }); }, "magic" },
     Rejection{ "UnknownVersion",
-      [](const std::string& p) { PatchHeader(p, [](Header& h) { h.Version = 2; }); }, "version" },
+      [](const std::string& p) { PatchHeader(p, [](Header& h) { h.Version = 3; }); }, "version" },
     Rejection{ "CorruptHeader",
       [](const std::string& p)
       {

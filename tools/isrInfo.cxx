@@ -37,6 +37,12 @@ vtkISRJson DescribeBin(const std::string& path)
     info.Set("triangles", static_cast<unsigned long long>(h.TriangleCount));
     info.Set("bounds", Numbers(h.Bounds, 6));
   }
+  else if (h.Kind == vtkISRBinFormat::KindAgents)
+  {
+    info.Set("agents", static_cast<unsigned long long>(h.VertexCount));
+    info.Set("bounds", Numbers(h.Bounds, 6));
+    info.Set("radius_range", Numbers(h.ValueRange, 2));
+  }
   else
   {
     info.Set("attribute", vtkISRBinFormat::AttributeName(h));

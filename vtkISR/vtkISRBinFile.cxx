@@ -255,6 +255,20 @@ std::shared_ptr<vtkISRBinFile> vtkISRBinFile::Open(const std::string& path, cons
           slot == vtkISRBinFormat::SlotPositions ? "positions" : "normals", 3, ranges);
       }
     }
+    else if (result->IsAgents())
+    {
+      result->Ranges[vtkISRBinFormat::SlotPositions] =
+        CheckFinite(path, *result, fd, vtkISRBinFormat::SlotPositions, "positions", 3, ranges);
+      // The radii's range is found in the same pass, whatever `ranges` says: a sphere of radius
+      // 0 or less would not be drawn, so such a file is refused.
+      const auto radii = CheckFinite(path, *result, fd, vtkISRBinFormat::SlotValues, "radii", 1, true);
+      if (radii.Known && !(radii.Component[0][0] > 0))
+      {
+        Fail(path,
+          "radii array: the smallest radius is " + std::to_string(radii.Component[0][0]) + ", not above 0");
+      }
+      result->Ranges[vtkISRBinFormat::SlotValues] = ranges ? radii : vtkISRBinFile::ArrayRanges{};
+    }
     else
     {
       result->Ranges[vtkISRBinFormat::SlotValues] =
@@ -469,6 +483,10 @@ bool vtkISRBinFile::VerifyPayload(std::vector<std::string>& problems) const
     if (badNormal)
       problems.push_back(path + ": normals array: non-finite components");
   }
+  else if (this->IsAgents())
+  {
+    this->VerifyAgents(problems);
+  }
   else
   {
     const float* v = this->GetValues();
@@ -486,4 +504,32 @@ bool vtkISRBinFile::VerifyPayload(std::vector<std::string>& problems) const
       problems.push_back(path + ": values array: values outside the header's range");
   }
   return problems.size() == before;
+}
+
+void vtkISRBinFile::VerifyAgents(std::vector<std::string>& problems) const
+{
+  const std::string& path = this->GetPath();
+  const float* centers = this->GetPositions();
+  const float* radii = this->GetValues();
+  const double* b = this->Header.Bounds;
+  bool nonFinite = false, outside = false, badRadius = false, radiusOutside = false;
+  for (std::uint64_t i = 0; i < this->Header.VertexCount; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const float v = centers[3 * i + c];
+      nonFinite |= !std::isfinite(v);
+      outside |= std::isfinite(v) && (v < b[2 * c] || v > b[2 * c + 1]);
+    }
+    badRadius |= !(std::isfinite(radii[i]) && radii[i] > 0);
+    radiusOutside |= radii[i] < this->Header.ValueRange[0] || radii[i] > this->Header.ValueRange[1];
+  }
+  if (nonFinite)
+    problems.push_back(path + ": positions array: non-finite centres");
+  if (outside)
+    problems.push_back(path + ": positions array: centres outside the header's bounds");
+  if (badRadius)
+    problems.push_back(path + ": values array: radii that are not finite and above 0");
+  if (radiusOutside)
+    problems.push_back(path + ": values array: radii outside the header's range");
 }

@@ -50,6 +50,8 @@ public:
 
   bool IsMesh() const { return this->Header.Kind == vtkISRBinFormat::KindMesh; }
   bool IsAttribute() const { return this->Header.Kind == vtkISRBinFormat::KindAttribute; }
+  /// Agents: GetPositions() are the centres, GetValues() the radii (all finite and above 0 once open).
+  bool IsAgents() const { return this->Header.Kind == vtkISRBinFormat::KindAgents; }
   std::uint64_t GetVertexCount() const { return this->Header.VertexCount; }
   std::uint64_t GetTriangleCount() const { return this->Header.TriangleCount; }
   std::string GetAttributeName() const { return vtkISRBinFormat::AttributeName(this->Header); }
@@ -95,6 +97,8 @@ public:
   std::uint32_t ComputePayloadChecksum() const;
 
 private:
+  /// The payload checks of an agents file (VerifyPayload).
+  void VerifyAgents(std::vector<std::string>& problems) const;
   vtkISRBinFile() = default;
   const std::uint8_t* SlotData(std::uint32_t slot) const;
 

@@ -32,9 +32,16 @@ const char* KindName(std::uint32_t kind)
       return "mesh";
     case KindAttribute:
       return "attribute";
+    case KindAgents:
+      return "agents";
     default:
       return "unknown";
   }
+}
+
+std::uint32_t VersionFor(std::uint32_t kind)
+{
+  return kind == KindAgents ? 2 : 1;
 }
 
 std::uint64_t SlotElementBytes(std::uint32_t slot)
@@ -61,6 +68,10 @@ std::uint64_t ExpectedElements(const Header& header, std::uint32_t slot)
   {
     return header.VertexCount;
   }
+  if (header.Kind == KindAgents)
+  {
+    return slot == SlotPositions ? header.VertexCount * 3 : slot == SlotValues ? header.VertexCount : 0;
+  }
   return 0;
 }
 
@@ -77,6 +88,46 @@ std::string AttributeName(const Header& header)
   return std::string(header.AttributeName, length);
 }
 
+namespace
+{
+/// Agents: the centres' bounds as a mesh's; the radii's range finite, ordered and above 0.
+bool ValidateAgentsHeader(const Header& header, std::string& error)
+{
+  for (int i = 0; i < 6; ++i)
+  {
+    if (!std::isfinite(header.Bounds[i]))
+    {
+      error = "bounds: non-finite value";
+      return false;
+    }
+  }
+  if (!std::isfinite(header.ValueRange[0]) || !std::isfinite(header.ValueRange[1]))
+  {
+    error = "value range: non-finite radius";
+    return false;
+  }
+  if (header.VertexCount == 0)
+    return true;
+  if (header.Bounds[0] > header.Bounds[1] || header.Bounds[2] > header.Bounds[3] ||
+      header.Bounds[4] > header.Bounds[5])
+  {
+    error = "bounds: minimum greater than maximum";
+    return false;
+  }
+  if (header.ValueRange[0] > header.ValueRange[1])
+  {
+    error = "value range: minimum greater than maximum";
+    return false;
+  }
+  if (!(header.ValueRange[0] > 0))
+  {
+    error = "value range: the smallest radius is " + std::to_string(header.ValueRange[0]) + ", not above 0";
+    return false;
+  }
+  return true;
+}
+}
+
 bool ValidateHeader(const Header& header, std::uint64_t fileSize, std::string& error)
 {
   if (fileSize < HeaderSize)
@@ -90,10 +141,10 @@ bool ValidateHeader(const Header& header, std::uint64_t fileSize, std::string& e
     error = "magic: not an ISR BIN file";
     return false;
   }
-  if (header.Version != Version)
+  if (header.Version < OldestVersion || header.Version > Version)
   {
     error = "version: " + std::to_string(header.Version) + " is not supported (this build reads " +
-            std::to_string(Version) + ")";
+            std::to_string(OldestVersion) + " to " + std::to_string(Version) + ")";
     return false;
   }
   if (header.HeaderChecksum != ComputeHeaderChecksum(header))
@@ -101,9 +152,16 @@ bool ValidateHeader(const Header& header, std::uint64_t fileSize, std::string& e
     error = "header checksum: mismatch (the header is corrupt)";
     return false;
   }
-  if (header.Kind != KindMesh && header.Kind != KindAttribute)
+  if (header.Kind != KindMesh && header.Kind != KindAttribute && header.Kind != KindAgents)
   {
-    error = "kind: " + std::to_string(header.Kind) + " is neither mesh (1) nor attribute (2)";
+    error = "kind: " + std::to_string(header.Kind) + " is not mesh (1), attribute (2) or agents (3)";
+    return false;
+  }
+  if (header.Version < VersionFor(header.Kind))
+  {
+    error = "kind: " + std::string(KindName(header.Kind)) + " needs version " +
+            std::to_string(VersionFor(header.Kind)) + ", the file is version " +
+            std::to_string(header.Version);
     return false;
   }
   if (header.VertexCount > MaxVertexCount)
@@ -118,9 +176,13 @@ bool ValidateHeader(const Header& header, std::uint64_t fileSize, std::string& e
             std::to_string(MaxTriangleCount);
     return false;
   }
-  if (header.Kind == KindAttribute && header.TriangleCount != 0)
+  if (header.Kind != KindMesh && header.TriangleCount != 0)
   {
-    error = "triangle count: must be 0 in an attribute file";
+    error = std::string("triangle count: must be 0 in an ") + KindName(header.Kind) + " file";
+    return false;
+  }
+  if (header.Kind == KindAgents && !ValidateAgentsHeader(header, error))
+  {
     return false;
   }
   if (header.Kind == KindMesh)
@@ -141,7 +203,7 @@ bool ValidateHeader(const Header& header, std::uint64_t fileSize, std::string& e
       return false;
     }
   }
-  else
+  else if (header.Kind == KindAttribute)
   {
     if (!std::isfinite(header.ValueRange[0]) || !std::isfinite(header.ValueRange[1]))
     {

@@ -2,10 +2,11 @@
  * @class   vtkISRBinFormat
  * @brief   On-disk layout of ISR BIN files (docs/bin-format.md) and their header validation.
  *
- * A BIN file holds either a triangle mesh or one per-vertex float attribute, as in the original
- * ISR Viewer (Molenaar 2016, section 2.1.1): contiguous little-endian arrays that go to OpenGL
- * unchanged. A fixed 256-byte header describes the arrays; every array starts on a 64-byte
- * boundary so it can be used in place from a memory map.
+ * A BIN file holds a triangle mesh or one per-vertex float attribute, as in the original ISR
+ * Viewer (Molenaar 2016, section 2.1.1), or (version 2) agents: spheres given by their centres
+ * and radii, ISR3D's cells. Contiguous little-endian arrays that go to OpenGL unchanged. A fixed 256-byte
+ * header describes the arrays; every array starts on a 64-byte boundary so it can be used in place from a
+ * memory map.
  *
  * Validation is split in two: ValidateHeader() checks everything the header claims against the
  * file size (cheap, on every open), and the index range check is one pass over the indices done
@@ -23,7 +24,11 @@
 namespace vtkISRBinFormat
 {
 constexpr char Magic[8] = { 'I', 'S', 'R', '-', 'B', 'I', 'N', '\n' };
-constexpr std::uint32_t Version = 1;
+/// The versions this build reads. A file is written with the oldest version that holds its kind
+/// (VersionFor): meshes and attributes stay version 1, so builds that read only version 1 still
+/// read them; agents need version 2.
+constexpr std::uint32_t OldestVersion = 1;
+constexpr std::uint32_t Version = 2;
 constexpr std::uint32_t HeaderSize = 256;
 constexpr std::uint32_t ArrayAlignment = 64;
 constexpr std::size_t AttributeNameSize = 64;
@@ -34,7 +39,8 @@ constexpr std::uint64_t MaxTriangleCount = 0x7FFFFFFFull / 3;
 enum Kind : std::uint32_t
 {
   KindMesh = 1,
-  KindAttribute = 2
+  KindAttribute = 2,
+  KindAgents = 3 ///< version 2: centres (positions) and radii (values), no triangles
 };
 
 enum ArraySlot : std::uint32_t
@@ -78,6 +84,8 @@ static_assert(sizeof(Header) == HeaderSize, "the BIN header must be 256 bytes");
 
 VTKISRCORE_EXPORT const char* SlotName(std::uint32_t slot);
 VTKISRCORE_EXPORT const char* KindName(std::uint32_t kind);
+/// The version a file of `kind` is written with: the oldest that has the kind.
+VTKISRCORE_EXPORT std::uint32_t VersionFor(std::uint32_t kind);
 
 /// Element size in bytes of an array slot (indices: uint32, others: float32).
 VTKISRCORE_EXPORT std::uint64_t SlotElementBytes(std::uint32_t slot);

@@ -29,7 +29,7 @@ Header MakeBaseHeader(std::uint32_t kind, std::uint64_t vertexCount, std::uint64
 {
   Header header{};
   std::memcpy(header.Magic, Magic, sizeof(Magic));
-  header.Version = Version;
+  header.Version = VersionFor(kind);
   header.Kind = kind;
   header.VertexCount = vertexCount;
   header.TriangleCount = triangleCount;
@@ -201,6 +201,62 @@ void vtkISRBinWriter::WriteAttribute(
   LayOutArrays(header);
   Payload payload;
   payload.Data[SlotValues] = values;
+  Finish(header, payload);
+  WriteFile(path, header, payload);
+}
+
+vtkISRBinFormat::Header vtkISRBinWriter::MakeAgentsHeader(
+  const float* centers, const float* radii, std::uint64_t count)
+{
+  if (count > MaxVertexCount)
+    throw std::runtime_error("agent count " + std::to_string(count) + " exceeds the BIN limit");
+  if (count > 0 && (!centers || !radii))
+    throw std::runtime_error("centres and radii are required");
+  Header header = MakeBaseHeader(KindAgents, count, 0);
+  double* b = header.Bounds;
+  for (int c = 0; c < 3; ++c)
+  {
+    b[2 * c] = count ? std::numeric_limits<double>::infinity() : 0.0;
+    b[2 * c + 1] = count ? -std::numeric_limits<double>::infinity() : 0.0;
+  }
+  double low = count ? std::numeric_limits<double>::infinity() : 0.0, high = count ? -low : 0.0;
+  for (std::uint64_t i = 0; i < count; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const float v = centers[3 * i + c];
+      if (!std::isfinite(v))
+        throw std::runtime_error("agent " + std::to_string(i) + " has a non-finite centre");
+      b[2 * c] = std::min(b[2 * c], static_cast<double>(v));
+      b[2 * c + 1] = std::max(b[2 * c + 1], static_cast<double>(v));
+    }
+    if (!(std::isfinite(radii[i]) && radii[i] > 0))
+      throw std::runtime_error("agent " + std::to_string(i) + " has the radius " + std::to_string(radii[i]) +
+                               ", not a finite one above 0");
+    low = std::min(low, static_cast<double>(radii[i]));
+    high = std::max(high, static_cast<double>(radii[i]));
+  }
+  header.ValueRange[0] = low;
+  header.ValueRange[1] = high;
+  LayOutArrays(header);
+  return header;
+}
+
+void vtkISRBinWriter::WriteAgents(
+  const std::string& path, const float* centers, const float* radii, std::uint64_t count)
+{
+  Header header;
+  try
+  {
+    header = MakeAgentsHeader(centers, radii, count);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  Payload payload;
+  payload.Data[SlotPositions] = centers;
+  payload.Data[SlotValues] = radii;
   Finish(header, payload);
   WriteFile(path, header, payload);
 }

@@ -1,10 +1,11 @@
 /**
  * @class   vtkISRBinWriter
- * @brief   Writes ISR BIN mesh and attribute files (docs/bin-format.md).
+ * @brief   Writes ISR BIN mesh, attribute and agents files (docs/bin-format.md).
  *
  * Computes bounds, value ranges and both checksums, pads every array to a 64-byte boundary and
  * writes through a temporary file renamed into place, so a reader never sees half a file.
- * Rejects non-finite positions and values and out-of-range indices up front: a file it writes
+ * Rejects non-finite positions and values, out-of-range indices and radii not above 0 up front: a
+ * file it writes
  * always passes `isr verify`.
  */
 #ifndef vtkISRBinWriter_h
@@ -35,6 +36,13 @@ VTKISRCORE_EXPORT void WriteAttribute(
 
 /// The header WriteMesh would write (also used to compute cached scene limits in memory).
 VTKISRCORE_EXPORT vtkISRBinFormat::Header MakeMeshHeader(const MeshView& mesh);
+
+/// Agents (version 2): `count` centres (3 floats each) and radii (finite, above 0).
+VTKISRCORE_EXPORT void WriteAgents(
+  const std::string& path, const float* centers, const float* radii, std::uint64_t count);
+/// The header WriteAgents would write.
+VTKISRCORE_EXPORT vtkISRBinFormat::Header MakeAgentsHeader(
+  const float* centers, const float* radii, std::uint64_t count);
 }
 
 #endif

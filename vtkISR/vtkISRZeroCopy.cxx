@@ -95,22 +95,34 @@ void SetKnownRanges(vtkFloatArray* array, const vtkISRBinFile& file, std::uint32
   }
 }
 
-/// Triangle offsets 0, 3, 6, ... are the same for every mesh: share one growing table.
-std::shared_ptr<const std::vector<std::int32_t>> TriangleOffsets(std::uint64_t triangles)
+/// A growing table of step * i, shared by every file: triangle offsets 0, 3, 6, ... are the same
+/// for every mesh, and so are the offsets and points 0, 1, 2, ... of agents' vertex cells.
+template<int Step>
+std::shared_ptr<const std::vector<std::int32_t>> SharedTable(std::uint64_t entries)
 {
   static std::mutex mutex;
   static std::shared_ptr<const std::vector<std::int32_t>> table;
   std::lock_guard<std::mutex> lock(mutex);
-  if (!table || table->size() < triangles + 1)
+  if (!table || table->size() < entries)
   {
-    auto grown = std::make_shared<std::vector<std::int32_t>>(std::max<std::uint64_t>(triangles + 1, 1024));
+    auto grown = std::make_shared<std::vector<std::int32_t>>(std::max<std::uint64_t>(entries, 1024));
     for (std::size_t i = 0; i < grown->size(); ++i)
     {
-      (*grown)[i] = static_cast<std::int32_t>(3 * i);
+      (*grown)[i] = static_cast<std::int32_t>(Step * i);
     }
     table = std::move(grown);
   }
   return table;
+}
+
+std::shared_ptr<const std::vector<std::int32_t>> TriangleOffsets(std::uint64_t triangles)
+{
+  return SharedTable<3>(triangles + 1);
+}
+
+std::shared_ptr<const std::vector<std::int32_t>> CountingTable(std::uint64_t entries)
+{
+  return SharedTable<1>(entries);
 }
 }
 
@@ -147,7 +159,9 @@ vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyData(
 {
   if (!mesh->IsMesh())
   {
-    throw std::runtime_error(mesh->GetPath() + ": kind: an attribute file where a mesh was expected");
+    throw std::runtime_error(mesh->GetPath() +
+                             ": kind: " + vtkISRBinFormat::KindName(mesh->GetHeader().Kind) +
+                             ", where a mesh was expected");
   }
   const std::uint64_t vertices = mesh->GetVertexCount();
   const std::uint64_t triangles = mesh->GetTriangleCount();
@@ -184,6 +198,49 @@ vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakePolyData(
       throw std::runtime_error(
         attribute->GetPath() + ": vertex count: " + std::to_string(attribute->GetVertexCount()) +
         " values for a mesh of " + std::to_string(vertices) + " vertices (" + mesh->GetPath() + ")");
+    }
+    output->GetPointData()->AddArray(MakeAttributeArray(attribute));
+  }
+  return output;
+}
+
+vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakeAgentsPolyData(
+  const std::shared_ptr<vtkISRBinFile>& agents, const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes)
+{
+  if (!agents->IsAgents())
+  {
+    throw std::runtime_error(agents->GetPath() +
+                             ": kind: " + vtkISRBinFormat::KindName(agents->GetHeader().Kind) +
+                             ", where agents were expected");
+  }
+  const std::uint64_t count = agents->GetVertexCount();
+  const auto& mapping = agents->GetMapping();
+  auto centers = WrapFloats(mapping, agents->GetPositions(), count, 3, "Points");
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(centers);
+  SetKnownRanges(centers, *agents, vtkISRBinFormat::SlotPositions);
+  // A vertex cell per agent (what ParaView draws points by), over one shared table 0, 1, 2, ...:
+  // offset i is i and so is the point of cell i.
+  auto identity = CountingTable(count + 1);
+  auto vertices = vtkSmartPointer<vtkCellArray>::New();
+  vertices->SetData(
+    WrapInt32(identity, identity->data(), count + 1), WrapInt32(identity, identity->data(), count));
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->SetPoints(points);
+  output->SetVerts(vertices);
+  auto radii = WrapFloats(mapping, agents->GetValues(), count, 1, "radius");
+  SetKnownRanges(radii, *agents, vtkISRBinFormat::SlotValues);
+  output->GetPointData()->AddArray(radii);
+  for (const auto& attribute : attributes)
+  {
+    if (!attribute->IsAttribute() || attribute->GetVertexCount() != count)
+    {
+      throw std::runtime_error(
+        attribute->GetPath() + ": " +
+        (attribute->IsAttribute()
+            ? "vertex count: " + std::to_string(attribute->GetVertexCount()) + " values for " +
+                std::to_string(count) + " agents (" + agents->GetPath() + ")"
+            : std::string("kind: not an attribute file")));
     }
     output->GetPointData()->AddArray(MakeAttributeArray(attribute));
   }

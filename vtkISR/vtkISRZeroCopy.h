@@ -42,6 +42,16 @@ VTKISRCORE_EXPORT vtkSmartPointer<vtkPolyData> MakePolyData(const std::shared_pt
   const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes = {});
 
 /**
+ * Polydata of an agents file (BIN version 2): the centres as points in place, the radii as the
+ * point array `radius` in place, a vertex cell per agent (over a shared counting table, nothing
+ * per file), and one point array per attribute file (each of the agents' count; throws naming
+ * the file otherwise). "radius" is not an active attribute: colouring is the caller's choice.
+ */
+VTKISRCORE_EXPORT vtkSmartPointer<vtkPolyData> MakeAgentsPolyData(
+  const std::shared_ptr<vtkISRBinFile>& agents,
+  const std::vector<std::shared_ptr<vtkISRBinFile>>& attributes = {});
+
+/**
  * Polydata of the triangles [first, first + count) of a mesh, with only the vertices they use
  * (copied, compacted in first-use order) and the attributes' values of those vertices. What a
  * piece of a split element gets; MakePolyData() remains the zero-copy path for whole meshes.

@@ -101,6 +101,25 @@ def attribute(values, name=b"wss", value_range=None, vertices=None, size=None):
     return bytes(h) + data
 
 
+def agents(radii=(0.5, 0.25, 1.0), centers=(0, 0, 0, 1, 0, 0, 0, 2, 0), version=2, triangles=0,
+           radius_range=None):
+    """A valid agents file (version 2, kind 3: centres and radii); keyword arguments break one
+    thing each."""
+    pos = struct.pack("<%df" % len(centers), *centers)
+    rad = struct.pack("<%df" % len(radii), *radii)
+    arrays, end = layout([0, len(pos), 0, len(rad)])
+    body = bytearray(end)
+    body[arrays[1][0]:arrays[1][0] + len(pos)] = pos
+    body[arrays[3][0]:arrays[3][0] + len(rad)] = rad
+    xs, ys, zs = centers[0::3], centers[1::3], centers[2::3]
+    bounds = (min(xs), max(xs), min(ys), max(ys), min(zs), max(zs))
+    finite = [r for r in radii if not math.isnan(r)]
+    h = header(3, len(radii), triangles, bounds, radius_range or (min(finite), max(finite)), b"",
+               arrays, version=version)
+    body[0:256] = h
+    return bytes(body)
+
+
 def write(path, data):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "wb") as f:
@@ -123,7 +142,12 @@ def bin_cases():
         "truncated-normals.bin": good[:arrays[2][0] + 20],
         "trailing-bytes.bin": good + b"\0" * 64,
         "wrong-magic.bin": mesh(magic=b"ISR-BIX\n"),
-        "wrong-version.bin": mesh(version=2),
+        "wrong-version.bin": mesh(version=3),
+        "agents-in-version-1.bin": agents(version=1),
+        "agents-zero-radius.bin": agents(radii=(0.5, 0.0, 1.0), radius_range=(0.5, 1.0)),
+        "agents-nan-radius.bin": agents(radii=(0.5, math.nan, 1.0)),
+        "agents-with-triangles.bin": agents(triangles=1),
+        "agents-negative-radius-range.bin": agents(radius_range=(-1.0, 1.0)),
         "unknown-kind.bin": bad_kind,
         "header-checksum.bin": mesh(checksum_ok=False),
         "vertex-count-overflow.bin": mesh(vertices=huge),
@@ -208,6 +232,7 @@ def main():
     # Controls: the same generator's valid files, which the test requires to be accepted.
     write(os.path.join(HERE, "good", "tetrahedron.bin"), mesh())
     write(os.path.join(HERE, "good", "tetrahedron.wss.bin"), attribute([1, 2, 3, 4]))
+    write(os.path.join(HERE, "good", "agents.bin"), agents())
     good_scene = os.path.join(HERE, "good", "scene")
     shutil.rmtree(good_scene, ignore_errors=True)
     write(os.path.join(good_scene, "scene.isr"),

@@ -3,6 +3,7 @@
 #include "isrFuzzUtilities.h"
 
 #include "vtkISRBinFile.h"
+#include "vtkISRZeroCopy.h"
 
 #include <stdexcept>
 #include <vector>
@@ -19,6 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       auto bin = vtkISRBinFile::Open(file.Path(), options);
       std::vector<std::string> problems;
       bin->VerifyPayload(problems);
+      if (bin->IsAgents())
+        vtkISRZeroCopy::MakeAgentsPolyData(bin);
     }
     catch (const std::runtime_error&)
     {

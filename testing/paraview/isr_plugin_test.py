@@ -266,6 +266,36 @@ def case_reader():
         text = messages.GetOutput()
         check(path + ":" in text, "%s: no error naming the file in %r" % (path, text[:400]))
         Delete(opened)
+
+    # Agents (BIN version 2) opened as a user opens a .bin: a point a centre with a vertex cell,
+    # so that ParaView draws them at once, and the radii; drawn as spheres by the Point Gaussian
+    # representation scaled by them.
+    agents_file = os.path.join(os.path.dirname(BASELINES), "bad-input", "good", "agents.bin")
+    agents = OpenDataFile(agents_file)
+    check(agents is not None and agents.GetXMLName() == "ISRBinReader",
+          "agents: opened with %s" % (agents.GetXMLName() if agents else None))
+    agents.UpdatePipeline()
+    info = agents.GetDataInformation()
+    check(info.GetNumberOfPoints() == 3 and info.GetNumberOfCells() == 3,
+          "agents: %d points, %d cells" % (info.GetNumberOfPoints(), info.GetNumberOfCells()))
+    radius = info.GetPointDataInformation().GetArrayInformation("radius")
+    check(radius is not None and tuple(radius.GetComponentRange(0)) == (0.25, 1.0),
+          "agents: radius %s" % (radius.GetComponentRange(0) if radius else None,))
+    view = CreateView("RenderView")
+    view.ViewSize = [200, 200]
+    view.Background = [1, 1, 1]
+    view.OrientationAxesVisibility = 0
+    display = Show(agents, view)
+    display.SetRepresentationType("Point Gaussian")
+    display.ScaleByArray = 1
+    display.SetScaleArray = ["POINTS", "radius"]
+    display.GaussianRadius = 1.0
+    ResetCamera(view)
+    shot = os.path.join(WORKDIR, "agents.png")
+    SaveScreenshot(shot, view, ImageResolution=[200, 200])
+    check(mean_colour(shot)[0] < 250, "agents: nothing drawn (%s)" % (mean_colour(shot),))
+    Delete(view)
+    Delete(agents)
     print("reader: ok")
 
 
