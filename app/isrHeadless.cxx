@@ -41,7 +41,9 @@ std::string CheckOneOutput(const vtkISRViewOptions& options)
   return outputs > 1 ? "give one of --screenshot, --movie and --frames" : "";
 }
 
-vtkISRFrameOutput::Settings OutputSettings(const vtkISRViewOptions& options)
+}
+
+vtkISRFrameOutput::Settings isrHeadless::OutputSettings(const vtkISRViewOptions& options)
 {
   vtkISRFrameOutput::Settings settings;
   settings.Type = options.Movie.empty() ? vtkISRFrameOutput::Kind::Series : vtkISRFrameOutput::Kind::Movie;
@@ -52,6 +54,9 @@ vtkISRFrameOutput::Settings OutputSettings(const vtkISRViewOptions& options)
   settings.Transparent = options.Transparent;
   return settings;
 }
+
+namespace
+{
 
 /// Every name and value checked before the scene is read or anything rendered.
 void CheckOutput(const vtkISRViewOptions& options)
@@ -72,43 +77,9 @@ void CheckOutput(const vtkISRViewOptions& options)
         "--screenshot: the folder \"" + output.parent_path().string() + "\" does not exist");
     return;
   }
-  if (const std::string error = vtkISRFrameOutput::Check(OutputSettings(options)); !error.empty())
+  if (const std::string error = vtkISRFrameOutput::Check(isrHeadless::OutputSettings(options)); !error.empty())
     throw std::runtime_error((options.Movie.empty() ? "--frames: " : "--movie: ") + error);
 }
-
-/// "frame K/N, S s left" on the terminal: rewritten in place on a terminal, else a line at each
-/// tenth of the export (logs stay short).
-class ProgressLine
-{
-public:
-  explicit ProgressLine(const std::string& output)
-    : Output(output)
-    , Terminal(::isatty(2) != 0)
-  {
-  }
-  bool operator()(int done, int total)
-  {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - this->Start).count();
-    const double left = elapsed / done * (total - done);
-    const int tenth = done * 10 / total;
-    if (!this->Terminal && tenth == this->LastTenth && done != total)
-      return true;
-    this->LastTenth = tenth;
-    char line[160];
-    std::snprintf(line, sizeof(line), "isr-viewer: %s: frame %d/%d, %.0f s left", this->Output.c_str(), done,
-      total, left);
-    std::cerr << (this->Terminal ? "\r" : "") << line << (this->Terminal && done != total ? "" : "\n")
-              << std::flush;
-    return true;
-  }
-
-private:
-  using Clock = std::chrono::steady_clock;
-  std::string Output;
-  bool Terminal;
-  int LastTenth = -1;
-  Clock::time_point Start = Clock::now();
-};
 
 void Export(vtkISRSceneView* view, vtkRenderWindow* window, const vtkISRViewOptions& options)
 {
@@ -116,9 +87,9 @@ void Export(vtkISRSceneView* view, vtkRenderWindow* window, const vtkISRViewOpti
   for (const auto& step : view->GetScene()->TimeSteps)
     indices.push_back(step.Index);
   const auto frames = vtkISRAnimationPlan::Frames(indices, options.TimeSteps, options.Orbit);
-  auto output = vtkISRFrameOutput::Open(OutputSettings(options));
+  auto output = vtkISRFrameOutput::Open(isrHeadless::OutputSettings(options));
   const std::string name = options.Movie.empty() ? options.Frames : options.Movie;
-  ProgressLine progress(name);
+  isrHeadless::ProgressLine progress(name);
   vtkISRAnimationExport::Timing timing;
   const std::string error = vtkISRAnimationExport::Run(
     view, window, frames, *output, options.Transparent,
@@ -128,6 +99,27 @@ void Export(vtkISRSceneView* view, vtkRenderWindow* window, const vtkISRViewOpti
   output->Commit();
   std::cerr << "isr-viewer: " << name << ": " << timing.Summary() << "\n";
 }
+}
+
+isrHeadless::ProgressLine::ProgressLine(const std::string& output)
+  : Output(output)
+  , Terminal(::isatty(2) != 0)
+{
+}
+
+bool isrHeadless::ProgressLine::operator()(int done, int total)
+{
+  const double elapsed = std::chrono::duration<double>(Clock::now() - this->Start).count();
+  const double left = elapsed / done * (total - done);
+  const int tenth = done * 10 / total;
+  if (!this->Terminal && tenth == this->LastTenth && done != total)
+    return true;
+  this->LastTenth = tenth;
+  char line[160];
+  std::snprintf(
+    line, sizeof(line), "isr-viewer: %s: frame %d/%d, %.0f s left", this->Output.c_str(), done, total, left);
+  std::cerr << (this->Terminal ? "\r" : "") << line << (this->Terminal && done != total ? "" : "\n") << std::flush;
+  return true;
 }
 
 isrHeadless::OffscreenView::OffscreenView(
@@ -170,11 +162,7 @@ int isrHeadless::Run(const vtkISRViewOptions& options)
     CheckOutput(options);
     const bool animation = options.Screenshot.empty();
     if (!options.Compare.empty())
-    {
-      if (animation)
-        throw std::runtime_error("--compare writes a --screenshot only so far (not a movie or frames)");
-      return CompareScreenshot(options);
-    }
+      return animation ? CompareAnimation(options) : CompareScreenshot(options);
     OffscreenView offscreen(
       options, options.Scene.empty() ? DemoScene() : options.Scene, options.Size, animation);
     // Reader errors come from the update; Write renders the one frame.

@@ -30,7 +30,8 @@ int main(int argc, char* argv[])
   if (!options.Compare.empty())
   {
     std::cerr
-      << "isr-viewer: --compare shows two runs with --screenshot only so far (the window shows one)\n";
+      << "isr-viewer: --compare shows two runs with --screenshot, --movie or --frames only so far (the window "
+         "shows one)\n";
     return 2;
   }
 

@@ -1,10 +1,12 @@
 #include "vtkISRViewAnnotations.h"
 
 #include "vtkProperty2D.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarBarActor.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkTextRenderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +16,22 @@ namespace
 {
 /// The share of the viewport's height at the top kept for the title and the time label.
 constexpr double TopBand = 0.08;
+
+/// A text wider than `width` pixels (a long scene name, a title in half of a comparison's image)
+/// gets the font size that fits, rather than running past both edges of the view.
+void FitToWidth(vtkTextActor* actor, vtkRenderer* renderer, double width)
+{
+  vtkTextRenderer* text = vtkTextRenderer::GetInstance();
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  int box[4];
+  if (!text || !window || !actor->GetInput() || !*actor->GetInput() ||
+    !text->GetBoundingBox(actor->GetTextProperty(), actor->GetInput(), box, window->GetDPI()))
+    return;
+  const int measured = box[1] - box[0] + 1;
+  vtkTextProperty* property = actor->GetTextProperty();
+  if (measured > width)
+    property->SetFontSize(std::max(6, static_cast<int>(std::floor(property->GetFontSize() * width / measured))));
+}
 
 /// Relative luminance (Rec. 709 weights) of a colour in [0, 1].
 double Luminance(const double rgb[3])
@@ -156,6 +174,7 @@ void vtkISRViewAnnotations::Update(
   this->TitleActor->SetInput(this->Title.c_str());
   Style(this->TitleActor->GetTextProperty(), background, std::lround(points * 1.3));
   this->TitleActor->GetTextProperty()->SetBold(1);
+  FitToWidth(this->TitleActor, renderer, 0.96 * size[0]);
   const std::string time = this->TimeLabel ? vtkISRTimeLabel::Format(this->TimeFormat, values) : "";
   this->TimeActor->SetVisibility(!time.empty());
   this->TimeActor->SetInput(time.c_str());
