@@ -77,7 +77,8 @@ void CheckOutput(const vtkISRViewOptions& options)
         "--screenshot: the folder \"" + output.parent_path().string() + "\" does not exist");
     return;
   }
-  if (const std::string error = vtkISRFrameOutput::Check(isrHeadless::OutputSettings(options)); !error.empty())
+  if (const std::string error = vtkISRFrameOutput::Check(isrHeadless::OutputSettings(options));
+      !error.empty())
     throw std::runtime_error((options.Movie.empty() ? "--frames: " : "--movie: ") + error);
 }
 
@@ -118,7 +119,8 @@ bool isrHeadless::ProgressLine::operator()(int done, int total)
   char line[160];
   std::snprintf(
     line, sizeof(line), "isr-viewer: %s: frame %d/%d, %.0f s left", this->Output.c_str(), done, total, left);
-  std::cerr << (this->Terminal ? "\r" : "") << line << (this->Terminal && done != total ? "" : "\n") << std::flush;
+  std::cerr << (this->Terminal ? "\r" : "") << line << (this->Terminal && done != total ? "" : "\n")
+            << std::flush;
   return true;
 }
 

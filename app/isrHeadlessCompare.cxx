@@ -84,8 +84,8 @@ private:
     run.View->SetTimeStep(step);
     const vtkISRScene& scene = *run.View->GetScene();
     std::string title = this->Options.Title.empty()
-      ? (scene.Name.empty() ? std::string(name) : scene.Name + " (" + name + ")")
-      : this->Options.Title + " (" + name + ")";
+                          ? (scene.Name.empty() ? std::string(name) : scene.Name + " (" + name + ")")
+                          : this->Options.Title + " (" + name + ")";
     if (!atTime)
     {
       char note[96];
@@ -148,8 +148,8 @@ int isrHeadless::CompareAnimation(const vtkISRViewOptions& options)
     throw std::runtime_error("--compare: --timesteps is not supported with two runs yet (every time of "
                              "either run is a frame)");
   SideBySide runs(options);
-  const auto pairs = vtkISRStepPairing::Align(
-    runs.ViewA()->GetScene()->GetTimes(), runs.ViewB()->GetScene()->GetTimes());
+  const auto pairs =
+    vtkISRStepPairing::Align(runs.ViewA()->GetScene()->GetTimes(), runs.ViewB()->GetScene()->GetTimes());
   vtkISRFrameOutput::Settings settings = OutputSettings(options);
   settings.Width = runs.Width(); // two halves of an odd width are one pixel narrower
   if (settings.Width != options.Size[0])

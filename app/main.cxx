@@ -29,9 +29,9 @@ int main(int argc, char* argv[])
     return isrHeadless::Run(options);
   if (!options.Compare.empty())
   {
-    std::cerr
-      << "isr-viewer: --compare shows two runs with --screenshot, --movie or --frames only so far (the window "
-         "shows one)\n";
+    std::cerr << "isr-viewer: --compare shows two runs with --screenshot, --movie or --frames only so far "
+                 "(the window "
+                 "shows one)\n";
     return 2;
   }
 

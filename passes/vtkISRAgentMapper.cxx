@@ -9,6 +9,7 @@
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -104,6 +105,7 @@ vtkISRAgentMapper::vtkISRAgentMapper()
 
 vtkISRAgentMapper::~vtkISRAgentMapper()
 {
+  this->ReleaseAgents();
   this->SetRadiusArrayName(nullptr);
 }
 
@@ -116,9 +118,17 @@ void vtkISRAgentMapper::ComputeBounds()
   input->GetPoints()->GetBounds(this->Bounds);
   vtkDataArray* radii =
     this->RadiusArrayName ? input->GetPointData()->GetArray(this->RadiusArrayName) : nullptr;
-  double largest = 0;
-  for (vtkIdType agent = 0; radii && agent < radii->GetNumberOfTuples(); ++agent)
-    largest = std::max(largest, static_cast<double>(RadiusOf(radii, agent)));
+  // Asked several times a frame (culling, clipping range): the largest radius is kept.
+  const vtkMTimeType time = std::max(input->GetMTime(), radii ? radii->GetMTime() : 0);
+  if (radii != this->LargestRadiusOf || time != this->LargestRadiusTime)
+  {
+    this->LargestRadius = 0;
+    for (vtkIdType agent = 0; radii && agent < radii->GetNumberOfTuples(); ++agent)
+      this->LargestRadius = std::max(this->LargestRadius, static_cast<double>(RadiusOf(radii, agent)));
+    this->LargestRadiusOf = radii;
+    this->LargestRadiusTime = time;
+  }
+  const double largest = this->LargestRadius;
   for (int axis = 0; axis < 3; ++axis)
   {
     this->Bounds[2 * axis] -= largest;
@@ -147,6 +157,11 @@ void vtkISRAgentMapper::ReplaceShaderValues(
   vtkShaderProgram::Substitute(fragment, "//VTK::Normal::Impl", "");
   vtkShaderProgram::Substitute(
     fragment, "//VTK::Color::Impl", "//VTK::Color::Impl\n//VTK::ISRAgentColor::Impl", false);
+  // What VTK would add for its clipping planes, surface edges and picking reads outputs of its own
+  // vertex shader, which this one does not write: those features are left out (not drawn).
+  for (const char* tag : { "//VTK::Clip::Dec", "//VTK::Clip::Impl", "//VTK::Edges::Dec", "//VTK::Edges::Impl",
+         "//VTK::Picking::Dec", "//VTK::Picking::Impl" })
+    vtkShaderProgram::Substitute(fragment, tag, "");
   shaders[vtkShader::Fragment]->SetSource(fragment);
 
   this->Superclass::ReplaceShaderValues(shaders, renderer, actor);
@@ -165,8 +180,9 @@ void vtkISRAgentMapper::ReplaceShaderValues(
 bool vtkISRAgentMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* renderer, vtkActor* actor)
 {
-  return this->ShaderAgentColors != this->AgentColors ||
-         this->Superclass::GetNeedToRebuildShaders(cellBO, renderer, actor);
+  // The superclass first: it also brings its lighting state up to date.
+  const bool superclassNeeds = this->Superclass::GetNeedToRebuildShaders(cellBO, renderer, actor);
+  return superclassNeeds || this->ShaderAgentColors != this->AgentColors;
 }
 
 void vtkISRAgentMapper::ShiftedModelView(vtkRenderer* renderer, vtkActor* actor, vtkMatrix4x4* result) const
@@ -209,7 +225,10 @@ void vtkISRAgentMapper::SetCameraShaderParameters(
 void vtkISRAgentMapper::SetMapperShaderParameters(
   vtkOpenGLHelper& cellBO, vtkRenderer* renderer, vtkActor* actor)
 {
-  if (this->VBOBuildTime > cellBO.AttributeUpdateTime || cellBO.ShaderSourceTime > cellBO.AttributeUpdateTime)
+  // Also when the shader cache reloaded the program (the VAO was released then).
+  if (this->VBOBuildTime > cellBO.AttributeUpdateTime ||
+      cellBO.ShaderSourceTime > cellBO.AttributeUpdateTime ||
+      cellBO.VAO->GetMTime() > cellBO.AttributeUpdateTime)
   {
     cellBO.VAO->Bind();
     const size_t stride = 5 * sizeof(float);
@@ -225,7 +244,7 @@ void vtkISRAgentMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, renderer, actor);
 }
 
-void vtkISRAgentMapper::BuildBufferObjects(vtkRenderer*, vtkActor* actor)
+void vtkISRAgentMapper::BuildBufferObjects(vtkRenderer* renderer, vtkActor* actor)
 {
   vtkPolyData* input = this->CurrentInput;
   this->DrawnAgents = 0;
@@ -234,19 +253,24 @@ void vtkISRAgentMapper::BuildBufferObjects(vtkRenderer*, vtkActor* actor)
     return;
   vtkDataArray* radii =
     this->RadiusArrayName ? input->GetPointData()->GetArray(this->RadiusArrayName) : nullptr;
-  if (!radii)
+  if (!radii || radii->GetNumberOfTuples() < input->GetNumberOfPoints())
   {
     if (this->ReportedMissingAt != input->GetMTime())
-      vtkErrorMacro("the agents have no point array \""
-                    << (this->RadiusArrayName ? this->RadiusArrayName : "")
-                    << "\" of radii: nothing is drawn");
+      vtkErrorMacro("the agents have " << (radii ? "too few radii in" : "no") << " the point array \""
+                                       << (this->RadiusArrayName ? this->RadiusArrayName : "")
+                                       << "\": nothing is drawn");
     this->ReportedMissingAt = input->GetMTime();
     return;
   }
-  this->MapScalars(1.0);
+  // Colours per agent, not a texture of interpolated values (the sphere is one colour).
+  int cellFlag = 0;
+  const vtkTypeBool interpolate = this->InterpolateScalarsBeforeMapping;
+  this->InterpolateScalarsBeforeMapping = 0;
+  this->MapScalars(input, 1.0, cellFlag);
+  this->InterpolateScalarsBeforeMapping = interpolate;
   // RGBA or RGB per point; anything else (cell colours, a single colour) is the property's.
   const int components = this->Colors ? this->Colors->GetNumberOfComponents() : 0;
-  this->AgentColors = this->Colors && (components == 3 || components == 4) &&
+  this->AgentColors = this->Colors && cellFlag == 0 && (components == 3 || components == 4) &&
                       this->Colors->GetNumberOfTuples() == input->GetNumberOfPoints();
   double bounds[6];
   input->GetPoints()->GetBounds(bounds);
@@ -274,7 +298,10 @@ void vtkISRAgentMapper::BuildBufferObjects(vtkRenderer*, vtkActor* actor)
   }
   this->DrawnAgents = static_cast<vtkIdType>(packed.size() / 5);
   if (!packed.empty())
+  {
     this->Agents->Upload(packed, vtkOpenGLBufferObject::ArrayBuffer);
+    this->AgentsWindow = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  }
   (void)actor;
 }
 
@@ -288,8 +315,21 @@ void vtkISRAgentMapper::RenderPieceDraw(vtkRenderer* renderer, vtkActor* actor)
 
 void vtkISRAgentMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  this->Agents->ReleaseGraphicsResources();
+  this->ReleaseAgents();
   this->Superclass::ReleaseGraphicsResources(window);
+}
+
+void vtkISRAgentMapper::ReleaseAgents()
+{
+  // With the context the buffer was made in current: a release can come from outside a render
+  // (an actor removed, a mapper deleted) while another context, or none, is current.
+  if (this->AgentsWindow)
+    this->AgentsWindow->PushContext();
+  this->Agents->ReleaseGraphicsResources();
+  if (this->AgentsWindow)
+    this->AgentsWindow->PopContext();
+  this->AgentsWindow = nullptr;
+  this->DrawnAgents = 0;
 }
 
 void vtkISRAgentMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -4,8 +4,8 @@
  *
  * An ISR3D run is a cloud of agents (cells), each a sphere with a centre and a radius. Tessellated
  * spheres (vtkGlyph3DMapper) cost tens of triangles an agent; this mapper draws one camera-facing
- * quad an agent (four vertices of an instanced triangle strip, no geometry shader) and, per
- * fragment, intersects the pixel's ray with the sphere: a fragment off the sphere is discarded,
+ * triangle an agent (three vertices of an instanced draw, no geometry shader) and, per fragment,
+ * intersects the pixel's ray with the sphere: a fragment off the sphere is discarded,
  * one on it gets the exact depth (gl_FragDepth) and the exact normal (normalVCVSOutput, where VTK's
  * lighting and the SSAO pass read it). So the depth buffer holds the spheres themselves: ambient
  * occlusion, intersections between agents and everything depth-tested with them are as for meshes.
@@ -24,13 +24,16 @@
  * - Far from the origin: the centres are stored relative to the middle of their bounds (computed
  *   in double precision), and the shift is put back in the model-view matrix, so a model far from
  *   the origin is drawn as precisely as at it.
- * - The quad covers the sphere's whole projection (the projection of its bounding cube onto the
- *   plane in front of it): the picture does not depend on the camera's angle or distance. An agent
- *   the eye is inside of is not drawn.
+ * - The triangle covers the sphere's whole outline: in the plane through the centre facing the
+ *   eye, it is the equilateral triangle around the circle the eye's tangent rays cut there, so the
+ *   picture does not depend on the camera's angle or distance. An agent the eye is inside of, or
+ *   whose centre is behind the eye, is not drawn; a sphere's part in front of the near plane is
+ *   drawn at the near plane.
  * - Parallel and perspective projections are both exact.
  *
- * Not yet: vtkISRCutoffMapper's cutoffs and clip planes, hardware selection (picking), translucent
- * agents (each agent's front surface is drawn only, as for opaque ones).
+ * Not yet: vtkISRCutoffMapper's cutoffs and clip planes, VTK's mapper clipping planes and surface
+ * edges (left out of the shader), hardware selection (picking: GetSupportsSelection is false),
+ * translucent agents (each agent's front surface is drawn only, as for opaque ones).
  */
 #ifndef vtkISRAgentMapper_h
 #define vtkISRAgentMapper_h
@@ -38,10 +41,13 @@
 #include "vtkISRPassesModule.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkWeakPointer.h"
 
 #include <array>
 
+class vtkDataArray;
 class vtkOpenGLBufferObject;
+class vtkOpenGLRenderWindow;
 class vtkMatrix4x4;
 
 class VTKISRPASSES_EXPORT vtkISRAgentMapper : public vtkOpenGLPolyDataMapper
@@ -62,6 +68,8 @@ public:
   vtkIdType GetNumberOfDrawnAgents() const { return this->DrawnAgents; }
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
+  /// Hardware selection reads primitive ids, which restart with every instance: not supported.
+  bool GetSupportsSelection() override { return false; }
 
 protected:
   vtkISRAgentMapper();
@@ -81,17 +89,23 @@ private:
   vtkISRAgentMapper(const vtkISRAgentMapper&) = delete;
   void operator=(const vtkISRAgentMapper&) = delete;
 
+  /// Deletes the agents' buffer in the context it was made in.
+  void ReleaseAgents();
   /// The model-to-view matrix of the stored (shifted) centres: view * actor * shift.
   void ShiftedModelView(vtkRenderer* renderer, vtkActor* actor, vtkMatrix4x4* result) const;
 
   char* RadiusArrayName = nullptr;
   /// Per agent, five 32-bit words: centre x, y, z (relative to Shift), radius, RGBA bytes.
   vtkNew<vtkOpenGLBufferObject> Agents;
+  vtkWeakPointer<vtkOpenGLRenderWindow> AgentsWindow; ///< where Agents was uploaded
   vtkIdType DrawnAgents = 0;
   std::array<double, 3> Shift{ 0, 0, 0 };
   bool AgentColors = false;           ///< the buffer holds scalar colours
   bool ShaderAgentColors = false;     ///< the shader was built for them
   vtkMTimeType ReportedMissingAt = 0; ///< the input time a missing radius array was reported at
+  double LargestRadius = 0;           ///< of LargestRadiusOf at LargestRadiusTime (ComputeBounds)
+  vtkDataArray* LargestRadiusOf = nullptr;
+  vtkMTimeType LargestRadiusTime = 0;
 };
 
 #endif

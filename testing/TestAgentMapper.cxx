@@ -263,7 +263,7 @@ TEST(AgentMapper, WithoutItsRadiusArrayNothingIsDrawnAndOneErrorNamesTheArray)
   scene.Renderer->GetActiveCamera()->SetFocalPoint(0.5, 0, 0);
   scene.Renderer->ResetCameraClippingRange();
   EXPECT_EQ(CoveredPixels(scene.Pixels()), 0);
-  scene.Renderer->GetActiveCamera()->Azimuth(10);
+  mapper->Modified(); // the buffers are built again: still one error for the same input
   EXPECT_EQ(CoveredPixels(scene.Pixels()), 0);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].find("\"size\""), std::string::npos) << errors[0];
@@ -300,6 +300,10 @@ TEST(AgentMapper, EachAgentHasTheLookupTablesColourOfItsValue)
   EXPECT_LT(left[2], 40);
   EXPECT_GT(right[2], 200);
   EXPECT_LT(right[0], 40);
+  // Lit from the first frame on: towards the outline the surface turns from the headlight.
+  int ex, ey;
+  scene.ToDisplay(-1 + 0.8 * 0.8, 0, 0.8 * 0.6, ex, ey);
+  EXPECT_LT(pixels[3 * (ey * 400 + ex)], 0.8 * left[0]) << "the first frame is unlit";
 }
 
 TEST(AgentMapper, AmbientOcclusionDarkensWhereAgentsMeetAndMatchesItsBaseline)

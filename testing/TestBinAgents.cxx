@@ -97,6 +97,9 @@ TEST(BinAgents, MeshesAndAttributesAreStillWrittenAndReadAsVersionOne)
   // A version 1 reader's checks still hold for them: the version byte is the only one that says.
   std::vector<char> bytes = isrTest::ReadBytes(mesh);
   EXPECT_EQ(bytes[8], 1);
+  // A mesh that says version 2 is valid too (version 2 only adds a kind).
+  PatchHeader(mesh, [](vtkISRBinFormat::Header& h) { h.Version = 2; });
+  EXPECT_TRUE(vtkISRBinFile::Open(mesh)->IsMesh());
 }
 
 TEST(BinAgents, TheZeroCopyPolyDataHasTheCentresAVertexEachAndTheRadii)
@@ -119,6 +122,19 @@ TEST(BinAgents, TheZeroCopyPolyDataHasTheCentresAVertexEachAndTheRadii)
   EXPECT_EQ(agents->GetPointData()->GetScalars(), nullptr) << "radius is not coloured by by default";
   ASSERT_NE(agents->GetPointData()->GetArray("typeId"), nullptr);
   EXPECT_EQ(agents->GetPointData()->GetArray("typeId")->GetComponent(2, 0), 6.0);
+  // An attribute may not stand in for the radii, which were checked on open.
+  const std::string radiusPath = dir / "agents.radius.bin";
+  vtkISRBinWriter::WriteAttribute(radiusPath, "radius", types.data(), types.size());
+  try
+  {
+    vtkISRZeroCopy::MakeAgentsPolyData(file, { vtkISRBinFile::Open(radiusPath) });
+    ADD_FAILURE() << "an attribute replaced the radii";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(radiusPath + ": attribute name: \"radius\""), std::string::npos)
+      << e.what();
+  }
   vtkIdType size;
   const vtkIdType* points;
   agents->GetVerts()->GetCellAtId(2, size, points);

@@ -127,7 +127,8 @@ TEST_F(ViewerCompare, WhatACompareCannotDoYetOrCannotOpenIsRefusedWithAMessage)
   EXPECT_FALSE(std::filesystem::exists(Scratch->Path + "/m.mp4"));
   const auto window = Viewer({ Scene, "--compare", Scene });
   EXPECT_EQ(window.ExitCode, 2);
-  EXPECT_NE(window.Output.find("--compare shows two runs with --screenshot, --movie or --frames only so far"), std::string::npos)
+  EXPECT_NE(window.Output.find("--compare shows two runs with --screenshot, --movie or --frames only so far"),
+    std::string::npos)
     << window.Output;
   const std::string missing = Scratch->Path + "/nothing-here.isr";
   const auto absent = Viewer({ Scene, "--compare", missing, "--screenshot", Scratch->Path + "/x.png" });
@@ -162,8 +163,8 @@ TEST_F(ViewerCompare, AMovieOfTwoRunsHasAFrameAtEveryTimeOfEitherRunEachTheScree
   const std::string twice = vtkISRDemoScene::Generate(Scratch->Path + "/twice-movie", options);
   const std::string pattern = Scratch->Path + "/frames/frame_%03d.png";
   std::filesystem::create_directories(Scratch->Path + "/frames");
-  const auto run = Viewer({ Scene, "--compare", twice, "--attribute", "wss", "--ssao", "--camera", "40,20,1.2",
-    "--size", "640x240", "--title", "run", "--frames", pattern });
+  const auto run = Viewer({ Scene, "--compare", twice, "--attribute", "wss", "--ssao", "--camera",
+    "40,20,1.2", "--size", "640x240", "--title", "run", "--frames", pattern });
   ASSERT_EQ(run.ExitCode, 0) << run.Output;
   for (int frame = 0; frame < 5; ++frame)
     EXPECT_TRUE(std::filesystem::exists(Scratch->Path + "/frames/frame_00" + std::to_string(frame) + ".png"))
@@ -171,12 +172,14 @@ TEST_F(ViewerCompare, AMovieOfTwoRunsHasAFrameAtEveryTimeOfEitherRunEachTheScree
   EXPECT_FALSE(std::filesystem::exists(Scratch->Path + "/frames/frame_005.png"));
   // Frame 2 (90 days) is A's step 1 beside B's step 2: the screenshot of that comparison.
   const Image frame2 = Load(Scratch->Path + "/frames/frame_002.png");
-  const Image shot2 = Load(Shot(Scene, { "--compare", twice, "--step", "1", "--title", "run" }, "movie-shot-2"));
+  const Image shot2 =
+    Load(Shot(Scene, { "--compare", twice, "--step", "1", "--title", "run" }, "movie-shot-2"));
   EXPECT_LT(Differing(frame2, 0, shot2, 0, 640), 0.002);
   // Frame 1 (45 days): A has no step there and shows its nearest (0 days, the earlier on a tie),
   // saying so; B shows its step 1.
   const Image frame1 = Load(Scratch->Path + "/frames/frame_001.png");
-  const Image a0 = Load(Shot(Scene, { "--step", "0", "--title", "run (A), nearest step: t = 0 days" }, "movie-a0"));
+  const Image a0 =
+    Load(Shot(Scene, { "--step", "0", "--title", "run (A), nearest step: t = 0 days" }, "movie-a0"));
   const Image b1 = Load(Shot(twice, { "--step", "1", "--title", "run (B)" }, "movie-b1"));
   EXPECT_LT(Differing(frame1, 0, a0, 0, 320), 0.002);
   EXPECT_LT(Differing(frame1, 320, b1, 0, 320), 0.002);

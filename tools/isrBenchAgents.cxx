@@ -1,10 +1,11 @@
 // `isr bench agents` (and the end of `isr bench isr3d`): a frame of an ISR3D output's agents as
-// spheres, drawn three ways in one window at 1280x720 from the same camera: vtkISRAgentMapper's
-// ray-cast impostors, vtkGlyph3DMapper with VTK's default sphere (8 x 8), and
+// spheres, drawn four ways in one window at 1280x720 from the same camera: vtkISRAgentMapper's
+// ray-cast impostors, vtkGlyph3DMapper with VTK's default sphere (8 x 8),
 // vtkPointGaussianMapper in its fastest opaque configuration (a shaded disc per agent, a triangle
-// just around it; its depth is the disc's, not the sphere's). Each agent has its own radius and
-// the colour of its type. The fraction of the window each covers is reported beside its frame
-// time: the three must draw the same pixels for the times to compare.
+// just around it; its depth is the disc's, not the sphere's) and VTK's own impostors
+// (vtkOpenGLSphereMapper). Each agent has its own radius and the colour of its type. The fraction
+// of the window each covers is reported beside its frame time: the four must draw the same
+// pixels for the times to compare.
 #include "isrBench.h"
 #include "isrISR3DRun.h"
 

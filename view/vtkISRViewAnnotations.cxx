@@ -25,12 +25,13 @@ void FitToWidth(vtkTextActor* actor, vtkRenderer* renderer, double width)
   vtkRenderWindow* window = renderer->GetRenderWindow();
   int box[4];
   if (!text || !window || !actor->GetInput() || !*actor->GetInput() ||
-    !text->GetBoundingBox(actor->GetTextProperty(), actor->GetInput(), box, window->GetDPI()))
+      !text->GetBoundingBox(actor->GetTextProperty(), actor->GetInput(), box, window->GetDPI()))
     return;
   const int measured = box[1] - box[0] + 1;
   vtkTextProperty* property = actor->GetTextProperty();
   if (measured > width)
-    property->SetFontSize(std::max(6, static_cast<int>(std::floor(property->GetFontSize() * width / measured))));
+    property->SetFontSize(
+      std::max(6, static_cast<int>(std::floor(property->GetFontSize() * width / measured))));
 }
 
 /// Relative luminance (Rec. 709 weights) of a colour in [0, 1].

@@ -50,7 +50,8 @@ public:
 
   bool IsMesh() const { return this->Header.Kind == vtkISRBinFormat::KindMesh; }
   bool IsAttribute() const { return this->Header.Kind == vtkISRBinFormat::KindAttribute; }
-  /// Agents: GetPositions() are the centres, GetValues() the radii (all finite and above 0 once open).
+  /// Agents: GetPositions() are the centres, GetValues() the radii (finite and above 0 once opened
+  /// with OpenOptions::CheckFinite, the default; VerifyPayload checks them otherwise).
   bool IsAgents() const { return this->Header.Kind == vtkISRBinFormat::KindAgents; }
   std::uint64_t GetVertexCount() const { return this->Header.VertexCount; }
   std::uint64_t GetTriangleCount() const { return this->Header.TriangleCount; }

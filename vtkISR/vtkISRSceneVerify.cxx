@@ -95,7 +95,8 @@ vtkISRSceneVerify::Report vtkISRSceneVerify::Verify(const vtkISRScene& scene, in
         bytes += mesh->GetMapping()->GetSize();
         if (!mesh->IsMesh())
         {
-          out.push_back(meshPath + ": kind: an attribute file where a mesh was expected");
+          out.push_back(meshPath + ": kind: " + vtkISRBinFormat::KindName(mesh->GetHeader().Kind) +
+                        ", where a mesh was expected");
           return;
         }
         mesh->VerifyPayload(out);
@@ -128,7 +129,8 @@ vtkISRSceneVerify::Report vtkISRSceneVerify::Verify(const vtkISRScene& scene, in
           bytes += values->GetMapping()->GetSize();
           if (!values->IsAttribute())
           {
-            out.push_back(path + ": kind: a mesh file where an attribute was expected");
+            out.push_back(path + ": kind: " + vtkISRBinFormat::KindName(values->GetHeader().Kind) +
+                          ", where an attribute was expected");
             continue;
           }
           std::string nameProblem = values->AttributeNameProblem(attribute.Name);
@@ -183,7 +185,8 @@ void vtkISRSceneVerify::ReadLimits(vtkISRScene& scene, int threads, std::vector<
         const std::string path = scene.MeshPath(v, e, t);
         const vtkISRBinFormat::Header header = vtkISRBinFile::ReadHeader(path);
         if (header.Kind != vtkISRBinFormat::KindMesh)
-          throw std::runtime_error(path + ": kind: an attribute file where a mesh was expected");
+          throw std::runtime_error(
+            path + ": kind: " + vtkISRBinFormat::KindName(header.Kind) + ", where a mesh was expected");
         std::copy(header.Bounds, header.Bounds + 6, limits[i].Bounds.begin());
         limits[i].Vertices = header.VertexCount;
         limits[i].Triangles = header.TriangleCount;

@@ -220,7 +220,8 @@ vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakeAgentsPolyData(
   points->SetData(centers);
   SetKnownRanges(centers, *agents, vtkISRBinFormat::SlotPositions);
   // A vertex cell per agent (what ParaView draws points by), over one shared table 0, 1, 2, ...:
-  // offset i is i and so is the point of cell i.
+  // offset i is i and so is the point of cell i. The table is shared by every agents dataset:
+  // its cells must not be edited in place (VTK's filters make new cell arrays).
   auto identity = CountingTable(count + 1);
   auto vertices = vtkSmartPointer<vtkCellArray>::New();
   vertices->SetData(
@@ -233,6 +234,10 @@ vtkSmartPointer<vtkPolyData> vtkISRZeroCopy::MakeAgentsPolyData(
   output->GetPointData()->AddArray(radii);
   for (const auto& attribute : attributes)
   {
+    // The radii are validated above 0 on open; an attribute may not stand in for them.
+    if (attribute->IsAttribute() && attribute->GetAttributeName() == "radius")
+      throw std::runtime_error(attribute->GetPath() + ": attribute name: \"radius\" is the agents' radii (" +
+                               agents->GetPath() + "), not an attribute");
     if (!attribute->IsAttribute() || attribute->GetVertexCount() != count)
     {
       throw std::runtime_error(
